@@ -1,0 +1,100 @@
+cmake_minimum_required(VERSION 3.12...3.25)
+
+# This folder is one VTK module (see vtk.module). It is entered twice:
+#  - by vtk_module_build, which defines _vtk_build_module: either inside a VTK
+#    source tree (as Remote/VarianceOcclusion) or from the stand-alone project
+#    below. Then it only defines the module library.
+#  - directly by cmake, as a stand-alone project against an installed VTK.
+if (DEFINED _vtk_build_module)
+  set(_variance_occlusion_classes
+    VariancePass/vtkVarianceOcclusionMap
+    )
+  if (COMMAND vtk_encode_string AND EXISTS "${CMAKE_CURRENT_LIST_DIR}/Module/vtkVarianceOcclusionVolumeMapper.cxx")
+    include("${CMAKE_CURRENT_LIST_DIR}/Module/Module.cmake")
+  endif ()
+  vtk_module_add_module(VTK::RenderingVarianceOcclusion
+    CLASSES ${_variance_occlusion_classes} ${_variance_occlusion_module_classes}
+    SOURCES ${_variance_occlusion_module_sources}
+    PRIVATE_HEADERS ${_variance_occlusion_module_private_headers})
+  vtk_module_include(VTK::RenderingVarianceOcclusion
+    PUBLIC
+      "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/VariancePass>"
+      "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/Module>"
+    PRIVATE
+      "${CMAKE_CURRENT_BINARY_DIR}")
+  find_package(glm REQUIRED)
+  vtk_module_link(VTK::RenderingVarianceOcclusion PRIVATE glm::glm)
+  vtk_module_compile_options(VTK::RenderingVarianceOcclusion
+    PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-ftree-vectorize>")
+  return ()
+endif ()
+
+project(VarianceOcclusion VERSION 0.1.0 LANGUAGES C CXX)
+
+include(GNUInstallDirs)
+include(CTest)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(VARIANCE_OCCLUSION_WRAP_PYTHON "Build the Python package" ON)
+option(VARIANCE_OCCLUSION_BUILD_EXAMPLES "Build the example programs and benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  RenderingFreeType InteractionStyle IOImage IOXML IOLegacy
+  ImagingCore ImagingGeneral ImagingMath ImagingSources ImagingStatistics
+  FiltersSources CommonColor TestingCore TestingRendering
+  OPTIONAL_COMPONENTS Python WrappingPythonCore)
+
+# vtk_module_build adds the folder that holds vtk.module, and cannot add the
+# project's own root a second time into the same binary folder. Scan a copy
+# of vtk.module from a folder that forwards back to this one.
+set(_module_forward "${CMAKE_BINARY_DIR}/module")
+configure_file(vtk.module "${_module_forward}/vtk.module" COPYONLY)
+file(WRITE "${_module_forward}/CMakeLists.txt"
+  "add_subdirectory(\"${CMAKE_SOURCE_DIR}\" \"\${CMAKE_CURRENT_BINARY_DIR}/source\")\n")
+file(WRITE "${_module_forward}/Testing/CMakeLists.txt"
+  "add_subdirectory(\"${CMAKE_SOURCE_DIR}/Testing\" \"\${CMAKE_CURRENT_BINARY_DIR}/source\")\n")
+
+vtk_module_scan(
+  MODULE_FILES     "${_module_forward}/vtk.module"
+  REQUEST_MODULES  VTK::RenderingVarianceOcclusion
+  PROVIDES_MODULES variance_occlusion_modules
+  ENABLE_TESTS     "${BUILD_TESTING}")
+
+# Baselines are plain files in Testing/Data/Baseline; ExternalData only links
+# them into the build tree and never downloads anything.
+include(ExternalData)
+set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+vtk_module_build(
+  MODULES             ${variance_occlusion_modules}
+  INSTALL_EXPORT      VarianceOcclusion
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtk-${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/VarianceOcclusion"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "1"
+  TEST_DATA_TARGET    VarianceOcclusionData
+  TEST_INPUT_DATA_DIRECTORY  "${CMAKE_SOURCE_DIR}/Testing"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/Testing")
+
+if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+  include("${CMAKE_SOURCE_DIR}/CMake/Python.cmake")
+endif ()
+
+if (VARIANCE_OCCLUSION_BUILD_EXAMPLES)
+  add_subdirectory(Examples)
+endif ()
+
+if (BUILD_TESTING)
+  ExternalData_Add_Target(VarianceOcclusionData)
+endif ()

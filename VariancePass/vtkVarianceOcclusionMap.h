@@ -1,0 +1,219 @@
+/**
+ * @class   vtkVarianceOcclusionMap
+ * @brief   Builds the filterable variance occlusion map of a scalar volume.
+ *
+ * The preprocessing of Penner and Mitchell, "Isosurface Ambient Occlusion and
+ * Soft Shadows with Filterable Occlusion Maps" (2008), sections 3.4 and 4.1.
+ * The input scalars are normalised to [0, 1] by their finite range. Their
+ * moments (x, x^2; optionally x^3, x^4) are blurred into a pyramid of levels:
+ * each level halves the resolution of the previous one and doubles the width
+ * of the Gaussian that the moments are averaged over. A renderer evaluates a
+ * one-sided Chebyshev bound on a level to estimate the fraction of voxels
+ * above an isovalue around a point, for any isovalue, without rebuilding.
+ *
+ * The output is a vtkMultiBlockDataSet with one vtkImageData per level. Each
+ * level holds the point array "Moments" (float, or float16 bits in unsigned
+ * short) in world coordinates: it overlays the input. Its field data holds
+ * "ScalarShift", "ScalarScale" and "KernelSigma".
+ *
+ * Level L has a total Gaussian footprint of standard deviation
+ * GetLevelSigma(L) = 2^(StartLevel + L) * max(spacing) in world units, the same
+ * along every axis: the filter region is a sphere even for anisotropic data.
+ * Each level's own blur is a separable kernel (5 taps for isotropic data)
+ * whose exact discrete variance makes the cascade reach that width; the
+ * halvings in between prefilter with [1 2 1]/4 and keep every second sample,
+ * so the last sample of an odd axis is kept and an even axis's last sample is
+ * folded into its neighbour: no voxel is dropped. Borders repeat the edge.
+ *
+ * Non-finite voxels: NaN and -Inf count as the lowest finite value (empty
+ * space, never occluding), +Inf as the highest. A warning reports how many.
+ *
+ * The map is rebuilt only when the input data or a property of this filter
+ * changes; isovalues, transfer functions, lights and cameras do not enter it.
+ *
+ * @sa vtkVarianceOcclusionVolumeMapper
+ */
+
+#ifndef vtkVarianceOcclusionMap_h
+#define vtkVarianceOcclusionMap_h
+
+#include "vtkMultiBlockDataSetAlgorithm.h"
+#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+
+#include <memory> // For std::unique_ptr
+
+class vtkImageData;
+
+class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionMap
+  : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkVarianceOcclusionMap* New();
+  vtkTypeMacro(vtkVarianceOcclusionMap, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum StartLevels
+  {
+    FullResolution = 0,
+    HalfResolution = 1,
+    QuarterResolution = 2
+  };
+
+  enum StorageTypes
+  {
+    Float32 = 0,
+    Float16 = 1
+  };
+
+  ///@{
+  /**
+   * Which component of multi-component scalars to build the map from.
+   * Default is 0.
+   */
+  vtkSetClampMacro(InputComponent, int, 0, VTK_INT_MAX);
+  vtkGetMacro(InputComponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * Resolution of level 0 relative to the input: full, 1/2 or 1/4.
+   * Default is HalfResolution, as in the paper.
+   */
+  vtkSetClampMacro(StartLevel, int, FullResolution, QuarterResolution);
+  vtkGetMacro(StartLevel, int);
+  void SetStartLevelToFullResolution() { this->SetStartLevel(FullResolution); }
+  void SetStartLevelToHalfResolution() { this->SetStartLevel(HalfResolution); }
+  void SetStartLevelToQuarterResolution() { this->SetStartLevel(QuarterResolution); }
+  ///@}
+
+  ///@{
+  /**
+   * Number of levels in the pyramid. Default is 4.
+   */
+  vtkSetClampMacro(NumberOfLevels, int, 1, 8);
+  vtkGetMacro(NumberOfLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of moments stored per voxel: 2 (E[x], E[x^2], the paper's map) or
+   * 4 (up to E[x^4], for the tighter four-moment bound); 3 rounds up to 4.
+   * Default is 2.
+   */
+  void SetNumberOfMoments(int count);
+  vtkGetMacro(NumberOfMoments, int);
+  ///@}
+
+  ///@{
+  /**
+   * Storage of the levels: Float32 or Float16 (half the memory, about 3
+   * decimal digits). Default is Float32.
+   */
+  vtkSetClampMacro(StorageType, int, Float32, Float16);
+  vtkGetMacro(StorageType, int);
+  void SetStorageTypeToFloat32() { this->SetStorageType(Float32); }
+  void SetStorageTypeToFloat16() { this->SetStorageType(Float16); }
+  ///@}
+
+  ///@{
+  /**
+   * The largest map, in bytes (levels plus working buffers), that a build may
+   * allocate; a larger one fails with an error instead of exhausting memory.
+   * 0 means the machine's physical memory. Default is 0.
+   */
+  vtkSetClampMacro(MaximumMemorySize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumMemorySize, double);
+  ///@}
+
+  /**
+   * The levels of the last successful build (0 when it failed or none ran).
+   */
+  int GetNumberOfBuiltLevels();
+
+  /**
+   * Level @a level of the last build, or nullptr. Same as block @a level of
+   * the output.
+   */
+  vtkImageData* GetLevel(int level);
+
+  ///@{
+  /**
+   * The normalisation of the last build: normalised = (value - shift) * scale.
+   * For a constant volume the scale is 1 and every voxel maps to 0.
+   */
+  double GetScalarShift() { return this->ScalarShift; }
+  double GetScalarScale() { return this->ScalarScale; }
+  double NormalizeValue(double value) { return (value - this->ScalarShift) * this->ScalarScale; }
+  double DenormalizeValue(double normalized)
+  {
+    return normalized / this->ScalarScale + this->ScalarShift;
+  }
+  ///@}
+
+  /**
+   * World-space standard deviation of the Gaussian footprint of a level:
+   * 2^(StartLevel + level) times the largest input spacing.
+   */
+  double GetLevelSigma(int level);
+
+  /**
+   * The 1-D kernel that level @a level applies along @a axis at its own
+   * resolution (odd length, symmetric, sums to 1), after its halving. Exposed
+   * so that tests can build an independent reference.
+   */
+  int GetLevelKernel(int level, int axis, double* weights, int maximumLength);
+
+  /**
+   * Bytes held by the levels of the last build (not counting the reusable
+   * working buffers, see GetWorkingMemorySize).
+   */
+  size_t GetMapMemorySize();
+
+  /**
+   * Bytes held by the working buffers that are kept between builds.
+   */
+  size_t GetWorkingMemorySize();
+
+  /**
+   * Non-finite voxels met by the last build.
+   */
+  vtkIdType GetNumberOfNonFiniteValues() { return this->NumberOfNonFiniteValues; }
+
+  /**
+   * How many times the map was built since this object was created.
+   */
+  int GetNumberOfBuilds() { return this->NumberOfBuilds; }
+
+  /**
+   * Free the working buffers (they are otherwise kept to make rebuilds fast).
+   */
+  void ReleaseWorkingMemory();
+
+protected:
+  vtkVarianceOcclusionMap();
+  ~vtkVarianceOcclusionMap() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int InputComponent = 0;
+  int StartLevel = HalfResolution;
+  int NumberOfLevels = 4;
+  int NumberOfMoments = 2;
+  int StorageType = Float32;
+  double MaximumMemorySize = 0.0;
+
+  double ScalarShift = 0.0;
+  double ScalarScale = 1.0;
+  vtkIdType NumberOfNonFiniteValues = 0;
+  int NumberOfBuilds = 0;
+
+private:
+  vtkVarianceOcclusionMap(const vtkVarianceOcclusionMap&) = delete;
+  void operator=(const vtkVarianceOcclusionMap&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
