@@ -9,9 +9,8 @@ if (DEFINED _vtk_build_module)
   set(_variance_occlusion_classes
     VariancePass/vtkVarianceOcclusionMap
     )
-  if (COMMAND vtk_encode_string AND EXISTS "${CMAKE_CURRENT_LIST_DIR}/Module/vtkVarianceOcclusionVolumeMapper.cxx")
-    include("${CMAKE_CURRENT_LIST_DIR}/Module/Module.cmake")
-  endif ()
+  # Module/ lists its classes and its GLSL (turned into C strings).
+  include("${CMAKE_CURRENT_LIST_DIR}/Module/Module.cmake")
   vtk_module_add_module(VTK::RenderingVarianceOcclusion
     CLASSES ${_variance_occlusion_classes} ${_variance_occlusion_module_classes}
     SOURCES ${_variance_occlusion_module_sources}

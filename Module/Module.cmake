@@ -1,0 +1,18 @@
+# The rendering side of the module: classes, and GLSL kept in .glsl files
+# that vtk_encode_string turns into C strings at build time.
+set(_variance_occlusion_module_classes
+  Module/vtkVarianceOcclusionSceneSource
+  )
+set(_variance_occlusion_module_sources)
+set(_variance_occlusion_module_private_headers)
+
+set(_variance_occlusion_shaders
+  )
+foreach (_shader IN LISTS _variance_occlusion_shaders)
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_LIST_DIR}/${_shader}.glsl"
+    HEADER_OUTPUT _shader_header
+    SOURCE_OUTPUT _shader_source)
+  list(APPEND _variance_occlusion_module_sources ${_shader_source})
+  list(APPEND _variance_occlusion_module_private_headers ${_shader_header})
+endforeach ()
