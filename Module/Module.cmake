@@ -2,11 +2,14 @@
 # that vtk_encode_string turns into C strings at build time.
 set(_variance_occlusion_module_classes
   Module/vtkVarianceOcclusionSceneSource
+  Module/vtkVarianceOcclusionVolumeMapper
   )
 set(_variance_occlusion_module_sources)
 set(_variance_occlusion_module_private_headers)
 
 set(_variance_occlusion_shaders
+  glsl/vtkVarianceOcclusionDec
+  glsl/vtkVarianceOcclusionImpl
   )
 foreach (_shader IN LISTS _variance_occlusion_shaders)
   vtk_encode_string(

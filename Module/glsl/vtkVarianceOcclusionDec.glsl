@@ -1,0 +1,181 @@
+//VTK::VarianceOcclusion::Dec
+// Declarations of the variance occlusion isosurface shading (Penner and
+// Mitchell 2008). Inserted after VTK's own declarations; everything here is
+// prefixed vo_. VO_NUMBER_OF_LEVELS is defined by the mapper.
+uniform sampler3D vo_levels[VO_NUMBER_OF_LEVELS];
+// Dataset coordinates to each level's texture coordinates: p * scale + offset.
+uniform vec3 vo_levelScale[VO_NUMBER_OF_LEVELS];
+uniform vec3 vo_levelOffset[VO_NUMBER_OF_LEVELS];
+uniform float vo_levelSigma[VO_NUMBER_OF_LEVELS];
+uniform sampler2D vo_colorTable;
+uniform vec2 vo_colorRange;
+uniform vec2 vo_mapNormalization; // map value = (data - x) * y
+uniform int vo_numberOfIsovalues;
+uniform float vo_isovalues[8]; // data units
+uniform vec3 vo_cameraPosition;
+uniform int vo_parallelProjection;
+uniform vec3 vo_viewDirection;
+uniform int vo_numberOfLights;
+uniform vec3 vo_lightVector[6]; // position, or direction toward the light
+uniform int vo_lightPositional[6];
+uniform vec3 vo_lightDiffuse[6];
+uniform vec3 vo_lightSpecular[6];
+uniform vec4 vo_material; // ambient, diffuse, specular, specular power
+uniform int vo_shade;
+uniform int vo_refinementSteps;
+uniform int vo_ambientOcclusion;
+uniform float vo_occlusionStrength;
+uniform int vo_occlusionLevels;
+uniform float vo_offsetScale;
+uniform int vo_combineMode;
+uniform int vo_thresholdMode;
+uniform float vo_thresholdValue;
+uniform int vo_viewDependent;
+uniform int vo_outputMode;
+uniform float vo_halfVoxel;
+uniform float vo_minimumVariance;
+
+mat4 vo_textureToDataset;
+float vo_previousValue;
+vec3 vo_previousPosition;
+bool vo_hasPrevious;
+
+void vo_initialize()
+{
+  vo_textureToDataset = inverse(ip_inverseTextureDataAdjusted);
+  vo_hasPrevious = false;
+}
+
+// The scalar in data units: VTK stores it normalised over in_scalarsRange.
+float vo_scalar(vec3 texturePosition)
+{
+  float normalized =
+    texture(in_volume[0], texturePosition).r * in_volume_scale[0].r + in_volume_bias[0].r;
+  return in_scalarsRange[0].x + (in_scalarsRange[0].y - in_scalarsRange[0].x) * normalized;
+}
+
+vec3 vo_datasetPosition(vec3 texturePosition)
+{
+  return (vo_textureToDataset * vec4(texturePosition, 1.0)).xyz;
+}
+
+vec3 vo_texturePosition(vec3 datasetPosition)
+{
+  return (ip_inverseTextureDataAdjusted * vec4(datasetPosition, 1.0)).xyz;
+}
+
+// Chebyshev's one-sided bound (eq. 12): the largest fraction of the
+// distribution with moments m that can lie above t.
+float vo_chebyshev(vec2 m, float t)
+{
+  float variance = max(m.y - m.x * m.x, vo_minimumVariance);
+  float d = t - m.x;
+  return t <= m.x ? 1.0 : variance / (variance + d * d);
+}
+
+// The bound on one level, sampled at p moved along n by the level's offset.
+float vo_levelOcclusion(sampler3D levelTexture, int level, vec3 p, vec3 n, float t)
+{
+  vec3 q = p + n * (vo_offsetScale * vo_levelSigma[level]);
+  return vo_chebyshev(texture(levelTexture, q * vo_levelScale[level] + vo_levelOffset[level]).rg, t);
+}
+
+// Occlusion at dataset point p, normal n, threshold t (map units). GLSL
+// forbids indexing sampler arrays with a loop counter: the mapper writes one
+// VO_LEVEL(i) line per level.
+#define VO_LEVEL(i)                                                            \
+  if (i < vo_occlusionLevels)                                                  \
+  {                                                                            \
+    float o = vo_levelOcclusion(vo_levels[i], i, p, n, t);                     \
+    combined = vo_combineMode == 0 ? max(combined, o) : combined + o;          \
+    ++used;                                                                    \
+  }
+float vo_occlusion(vec3 p, vec3 n, float t)
+{
+  float combined = 0.0;
+  int used = 0;
+  //VO::Levels
+  return vo_combineMode == 0 ? combined : combined / float(max(used, 1));
+}
+
+// Shades the isosurface crossed between texture positions a (value va) and b.
+vec4 vo_shadeCrossing(vec3 a, float va, vec3 b, float iso)
+{
+  vec3 low = a;
+  vec3 high = b;
+  float side = va - iso;
+  for (int s = 0; s < vo_refinementSteps; ++s)
+  {
+    vec3 middle = 0.5 * (low + high);
+    if ((vo_scalar(middle) - iso) * side > 0.0)
+    {
+      low = middle;
+    }
+    else
+    {
+      high = middle;
+    }
+  }
+  vec3 hit = 0.5 * (low + high);
+
+  vec3 step = in_cellStep[0];
+  vec3 gradient = vec3(
+    vo_scalar(hit + vec3(step.x, 0.0, 0.0)) - vo_scalar(hit - vec3(step.x, 0.0, 0.0)),
+    vo_scalar(hit + vec3(0.0, step.y, 0.0)) - vo_scalar(hit - vec3(0.0, step.y, 0.0)),
+    vo_scalar(hit + vec3(0.0, 0.0, step.z)) - vo_scalar(hit - vec3(0.0, 0.0, step.z))) /
+    (2.0 * in_cellSpacing[0]);
+  vec3 p = vo_datasetPosition(hit);
+  vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
+  // Outward: toward lower values, where the unoccluded space is.
+  vec3 n = length(gradient) > 1e-12 ? -normalize(gradient) : toEye;
+
+  float occlusion = 0.0;
+  if (vo_ambientOcclusion == 1)
+  {
+    float threshold;
+    if (vo_thresholdMode == 0)
+    {
+      // The paper's threshold: the value half a voxel under the surface.
+      threshold = vo_scalar(vo_texturePosition(p - n * vo_halfVoxel));
+      threshold = (threshold - vo_mapNormalization.x) * vo_mapNormalization.y;
+    }
+    else if (vo_thresholdMode == 1)
+    {
+      threshold = (iso - vo_mapNormalization.x) * vo_mapNormalization.y;
+    }
+    else
+    {
+      threshold = vo_thresholdValue;
+    }
+    vec3 direction = vo_viewDependent == 1 ? normalize(n + toEye) : n;
+    occlusion = vo_occlusion(p, direction, threshold);
+  }
+
+  if (vo_outputMode == 1)
+  {
+    return vec4(vec3(1.0 - occlusion), 1.0);
+  }
+  float u = (iso - vo_colorRange.x) / max(vo_colorRange.y - vo_colorRange.x, 1e-30);
+  vec3 color = texture(vo_colorTable, vec2(clamp(u, 0.0, 1.0), 0.5)).rgb;
+  float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
+  if (vo_shade == 0)
+  {
+    return vec4(color * ambientLight, 1.0);
+  }
+  // Two-sided lighting: light the side that faces the viewer.
+  vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
+  vec3 result = vo_material.x * ambientLight * color;
+  for (int light = 0; light < vo_numberOfLights; ++light)
+  {
+    vec3 toLight = vo_lightPositional[light] == 1 ? normalize(vo_lightVector[light] - p)
+                                                  : vo_lightVector[light];
+    float nDotL = dot(facing, toLight);
+    if (nDotL > 0.0)
+    {
+      result += vo_material.y * ambientLight * nDotL * color * vo_lightDiffuse[light];
+      float nDotH = max(dot(facing, normalize(toLight + toEye)), 0.0);
+      result += vo_material.z * pow(nDotH, vo_material.w) * vo_lightSpecular[light];
+    }
+  }
+  return vec4(clamp(result, 0.0, 1.0), 1.0);
+}

@@ -1,0 +1,229 @@
+/**
+ * @class   vtkVarianceOcclusionVolumeMapper
+ * @brief   GPU isosurface ray caster with dynamic ambient occlusion.
+ *
+ * A drop-in replacement of vtkOpenGLGPUVolumeRayCastMapper for the
+ * isosurface blend mode that adds the ambient occlusion of Penner and
+ * Mitchell, "Isosurface Ambient Occlusion and Soft Shadows with Filterable
+ * Occlusion Maps" (2008). It takes what VTK users already set: the isovalues
+ * of the vtkVolumeProperty (several values: the first hit wins), its
+ * ambient, diffuse, specular and specular power, the color transfer function
+ * (sampled at the isovalue), and the renderer's lights.
+ *
+ * Per ray it marches to the first isovalue crossing, refines the hit by
+ * NumberOfRefinementSteps bisections (VTK 9.1 itself shades the sample after
+ * the crossing), takes the gradient by central differences and shades
+ * Blinn-Phong. The occlusion o is evaluated on the vtkVarianceOcclusionMap of
+ * the input: for the first NumberOfOcclusionLevels levels, at the hit point
+ * moved along the normal by OcclusionOffsetScale times the level's sigma,
+ * Chebyshev's one-sided bound for the threshold (by default the value half
+ * a voxel under the surface), combined by the maximum or the average.
+ *
+ * Lighting, exactly: with A = 1 - OcclusionStrength * o and the color c of
+ * the color transfer function at the isovalue,
+ *   I = ka A c + sum over lights [ kd A max(N.L, 0) c Ld + ks max(N.H, 0)^p Ls ]
+ * where N faces the viewer (two-sided lighting). Occlusion darkens the ambient
+ * and the diffuse terms; the specular highlight is left as it is. With the
+ * property's shading off, I = A c.
+ *
+ * The map is rebuilt only when the input data changes. Everything that a
+ * uniform can carry (occlusion parameters, isovalues, lights, camera,
+ * colors, output mode) changes without rebuilding the shader; those setters
+ * do not call Modified() on the mapper, whose MTime makes VTK rebuild the
+ * shader. GetNumberOfMapBuilds and GetNumberOfShaderBuilds let tests check.
+ *
+ * In a blend mode other than isosurface it renders exactly as its superclass.
+ *
+ * @sa vtkVarianceOcclusionMap vtkOpenGLGPUVolumeRayCastMapper
+ */
+
+#ifndef vtkVarianceOcclusionVolumeMapper_h
+#define vtkVarianceOcclusionVolumeMapper_h
+
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+
+#include <memory> // For std::unique_ptr
+
+class vtkVarianceOcclusionMap;
+class vtkVarianceOcclusionPass;
+
+class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionVolumeMapper
+  : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static vtkVarianceOcclusionVolumeMapper* New();
+  vtkTypeMacro(vtkVarianceOcclusionVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum CombineModes
+  {
+    CombineMaximum = 0,
+    CombineAverage = 1
+  };
+
+  enum ThresholdModes
+  {
+    ThresholdHalfVoxelBelow = 0,
+    ThresholdIsovalue = 1,
+    ThresholdFixedValue = 2
+  };
+
+  enum OutputModes
+  {
+    OutputShaded = 0,
+    OutputOcclusionOnly = 1
+  };
+
+  ///@{
+  /**
+   * Darken the surface by ambient occlusion. Default is on.
+   */
+  void SetAmbientOcclusion(bool enabled);
+  vtkGetMacro(AmbientOcclusion, bool);
+  vtkBooleanMacro(AmbientOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How much of the ambient and diffuse light the occlusion removes, from 0
+   * (none) to 1 (all of it where fully occluded). Default is 1.
+   */
+  void SetOcclusionStrength(double strength);
+  vtkGetMacro(OcclusionStrength, double);
+  ///@}
+
+  ///@{
+  /**
+   * How many map levels the occlusion samples, from the finest. At most the
+   * map's number of levels. Default is 4.
+   */
+  void SetNumberOfOcclusionLevels(int levels);
+  vtkGetMacro(NumberOfOcclusionLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Distance of each level's sample from the surface along the normal, in
+   * units of that level's sigma. Default is 2.
+   */
+  void SetOcclusionOffsetScale(double scale);
+  vtkGetMacro(OcclusionOffsetScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * How the levels' occlusions combine: CombineMaximum (the paper's
+   * choice) or CombineAverage. Default is CombineMaximum.
+   */
+  void SetOcclusionCombineMode(int mode);
+  vtkGetMacro(OcclusionCombineMode, int);
+  void SetOcclusionCombineModeToMaximum() { this->SetOcclusionCombineMode(CombineMaximum); }
+  void SetOcclusionCombineModeToAverage() { this->SetOcclusionCombineMode(CombineAverage); }
+  ///@}
+
+  ///@{
+  /**
+   * The value a voxel must exceed to occlude: ThresholdHalfVoxelBelow (the
+   * paper's: the value sampled half a voxel under the surface, along the
+   * gradient), ThresholdIsovalue (the isovalue itself) or
+   * ThresholdFixedValue (OcclusionThresholdValue, in data units). On real
+   * scans the first two differ as much as the estimators do.
+   * Default is ThresholdHalfVoxelBelow.
+   */
+  void SetOcclusionThresholdMode(int mode);
+  vtkGetMacro(OcclusionThresholdMode, int);
+  void SetOcclusionThresholdModeToHalfVoxelBelow()
+  {
+    this->SetOcclusionThresholdMode(ThresholdHalfVoxelBelow);
+  }
+  void SetOcclusionThresholdModeToIsovalue() { this->SetOcclusionThresholdMode(ThresholdIsovalue); }
+  void SetOcclusionThresholdModeToFixedValue()
+  {
+    this->SetOcclusionThresholdMode(ThresholdFixedValue);
+  }
+  ///@}
+
+  ///@{
+  /**
+   * The threshold, in data units, of ThresholdFixedValue. Default is 0.
+   */
+  void SetOcclusionThresholdValue(double value);
+  vtkGetMacro(OcclusionThresholdValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * Sample along the normal averaged with the view vector, the paper's
+   * view-dependent occlusion. Default is off.
+   */
+  void SetViewDependentOcclusion(bool enabled);
+  vtkGetMacro(ViewDependentOcclusion, bool);
+  vtkBooleanMacro(ViewDependentOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * OutputShaded, or OutputOcclusionOnly: grey = 1 - occlusion, for tests and
+   * for tuning the parameters. Default is OutputShaded.
+   */
+  void SetOutputMode(int mode);
+  vtkGetMacro(OutputMode, int);
+  void SetOutputModeToShaded() { this->SetOutputMode(OutputShaded); }
+  void SetOutputModeToOcclusionOnly() { this->SetOutputMode(OutputOcclusionOnly); }
+  ///@}
+
+  ///@{
+  /**
+   * Bisection steps that refine each isosurface hit. Default is 8.
+   */
+  void SetNumberOfRefinementSteps(int steps);
+  vtkGetMacro(NumberOfRefinementSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * The map the occlusion is read from. By default the mapper builds its own
+   * from its input (start level, levels and storage of a default
+   * vtkVarianceOcclusionMap); set one to choose those, or to share a map. The
+   * mapper updates it before rendering and, if it has no input connection,
+   * connects it to the mapper's input.
+   */
+  void SetOcclusionMap(vtkVarianceOcclusionMap* map);
+  vtkVarianceOcclusionMap* GetOcclusionMap();
+  ///@}
+
+  /**
+   * Map builds and shader builds since creation.
+   */
+  int GetNumberOfMapBuilds();
+  int GetNumberOfShaderBuilds();
+
+  void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkVarianceOcclusionVolumeMapper();
+  ~vtkVarianceOcclusionVolumeMapper() override;
+
+  bool AmbientOcclusion = true;
+  double OcclusionStrength = 1.0;
+  int NumberOfOcclusionLevels = 4;
+  double OcclusionOffsetScale = 2.0;
+  int OcclusionCombineMode = CombineMaximum;
+  int OcclusionThresholdMode = ThresholdHalfVoxelBelow;
+  double OcclusionThresholdValue = 0.0;
+  bool ViewDependentOcclusion = false;
+  int OutputMode = OutputShaded;
+  int NumberOfRefinementSteps = 8;
+
+private:
+  vtkVarianceOcclusionVolumeMapper(const vtkVarianceOcclusionVolumeMapper&) = delete;
+  void operator=(const vtkVarianceOcclusionVolumeMapper&) = delete;
+
+  friend class vtkVarianceOcclusionPass;
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
