@@ -113,9 +113,10 @@ int vtkVarianceOcclusionSceneSource::RequestData(
         {
           const double p[3] = { -1.0 + i * spacing, -1.0 + j * spacing, -1.0 + k * spacing };
           const double d = GetSignedDistance(p);
-          // Fraction inside: a linear ramp one voxel wide, centred on d = 0.
-          const double inner =
-            smooth ? std::min(1.0, std::max(0.0, 0.5 - d / spacing)) : (d < 0.0 ? 1.0 : 0.0);
+          // Fraction inside: a linear ramp two voxels wide, centred on d = 0,
+          // wide enough that the trilinear field has smooth gradients.
+          const double inner = smooth ? std::min(1.0, std::max(0.0, 0.5 - 0.25 * d / spacing))
+                                      : (d < 0.0 ? 1.0 : 0.0);
           values[(k * n + j) * n + i] =
             static_cast<unsigned char>(std::lround(outside + (inside - outside) * inner));
         }

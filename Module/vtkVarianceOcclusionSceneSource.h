@@ -6,8 +6,8 @@
  * shadows show: a floor, a bowl with a ball resting in it, a torus lying on
  * the floor, an open box with a smaller box inside it, and a slab floating
  * over the floor. Inside is InsideValue, outside OutsideValue. With
- * SmoothEdges on (the default) the values ramp linearly across about one
- * voxel of the signed distance, so that an isovalue halfway between the two
+ * SmoothEdges on (the default) the values ramp linearly across two voxels
+ * of the signed distance, so that an isovalue halfway between the two
  * gives a smooth surface at the shapes' boundaries. With SmoothEdges off the
  * volume holds exactly two values: the bimodal case in which Chebyshev's
  * bound is exact.
