@@ -1,7 +1,5 @@
 #include "vtkVarianceOcclusionMap.h"
 
-#include "vtkArrayDispatch.h"
-#include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -10,6 +8,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
@@ -24,11 +23,21 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <new>
+#include <string>
+#include <thread>
 #include <type_traits>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 vtkStandardNewMacro(vtkVarianceOcclusionMap);
 
@@ -189,407 +198,207 @@ int HalvingTaps(int o, int n, Weighted taps[3])
   return count;
 }
 
-/// out[o] = halving prefilter of in at 2o, for one row.
-void HalveRow(const float* in, int n, float* out)
-{
-  const int no = HalvedSize(n);
-  if (n == 1)
-  {
-    out[0] = in[0];
-    return;
-  }
-  out[0] = 0.75f * in[0] + 0.25f * in[1];
-  int o = 1;
-  for (; o < no - 1; ++o)
-  {
-    out[o] = 0.25f * in[2 * o - 1] + 0.5f * in[2 * o] + 0.25f * in[2 * o + 1];
-  }
-  if (o < no)
-  {
-    const int c = 2 * o;
-    out[o] = 0.25f * in[c - 1] + 0.5f * in[c] + 0.25f * (c + 1 < n ? in[c + 1] : in[c]);
-  }
-}
+/// Reads one row of one component of the scalars as normalised floats:
+/// (data, first tuple, tuple stride, component, count, shift, scale, out).
+using RowLoader = void (*)(const void*, vtkIdType, int, int, int, double, double, float*);
 
-/// Halves a volume given slice by slice by a source, into out (planar).
-/// Source: int Channels() and void Slice(int z, float* planarSlice).
-/// Slices are cached so that each input slice is read once per chunk.
-template <class Source>
-struct HalveWorker
+/// Finite range and non-finite count of one component over a tuple range:
+/// (data, tuple stride, begin, end, range in/out, non-finite count in/out).
+using RangeFunction = void (*)(const void*, int, vtkIdType, vtkIdType, double*, vtkIdType&);
+
+/// One pass of the pyramid: InDims -> (optional halving) -> separable blur ->
+/// OutDims, written as interleaved floats and/or float16 bits. The source is
+/// either the scalars (through Loader, moments made on the fly) or a float
+/// volume of Moments interleaved channels (an earlier level).
+struct PassContext
 {
-  Source& Input;
   int InDims[3];
-  PlanarVolume& Out;
-  int Channels;
-  vtkSMPThreadLocal<std::vector<float>> Scratch;
+  int OutDims[3];
+  bool Halve;
+  int Moments;
+  const float* Kernels[3];
+  int Taps[3];
 
-  HalveWorker(Source& input, const int inDims[3], PlanarVolume& out)
-    : Input(input)
-    , InDims{ inDims[0], inDims[1], inDims[2] }
-    , Out(out)
-    , Channels(input.Channels())
+  const float* Level = nullptr;
+  RowLoader Loader = nullptr;
+  const void* Scalars = nullptr;
+  int Components = 1;
+  int Component = 0;
+  double Shift = 0.0;
+  double Scale = 1.0;
+
+  float* OutFloat = nullptr;
+  unsigned short* OutHalf = nullptr;
+
+  long long Pass = 0;
+  std::atomic<bool>* Abort = nullptr;
+  std::atomic<vtkIdType>* Done = nullptr;
+  std::thread::id MainThread;
+  const std::function<void()>* Report = nullptr;
+
+  /// Counts a finished output slice; the calling thread (the only one allowed
+  /// to fire VTK events) reports progress.
+  void SliceDone() const
   {
-  }
-
-  void Initialize() {}
-  void Reduce() {}
-
-  void operator()(vtkIdType beginK, vtkIdType endK)
-  {
-    const int nx = this->InDims[0], ny = this->InDims[1], nz = this->InDims[2];
-    const int nxo = this->Out.Dims[0], nyo = this->Out.Dims[1];
-    const vtkIdType inSlice = static_cast<vtkIdType>(nx) * ny;
-    const vtkIdType rowsSlice = static_cast<vtkIdType>(nx) * nyo;
-    const vtkIdType outSlice = static_cast<vtkIdType>(nxo) * nyo;
-    const int C = this->Channels;
-
-    // Layout: one input slice, one y-halved slice, three cached xy-halved slices.
-    std::vector<float>& scratch = this->Scratch.Local();
-    scratch.resize(C * (inSlice + rowsSlice + 3 * outSlice));
-    float* slice = scratch.data();
-    float* rows = slice + C * inSlice;
-    float* cache = rows + C * rowsSlice;
-    int cachedZ[3] = { -1, -1, -1 };
-
-    auto halvedSlice = [&](int z) -> const float* {
-      float* target = cache + (z % 3) * C * outSlice;
-      if (cachedZ[z % 3] == z)
-      {
-        return target;
-      }
-      this->Input.Slice(z, slice);
-      for (int c = 0; c < C; ++c)
-      {
-        const float* s = slice + c * inSlice;
-        float* r = rows + c * rowsSlice;
-        for (int jo = 0; jo < nyo; ++jo)
-        {
-          Weighted taps[3];
-          const int count = HalvingTaps(jo, ny, taps);
-          float* out = r + static_cast<vtkIdType>(jo) * nx;
-          const float* row0 = s + static_cast<vtkIdType>(taps[0].Index) * nx;
-          const float w0 = taps[0].Weight;
-          for (int i = 0; i < nx; ++i)
-          {
-            out[i] = w0 * row0[i];
-          }
-          for (int t = 1; t < count; ++t)
-          {
-            const float* row = s + static_cast<vtkIdType>(taps[t].Index) * nx;
-            const float w = taps[t].Weight;
-            for (int i = 0; i < nx; ++i)
-            {
-              out[i] += w * row[i];
-            }
-          }
-          HalveRow(out, nx, target + c * outSlice + static_cast<vtkIdType>(jo) * nxo);
-        }
-      }
-      cachedZ[z % 3] = z;
-      return target;
-    };
-
-    for (vtkIdType k = beginK; k < endK; ++k)
+    this->Done->fetch_add(1, std::memory_order_relaxed);
+    if (std::this_thread::get_id() == this->MainThread)
     {
-      Weighted taps[3];
-      const int count = HalvingTaps(static_cast<int>(k), nz, taps);
-      const float* first = halvedSlice(taps[0].Index);
-      for (int c = 0; c < C; ++c)
-      {
-        float* out = this->Out.Channel(c) + k * outSlice;
-        const float* in = first + c * outSlice;
-        const float w = taps[0].Weight;
-        for (vtkIdType i = 0; i < outSlice; ++i)
-        {
-          out[i] = w * in[i];
-        }
-      }
-      for (int t = 1; t < count; ++t)
-      {
-        const float* next = halvedSlice(taps[t].Index);
-        for (int c = 0; c < C; ++c)
-        {
-          float* out = this->Out.Channel(c) + k * outSlice;
-          const float* in = next + c * outSlice;
-          const float w = taps[t].Weight;
-          for (vtkIdType i = 0; i < outSlice; ++i)
-          {
-            out[i] += w * in[i];
-          }
-        }
-      }
+      (*this->Report)();
     }
   }
 };
 
-/// Slices of an already planar volume.
-struct PlanarSource
+/// Per-thread rings of a pass, kept between builds so that rebuilds neither
+/// allocate nor page-fault.
+struct PassState
 {
-  const PlanarVolume& Volume;
-  int Channels() const { return this->Volume.Channels; }
-  void Slice(int z, float* dst) const
-  {
-    const vtkIdType n = this->Volume.SliceSize();
-    for (int c = 0; c < this->Volume.Channels; ++c)
-    {
-      std::copy_n(this->Volume.Channel(c) + z * n, n, dst + c * n);
-    }
-  }
+  std::vector<float> Buffer;
+  std::vector<long long> SliceTags;
+  std::vector<long long> RowTags;
+  std::vector<long long> InputTags;
+  long long Pass = -1;
 };
 
-/// Normalised moments x, x^2, ... of one component of the input scalars.
-template <typename ArrayT>
-struct MomentSource
+namespace baseline
 {
-  ArrayT* Array;
-  int Component;
-  int NumberOfComponents;
-  int Dims[3];
-  int MomentCount;
-  double Shift;
-  double Scale;
-  vtkSMPThreadLocal<vtkIdType> NonFinite;
-
-  int Channels() const { return this->MomentCount; }
-
-  void Slice(int z, float* dst)
-  {
-    using ValueT = vtk::GetAPIType<ArrayT>;
-    const vtkIdType n = static_cast<vtkIdType>(this->Dims[0]) * this->Dims[1];
-    const vtkIdType start = n * z;
-    auto values = vtk::DataArrayValueRange(this->Array);
-    const int nc = this->NumberOfComponents;
-    const int comp = this->Component;
-    vtkIdType& nonFinite = this->NonFinite.Local();
-    if (std::is_integral<ValueT>::value && sizeof(ValueT) <= 2)
-    {
-      // Exact in float: keep the per-voxel arithmetic in single precision.
-      const float shift = static_cast<float>(this->Shift);
-      const float scale = static_cast<float>(this->Scale);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const float v = static_cast<float>(values[(start + i) * nc + comp]);
-        dst[i] = std::min(1.0f, std::max(0.0f, (v - shift) * scale));
-      }
-    }
-    else
-    {
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const double v = static_cast<double>(values[(start + i) * nc + comp]);
-        double x = (v - this->Shift) * this->Scale;
-        if (!std::isfinite(v))
-        {
-          ++nonFinite;
-          x = (v > 0.0) ? 1.0 : 0.0; // +Inf: highest; NaN and -Inf: lowest
-        }
-        dst[i] = static_cast<float>(std::min(1.0, std::max(0.0, x)));
-      }
-    }
-    for (int c = 1; c < this->MomentCount; ++c)
-    {
-      float* previous = dst + (c - 1) * n;
-      float* current = dst + c * n;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        current[i] = previous[i] * dst[i];
-      }
-    }
-  }
-
-  vtkIdType CountNonFinite()
-  {
-    vtkIdType total = 0;
-    for (vtkIdType v : this->NonFinite)
-    {
-      total += v;
-    }
-    return total;
-  }
-};
-
-/// Runs f(begin, end) over [0, n) in a few sequential batches (each one
-/// multi-threaded), reporting progress in between. Returns false on abort.
-template <class Functor, class Progress>
-bool ForInBatches(vtkIdType n, Functor& f, Progress& progress)
-{
-  const vtkIdType batches = std::min<vtkIdType>(n, 4);
-  for (vtkIdType b = 0; b < batches; ++b)
-  {
-    const vtkIdType begin = n * b / batches, end = n * (b + 1) / batches;
-    vtkSMPTools::For(begin, end, std::max<vtkIdType>(1, (end - begin) / 8), f);
-    if (!progress(static_cast<double>(end) / n))
-    {
-      return false;
-    }
-  }
-  return true;
+#include "vtkVarianceOcclusionMapKernels.inl"
 }
 
-/// Separable blur of a planar volume: xy per slice into a scratch volume,
-/// then z. Borders repeat the edge sample.
-struct BlurXYWorker
+// The same loops compiled for AVX2 and FMA, chosen at run time: the default
+// x86-64 target would give SSE2 (4 floats) only.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define VARIANCE_OCCLUSION_HAVE_AVX2 1
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#endif
+namespace avx2
 {
-  const PlanarVolume& In;
-  PlanarVolume& Out;
-  const std::array<std::vector<float>, 3>& Kernels;
-  vtkSMPThreadLocal<std::vector<float>> Scratch;
+#include "vtkVarianceOcclusionMapKernels.inl"
+}
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+#endif
 
-  void operator()(vtkIdType beginZ, vtkIdType endZ)
-  {
-    const int nx = this->In.Dims[0], ny = this->In.Dims[1];
-    const std::vector<float>& kx = this->Kernels[0];
-    const std::vector<float>& ky = this->Kernels[1];
-    const int rx = static_cast<int>(kx.size() / 2), ry = static_cast<int>(ky.size() / 2);
-    const vtkIdType sliceSize = this->In.SliceSize();
-    std::vector<float>& scratch = this->Scratch.Local();
-    scratch.resize(nx + 2 * rx + sliceSize);
-    float* padded = scratch.data();
-    float* rowsX = padded + nx + 2 * rx;
-    for (vtkIdType z = beginZ; z < endZ; ++z)
+struct KernelSet
+{
+  void (*Run)(const PassContext&, PassState&, vtkIdType, vtkIdType);
+  RowLoader (*Loader)(int);
+  RangeFunction (*Range)(int);
+  const char* Name;
+};
+
+/// The fastest set of loops this CPU runs. VTK_VARIANCE_OCCLUSION_NO_SIMD=1
+/// in the environment forces the baseline, so that tests can cover both.
+const KernelSet& SelectKernels()
+{
+  static const KernelSet selected = []() -> KernelSet {
+    const char* off = std::getenv("VTK_VARIANCE_OCCLUSION_NO_SIMD");
+    const bool allowed = !(off && *off && std::string(off) != "0");
+#if VARIANCE_OCCLUSION_HAVE_AVX2
+    if (allowed && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
     {
-      for (int c = 0; c < this->In.Channels; ++c)
-      {
-        const float* slice = this->In.Channel(c) + z * sliceSize;
-        for (int j = 0; j < ny; ++j)
-        {
-          const float* row = slice + static_cast<vtkIdType>(j) * nx;
-          std::fill_n(padded, rx, row[0]);
-          std::copy_n(row, nx, padded + rx);
-          std::fill_n(padded + rx + nx, rx, row[nx - 1]);
-          float* out = rowsX + static_cast<vtkIdType>(j) * nx;
-          for (int i = 0; i < nx; ++i)
-          {
-            out[i] = kx[0] * padded[i];
-          }
-          for (int t = 1; t <= 2 * rx; ++t)
-          {
-            const float w = kx[t];
-            const float* shifted = padded + t;
-            for (int i = 0; i < nx; ++i)
-            {
-              out[i] += w * shifted[i];
-            }
-          }
-        }
-        float* target = this->Out.Channel(c) + z * sliceSize;
-        for (int j = 0; j < ny; ++j)
-        {
-          float* out = target + static_cast<vtkIdType>(j) * nx;
-          for (int t = 0; t <= 2 * ry; ++t)
-          {
-            const int jj = std::min(ny - 1, std::max(0, j + t - ry));
-            const float* in = rowsX + static_cast<vtkIdType>(jj) * nx;
-            const float w = ky[t];
-            if (t == 0)
-            {
-              for (int i = 0; i < nx; ++i)
-              {
-                out[i] = w * in[i];
-              }
-            }
-            else
-            {
-              for (int i = 0; i < nx; ++i)
-              {
-                out[i] += w * in[i];
-              }
-            }
-          }
-        }
-      }
+      return { &avx2::RunPass, &avx2::GetRowLoader, &avx2::GetRangeFunction, "AVX2+FMA" };
     }
-  }
-};
+#endif
+    (void)allowed;
+    return { &baseline::RunPass, &baseline::GetRowLoader, &baseline::GetRangeFunction,
+      "baseline" };
+  }();
+  return selected;
+}
 
-struct BlurZWorker
+/// Large buffers are aligned to 2 MiB and marked for transparent huge pages
+/// where Linux offers them: first-touch page faults, one per 4 KiB page
+/// otherwise, cost more than building the map on some (virtual) machines.
+void* AllocateLarge(size_t bytes)
 {
-  const PlanarVolume& In;
-  PlanarVolume& Out;
-  const std::vector<float>& Kernel;
-
-  void operator()(vtkIdType beginZ, vtkIdType endZ)
+#if defined(__linux__)
+  const size_t huge = size_t(2) << 20;
+  if (bytes >= 2 * huge)
   {
-    const int nz = this->In.Dims[2];
-    const int rz = static_cast<int>(this->Kernel.size() / 2);
-    const vtkIdType sliceSize = this->In.SliceSize();
-    for (vtkIdType z = beginZ; z < endZ; ++z)
+    const size_t rounded = (bytes + huge - 1) / huge * huge;
+    void* memory = nullptr;
+    if (posix_memalign(&memory, huge, rounded) != 0)
     {
-      for (int c = 0; c < this->In.Channels; ++c)
-      {
-        float* out = this->Out.Channel(c) + z * sliceSize;
-        for (int t = 0; t <= 2 * rz; ++t)
-        {
-          const vtkIdType zz = std::min<vtkIdType>(nz - 1, std::max<vtkIdType>(0, z + t - rz));
-          const float* in = this->In.Channel(c) + zz * sliceSize;
-          const float w = this->Kernel[t];
-          if (t == 0)
-          {
-            for (vtkIdType i = 0; i < sliceSize; ++i)
-            {
-              out[i] = w * in[i];
-            }
-          }
-          else
-          {
-            for (vtkIdType i = 0; i < sliceSize; ++i)
-            {
-              out[i] += w * in[i];
-            }
-          }
-        }
-      }
+      return nullptr;
     }
+    madvise(memory, rounded, MADV_HUGEPAGE);
+    return memory;
   }
+#endif
+  return std::malloc(std::max<size_t>(bytes, 1));
+}
+
+/// A float buffer from AllocateLarge that keeps its memory when it shrinks.
+class LargeFloats
+{
+public:
+  float* Resize(size_t count)
+  {
+    if (count > this->Capacity)
+    {
+      this->Memory.reset(static_cast<float*>(AllocateLarge(count * sizeof(float))));
+      if (!this->Memory)
+      {
+        this->Capacity = 0;
+        throw std::bad_alloc();
+      }
+      this->Capacity = count;
+    }
+    return this->Memory.get();
+  }
+  float* Data() const { return this->Memory.get(); }
+  size_t Bytes() const { return this->Capacity * sizeof(float); }
+  void Release()
+  {
+    this->Memory.reset();
+    this->Capacity = 0;
+  }
+
+private:
+  struct Free
+  {
+    void operator()(float* p) const { std::free(p); }
+  };
+  std::unique_ptr<float, Free> Memory;
+  size_t Capacity = 0;
 };
 
-/// Interleaves a planar level into the output array (float or float16 bits).
-template <typename OutT>
-struct InterleaveWorker
+/// A new AOS array of `tuples` C-tuples on AllocateLarge memory.
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> NewLargeArray(int components, vtkIdType tuples)
 {
-  const PlanarVolume& In;
-  OutT* Out;
-  void operator()(vtkIdType begin, vtkIdType end)
+  using ValueT = typename ArrayT::ValueType;
+  const size_t count = static_cast<size_t>(tuples) * components;
+  auto* memory = static_cast<ValueT*>(AllocateLarge(count * sizeof(ValueT)));
+  if (!memory)
   {
-    const int C = this->In.Channels;
-    for (int c = 0; c < C; ++c)
-    {
-      const float* in = this->In.Channel(c);
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        if (std::is_same<OutT, float>::value)
-        {
-          this->Out[i * C + c] = static_cast<OutT>(in[i]);
-        }
-        else
-        {
-          this->Out[i * C + c] = static_cast<OutT>(glm::packHalf1x16(in[i]));
-        }
-      }
-    }
+    throw std::bad_alloc();
   }
-};
-/// Hands the array, at its concrete type, to a generic builder.
-struct ForwardArray
-{
-  template <typename ArrayT, typename Builder>
-  void operator()(ArrayT* array, Builder& build)
-  {
-    build(array);
-  }
-};
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetNumberOfComponents(components);
+  array->SetArray(memory, static_cast<vtkIdType>(count), 0, ArrayT::VTK_DATA_ARRAY_FREE);
+  return array;
+}
 } // namespace
 
 class vtkVarianceOcclusionMap::vtkInternals
 {
 public:
   std::vector<LevelPlan> Plans;
-  PlanarVolume Base;     // level 0 before its blur
-  PlanarVolume Halved;   // a level's input after its halving
-  PlanarVolume Blurred;  // xy-blurred scratch
-  std::vector<PlanarVolume> Planar; // every built level, planar
+  LargeFloats QuarterBase;    // the input halved once, for QuarterResolution
+  LargeFloats FloatLevels[2]; // float copies of levels for Float16 storage
+  LargeFloats ScalarCopy;     // the component of a non-AOS array, as doubles
+  vtkSMPThreadLocal<PassState> States;
   std::vector<vtkSmartPointer<vtkImageData>> Levels;
   int BuiltLevels = 0;
+  long long Passes = 0;
 };
 
 //------------------------------------------------------------------------------
@@ -679,23 +488,28 @@ size_t vtkVarianceOcclusionMap::GetMapMemorySize()
 //------------------------------------------------------------------------------
 size_t vtkVarianceOcclusionMap::GetWorkingMemorySize()
 {
-  size_t floats = this->Internals->Base.Data.capacity() +
-    this->Internals->Halved.Data.capacity() + this->Internals->Blurred.Data.capacity();
-  for (const PlanarVolume& volume : this->Internals->Planar)
+  vtkInternals& internals = *this->Internals;
+  size_t bytes = internals.QuarterBase.Bytes() + internals.FloatLevels[0].Bytes() +
+    internals.FloatLevels[1].Bytes() + internals.ScalarCopy.Bytes();
+  for (const PassState& state : internals.States)
   {
-    floats += volume.Data.capacity();
+    bytes += state.Buffer.capacity() * sizeof(float);
   }
-  return floats * sizeof(float);
+  return bytes;
 }
 
 //------------------------------------------------------------------------------
 void vtkVarianceOcclusionMap::ReleaseWorkingMemory()
 {
   vtkInternals& internals = *this->Internals;
-  internals.Base = PlanarVolume();
-  internals.Halved = PlanarVolume();
-  internals.Blurred = PlanarVolume();
-  internals.Planar.clear();
+  internals.QuarterBase.Release();
+  internals.FloatLevels[0].Release();
+  internals.FloatLevels[1].Release();
+  internals.ScalarCopy.Release();
+  for (PassState& state : internals.States)
+  {
+    state = PassState();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -736,12 +550,6 @@ int vtkVarianceOcclusionMap::RequestData(
                                     << "\" have " << components << " component(s).");
     return 0;
   }
-  if (scalars->GetNumberOfTuples() != voxels)
-  {
-    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples but the image has "
-                                      << voxels << " points.");
-    return 0;
-  }
   double spacing[3];
   input->GetSpacing(spacing);
   for (int a = 0; a < 3; ++a)
@@ -754,22 +562,33 @@ int vtkVarianceOcclusionMap::RequestData(
     }
   }
 
-  // Plan first: the memory check must come before any allocation.
+  // Plan first: the memory check must come before any allocation, and before
+  // the scalars are looked at (an image may declare more points than exist).
   internals.Plans = PlanLevels(dims, spacing, this->StartLevel, this->NumberOfLevels);
   const int C = this->NumberOfMoments;
-  const double storedBytes = this->StorageType == Float16 ? 2.0 : 4.0;
-  double baseVoxels = 1.0;
-  for (int a = 0; a < 3; ++a)
+  const bool half = this->StorageType == Float16;
+  auto voxelsOf = [](const int d[3]) { return static_cast<double>(d[0]) * d[1] * d[2]; };
+  double stored = 0.0, floatCopies = 0.0, slice = 0.0;
+  int maximumTaps = 1;
+  for (int level = 0; level < this->NumberOfLevels; ++level)
   {
-    baseVoxels *= internals.Plans[0].Dims[a];
+    const LevelPlan& plan = internals.Plans[level];
+    stored += voxelsOf(plan.Dims) * C * (half ? 2.0 : 4.0);
+    if (half && level < std::min(2, this->NumberOfLevels - 1))
+    {
+      floatCopies += voxelsOf(plan.Dims) * C * 4.0; // two ping-pong copies
+    }
+    slice = std::max(slice, static_cast<double>(plan.Dims[0]) * plan.Dims[1] * C * 4.0);
+    maximumTaps = std::max(maximumTaps, static_cast<int>(plan.Kernels[2].size()));
   }
-  double levelVoxels = 0.0;
-  for (const LevelPlan& plan : internals.Plans)
-  {
-    levelVoxels += static_cast<double>(plan.Dims[0]) * plan.Dims[1] * plan.Dims[2];
-  }
-  // Stored levels, their planar copies, and the base, halving and blur scratch.
-  const double needed = levelVoxels * C * (storedBytes + 4.0) + 3.0 * baseVoxels * C * 4.0;
+  const int halvedDims[3] = { HalvedSize(dims[0]), HalvedSize(dims[1]), HalvedSize(dims[2]) };
+  const double quarter = this->StartLevel == QuarterResolution ? voxelsOf(halvedDims) * C * 4.0 : 0.0;
+  const bool standard = scalars->HasStandardMemoryLayout();
+  const double copy = standard ? 0.0 : static_cast<double>(voxels) * sizeof(double);
+  // Per thread: a ring of blurred slices plus a few rows.
+  const double rings =
+    vtkSMPTools::GetEstimatedNumberOfThreads() * (maximumTaps + 1.0) * slice;
+  const double needed = stored + floatCopies + quarter + copy + rings;
   double limit = this->MaximumMemorySize;
   if (limit <= 0.0)
   {
@@ -782,7 +601,7 @@ int vtkVarianceOcclusionMap::RequestData(
     }
   }
   if (needed > limit ||
-    levelVoxels * C > static_cast<double>(std::numeric_limits<vtkIdType>::max() / 8))
+    voxelsOf(internals.Plans[0].Dims) * C > static_cast<double>(VTK_INT_MAX) * 64.0)
   {
     vtkErrorMacro("The map of a " << dims[0] << " x " << dims[1] << " x " << dims[2]
                                   << " volume needs " << needed / (1024.0 * 1024.0)
@@ -790,95 +609,174 @@ int vtkVarianceOcclusionMap::RequestData(
                                   << " MiB allowed (MaximumMemorySize).");
     return 0;
   }
-
-  double range[2];
-  scalars->GetFiniteRange(range, this->InputComponent);
-  if (!(range[0] <= range[1]))
+  if (scalars->GetNumberOfTuples() != voxels)
   {
-    vtkErrorMacro("The scalars have no finite value to build the map from.");
+    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples but the image has "
+                                      << voxels << " points.");
     return 0;
   }
-  this->ScalarShift = range[0];
-  this->ScalarScale = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 1.0;
-  this->NumberOfNonFiniteValues = 0;
 
+  const KernelSet& kernels = SelectKernels();
   bool aborted = false;
-  auto progress = [this, &aborted](double fraction) {
-    this->UpdateProgress(fraction);
-    aborted = aborted || this->GetAbortExecute();
+  std::atomic<bool> abortFlag(false);
+  std::atomic<vtkIdType> done(0);
+  // Progress: each pass weighs by the voxels it writes; the range pass a bit.
+  double total = 0.0;
+  for (const LevelPlan& plan : internals.Plans)
+  {
+    total += voxelsOf(plan.Dims);
+  }
+  total += quarter / (4.0 * C) + 0.1 * voxelsOf(internals.Plans[0].Dims);
+  double passStart = 0.0, passWeight = 0.0, lastReported = 0.0;
+  vtkIdType passSlices = 1;
+  const std::function<void()> report = [&]() {
+    const double fraction =
+      std::min(0.999, passStart + passWeight * done.load(std::memory_order_relaxed) / passSlices);
+    if (fraction >= lastReported + 0.02)
+    {
+      lastReported = fraction;
+      this->UpdateProgress(fraction);
+      if (this->GetAbortExecute())
+      {
+        abortFlag = true;
+      }
+    }
+  };
+  auto endPass = [&]() {
+    passStart += passWeight;
+    lastReported = -1.0; // always report the end of a pass
+    done = passSlices;
+    report();
+    aborted = abortFlag.load();
     return !aborted;
   };
 
   try
   {
-    // Level 0's unblurred base: the moments at the start resolution.
-    auto buildBase = [&](auto* array) {
-      using ArrayT = typename std::remove_pointer<decltype(array)>::type;
-      MomentSource<ArrayT> source{ array, this->InputComponent, components, { dims[0], dims[1], dims[2] },
-        C, this->ScalarShift, this->ScalarScale, {} };
-      auto baseProgress = [&](double f) {
-        return progress(0.6 * f / std::max(1, this->StartLevel));
-      };
-      if (this->StartLevel == FullResolution)
+    // The normalisation: the finite range of the component (and the count
+    // of non-finite values), in parallel over the raw values.
+    const void* data = nullptr;
+    int dataType = scalars->GetDataType();
+    int stride = components, component = this->InputComponent;
+    if (standard)
+    {
+      data = scalars->GetVoidPointer(0);
+    }
+    else
+    {
+      // Any other layout: copy the component once, then treat it as AOS.
+      double* values = reinterpret_cast<double*>(
+        internals.ScalarCopy.Resize(static_cast<size_t>(voxels) * 2));
+      for (vtkIdType t = 0; t < voxels; ++t)
       {
-        internals.Base.Resize(dims, C);
-        auto copy = [&](vtkIdType begin, vtkIdType end) {
-          std::vector<float> slice(static_cast<size_t>(C) * dims[0] * dims[1]);
-          const vtkIdType n = internals.Base.SliceSize();
-          for (vtkIdType z = begin; z < end; ++z)
-          {
-            source.Slice(static_cast<int>(z), slice.data());
-            for (int c = 0; c < C; ++c)
-            {
-              std::copy_n(slice.data() + c * n, n, internals.Base.Channel(c) + z * n);
-            }
-          }
-        };
-        if (!ForInBatches(dims[2], copy, baseProgress))
-        {
-          return;
-        }
+        values[t] = scalars->GetComponent(t, this->InputComponent);
       }
-      else
-      {
-        const int halvedDims[3] = { HalvedSize(dims[0]), HalvedSize(dims[1]), HalvedSize(dims[2]) };
-        PlanarVolume& first = this->StartLevel == HalfResolution ? internals.Base : internals.Halved;
-        first.Resize(halvedDims, C);
-        HalveWorker<MomentSource<ArrayT>> worker(source, dims, first);
-        if (!ForInBatches(halvedDims[2], worker, baseProgress))
-        {
-          return;
-        }
-        if (this->StartLevel == QuarterResolution)
-        {
-          internals.Base.Resize(internals.Plans[0].Dims, C);
-          PlanarSource planar{ internals.Halved };
-          HalveWorker<PlanarSource> second(planar, halvedDims, internals.Base);
-          auto secondProgress = [&](double f) { return progress(0.3 + 0.3 * f); };
-          if (!ForInBatches(internals.Base.Dims[2], second, secondProgress))
-          {
-            return;
-          }
-        }
-      }
-      this->NumberOfNonFiniteValues = source.CountNonFinite();
+      data = values;
+      dataType = VTK_DOUBLE;
+      stride = 1;
+      component = 0;
+    }
+    const RangeFunction rangeOf = kernels.Range(dataType);
+    const RowLoader loader = kernels.Loader(dataType);
+    if (!rangeOf || !loader)
+    {
+      vtkErrorMacro("Scalars of type " << scalars->GetDataTypeAsString() << " are not supported.");
+      return 0;
+    }
+    struct Partial
+    {
+      double Range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+      vtkIdType NonFinite = 0;
     };
-    if (!vtkArrayDispatch::Dispatch::Execute(scalars, ForwardArray{}, buildBase))
+    vtkSMPThreadLocal<Partial> partials;
+    const char* first = static_cast<const char*>(data) +
+      static_cast<size_t>(component) * vtkDataArray::GetDataTypeSize(dataType);
+    vtkSMPTools::For(0, voxels, std::max<vtkIdType>(65536, voxels / 64),
+      [&](vtkIdType begin, vtkIdType end) {
+        Partial& partial = partials.Local();
+        rangeOf(first, stride, begin, end, partial.Range, partial.NonFinite);
+      });
+    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    vtkIdType nonFinite = 0;
+    for (const Partial& partial : partials)
     {
-      buildBase(scalars); // any other array type, through the generic API
+      range[0] = std::min(range[0], partial.Range[0]);
+      range[1] = std::max(range[1], partial.Range[1]);
+      nonFinite += partial.NonFinite;
     }
-    if (aborted)
+    if (!(range[0] <= range[1]))
     {
-      return 1;
+      vtkErrorMacro("The scalars have no finite value to build the map from.");
+      return 0;
     }
-    if (this->NumberOfNonFiniteValues > 0)
+    this->ScalarShift = range[0];
+    this->ScalarScale = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 1.0;
+    this->NumberOfNonFiniteValues = nonFinite;
+    if (nonFinite > 0)
     {
-      vtkWarningMacro(<< this->NumberOfNonFiniteValues
+      vtkWarningMacro(<< nonFinite
                       << " non-finite voxel(s): NaN and -Inf are treated as the lowest finite "
                          "value, +Inf as the highest.");
     }
+    passWeight = 0.1 * voxelsOf(internals.Plans[0].Dims) / total;
+    if (!endPass())
+    {
+      return 1;
+    }
 
-    internals.Planar.resize(this->NumberOfLevels);
+    // One pass over a z-range of output slices; the grain leaves a few
+    // chunks per thread for balance, each large against its halo.
+    const std::thread::id mainThread = std::this_thread::get_id();
+    auto runPass = [&](PassContext& ctx) {
+      ctx.Moments = C;
+      ctx.Pass = ++internals.Passes;
+      ctx.Abort = &abortFlag;
+      ctx.Done = &done;
+      ctx.MainThread = mainThread;
+      ctx.Report = &report;
+      done = 0;
+      passSlices = ctx.OutDims[2];
+      passWeight = voxelsOf(ctx.OutDims) / total;
+      const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+      const vtkIdType grain = std::max<vtkIdType>(4, passSlices / (4 * threads));
+      vtkSMPTools::For(0, passSlices, grain, [&](vtkIdType begin, vtkIdType end) {
+        kernels.Run(ctx, internals.States.Local(), begin, end);
+      });
+      return endPass();
+    };
+    auto fromScalars = [&](PassContext& ctx) {
+      ctx.Loader = loader;
+      ctx.Scalars = data;
+      ctx.Components = stride;
+      ctx.Component = component;
+      ctx.Shift = this->ScalarShift;
+      ctx.Scale = this->ScalarScale;
+    };
+    const float identity = 1.0f;
+
+    const float* quarterBase = nullptr;
+    if (this->StartLevel == QuarterResolution)
+    {
+      // The first halving alone, unblurred: level 0 halves it again.
+      PassContext ctx;
+      std::copy(dims, dims + 3, ctx.InDims);
+      std::copy(halvedDims, halvedDims + 3, ctx.OutDims);
+      ctx.Halve = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        ctx.Kernels[a] = &identity;
+        ctx.Taps[a] = 1;
+      }
+      fromScalars(ctx);
+      ctx.OutFloat =
+        internals.QuarterBase.Resize(static_cast<size_t>(voxelsOf(halvedDims)) * C);
+      quarterBase = ctx.OutFloat;
+      if (!runPass(ctx))
+      {
+        return 1;
+      }
+    }
+
     internals.Levels.resize(this->NumberOfLevels);
     double origin[3];
     input->GetOrigin(origin);
@@ -889,71 +787,84 @@ int vtkVarianceOcclusionMap::RequestData(
     double worldOrigin[3];
     input->TransformContinuousIndexToPhysicalPoint(indexOrigin, worldOrigin);
 
+    const float* previous = quarterBase;
+    const int* previousDims = halvedDims;
     for (int level = 0; level < this->NumberOfLevels; ++level)
     {
       const LevelPlan& plan = internals.Plans[level];
-      const PlanarVolume* source = &internals.Base;
-      if (level > 0)
-      {
-        internals.Halved.Resize(plan.Dims, C);
-        PlanarSource planar{ internals.Planar[level - 1] };
-        HalveWorker<PlanarSource> worker(planar, internals.Planar[level - 1].Dims, internals.Halved);
-        vtkSMPTools::For(0, plan.Dims[2], worker);
-        source = &internals.Halved;
-      }
-      internals.Blurred.Resize(plan.Dims, C);
-      internals.Planar[level].Resize(plan.Dims, C);
-      BlurXYWorker xy{ *source, internals.Blurred, plan.Kernels, {} };
-      vtkSMPTools::For(0, plan.Dims[2], xy);
-      BlurZWorker z{ internals.Blurred, internals.Planar[level], plan.Kernels[2] };
-      vtkSMPTools::For(0, plan.Dims[2], z);
+      const vtkIdType count = static_cast<vtkIdType>(voxelsOf(plan.Dims));
 
-      // Store: reuse the level's image and array when the layout is the same.
+      // Reuse the level's image and array when the layout is the same.
       vtkSmartPointer<vtkImageData>& image = internals.Levels[level];
       if (!image)
       {
         image = vtkSmartPointer<vtkImageData>::New();
       }
-      const vtkIdType count = internals.Planar[level].VoxelCount();
       vtkDataArray* moments = image->GetPointData()->GetArray("Moments");
-      const int wantedType = this->StorageType == Float16 ? VTK_UNSIGNED_SHORT : VTK_FLOAT;
+      const int wantedType = half ? VTK_UNSIGNED_SHORT : VTK_FLOAT;
       if (!moments || moments->GetDataType() != wantedType ||
         moments->GetNumberOfComponents() != C || moments->GetNumberOfTuples() != count)
       {
         vtkSmartPointer<vtkDataArray> created;
-        if (wantedType == VTK_FLOAT)
+        if (half)
         {
-          created = vtkSmartPointer<vtkFloatArray>::New();
+          created = NewLargeArray<vtkUnsignedShortArray>(C, count);
         }
         else
         {
-          created = vtkSmartPointer<vtkUnsignedShortArray>::New();
+          created = NewLargeArray<vtkFloatArray>(C, count);
         }
         created->SetName("Moments");
-        created->SetNumberOfComponents(C);
-        created->SetNumberOfTuples(count);
         image->GetPointData()->Initialize();
         image->GetPointData()->SetScalars(created);
         moments = created;
       }
+
+      PassContext ctx;
+      std::copy(plan.Dims, plan.Dims + 3, ctx.OutDims);
+      for (int a = 0; a < 3; ++a)
+      {
+        ctx.Kernels[a] = plan.Kernels[a].data();
+        ctx.Taps[a] = static_cast<int>(plan.Kernels[a].size());
+      }
+      if (previous)
+      {
+        ctx.Level = previous;
+        std::copy(previousDims, previousDims + 3, ctx.InDims);
+        ctx.Halve = true;
+      }
+      else
+      {
+        fromScalars(ctx);
+        std::copy(dims, dims + 3, ctx.InDims);
+        ctx.Halve = this->StartLevel == HalfResolution;
+      }
+      if (half)
+      {
+        ctx.OutHalf = static_cast<unsigned short*>(moments->GetVoidPointer(0));
+        if (level + 1 < this->NumberOfLevels)
+        {
+          // The next level halves the float values, not their rounding.
+          ctx.OutFloat = internals.FloatLevels[level % 2].Resize(static_cast<size_t>(count) * C);
+        }
+      }
+      else
+      {
+        ctx.OutFloat = static_cast<float*>(moments->GetVoidPointer(0));
+      }
+      if (!runPass(ctx))
+      {
+        output->Initialize();
+        return 1;
+      }
+      previous = ctx.OutFloat;
+      previousDims = plan.Dims;
+      moments->Modified();
+
       image->SetDimensions(plan.Dims);
       image->SetSpacing(plan.Spacing);
       image->SetOrigin(worldOrigin);
       image->SetDirectionMatrix(input->GetDirectionMatrix());
-      if (wantedType == VTK_FLOAT)
-      {
-        InterleaveWorker<float> store{ internals.Planar[level],
-          static_cast<float*>(moments->GetVoidPointer(0)) };
-        vtkSMPTools::For(0, count, store);
-      }
-      else
-      {
-        InterleaveWorker<unsigned short> store{ internals.Planar[level],
-          static_cast<unsigned short*>(moments->GetVoidPointer(0)) };
-        vtkSMPTools::For(0, count, store);
-      }
-      moments->Modified();
-
       vtkFieldData* fields = image->GetFieldData();
       fields->Initialize();
       auto addValue = [fields](const char* name, int n, const double* values) {
@@ -968,12 +879,6 @@ int vtkVarianceOcclusionMap::RequestData(
       addValue("KernelSigma", 1, &plan.Sigma);
       image->Modified();
       output->SetBlock(level, image);
-
-      if (!progress(0.6 + 0.4 * (level + 1) / this->NumberOfLevels))
-      {
-        output->Initialize();
-        return 1;
-      }
     }
   }
   catch (const std::bad_alloc&)
