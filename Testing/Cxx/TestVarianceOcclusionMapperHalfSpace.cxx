@@ -1,0 +1,173 @@
+// Shader oracle on an analytic scene. A two-valued volume filled below a
+// plane is seen from straight above with a parallel camera, so every pixel's
+// refined hit and normal are known exactly: the plane midway between the
+// last filled voxel layer and the first empty one, normal +z. The mapper's
+// occlusion-only output (grey = 1 - occlusion) is read back and compared,
+// pixel by pixel, with a CPU evaluation of the same formula (glm, written
+// like the GLSL) on the same map: the maximum over the levels of Chebyshev's
+// bound at the hit moved along the normal by OcclusionOffsetScale * sigma.
+// It also checks the bimodal exactness through the renderer: with the
+// threshold at the filled value, the occlusion of level l is the filled
+// fraction, the Gaussian CDF of -OcclusionOffsetScale.
+// A correct picture is a uniform grey, 1 - Phi(-0.5) ~ 0.69, with the
+// isovalue threshold a darker uniform grey.
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestScene.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+/// Trilinear moments of a level at dataset point q, clamped like the GPU's
+/// clamp-to-edge texture (voxel centres at (i + 0.5) / n).
+glm::vec2 SampleLevel(vtkImageData* level, const glm::dvec3& q)
+{
+  double origin[3], spacing[3];
+  int dims[3];
+  level->GetOrigin(origin);
+  level->GetSpacing(spacing);
+  level->GetDimensions(dims);
+  vtkDataArray* moments = level->GetPointData()->GetArray("Moments");
+  glm::dvec3 index = (q - glm::dvec3(origin[0], origin[1], origin[2])) /
+    glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  index = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(dims[0] - 1, dims[1] - 1, dims[2] - 1));
+  const glm::ivec3 low = glm::ivec3(glm::floor(index));
+  const glm::dvec3 f = index - glm::dvec3(low);
+  glm::dvec2 sum(0.0);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    const glm::ivec3 v = glm::min(low + offset, glm::ivec3(dims[0] - 1, dims[1] - 1, dims[2] - 1));
+    const glm::dvec3 w = glm::mix(glm::dvec3(1.0) - f, f, glm::dvec3(offset));
+    const vtkIdType id = (static_cast<vtkIdType>(v.z) * dims[1] + v.y) * dims[0] + v.x;
+    sum += w.x * w.y * w.z * glm::dvec2(moments->GetComponent(id, 0), moments->GetComponent(id, 1));
+  }
+  return glm::vec2(sum);
+}
+
+float Chebyshev(glm::vec2 m, float t)
+{
+  const float variance = glm::max(m.y - m.x * m.x, 1e-6f);
+  const float d = t - m.x;
+  return t <= m.x ? 1.0f : variance / (variance + d * d);
+}
+} // namespace
+
+int TestVarianceOcclusionMapperHalfSpace(int, char*[])
+{
+  const int n = 48;
+  const double h = 2.0 / (n - 1);
+  const int filledLayers = 21; // z index 0..20 filled
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-1.0, -1.0, -1.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  unsigned char* values = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int k = 0; k < n; ++k)
+  {
+    std::fill_n(values + static_cast<size_t>(k) * n * n, n * n, k < filledLayers ? 200 : 20);
+  }
+  const double planeZ = -1.0 + (filledLayers - 0.5) * h;
+  const float offsetScale = 0.5f;
+
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetSampleDistance(0.25 * h);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetOutputModeToOcclusionOnly();
+  mapper->SetOcclusionOffsetScale(offsetScale);
+  auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(96, 96);
+  window->SetMultiSamples(0);
+  const double full[4] = { 0, 0, 1, 1 };
+  auto renderer = vtkVarianceOcclusionTest::AddView(window, mapper, property, full);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, 0.0, 5.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetParallelScale(0.6);
+  renderer->ResetCameraClippingRange();
+
+  bool ok = true;
+  struct Case
+  {
+    const char* Name;
+    int Mode;
+    float Threshold; // normalised
+  };
+  const Case cases[] = { { "half voxel below", vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow, 1.0f },
+    { "fixed value 200", vtkVarianceOcclusionVolumeMapper::ThresholdFixedValue, 1.0f },
+    { "isovalue 110", vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue, 0.5f } };
+  mapper->SetOcclusionThresholdValue(200.0);
+  for (const Case& c : cases)
+  {
+    mapper->SetOcclusionThresholdMode(c.Mode);
+    window->Render();
+    vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
+    int size[2];
+    std::vector<unsigned char> pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
+    int bad = 0, covered = 0;
+    double worst = 0.0, centre = -1.0, expectedCentre = 0.0;
+    for (int j = 0; j < size[1]; ++j)
+    {
+      for (int i = 0; i < size[0]; ++i)
+      {
+        renderer->SetDisplayPoint(i + 0.5, j + 0.5, 0.0);
+        renderer->DisplayToWorld();
+        const double* world = renderer->GetWorldPoint();
+        const glm::dvec3 p(world[0] / world[3], world[1] / world[3], planeZ);
+        const glm::dvec3 normal(0.0, 0.0, 1.0);
+        float occlusion = 0.0f;
+        for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
+        {
+          const glm::dvec3 q = p + normal * double(offsetScale * map->GetLevelSigma(level));
+          occlusion = glm::max(occlusion, Chebyshev(SampleLevel(map->GetLevel(level), q), c.Threshold));
+        }
+        const double expected = 1.0 - occlusion;
+        const double measured = pixels[3 * (j * size[0] + i)] / 255.0;
+        const double error = std::abs(measured - expected);
+        worst = std::max(worst, error);
+        bad += error > 2.0 / 255.0 ? 1 : 0;
+        ++covered;
+        if (i == size[0] / 2 && j == size[1] / 2)
+        {
+          centre = measured;
+          expectedCentre = expected;
+        }
+      }
+    }
+    std::printf("%-18s pixels %d, off by > 2/255: %d, worst %.4f, centre %.4f (cpu %.4f)\n", c.Name,
+      covered, bad, worst, centre, expectedCentre);
+    ok &= bad == 0;
+    if (c.Mode != vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue)
+    {
+      // Bimodal exactness: the bound is the filled fraction at 0.5 sigma
+      // above the plane, ~Phi(-0.5). The maximum over four levels of a
+      // cascade that is only nearly Gaussian, read between level voxels,
+      // measured 0.341 against 0.3085: 0.05 allows that and still fails a
+      // wrong offset (1 sigma: 0.16) or a wrong threshold (0.90, below).
+      const double phi = 0.5 * std::erfc(offsetScale / std::sqrt(2.0));
+      std::printf("%-18s centre occlusion %.4f, Gaussian CDF %.4f\n", c.Name, 1.0 - centre, phi);
+      ok &= std::abs((1.0 - centre) - phi) < 0.05;
+    }
+  }
+  return ok ? 0 : 1;
+}

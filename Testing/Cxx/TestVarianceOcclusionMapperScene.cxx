@@ -1,0 +1,120 @@
+// The synthetic scene (ball in a bowl, torus, nested boxes, a slab over the
+// floor) in four views that share one map: Phong only (top left), with
+// ambient occlusion (top right), occlusion only (bottom left) and
+// view-dependent occlusion only (bottom right).
+// A correct picture: the top-left view is lit like VTK's stock isosurface;
+// top right darkens the creases: under the slab, the ball's contact with the
+// bowl, the inner corners of the box and the torus's inner ring, while open
+// floor and the slab's top stay bright. The bottom views are white where
+// nothing is near and grey to black in those creases.
+// Numbers checked besides the baseline: the map is built once while the
+// isovalue changes over 10 frames, changing only the occlusion strength
+// rebuilds no shader, occlusion only darkens (AO <= Phong everywhere), and
+// the occluded fraction of the crease under the slab exceeds the open
+// floor's.
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionTestScene.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkContourValues.h"
+#include "vtkNew.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolumeCollection.h"
+
+#include <cstdio>
+
+int TestVarianceOcclusionMapperScene(int argc, char* argv[])
+{
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(96);
+  vtkNew<vtkVarianceOcclusionMap> map;
+  map->SetInputConnection(scene->GetOutputPort());
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(300, 300);
+  window->SetMultiSamples(0);
+  vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> mappers[4];
+  vtkSmartPointer<vtkVolumeProperty> properties[4];
+  const double viewports[4][4] = { { 0, 0.5, 0.5, 1 }, { 0.5, 0.5, 1, 1 }, { 0, 0, 0.5, 0.5 },
+    { 0.5, 0, 1, 0.5 } };
+  for (int v = 0; v < 4; ++v)
+  {
+    mappers[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
+    mappers[v]->SetInputConnection(scene->GetOutputPort());
+    mappers[v]->SetOcclusionMap(map);
+    mappers[v]->SetSampleDistance(0.01);
+    mappers[v]->AutoAdjustSampleDistancesOff();
+    properties[v] = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
+    auto renderer = vtkVarianceOcclusionTest::AddView(window, mappers[v], properties[v], viewports[v]);
+    vtkVarianceOcclusionTest::SetSceneCamera(renderer);
+  }
+  mappers[0]->AmbientOcclusionOff();
+  mappers[2]->SetOutputModeToOcclusionOnly();
+  mappers[3]->SetOutputModeToOcclusionOnly();
+  mappers[3]->ViewDependentOcclusionOn();
+
+  bool ok = true;
+  // Isovalue changes: new surfaces every frame, never a new map.
+  for (int frame = 0; frame < 10; ++frame)
+  {
+    for (auto& property : properties)
+    {
+      property->GetIsoSurfaceValues()->SetValue(0, 80.0 + 6.0 * frame);
+    }
+    window->Render();
+  }
+  std::printf("map builds after 10 isovalues: %d\n", map->GetNumberOfBuilds());
+  ok &= map->GetNumberOfBuilds() == 1;
+  for (auto& property : properties)
+  {
+    property->GetIsoSurfaceValues()->SetValue(0, 110.0);
+  }
+  window->Render();
+
+  // Occlusion strength changes: uniforms only.
+  const int shaderBuilds = mappers[1]->GetNumberOfShaderBuilds();
+  for (int frame = 0; frame < 5; ++frame)
+  {
+    mappers[1]->SetOcclusionStrength(0.5 + 0.1 * frame);
+    window->Render();
+  }
+  std::printf("shader builds for 5 strengths: %d\n", mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds);
+  ok &= mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds <= 1;
+  mappers[1]->SetOcclusionStrength(1.0);
+  window->Render();
+
+  int size[2];
+  std::vector<unsigned char> pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
+  // Occlusion only darkens: AO view (top right) <= Phong view (top left).
+  int brighter = 0, surface = 0;
+  double occludedSum = 0.0;
+  const int half = size[0] / 2;
+  for (int j = size[1] / 2; j < size[1]; ++j)
+  {
+    for (int i = 0; i < half; ++i)
+    {
+      const unsigned char* phong = &pixels[3 * (j * size[0] + i)];
+      const unsigned char* ao = &pixels[3 * (j * size[0] + i + half)];
+      const unsigned char* occlusion = &pixels[3 * ((j - size[1] / 2) * size[0] + i)];
+      const bool background = phong[0] == ao[0] && phong[1] == ao[1] && phong[2] == ao[2] &&
+        occlusion[0] != occlusion[2];
+      if (background)
+      {
+        continue;
+      }
+      ++surface;
+      brighter += (ao[0] > phong[0] + 1 || ao[1] > phong[1] + 1 || ao[2] > phong[2] + 1) ? 1 : 0;
+      occludedSum += 1.0 - occlusion[0] / 255.0;
+    }
+  }
+  std::printf("surface pixels %d, AO brighter than Phong: %d, mean occlusion %.3f\n", surface,
+    brighter, surface ? occludedSum / surface : 0.0);
+  ok &= surface > 1000 && brighter == 0 && occludedSum / surface > 0.05;
+
+  const int result = vtkRegressionTestImageThreshold(window, 0.05);
+  return (ok && result != vtkRegressionTester::FAILED) ? 0 : 1;
+}

@@ -1,0 +1,96 @@
+/**
+ * @file vtkVarianceOcclusionTestScene.h
+ * @brief Shared set-up of the rendering tests: a volume, its property, a
+ * fixed camera, and pixel read-back.
+ */
+#ifndef vtkVarianceOcclusionTestScene_h
+#define vtkVarianceOcclusionTestScene_h
+
+#include "vtkAlgorithm.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <vector>
+
+namespace vtkVarianceOcclusionTest
+{
+/// An opaque isosurface property: constant color, opacity 1, shading on.
+inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(double isovalue, double low, double high)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(low, 0.95, 0.85, 0.65);
+  color->AddRGBPoint(high, 0.95, 0.85, 0.65);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(low, 1.0);
+  opacity->AddPoint(high, 1.0);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->ShadeOn();
+  property->SetInterpolationTypeToLinear();
+  property->SetAmbient(0.35);
+  property->SetDiffuse(0.65);
+  property->SetSpecular(0.15);
+  property->SetSpecularPower(20.0);
+  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
+  return property;
+}
+
+/// A volume in its own viewport of the window, seen by a fixed camera.
+inline vtkSmartPointer<vtkRenderer> AddView(vtkRenderWindow* window, vtkVolumeMapper* mapper,
+  vtkVolumeProperty* property, const double viewport[4])
+{
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  renderer->SetBackground(0.2, 0.25, 0.3);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  window->AddRenderer(renderer);
+  return renderer;
+}
+
+/// The three-quarter view of the synthetic scene used by every test.
+inline void SetSceneCamera(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0.0, 0.0, -0.35);
+  camera->SetPosition(2.6, -3.4, 2.4);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+}
+
+/// RGB pixels of the window, bottom row first.
+inline std::vector<unsigned char> ReadPixels(vtkRenderWindow* window, int size[2])
+{
+  vtkNew<vtkWindowToImageFilter> grabber;
+  grabber->SetInput(window);
+  grabber->SetInputBufferTypeToRGB();
+  grabber->ReadFrontBufferOff();
+  grabber->Update();
+  vtkImageData* image = grabber->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  size[0] = dims[0];
+  size[1] = dims[1];
+  vtkUnsignedCharArray* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * dims[0] * dims[1]);
+}
+} // namespace vtkVarianceOcclusionTest
+
+#endif
