@@ -2,6 +2,7 @@
 # that vtk_encode_string turns into C strings at build time.
 set(_variance_occlusion_module_classes
   Module/vtkVarianceOcclusionSceneSource
+  Module/vtkVarianceOcclusionReferenceRenderer
   Module/vtkVarianceOcclusionVolumeMapper
   )
 set(_variance_occlusion_module_sources)

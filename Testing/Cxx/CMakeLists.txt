@@ -7,3 +7,17 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
 target_link_libraries(vtkVarianceOcclusionMapCxxTests PRIVATE glm::glm)
+
+# Numeric tests of the CPU reference renderer: no rendering, no baselines.
+vtk_add_test_cxx(vtkVarianceOcclusionReferenceCxxTests reference_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestVarianceOcclusionReferenceAPI.cxx
+  TestVarianceOcclusionReferenceMap.cxx
+  TestVarianceOcclusionReferenceRays.cxx
+  TestVarianceOcclusionReferenceShadow.cxx
+  )
+vtk_test_cxx_executable(vtkVarianceOcclusionReferenceCxxTests reference_tests)
+target_link_libraries(vtkVarianceOcclusionReferenceCxxTests PRIVATE glm::glm)
+
+# The mapper's tests are listed beside their sources.
+include(vtkVarianceOcclusionMapperTests.cmake)

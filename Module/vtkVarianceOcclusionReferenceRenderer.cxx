@@ -1,0 +1,1095 @@
+#include "vtkVarianceOcclusionReferenceRenderer.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVarianceOcclusionMap.h"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/packing.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkVarianceOcclusionReferenceRenderer);
+vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, OcclusionMap, vtkVarianceOcclusionMap);
+
+namespace
+{
+using glm::dvec2;
+using glm::dvec3;
+using glm::dvec4;
+
+constexpr int BrickSize = 4;
+
+/// The trilinear cell of continuous index c in a grid of n samples, clamped
+/// to the grid: samples i0 and i1 with weights 1 - f and f.
+struct Cell1D
+{
+  int I0, I1;
+  double F;
+};
+
+Cell1D ClampedCell(double c, int n)
+{
+  Cell1D cell;
+  const double x = std::min(static_cast<double>(n - 1), std::max(0.0, c));
+  int i = static_cast<int>(std::floor(x));
+  i = std::max(0, std::min(i, n - 2));
+  cell.I0 = i;
+  cell.I1 = std::min(i + 1, n - 1);
+  cell.F = n > 1 ? x - i : 0.0;
+  return cell;
+}
+
+/// Component 0 of the input as float (like a 3-D texture), with the blocks'
+/// value ranges for the neighbourhood sums.
+struct Field
+{
+  std::vector<float> Values;
+  int Dims[3] = { 0, 0, 0 };
+  dvec3 Origin{ 0.0 }, Spacing{ 1.0 };
+  dvec3 Lower{ 0.0 }, Upper{ 0.0 };
+  int Bricks[3] = { 0, 0, 0 };
+  std::vector<float> BrickMin, BrickMax;
+
+  float At(int i, int j, int k) const
+  {
+    return this->Values[(static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i];
+  }
+
+  double Sample(const dvec3& p) const
+  {
+    const dvec3 c = (p - this->Origin) / this->Spacing;
+    const Cell1D x = ClampedCell(c.x, this->Dims[0]);
+    const Cell1D y = ClampedCell(c.y, this->Dims[1]);
+    const Cell1D z = ClampedCell(c.z, this->Dims[2]);
+    auto row = [&](int j, int k) {
+      return (1.0 - x.F) * this->At(x.I0, j, k) + x.F * this->At(x.I1, j, k);
+    };
+    const double v0 = (1.0 - y.F) * row(y.I0, z.I0) + y.F * row(y.I1, z.I0);
+    const double v1 = (1.0 - y.F) * row(y.I0, z.I1) + y.F * row(y.I1, z.I1);
+    return (1.0 - z.F) * v0 + z.F * v1;
+  }
+
+  dvec3 Gradient(const dvec3& p) const
+  {
+    dvec3 g;
+    for (int a = 0; a < 3; ++a)
+    {
+      dvec3 h(0.0);
+      h[a] = this->Spacing[a];
+      g[a] = (this->Sample(p + h) - this->Sample(p - h)) / (2.0 * this->Spacing[a]);
+    }
+    return g;
+  }
+
+  bool Inside(const dvec3& p) const
+  {
+    return glm::all(glm::greaterThanEqual(p, this->Lower)) &&
+      glm::all(glm::lessThanEqual(p, this->Upper));
+  }
+
+  /// Clips the ray o + t d, t in [t0, t1], to the bounds. False if it misses.
+  bool Clip(const dvec3& o, const dvec3& d, double& t0, double& t1) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (d[a] == 0.0)
+      {
+        if (o[a] < this->Lower[a] || o[a] > this->Upper[a])
+        {
+          return false;
+        }
+        continue;
+      }
+      double ta = (this->Lower[a] - o[a]) / d[a];
+      double tb = (this->Upper[a] - o[a]) / d[a];
+      if (ta > tb)
+      {
+        std::swap(ta, tb);
+      }
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    return t0 <= t1;
+  }
+
+  void BuildBricks()
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Bricks[a] = (this->Dims[a] + BrickSize - 1) / BrickSize;
+    }
+    const size_t count = static_cast<size_t>(this->Bricks[0]) * this->Bricks[1] * this->Bricks[2];
+    this->BrickMin.assign(count, std::numeric_limits<float>::max());
+    this->BrickMax.assign(count, std::numeric_limits<float>::lowest());
+    vtkSMPTools::For(0, this->Bricks[2], [this](vtkIdType begin, vtkIdType end) {
+      for (int bz = static_cast<int>(begin); bz < end; ++bz)
+      {
+        for (int k = bz * BrickSize; k < std::min(this->Dims[2], (bz + 1) * BrickSize); ++k)
+        {
+          for (int j = 0; j < this->Dims[1]; ++j)
+          {
+            const size_t rowBrick =
+              (static_cast<size_t>(bz) * this->Bricks[1] + j / BrickSize) * this->Bricks[0];
+            for (int i = 0; i < this->Dims[0]; ++i)
+            {
+              const float v = this->At(i, j, k);
+              const size_t b = rowBrick + i / BrickSize;
+              this->BrickMin[b] = std::min(this->BrickMin[b], v);
+              this->BrickMax[b] = std::max(this->BrickMax[b], v);
+            }
+          }
+        }
+      }
+    });
+  }
+};
+
+/// One level of the map, sampled like a linear-filtered, clamp-to-edge
+/// texture.
+struct MapLevel
+{
+  const float* Float32 = nullptr;
+  const unsigned short* Float16 = nullptr;
+  int Components = 2;
+  int Dims[3] = { 1, 1, 1 };
+  dvec3 Origin{ 0.0 }, Spacing{ 1.0 };
+  double Sigma = 0.0;
+
+  dvec2 Fetch(int i, int j, int k) const
+  {
+    const size_t index =
+      ((static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i) * this->Components;
+    if (this->Float32)
+    {
+      return dvec2(this->Float32[index], this->Float32[index + 1]);
+    }
+    return dvec2(glm::unpackHalf1x16(this->Float16[index]),
+      glm::unpackHalf1x16(this->Float16[index + 1]));
+  }
+
+  dvec3 ContinuousIndex(const dvec3& q) const { return (q - this->Origin) / this->Spacing; }
+
+  /// (M1, M2) at world point q: texture(level, q).rg
+  dvec2 Sample(const dvec3& q) const
+  {
+    const dvec3 c = this->ContinuousIndex(q);
+    const Cell1D x = ClampedCell(c.x, this->Dims[0]);
+    const Cell1D y = ClampedCell(c.y, this->Dims[1]);
+    const Cell1D z = ClampedCell(c.z, this->Dims[2]);
+    auto row = [&](int j, int k) {
+      return (1.0 - x.F) * this->Fetch(x.I0, j, k) + x.F * this->Fetch(x.I1, j, k);
+    };
+    const dvec2 m0 = (1.0 - y.F) * row(y.I0, z.I0) + y.F * row(y.I1, z.I0);
+    const dvec2 m1 = (1.0 - y.F) * row(y.I0, z.I1) + y.F * row(y.I1, z.I1);
+    return (1.0 - z.F) * m0 + z.F * m1;
+  }
+};
+
+/// Chebyshev's one-sided bound (eq. 12): the largest fraction of a
+/// distribution with moments m that can lie at or above t.
+double Chebyshev(const dvec2& m, double t, double minimumVariance)
+{
+  const double variance = glm::max(m.y - m.x * m.x, minimumVariance);
+  const double d = t - m.x;
+  return t <= m.x ? 1.0 : variance / (variance + d * d);
+}
+
+/// The linear map from the input's samples along one axis to one level's
+/// samples along it: the start halvings, then per level a halving (after
+/// level 0) and the level's blur, with clamped borders. Row r holds the
+/// weights of input samples First[r] .. First[r] + Rows[r].size() - 1.
+struct Operator1D
+{
+  std::vector<int> First;
+  std::vector<std::vector<double>> Rows;
+};
+
+/// Applies the halving prefilter (taps 2o-1, 2o, 2o+1 clamped, weights
+/// 1/4, 1/2, 1/4) to the rows of a dense matrix of m rows.
+std::vector<std::vector<double>> Halve(const std::vector<std::vector<double>>& in)
+{
+  const int m = static_cast<int>(in.size());
+  const int mo = (m - 1) / 2 + 1;
+  const size_t n = in[0].size();
+  std::vector<std::vector<double>> out(mo, std::vector<double>(n, 0.0));
+  for (int o = 0; o < mo; ++o)
+  {
+    const int taps[3] = { std::max(0, 2 * o - 1), 2 * o, std::min(m - 1, 2 * o + 1) };
+    const double weights[3] = { 0.25, 0.5, 0.25 };
+    for (int t = 0; t < 3; ++t)
+    {
+      for (size_t c = 0; c < n; ++c)
+      {
+        out[o][c] += weights[t] * in[taps[t]][c];
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> Blur(
+  const std::vector<std::vector<double>>& in, const std::vector<double>& kernel)
+{
+  const int m = static_cast<int>(in.size());
+  const int r = static_cast<int>(kernel.size() / 2);
+  const size_t n = in[0].size();
+  std::vector<std::vector<double>> out(m, std::vector<double>(n, 0.0));
+  for (int i = 0; i < m; ++i)
+  {
+    for (int t = 0; t < static_cast<int>(kernel.size()); ++t)
+    {
+      const int s = std::min(m - 1, std::max(0, i + t - r));
+      for (size_t c = 0; c < n; ++c)
+      {
+        out[i][c] += kernel[t] * in[s][c];
+      }
+    }
+  }
+  return out;
+}
+
+/// The operators of levels 0 .. levels-1 along one axis of n input samples.
+std::vector<Operator1D> BuildOperators(
+  vtkVarianceOcclusionMap* map, int axis, int n, int levels)
+{
+  std::vector<std::vector<double>> matrix(n, std::vector<double>(n, 0.0));
+  for (int i = 0; i < n; ++i)
+  {
+    matrix[i][i] = 1.0;
+  }
+  for (int s = 0; s < map->GetStartLevel(); ++s)
+  {
+    matrix = Halve(matrix);
+  }
+  std::vector<Operator1D> operators(levels);
+  for (int level = 0; level < levels; ++level)
+  {
+    if (level > 0)
+    {
+      matrix = Halve(matrix);
+    }
+    double weights[256];
+    const int length = std::min(256, map->GetLevelKernel(level, axis, weights, 256));
+    matrix = Blur(matrix, std::vector<double>(weights, weights + std::max(1, length)));
+    Operator1D& op = operators[level];
+    op.First.resize(matrix.size());
+    op.Rows.resize(matrix.size());
+    for (size_t r = 0; r < matrix.size(); ++r)
+    {
+      int first = 0, last = n - 1;
+      while (first < last && matrix[r][first] == 0.0)
+      {
+        ++first;
+      }
+      while (last > first && matrix[r][last] == 0.0)
+      {
+        --last;
+      }
+      op.First[r] = first;
+      op.Rows[r].assign(matrix[r].begin() + first, matrix[r].begin() + last + 1);
+    }
+  }
+  return operators;
+}
+
+/// Per-thread buffers of the neighbourhood sums.
+struct NeighbourhoodScratch
+{
+  std::vector<double> Weights[3];
+  std::vector<double> BrickWeights[3];
+};
+
+/// Small, fast, good-enough generator (SplitMix64) for the ray directions.
+struct Random
+{
+  std::uint64_t State;
+  explicit Random(std::uint64_t seed)
+    : State(seed)
+  {
+  }
+  std::uint64_t Next()
+  {
+    std::uint64_t z = (this->State += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in [0, 1).
+  double Uniform() { return static_cast<double>(this->Next() >> 11) * (1.0 / 9007199254740992.0); }
+};
+
+/// Everything RequestData computes per pixel, shared by the threads.
+struct Renderer
+{
+  const Field* Volume = nullptr;
+  std::vector<MapLevel> Levels;
+  std::vector<Operator1D> Operators[3]; // [axis][level]
+  double InverseMatrix[16];
+  int Width = 0, Height = 0;
+  dvec3 CameraPosition{ 0.0 };
+  dvec3 ViewDirection{ 0.0, 0.0, -1.0 };
+  bool Parallel = false;
+
+  double Isovalue = 0.0;
+  double Step = 1.0;
+  int Refinements = 8;
+  int Rays = 256;
+  double MaximumDistance = 1.0;
+  int Model = 0;
+  dvec3 LightDirection{ 0.0, 0.0, 1.0 };
+  dvec3 LightPosition{ 0.0 };
+  bool Positional = false;
+  double OffsetScale = 2.0;
+  int Combine = 0;
+  int ThresholdMode = 0;
+  double FixedThreshold = 0.0;
+  bool ViewDependent = false;
+  double MinimumVariance = 1e-6;
+  double HalfVoxel = 0.5;
+  double Lift = 0.01;
+  double Shift = 0.0, Scale = 1.0;
+  std::uint64_t Seed = 0;
+  bool DoRays = true, DoNeighbourhood = true, DoShadow = true;
+
+  float* HitMask = nullptr;
+  float* HitPosition = nullptr;
+  float* Normal = nullptr;
+  float* MapOcclusion = nullptr;
+  float* RayTraced = nullptr;
+  float* Neighbourhood = nullptr;
+  float* Shadow = nullptr;
+
+  mutable vtkSMPThreadLocal<NeighbourhoodScratch> Scratch;
+
+  dvec3 Unproject(double x, double y, double z) const
+  {
+    const double* m = this->InverseMatrix;
+    const dvec4 h(m[0] * x + m[1] * y + m[2] * z + m[3], m[4] * x + m[5] * y + m[6] * z + m[7],
+      m[8] * x + m[9] * y + m[10] * z + m[11], m[12] * x + m[13] * y + m[14] * z + m[15]);
+    return dvec3(h) / h.w;
+  }
+
+  /// Bisection of [a, b] along o + t d, f(a) < iso <= f(b): the final midpoint.
+  double Refine(const dvec3& o, const dvec3& d, double a, double b) const
+  {
+    for (int s = 0; s < this->Refinements; ++s)
+    {
+      const double middle = 0.5 * (a + b);
+      if (this->Volume->Sample(o + middle * d) >= this->Isovalue)
+      {
+        b = middle;
+      }
+      else
+      {
+        a = middle;
+      }
+    }
+    return 0.5 * (a + b);
+  }
+
+  /// Distance along the unit direction d from p to where the ray first enters
+  /// the isosurface, at most maximum, or -1 if it does not.
+  double FirstEntry(const dvec3& p, const dvec3& d, double maximum) const
+  {
+    // p lies in the bounds (up to rounding): only the exit matters.
+    double t0 = 0.0, t1 = maximum;
+    if (!this->Volume->Clip(p, d, t0, t1))
+    {
+      return -1.0;
+    }
+    bool inside = this->Volume->Sample(p) >= this->Isovalue;
+    for (int k = 1;; ++k)
+    {
+      const double t = k * this->Step;
+      if (t > t1)
+      {
+        return -1.0;
+      }
+      const bool now = this->Volume->Sample(p + t * d) >= this->Isovalue;
+      if (now && !inside)
+      {
+        return this->Refine(p, d, t - this->Step, t);
+      }
+      inside = now;
+    }
+  }
+
+  /// Orthonormal tangents of a unit vector n (Duff et al. 2017).
+  static void Basis(const dvec3& n, dvec3& t, dvec3& b)
+  {
+    const double sign = std::copysign(1.0, n.z);
+    const double a = -1.0 / (sign + n.z);
+    const double c = n.x * n.y * a;
+    t = dvec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
+    b = dvec3(c, sign + n.y * n.y * a, -n.y);
+  }
+
+  double RayTracedOcclusion(const dvec3& p, const dvec3& n, vtkIdType pixel) const
+  {
+    Random random(this->Seed * 0x100000001b3ULL + static_cast<std::uint64_t>(pixel) * 0x9e3779b9ULL + 1);
+    random.Next();
+    dvec3 tangent, bitangent;
+    Basis(n, tangent, bitangent);
+    const dvec3 origin = p + this->Lift * n;
+    double occluded = 0.0;
+    for (int r = 0; r < this->Rays; ++r)
+    {
+      // Cosine-weighted: uniform on the unit disk, lifted to the hemisphere.
+      const double u1 = random.Uniform(), u2 = random.Uniform();
+      const double radius = std::sqrt(u1), phi = 2.0 * glm::pi<double>() * u2;
+      const double z = std::sqrt(std::max(0.0, 1.0 - u1));
+      const dvec3 d = glm::normalize(
+        radius * std::cos(phi) * tangent + radius * std::sin(phi) * bitangent + z * n);
+      const double s = this->FirstEntry(origin, d, this->MaximumDistance);
+      if (s >= 0.0)
+      {
+        occluded += this->Model == vtkVarianceOcclusionReferenceRenderer::AllOrNothing
+          ? 1.0
+          : glm::clamp(1.0 - s / this->MaximumDistance, 0.0, 1.0);
+      }
+    }
+    return occluded / this->Rays;
+  }
+
+  /// Sum over the voxels of the level's filter weights at q of [value >= t].
+  double NeighbourhoodLevel(int level, const dvec3& q, double t) const
+  {
+    NeighbourhoodScratch& scratch = this->Scratch.Local();
+    const Field& v = *this->Volume;
+    const dvec3 c = this->Levels[level].ContinuousIndex(q);
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const Operator1D& op = this->Operators[a][level];
+      const Cell1D cell = ClampedCell(c[a], static_cast<int>(op.First.size()));
+      const int f0 = op.First[cell.I0], f1 = op.First[cell.I1];
+      const int l0 = f0 + static_cast<int>(op.Rows[cell.I0].size()) - 1;
+      const int l1 = f1 + static_cast<int>(op.Rows[cell.I1].size()) - 1;
+      lo[a] = std::min(f0, f1);
+      hi[a] = std::max(l0, l1);
+      std::vector<double>& w = scratch.Weights[a];
+      w.assign(v.Dims[a], 0.0);
+      for (int i = f0; i <= l0; ++i)
+      {
+        w[i] += (1.0 - cell.F) * op.Rows[cell.I0][i - f0];
+      }
+      for (int i = f1; i <= l1; ++i)
+      {
+        w[i] += cell.F * op.Rows[cell.I1][i - f1];
+      }
+      std::vector<double>& bw = scratch.BrickWeights[a];
+      bw.assign(v.Bricks[a], 0.0);
+      for (int i = lo[a]; i <= hi[a]; ++i)
+      {
+        bw[i / BrickSize] += w[i];
+      }
+    }
+    const std::vector<double>& wx = scratch.Weights[0];
+    const std::vector<double>& wy = scratch.Weights[1];
+    const std::vector<double>& wz = scratch.Weights[2];
+    const std::vector<double>& bwx = scratch.BrickWeights[0];
+    const std::vector<double>& bwy = scratch.BrickWeights[1];
+    const std::vector<double>& bwz = scratch.BrickWeights[2];
+    double sum = 0.0;
+    for (int bz = lo[2] / BrickSize; bz <= hi[2] / BrickSize; ++bz)
+    {
+      if (bwz[bz] == 0.0)
+      {
+        continue;
+      }
+      for (int by = lo[1] / BrickSize; by <= hi[1] / BrickSize; ++by)
+      {
+        const double wzy = bwz[bz] * bwy[by];
+        if (wzy == 0.0)
+        {
+          continue;
+        }
+        const size_t rowBrick = (static_cast<size_t>(bz) * v.Bricks[1] + by) * v.Bricks[0];
+        for (int bx = lo[0] / BrickSize; bx <= hi[0] / BrickSize; ++bx)
+        {
+          const size_t b = rowBrick + bx;
+          if (v.BrickMin[b] >= t)
+          {
+            sum += wzy * bwx[bx]; // all occluding
+          }
+          else if (v.BrickMax[b] >= t && bwx[bx] != 0.0)
+          {
+            // Mixed block: voxel by voxel.
+            const int i0 = std::max(lo[0], bx * BrickSize);
+            const int i1 = std::min(hi[0], bx * BrickSize + BrickSize - 1);
+            const int j0 = std::max(lo[1], by * BrickSize);
+            const int j1 = std::min(hi[1], by * BrickSize + BrickSize - 1);
+            const int k0 = std::max(lo[2], bz * BrickSize);
+            const int k1 = std::min(hi[2], bz * BrickSize + BrickSize - 1);
+            for (int k = k0; k <= k1; ++k)
+            {
+              for (int j = j0; j <= j1; ++j)
+              {
+                const double wkj = wz[k] * wy[j];
+                const float* row =
+                  v.Values.data() + (static_cast<size_t>(k) * v.Dims[1] + j) * v.Dims[0];
+                double rowSum = 0.0;
+                for (int i = i0; i <= i1; ++i)
+                {
+                  rowSum += row[i] >= t ? wx[i] : 0.0;
+                }
+                sum += wkj * rowSum;
+              }
+            }
+          }
+        }
+      }
+    }
+    return glm::clamp(sum, 0.0, 1.0);
+  }
+
+  /// Hard shadow: 1 where the light is visible from p.
+  double ShadowVisibility(const dvec3& p, const dvec3& n) const
+  {
+    dvec3 toLight = this->LightDirection;
+    double distance = std::numeric_limits<double>::infinity();
+    if (this->Positional)
+    {
+      toLight = this->LightPosition - p;
+      distance = glm::length(toLight);
+      if (!(distance > 0.0))
+      {
+        return 1.0;
+      }
+      toLight /= distance;
+    }
+    if (glm::dot(n, toLight) <= 0.0)
+    {
+      return 0.0; // the surface faces away from the light
+    }
+    return this->FirstEntry(p + this->Lift * n, toLight, distance) >= 0.0 ? 0.0 : 1.0;
+  }
+
+  void Pixel(int i, int j)
+  {
+    const vtkIdType pixel = static_cast<vtkIdType>(j) * this->Width + i;
+    this->HitMask[pixel] = 0.0f;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->HitPosition[3 * pixel + c] = 0.0f;
+      this->Normal[3 * pixel + c] = 0.0f;
+    }
+    this->MapOcclusion[pixel] = this->RayTraced[pixel] = this->Neighbourhood[pixel] =
+      this->Shadow[pixel] = 0.0f;
+
+    // The view ray through the pixel centre, from the near to the far plane.
+    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
+    const dvec3 nearPoint = this->Unproject(x, y, -1.0);
+    const dvec3 farPoint = this->Unproject(x, y, 1.0);
+    dvec3 d = farPoint - nearPoint;
+    const double length = glm::length(d);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      return;
+    }
+    d /= length;
+    double t0 = 0.0, t1 = length;
+    if (!this->Volume->Clip(nearPoint, d, t0, t1))
+    {
+      return;
+    }
+    const dvec3 entry = nearPoint + t0 * d;
+    bool found = false;
+    dvec3 p;
+    for (int k = 0;; ++k)
+    {
+      const double t = k * this->Step;
+      if (t0 + t > t1)
+      {
+        break;
+      }
+      if (this->Volume->Sample(entry + t * d) >= this->Isovalue)
+      {
+        p = k == 0 ? entry : entry + this->Refine(entry, d, t - this->Step, t) * d;
+        found = true;
+        break;
+      }
+    }
+    if (!found)
+    {
+      return;
+    }
+
+    // The normal faces the lower values, where the empty space is.
+    const dvec3 toEye =
+      this->Parallel ? -this->ViewDirection : glm::normalize(this->CameraPosition - p);
+    const dvec3 gradient = this->Volume->Gradient(p);
+    const dvec3 n = glm::length(gradient) > 1e-12 ? -glm::normalize(gradient) : -d;
+
+    // The map's occlusion, as the mapper's shader computes it.
+    double tData;
+    if (this->ThresholdMode == vtkVarianceOcclusionReferenceRenderer::ThresholdHalfVoxelBelow)
+    {
+      tData = this->Volume->Sample(p - n * this->HalfVoxel);
+    }
+    else if (this->ThresholdMode == vtkVarianceOcclusionReferenceRenderer::ThresholdIsovalue)
+    {
+      tData = this->Isovalue;
+    }
+    else
+    {
+      tData = this->FixedThreshold;
+    }
+    const double t = (tData - this->Shift) * this->Scale;
+    const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
+    double mapCombined = 0.0, exactCombined = 0.0;
+    const int levels = static_cast<int>(this->Levels.size());
+    for (int level = 0; level < levels; ++level)
+    {
+      const dvec3 q = p + direction * (this->OffsetScale * this->Levels[level].Sigma);
+      const double o = Chebyshev(this->Levels[level].Sample(q), t, this->MinimumVariance);
+      const double e = this->DoNeighbourhood ? this->NeighbourhoodLevel(level, q, tData) : 0.0;
+      if (this->Combine == vtkVarianceOcclusionReferenceRenderer::CombineMaximum)
+      {
+        mapCombined = glm::max(mapCombined, o);
+        exactCombined = glm::max(exactCombined, e);
+      }
+      else
+      {
+        mapCombined += o / levels;
+        exactCombined += e / levels;
+      }
+    }
+
+    this->HitMask[pixel] = 1.0f;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->HitPosition[3 * pixel + c] = static_cast<float>(p[c]);
+      this->Normal[3 * pixel + c] = static_cast<float>(n[c]);
+    }
+    auto finite = [](double value) { return std::isfinite(value) ? static_cast<float>(value) : 0.0f; };
+    this->MapOcclusion[pixel] = finite(glm::clamp(mapCombined, 0.0, 1.0));
+    this->Neighbourhood[pixel] = finite(exactCombined);
+    if (this->DoRays)
+    {
+      this->RayTraced[pixel] = finite(this->RayTracedOcclusion(p, n, pixel));
+    }
+    if (this->DoShadow)
+    {
+      this->Shadow[pixel] = finite(this->ShadowVisibility(p, n));
+    }
+  }
+};
+
+vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  array->FillValue(0.0f);
+  return array;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkVarianceOcclusionReferenceRenderer::vtkVarianceOcclusionReferenceRenderer() = default;
+
+//------------------------------------------------------------------------------
+vtkVarianceOcclusionReferenceRenderer::~vtkVarianceOcclusionReferenceRenderer()
+{
+  this->SetCamera(nullptr);
+  this->SetOcclusionMap(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkVarianceOcclusionMap* vtkVarianceOcclusionReferenceRenderer::GetEffectiveOcclusionMap()
+{
+  return this->LastMap;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkVarianceOcclusionReferenceRenderer::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->Camera)
+  {
+    time = std::max(time, this->Camera->GetMTime());
+  }
+  if (this->OcclusionMap)
+  {
+    time = std::max(time, this->OcclusionMap->GetMTime());
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionReferenceRenderer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionReferenceRenderer::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, std::max(0, this->ImageSize[0]) - 1, 0,
+    std::max(0, this->ImageSize[1]) - 1, 0, 0 };
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionReferenceRenderer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionReferenceRenderer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  this->LastMap = nullptr;
+  this->LastNumberOfOcclusionLevels = 0;
+  if (!input)
+  {
+    vtkErrorMacro("No input volume: connect a vtkImageData to port 0.");
+    return 0;
+  }
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  if (!scalars)
+  {
+    vtkErrorMacro("The input volume has no point scalars.");
+    return 0;
+  }
+  if (!this->Camera)
+  {
+    vtkErrorMacro("No camera: call SetCamera() before updating.");
+    return 0;
+  }
+  if (this->ImageSize[0] <= 0 || this->ImageSize[1] <= 0)
+  {
+    vtkErrorMacro("The image size " << this->ImageSize[0] << " x " << this->ImageSize[1]
+                                    << " is empty: set ImageSize to at least 1 x 1.");
+    return 0;
+  }
+  if (!input->GetDirectionMatrix()->IsIdentity())
+  {
+    vtkErrorMacro("The input's direction matrix is not the identity; only axis-aligned "
+                  "volumes are supported.");
+    return 0;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] != scalars->GetNumberOfTuples() ||
+    dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    vtkErrorMacro("The input's scalars do not match its " << dims[0] << " x " << dims[1] << " x "
+                                                          << dims[2] << " extent.");
+    return 0;
+  }
+
+  // The field: component 0 as float; non-finite values as the map treats them.
+  Field field;
+  std::copy(dims, dims + 3, field.Dims);
+  {
+    double spacing[3];
+    input->GetSpacing(spacing);
+    int extent[6];
+    input->GetExtent(extent);
+    double lower[3];
+    const double start[3] = { static_cast<double>(extent[0]), static_cast<double>(extent[2]),
+      static_cast<double>(extent[4]) };
+    input->TransformContinuousIndexToPhysicalPoint(start, lower);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(spacing[a] > 0.0))
+      {
+        vtkErrorMacro("The input's spacing must be positive, got " << spacing[a] << " on axis "
+                                                                   << a << ".");
+        return 0;
+      }
+      field.Spacing[a] = spacing[a];
+      field.Origin[a] = lower[a];
+      field.Lower[a] = lower[a];
+      field.Upper[a] = lower[a] + (dims[a] - 1) * spacing[a];
+    }
+  }
+  double range[2];
+  scalars->GetFiniteRange(range, 0);
+  if (!(range[0] <= range[1]))
+  {
+    vtkErrorMacro("The input's scalars have no finite value.");
+    return 0;
+  }
+  const vtkIdType voxels = scalars->GetNumberOfTuples();
+  field.Values.resize(static_cast<size_t>(voxels));
+  vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      const double value = scalars->GetComponent(v, 0);
+      field.Values[v] = static_cast<float>(
+        std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
+    }
+  });
+  this->UpdateProgress(0.02);
+
+  // The map: the user's, or one built from the input.
+  vtkVarianceOcclusionMap* map = this->OcclusionMap;
+  if (!map)
+  {
+    if (!this->InternalMap)
+    {
+      this->InternalMap = vtkSmartPointer<vtkVarianceOcclusionMap>::New();
+    }
+    vtkImageData* mapInput = vtkImageData::SafeDownCast(
+      this->InternalMap->GetNumberOfInputConnections(0) > 0 ? this->InternalMap->GetInputDataObject(0, 0) : nullptr);
+    if (!mapInput)
+    {
+      vtkNew<vtkImageData> copy;
+      this->InternalMap->SetInputData(copy);
+      mapInput = copy;
+    }
+    if (mapInput->GetMTime() < input->GetMTime() ||
+      mapInput->GetPointData()->GetScalars() != scalars)
+    {
+      mapInput->ShallowCopy(input);
+    }
+    this->InternalMap->SetNumberOfLevels(this->NumberOfOcclusionLevels);
+    map = this->InternalMap;
+  }
+  if (map->GetNumberOfInputConnections(0) > 0)
+  {
+    map->Update();
+  }
+  const int levels = std::min(this->NumberOfOcclusionLevels, map->GetNumberOfBuiltLevels());
+  if (levels < 1)
+  {
+    vtkErrorMacro("The occlusion map has no levels: it failed to build or was never updated.");
+    return 0;
+  }
+
+  Renderer renderer;
+  renderer.Volume = &field;
+  renderer.Levels.resize(levels);
+  for (int level = 0; level < levels; ++level)
+  {
+    vtkImageData* image = map->GetLevel(level);
+    vtkDataArray* moments = image ? image->GetPointData()->GetArray("Moments") : nullptr;
+    if (!moments || moments->GetNumberOfComponents() < 2 ||
+      (moments->GetDataType() != VTK_FLOAT && moments->GetDataType() != VTK_UNSIGNED_SHORT))
+    {
+      vtkErrorMacro("Level " << level << " of the occlusion map has no valid \"Moments\" array.");
+      return 0;
+    }
+    MapLevel& target = renderer.Levels[level];
+    if (moments->GetDataType() == VTK_FLOAT)
+    {
+      target.Float32 = static_cast<const float*>(moments->GetVoidPointer(0));
+    }
+    else
+    {
+      target.Float16 = static_cast<const unsigned short*>(moments->GetVoidPointer(0));
+    }
+    target.Components = moments->GetNumberOfComponents();
+    image->GetDimensions(target.Dims);
+    int extent[6];
+    image->GetExtent(extent);
+    const double start[3] = { static_cast<double>(extent[0]), static_cast<double>(extent[2]),
+      static_cast<double>(extent[4]) };
+    double origin[3];
+    image->TransformContinuousIndexToPhysicalPoint(start, origin);
+    target.Origin = dvec3(origin[0], origin[1], origin[2]);
+    const double* spacing = image->GetSpacing();
+    target.Spacing = dvec3(spacing[0], spacing[1], spacing[2]);
+    target.Sigma = map->GetLevelSigma(level);
+  }
+  renderer.Shift = map->GetScalarShift();
+  renderer.Scale = map->GetScalarScale();
+
+  // The map's filter as 1-D operators, for the exact neighbourhood sums.
+  if (this->ComputeNeighbourhoodOcclusion)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      renderer.Operators[a] = BuildOperators(map, a, dims[a], levels);
+      for (int level = 0; level < levels; ++level)
+      {
+        if (static_cast<int>(renderer.Operators[a][level].First.size()) !=
+          renderer.Levels[level].Dims[a])
+        {
+          vtkErrorMacro("The occlusion map does not match the input (level "
+            << level << " has " << renderer.Levels[level].Dims[a] << " samples along axis " << a
+            << ", the input gives " << renderer.Operators[a][level].First.size()
+            << "): build it from the same volume.");
+          return 0;
+        }
+      }
+    }
+    field.BuildBricks();
+  }
+  this->UpdateProgress(0.05);
+
+  // Parameters, after the automatic choices.
+  const double minSpacing = std::min({ field.Spacing.x, field.Spacing.y, field.Spacing.z });
+  const double maxSpacing = std::max({ field.Spacing.x, field.Spacing.y, field.Spacing.z });
+  this->LastSampleDistance = this->SampleDistance > 0.0 ? this->SampleDistance : 0.5 * minSpacing;
+  this->LastMaximumDistance = this->MaximumDistance > 0.0
+    ? this->MaximumDistance
+    : (this->OcclusionOffsetScale + 2.0) * renderer.Levels[levels - 1].Sigma;
+  this->LastNumberOfOcclusionLevels = levels;
+  this->LastMap = map;
+
+  const int width = this->ImageSize[0], height = this->ImageSize[1];
+  renderer.Width = width;
+  renderer.Height = height;
+  vtkMatrix4x4* projection =
+    this->Camera->GetCompositeProjectionTransformMatrix(width / static_cast<double>(height), -1, 1);
+  vtkMatrix4x4::Invert(projection->GetData(), renderer.InverseMatrix);
+  const double* position = this->Camera->GetPosition();
+  renderer.CameraPosition = dvec3(position[0], position[1], position[2]);
+  const double* projectionDirection = this->Camera->GetDirectionOfProjection();
+  renderer.ViewDirection =
+    dvec3(projectionDirection[0], projectionDirection[1], projectionDirection[2]);
+  renderer.Parallel = this->Camera->GetParallelProjection() != 0;
+  renderer.Isovalue = this->Isovalue;
+  renderer.Step = this->LastSampleDistance;
+  renderer.Refinements = this->NumberOfRefinementSteps;
+  renderer.Rays = this->NumberOfRays;
+  renderer.MaximumDistance = this->LastMaximumDistance;
+  renderer.Model = this->OcclusionModel;
+  const dvec3 light(this->LightDirection[0], this->LightDirection[1], this->LightDirection[2]);
+  renderer.LightDirection = glm::length(light) > 0.0 ? glm::normalize(light) : dvec3(0, 0, 1);
+  renderer.LightPosition =
+    dvec3(this->LightPosition[0], this->LightPosition[1], this->LightPosition[2]);
+  renderer.Positional = this->PositionalLight;
+  renderer.OffsetScale = this->OcclusionOffsetScale;
+  renderer.Combine = this->OcclusionCombineMode;
+  renderer.ThresholdMode = this->OcclusionThresholdMode;
+  renderer.FixedThreshold = this->OcclusionThresholdValue;
+  renderer.ViewDependent = this->ViewDependentOcclusion;
+  renderer.MinimumVariance = this->MinimumVariance;
+  renderer.HalfVoxel = 0.5 * maxSpacing;
+  renderer.Lift = 0.01 * minSpacing;
+  renderer.Seed = this->RandomSeed;
+  renderer.DoRays = this->ComputeRayTracedOcclusion;
+  renderer.DoNeighbourhood = this->ComputeNeighbourhoodOcclusion;
+  renderer.DoShadow = this->ComputeShadowVisibility;
+
+  // The output image and its arrays.
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  vtkPointData* pointData = output->GetPointData();
+  pointData->Initialize();
+  const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
+  auto add = [&](const char* name, int components) {
+    vtkSmartPointer<vtkFloatArray> array = NewArray(name, components, pixels);
+    pointData->AddArray(array);
+    return array->GetPointer(0);
+  };
+  renderer.HitMask = add("HitMask", 1);
+  renderer.HitPosition = add("HitPosition", 3);
+  renderer.Normal = add("Normal", 3);
+  renderer.MapOcclusion = add("MapOcclusion", 1);
+  renderer.RayTraced = add("RayTracedOcclusion", 1);
+  renderer.Neighbourhood = add("NeighbourhoodOcclusion", 1);
+  renderer.Shadow = add("ShadowVisibility", 1);
+  pointData->SetActiveScalars("MapOcclusion");
+
+  // Row blocks in parallel, progress in between.
+  const int batches = std::min(height, 20);
+  for (int b = 0; b < batches; ++b)
+  {
+    const int begin = height * b / batches, end = height * (b + 1) / batches;
+    vtkSMPTools::For(begin * static_cast<vtkIdType>(width), end * static_cast<vtkIdType>(width),
+      std::max(1, width / 4),
+      [&](vtkIdType first, vtkIdType last) {
+        for (vtkIdType pixel = first; pixel < last; ++pixel)
+        {
+          renderer.Pixel(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+        }
+      });
+    this->UpdateProgress(0.05 + 0.95 * (b + 1) / batches);
+    if (this->GetAbortExecute())
+    {
+      break;
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Isovalue: " << this->Isovalue << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "NumberOfRefinementSteps: " << this->NumberOfRefinementSteps << "\n";
+  os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
+  os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
+  os << indent << "OcclusionModel: "
+     << (this->OcclusionModel == AllOrNothing ? "AllOrNothing" : "LinearFalloff") << "\n";
+  os << indent << "LightDirection: " << this->LightDirection[0] << " " << this->LightDirection[1]
+     << " " << this->LightDirection[2] << "\n";
+  os << indent << "LightPosition: " << this->LightPosition[0] << " " << this->LightPosition[1]
+     << " " << this->LightPosition[2] << "\n";
+  os << indent << "PositionalLight: " << (this->PositionalLight ? "On" : "Off") << "\n";
+  os << indent << "OcclusionMap: " << this->OcclusionMap << "\n";
+  os << indent << "NumberOfOcclusionLevels: " << this->NumberOfOcclusionLevels << "\n";
+  os << indent << "OcclusionOffsetScale: " << this->OcclusionOffsetScale << "\n";
+  os << indent << "OcclusionCombineMode: "
+     << (this->OcclusionCombineMode == CombineMaximum ? "CombineMaximum" : "CombineAverage")
+     << "\n";
+  const char* thresholdModes[] = { "ThresholdHalfVoxelBelow", "ThresholdIsovalue",
+    "ThresholdFixedValue" };
+  os << indent << "OcclusionThresholdMode: " << thresholdModes[this->OcclusionThresholdMode]
+     << "\n";
+  os << indent << "OcclusionThresholdValue: " << this->OcclusionThresholdValue << "\n";
+  os << indent << "ViewDependentOcclusion: " << (this->ViewDependentOcclusion ? "On" : "Off")
+     << "\n";
+  os << indent << "MinimumVariance: " << this->MinimumVariance << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "ComputeRayTracedOcclusion: " << (this->ComputeRayTracedOcclusion ? "On" : "Off")
+     << "\n";
+  os << indent << "ComputeNeighbourhoodOcclusion: "
+     << (this->ComputeNeighbourhoodOcclusion ? "On" : "Off") << "\n";
+  os << indent << "ComputeShadowVisibility: " << (this->ComputeShadowVisibility ? "On" : "Off")
+     << "\n";
+  os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
+  os << indent << "LastMaximumDistance: " << this->LastMaximumDistance << "\n";
+  os << indent << "LastNumberOfOcclusionLevels: " << this->LastNumberOfOcclusionLevels << "\n";
+}

@@ -1,0 +1,436 @@
+/**
+ * @class   vtkVarianceOcclusionReferenceRenderer
+ * @brief   Ground-truth CPU renderer of isosurface occlusion, for testing the mapper.
+ *
+ * Takes the same volume, isovalue, camera and image size as
+ * vtkVarianceOcclusionVolumeMapper, finds the same refined isosurface hits in
+ * the same trilinear field, and gives per pixel of a W x H x 1 vtkImageData
+ * (pixel (i, j) is point i + W j; j = 0 is the bottom row, as in
+ * vtkWindowToImageFilter's output) these float point arrays:
+ *
+ * - "HitMask": 1 where the pixel's ray meets the isosurface, else 0. Every
+ *   other array is 0 where it is 0 (never NaN).
+ * - "HitPosition" (3), "Normal" (3): the refined hit p and the normal n.
+ * - "MapOcclusion": the paper's eq. 12 on the variance occlusion map, exactly
+ *   what the mapper's shader computes (written with GLM to read like GLSL).
+ * - "RayTracedOcclusion": NumberOfRays cosine-weighted rays over the
+ *   hemisphere of n (section 3.1, eq. 3).
+ * - "NeighbourhoodOcclusion": the quantity that the map approximates (section
+ *   3.2, eq. 6), computed exactly by brute force from the voxels.
+ * - "ShadowVisibility": 1 where the light is visible from p, else 0.
+ *
+ * Occlusion is in [0, 1], 1 meaning fully occluded. The mapper's shading
+ * multiplies ambient and diffuse (not specular) by 1 - strength * occlusion.
+ *
+ * @par The contract (what the mapper must match)
+ * - Field: f(p) is the trilinear interpolation of the input's scalar
+ *   component 0 (data units, held as float like a 3-D texture) at world point
+ *   p, from point samples at the voxel positions, clamped to the image bounds
+ *   (clamp to edge). Only an identity direction matrix is supported; any
+ *   other is an error.
+ * - Rays: pixel (i, j) of a W x H image has its ray through NDC
+ *   x = 2(i+0.5)/W - 1, y = 2(j+0.5)/H - 1, from NDC z = -1 to z = +1
+ *   un-projected with the inverse of
+ *   camera->GetCompositeProjectionTransformMatrix(W/(double)H, -1, 1). The ray
+ *   is clipped to the volume bounds and marched from its entry point e with
+ *   step SampleDistance: samples e + k * SampleDistance * d, k = 0, 1, ...
+ *   while inside the bounds. The first sample with f >= Isovalue is the hit
+ *   sample; if it is the entry sample (k = 0) the hit is e. Otherwise
+ *   NumberOfRefinementSteps bisections of [previous sample, hit sample]
+ *   (keeping the half whose far end has f >= Isovalue) refine it and the hit
+ *   p is the midpoint of the final bracket.
+ * - Normal: n = -normalize(grad f(p)), the gradient by central differences of
+ *   f with offsets +-spacing[a] along each axis a. Where |grad f| <= 1e-12
+ *   (data units per world unit, as in the mapper's shader), n = -d.
+ * - Map occlusion (eq. 12): voxel = largest spacing. The threshold is
+ *   t_data = f(p - 0.5 * voxel * n) (OcclusionThresholdMode
+ *   ThresholdHalfVoxelBelow), the Isovalue (ThresholdIsovalue) or
+ *   OcclusionThresholdValue (ThresholdFixedValue); the map's
+ *   normalisation gives t = (t_data - shift) * scale. With
+ *   ViewDependentOcclusion, n' = normalize(n + v) where v is the unit vector
+ *   from p toward the camera position (for a parallel projection: toward the
+ *   camera along the direction of projection); otherwise n' = n. For each
+ *   level l < NumberOfOcclusionLevels (capped by the levels the map has):
+ *   q = p + n' * OcclusionOffsetScale * sigma_l with sigma_l =
+ *   map->GetLevelSigma(l); (M1, M2) = trilinear interpolation of level l's
+ *   "Moments" at q (that level's own origin and spacing, clamped to its
+ *   bounds); mu = M1; var = max(M2 - M1 * M1, MinimumVariance);
+ *   occ_l = (t <= mu) ? 1 : var / (var + (t - mu)^2). The levels combine by
+ *   their maximum (OcclusionCombineMode CombineMaximum) or their average
+ *   (CombineAverage).
+ *
+ * @par Neighbourhood occlusion
+ * Each level of the map is a linear filter of the normalised voxel values:
+ * halvings, separable Gaussian blurs with clamped borders, then the trilinear
+ * lookup at q. Together they give, for every voxel v, a weight w_l(q, v) >= 0
+ * that sums to 1, and M1 = sum_v w_l(q, v) x_v. The exact neighbourhood
+ * occlusion of level l is the same filter applied to the indicator of the
+ * occluding voxels: sum_v w_l(q, v) [value_v >= t_data], at the same points q
+ * and thresholds as the map, combined over the levels in the same way. This
+ * is what Chebyshev's bound estimates (it bounds P(x >= t)); on a two-valued
+ * volume queried at the upper value it is exact, so MapOcclusion and
+ * NeighbourhoodOcclusion then agree to rounding. The weights are computed
+ * from the map's own kernels (vtkVarianceOcclusionMap::GetLevelKernel) as
+ * separable 1-D operators per axis, and the sum runs over the voxels by brute
+ * force, per pixel, because t_data differs per pixel. It is accelerated, not
+ * approximated: blocks of 4^3 voxels that lie entirely on one side of t
+ * contribute the product of their 1-D weight sums. NaN voxels never occlude.
+ * Comparing MapOcclusion with this isolates the error of the statistical
+ * bound; comparing this with RayTracedOcclusion isolates the error of the
+ * neighbourhood model itself.
+ *
+ * @par Ray-traced occlusion
+ * NumberOfRays directions, cosine-weighted over the hemisphere around n
+ * (independent random samples from a per-pixel generator seeded by
+ * RandomSeed and the pixel index: deterministic, independent of threads), so
+ * the plain mean of the rays' occlusion estimates eq. 2's cosine-weighted
+ * integral with a standard error of at most 0.5 / sqrt(NumberOfRays). Each
+ * ray starts at p + 0.01 * (smallest spacing) * n (lifted off the surface so
+ * that float rounding of the field cannot make a grazing ray re-enter a flat
+ * surface) and is marched with step SampleDistance up to MaximumDistance
+ * from there. It is occluded where it enters the isosurface: at the
+ * first sample with f >= Isovalue that follows a sample with f < Isovalue
+ * (samples still inside at the start are the surface's own skin and are
+ * skipped). The entry is refined by NumberOfRefinementSteps bisections to a
+ * distance s. AllOrNothing counts an occluded ray as 1, LinearFalloff as
+ * 1 - s / MaximumDistance (section 3.1's partial occlusion). Space outside the
+ * volume's bounds is empty: a ray that leaves them is not occluded. The
+ * default MaximumDistance (0: automatic) matches the footprint of the largest
+ * map level used: (OcclusionOffsetScale + 2) * sigma_L, L the last level used,
+ * i.e. the offset of the level's sample point plus two standard deviations
+ * of its Gaussian.
+ *
+ * @par Shadow visibility
+ * A hard shadow ray from p toward the light: along LightDirection (a
+ * directional light; the direction toward the light) up to the volume's
+ * bounds, or toward LightPosition (PositionalLight on) up to the light. It
+ * starts and is marched like an occlusion ray; visibility is 0 if it enters the isosurface
+ * and 1 otherwise. A surface facing away from the light (n . L <= 0) shadows
+ * itself: visibility 0.
+ *
+ * The work runs in parallel with vtkSMPTools, row block by row block, firing
+ * ProgressEvent in between (AbortExecute stops it). RayTracedOcclusion,
+ * NeighbourhoodOcclusion and ShadowVisibility can be switched off to save
+ * time; their arrays are then 0.
+ *
+ * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionVolumeMapper
+ * vtkVarianceOcclusionSceneSource
+ */
+
+#ifndef vtkVarianceOcclusionReferenceRenderer_h
+#define vtkVarianceOcclusionReferenceRenderer_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkSmartPointer.h"                      // For the internal map
+
+class vtkCamera;
+class vtkVarianceOcclusionMap;
+
+class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionReferenceRenderer
+  : public vtkImageAlgorithm
+{
+public:
+  static vtkVarianceOcclusionReferenceRenderer* New();
+  vtkTypeMacro(vtkVarianceOcclusionReferenceRenderer, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OcclusionModels
+  {
+    AllOrNothing = 0,
+    LinearFalloff = 1
+  };
+
+  // The same names as vtkVarianceOcclusionVolumeMapper's.
+  enum CombineModes
+  {
+    CombineMaximum = 0,
+    CombineAverage = 1
+  };
+
+  enum ThresholdModes
+  {
+    ThresholdHalfVoxelBelow = 0,
+    ThresholdIsovalue = 1,
+    ThresholdFixedValue = 2
+  };
+
+  ///@{
+  /**
+   * The isovalue of the surface, in data units. Default is 0.
+   */
+  vtkSetMacro(Isovalue, double);
+  vtkGetMacro(Isovalue, double);
+  ///@}
+
+  ///@{
+  /**
+   * Width and height of the output image in pixels. Default is 128 x 128.
+   */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * The camera whose view is rendered. Required. Default is nullptr.
+   */
+  void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /**
+   * Step of the ray marching, in world units, for the view rays and the
+   * occlusion and shadow rays. 0 means half the smallest spacing of the input.
+   * Default is 0.
+   */
+  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Bisections that refine each isosurface crossing. Default is 8.
+   */
+  vtkSetClampMacro(NumberOfRefinementSteps, int, 0, 64);
+  vtkGetMacro(NumberOfRefinementSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of cosine-weighted rays per pixel for RayTracedOcclusion.
+   * Default is 256.
+   */
+  vtkSetClampMacro(NumberOfRays, int, 1, 1 << 20);
+  vtkGetMacro(NumberOfRays, int);
+  ///@}
+
+  ///@{
+  /**
+   * Length of the occlusion rays, in world units. 0 means automatic:
+   * (OcclusionOffsetScale + 2) * sigma of the last map level used.
+   * Default is 0.
+   */
+  vtkSetClampMacro(MaximumDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * How an occluded ray counts: AllOrNothing (1) or LinearFalloff
+   * (1 - distance / MaximumDistance). Default is AllOrNothing.
+   */
+  vtkSetClampMacro(OcclusionModel, int, AllOrNothing, LinearFalloff);
+  vtkGetMacro(OcclusionModel, int);
+  void SetOcclusionModelToAllOrNothing() { this->SetOcclusionModel(AllOrNothing); }
+  void SetOcclusionModelToLinearFalloff() { this->SetOcclusionModel(LinearFalloff); }
+  ///@}
+
+  ///@{
+  /**
+   * Direction toward a directional light, in world coordinates (normalised
+   * when used). Default is (0, 0, 1).
+   */
+  vtkSetVector3Macro(LightDirection, double);
+  vtkGetVector3Macro(LightDirection, double);
+  ///@}
+
+  ///@{
+  /**
+   * Position of a positional light, in world coordinates, used when
+   * PositionalLight is on. Default is (0, 0, 0).
+   */
+  vtkSetVector3Macro(LightPosition, double);
+  vtkGetVector3Macro(LightPosition, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the light is positional (LightPosition) or directional
+   * (LightDirection). Default is off.
+   */
+  vtkSetMacro(PositionalLight, bool);
+  vtkGetMacro(PositionalLight, bool);
+  vtkBooleanMacro(PositionalLight, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The variance occlusion map to evaluate, built from the same input. When
+   * none is given, one with NumberOfOcclusionLevels levels and otherwise
+   * default settings is built from the input (and kept until the input
+   * changes). Default is nullptr.
+   */
+  void SetOcclusionMap(vtkVarianceOcclusionMap* map);
+  vtkGetObjectMacro(OcclusionMap, vtkVarianceOcclusionMap);
+  ///@}
+
+  /**
+   * The map that the last execution used: OcclusionMap or the internal one.
+   */
+  vtkVarianceOcclusionMap* GetEffectiveOcclusionMap();
+
+  ///@{
+  /**
+   * Number of map levels evaluated (capped by the levels the map has).
+   * Default is 4.
+   */
+  vtkSetClampMacro(NumberOfOcclusionLevels, int, 1, 8);
+  vtkGetMacro(NumberOfOcclusionLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Offset of level l's sample point from the surface along the normal, in
+   * units of that level's sigma. Default is 2.0.
+   */
+  vtkSetClampMacro(OcclusionOffsetScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OcclusionOffsetScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * How the levels' occlusions combine: CombineMaximum (the paper's choice)
+   * or CombineAverage. Default is CombineMaximum.
+   */
+  vtkSetClampMacro(OcclusionCombineMode, int, CombineMaximum, CombineAverage);
+  vtkGetMacro(OcclusionCombineMode, int);
+  void SetOcclusionCombineModeToMaximum() { this->SetOcclusionCombineMode(CombineMaximum); }
+  void SetOcclusionCombineModeToAverage() { this->SetOcclusionCombineMode(CombineAverage); }
+  ///@}
+
+  ///@{
+  /**
+   * Where the occlusion threshold comes from: ThresholdHalfVoxelBelow (the
+   * field half a voxel under the surface, section 4.3), ThresholdIsovalue, or
+   * ThresholdFixedValue (OcclusionThresholdValue). Default is
+   * ThresholdHalfVoxelBelow.
+   */
+  vtkSetClampMacro(OcclusionThresholdMode, int, ThresholdHalfVoxelBelow, ThresholdFixedValue);
+  vtkGetMacro(OcclusionThresholdMode, int);
+  void SetOcclusionThresholdModeToHalfVoxelBelow()
+  {
+    this->SetOcclusionThresholdMode(ThresholdHalfVoxelBelow);
+  }
+  void SetOcclusionThresholdModeToIsovalue() { this->SetOcclusionThresholdMode(ThresholdIsovalue); }
+  void SetOcclusionThresholdModeToFixedValue()
+  {
+    this->SetOcclusionThresholdMode(ThresholdFixedValue);
+  }
+  ///@}
+
+  ///@{
+  /**
+   * The threshold, in data units, of ThresholdFixedValue. Default is 0.
+   */
+  vtkSetMacro(OcclusionThresholdValue, double);
+  vtkGetMacro(OcclusionThresholdValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * Offset the map's sample points along normalize(n + v), v toward the
+   * camera, instead of n (view-dependent ambient occlusion, section 4.2).
+   * Default is off.
+   */
+  vtkSetMacro(ViewDependentOcclusion, bool);
+  vtkGetMacro(ViewDependentOcclusion, bool);
+  vtkBooleanMacro(ViewDependentOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Lower bound of the variance in eq. 12, in normalised units squared.
+   * Default is 1e-6.
+   */
+  vtkSetClampMacro(MinimumVariance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumVariance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the occlusion rays' generator; the same seed gives the same
+   * image. Default is 0.
+   */
+  vtkSetMacro(RandomSeed, unsigned int);
+  vtkGetMacro(RandomSeed, unsigned int);
+  ///@}
+
+  ///@{
+  /**
+   * Compute RayTracedOcclusion, NeighbourhoodOcclusion and ShadowVisibility
+   * (each off leaves its array 0). Default is on for all three.
+   */
+  vtkSetMacro(ComputeRayTracedOcclusion, bool);
+  vtkGetMacro(ComputeRayTracedOcclusion, bool);
+  vtkBooleanMacro(ComputeRayTracedOcclusion, bool);
+  vtkSetMacro(ComputeNeighbourhoodOcclusion, bool);
+  vtkGetMacro(ComputeNeighbourhoodOcclusion, bool);
+  vtkBooleanMacro(ComputeNeighbourhoodOcclusion, bool);
+  vtkSetMacro(ComputeShadowVisibility, bool);
+  vtkGetMacro(ComputeShadowVisibility, bool);
+  vtkBooleanMacro(ComputeShadowVisibility, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The sample distance, maximum occlusion distance and number of map levels
+   * that the last execution used (after the automatic choices).
+   */
+  double GetLastSampleDistance() { return this->LastSampleDistance; }
+  double GetLastMaximumDistance() { return this->LastMaximumDistance; }
+  int GetLastNumberOfOcclusionLevels() { return this->LastNumberOfOcclusionLevels; }
+  ///@}
+
+  /**
+   * Includes the camera's and the map's modification times.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkVarianceOcclusionReferenceRenderer();
+  ~vtkVarianceOcclusionReferenceRenderer() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Isovalue = 0.0;
+  int ImageSize[2] = { 128, 128 };
+  vtkCamera* Camera = nullptr;
+  double SampleDistance = 0.0;
+  int NumberOfRefinementSteps = 8;
+  int NumberOfRays = 256;
+  double MaximumDistance = 0.0;
+  int OcclusionModel = AllOrNothing;
+  double LightDirection[3] = { 0.0, 0.0, 1.0 };
+  double LightPosition[3] = { 0.0, 0.0, 0.0 };
+  bool PositionalLight = false;
+  vtkVarianceOcclusionMap* OcclusionMap = nullptr;
+  int NumberOfOcclusionLevels = 4;
+  double OcclusionOffsetScale = 2.0;
+  int OcclusionCombineMode = CombineMaximum;
+  int OcclusionThresholdMode = ThresholdHalfVoxelBelow;
+  double OcclusionThresholdValue = 0.0;
+  bool ViewDependentOcclusion = false;
+  double MinimumVariance = 1e-6;
+  unsigned int RandomSeed = 0;
+  bool ComputeRayTracedOcclusion = true;
+  bool ComputeNeighbourhoodOcclusion = true;
+  bool ComputeShadowVisibility = true;
+
+  double LastSampleDistance = 0.0;
+  double LastMaximumDistance = 0.0;
+  int LastNumberOfOcclusionLevels = 0;
+
+private:
+  vtkVarianceOcclusionReferenceRenderer(const vtkVarianceOcclusionReferenceRenderer&) = delete;
+  void operator=(const vtkVarianceOcclusionReferenceRenderer&) = delete;
+
+  vtkSmartPointer<vtkVarianceOcclusionMap> InternalMap;
+  vtkSmartPointer<vtkVarianceOcclusionMap> LastMap;
+};
+
+#endif

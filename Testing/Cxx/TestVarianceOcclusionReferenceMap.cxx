@@ -1,0 +1,218 @@
+// The map's occlusion and the exact neighbourhood occlusion of
+// vtkVarianceOcclusionReferenceRenderer:
+//  - on a two-valued volume queried at the upper value, Chebyshev's bound is
+//    exact, so MapOcclusion equals NeighbourhoodOcclusion to rounding, with
+//    either combine mode and with view-dependent offsets;
+//  - the brute-force neighbourhood sums use the map's own filter: for a
+//    constant threshold they equal M1 of a map built from the 0/1 indicator
+//    volume, looked up independently here;
+//  - Chebyshev's bound is an upper bound: MapOcclusion >= NeighbourhoodOcclusion
+//    everywhere, for any threshold (here the paper's half voxel below).
+
+#include "TestVarianceOcclusionReferenceUtilities.h"
+
+#include "vtkNew.h"
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using namespace vtkVarianceOcclusionReferenceTest;
+
+namespace
+{
+vtkSmartPointer<vtkCamera> SceneCamera()
+{
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetPosition(2.2, -2.6, 1.8);
+  camera->SetFocalPoint(0.0, 0.0, -0.4);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(35.0);
+  camera->SetClippingRange(0.5, 10.0);
+  return camera;
+}
+
+/// Largest |a - b| over the hit pixels, and the number of hits.
+double LargestDifference(vtkImageData* image, const char* a, const char* b, int& hits)
+{
+  double largest = 0.0;
+  hits = 0;
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    if (Value(image, "HitMask", p) > 0.5)
+    {
+      ++hits;
+      largest = std::max(largest, std::abs(Value(image, a, p) - Value(image, b, p)));
+    }
+  }
+  return largest;
+}
+
+/// M1 of a level at world point q: trilinear, clamped, written separately
+/// from the renderer's.
+double SampleM1(vtkImageData* level, const dvec3& q)
+{
+  int dims[3];
+  level->GetDimensions(dims);
+  const double* origin = level->GetOrigin();
+  const double* spacing = level->GetSpacing();
+  vtkDataArray* moments = level->GetPointData()->GetArray("Moments");
+  int i0[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double c = std::min(dims[a] - 1.0, std::max(0.0, (q[a] - origin[a]) / spacing[a]));
+    i0[a] = std::min(static_cast<int>(c), std::max(dims[a] - 2, 0));
+    f[a] = dims[a] > 1 ? c - i0[a] : 0.0;
+  }
+  double sum = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double w = 1.0;
+    int index[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const int bit = (corner >> a) & 1;
+      index[a] = std::min(i0[a] + bit, dims[a] - 1);
+      w *= bit ? f[a] : 1.0 - f[a];
+    }
+    sum += w * moments->GetComponent(
+                 (static_cast<vtkIdType>(index[2]) * dims[1] + index[1]) * dims[0] + index[0], 0);
+  }
+  return sum;
+}
+} // namespace
+
+int TestVarianceOcclusionReferenceMap(int, char*[])
+{
+  bool ok = true;
+
+  // Two values, 20 outside and 200 inside; threshold 200.
+  vtkNew<vtkVarianceOcclusionSceneSource> bimodal;
+  bimodal->SetResolution(64);
+  bimodal->SmoothEdgesOff();
+  vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
+  renderer->SetInputConnection(bimodal->GetOutputPort());
+  renderer->SetCamera(SceneCamera());
+  renderer->SetImageSize(64, 64);
+  renderer->SetIsovalue(110.0);
+  renderer->SetOcclusionThresholdModeToFixedValue();
+  renderer->SetOcclusionThresholdValue(200.0);
+  renderer->ComputeRayTracedOcclusionOff();
+  renderer->ComputeShadowVisibilityOff();
+  struct Case
+  {
+    const char* Name;
+    int Combine;
+    bool ViewDependent;
+  };
+  for (const Case& c : { Case{ "maximum", vtkVarianceOcclusionReferenceRenderer::CombineMaximum, false },
+         Case{ "average", vtkVarianceOcclusionReferenceRenderer::CombineAverage, false },
+         Case{ "maximum, view-dependent", vtkVarianceOcclusionReferenceRenderer::CombineMaximum,
+           true } })
+  {
+    renderer->SetOcclusionCombineMode(c.Combine);
+    renderer->SetViewDependentOcclusion(c.ViewDependent);
+    renderer->Update();
+    int hits = 0;
+    const double error =
+      LargestDifference(renderer->GetOutput(), "MapOcclusion", "NeighbourhoodOcclusion", hits);
+    double mean = 0.0;
+    for (vtkIdType p = 0; p < renderer->GetOutput()->GetNumberOfPoints(); ++p)
+    {
+      mean += Value(renderer->GetOutput(), "MapOcclusion", p) / std::max(hits, 1);
+    }
+    const bool pass = hits > 1500 && error < 1e-4 && mean > 0.05;
+    std::printf("two-valued, %s: %d hits, mean occlusion %.4f, largest |map - exact| %.2e "
+                "(< 1e-4) %s\n",
+      c.Name, hits, mean, error, pass ? "ok" : "FAILED");
+    ok &= pass;
+  }
+
+  // Smooth edges, constant threshold: the exact sums against M1 of the
+  // indicator's own map at the same points.
+  vtkNew<vtkVarianceOcclusionSceneSource> smooth;
+  smooth->SetResolution(64);
+  smooth->Update();
+  vtkImageData* volume = smooth->GetOutput();
+  const double threshold = 110.0;
+  vtkNew<vtkImageData> indicator;
+  indicator->CopyStructure(volume);
+  indicator->AllocateScalars(VTK_FLOAT, 1);
+  for (vtkIdType v = 0; v < volume->GetNumberOfPoints(); ++v)
+  {
+    indicator->GetPointData()->GetScalars()->SetComponent(
+      v, 0, volume->GetPointData()->GetScalars()->GetComponent(v, 0) >= threshold ? 1.0 : 0.0);
+  }
+  vtkNew<vtkVarianceOcclusionMap> indicatorMap;
+  indicatorMap->SetInputData(indicator);
+  indicatorMap->Update();
+  renderer->SetInputData(volume);
+  renderer->SetOcclusionThresholdModeToIsovalue();
+  renderer->SetIsovalue(threshold);
+  renderer->SetOcclusionCombineModeToMaximum();
+  renderer->ViewDependentOcclusionOff();
+  renderer->Update();
+  {
+    vtkImageData* image = renderer->GetOutput();
+    vtkVarianceOcclusionMap* map = renderer->GetEffectiveOcclusionMap();
+    double largest = 0.0;
+    int hits = 0;
+    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+    {
+      if (Value(image, "HitMask", p) < 0.5)
+      {
+        continue;
+      }
+      ++hits;
+      const dvec3 x = Position(image, p);
+      const dvec3 n(
+        Value(image, "Normal", p, 0), Value(image, "Normal", p, 1), Value(image, "Normal", p, 2));
+      double expected = 0.0;
+      for (int level = 0; level < renderer->GetLastNumberOfOcclusionLevels(); ++level)
+      {
+        const dvec3 q = x + n * (renderer->GetOcclusionOffsetScale() * map->GetLevelSigma(level));
+        expected = std::max(expected, SampleM1(indicatorMap->GetLevel(level), q));
+      }
+      // HitPosition and Normal are stored as float: allow for their rounding.
+      largest = std::max(largest, std::abs(expected - Value(image, "NeighbourhoodOcclusion", p)));
+    }
+    const bool pass = hits > 1500 && largest < 2e-4;
+    std::printf("smooth, constant threshold: %d hits, largest |exact - indicator map M1| %.2e "
+                "(< 2e-4) %s\n",
+      hits, largest, pass ? "ok" : "FAILED");
+    ok &= pass;
+  }
+
+  // The paper's threshold: the bound holds pixel by pixel.
+  renderer->SetOcclusionThresholdModeToHalfVoxelBelow();
+  for (int combine : { vtkVarianceOcclusionReferenceRenderer::CombineMaximum,
+         vtkVarianceOcclusionReferenceRenderer::CombineAverage })
+  {
+    renderer->SetOcclusionCombineMode(combine);
+    renderer->Update();
+    vtkImageData* image = renderer->GetOutput();
+    double worst = 0.0, meanGap = 0.0;
+    int hits = 0;
+    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+    {
+      if (Value(image, "HitMask", p) > 0.5)
+      {
+        ++hits;
+        const double gap =
+          Value(image, "MapOcclusion", p) - Value(image, "NeighbourhoodOcclusion", p);
+        worst = std::min(worst, gap);
+        meanGap += gap;
+      }
+    }
+    meanGap /= std::max(hits, 1);
+    const bool pass = hits > 1500 && worst > -1e-4;
+    std::printf("smooth, half voxel below, %s: mean (map - exact) %.4f, most negative %.2e "
+                "(> -1e-4) %s\n",
+      combine == 0 ? "maximum" : "average", meanGap, worst, pass ? "ok" : "FAILED");
+    ok &= pass;
+  }
+  return ok ? 0 : 1;
+}
