@@ -198,9 +198,11 @@ int HalvingTaps(int o, int n, Weighted taps[3])
   return count;
 }
 
-/// Reads one row of one component of the scalars as normalised floats:
-/// (data, first tuple, tuple stride, component, count, shift, scale, out).
-using RowLoader = void (*)(const void*, vtkIdType, int, int, int, double, double, float*);
+/// Planar moments of a weighted sum of up to three rows of one component of
+/// the scalars, normalised on the fly: (data, first tuple of each row,
+/// weights, rows, tuple stride, component, count, shift, scale, out).
+using RowLoader = void (*)(
+  const void*, const vtkIdType*, const float*, int, int, int, int, double, double, float*);
 
 /// Finite range and non-finite count of one component over a tuple range:
 /// (data, tuple stride, begin, end, range in/out, non-finite count in/out).
@@ -288,7 +290,7 @@ namespace avx2
 struct KernelSet
 {
   void (*Run)(const PassContext&, PassState&, vtkIdType, vtkIdType);
-  RowLoader (*Loader)(int);
+  RowLoader (*Loader)(int, int);
   RangeFunction (*Range)(int);
   const char* Name;
 };
@@ -677,7 +679,7 @@ int vtkVarianceOcclusionMap::RequestData(
       component = 0;
     }
     const RangeFunction rangeOf = kernels.Range(dataType);
-    const RowLoader loader = kernels.Loader(dataType);
+    const RowLoader loader = kernels.Loader(dataType, C);
     if (!rangeOf || !loader)
     {
       vtkErrorMacro("Scalars of type " << scalars->GetDataTypeAsString() << " are not supported.");

@@ -171,54 +171,6 @@ static void BlurRowX(const float* __restrict in, int n, const float* w, int taps
   CombineRows(out, rows, w, taps, n);
 }
 
-/// Planar moments [x, x^2, ..., x^C] of sum_t w[t] * (rows[t] ... ), i.e. of
-/// the weighted average over T rows of normalised values, per power.
-template <int C, int T>
-static void MomentsOfRows(const float* const* v, const float* w, int n, float* __restrict out)
-{
-  const float* __restrict r0 = v[0];
-  const float* __restrict r1 = v[T > 1 ? 1 : 0];
-  const float* __restrict r2 = v[T > 2 ? 2 : 0];
-  const float w0 = w[0], w1 = T > 1 ? w[1] : 0.0f, w2 = T > 2 ? w[2] : 0.0f;
-  for (int i = 0; i < n; ++i)
-  {
-    const float a = r0[i], b = r1[i], c = r2[i];
-    float pa = a, pb = b, pc = c;
-    for (int m = 0; m < C; ++m)
-    {
-      float s = w0 * pa;
-      if (T > 1)
-      {
-        s += w1 * pb;
-      }
-      if (T > 2)
-      {
-        s += w2 * pc;
-      }
-      out[static_cast<size_t>(m) * n + i] = s;
-      pa *= a;
-      pb *= b;
-      pc *= c;
-    }
-  }
-}
-
-template <int C>
-static void Moments(const float* const* v, const float* w, int taps, int n, float* out)
-{
-  switch (taps)
-  {
-    case 1:
-      MomentsOfRows<C, 1>(v, w, n, out);
-      break;
-    case 2:
-      MomentsOfRows<C, 2>(v, w, n, out);
-      break;
-    default:
-      MomentsOfRows<C, 3>(v, w, n, out);
-  }
-}
-
 /// Planar row [C][n] into n interleaved C-tuples.
 template <int C>
 static void Interleave(const float* __restrict in, int n, float* __restrict out)
@@ -232,50 +184,158 @@ static void Interleave(const float* __restrict in, int n, float* __restrict out)
   }
 }
 
-/// Normalised values of one row of scalars: (v - shift) * scale in [0, 1];
-/// NaN and -Inf give 0, +Inf gives 1. Small integers stay in float (exact).
+/// One scalar normalised: (v - shift) * scale in [0, 1]. Small integers stay
+/// in float, where v - shift is exact; the scale is rounded down so that the
+/// largest value gives at most 1, which keeps the loop free of comparisons
+/// (a clamp would need -fno-trapping-math to vectorise).
 template <typename T>
-static void LoadRow(const void* data, vtkIdType start, int stride, int component, int n,
-  double shift, double scale, float* __restrict out)
+struct Normaliser
 {
-  const T* __restrict in = static_cast<const T*>(data) + start * stride + component;
-  if (std::is_integral<T>::value && sizeof(T) <= 2)
+  float Shift, Scale;
+  Normaliser(double shift, double scale)
+    : Shift(static_cast<float>(shift))
+    , Scale(static_cast<float>(scale))
   {
-    const float s = static_cast<float>(shift), k = static_cast<float>(scale);
-    if (stride == 1)
+    const float span = scale > 0.0 ? static_cast<float>(1.0 / scale) : 0.0f;
+    while (span * this->Scale > 1.0f)
     {
-      for (int i = 0; i < n; ++i)
-      {
-        const float x = (static_cast<float>(in[i]) - s) * k;
-        out[i] = std::min(1.0f, std::max(0.0f, x));
-      }
-    }
-    else
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const float x = (static_cast<float>(in[i * stride]) - s) * k;
-        out[i] = std::min(1.0f, std::max(0.0f, x));
-      }
+      this->Scale = std::nextafter(this->Scale, 0.0f);
     }
   }
-  else
+  float operator()(T v) const { return (static_cast<float>(v) - this->Shift) * this->Scale; }
+};
+
+/// The same in double precision for wide types; NaN and -Inf give 0, +Inf 1.
+/// The tests come first: an ordered comparison with NaN would raise the
+/// invalid-operation exception that VTK's test drivers trap.
+template <typename T>
+struct WideNormaliser
+{
+  double Shift, Scale;
+  WideNormaliser(double shift, double scale)
+    : Shift(shift)
+    , Scale(scale)
   {
-    for (int i = 0; i < n; ++i)
+  }
+  float operator()(T v) const
+  {
+    const double value = static_cast<double>(v);
+    if (!std::isfinite(value))
     {
-      double x = (static_cast<double>(in[static_cast<vtkIdType>(i) * stride]) - shift) * scale;
-      x = x > 1.0 ? 1.0 : x;  // +Inf too
-      x = x >= 0.0 ? x : 0.0; // NaN and -Inf too
-      out[i] = static_cast<float>(x);
+      return std::isinf(value) && value > 0.0 ? 1.0f : 0.0f;
+    }
+    const double x = (value - this->Shift) * this->Scale;
+    return static_cast<float>(std::min(1.0, std::max(0.0, x)));
+  }
+};
+
+/// Planar moments [C][n] of the weighted sum of up to three rows of scalars,
+/// normalised on the fly: sum_t w[t] * x_t^(m+1) for m < C.
+template <typename T, int C, int Taps, bool Contiguous>
+static void ScalarMoments(const T* const* rows, int stride, const float* w, int n, double shift,
+  double scale, float* __restrict out)
+{
+  using N = typename std::conditional<std::is_integral<T>::value && sizeof(T) <= 2, Normaliser<T>,
+    WideNormaliser<T>>::type;
+  const N normalise(shift, scale);
+  const T* __restrict r0 = rows[0];
+  const T* __restrict r1 = rows[Taps > 1 ? 1 : 0];
+  const T* __restrict r2 = rows[Taps > 2 ? 2 : 0];
+  const float w0 = w[0], w1 = Taps > 1 ? w[1] : 0.0f, w2 = Taps > 2 ? w[2] : 0.0f;
+  float* __restrict o1 = out;
+  float* __restrict o2 = out + n;
+  float* __restrict o3 = out + (C > 2 ? 2 * n : 0);
+  float* __restrict o4 = out + (C > 2 ? 3 * n : 0);
+  // Written out (no loop over the powers): the vectoriser needs a flat body.
+  for (int i = 0; i < n; ++i)
+  {
+    const vtkIdType at = Contiguous ? i : static_cast<vtkIdType>(i) * stride;
+    const float a = normalise(r0[at]);
+    const float b = Taps > 1 ? normalise(r1[at]) : 0.0f;
+    const float c = Taps > 2 ? normalise(r2[at]) : 0.0f;
+    const float a2 = a * a, b2 = b * b, c2 = c * c;
+    float s1 = w0 * a, s2 = w0 * a2;
+    if (Taps > 1)
+    {
+      s1 += w1 * b;
+      s2 += w1 * b2;
+    }
+    if (Taps > 2)
+    {
+      s1 += w2 * c;
+      s2 += w2 * c2;
+    }
+    o1[i] = s1;
+    o2[i] = s2;
+    if (C > 2)
+    {
+      float s3 = w0 * a2 * a, s4 = w0 * a2 * a2;
+      if (Taps > 1)
+      {
+        s3 += w1 * b2 * b;
+        s4 += w1 * b2 * b2;
+      }
+      if (Taps > 2)
+      {
+        s3 += w2 * c2 * c;
+        s4 += w2 * c2 * c2;
+      }
+      o3[i] = s3;
+      o4[i] = s4;
     }
   }
 }
 
-static RowLoader GetRowLoader(int dataType)
+/// Typed entry point behind a RowLoader: rows start at the given tuples.
+template <typename T, int C>
+static void LoadMoments(const void* data, const vtkIdType* starts, const float* w, int taps,
+  int stride, int component, int n, double shift, double scale, float* out)
+{
+  const T* rows[3];
+  for (int t = 0; t < taps; ++t)
+  {
+    rows[t] = static_cast<const T*>(data) + starts[t] * stride + component;
+  }
+  if (stride == 1)
+  {
+    switch (taps)
+    {
+      case 1:
+        ScalarMoments<T, C, 1, true>(rows, 1, w, n, shift, scale, out);
+        return;
+      case 2:
+        ScalarMoments<T, C, 2, true>(rows, 1, w, n, shift, scale, out);
+        return;
+      default:
+        ScalarMoments<T, C, 3, true>(rows, 1, w, n, shift, scale, out);
+        return;
+    }
+  }
+  switch (taps)
+  {
+    case 1:
+      ScalarMoments<T, C, 1, false>(rows, stride, w, n, shift, scale, out);
+      return;
+    case 2:
+      ScalarMoments<T, C, 2, false>(rows, stride, w, n, shift, scale, out);
+      return;
+    default:
+      ScalarMoments<T, C, 3, false>(rows, stride, w, n, shift, scale, out);
+      return;
+  }
+}
+
+template <typename T>
+static RowLoader RowLoaderOf(int moments)
+{
+  return moments == 2 ? &LoadMoments<T, 2> : &LoadMoments<T, 4>;
+}
+
+static RowLoader GetRowLoader(int dataType, int moments)
 {
   switch (dataType)
   {
-    vtkTemplateMacro(return &LoadRow<VTK_TT>);
+    vtkTemplateMacro(return RowLoaderOf<VTK_TT>(moments));
   }
   return nullptr;
 }
@@ -300,7 +360,6 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
     rowLen * ty,                // X: x-blurred rows, ring over y
     inRowLen * 3,               // Z: z-halved input rows, ring over y
     inRowLen,                   // the y-halved row
-    static_cast<size_t>(nxi) * 3, // normalised scalar rows
     rowLen,                     // the halved (unblurred) row
     static_cast<size_t>(nxo + tx), // x padding
     rowLen                      // the z-blurred row before interleaving
@@ -326,10 +385,9 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
   float* ringX = ringB + sizes[0];
   float* ringZ = ringX + sizes[1];
   float* halvedY = ringZ + sizes[2];
-  float* values = halvedY + sizes[3];
-  float* halved = values + sizes[4];
-  float* pad = halved + sizes[5];
-  float* blurredZ = pad + sizes[6];
+  float* halved = halvedY + sizes[3];
+  float* pad = halved + sizes[4];
+  float* blurredZ = pad + sizes[5];
   // Row pointers for the x, y and z taps.
   std::vector<const float*> pointers(static_cast<size_t>(tx) + ty + 2 * tz);
 
@@ -350,21 +408,13 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
     }
     float weights[3];
     const float* rows[3];
+    vtkIdType starts[3];
     for (int t = 0; t < count; ++t)
     {
       weights[t] = taps[t].Weight;
       const vtkIdType index = static_cast<vtkIdType>(taps[t].Index) * nyi + y;
-      if (ctx.Level)
-      {
-        rows[t] = ctx.Level + index * inRowLen;
-      }
-      else
-      {
-        float* v = values + static_cast<size_t>(t) * nxi;
-        ctx.Loader(ctx.Scalars, index * nxi, ctx.Components, ctx.Component, nxi, ctx.Shift,
-          ctx.Scale, v);
-        rows[t] = v;
-      }
+      rows[t] = ctx.Level ? ctx.Level + index * inRowLen : nullptr;
+      starts[t] = index * nxi;
     }
     if (ctx.Level)
     {
@@ -372,7 +422,8 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
     }
     else
     {
-      Moments<C>(rows, weights, count, nxi, slot);
+      ctx.Loader(ctx.Scalars, starts, weights, count, ctx.Components, ctx.Component, nxi,
+        ctx.Shift, ctx.Scale, slot);
     }
     state.InputTags[y % 3] = tag;
     return slot;

@@ -1,0 +1,394 @@
+// Benchmark of vtkVarianceOcclusionMap: build time, memory, and two
+// yardsticks measured in the same run on the same volumes:
+//  (a) the bandwidth floor: stream the input once and write a buffer of the
+//      map's size once, with memcpy, on as many threads as the build uses;
+//  (b) the same pyramid built from stock VTK imaging filters, the way a user
+//      would write it today.
+// Prints a table, or JSON with --json. Nothing here is a pass/fail test.
+//
+// Usage: vtkVarianceOcclusionMapBenchmark [--json] [--quick] [--map-only] [--runs N]
+//          [--data-dir DIR] [--sizes 128,256,512]
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageAppendComponents.h"
+#include "vtkImageData.h"
+#include "vtkImageGaussianSmooth.h"
+#include "vtkImageMathematics.h"
+#include "vtkImageShiftScale.h"
+#include "vtkImageShrink3D.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// Milliseconds of each of `runs` calls of f, median.
+double MedianMs(int runs, const std::function<void()>& f)
+{
+  std::vector<double> times;
+  for (int r = 0; r < runs; ++r)
+  {
+    const double start = vtkTimerLog::GetUniversalTime();
+    f();
+    times.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - start));
+  }
+  return Median(times);
+}
+
+/// Resident set size now, in MiB (from /proc; 0 where it is not available).
+double ResidentMiB()
+{
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r"))
+  {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
+    {
+      resident = 0;
+    }
+    std::fclose(f);
+  }
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+/// (a): every input byte read once and every map byte written once. The
+/// input is copied in cache-sized pieces into a small per-thread buffer and
+/// the map is written from one, so only the two streams reach memory.
+struct BandwidthFloor
+{
+  std::vector<char> Output;
+  double Run(const void* input, size_t inputBytes, size_t outputBytes)
+  {
+    if (this->Output.size() != outputBytes)
+    {
+      this->Output.assign(outputBytes, 1); // touch the pages outside the timing
+    }
+    const size_t piece = 64 * 1024;
+    const char* in = static_cast<const char*>(input);
+    char* out = this->Output.data();
+    const vtkIdType inPieces = static_cast<vtkIdType>((inputBytes + piece - 1) / piece);
+    const vtkIdType outPieces = static_cast<vtkIdType>((outputBytes + piece - 1) / piece);
+    return MedianMs(5, [&]() {
+      vtkSMPTools::For(0, inPieces + outPieces, 16, [&](vtkIdType begin, vtkIdType end) {
+        std::vector<char> buffer(piece);
+        for (vtkIdType p = begin; p < end; ++p)
+        {
+          if (p < inPieces)
+          {
+            const size_t offset = static_cast<size_t>(p) * piece;
+            std::memcpy(buffer.data(), in + offset, std::min(piece, inputBytes - offset));
+          }
+          else
+          {
+            const size_t offset = static_cast<size_t>(p - inPieces) * piece;
+            std::memcpy(out + offset, buffer.data(), std::min(piece, outputBytes - offset));
+          }
+        }
+      });
+    });
+  }
+};
+
+/// (b): the map from stock filters, as in the class's documentation: the
+/// normalised value and its square as two components, a 2x averaging shrink
+/// to the start level, then per level a Gaussian of the level's width (in
+/// the level's voxels) and a 2x shrink to the next.
+struct StockPipeline
+{
+  vtkNew<vtkImageShiftScale> Normalise;
+  vtkNew<vtkImageMathematics> Square;
+  vtkNew<vtkImageAppendComponents> Append;
+  vtkNew<vtkImageShrink3D> FirstShrink;
+  std::vector<vtkSmartPointer<vtkImageGaussianSmooth>> Blurs;
+  std::vector<vtkSmartPointer<vtkImageShrink3D>> Shrinks;
+
+  StockPipeline(vtkImageData* input, double shift, double scale, int levels)
+  {
+    this->Normalise->SetInputData(input);
+    this->Normalise->SetShift(-shift);
+    this->Normalise->SetScale(scale);
+    this->Normalise->SetOutputScalarTypeToFloat();
+    this->Square->SetOperationToSquare();
+    this->Square->SetInputConnection(this->Normalise->GetOutputPort());
+    this->Append->AddInputConnection(this->Normalise->GetOutputPort());
+    this->Append->AddInputConnection(this->Square->GetOutputPort());
+    this->FirstShrink->SetInputConnection(this->Append->GetOutputPort());
+    this->FirstShrink->SetShrinkFactors(2, 2, 2);
+    this->FirstShrink->AveragingOn();
+    vtkAlgorithmOutput* previous = this->FirstShrink->GetOutputPort();
+    for (int level = 0; level < levels; ++level)
+    {
+      if (level > 0)
+      {
+        auto shrink = vtkSmartPointer<vtkImageShrink3D>::New();
+        shrink->SetInputConnection(previous);
+        shrink->SetShrinkFactors(2, 2, 2);
+        shrink->AveragingOn();
+        this->Shrinks.push_back(shrink);
+        previous = shrink->GetOutputPort();
+      }
+      // Each level's footprint has a sigma of 2 of its own voxels: a shrink
+      // adds 1/16 level voxel^2 of variance, the previous level 1, the
+      // Gaussian the rest. Default radius factor (1.5 sigma).
+      const double sigma = std::sqrt(4.0 - 0.0625 - (level > 0 ? 1.0 : 0.0));
+      auto blur = vtkSmartPointer<vtkImageGaussianSmooth>::New();
+      blur->SetInputConnection(previous);
+      blur->SetDimensionality(3);
+      blur->SetStandardDeviations(sigma, sigma, sigma);
+      this->Blurs.push_back(blur);
+      previous = blur->GetOutputPort();
+    }
+  }
+  void Update()
+  {
+    for (auto& blur : this->Blurs)
+    {
+      blur->Update();
+    }
+  }
+  size_t OutputBytes()
+  {
+    size_t bytes = 0;
+    for (auto& blur : this->Blurs)
+    {
+      bytes += blur->GetOutput()->GetPointData()->GetScalars()->GetDataSize() * sizeof(float);
+    }
+    return bytes;
+  }
+};
+
+struct Row
+{
+  std::string Name;
+  std::string Type;
+  int Dims[3];
+  double FirstMs = 0, MedianMs = 0, FloorMs = 0, StockMs = 0;
+  int Runs = 0, StockRuns = 0;
+  double MapMiB = 0, WorkMiB = 0, ResidentGrowthMiB = 0;
+};
+
+Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRuns)
+{
+  Row row;
+  row.Name = name;
+  row.Type = volume->GetScalarTypeAsString();
+  volume->GetDimensions(row.Dims);
+  row.Runs = runs;
+  row.StockRuns = stockRuns;
+
+  {
+    vtkNew<vtkVarianceOcclusionMap> map;
+    map->SetInputData(volume);
+    const double before = ResidentMiB();
+    const double start = vtkTimerLog::GetUniversalTime();
+    map->Update();
+    row.FirstMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+    row.ResidentGrowthMiB = ResidentMiB() - before;
+    // Rebuilds: the input data changes (Modified), the buffers are reused.
+    vtkDataArray* input = volume->GetPointData()->GetScalars();
+    row.MedianMs = MedianMs(runs, [&]() {
+      input->Modified(); // as when the data changes: the image's MTime follows
+      map->Update();
+    });
+    row.MapMiB = map->GetMapMemorySize() / (1024.0 * 1024.0);
+    row.WorkMiB = map->GetWorkingMemorySize() / (1024.0 * 1024.0);
+
+    BandwidthFloor floor;
+    vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+    row.FloorMs = floor.Run(scalars->GetVoidPointer(0),
+      static_cast<size_t>(scalars->GetDataSize()) * scalars->GetDataTypeSize(),
+      map->GetMapMemorySize());
+
+    if (stockRuns > 0)
+    {
+      StockPipeline stock(volume, map->GetScalarShift(), map->GetScalarScale(),
+        map->GetNumberOfBuiltLevels());
+      stock.Update(); // first run allocates; not counted
+      row.StockMs = MedianMs(stockRuns, [&]() {
+        input->Modified();
+        stock.Update();
+      });
+    }
+  }
+  return row;
+}
+
+vtkSmartPointer<vtkImageData> Synthetic(int n, int type)
+{
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(n);
+  if (type == VTK_UNSIGNED_CHAR)
+  {
+    scene->Update();
+    return scene->GetOutput();
+  }
+  // uint16: the same scene spread over 16 bits.
+  vtkNew<vtkImageShiftScale> widen;
+  widen->SetInputConnection(scene->GetOutputPort());
+  widen->SetScale(257.0);
+  widen->SetOutputScalarTypeToUnsignedShort();
+  widen->Update();
+  return widen->GetOutput();
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  bool json = false;
+  bool quick = false;
+  bool mapOnly = false;
+  int runs = 7;
+  std::string dataDir;
+  std::vector<int> sizes = { 128, 256, 512 };
+  for (int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    if (arg == "--json")
+    {
+      json = true;
+    }
+    else if (arg == "--quick")
+    {
+      quick = true;
+    }
+    else if (arg == "--map-only")
+    {
+      mapOnly = true;
+    }
+    else if (arg == "--runs" && a + 1 < argc)
+    {
+      runs = std::max(1, std::atoi(argv[++a]));
+    }
+    else if (arg == "--data-dir" && a + 1 < argc)
+    {
+      dataDir = argv[++a];
+    }
+    else if (arg == "--sizes" && a + 1 < argc)
+    {
+      sizes.clear();
+      std::stringstream list(argv[++a]);
+      std::string item;
+      while (std::getline(list, item, ','))
+      {
+        sizes.push_back(std::atoi(item.c_str()));
+      }
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: %s [--json] [--quick] [--map-only] [--runs N] [--data-dir DIR] [--sizes 128,256,512]\n",
+        argv[0]);
+      return arg == "--help" ? 0 : 1;
+    }
+  }
+  if (dataDir.empty())
+  {
+    // The scans sit beside the project: ../shared/data from the source root.
+    dataDir = std::string(VARIANCE_OCCLUSION_SOURCE_DIR) + "/../shared/data";
+  }
+
+  std::vector<Row> rows;
+  std::vector<std::string> notes;
+  for (int n : sizes)
+  {
+    for (int type : { VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT })
+    {
+      auto volume = Synthetic(n, type);
+      // The stock pipeline takes seconds and GiBs at 512^3: fewer runs there.
+      const int stockRuns = mapOnly ? 0 : quick ? (n >= 512 ? 0 : 1) : (n >= 512 ? 2 : 5);
+      rows.push_back(Measure("scene " + std::to_string(n), volume, runs, stockRuns));
+    }
+  }
+  for (const char* scan : { "engine.mha", "bunny.mha", "foot.mha", "headsq.mha" })
+  {
+    const std::string path = dataDir + "/" + scan;
+    if (!vtksys::SystemTools::FileExists(path, true))
+    {
+      notes.push_back(std::string("skipped ") + scan + ": not found in " + dataDir);
+      continue;
+    }
+    vtkNew<vtkMetaImageReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    rows.push_back(Measure(scan, reader->GetOutput(), runs, mapOnly ? 0 : quick ? 1 : 5));
+  }
+  notes.push_back("threads: " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) +
+    " (" + vtkSMPTools::GetBackend() + ")");
+  notes.push_back("build: median of " + std::to_string(runs) +
+    " rebuilds after input->Modified(), buffers reused; first: the first build of a new filter");
+  notes.push_back("floor (a): input read once + map-sized buffer written once, memcpy, all threads");
+  notes.push_back(std::string("stock (b): vtkImageShiftScale, vtkImageMathematics square, ") +
+    "vtkImageAppendComponents, vtkImageShrink3D, vtkImageGaussianSmooth per level; median of " +
+    (quick ? "1 run (none at 512^3)" : "5 runs (2 at 512^3)"));
+
+  if (json)
+  {
+    std::printf("{\n  \"rows\": [\n");
+    for (size_t r = 0; r < rows.size(); ++r)
+    {
+      const Row& row = rows[r];
+      std::printf("    {\"name\": \"%s\", \"type\": \"%s\", \"dims\": [%d, %d, %d], "
+                  "\"first_ms\": %.3f, \"median_ms\": %.3f, \"runs\": %d, \"floor_ms\": %.3f, "
+                  "\"stock_ms\": %.3f, \"stock_runs\": %d, \"map_mib\": %.3f, "
+                  "\"working_mib\": %.3f, \"rss_growth_mib\": %.3f}%s\n",
+        row.Name.c_str(), row.Type.c_str(), row.Dims[0], row.Dims[1], row.Dims[2], row.FirstMs,
+        row.MedianMs, row.Runs, row.FloorMs, row.StockMs, row.StockRuns, row.MapMiB, row.WorkMiB,
+        row.ResidentGrowthMiB, r + 1 < rows.size() ? "," : "");
+    }
+    std::printf("  ],\n  \"notes\": [\n");
+    for (size_t i = 0; i < notes.size(); ++i)
+    {
+      std::printf("    \"%s\"%s\n", notes[i].c_str(), i + 1 < notes.size() ? "," : "");
+    }
+    std::printf("  ]\n}\n");
+    return 0;
+  }
+
+  std::printf("%-14s %-14s %-13s %9s %9s %9s %6s %10s %7s %8s %8s %8s\n", "volume", "type",
+    "dims", "first ms", "build ms", "floor ms", "/floor", "stock ms", "speedup", "map MiB",
+    "work MiB", "RSS+ MiB");
+  for (const Row& row : rows)
+  {
+    char dims[32];
+    std::snprintf(dims, sizeof(dims), "%dx%dx%d", row.Dims[0], row.Dims[1], row.Dims[2]);
+    char stock[32] = "-", speedup[32] = "-";
+    if (row.StockRuns > 0)
+    {
+      std::snprintf(stock, sizeof(stock), "%.1f", row.StockMs);
+      std::snprintf(speedup, sizeof(speedup), "%.1fx", row.StockMs / row.MedianMs);
+    }
+    std::printf("%-14s %-14s %-13s %9.2f %9.2f %9.2f %6.2f %10s %7s %8.2f %8.2f %8.1f\n",
+      row.Name.c_str(), row.Type.c_str(), dims, row.FirstMs, row.MedianMs, row.FloorMs,
+      row.MedianMs / row.FloorMs, stock, speedup, row.MapMiB, row.WorkMiB, row.ResidentGrowthMiB);
+  }
+  for (const std::string& note : notes)
+  {
+    std::printf("# %s\n", note.c_str());
+  }
+  return 0;
+}
