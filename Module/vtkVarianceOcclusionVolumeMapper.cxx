@@ -100,6 +100,7 @@ public:
   int Shade = 1;
   float MapNormalization[2] = { 0, 1 };
   float HalfVoxel = 0.5f;
+  float MinimumSpacing = 1.0f;
 };
 
 //------------------------------------------------------------------------------
@@ -122,6 +123,9 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
     levels << "VO_LEVEL(" << level << ")\n  ";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VO::Levels", levels.str(), false);
+  std::string blended = levels.str();
+  vtkShaderProgram::Substitute(blended, "VO_LEVEL(", "VO_BLEND_LEVEL(", true);
+  vtkShaderProgram::Substitute(fragmentShader, "//VO::BlendLevels", blended, false);
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::Shading::Init", "//VTK::Shading::Init\n  vo_initialize();\n", false);
   // Replaces VTK's per-sample isosurface shading: the crossing is ours.
@@ -180,6 +184,19 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformi("vo_outputMode", self->OutputMode);
   program->SetUniformf("vo_halfVoxel", in.HalfVoxel);
   program->SetUniformf("vo_minimumVariance", 1e-6f);
+  program->SetUniformi("vo_shadowMode", self->ShadowMode);
+  program->SetUniformf("vo_shadowStrength", static_cast<float>(self->ShadowStrength));
+  program->SetUniformf("vo_lightSize", static_cast<float>(self->ShadowLightSize));
+  const float sigma0 = in.Levels > 0 ? in.LevelSigma[0] : 1.0f;
+  const float automaticStep = self->ShadowMode == vtkVarianceOcclusionVolumeMapper::ShadowSoft
+    ? sigma0
+    : in.MinimumSpacing * 0.5f;
+  program->SetUniformf("vo_shadowStep",
+    self->ShadowStepLength > 0.0 ? static_cast<float>(self->ShadowStepLength) : automaticStep);
+  program->SetUniformf(
+    "vo_shadowMaximumDistance", static_cast<float>(self->ShadowMaximumDistance));
+  // Soft rays start clear of the receiving surface's own footprint.
+  program->SetUniformf("vo_shadowStart", 2.0f * sigma0);
   return true;
 }
 
@@ -217,7 +234,12 @@ vtkVarianceOcclusionUniformSetter(
   OcclusionThresholdMode, int, ThresholdHalfVoxelBelow, ThresholdFixedValue);
 vtkVarianceOcclusionUniformSetter(OcclusionThresholdValue, double, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionUniformSetter(ViewDependentOcclusion, bool, false, true);
-vtkVarianceOcclusionUniformSetter(OutputMode, int, OutputShaded, OutputOcclusionOnly);
+vtkVarianceOcclusionUniformSetter(OutputMode, int, OutputShaded, OutputShadowOnly);
+vtkVarianceOcclusionUniformSetter(ShadowMode, int, ShadowNone, ShadowSoft);
+vtkVarianceOcclusionUniformSetter(ShadowStrength, double, 0.0, 1.0);
+vtkVarianceOcclusionUniformSetter(ShadowLightSize, double, 0.0, 100.0);
+vtkVarianceOcclusionUniformSetter(ShadowStepLength, double, 0.0, VTK_DOUBLE_MAX);
+vtkVarianceOcclusionUniformSetter(ShadowMaximumDistance, double, 0.0, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionUniformSetter(NumberOfRefinementSteps, int, 0, 32);
 #undef vtkVarianceOcclusionUniformSetter
 
@@ -403,6 +425,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   double spacing[3];
   input->GetSpacing(spacing);
   in.HalfVoxel = static_cast<float>(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }));
+  in.MinimumSpacing = static_cast<float>(std::min({ spacing[0], spacing[1], spacing[2] }));
 
   // The color at the isovalue, from the property's transfer function.
   vtkVolumeProperty* property = volume->GetProperty();
@@ -549,7 +572,8 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   const char* combine[] = { "Maximum", "Average" };
   const char* threshold[] = { "HalfVoxelBelow", "Isovalue", "FixedValue" };
-  const char* output[] = { "Shaded", "OcclusionOnly" };
+  const char* output[] = { "Shaded", "OcclusionOnly", "ShadowOnly" };
+  const char* shadow[] = { "None", "Hard", "Soft" };
   os << indent << "AmbientOcclusion: " << (this->AmbientOcclusion ? "On" : "Off") << "\n";
   os << indent << "OcclusionStrength: " << this->OcclusionStrength << "\n";
   os << indent << "NumberOfOcclusionLevels: " << this->NumberOfOcclusionLevels << "\n";
@@ -561,6 +585,11 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "OutputMode: " << output[this->OutputMode] << "\n";
   os << indent << "NumberOfRefinementSteps: " << this->NumberOfRefinementSteps << "\n";
+  os << indent << "ShadowMode: " << shadow[this->ShadowMode] << "\n";
+  os << indent << "ShadowStrength: " << this->ShadowStrength << "\n";
+  os << indent << "ShadowLightSize: " << this->ShadowLightSize << "\n";
+  os << indent << "ShadowStepLength: " << this->ShadowStepLength << "\n";
+  os << indent << "ShadowMaximumDistance: " << this->ShadowMaximumDistance << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";

@@ -32,6 +32,9 @@
  * do not call Modified() on the mapper, whose MTime makes VTK rebuild the
  * shader. GetNumberOfMapBuilds and GetNumberOfShaderBuilds let tests check.
  *
+ * Shadows, hard or soft, darken each light's own diffuse and specular terms
+ * by that light's visibility V: kd A max(N.L, 0) c Ld V + ks max(N.H, 0)^p Ls V.
+ *
  * In a blend mode other than isosurface it renders exactly as its superclass.
  *
  * @sa vtkVarianceOcclusionMap vtkOpenGLGPUVolumeRayCastMapper
@@ -72,7 +75,15 @@ public:
   enum OutputModes
   {
     OutputShaded = 0,
-    OutputOcclusionOnly = 1
+    OutputOcclusionOnly = 1,
+    OutputShadowOnly = 2
+  };
+
+  enum ShadowModes
+  {
+    ShadowNone = 0,
+    ShadowHard = 1,
+    ShadowSoft = 2
   };
 
   ///@{
@@ -164,13 +175,69 @@ public:
 
   ///@{
   /**
-   * OutputShaded, or OutputOcclusionOnly: grey = 1 - occlusion, for tests and
-   * for tuning the parameters. Default is OutputShaded.
+   * OutputShaded; OutputOcclusionOnly: grey = 1 - occlusion; or
+   * OutputShadowOnly: grey = the lights' mean visibility. The last two are
+   * for tests and for tuning the parameters. Default is OutputShaded.
    */
   void SetOutputMode(int mode);
   vtkGetMacro(OutputMode, int);
   void SetOutputModeToShaded() { this->SetOutputMode(OutputShaded); }
   void SetOutputModeToOcclusionOnly() { this->SetOutputMode(OutputOcclusionOnly); }
+  void SetOutputModeToShadowOnly() { this->SetOutputMode(OutputShadowOnly); }
+  ///@}
+
+  ///@{
+  /**
+   * Shadows toward each light: ShadowNone; ShadowHard, a ray through the
+   * scalar field that any isosurface crossing blocks (the paper's "HS");
+   * or ShadowSoft, one ray that evaluates Chebyshev's bound on the map at a
+   * level rising with the distance travelled, which imitates an area light
+   * (section 4.3). A light's visibility scales its own diffuse and specular
+   * terms. Default is ShadowNone.
+   */
+  void SetShadowMode(int mode);
+  vtkGetMacro(ShadowMode, int);
+  void SetShadowModeToNone() { this->SetShadowMode(ShadowNone); }
+  void SetShadowModeToHard() { this->SetShadowMode(ShadowHard); }
+  void SetShadowModeToSoft() { this->SetShadowMode(ShadowSoft); }
+  ///@}
+
+  ///@{
+  /**
+   * How much light a full shadow removes, from 0 to 1. Default is 1.
+   */
+  void SetShadowStrength(double strength);
+  vtkGetMacro(ShadowStrength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Size of the light for soft shadows, as the ratio of the penumbra's
+   * width to the distance from the occluder: the map level used at distance
+   * d has a sigma of about ShadowLightSize * d. 0 gives the sharpest shadow
+   * the finest level allows. Default is 0.1.
+   */
+  void SetShadowLightSize(double size);
+  vtkGetMacro(ShadowLightSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Step of the shadow rays, in world units. 0 picks half the smallest
+   * voxel spacing for hard shadows and the finest level's sigma for soft
+   * ones. Default is 0.
+   */
+  void SetShadowStepLength(double length);
+  vtkGetMacro(ShadowStepLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Longest shadow ray, in world units; 0 marches until the ray leaves the
+   * volume (or reaches a positional light). Default is 0.
+   */
+  void SetShadowMaximumDistance(double distance);
+  vtkGetMacro(ShadowMaximumDistance, double);
   ///@}
 
   ///@{
@@ -216,6 +283,11 @@ protected:
   bool ViewDependentOcclusion = false;
   int OutputMode = OutputShaded;
   int NumberOfRefinementSteps = 8;
+  int ShadowMode = ShadowNone;
+  double ShadowStrength = 1.0;
+  double ShadowLightSize = 0.1;
+  double ShadowStepLength = 0.0;
+  double ShadowMaximumDistance = 0.0;
 
 private:
   vtkVarianceOcclusionVolumeMapper(const vtkVarianceOcclusionVolumeMapper&) = delete;

@@ -34,6 +34,12 @@ uniform int vo_viewDependent;
 uniform int vo_outputMode;
 uniform float vo_halfVoxel;
 uniform float vo_minimumVariance;
+uniform int vo_shadowMode; // 0 none, 1 hard, 2 soft
+uniform float vo_shadowStrength;
+uniform float vo_lightSize;
+uniform float vo_shadowStep; // dataset units
+uniform float vo_shadowMaximumDistance;
+uniform float vo_shadowStart;
 
 mat4 vo_textureToDataset;
 float vo_previousValue;
@@ -98,6 +104,84 @@ float vo_occlusion(vec3 p, vec3 n, float t)
   return vo_combineMode == 0 ? combined : combined / float(max(used, 1));
 }
 
+// The bound on the level pyramid at a continuous level: the two nearest
+// levels, blended, so that the footprint grows smoothly.
+#define VO_BLEND_LEVEL(i)                                                      \
+  if (i == lower || i == lower + 1)                                            \
+  {                                                                            \
+    float o = vo_chebyshev(                                                    \
+      texture(vo_levels[i], q * vo_levelScale[i] + vo_levelOffset[i]).rg, t);  \
+    result += (i == lower ? 1.0 - blend : blend) * o;                          \
+  }
+float vo_pyramidOcclusion(vec3 q, float level, float t)
+{
+  level = clamp(level, 0.0, float(VO_NUMBER_OF_LEVELS - 1));
+  int lower = min(int(floor(level)), VO_NUMBER_OF_LEVELS - 1);
+  float blend = level - float(lower);
+  float result = 0.0;
+  //VO::BlendLevels
+  return result;
+}
+
+bool vo_insideTexture(vec3 texturePosition)
+{
+  return all(greaterThanEqual(texturePosition, vec3(0.0))) &&
+    all(lessThanEqual(texturePosition, vec3(1.0)));
+}
+
+// Hard shadow: march from the origin (a voxel outside the surface) toward
+// the light through the scalar field; any sample on the other side of the
+// isovalue than the origin occludes.
+float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
+{
+  float side = vo_scalar(vo_texturePosition(origin)) - iso;
+  for (float d = vo_shadowStep; d < distance; d += vo_shadowStep)
+  {
+    vec3 t = vo_texturePosition(origin + toLight * d);
+    if (!vo_insideTexture(t))
+    {
+      break;
+    }
+    if ((vo_scalar(t) - iso) * side <= 0.0)
+    {
+      return 1.0;
+    }
+  }
+  return 0.0;
+}
+
+// Soft shadow (section 4.3): one ray toward the light, four steps at a time;
+// at each step Chebyshev's bound on the map, at a level whose footprint
+// grows with the distance travelled as an area light's penumbra does. The
+// strongest occlusion wins; the ray stops where it leaves the volume or is
+// fully occluded.
+float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
+{
+  float strongest = 0.0;
+  float sigma0 = vo_levelSigma[0];
+  for (float d = vo_shadowStart; d < distance; d += 4.0 * vo_shadowStep)
+  {
+    vec4 o = vec4(0.0);
+    for (int k = 0; k < 4; ++k)
+    {
+      float dk = d + float(k) * vo_shadowStep;
+      vec3 q = p + toLight * dk;
+      if (dk < distance && vo_insideTexture(vo_texturePosition(q)))
+      {
+        // The penumbra of a light of size s at distance d is ~ s d wide.
+        float level = log2(max(vo_lightSize * dk / sigma0, 1.0));
+        o[k] = vo_pyramidOcclusion(q, level, t);
+      }
+    }
+    strongest = max(strongest, max(max(o.x, o.y), max(o.z, o.w)));
+    if (strongest >= 0.999 || !vo_insideTexture(vo_texturePosition(p + toLight * d)))
+    {
+      break;
+    }
+  }
+  return strongest;
+}
+
 // Shades the isosurface crossed between texture positions a (value va) and b.
 vec4 vo_shadeCrossing(vec3 a, float va, vec3 b, float iso)
 {
@@ -130,9 +214,9 @@ vec4 vo_shadeCrossing(vec3 a, float va, vec3 b, float iso)
   vec3 n = length(gradient) > 1e-12 ? -normalize(gradient) : toEye;
 
   float occlusion = 0.0;
-  if (vo_ambientOcclusion == 1)
+  float threshold = 1.0;
+  if (vo_ambientOcclusion == 1 || vo_shadowMode == 2)
   {
-    float threshold;
     if (vo_thresholdMode == 0)
     {
       // The paper's threshold: the value half a voxel under the surface.
@@ -147,8 +231,40 @@ vec4 vo_shadeCrossing(vec3 a, float va, vec3 b, float iso)
     {
       threshold = vo_thresholdValue;
     }
+  }
+  if (vo_ambientOcclusion == 1)
+  {
     vec3 direction = vo_viewDependent == 1 ? normalize(n + toEye) : n;
     occlusion = vo_occlusion(p, direction, threshold);
+  }
+
+  // Each light's visibility scales its own diffuse and specular terms.
+  float visibility[6];
+  float meanVisibility = 0.0;
+  for (int light = 0; light < vo_numberOfLights; ++light)
+  {
+    vec3 origin = p + n * (2.0 * vo_halfVoxel);
+    vec3 toLight = vo_lightPositional[light] == 1 ? vo_lightVector[light] - origin
+                                                  : vo_lightVector[light];
+    float reach = vo_lightPositional[light] == 1 ? length(toLight) : 1e30;
+    reach = vo_shadowMaximumDistance > 0.0 ? min(reach, vo_shadowMaximumDistance) : reach;
+    toLight = normalize(toLight);
+    float shadow = 0.0;
+    if (vo_shadowMode == 1)
+    {
+      shadow = vo_hardShadow(origin, toLight, reach, iso);
+    }
+    else if (vo_shadowMode == 2)
+    {
+      shadow = vo_softShadow(origin, toLight, reach, threshold);
+    }
+    visibility[light] = 1.0 - vo_shadowStrength * shadow;
+    meanVisibility += visibility[light];
+  }
+  meanVisibility /= float(max(vo_numberOfLights, 1));
+  if (vo_outputMode == 2)
+  {
+    return vec4(vec3(meanVisibility), 1.0);
   }
 
   if (vo_outputMode == 1)
@@ -172,9 +288,11 @@ vec4 vo_shadeCrossing(vec3 a, float va, vec3 b, float iso)
     float nDotL = dot(facing, toLight);
     if (nDotL > 0.0)
     {
-      result += vo_material.y * ambientLight * nDotL * color * vo_lightDiffuse[light];
+      result +=
+        visibility[light] * vo_material.y * ambientLight * nDotL * color * vo_lightDiffuse[light];
       float nDotH = max(dot(facing, normalize(toLight + toEye)), 0.0);
-      result += vo_material.z * pow(nDotH, vo_material.w) * vo_lightSpecular[light];
+      result +=
+        visibility[light] * vo_material.z * pow(nDotH, vo_material.w) * vo_lightSpecular[light];
     }
   }
   return vec4(clamp(result, 0.0, 1.0), 1.0);
