@@ -13,6 +13,7 @@
 // isovalue threshold a darker uniform grey.
 
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestOracle.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
@@ -24,48 +25,10 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace
-{
-/// Trilinear moments of a level at dataset point q, clamped like the GPU's
-/// clamp-to-edge texture (voxel centres at (i + 0.5) / n).
-glm::vec2 SampleLevel(vtkImageData* level, const glm::dvec3& q)
-{
-  double origin[3], spacing[3];
-  int dims[3];
-  level->GetOrigin(origin);
-  level->GetSpacing(spacing);
-  level->GetDimensions(dims);
-  vtkDataArray* moments = level->GetPointData()->GetArray("Moments");
-  glm::dvec3 index = (q - glm::dvec3(origin[0], origin[1], origin[2])) /
-    glm::dvec3(spacing[0], spacing[1], spacing[2]);
-  index = glm::clamp(index, glm::dvec3(0.0), glm::dvec3(dims[0] - 1, dims[1] - 1, dims[2] - 1));
-  const glm::ivec3 low = glm::ivec3(glm::floor(index));
-  const glm::dvec3 f = index - glm::dvec3(low);
-  glm::dvec2 sum(0.0);
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    const glm::ivec3 v = glm::min(low + offset, glm::ivec3(dims[0] - 1, dims[1] - 1, dims[2] - 1));
-    const glm::dvec3 w = glm::mix(glm::dvec3(1.0) - f, f, glm::dvec3(offset));
-    const vtkIdType id = (static_cast<vtkIdType>(v.z) * dims[1] + v.y) * dims[0] + v.x;
-    sum += w.x * w.y * w.z * glm::dvec2(moments->GetComponent(id, 0), moments->GetComponent(id, 1));
-  }
-  return glm::vec2(sum);
-}
-
-float Chebyshev(glm::vec2 m, float t)
-{
-  const float variance = glm::max(m.y - m.x * m.x, 1e-6f);
-  const float d = t - m.x;
-  return t <= m.x ? 1.0f : variance / (variance + d * d);
-}
-} // namespace
 
 int TestVarianceOcclusionMapperHalfSpace(int, char*[])
 {
@@ -139,7 +102,8 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
         for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
         {
           const glm::dvec3 q = p + normal * double(offsetScale * map->GetLevelSigma(level));
-          occlusion = glm::max(occlusion, Chebyshev(SampleLevel(map->GetLevel(level), q), c.Threshold));
+          occlusion = glm::max(occlusion, vtkVarianceOcclusionTest::Chebyshev(
+            vtkVarianceOcclusionTest::SampleLevel(map->GetLevel(level), q), c.Threshold));
         }
         const double expected = 1.0 - occlusion;
         const double measured = pixels[3 * (j * size[0] + i)] / 255.0;
