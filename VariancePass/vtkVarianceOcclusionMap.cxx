@@ -418,6 +418,9 @@ vtkVarianceOcclusionMap::~vtkVarianceOcclusionMap() = default;
 int vtkVarianceOcclusionMap::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // Optional, so that a missing input reaches RequestData and gets this
+  // filter's own error message instead of the executive's.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
 
@@ -645,11 +648,15 @@ int vtkVarianceOcclusionMap::RequestData(
     }
   };
   auto endPass = [&]() {
-    passStart += passWeight;
-    lastReported = -1.0; // always report the end of a pass
-    done = passSlices;
-    report();
     aborted = abortFlag.load();
+    if (!aborted)
+    {
+      lastReported = -1.0; // always report the end of a pass
+      done = passSlices;
+      report();
+      passStart += passWeight;
+      aborted = abortFlag.load();
+    }
     return !aborted;
   };
 

@@ -4,6 +4,8 @@ find_package(glm REQUIRED)
 vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestVarianceOcclusionMapReference.cxx
+  TestVarianceOcclusionMapBadInput.cxx
+  TestVarianceOcclusionMapPipeline.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
 target_link_libraries(vtkVarianceOcclusionMapCxxTests PRIVATE glm::glm)

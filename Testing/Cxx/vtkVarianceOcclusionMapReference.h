@@ -172,6 +172,55 @@ inline double MaximumError(vtkImageData* image, vtkVarianceOcclusionMap* map)
   }
   return worst;
 }
+/// Whether any stored moment of any built level is NaN or infinite.
+inline bool HasNonFinite(vtkVarianceOcclusionMap* map)
+{
+  for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
+  {
+    vtkImageData* built = map->GetLevel(level);
+    vtkDataArray* moments = built->GetPointData()->GetArray("Moments");
+    for (vtkIdType v = 0; v < moments->GetNumberOfTuples(); ++v)
+    {
+      for (int c = 0; c < moments->GetNumberOfComponents(); ++c)
+      {
+        if (!std::isfinite(LevelValue(built, v, c)))
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+/// Blurred levels of an arbitrary double volume (for example an indicator),
+/// with the kernels and halvings of `map`, which must have been updated on
+/// an image of the same dimensions. No normalisation: channel 0 only.
+inline std::vector<Volume> BlurLikeMap(const Volume& input, vtkVarianceOcclusionMap* map)
+{
+  Volume volume = input;
+  for (int s = 0; s < map->GetStartLevel(); ++s)
+  {
+    volume = Halve(volume);
+  }
+  std::vector<Volume> levels;
+  for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
+  {
+    if (level > 0)
+    {
+      volume = Halve(levels.back());
+    }
+    std::vector<double> kernels[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      double weights[256];
+      const int n = map->GetLevelKernel(level, a, weights, 256);
+      kernels[a].assign(weights, weights + std::min(n, 256));
+    }
+    levels.push_back(Convolve(volume, kernels, 1));
+  }
+  return levels;
+}
 } // namespace vtkVarianceOcclusionTest
 
 #endif
