@@ -6,6 +6,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   TestVarianceOcclusionMapReference.cxx
   TestVarianceOcclusionMapBadInput.cxx
   TestVarianceOcclusionMapPipeline.cxx
+  TestVarianceOcclusionMapBimodal.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
 target_link_libraries(vtkVarianceOcclusionMapCxxTests PRIVATE glm::glm)
