@@ -80,7 +80,12 @@ std::vector<float> MakeKernel(double variance)
   {
     return { 1.0f };
   }
-  int radius = std::max(1, static_cast<int>(std::ceil(2.0 * std::sqrt(variance))));
+  // Narrow kernels (sigma <= 1 sample, the isotropic case) span 2 sigma: 5
+  // taps, which with the halvings' [1 2 1] give the closest step response to
+  // a Gaussian's. Wider ones (the fine axes of anisotropic data) need 3 sigma:
+  // cut at 2 sigma their step response is off by up to 0.018.
+  const double width = std::sqrt(variance);
+  int radius = std::max(1, static_cast<int>(std::ceil((width <= 1.0 ? 2.0 : 3.0) * width)));
   // A kernel of radius r cannot exceed the box's variance r(r+1)/3.
   while (radius * (radius + 1) / 3.0 < 1.05 * variance)
   {

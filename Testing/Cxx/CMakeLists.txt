@@ -7,6 +7,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   TestVarianceOcclusionMapBadInput.cxx
   TestVarianceOcclusionMapPipeline.cxx
   TestVarianceOcclusionMapBimodal.cxx
+  TestVarianceOcclusionMapHalfSpace.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
 target_link_libraries(vtkVarianceOcclusionMapCxxTests PRIVATE glm::glm)
