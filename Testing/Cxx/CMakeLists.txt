@@ -8,6 +8,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   TestVarianceOcclusionMapPipeline.cxx
   TestVarianceOcclusionMapBimodal.cxx
   TestVarianceOcclusionMapHalfSpace.cxx
+  TestVarianceOcclusionMapAnisotropic.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
 target_link_libraries(vtkVarianceOcclusionMapCxxTests PRIVATE glm::glm)

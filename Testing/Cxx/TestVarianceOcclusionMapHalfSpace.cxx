@@ -10,9 +10,10 @@
 // a cascade of sampled Gaussians and [1 2 1]/4 halvings, not a continuous
 // Gaussian, so its step response differs from Phi by a little. Measured: at
 // most 6.2e-3 (isotropic, level 0, half a voxel from the surface), 5.2e-4
-// along the fine axes of anisotropic data (wider, 3-sigma kernels). A sigma 10% off changes Phi by up to
-// phi(1) (1 - 1/1.1) = 0.022 (at d = sigma), so 0.01 passes the map and fails
-// a wrong width; the test asserts that sigma * 1.1 and sigma / 1.1 both fail.
+// along the fine axes of anisotropic data (wider, 3-sigma kernels). A sigma
+// 10% off changes Phi by up to phi(1) (1 - 1/1.1) = 0.022 (at d = sigma), so
+// 0.01 passes the map and fails a wrong width; the test asserts that
+// sigma * 1.1 and sigma / 1.1 both fail.
 
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionMapReference.h"
