@@ -1,0 +1,11 @@
+# The fidelity report: the mapper and the CPU references on the shared scans.
+add_executable(vtkVarianceOcclusionFidelityReport vtkVarianceOcclusionFidelityReport.cxx)
+target_link_libraries(vtkVarianceOcclusionFidelityReport PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::vtksys)
+# The scans sit beside the project, in ../shared/data (override with --data).
+target_compile_definitions(vtkVarianceOcclusionFidelityReport PRIVATE
+  "VARIANCE_OCCLUSION_DATA_DIR=\"${CMAKE_SOURCE_DIR}/../shared/data\"")
+vtk_module_autoinit(TARGETS vtkVarianceOcclusionFidelityReport
+  MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

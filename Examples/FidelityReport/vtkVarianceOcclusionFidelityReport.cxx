@@ -1,0 +1,606 @@
+// Fidelity report: how close is the variance occlusion map's ambient
+// occlusion to the ground truth, and how close is the GPU mapper to the map?
+//
+// For each case (a scan and an isovalue) it renders, from the same camera and
+// at the same image size:
+//  - "mapper": vtkVarianceOcclusionVolumeMapper in occlusion-only output
+//    (grey = 1 - occlusion), read back from the window;
+//  - "map": the same formula on the CPU (vtkVarianceOcclusionReferenceRenderer's
+//    MapOcclusion);
+//  - "neighbourhood": the exact Gaussian-weighted fraction of occluding voxels
+//    that the map approximates (NeighbourhoodOcclusion);
+//  - "raytraced": cosine-weighted ray-traced ambient occlusion
+//    (RayTracedOcclusion), the ground truth of section 3.1.
+// and prints, per pair (A, B) over the pixels where both have a surface: the
+// RMSE, the MAE, the largest |A - B|, the fraction of pixels with
+// |A - B| > 0.1, the mean signed
+// error mean(A - B) and Pearson's r. map-neighbourhood is the error of
+// Chebyshev's bound alone; neighbourhood-raytraced the error of the
+// neighbourhood model alone; map-raytraced their sum; mapper-map the GPU
+// implementation's (without the pixels whose ray enters the volume inside
+// the surface: the reference's hit is then the entry point, the mapper's the
+// next crossing).
+//
+// It writes <output>/fidelity-<case>.png: side by side, the mapper (when
+// rendered), map, neighbourhood and ray-traced occlusion (grey = 1 -
+// occlusion, no surface dark blue), then heat maps of map - neighbourhood,
+// map - raytraced and (when rendered) mapper - map (blue negative, white 0,
+// red positive, saturating at +-0.5).
+//
+// Usage: vtkVarianceOcclusionFidelityReport [--data DIR] [--size N]
+//   [--rays N] [--output DIR] [--threshold half|iso] [--cpu-only] [--json]
+//   [name:isovalue ...]
+// The default cases are engine:80 bunny:1500 foot:40 foot:120 headsq:500
+// headsq:1150 from ../shared/data beside the project. The mapper needs an X
+// display (run under xvfb-run); without DISPLAY, or with --cpu-only, only the
+// CPU pairs are reported. Bunny voxels >= 60000 (outside the scanner's field
+// of view) are set to 0, air, before anything else.
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionReferenceRenderer.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkImageThreshold.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef VARIANCE_OCCLUSION_DATA_DIR
+#define VARIANCE_OCCLUSION_DATA_DIR "../shared/data"
+#endif
+
+namespace
+{
+struct Options
+{
+  std::string DataDirectory = VARIANCE_OCCLUSION_DATA_DIR;
+  std::string OutputDirectory = ".";
+  int Size = 128;
+  int Rays = 256;
+  bool HalfVoxelThreshold = true;
+  bool CpuOnly = false;
+  bool Json = false;
+  std::vector<std::pair<std::string, double>> Cases;
+};
+
+struct Metrics
+{
+  std::string Name;
+  int Pixels = 0;
+  double RMSE = 0.0, MAE = 0.0, Largest = 0.0, FractionOver = 0.0, MeanSigned = 0.0, Pearson = 0.0;
+};
+
+/// The statistics of a - b over the pixels where mask is set.
+Metrics Compare(const std::string& name, const std::vector<float>& a, const std::vector<float>& b,
+  const std::vector<bool>& mask)
+{
+  Metrics m;
+  m.Name = name;
+  double sa = 0.0, sb = 0.0, saa = 0.0, sbb = 0.0, sab = 0.0, se = 0.0, sae = 0.0, sd = 0.0;
+  int over = 0;
+  for (size_t p = 0; p < a.size(); ++p)
+  {
+    if (!mask[p])
+    {
+      continue;
+    }
+    const double x = a[p], y = b[p], d = x - y;
+    ++m.Pixels;
+    sa += x;
+    sb += y;
+    saa += x * x;
+    sbb += y * y;
+    sab += x * y;
+    se += d * d;
+    sae += std::abs(d);
+    sd += d;
+    over += std::abs(d) > 0.1 ? 1 : 0;
+    m.Largest = std::max(m.Largest, std::abs(d));
+  }
+  if (m.Pixels == 0)
+  {
+    return m;
+  }
+  const double n = m.Pixels;
+  m.RMSE = std::sqrt(se / n);
+  m.MAE = sae / n;
+  m.FractionOver = over / n;
+  m.MeanSigned = sd / n;
+  const double va = saa / n - (sa / n) * (sa / n), vb = sbb / n - (sb / n) * (sb / n);
+  const double cov = sab / n - (sa / n) * (sb / n);
+  m.Pearson = (va > 1e-12 && vb > 1e-12) ? cov / std::sqrt(va * vb) : 0.0;
+  return m;
+}
+
+std::vector<float> ArrayValues(vtkImageData* image, const char* name)
+{
+  vtkDataArray* array = image->GetPointData()->GetArray(name);
+  std::vector<float> values(array->GetNumberOfTuples());
+  for (vtkIdType p = 0; p < array->GetNumberOfTuples(); ++p)
+  {
+    values[p] = static_cast<float>(array->GetComponent(p, 0));
+  }
+  return values;
+}
+
+/// A camera looking at the volume's centre from the front, above and to the
+/// right, framing its bounding sphere.
+void FrameVolume(vtkCamera* camera, vtkImageData* volume)
+{
+  double bounds[6];
+  volume->GetBounds(bounds);
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const double radius = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  double direction[3] = { 0.45, -1.0, 0.4 };
+  const double length = std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
+    direction[2] * direction[2]);
+  const double angle = 30.0;
+  const double distance = 0.7 * radius / std::sin(0.5 * angle * 3.14159265358979 / 180.0);
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + distance * direction[0] / length,
+    centre[1] + distance * direction[1] / length, centre[2] + distance * direction[2] / length);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(angle);
+  camera->SetClippingRange(std::max(1e-3 * distance, distance - 1.5 * radius), distance + 1.5 * radius);
+}
+
+/// The mapper's occlusion-only picture: 1 - grey where the pixel is grey, and
+/// the mask of those pixels (the background is magenta).
+bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& options, double isovalue,
+  double sampleDistance, std::vector<float>& occlusion, std::vector<bool>& mask, double& seconds)
+{
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetInputData(volume);
+  mapper->SetSampleDistance(sampleDistance);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetOutputModeToOcclusionOnly();
+  mapper->SetOcclusionThresholdMode(options.HalfVoxelThreshold
+      ? vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow
+      : vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue);
+  double range[2];
+  volume->GetPointData()->GetScalars()->GetRange(range);
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(range[0], 1.0, 1.0, 1.0);
+  color->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(range[0], 1.0);
+  opacity->AddPoint(range[1], 1.0);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
+  vtkNew<vtkVolume> actor;
+  actor->SetMapper(mapper);
+  actor->SetProperty(property);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(options.Size, options.Size);
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 0.0, 1.0);
+  renderer->AddVolume(actor);
+  renderer->GetActiveCamera()->DeepCopy(camera);
+  window->AddRenderer(renderer);
+  vtkNew<vtkTimerLog> timer;
+  window->Render(); // builds the map and the shader
+  timer->StartTimer();
+  window->Render();
+  timer->StopTimer();
+  seconds = timer->GetElapsedTime();
+
+  vtkNew<vtkWindowToImageFilter> grabber;
+  grabber->SetInput(window);
+  grabber->SetInputBufferTypeToRGB();
+  grabber->ReadFrontBufferOff();
+  grabber->Update();
+  vtkUnsignedCharArray* rgb =
+    vtkUnsignedCharArray::SafeDownCast(grabber->GetOutput()->GetPointData()->GetScalars());
+  const vtkIdType pixels = static_cast<vtkIdType>(options.Size) * options.Size;
+  if (!rgb || rgb->GetNumberOfTuples() != pixels)
+  {
+    return false;
+  }
+  occlusion.assign(pixels, 0.0f);
+  mask.assign(pixels, false);
+  for (vtkIdType p = 0; p < pixels; ++p)
+  {
+    const unsigned char* c = rgb->GetPointer(3 * p);
+    if (c[0] == c[1] && c[1] == c[2])
+    {
+      mask[p] = true;
+      occlusion[p] = 1.0f - c[0] / 255.0f;
+    }
+  }
+  return true;
+}
+
+void GreyPanel(unsigned char* out, int stride, const std::vector<float>& occlusion,
+  const std::vector<bool>& mask, int size)
+{
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      const size_t p = static_cast<size_t>(j) * size + i;
+      unsigned char* c = out + (static_cast<size_t>(j) * stride + i) * 3;
+      if (!mask[p])
+      {
+        c[0] = 20;
+        c[1] = 30;
+        c[2] = 60;
+        continue;
+      }
+      const auto grey = static_cast<unsigned char>(
+        std::lround(255.0 * std::min(1.0f, std::max(0.0f, 1.0f - occlusion[p]))));
+      c[0] = c[1] = c[2] = grey;
+    }
+  }
+}
+
+void HeatPanel(unsigned char* out, int stride, const std::vector<float>& a,
+  const std::vector<float>& b, const std::vector<bool>& mask, int size)
+{
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      const size_t p = static_cast<size_t>(j) * size + i;
+      unsigned char* c = out + (static_cast<size_t>(j) * stride + i) * 3;
+      if (!mask[p])
+      {
+        c[0] = 20;
+        c[1] = 30;
+        c[2] = 60;
+        continue;
+      }
+      const double e = std::min(1.0, std::max(-1.0, (a[p] - b[p]) / 0.5));
+      const double fade = 1.0 - std::abs(e);
+      // White at 0, toward red (positive) or blue (negative).
+      c[0] = static_cast<unsigned char>(std::lround(255.0 * (e > 0 ? 1.0 : fade)));
+      c[1] = static_cast<unsigned char>(std::lround(255.0 * fade));
+      c[2] = static_cast<unsigned char>(std::lround(255.0 * (e < 0 ? 1.0 : fade)));
+    }
+  }
+}
+
+std::string Sanitize(const std::string& name)
+{
+  std::string out;
+  for (char c : name)
+  {
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
+  }
+  return out;
+}
+
+int Usage(const char* program)
+{
+  std::fprintf(stderr,
+    "Usage: %s [--data DIR] [--size N] [--rays N] [--output DIR] [--threshold half|iso]\n"
+    "          [--cpu-only] [--json] [name:isovalue ...]\n",
+    program);
+  return 2;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  for (int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    auto next = [&]() -> const char* { return a + 1 < argc ? argv[++a] : nullptr; };
+    if (arg == "--data" || arg == "--output" || arg == "--size" || arg == "--rays" ||
+      arg == "--threshold")
+    {
+      const char* value = next();
+      if (!value)
+      {
+        return Usage(argv[0]);
+      }
+      if (arg == "--data")
+      {
+        options.DataDirectory = value;
+      }
+      else if (arg == "--output")
+      {
+        options.OutputDirectory = value;
+      }
+      else if (arg == "--size")
+      {
+        options.Size = std::max(8, std::atoi(value));
+      }
+      else if (arg == "--rays")
+      {
+        options.Rays = std::max(1, std::atoi(value));
+      }
+      else
+      {
+        options.HalfVoxelThreshold = std::string(value) != "iso";
+      }
+    }
+    else if (arg == "--cpu-only")
+    {
+      options.CpuOnly = true;
+    }
+    else if (arg == "--json")
+    {
+      options.Json = true;
+    }
+    else if (arg.find(':') != std::string::npos && arg[0] != '-')
+    {
+      const size_t colon = arg.find(':');
+      options.Cases.emplace_back(arg.substr(0, colon), std::atof(arg.c_str() + colon + 1));
+    }
+    else
+    {
+      return Usage(argv[0]);
+    }
+  }
+  if (options.Cases.empty())
+  {
+    options.Cases = { { "engine", 80.0 }, { "bunny", 1500.0 }, { "foot", 40.0 },
+      { "foot", 120.0 }, { "headsq", 500.0 }, { "headsq", 1150.0 } };
+  }
+  if (!vtksys::SystemTools::MakeDirectory(options.OutputDirectory))
+  {
+    std::fprintf(stderr, "Cannot create the output folder %s.\n", options.OutputDirectory.c_str());
+    return 1;
+  }
+  const char* display = std::getenv("DISPLAY");
+  const bool gpu = !options.CpuOnly && display && *display;
+  if (!options.CpuOnly && !gpu && !options.Json)
+  {
+    std::printf("No DISPLAY: the mapper is skipped (run under xvfb-run for it).\n");
+  }
+
+  std::ostringstream json;
+  json << "{\n  \"size\": " << options.Size << ",\n  \"rays\": " << options.Rays
+       << ",\n  \"threshold\": \"" << (options.HalfVoxelThreshold ? "half-voxel-below" : "isovalue")
+       << "\",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
+  int failures = 0, reported = 0;
+  for (size_t c = 0; c < options.Cases.size(); ++c)
+  {
+    const std::string& name = options.Cases[c].first;
+    const double isovalue = options.Cases[c].second;
+    const std::string path = options.DataDirectory + "/" + name + ".mha";
+    vtkNew<vtkMetaImageReader> reader;
+    if (!reader->CanReadFile(path.c_str()))
+    {
+      std::fprintf(stderr, "Cannot read %s: skipped.\n", path.c_str());
+      ++failures;
+      continue;
+    }
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkImageData> volume = reader->GetOutput();
+    if (name == "bunny")
+    {
+      vtkNew<vtkImageThreshold> outOfView;
+      outOfView->SetInputData(volume);
+      outOfView->ThresholdByUpper(60000.0);
+      outOfView->ReplaceInOn();
+      outOfView->SetInValue(0.0);
+      outOfView->ReplaceOutOff();
+      outOfView->Update();
+      volume = outOfView->GetOutput();
+    }
+    vtkNew<vtkCamera> camera;
+    FrameVolume(camera, volume);
+
+    vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
+    reference->SetInputData(volume);
+    reference->SetCamera(camera);
+    reference->SetImageSize(options.Size, options.Size);
+    reference->SetIsovalue(isovalue);
+    reference->SetNumberOfRays(options.Rays);
+    reference->SetOcclusionThresholdMode(options.HalfVoxelThreshold
+        ? vtkVarianceOcclusionReferenceRenderer::ThresholdHalfVoxelBelow
+        : vtkVarianceOcclusionReferenceRenderer::ThresholdIsovalue);
+    reference->ComputeShadowVisibilityOff();
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    reference->Update();
+    timer->StopTimer();
+    const double cpuSeconds = timer->GetElapsedTime();
+    vtkImageData* image = reference->GetOutput();
+    const std::vector<float> hitMask = ArrayValues(image, "HitMask");
+    const std::vector<float> map = ArrayValues(image, "MapOcclusion");
+    const std::vector<float> exact = ArrayValues(image, "NeighbourhoodOcclusion");
+    const std::vector<float> rays = ArrayValues(image, "RayTracedOcclusion");
+    std::vector<bool> mask(hitMask.size());
+    for (size_t p = 0; p < mask.size(); ++p)
+    {
+      mask[p] = hitMask[p] > 0.5f;
+    }
+
+    std::vector<Metrics> metrics;
+    metrics.push_back(Compare("map-neighbourhood", map, exact, mask));
+    metrics.push_back(Compare("neighbourhood-raytraced", exact, rays, mask));
+    metrics.push_back(Compare("map-raytraced", map, rays, mask));
+    // Rays that enter the volume already inside the surface: by the
+    // reference's convention the hit is the entry point on the bounds; the
+    // mapper (like VTK) needs a crossing between two samples and shades the
+    // first one further on. Those pixels are left out of the mapper's pairs.
+    double bounds[6];
+    volume->GetBounds(bounds);
+    const double* spacing = volume->GetSpacing();
+    const double tolerance = 1e-3 * std::min({ spacing[0], spacing[1], spacing[2] });
+    const std::vector<float> positions = [&]() {
+      vtkDataArray* array = image->GetPointData()->GetArray("HitPosition");
+      std::vector<float> values(3 * array->GetNumberOfTuples());
+      for (vtkIdType p = 0; p < array->GetNumberOfTuples(); ++p)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          values[3 * p + a] = static_cast<float>(array->GetComponent(p, a));
+        }
+      }
+      return values;
+    }();
+    std::vector<bool> entryHit(mask.size(), false);
+    int entryHits = 0;
+    for (size_t p = 0; p < mask.size(); ++p)
+    {
+      for (int a = 0; a < 3 && mask[p]; ++a)
+      {
+        if (std::abs(positions[3 * p + a] - bounds[2 * a]) < tolerance ||
+          std::abs(positions[3 * p + a] - bounds[2 * a + 1]) < tolerance)
+        {
+          entryHit[p] = true;
+        }
+      }
+      entryHits += entryHit[p] ? 1 : 0;
+    }
+
+    std::vector<float> mapper;
+    std::vector<bool> mapperMask;
+    double gpuSeconds = 0.0;
+    int maskMismatch = 0;
+    if (gpu &&
+      RenderMapper(volume, camera, options, isovalue, reference->GetLastSampleDistance(), mapper,
+        mapperMask, gpuSeconds))
+    {
+      std::vector<bool> both(mask.size());
+      for (size_t p = 0; p < mask.size(); ++p)
+      {
+        both[p] = mask[p] && mapperMask[p] && !entryHit[p];
+        maskMismatch += mask[p] != mapperMask[p] ? 1 : 0;
+      }
+      metrics.push_back(Compare("mapper-map", mapper, map, both));
+      metrics.push_back(Compare("mapper-neighbourhood", mapper, exact, both));
+      metrics.push_back(Compare("mapper-raytraced", mapper, rays, both));
+    }
+    else
+    {
+      mapper.clear();
+    }
+
+    // The picture.
+    const int size = options.Size;
+    const int panels = mapper.empty() ? 5 : 7;
+    vtkNew<vtkImageData> picture;
+    picture->SetDimensions(panels * size, size, 1);
+    picture->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    unsigned char* pixels = static_cast<unsigned char*>(picture->GetScalarPointer());
+    const int stride = panels * size;
+    int panel = 0;
+    if (!mapper.empty())
+    {
+      GreyPanel(pixels + 3 * size * panel++, stride, mapper, mapperMask, size);
+    }
+    GreyPanel(pixels + 3 * size * panel++, stride, map, mask, size);
+    GreyPanel(pixels + 3 * size * panel++, stride, exact, mask, size);
+    GreyPanel(pixels + 3 * size * panel++, stride, rays, mask, size);
+    HeatPanel(pixels + 3 * size * panel++, stride, map, exact, mask, size);
+    HeatPanel(pixels + 3 * size * panel++, stride, map, rays, mask, size);
+    if (!mapper.empty())
+    {
+      std::vector<bool> both(mask.size());
+      for (size_t p = 0; p < mask.size(); ++p)
+      {
+        both[p] = mask[p] && mapperMask[p] && !entryHit[p];
+      }
+      HeatPanel(pixels + 3 * size * panel++, stride, mapper, map, both, size);
+    }
+    std::ostringstream caseName;
+    caseName << name << "-" << isovalue;
+    const std::string png =
+      options.OutputDirectory + "/fidelity-" + Sanitize(caseName.str()) + ".png";
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(picture);
+    writer->SetFileName(png.c_str());
+    writer->Write();
+    if (writer->GetErrorCode() != 0)
+    {
+      std::fprintf(stderr, "Cannot write %s.\n", png.c_str());
+      ++failures;
+    }
+
+    int hits = 0;
+    for (bool m : mask)
+    {
+      hits += m ? 1 : 0;
+    }
+    if (options.Json)
+    {
+      json << (reported++ ? "," : "") << "\n    {\"name\": \"" << name
+           << "\", \"isovalue\": " << isovalue << ", \"hits\": " << hits
+           << ", \"entry_hits\": " << entryHits << ", \"reference_seconds\": " << cpuSeconds;
+      if (!mapper.empty())
+      {
+        json << ", \"mapper_frame_seconds\": " << gpuSeconds
+             << ", \"hit_mask_mismatches\": " << maskMismatch;
+      }
+      json << ", \"png\": \"" << png << "\", \"pairs\": {";
+      for (size_t m = 0; m < metrics.size(); ++m)
+      {
+        const Metrics& x = metrics[m];
+        json << (m ? ", " : "") << "\"" << x.Name << "\": {\"pixels\": " << x.Pixels
+             << ", \"rmse\": " << x.RMSE << ", \"mae\": " << x.MAE
+             << ", \"fraction_over_0.1\": " << x.FractionOver
+             << ", \"max_abs_error\": " << x.Largest
+             << ", \"mean_signed_error\": " << x.MeanSigned << ", \"pearson_r\": " << x.Pearson
+             << "}";
+      }
+      json << "}}";
+    }
+    else
+    {
+      std::printf("\n%s, isovalue %g: %d surface pixels of %d x %d (%d entering inside), "
+                  "reference %.1f s",
+        name.c_str(), isovalue, hits, size, size, entryHits, cpuSeconds);
+      if (!mapper.empty())
+      {
+        std::printf(", mapper %.3f s/frame, %d pixels where only one has a surface", gpuSeconds,
+          maskMismatch);
+      }
+      std::printf("\n  %-24s %7s %7s %7s %7s %9s %8s %7s\n", "pair (A - B)", "pixels", "RMSE",
+        "MAE", "max", ">0.1", "mean A-B", "r");
+      for (const Metrics& x : metrics)
+      {
+        std::printf("  %-24s %7d %7.4f %7.4f %7.4f %8.1f%% %+8.4f %7.3f\n", x.Name.c_str(),
+          x.Pixels, x.RMSE, x.MAE, x.Largest, 100.0 * x.FractionOver, x.MeanSigned, x.Pearson);
+      }
+      std::printf("  picture: %s\n", png.c_str());
+    }
+  }
+  if (options.Json)
+  {
+    json << "\n  ]\n}\n";
+    std::printf("%s", json.str().c_str());
+  }
+  return failures == 0 ? 0 : 1;
+}
