@@ -2,7 +2,8 @@
 // vtkVarianceOcclusionReferenceRenderer:
 //  - on a two-valued volume queried at the upper value, Chebyshev's bound is
 //    exact, so MapOcclusion equals NeighbourhoodOcclusion to rounding, with
-//    either combine mode and with view-dependent offsets;
+//    either combine mode, view-dependent offsets, each start level, four
+//    moments, float16 storage (to its precision) and anisotropic spacing;
 //  - the brute-force neighbourhood sums use the map's own filter: for a
 //    constant threshold they equal M1 of a map built from the 0/1 indicator
 //    volume, looked up independently here;
@@ -124,12 +125,62 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
     {
       mean += Value(renderer->GetOutput(), "MapOcclusion", p) / std::max(hits, 1);
     }
-    const bool pass = hits > 1500 && error < 1e-4 && mean > 0.05;
+    const bool pass = hits > 1500 && error < 1e-5 && mean > 0.05;
     std::printf("two-valued, %s: %d hits, mean occlusion %.4f, largest |map - exact| %.2e "
-                "(< 1e-4) %s\n",
+                "(< 1e-5) %s\n",
       c.Name, hits, mean, error, pass ? "ok" : "FAILED");
     ok &= pass;
   }
+
+  // The same exactness with the other start levels, float16 storage and four
+  // moments of a user map, and anisotropic spacing (per-axis kernels).
+  bimodal->Update();
+  vtkNew<vtkImageData> anisotropic;
+  anisotropic->ShallowCopy(bimodal->GetOutput());
+  anisotropic->SetSpacing(0.7 * 2.0 / 63.0, 2.0 / 63.0, 1.6 * 2.0 / 63.0);
+  struct MapCase
+  {
+    const char* Name;
+    int StartLevel;
+    int Storage;
+    int Moments;
+    bool Anisotropic;
+    double Tolerance;
+  };
+  renderer->SetOcclusionCombineModeToMaximum();
+  renderer->ViewDependentOcclusionOff();
+  for (const MapCase& c : { MapCase{ "full-resolution start", 0, 0, 2, false, 1e-5 },
+         MapCase{ "quarter-resolution start", 2, 0, 2, false, 1e-5 },
+         MapCase{ "four moments", 1, 0, 4, false, 1e-5 },
+         MapCase{ "float16 storage", 1, 1, 2, false, 1e-3 },
+         MapCase{ "anisotropic spacing", 1, 0, 2, true, 1e-5 } })
+  {
+    vtkNew<vtkVarianceOcclusionMap> map;
+    map->SetStartLevel(c.StartLevel);
+    map->SetStorageType(c.Storage);
+    map->SetNumberOfMoments(c.Moments);
+    map->SetNumberOfLevels(c.StartLevel == 2 ? 3 : 4);
+    if (c.Anisotropic)
+    {
+      map->SetInputData(anisotropic);
+      renderer->SetInputData(anisotropic);
+    }
+    else
+    {
+      map->SetInputConnection(bimodal->GetOutputPort());
+      renderer->SetInputConnection(bimodal->GetOutputPort());
+    }
+    renderer->SetOcclusionMap(map);
+    renderer->Update();
+    int hits = 0;
+    const double error =
+      LargestDifference(renderer->GetOutput(), "MapOcclusion", "NeighbourhoodOcclusion", hits);
+    const bool pass = hits > 1000 && error < c.Tolerance;
+    std::printf("two-valued, %s: %d hits, largest |map - exact| %.2e (< %g) %s\n", c.Name, hits,
+      error, c.Tolerance, pass ? "ok" : "FAILED");
+    ok &= pass;
+  }
+  renderer->SetOcclusionMap(nullptr);
 
   // Smooth edges, constant threshold: the exact sums against M1 of the
   // indicator's own map at the same points.
@@ -179,9 +230,9 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
       // HitPosition and Normal are stored as float: allow for their rounding.
       largest = std::max(largest, std::abs(expected - Value(image, "NeighbourhoodOcclusion", p)));
     }
-    const bool pass = hits > 1500 && largest < 2e-4;
+    const bool pass = hits > 1500 && largest < 1e-5;
     std::printf("smooth, constant threshold: %d hits, largest |exact - indicator map M1| %.2e "
-                "(< 2e-4) %s\n",
+                "(< 1e-5) %s\n",
       hits, largest, pass ? "ok" : "FAILED");
     ok &= pass;
   }
