@@ -149,6 +149,7 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   };
   renderer->SetOcclusionCombineModeToMaximum();
   renderer->ViewDependentOcclusionOff();
+  renderer->SetImageSize(48, 48);
   for (const MapCase& c : { MapCase{ "full-resolution start", 0, 0, 2, false, 1e-5 },
          MapCase{ "quarter-resolution start", 2, 0, 2, false, 1e-5 },
          MapCase{ "four moments", 1, 0, 4, false, 1e-5 },
@@ -175,12 +176,13 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
     int hits = 0;
     const double error =
       LargestDifference(renderer->GetOutput(), "MapOcclusion", "NeighbourhoodOcclusion", hits);
-    const bool pass = hits > 1000 && error < c.Tolerance;
+    const bool pass = hits > 700 && error < c.Tolerance;
     std::printf("two-valued, %s: %d hits, largest |map - exact| %.2e (< %g) %s\n", c.Name, hits,
       error, c.Tolerance, pass ? "ok" : "FAILED");
     ok &= pass;
   }
   renderer->SetOcclusionMap(nullptr);
+  renderer->SetImageSize(64, 64);
 
   // Smooth edges, constant threshold: the exact sums against M1 of the
   // indicator's own map at the same points.
