@@ -927,6 +927,8 @@ void vtkVarianceOcclusionMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfNonFiniteValues: " << this->NumberOfNonFiniteValues << "\n";
   os << indent << "NumberOfBuilds: " << this->NumberOfBuilds << "\n";
   os << indent << "NumberOfBuiltLevels: " << this->Internals->BuiltLevels << "\n";
+  os << indent << "Loops: " << SelectKernels().Name << "\n";
+  os << indent << "WorkingMemorySize: " << this->GetWorkingMemorySize() << "\n";
   for (int level = 0; level < this->Internals->BuiltLevels; ++level)
   {
     const LevelPlan& plan = this->Internals->Plans[level];

@@ -19,17 +19,37 @@
  * Level L has a total Gaussian footprint of standard deviation
  * GetLevelSigma(L) = 2^(StartLevel + L) * max(spacing) in world units, the same
  * along every axis: the filter region is a sphere even for anisotropic data.
- * Each level's own blur is a separable kernel (5 taps for isotropic data)
- * whose exact discrete variance makes the cascade reach that width; the
+ * Each level's own blur is a separable kernel (5 taps for isotropic data, cut
+ * at 2 sigma; 3 sigma for the wider kernels of the fine axes of anisotropic
+ * data) whose exact discrete variance makes the cascade reach that width; the
  * halvings in between prefilter with [1 2 1]/4 and keep every second sample,
  * so the last sample of an odd axis is kept and an even axis's last sample is
  * folded into its neighbour: no voxel is dropped. Borders repeat the edge.
  *
  * Non-finite voxels: NaN and -Inf count as the lowest finite value (empty
  * space, never occluding), +Inf as the highest. A warning reports how many.
+ * Bad input (no input, an empty extent, no scalars, a component out of range,
+ * bad spacing, fewer tuples than points, no finite value, a map larger than
+ * MaximumMemorySize) fails with an error and an empty output.
  *
  * The map is rebuilt only when the input data or a property of this filter
  * changes; isovalues, transfer functions, lights and cameras do not enter it.
+ * GetNumberOfBuilds() counts the builds.
+ *
+ * Speed: each level is one multi-threaded (vtkSMPTools) pass over its output
+ * slices that halves, squares and blurs in per-thread rings of rows and
+ * slices small enough to stay in cache, and writes the output array once.
+ * The loops are compiled for the baseline instruction set and for AVX2+FMA
+ * and chosen at run time (the environment variable
+ * VTK_VARIANCE_OCCLUSION_NO_SIMD=1 forces the baseline). The output arrays
+ * and working buffers are kept between builds, so a rebuild allocates
+ * nothing; large ones are 2 MiB aligned and advised for transparent huge
+ * pages where Linux offers them, which makes first builds cheaper too.
+ *
+ * ProgressEvent is fired from the calling thread only, with increasing
+ * values; AbortExecute set from an observer stops the build within a slice,
+ * leaves the output empty and does not count as a build. The next update
+ * after a change of the input or a property builds again.
  *
  * @sa vtkVarianceOcclusionVolumeMapper
  */
@@ -119,7 +139,8 @@ public:
   /**
    * The largest map, in bytes (levels plus working buffers), that a build may
    * allocate; a larger one fails with an error instead of exhausting memory.
-   * 0 means the machine's physical memory. Default is 0.
+   * The check runs before anything is allocated or read. 0 means the
+   * machine's physical memory. Default is 0.
    */
   vtkSetClampMacro(MaximumMemorySize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumMemorySize, double);

@@ -35,7 +35,9 @@
 #include <cstring>
 #include <functional>
 #include <sstream>
+#include <thread>
 #include <string>
+#include <time.h>
 #include <unistd.h>
 #include <vector>
 
@@ -48,17 +50,47 @@ double Median(std::vector<double> values)
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-/// Milliseconds of each of `runs` calls of f, median.
-double MedianMs(int runs, const std::function<void()>& f)
+/// CPU time of the whole process (all threads), in seconds.
+double ProcessCpuSeconds()
 {
-  std::vector<double> times;
+  timespec now;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return now.tv_sec + 1e-9 * now.tv_nsec;
+}
+
+/// Milliseconds of each of `runs` calls of f, median; the median CPU
+/// milliseconds (all threads) in *cpuMs when given.
+double MedianMs(int runs, const std::function<void()>& f, double* cpuMs = nullptr)
+{
+  std::vector<double> times, cpu;
   for (int r = 0; r < runs; ++r)
   {
+    const double cpuStart = ProcessCpuSeconds();
     const double start = vtkTimerLog::GetUniversalTime();
     f();
     times.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - start));
+    cpu.push_back(1000.0 * (ProcessCpuSeconds() - cpuStart));
+  }
+  if (cpuMs)
+  {
+    *cpuMs = Median(cpu);
   }
   return Median(times);
+}
+
+/// The 1-minute load average: other work on the machine skews timings.
+double LoadAverage()
+{
+  double load = -1.0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r"))
+  {
+    if (std::fscanf(f, "%lf", &load) != 1)
+    {
+      load = -1.0;
+    }
+    std::fclose(f);
+  }
+  return load;
 }
 
 /// Resident set size now, in MiB (from /proc; 0 where it is not available).
@@ -187,7 +219,7 @@ struct Row
   std::string Name;
   std::string Type;
   int Dims[3];
-  double FirstMs = 0, MedianMs = 0, FloorMs = 0, StockMs = 0;
+  double FirstMs = 0, MedianMs = 0, CpuMs = 0, FloorMs = 0, StockMs = 0;
   int Runs = 0, StockRuns = 0;
   double MapMiB = 0, WorkMiB = 0, ResidentGrowthMiB = 0;
 };
@@ -211,10 +243,13 @@ Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRu
     row.ResidentGrowthMiB = ResidentMiB() - before;
     // Rebuilds: the input data changes (Modified), the buffers are reused.
     vtkDataArray* input = volume->GetPointData()->GetScalars();
-    row.MedianMs = MedianMs(runs, [&]() {
-      input->Modified(); // as when the data changes: the image's MTime follows
-      map->Update();
-    });
+    row.MedianMs = MedianMs(
+      runs,
+      [&]() {
+        input->Modified(); // as when the data changes: the image's MTime follows
+        map->Update();
+      },
+      &row.CpuMs);
     row.MapMiB = map->GetMapMemorySize() / (1024.0 * 1024.0);
     row.WorkMiB = map->GetWorkingMemorySize() / (1024.0 * 1024.0);
 
@@ -312,6 +347,7 @@ int main(int argc, char* argv[])
     dataDir = std::string(VARIANCE_OCCLUSION_SOURCE_DIR) + "/../shared/data";
   }
 
+  const double loadBefore = LoadAverage();
   std::vector<Row> rows;
   std::vector<std::string> notes;
   for (int n : sizes)
@@ -320,7 +356,7 @@ int main(int argc, char* argv[])
     {
       auto volume = Synthetic(n, type);
       // The stock pipeline takes seconds and GiBs at 512^3: fewer runs there.
-      const int stockRuns = mapOnly ? 0 : quick ? (n >= 512 ? 0 : 1) : (n >= 512 ? 2 : 5);
+      const int stockRuns = mapOnly ? 0 : quick ? (n >= 512 ? 0 : 1) : (n >= 512 ? 1 : 5);
       rows.push_back(Measure("scene " + std::to_string(n), volume, runs, stockRuns));
     }
   }
@@ -340,11 +376,17 @@ int main(int argc, char* argv[])
   notes.push_back("threads: " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) +
     " (" + vtkSMPTools::GetBackend() + ")");
   notes.push_back("build: median of " + std::to_string(runs) +
-    " rebuilds after input->Modified(), buffers reused; first: the first build of a new filter");
+    " rebuilds after scalars->Modified(), buffers reused (cpu: all threads); first: the first "
+    "build of a new filter, page faults included");
   notes.push_back("floor (a): input read once + map-sized buffer written once, memcpy, all threads");
   notes.push_back(std::string("stock (b): vtkImageShiftScale, vtkImageMathematics square, ") +
     "vtkImageAppendComponents, vtkImageShrink3D, vtkImageGaussianSmooth per level; median of " +
-    (quick ? "1 run (none at 512^3)" : "5 runs (2 at 512^3)"));
+    (quick ? "1 run (none at 512^3)" : "5 runs (1 at 512^3)") + ", after one untimed run");
+  char load[160];
+  std::snprintf(load, sizeof(load),
+    "load average (1 min) at start %.2f, at end %.2f, on %u cores: other processes skew the times",
+    loadBefore, LoadAverage(), std::thread::hardware_concurrency());
+  notes.push_back(load);
 
   if (json)
   {
@@ -353,11 +395,12 @@ int main(int argc, char* argv[])
     {
       const Row& row = rows[r];
       std::printf("    {\"name\": \"%s\", \"type\": \"%s\", \"dims\": [%d, %d, %d], "
-                  "\"first_ms\": %.3f, \"median_ms\": %.3f, \"runs\": %d, \"floor_ms\": %.3f, "
+                  "\"first_ms\": %.3f, \"median_ms\": %.3f, \"cpu_ms\": %.3f, \"runs\": %d, "
+                  "\"floor_ms\": %.3f, "
                   "\"stock_ms\": %.3f, \"stock_runs\": %d, \"map_mib\": %.3f, "
                   "\"working_mib\": %.3f, \"rss_growth_mib\": %.3f}%s\n",
         row.Name.c_str(), row.Type.c_str(), row.Dims[0], row.Dims[1], row.Dims[2], row.FirstMs,
-        row.MedianMs, row.Runs, row.FloorMs, row.StockMs, row.StockRuns, row.MapMiB, row.WorkMiB,
+        row.MedianMs, row.CpuMs, row.Runs, row.FloorMs, row.StockMs, row.StockRuns, row.MapMiB, row.WorkMiB,
         row.ResidentGrowthMiB, r + 1 < rows.size() ? "," : "");
     }
     std::printf("  ],\n  \"notes\": [\n");
@@ -369,9 +412,9 @@ int main(int argc, char* argv[])
     return 0;
   }
 
-  std::printf("%-14s %-14s %-13s %9s %9s %9s %6s %10s %7s %8s %8s %8s\n", "volume", "type",
-    "dims", "first ms", "build ms", "floor ms", "/floor", "stock ms", "speedup", "map MiB",
-    "work MiB", "RSS+ MiB");
+  std::printf("%-14s %-14s %-13s %9s %9s %8s %9s %6s %10s %7s %8s %8s %8s\n", "volume", "type",
+    "dims", "first ms", "build ms", "cpu ms", "floor ms", "/floor", "stock ms", "speedup",
+    "map MiB", "work MiB", "RSS+ MiB");
   for (const Row& row : rows)
   {
     char dims[32];
@@ -382,8 +425,8 @@ int main(int argc, char* argv[])
       std::snprintf(stock, sizeof(stock), "%.1f", row.StockMs);
       std::snprintf(speedup, sizeof(speedup), "%.1fx", row.StockMs / row.MedianMs);
     }
-    std::printf("%-14s %-14s %-13s %9.2f %9.2f %9.2f %6.2f %10s %7s %8.2f %8.2f %8.1f\n",
-      row.Name.c_str(), row.Type.c_str(), dims, row.FirstMs, row.MedianMs, row.FloorMs,
+    std::printf("%-14s %-14s %-13s %9.2f %9.2f %8.2f %9.2f %6.2f %10s %7s %8.2f %8.2f %8.1f\n",
+      row.Name.c_str(), row.Type.c_str(), dims, row.FirstMs, row.MedianMs, row.CpuMs, row.FloorMs,
       row.MedianMs / row.FloorMs, stock, speedup, row.MapMiB, row.WorkMiB, row.ResidentGrowthMiB);
   }
   for (const std::string& note : notes)
