@@ -13,6 +13,7 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -101,6 +102,56 @@ public:
   float MapNormalization[2] = { 0, 1 };
   float HalfVoxel = 0.5f;
   float MinimumSpacing = 1.0f;
+
+  // What the superclass sees of the user's property. VTK rebuilds the
+  // shader whenever the property's MTime moves, isovalues included; this
+  // stand-in holds one fixed isovalue (the isovalues are our uniforms) and
+  // follows the user's property only when something else in it changes.
+  vtkNew<vtkVolume> ProxyVolume;
+  vtkSmartPointer<vtkVolumeProperty> RenderProperty;
+  vtkVolumeProperty* RenderPropertySource = nullptr;
+  vtkMTimeType RenderPropertyTime = 0;
+
+  vtkVolumeProperty* UpdateRenderProperty(vtkVolumeProperty* user)
+  {
+    if (!this->RenderProperty)
+    {
+      this->RenderProperty = vtkSmartPointer<vtkVolumeProperty>::New();
+      this->RenderProperty->GetIsoSurfaceValues()->SetValue(0, 0.0);
+    }
+    vtkVolumeProperty* stand = this->RenderProperty;
+    // vtkObject::GetMTime: the property's own settings, not its children's.
+    const vtkMTimeType userTime = user->vtkObject::GetMTime();
+    // Compare without the getters that create default functions.
+    const bool sameColor = user->GetColorChannels(0) == stand->GetColorChannels(0) &&
+      (user->GetColorChannels(0) == 1
+          ? user->GetGrayTransferFunction(0) == stand->GetGrayTransferFunction(0)
+          : user->GetRGBTransferFunction(0) == stand->GetRGBTransferFunction(0));
+    if (user != this->RenderPropertySource || userTime > this->RenderPropertyTime || !sameColor ||
+      stand->GetScalarOpacity(0) != user->GetScalarOpacity(0))
+    {
+      stand->SetIndependentComponents(user->GetIndependentComponents());
+      stand->SetInterpolationType(user->GetInterpolationType());
+      for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
+      {
+        if (user->GetColorChannels(c) == 1)
+        {
+          stand->SetColor(c, user->GetGrayTransferFunction(c));
+        }
+        else
+        {
+          stand->SetColor(c, user->GetRGBTransferFunction(c));
+        }
+        stand->SetScalarOpacity(c, user->GetScalarOpacity(c));
+        stand->SetScalarOpacityUnitDistance(c, user->GetScalarOpacityUnitDistance(c));
+        stand->SetShade(c, user->GetShade(c));
+        stand->SetComponentWeight(c, user->GetComponentWeight(c));
+      }
+      this->RenderPropertySource = user;
+      this->RenderPropertyTime = userTime;
+    }
+    return stand;
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -558,7 +609,19 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     texture->Activate();
   }
   in.ColorTable->Activate();
-  this->Superclass::GPURender(renderer, volume);
+  // The superclass renders a stand-in volume: the user's matrix, keys and
+  // render time, with the stand-in property, so that isovalue changes (our
+  // uniforms) do not rebuild VTK's shader. Swapping the user's volume's
+  // property instead would touch the user's property's MTime every frame.
+  vtkVolume* proxy = in.ProxyVolume;
+  proxy->SetProperty(in.UpdateRenderProperty(property));
+  proxy->SetPropertyKeys(keys);
+  if (proxy->GetUserMatrix() != volume->GetMatrix())
+  {
+    proxy->SetUserMatrix(volume->GetMatrix());
+  }
+  proxy->SetAllocatedRenderTime(volume->GetAllocatedRenderTime(), renderer);
+  this->Superclass::GPURender(renderer, proxy);
   in.ColorTable->Deactivate();
   for (auto& texture : in.LevelTextures)
   {

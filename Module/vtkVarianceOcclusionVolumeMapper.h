@@ -27,10 +27,14 @@
  * property's shading off, I = A c.
  *
  * The map is rebuilt only when the input data changes. Everything that a
- * uniform can carry (occlusion parameters, isovalues, lights, camera,
- * colors, output mode) changes without rebuilding the shader; those setters
- * do not call Modified() on the mapper, whose MTime makes VTK rebuild the
- * shader. GetNumberOfMapBuilds and GetNumberOfShaderBuilds let tests check.
+ * uniform can carry (occlusion and shadow parameters, isovalues, lights,
+ * camera, colors, output mode) changes without rebuilding the shader: those
+ * setters do not call Modified() on the mapper, and VTK's ray caster, which
+ * rebuilds its shader whenever the volume property's MTime moves, renders a
+ * stand-in volume whose property follows the user's except for the
+ * isovalues. GetNumberOfMapBuilds and GetNumberOfShaderBuilds let tests
+ * check. (A change of the number of isovalues, of the transfer functions'
+ * objects or of the shading flag still rebuilds, as in VTK.)
  *
  * Shadows, hard or soft, darken each light's own diffuse and specular terms
  * by that light's visibility V: kd A max(N.L, 0) c Ld V + ks max(N.H, 0)^p Ls V.

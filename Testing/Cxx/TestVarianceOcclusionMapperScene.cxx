@@ -8,8 +8,9 @@
 // floor and the slab's top stay bright. The bottom views are white where
 // nothing is near and grey to black in those creases.
 // Numbers checked besides the baseline: the map is built once while the
-// isovalue changes over 10 frames, changing only the occlusion strength
-// rebuilds no shader, occlusion only darkens (AO <= Phong everywhere), and
+// isovalue changes over 10 frames and no shader is rebuilt for them (the
+// isovalues are uniforms), changing only the occlusion strength rebuilds no
+// shader, occlusion only darkens (AO <= Phong everywhere), and
 // the occluded fraction of the crease under the slab exceeds the open
 // floor's.
 
@@ -39,6 +40,7 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   window->SetMultiSamples(0);
   vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> mappers[4];
   vtkSmartPointer<vtkVolumeProperty> properties[4];
+  vtkSmartPointer<vtkRenderer> renderers[4];
   const double viewports[4][4] = { { 0, 0.5, 0.5, 1 }, { 0.5, 0.5, 1, 1 }, { 0, 0, 0.5, 0.5 },
     { 0.5, 0, 1, 0.5 } };
   for (int v = 0; v < 4; ++v)
@@ -49,8 +51,8 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
     mappers[v]->SetSampleDistance(0.01);
     mappers[v]->AutoAdjustSampleDistancesOff();
     properties[v] = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
-    auto renderer = vtkVarianceOcclusionTest::AddView(window, mappers[v], properties[v], viewports[v]);
-    vtkVarianceOcclusionTest::SetSceneCamera(renderer);
+    renderers[v] = vtkVarianceOcclusionTest::AddView(window, mappers[v], properties[v], viewports[v]);
+    vtkVarianceOcclusionTest::SetSceneCamera(renderers[v]);
   }
   mappers[0]->AmbientOcclusionOff();
   mappers[2]->SetOutputModeToOcclusionOnly();
@@ -58,7 +60,14 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   mappers[3]->ViewDependentOcclusionOn();
 
   bool ok = true;
-  // Isovalue changes: new surfaces every frame, never a new map.
+  // The counting frames draw one view only: llvmpipe is slow.
+  window->Render();
+  for (int v : { 0, 2, 3 })
+  {
+    renderers[v]->DrawOff();
+  }
+  // Isovalue changes: new surfaces every frame, never a new map, no shader.
+  const int shaderBuildsBefore = mappers[1]->GetNumberOfShaderBuilds();
   for (int frame = 0; frame < 10; ++frame)
   {
     for (auto& property : properties)
@@ -67,8 +76,10 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
     }
     window->Render();
   }
-  std::printf("map builds after 10 isovalues: %d\n", map->GetNumberOfBuilds());
+  std::printf("map builds after 10 isovalues: %d, shader builds %d\n", map->GetNumberOfBuilds(),
+    mappers[1]->GetNumberOfShaderBuilds() - shaderBuildsBefore);
   ok &= map->GetNumberOfBuilds() == 1;
+  ok &= mappers[1]->GetNumberOfShaderBuilds() == shaderBuildsBefore;
   for (auto& property : properties)
   {
     property->GetIsoSurfaceValues()->SetValue(0, 110.0);
@@ -85,6 +96,10 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   std::printf("shader builds for 5 strengths: %d\n", mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds);
   ok &= mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds <= 1;
   mappers[1]->SetOcclusionStrength(1.0);
+  for (int v : { 0, 2, 3 })
+  {
+    renderers[v]->DrawOn();
+  }
   window->Render();
 
   int size[2];

@@ -22,6 +22,11 @@
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkLight.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <string>
 
 #include <vector>
 
@@ -90,6 +95,24 @@ inline std::vector<unsigned char> ReadPixels(vtkRenderWindow* window, int size[2
   size[1] = dims[1];
   vtkUnsignedCharArray* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   return std::vector<unsigned char>(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * dims[0] * dims[1]);
+}
+/// A scene light from the upper left, the one the shadow pictures use.
+inline void AddKeyLight(vtkRenderer* renderer, double x, double y, double z)
+{
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(false);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetPosition(x, y, z);
+  light->SetIntensity(1.0);
+  renderer->AddLight(light);
+}
+
+/// The directory of the shared CT scans, or "" when it is missing.
+inline std::string DataDirectory()
+{
+  const std::string directory = VARIANCE_OCCLUSION_DATA_DIRECTORY;
+  return vtksys::SystemTools::FileExists(directory + "/README.md") ? directory : std::string();
 }
 } // namespace vtkVarianceOcclusionTest
 
