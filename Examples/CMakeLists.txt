@@ -1,6 +1,28 @@
 # Example programs and benchmarks, built against the module.
-add_executable(vtkVarianceOcclusionDemo vtkVarianceOcclusionDemo.cxx)
-target_link_libraries(vtkVarianceOcclusionDemo PRIVATE VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
-vtk_module_autoinit(TARGETS vtkVarianceOcclusionDemo MODULES VTK::RenderingVarianceOcclusion)
+
+# The main program: renders a volume (or the built-in scene) to a PNG or in a
+# window. scripts/run-demo.sh runs it.
+add_executable(vtkVarianceOcclusionViewer vtkVarianceOcclusionViewer.cxx)
+target_link_libraries(vtkVarianceOcclusionViewer PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::IOImage VTK::IOXML VTK::ImagingStatistics VTK::InteractionStyle
+  VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::vtksys)
+vtk_module_autoinit(TARGETS vtkVarianceOcclusionViewer MODULES
+  VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingFreeType
+  VTK::RenderingOpenGL2)
+
+# The shortest use of the mapper in a pipeline (Examples/Python has the same).
+add_executable(VarianceOcclusionPipeline Cxx/VarianceOcclusionPipeline.cxx)
+target_link_libraries(VarianceOcclusionPipeline PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS VarianceOcclusionPipeline MODULES
+  VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingOpenGL2)
+
 add_subdirectory(Benchmarks)
 add_subdirectory(FidelityReport)
+
+# Tests of the programs above (Testing/CLI: runs them, compares images).
+if (BUILD_TESTING)
+  add_subdirectory("${CMAKE_SOURCE_DIR}/Testing/CLI" "${CMAKE_CURRENT_BINARY_DIR}/Testing")
+endif ()

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the main program on its
-# built-in synthetic scene. Extra arguments go to the program.
+# Installs what is missing, builds, and runs the viewer on its built-in
+# synthetic scene: it writes a PNG into the build folder and says where.
+# Extra arguments go to the viewer (they win over the PNG path given here),
+# e.g. --interactive, --shadows soft, or a volume file; --help lists them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build="${BUILD_DIR:-build}"
 ./scripts/setup-debian.sh
 ./scripts/build.sh > /dev/null
-xvfb-run -a -s "-screen 0 1280x1024x24" "${BUILD_DIR:-build}/bin/vtkVarianceOcclusionDemo" "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24" "$build/bin/vtkVarianceOcclusionViewer" \
+  --output "$build/variance-occlusion-demo.png" "$@"

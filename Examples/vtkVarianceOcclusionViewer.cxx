@@ -1,0 +1,1029 @@
+// vtkVarianceOcclusionViewer: renders the isosurface of a volume with
+// variance occlusion map ambient occlusion (Penner and Mitchell 2008), to a
+// PNG or in a window. With no input file it renders the built-in synthetic
+// scene. Run with --help for the options.
+//
+// Errors end the program with one line on stderr and a non-zero exit:
+// VTK's own multi-line messages are caught by observers, and the readers'
+// direct writes to std::cerr are held back while they read.
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkContourValues.h"
+#include "vtkDICOMImageReader.h"
+#include "vtkDataArray.h"
+#include "vtkImageAccumulate.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkLight.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <vtksys/CommandLineArguments.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace
+{
+//------------------------------------------------------------------------------
+// Shadows come to the mapper separately (SetShadowMode 0 none, 1 hard,
+// 2 soft; SetShadowLightSize; SetShadowStrength; output mode 2 = shadow only).
+// These overloads compile against either header: the first is chosen where
+// the mapper declares SetShadowMode, the second otherwise.
+template <typename Mapper>
+auto HasShadows(Mapper* mapper, int) -> decltype(mapper->SetShadowMode(0), true)
+{
+  return true;
+}
+template <typename Mapper>
+bool HasShadows(Mapper*, long)
+{
+  return false;
+}
+
+template <typename Mapper>
+auto ApplyShadows(Mapper* mapper, int mode, double lightSize, double strength, int)
+  -> decltype(mapper->SetShadowMode(mode), void())
+{
+  mapper->SetShadowMode(mode);
+  mapper->SetShadowLightSize(lightSize);
+  mapper->SetShadowStrength(strength);
+}
+template <typename Mapper>
+void ApplyShadows(Mapper*, int, double, double, long)
+{
+}
+
+constexpr int OutputShadowOnly = 2;
+
+//------------------------------------------------------------------------------
+struct Options
+{
+  std::string Input;
+  std::vector<double> RawDimensions{ 0, 0, 0 }; // 0: not raw
+  std::string RawType = "uint8";
+  std::vector<double> RawSpacing{ 1.0, 1.0, 1.0 };
+  int RawHeaderSize = 0;
+  bool RawBigEndian = false;
+  int SceneResolution = 128;
+
+  double Isovalue = std::nan("");
+  double SampleDistance = 0.0;
+
+  bool NoOcclusion = false;
+  double Strength = 1.0;
+  int Levels = 4;
+  double OffsetScale = 2.0;
+  std::string Combine = "max";
+  std::string Threshold = "half-voxel";
+  bool ViewDependent = false;
+
+  std::string Shadows = "none";
+  double LightSize = 0.1;
+  double ShadowStrength = 1.0;
+  std::vector<double> Light{ -0.5, 1.0, 0.6 };
+
+  std::string View = "shaded";
+  std::vector<double> Size{ 512, 512 };
+  double Azimuth = 35.0;
+  double Elevation = 30.0;
+  double Zoom = 1.15;
+  std::string Output;
+  bool Interactive = false;
+  int Frames = 5;
+  bool Help = false;
+};
+
+// The message of the first failure; main prints it as one line.
+std::string ParseError;
+
+// Numbers must be numbers: vtksys would read "abc" as 0.
+bool ToNumber(const char* text, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(value);
+}
+
+int ParseDouble(const char* argument, const char* value, void* target)
+{
+  double number;
+  if (!value || !ToNumber(value, number))
+  {
+    ParseError = std::string(argument) + " expects a number, got '" + (value ? value : "") + "'";
+    return 0;
+  }
+  *static_cast<double*>(target) = number;
+  return 1;
+}
+
+int ParseInt(const char* argument, const char* value, void* target)
+{
+  double number;
+  if (!value || !ToNumber(value, number) || number != std::floor(number) ||
+    std::abs(number) > VTK_INT_MAX)
+  {
+    ParseError = std::string(argument) + " expects an integer, got '" + (value ? value : "") + "'";
+    return 0;
+  }
+  *static_cast<int*>(target) = static_cast<int>(number);
+  return 1;
+}
+
+// "a,b,c" into a vector whose current size is the expected count.
+int ParseList(const char* argument, const char* value, void* target)
+{
+  auto* values = static_cast<std::vector<double>*>(target);
+  std::vector<std::string> items = vtksys::SystemTools::SplitString(value ? value : "", ',');
+  std::vector<double> parsed;
+  for (const std::string& item : items)
+  {
+    double number;
+    if (!ToNumber(item.c_str(), number))
+    {
+      break;
+    }
+    parsed.push_back(number);
+  }
+  if (parsed.size() != values->size() || parsed.size() != items.size())
+  {
+    ParseError = std::string(argument) + " expects " + std::to_string(values->size()) +
+      " comma-separated numbers, got '" + (value ? value : "") + "'";
+    return 0;
+  }
+  *values = parsed;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+// Keeps the last error or warning of an object instead of letting VTK print
+// several lines of it.
+class vtkErrorCatcher : public vtkCommand
+{
+public:
+  static vtkErrorCatcher* New() { return new vtkErrorCatcher; }
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    if (event == vtkCommand::ErrorEvent && callData)
+    {
+      // "ERROR: In file, line n\nclass (0x...): message\n\n": keep the message.
+      std::string text = static_cast<const char*>(callData);
+      const size_t start = text.find("): ");
+      text = start == std::string::npos ? text : text.substr(start + 3);
+      text.erase(std::remove(text.begin(), text.end(), '\n'), text.end());
+      if (this->Message.empty())
+      {
+        this->Message = text;
+      }
+    }
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  std::string Message;
+};
+
+//------------------------------------------------------------------------------
+// Prints "label  42%" on one terminal line from an algorithm's progress.
+class vtkProgressPrinter : public vtkCommand
+{
+public:
+  static vtkProgressPrinter* New() { return new vtkProgressPrinter; }
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    if (event == vtkCommand::ProgressEvent)
+    {
+      const int percent = static_cast<int>(100.0 * *static_cast<double*>(callData));
+      if (percent != this->Last)
+      {
+        this->Last = percent;
+        std::printf("\r%-16s %3d%%", this->Label.c_str(), percent);
+        std::fflush(stdout);
+      }
+    }
+    else if (event == vtkCommand::EndEvent && this->Last >= 0)
+    {
+      std::printf("\r%-16s done\n", this->Label.c_str());
+      this->Last = -1;
+    }
+  }
+  void Watch(vtkObject* object, const std::string& label)
+  {
+    this->Label = label;
+    object->AddObserver(vtkCommand::ProgressEvent, this);
+    object->AddObserver(vtkCommand::EndEvent, this);
+  }
+  std::string Label;
+  int Last = -1;
+};
+
+//------------------------------------------------------------------------------
+// Holds back what a reader writes to std::cout and std::cerr itself
+// (MetaIO and the DICOM parser do) while it is in scope.
+class StreamSilencer
+{
+public:
+  StreamSilencer()
+    : Out(std::cout.rdbuf(this->Sink.rdbuf()))
+    , Err(std::cerr.rdbuf(this->Sink.rdbuf()))
+  {
+  }
+  ~StreamSilencer() { this->Restore(); }
+  void Restore()
+  {
+    std::cout.rdbuf(this->Out);
+    std::cerr.rdbuf(this->Err);
+  }
+  // The first line held back, if any.
+  std::string FirstLine()
+  {
+    std::string line;
+    while (line.empty() && std::getline(this->Sink, line))
+    {
+    }
+    return line;
+  }
+  StreamSilencer(const StreamSilencer&) = delete;
+  StreamSilencer& operator=(const StreamSilencer&) = delete;
+
+private:
+  std::stringstream Sink;
+  std::streambuf* Out;
+  std::streambuf* Err;
+};
+
+//------------------------------------------------------------------------------
+int RawScalarType(const std::string& name)
+{
+  const struct
+  {
+    const char* Name;
+    int Type;
+  } types[] = { { "uint8", VTK_UNSIGNED_CHAR }, { "int8", VTK_SIGNED_CHAR },
+    { "uint16", VTK_UNSIGNED_SHORT }, { "int16", VTK_SHORT }, { "uint32", VTK_UNSIGNED_INT },
+    { "int32", VTK_INT }, { "float", VTK_FLOAT }, { "double", VTK_DOUBLE } };
+  for (const auto& type : types)
+  {
+    if (name == type.Name)
+    {
+      return type.Type;
+    }
+  }
+  return -1;
+}
+
+// The reader for a file or folder, chosen by its extension; nullptr with the
+// reason in ParseError.
+vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
+{
+  const std::string& path = options.Input;
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    ParseError = "cannot read '" + path + "': no such file or folder";
+    return nullptr;
+  }
+  if (options.RawDimensions[0] > 0)
+  {
+    const int type = RawScalarType(options.RawType);
+    if (type < 0)
+    {
+      ParseError = "unknown --raw-type '" + options.RawType +
+        "' (uint8, int8, uint16, int16, uint32, int32, float, double)";
+      return nullptr;
+    }
+    const std::vector<double>& d = options.RawDimensions;
+    const double bytes =
+      options.RawHeaderSize + d[0] * d[1] * d[2] * vtkDataArray::GetDataTypeSize(type);
+    const double fileBytes = static_cast<double>(vtksys::SystemTools::FileLength(path));
+    if (d[0] < 1 || d[1] < 1 || d[2] < 1 || d[0] != std::floor(d[0]) ||
+      d[1] != std::floor(d[1]) || d[2] != std::floor(d[2]))
+    {
+      ParseError = "--raw-dims expects three positive integers";
+      return nullptr;
+    }
+    if (fileBytes < bytes)
+    {
+      char message[256];
+      std::snprintf(message, sizeof(message), "%g x %g x %g %s needs %.0f bytes, the file has %.0f",
+        d[0], d[1], d[2], options.RawType.c_str(), bytes, fileBytes);
+      ParseError = "cannot read '" + path + "' as raw: " + message;
+      return nullptr;
+    }
+    vtkNew<vtkImageReader2> reader;
+    reader->SetFileName(path.c_str());
+    reader->SetFileDimensionality(3);
+    reader->SetDataExtent(0, static_cast<int>(d[0]) - 1, 0, static_cast<int>(d[1]) - 1, 0,
+      static_cast<int>(d[2]) - 1);
+    reader->SetDataScalarType(type);
+    reader->SetDataSpacing(options.RawSpacing.data());
+    reader->SetHeaderSize(options.RawHeaderSize);
+    reader->SetDataByteOrder(options.RawBigEndian ? VTK_FILE_BYTE_ORDER_BIG_ENDIAN
+                                                  : VTK_FILE_BYTE_ORDER_LITTLE_ENDIAN);
+    return reader;
+  }
+  if (vtksys::SystemTools::FileIsDirectory(path))
+  {
+    vtkNew<vtkDICOMImageReader> reader;
+    reader->SetDirectoryName(path.c_str());
+    return reader;
+  }
+  const std::string extension =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (extension == ".mha" || extension == ".mhd")
+  {
+    reader = vtkSmartPointer<vtkMetaImageReader>::New();
+  }
+  else if (extension == ".vti")
+  {
+    reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
+  }
+  else if (extension == ".nrrd" || extension == ".nhdr")
+  {
+    reader = vtkSmartPointer<vtkNrrdReader>::New();
+  }
+  else
+  {
+    ParseError = "unknown format '" + path +
+      "': expected .mha, .mhd, .vti, .nrrd, .nhdr, a DICOM folder, or raw data with --raw-dims";
+    return nullptr;
+  }
+  // vtkImageReader2 and vtkXMLReader both have SetFileName, but no common base.
+  if (auto* reader2 = vtkImageReader2::SafeDownCast(reader))
+  {
+    reader2->SetFileName(path.c_str());
+  }
+  else
+  {
+    vtkXMLImageDataReader::SafeDownCast(reader)->SetFileName(path.c_str());
+  }
+  return reader;
+}
+
+//------------------------------------------------------------------------------
+// Otsu's threshold of a 256-bin histogram: the cut that maximises the
+// variance between the two classes it separates, placed midway between the
+// two class means (where that variance is stationary). The midpoint, not the
+// bin edge, because two-valued data give a plateau of equally good cuts.
+double OtsuThreshold(vtkImageData* image, const double range[2])
+{
+  constexpr int bins = 256;
+  const double width = (range[1] - range[0]) / bins;
+  vtkNew<vtkImageAccumulate> histogram;
+  histogram->SetInputData(image);
+  histogram->SetComponentExtent(0, bins - 1, 0, 0, 0, 0);
+  histogram->SetComponentOrigin(range[0] + 0.5 * width, 0.0, 0.0);
+  histogram->SetComponentSpacing(width, 1.0, 1.0);
+  histogram->Update();
+  vtkDataArray* counts = histogram->GetOutput()->GetPointData()->GetScalars();
+
+  double total = 0.0, totalSum = 0.0;
+  for (int b = 0; b < bins; ++b)
+  {
+    total += counts->GetTuple1(b);
+    totalSum += b * counts->GetTuple1(b);
+  }
+  double below = 0.0, belowSum = 0.0, best = -1.0, midpoint = 0.5 * bins;
+  for (int b = 0; b < bins - 1; ++b)
+  {
+    below += counts->GetTuple1(b);
+    belowSum += b * counts->GetTuple1(b);
+    const double above = total - below;
+    if (below == 0.0 || above == 0.0)
+    {
+      continue;
+    }
+    const double lowMean = belowSum / below;
+    const double highMean = (totalSum - belowSum) / above;
+    const double between = below * above * (highMean - lowMean) * (highMean - lowMean);
+    if (between > best)
+    {
+      best = between;
+      midpoint = 0.5 * (lowMean + highMean);
+    }
+  }
+  // Bin b is centred on range[0] + (b + 0.5) * width.
+  return range[0] + (midpoint + 0.5) * width;
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+//------------------------------------------------------------------------------
+// What the keys change, shared by the interactor style and the observers.
+struct ViewerState
+{
+  vtkVarianceOcclusionVolumeMapper* Mapper = nullptr;
+  vtkVolumeProperty* Property = nullptr;
+  vtkTextActor* Help = nullptr;
+  vtkTextActor* Status = nullptr;
+  double Range[2] = { 0.0, 1.0 };
+  double Isovalue = 0.0;
+  int ShadowMode = 0;
+  double LightSize = 0.1;
+  double ShadowStrength = 1.0;
+  double SampleDistance = 1.0;
+  double FrameStart = 0.0;
+  double FrameSeconds = 0.0;
+};
+
+const char* const ShadowNames[] = { "none", "hard", "soft" };
+const char* const ViewNames[] = { "shaded", "occlusion only", "shadow only" };
+
+std::string StatusText(const ViewerState& state)
+{
+  char text[256];
+  std::snprintf(text, sizeof(text), "isovalue %g   occlusion %s   shadows %s   view %s   %.0f ms",
+    state.Isovalue, state.Mapper->GetAmbientOcclusion() ? "on" : "off",
+    ShadowNames[state.ShadowMode], ViewNames[state.Mapper->GetOutputMode()],
+    1000.0 * state.FrameSeconds);
+  return text;
+}
+
+// Trackball camera plus the viewer's keys; the style's own keys stay.
+class vtkVarianceOcclusionViewerStyle : public vtkInteractorStyleTrackballCamera
+{
+public:
+  static vtkVarianceOcclusionViewerStyle* New();
+  vtkTypeMacro(vtkVarianceOcclusionViewerStyle, vtkInteractorStyleTrackballCamera);
+
+  void OnChar() override
+  {
+    vtkRenderWindowInteractor* interactor = this->GetInteractor();
+    const std::string key = interactor->GetKeySym() ? interactor->GetKeySym() : "";
+    ViewerState& s = *this->State;
+    const bool shadows = HasShadows(s.Mapper, 0);
+    const double step = (s.Range[1] - s.Range[0]) / 100.0;
+    if (key == "o")
+    {
+      s.Mapper->SetAmbientOcclusion(!s.Mapper->GetAmbientOcclusion());
+    }
+    else if (key == "s" && shadows)
+    {
+      s.ShadowMode = (s.ShadowMode + 1) % 3;
+      ApplyShadows(s.Mapper, s.ShadowMode, s.LightSize, s.ShadowStrength, 0);
+    }
+    else if (key == "v")
+    {
+      const int modes = shadows ? 3 : 2;
+      s.Mapper->SetOutputMode((s.Mapper->GetOutputMode() + 1) % modes);
+    }
+    else if (key == "Up" || key == "plus" || key == "equal" || key == "Down" || key == "minus")
+    {
+      const bool up = key == "Up" || key == "plus" || key == "equal";
+      const double value = s.Isovalue + (up ? step : -step);
+      if (value > s.Range[0] && value < s.Range[1])
+      {
+        s.Isovalue = value;
+        s.Property->GetIsoSurfaceValues()->SetValue(0, value);
+        std::printf("isovalue %g\n", value);
+      }
+    }
+    else if (key == "h" || key == "question")
+    {
+      s.Help->SetVisibility(!s.Help->GetVisibility());
+    }
+    else
+    {
+      // 'q'/'e' quit, 'r' resets the camera, ...
+      this->Superclass::OnChar();
+      return;
+    }
+    interactor->Render();
+  }
+
+  ViewerState* State = nullptr;
+};
+vtkStandardNewMacro(vtkVarianceOcclusionViewerStyle);
+
+// Coarser sampling while the camera moves; the full rate when it stops.
+void OnInteraction(vtkObject*, unsigned long event, void* clientData, void*)
+{
+  auto* state = static_cast<ViewerState*>(clientData);
+  state->Mapper->SetSampleDistance(
+    event == vtkCommand::StartInteractionEvent ? 3.0 * state->SampleDistance : state->SampleDistance);
+}
+
+// Frame time, measured around each render and shown in the status line.
+void OnRender(vtkObject* caller, unsigned long event, void* clientData, void*)
+{
+  auto* state = static_cast<ViewerState*>(clientData);
+  if (event == vtkCommand::StartEvent)
+  {
+    state->FrameStart = vtkTimerLog::GetUniversalTime();
+    return;
+  }
+  static_cast<vtkRenderWindow*>(caller)->WaitForCompletion();
+  state->FrameSeconds = vtkTimerLog::GetUniversalTime() - state->FrameStart;
+  // Shown from the next frame on: changing it here would not redraw.
+  state->Status->SetInput(StatusText(*state).c_str());
+}
+
+const char* const HelpText = "mouse   rotate, pan (shift), zoom (right or wheel)\n"
+                             "o       occlusion on / off\n"
+                             "s       shadows none / hard / soft\n"
+                             "v       view: shaded / occlusion only / shadow only\n"
+                             "up +    isovalue up\n"
+                             "down -  isovalue down\n"
+                             "r       reset the camera\n"
+                             "h       this help\n"
+                             "q       quit";
+
+int Fail(const std::string& message)
+{
+  std::fflush(stdout); // progress first, then the message
+  std::fprintf(stderr, "vtkVarianceOcclusionViewer: %s\n", message.c_str());
+  return EXIT_FAILURE;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int main(int argc, char* argv[])
+{
+  // Errors are caught by observers and reported in one line.
+  vtkObject::GlobalWarningDisplayOff();
+
+  Options options;
+  using argT = vtksys::CommandLineArguments;
+  argT args;
+  args.Initialize(argc, argv);
+  // What vtksys does not know is kept: the input file, or a mistyped option.
+  args.StoreUnusedArguments(true);
+  args.SetLineLength(100);
+  args.AddBooleanArgument("--help", &options.Help, "Print this help and exit.");
+  args.AddBooleanArgument("-h", &options.Help, "Same as --help.");
+  args.AddCallback("--raw-dims", argT::SPACE_ARGUMENT, ParseList, &options.RawDimensions,
+    "nx,ny,nz: read the input as raw voxels of these dimensions, x fastest.");
+  args.AddArgument("--raw-type", argT::SPACE_ARGUMENT, &options.RawType,
+    "Raw voxel type: uint8 (default), int8, uint16, int16, uint32, int32, float, double.");
+  args.AddCallback("--raw-spacing", argT::SPACE_ARGUMENT, ParseList, &options.RawSpacing,
+    "sx,sy,sz: raw voxel spacing. Default 1,1,1.");
+  args.AddCallback("--raw-header", argT::SPACE_ARGUMENT, ParseInt, &options.RawHeaderSize,
+    "Bytes to skip at the start of a raw file. Default 0.");
+  args.AddBooleanArgument("--raw-big-endian", &options.RawBigEndian,
+    "Raw voxels are big endian (default little endian).");
+  args.AddCallback("--scene-resolution", argT::SPACE_ARGUMENT, ParseInt, &options.SceneResolution,
+    "Samples per axis of the synthetic scene used when no file is given. Default 128.");
+  args.AddCallback("--isovalue", argT::SPACE_ARGUMENT, ParseDouble, &options.Isovalue,
+    "Isovalue in data units. Default: Otsu's threshold of the histogram.");
+  args.AddCallback("--sample-distance", argT::SPACE_ARGUMENT, ParseDouble,
+    &options.SampleDistance, "Ray step in world units. Default: half the smallest spacing.");
+  args.AddBooleanArgument("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
+  args.AddCallback("--strength", argT::SPACE_ARGUMENT, ParseDouble, &options.Strength,
+    "Occlusion strength, 0 to 1. Default 1.");
+  args.AddCallback("--levels", argT::SPACE_ARGUMENT, ParseInt, &options.Levels,
+    "Map levels the occlusion samples, 1 to 8. Default 4.");
+  args.AddCallback("--offset-scale", argT::SPACE_ARGUMENT, ParseDouble, &options.OffsetScale,
+    "Sample offset along the normal in units of each level's sigma. Default 2.");
+  args.AddArgument("--combine", argT::SPACE_ARGUMENT, &options.Combine,
+    "How levels combine: max (default) or average.");
+  args.AddArgument("--threshold", argT::SPACE_ARGUMENT, &options.Threshold,
+    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
+  args.AddBooleanArgument(
+    "--view-dependent", &options.ViewDependent, "View-dependent occlusion (normal + view).");
+  args.AddArgument("--shadows", argT::SPACE_ARGUMENT, &options.Shadows,
+    "Shadows: none (default), hard or soft.");
+  args.AddCallback("--light-size", argT::SPACE_ARGUMENT, ParseDouble, &options.LightSize,
+    "Size of the light for soft shadows. Default 0.1.");
+  args.AddCallback("--shadow-strength", argT::SPACE_ARGUMENT, ParseDouble,
+    &options.ShadowStrength, "Shadow strength, 0 to 1. Default 1.");
+  args.AddCallback("--light", argT::SPACE_ARGUMENT, ParseList, &options.Light,
+    "x,y,z: direction to the light in camera coordinates (x right, y up, z to the viewer). "
+    "Default -0.5,1,0.6.");
+  args.AddArgument("--view", argT::SPACE_ARGUMENT, &options.View,
+    "What to show: shaded (default), occlusion (1 - occlusion as grey) or shadow.");
+  args.AddCallback(
+    "--size", argT::SPACE_ARGUMENT, ParseList, &options.Size, "w,h: image size. Default 512,512.");
+  args.AddCallback("--azimuth", argT::SPACE_ARGUMENT, ParseDouble, &options.Azimuth,
+    "Camera azimuth in degrees about the volume's z axis. Default 35.");
+  args.AddCallback("--elevation", argT::SPACE_ARGUMENT, ParseDouble, &options.Elevation,
+    "Camera elevation in degrees. Default 30.");
+  args.AddCallback("--zoom", argT::SPACE_ARGUMENT, ParseDouble, &options.Zoom,
+    "Camera zoom after fitting the volume. Default 1.15.");
+  args.AddArgument("--output", argT::SPACE_ARGUMENT, &options.Output,
+    "Write a PNG here. Default variance-occlusion.png unless --interactive.");
+  args.AddBooleanArgument(
+    "--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
+  args.AddCallback("--frames", argT::SPACE_ARGUMENT, ParseInt, &options.Frames,
+    "Frames timed after the first one (median printed). Default 5.");
+
+  if (!args.Parse())
+  {
+    if (ParseError.empty())
+    {
+      // vtksys says nothing when the last option lacks its value.
+      ParseError = std::string("option '") + argv[argc - 1] + "' needs a value (see --help)";
+    }
+    return Fail(ParseError);
+  }
+  int unusedCount = 0;
+  char** unused = nullptr;
+  args.GetUnusedArguments(&unusedCount, &unused);
+  for (int i = 1; i < unusedCount && ParseError.empty(); ++i) // unused[0] is the program
+  {
+    const std::string argument = unused[i];
+    if (argument.size() > 1 && argument[0] == '-')
+    {
+      ParseError = "unknown option '" + argument + "' (see --help)";
+    }
+    else if (!options.Input.empty())
+    {
+      ParseError = "more than one input: '" + options.Input + "' and '" + argument + "'";
+    }
+    options.Input = argument;
+  }
+  args.DeleteRemainingArguments(unusedCount, &unused);
+  if (!ParseError.empty())
+  {
+    return Fail(ParseError);
+  }
+  if (options.Help)
+  {
+    // vtksys separates the options by blank lines; one option a line reads better.
+    std::istringstream lines(args.GetHelp());
+    std::string help, line;
+    while (std::getline(lines, line))
+    {
+      help += line.empty() ? "" : line + "\n";
+    }
+    std::printf("Usage: vtkVarianceOcclusionViewer [options] [volume]\n"
+                "Renders an isosurface with variance occlusion map ambient occlusion.\n"
+                "volume: .mha/.mhd, .vti, .nrrd/.nhdr, a DICOM series folder, or raw with\n"
+                "--raw-dims. Without one: a synthetic scene of concavities and overhangs.\n\n"
+                "%s",
+      help.c_str());
+    return EXIT_SUCCESS;
+  }
+
+  // Options that are words.
+  const int combine = options.Combine == "max" ? 0 : options.Combine == "average" ? 1 : -1;
+  const int shadowMode =
+    options.Shadows == "none" ? 0 : options.Shadows == "hard" ? 1 : options.Shadows == "soft" ? 2 : -1;
+  const int view = options.View == "shaded" ? 0
+    : options.View == "occlusion"           ? 1
+    : options.View == "shadow"              ? OutputShadowOnly
+                                            : -1;
+  int thresholdMode = options.Threshold == "half-voxel" ? 0 : options.Threshold == "isovalue" ? 1 : 2;
+  double thresholdValue = 0.0;
+  if (combine < 0)
+  {
+    return Fail("--combine expects max or average, got '" + options.Combine + "'");
+  }
+  if (shadowMode < 0)
+  {
+    return Fail("--shadows expects none, hard or soft, got '" + options.Shadows + "'");
+  }
+  if (view < 0)
+  {
+    return Fail("--view expects shaded, occlusion or shadow, got '" + options.View + "'");
+  }
+  if (thresholdMode == 2 && !ToNumber(options.Threshold.c_str(), thresholdValue))
+  {
+    return Fail(
+      "--threshold expects half-voxel, isovalue or a number, got '" + options.Threshold + "'");
+  }
+  if (options.Levels < 1 || options.Levels > 8 || options.Strength < 0 || options.Strength > 1 ||
+    options.Size[0] < 16 || options.Size[1] < 16 || options.Size[0] > 8192 ||
+    options.Size[1] > 8192 || options.Zoom <= 0 || options.Frames < 0 ||
+    options.SampleDistance < 0 || options.SceneResolution < 8 || options.SceneResolution > 1024)
+  {
+    return Fail("an option is out of range: --levels 1..8, --strength 0..1, --size 16..8192, "
+                "--zoom > 0, --frames >= 0, --scene-resolution 8..1024");
+  }
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  const bool shadowsAvailable = HasShadows(mapper.Get(), 0);
+  if ((shadowMode != 0 || view == OutputShadowOnly) && !shadowsAvailable)
+  {
+    std::printf("note: this build's mapper has no shadows yet; rendering without them\n");
+  }
+  if (options.Output.empty() && !options.Interactive)
+  {
+    options.Output = "variance-occlusion.png";
+  }
+
+  // Load.
+  vtkNew<vtkTimerLog> timer;
+  vtkNew<vtkErrorCatcher> errors;
+  vtkNew<vtkProgressPrinter> loadProgress;
+  vtkSmartPointer<vtkAlgorithm> source;
+  std::string name;
+  if (options.Input.empty())
+  {
+    auto scene = vtkSmartPointer<vtkVarianceOcclusionSceneSource>::New();
+    scene->SetResolution(options.SceneResolution);
+    source = scene;
+    name = "synthetic scene";
+  }
+  else
+  {
+    source = MakeReader(options);
+    if (!source)
+    {
+      return Fail(ParseError);
+    }
+    name = options.Input;
+  }
+  errors->Watch(source);
+  loadProgress->Watch(source, "loading");
+  timer->StartTimer();
+  StreamSilencer silence;
+  source->Update();
+  silence.Restore();
+  timer->StopTimer();
+  const double loadSeconds = timer->GetElapsedTime();
+  if (loadProgress->Last >= 0)
+  {
+    std::printf("\n");
+  }
+  // Some readers only say on std::cerr that they failed (MetaIO with its
+  // data file missing returns zeros): what they said explains a bad result.
+  const std::string readerSaid = silence.FirstLine();
+  vtkImageData* image = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  double range[2] = { 0.0, 0.0 };
+  if (scalars)
+  {
+    scalars->GetRange(range, 0);
+  }
+  const bool unusable = !scalars || !(range[1] > range[0]);
+  if (!errors->Message.empty() || source->GetErrorCode() != 0 ||
+    (unusable && !readerSaid.empty()))
+  {
+    const bool dicom = vtkDICOMImageReader::SafeDownCast(source) != nullptr;
+    return Fail("cannot read '" + name + "': " +
+      (!errors->Message.empty() ? errors->Message
+          : !readerSaid.empty() ? readerSaid
+          : dicom               ? std::string("no readable DICOM series in the folder")
+                                : std::string("read error")));
+  }
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!scalars || scalars->GetNumberOfTuples() == 0 || image->GetNumberOfPoints() == 0)
+  {
+    return Fail("'" + name + "' holds an empty volume (no voxels)");
+  }
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    return Fail("'" + name + "' is not a volume: " + std::to_string(dims[0]) + " x " +
+      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels");
+  }
+  if (!(range[1] > range[0]))
+  {
+    char value[64];
+    std::snprintf(value, sizeof(value), "%g", range[0]);
+    return Fail("'" + name + "' is constant (every voxel " + value + "): it has no isosurface");
+  }
+  double spacing[3];
+  image->GetSpacing(spacing);
+  std::printf("%s: %d x %d x %d %s, spacing %g %g %g, range [%g, %g], loaded in %.0f ms\n",
+    name.c_str(), dims[0], dims[1], dims[2], scalars->GetDataTypeAsString(), spacing[0],
+    spacing[1], spacing[2], range[0], range[1], 1000.0 * loadSeconds);
+
+  // Isovalue.
+  double isovalue = options.Isovalue;
+  if (std::isnan(isovalue))
+  {
+    isovalue = OtsuThreshold(image, range);
+    std::printf("isovalue %g: Otsu's threshold of the histogram (set one with --isovalue)\n",
+      isovalue);
+  }
+  else if (!(isovalue > range[0] && isovalue < range[1]))
+  {
+    char message[128];
+    std::snprintf(message, sizeof(message), "isovalue %g is outside the data range (%g, %g)",
+      isovalue, range[0], range[1]);
+    return Fail(message);
+  }
+  else
+  {
+    std::printf("isovalue %g\n", isovalue);
+  }
+
+  // Map: built here, with progress, so that the first frame only renders.
+  vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
+  vtkNew<vtkProgressPrinter> mapProgress;
+  errors->Watch(map);
+  mapProgress->Watch(map, "occlusion map");
+  map->SetInputData(image);
+  timer->StartTimer();
+  map->Update();
+  timer->StopTimer();
+  const double mapSeconds = timer->GetElapsedTime();
+  if (map->GetNumberOfBuiltLevels() == 0)
+  {
+    return Fail("cannot build the occlusion map: " + errors->Message);
+  }
+  std::printf("occlusion map: %d levels, %.1f MiB, built in %.0f ms\n",
+    map->GetNumberOfBuiltLevels(), map->GetMapMemorySize() / 1048576.0, 1000.0 * mapSeconds);
+
+  // Mapper and property.
+  const double sampleDistance = options.SampleDistance > 0
+    ? options.SampleDistance
+    : 0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+  mapper->SetInputData(image);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(sampleDistance);
+  mapper->SetAmbientOcclusion(!options.NoOcclusion);
+  mapper->SetOcclusionStrength(options.Strength);
+  mapper->SetNumberOfOcclusionLevels(std::min(options.Levels, map->GetNumberOfBuiltLevels()));
+  mapper->SetOcclusionOffsetScale(options.OffsetScale);
+  mapper->SetOcclusionCombineMode(combine);
+  mapper->SetOcclusionThresholdMode(thresholdMode);
+  mapper->SetOcclusionThresholdValue(thresholdValue);
+  mapper->SetViewDependentOcclusion(options.ViewDependent);
+  ApplyShadows(mapper.Get(), shadowMode, options.LightSize, options.ShadowStrength, 0);
+  mapper->SetOutputMode(view == OutputShadowOnly && !shadowsAvailable ? 0 : view);
+  errors->Watch(mapper);
+
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(range[0], 0.95, 0.85, 0.65);
+  color->AddRGBPoint(range[1], 0.95, 0.85, 0.65);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(range[0], 1.0);
+  opacity->AddPoint(range[1], 1.0);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+  property->SetAmbient(0.35);
+  property->SetDiffuse(0.65);
+  property->SetSpecular(0.15);
+  property->SetSpecularPower(20.0);
+  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+
+  // Scene: a camera light, so that shadows fall the same way in every view.
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.2, 0.25, 0.3);
+  renderer->AddVolume(volume);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetPositional(false);
+  light->SetPosition(options.Light.data());
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(light);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  // z up, seen from -y, then turned: a three-quarter view of z-up data.
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, -1.0, 0.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCamera(volume->GetBounds());
+  camera->Azimuth(options.Azimuth);
+  camera->Elevation(options.Elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(options.Zoom);
+  renderer->ResetCameraClippingRange(volume->GetBounds());
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(static_cast<int>(options.Size[0]), static_cast<int>(options.Size[1]));
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(!options.Interactive);
+  window->SetWindowName(("vtkVarianceOcclusionViewer: " + name).c_str());
+  window->AddRenderer(renderer);
+  errors->Watch(window);
+
+  // Frames: the first builds the shaders and uploads the volume and the map.
+  timer->StartTimer();
+  window->Render();
+  window->WaitForCompletion();
+  timer->StopTimer();
+  const double firstSeconds = timer->GetElapsedTime();
+  if (!errors->Message.empty())
+  {
+    return Fail("rendering failed: " + errors->Message);
+  }
+  std::vector<double> frameSeconds;
+  for (int frame = 0; frame < options.Frames; ++frame)
+  {
+    timer->StartTimer();
+    window->Render();
+    window->WaitForCompletion();
+    timer->StopTimer();
+    frameSeconds.push_back(timer->GetElapsedTime());
+  }
+  std::printf("time: load %.0f ms, map %.0f ms, first frame %.0f ms", 1000.0 * loadSeconds,
+    1000.0 * mapSeconds, 1000.0 * firstSeconds);
+  if (!frameSeconds.empty())
+  {
+    std::printf(", per frame %.0f ms (median of %d at %d x %d)", 1000.0 * Median(frameSeconds),
+      options.Frames, static_cast<int>(options.Size[0]), static_cast<int>(options.Size[1]));
+  }
+  std::printf("\n");
+
+  if (!options.Output.empty())
+  {
+    vtkNew<vtkWindowToImageFilter> grabber;
+    grabber->SetInput(window);
+    grabber->SetInputBufferTypeToRGB();
+    grabber->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grabber->GetOutputPort());
+    writer->SetFileName(options.Output.c_str());
+    errors->Watch(writer);
+    writer->Write();
+    if (writer->GetErrorCode() != 0 || !errors->Message.empty())
+    {
+      return Fail("cannot write '" + options.Output + "'");
+    }
+    std::printf("wrote %s\n", vtksys::SystemTools::CollapseFullPath(options.Output).c_str());
+  }
+  if (!options.Interactive)
+  {
+    return EXIT_SUCCESS;
+  }
+
+  // The window: keys, help, frame time, coarser sampling while moving.
+  ViewerState state;
+  state.Mapper = mapper;
+  state.Property = property;
+  state.Range[0] = range[0];
+  state.Range[1] = range[1];
+  state.Isovalue = isovalue;
+  state.ShadowMode = shadowsAvailable ? shadowMode : 0;
+  state.LightSize = options.LightSize;
+  state.ShadowStrength = options.ShadowStrength;
+  state.SampleDistance = sampleDistance;
+  state.FrameSeconds = frameSeconds.empty() ? firstSeconds : Median(frameSeconds);
+
+  vtkNew<vtkTextActor> help;
+  help->SetInput(HelpText);
+  help->GetTextProperty()->SetFontFamilyToCourier();
+  help->GetTextProperty()->SetFontSize(14);
+  help->GetTextProperty()->SetVerticalJustificationToTop();
+  help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  help->SetPosition(0.02, 0.98);
+  vtkNew<vtkTextActor> status;
+  status->SetInput(StatusText(state).c_str());
+  status->GetTextProperty()->SetFontSize(14);
+  status->SetDisplayPosition(10, 10);
+  renderer->AddActor2D(help);
+  renderer->AddActor2D(status);
+  state.Help = help;
+  state.Status = status;
+
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkVarianceOcclusionViewerStyle> style;
+  style->State = &state;
+  interactor->SetInteractorStyle(style);
+  interactor->SetRenderWindow(window);
+  vtkNew<vtkCallbackCommand> onInteraction;
+  onInteraction->SetCallback(OnInteraction);
+  onInteraction->SetClientData(&state);
+  style->AddObserver(vtkCommand::StartInteractionEvent, onInteraction);
+  style->AddObserver(vtkCommand::EndInteractionEvent, onInteraction);
+  vtkNew<vtkCallbackCommand> onRender;
+  onRender->SetCallback(OnRender);
+  onRender->SetClientData(&state);
+  window->AddObserver(vtkCommand::StartEvent, onRender);
+  window->AddObserver(vtkCommand::EndEvent, onRender);
+  std::printf("window open: press h for the keys, q to quit\n");
+  interactor->Initialize();
+  window->Render();
+  interactor->Start();
+  return EXIT_SUCCESS;
+}

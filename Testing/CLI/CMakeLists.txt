@@ -1,0 +1,128 @@
+# Tests of the viewer (Examples/vtkVarianceOcclusionViewer.cxx) and of the
+# pipeline examples. Every test runs a program through
+# vtkVarianceOcclusionCLITest (see its header comment): it checks the exit
+# status, that a failure says one line, the output, and the image against
+# Testing/Data/Baseline by vtkTesting's comparison.
+add_executable(vtkVarianceOcclusionCLITest vtkVarianceOcclusionCLITest.cxx)
+target_link_libraries(vtkVarianceOcclusionCLITest PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::IOImage VTK::IOXML VTK::TestingRendering VTK::vtksys)
+
+set(_cli_baselines "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
+set(_cli_out "${CMAKE_BINARY_DIR}/Testing/Temporary/CLI")
+set(_cli_volumes "${_cli_out}/volumes")
+set(_cli_scans "${CMAKE_SOURCE_DIR}/../shared/data")
+file(MAKE_DIRECTORY "${_cli_out}")
+
+# vo_cli_test(NAME [driver options] -- program args): one ctest test.
+function (vo_cli_test name)
+  add_test(NAME "${name}"
+    COMMAND vtkVarianceOcclusionCLITest run --temp "${_cli_out}/${name}" ${ARGN})
+  set_tests_properties("${name}" PROPERTIES
+    SKIP_RETURN_CODE 77 LABELS "RenderingVarianceOcclusion;CLI" TIMEOUT 300)
+endfunction ()
+
+set(_viewer "$<TARGET_FILE:vtkVarianceOcclusionViewer>")
+
+vo_cli_test(TestVarianceOcclusionRenderHelp
+  --stdout "Usage: vtkVarianceOcclusionViewer.*--interactive.*--shadows"
+  -- "${_viewer}" --help)
+
+# The default scene, as scripts/run-demo.sh shows it, at 300 x 300.
+# A correct picture: on a blue-grey background, the cream synthetic scene in a
+# three-quarter view from above: a floor, a bowl holding a ball, a torus, an
+# open box with a smaller box in it and a slab on a post over the floor, lit
+# from the upper left. Ambient occlusion darkens the creases a little: the
+# torus's hole, the inside of the bowl around the ball, the box's inner
+# corners and the floor along the walls of the box; the slab's top and the
+# open floor keep the plain Phong shade.
+vo_cli_test(TestVarianceOcclusionRenderDefault
+  --image "${_cli_out}/render-default.png"
+  --baseline "${_cli_baselines}/TestVarianceOcclusionRenderDefault.png"
+  --stdout "isovalue [0-9.]+: Otsu.*occlusion map: 4 levels.*time: load [0-9]+ ms, map [0-9]+ ms, first frame [0-9]+ ms, per frame [0-9]+ ms.*wrote "
+  -- "${_viewer}" --size 300,300 --frames 2
+     --output "${_cli_out}/render-default.png")
+
+# The same view, occlusion only, with non-default occlusion options (the
+# isovalue as the occluder threshold, 3 levels, a given isovalue).
+# A correct picture: the scene in white and greys on the background, white
+# where nothing is near (open floor, the slab's top, the tops of the shapes),
+# grey to dark grey in the creases, darkest on the floor along the box's
+# walls, under the bowl's rim, under the slab's edge and in the torus's hole;
+# no shading, no highlights.
+vo_cli_test(TestVarianceOcclusionRenderOcclusionOnly
+  --image "${_cli_out}/render-occlusion-only.png"
+  --baseline "${_cli_baselines}/TestVarianceOcclusionRenderOcclusionOnly.png"
+  -- "${_viewer}" --size 300,300 --frames 0 --view occlusion --threshold isovalue --levels 3
+     --isovalue 100 --output "${_cli_out}/render-occlusion-only.png")
+
+# Every format the viewer reads, written by the driver from one small scene:
+# each must report the same dimensions, type, spacing and range, and render.
+# DICOM is not tested: VTK has no DICOM writer and vtkDICOMImageReader needs
+# a real series, which the project does not have.
+add_test(NAME TestVarianceOcclusionRenderWriteVolumes
+  COMMAND vtkVarianceOcclusionCLITest write-volumes "${_cli_volumes}")
+set_tests_properties(TestVarianceOcclusionRenderWriteVolumes PROPERTIES
+  FIXTURES_SETUP vo_cli_volumes LABELS "RenderingVarianceOcclusion;CLI")
+set(_scene_info "24 x 24 x 24 unsigned char, spacing 0.0869565 0.0869565 0.0869565, range \\[20, 200\\].*isovalue [0-9.]+: Otsu")
+foreach (_format IN ITEMS mha vti nrrd nhdr raw)
+  set(_extra)
+  if (_format STREQUAL "raw")
+    set(_extra --raw-dims 24,24,24 --raw-type uint8 --raw-spacing 0.0869565,0.0869565,0.0869565)
+  endif ()
+  vo_cli_test(TestVarianceOcclusionRenderRead-${_format}
+    --stdout "${_scene_info}.*wrote "
+    -- "${_viewer}" "${_cli_volumes}/scene.${_format}" ${_extra} --size 64,64 --frames 0
+       --output "${_cli_out}/read-${_format}.png")
+  set_tests_properties(TestVarianceOcclusionRenderRead-${_format} PROPERTIES
+    FIXTURES_REQUIRED vo_cli_volumes)
+endforeach ()
+
+# Bad input: one line on stderr saying what is wrong, a non-zero exit.
+function (vo_cli_bad name message)
+  vo_cli_test(TestVarianceOcclusionRenderBad-${name}
+    --fail --stderr "^vtkVarianceOcclusionViewer: .*${message}"
+    -- "${_viewer}" --size 64,64 --frames 0 --output "${_cli_out}/bad-${name}.png" ${ARGN})
+  set_tests_properties(TestVarianceOcclusionRenderBad-${name} PROPERTIES
+    FIXTURES_REQUIRED vo_cli_volumes)
+endfunction ()
+vo_cli_bad(MissingFile "cannot read .*no such file" "${_cli_volumes}/absent.mha")
+vo_cli_bad(UnknownFormat "unknown format" "${_cli_volumes}/unknown.xyz")
+vo_cli_bad(CorruptFile "cannot read .*corrupt.mha" "${_cli_volumes}/corrupt.mha")
+vo_cli_bad(TruncatedRaw "needs 13824 bytes, the file has 100"
+  "${_cli_volumes}/truncated.raw" --raw-dims 24,24,24)
+vo_cli_bad(UnknownOption "unknown option '--bogus'" --bogus)
+vo_cli_bad(BadNumber "--strength expects a number" --strength abc)
+vo_cli_bad(BadChoice "--shadows expects none, hard or soft" --shadows blurry)
+vo_cli_bad(IsovalueOutOfRange "outside the data range" --scene-resolution 16 --isovalue 1000)
+vo_cli_bad(EmptyVolume "empty volume" "${_cli_volumes}/empty.vti")
+vo_cli_bad(ConstantVolume "constant" "${_cli_volumes}/constant.mha")
+vo_cli_bad(UnwritableOutput "cannot write" --scene-resolution 16
+  --output "${_cli_out}/no/such/folder/out.png")
+# Last, so that nothing follows the option that lacks its value.
+vo_cli_test(TestVarianceOcclusionRenderBad-MissingValue
+  --fail --stderr "^vtkVarianceOcclusionViewer: option '--isovalue' needs a value"
+  -- "${_viewer}" --isovalue)
+
+# A real scan (../shared/data, see its README), when it is there.
+vo_cli_test(TestVarianceOcclusionRenderScan
+  --needs "${_cli_scans}/headsq.mha"
+  --stdout "64 x 64 x 93 short, spacing 3.2 3.2 1.5.*isovalue 1150.*wrote "
+  -- "${_viewer}" "${_cli_scans}/headsq.mha" --isovalue 1150 --size 128,128 --frames 1
+     --output "${_cli_out}/scan-headsq.png")
+
+# The pipeline examples, C++ and Python, draw the same picture.
+# A correct picture: the synthetic scene, smaller, in a steeper view than the
+# viewer's on a dark background, with darker creases as in the default test.
+vo_cli_test(TestVarianceOcclusionRenderExampleCxx
+  --image "${_cli_out}/example-cxx.png"
+  --baseline "${_cli_baselines}/TestVarianceOcclusionRenderExample.png"
+  -- "$<TARGET_FILE:VarianceOcclusionPipeline>" -o "${_cli_out}/example-cxx.png")
+if (TARGET VarianceOcclusion::Python)
+  vo_cli_test(TestVarianceOcclusionExamplePython
+    --image "${_cli_out}/example-python.png"
+    --baseline "${_cli_baselines}/TestVarianceOcclusionRenderExample.png"
+    -- "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/variance_occlusion_pipeline.py"
+       -o "${_cli_out}/example-python.png")
+  set_tests_properties(TestVarianceOcclusionExamplePython PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${VARIANCE_OCCLUSION_PYTHONPATH};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+endif ()

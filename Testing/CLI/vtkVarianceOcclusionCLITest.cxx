@@ -1,0 +1,249 @@
+// Test driver of the example programs, two commands:
+//
+//   write-volumes DIR
+//     Writes a small synthetic scene in every format the viewer reads, and
+//     the bad inputs it must refuse.
+//   run [--fail] [--stdout RE] [--stderr RE] [--image PNG --baseline PNG]
+//       [--threshold T] [--temp DIR] [--needs PATH] -- PROGRAM ARGS...
+//     Runs PROGRAM and checks that it exited normally (never a crash), with
+//     status 0 (or, with --fail, non-zero and exactly one line on stderr),
+//     that stdout and stderr match the regular expressions, and that the
+//     image it wrote matches the baseline by VTK's image comparison. Exits
+//     77 (ctest SKIP_RETURN_CODE) when PATH is missing.
+
+#include "vtkVarianceOcclusionSceneSource.h"
+
+#include "vtkImageData.h"
+#include "vtkImageWriter.h"
+#include "vtkMetaImageWriter.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkTesting.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <vtksys/CommandLineArguments.hxx>
+#include <vtksys/Process.h>
+#include <vtksys/RegularExpression.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int SkipReturnCode = 77;
+
+bool WriteText(const std::string& path, const std::string& text)
+{
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  return static_cast<bool>(file);
+}
+
+// NRRD has no VTK writer: a header by hand, attached ("\n\n" then the raw
+// bytes) or detached (.nhdr naming a data file).
+bool WriteNrrd(const std::string& path, vtkImageData* image, bool detached)
+{
+  int dims[3];
+  double spacing[3];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  const std::string dataName = vtksys::SystemTools::GetFilenameName(path) + ".raw";
+  char header[512];
+  std::snprintf(header, sizeof(header),
+    "NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\nspacings: %.17g %.17g %.17g\n"
+    "encoding: raw\n%s\n",
+    dims[0], dims[1], dims[2], spacing[0], spacing[1], spacing[2],
+    detached ? ("data file: " + dataName + "\n").c_str() : "");
+  auto* voxels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const std::string bytes(reinterpret_cast<const char*>(voxels->GetPointer(0)),
+    static_cast<size_t>(voxels->GetNumberOfValues()));
+  if (detached)
+  {
+    return WriteText(path, header) &&
+      WriteText(vtksys::SystemTools::GetFilenamePath(path) + "/" + dataName, bytes);
+  }
+  return WriteText(path, std::string(header) + bytes);
+}
+
+int WriteVolumes(const std::string& dir)
+{
+  vtksys::SystemTools::MakeDirectory(dir);
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(24);
+  scene->Update();
+  vtkImageData* image = scene->GetOutput();
+
+  vtkNew<vtkMetaImageWriter> meta;
+  meta->SetInputData(image);
+  meta->SetFileName((dir + "/scene.mha").c_str());
+  meta->Write();
+  vtkNew<vtkXMLImageDataWriter> xml;
+  xml->SetInputData(image);
+  xml->SetFileName((dir + "/scene.vti").c_str());
+  xml->Write();
+  // Raw voxels, x fastest, with no header.
+  vtkNew<vtkImageWriter> raw;
+  raw->SetInputData(image);
+  raw->SetFileDimensionality(3);
+  raw->SetFileName((dir + "/scene.raw").c_str());
+  raw->Write();
+  bool ok = meta->GetErrorCode() == 0 && xml->GetErrorCode() == 0 && raw->GetErrorCode() == 0;
+  ok &= WriteNrrd(dir + "/scene.nrrd", image, false);
+  ok &= WriteNrrd(dir + "/scene.nhdr", image, true);
+
+  // Bad inputs: no voxels, one value everywhere, a header whose data is
+  // missing, and a format nobody reads.
+  vtkNew<vtkImageData> empty;
+  xml->SetInputData(empty);
+  xml->SetFileName((dir + "/empty.vti").c_str());
+  xml->Write();
+  vtkNew<vtkImageData> constant;
+  constant->SetDimensions(8, 8, 8);
+  constant->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  constant->GetPointData()->GetScalars()->Fill(7.0);
+  meta->SetInputData(constant);
+  meta->SetFileName((dir + "/constant.mha").c_str());
+  meta->Write();
+  ok &= WriteText(dir + "/corrupt.mha",
+    "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = MET_UCHAR\n"
+    "ElementDataFile = missing.raw\n");
+  ok &= WriteText(dir + "/truncated.raw", std::string(100, '\0'));
+  ok &= WriteText(dir + "/unknown.xyz", "not a volume\n");
+
+  double spacing[3];
+  image->GetSpacing(spacing);
+  std::printf("wrote the test volumes to %s (24^3 uint8, spacing %g)\n", dir.c_str(), spacing[0]);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+struct RunOptions
+{
+  bool Fail = false;
+  std::string Stdout, Stderr, Image, Baseline, Temp, Needs;
+  double Threshold = 0.15;
+};
+
+int Run(const RunOptions& options, const std::vector<const char*>& command)
+{
+  if (!options.Needs.empty() && !vtksys::SystemTools::FileExists(options.Needs))
+  {
+    std::printf("skip: %s is missing\n", options.Needs.c_str());
+    return SkipReturnCode;
+  }
+  if (!options.Image.empty())
+  {
+    vtksys::SystemTools::RemoveFile(options.Image);
+  }
+  std::vector<const char*> argv = command;
+  argv.push_back(nullptr);
+  vtksysProcess* process = vtksysProcess_New();
+  vtksysProcess_SetCommand(process, argv.data());
+  vtksysProcess_Execute(process);
+  std::string out, err;
+  char* data = nullptr;
+  int length = 0;
+  int pipe;
+  while ((pipe = vtksysProcess_WaitForData(process, &data, &length, nullptr)) != 0)
+  {
+    (pipe == vtksysProcess_Pipe_STDOUT ? out : err).append(data, length);
+  }
+  vtksysProcess_WaitForExit(process, nullptr);
+  const int state = vtksysProcess_GetState(process);
+  const int exitValue = vtksysProcess_GetExitValue(process);
+  const std::string exception =
+    state == vtksysProcess_State_Exception ? vtksysProcess_GetExceptionString(process) : "";
+  vtksysProcess_Delete(process);
+  std::printf("--- stdout\n%s--- stderr\n%s---\n", out.c_str(), err.c_str());
+
+  bool ok = true;
+  if (state != vtksysProcess_State_Exited)
+  {
+    std::printf("FAIL: the program did not exit normally %s\n", exception.c_str());
+    return EXIT_FAILURE;
+  }
+  if (options.Fail)
+  {
+    const size_t newline = err.find('\n');
+    const bool oneLine = !err.empty() && newline == err.size() - 1;
+    if (exitValue == 0 || !oneLine)
+    {
+      std::printf("FAIL: expected a non-zero exit and one line on stderr, got %d and %d bytes\n",
+        exitValue, static_cast<int>(err.size()));
+      ok = false;
+    }
+  }
+  else if (exitValue != 0)
+  {
+    std::printf("FAIL: exit status %d\n", exitValue);
+    ok = false;
+  }
+  const std::pair<const std::string*, const std::string*> checks[] = { { &options.Stdout, &out },
+    { &options.Stderr, &err } };
+  for (const auto& check : checks)
+  {
+    // One line, so that ".*" spans lines (vtksys's "." stops at a newline).
+    std::string text = *check.second;
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    vtksys::RegularExpression expression;
+    if (!check.first->empty() && (!expression.compile(*check.first) || !expression.find(text)))
+    {
+      std::printf("FAIL: output does not match '%s'\n", check.first->c_str());
+      ok = false;
+    }
+  }
+  if (ok && !options.Baseline.empty())
+  {
+    vtksys::SystemTools::MakeDirectory(options.Temp);
+    vtkNew<vtkTesting> testing;
+    testing->AddArgument("-V");
+    testing->AddArgument(options.Baseline.c_str());
+    testing->AddArgument("-T");
+    testing->AddArgument(options.Temp.c_str());
+    ok = testing->RegressionTest(options.Image, options.Threshold) == vtkTesting::PASSED;
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc == 3 && std::string(argv[1]) == "write-volumes")
+  {
+    return WriteVolumes(argv[2]);
+  }
+  // Everything after "--" is the command; the driver's options come before.
+  int separator = 1;
+  while (separator < argc && std::string(argv[separator]) != "--")
+  {
+    ++separator;
+  }
+  if (argc < 2 || std::string(argv[1]) != "run" || separator >= argc - 1)
+  {
+    std::fprintf(stderr, "usage: %s write-volumes DIR | run [options] -- PROGRAM ARGS...\n", argv[0]);
+    return EXIT_FAILURE;
+  }
+  RunOptions options;
+  using argT = vtksys::CommandLineArguments;
+  argT args;
+  args.Initialize(separator - 1, argv + 1);
+  args.AddBooleanArgument("--fail", &options.Fail, "expect a non-zero exit");
+  args.AddArgument("--stdout", argT::SPACE_ARGUMENT, &options.Stdout, "regex on stdout");
+  args.AddArgument("--stderr", argT::SPACE_ARGUMENT, &options.Stderr, "regex on stderr");
+  args.AddArgument("--image", argT::SPACE_ARGUMENT, &options.Image, "the PNG written");
+  args.AddArgument("--baseline", argT::SPACE_ARGUMENT, &options.Baseline, "its baseline");
+  args.AddArgument("--threshold", argT::SPACE_ARGUMENT, &options.Threshold, "image threshold");
+  args.AddArgument("--temp", argT::SPACE_ARGUMENT, &options.Temp, "where differences go");
+  args.AddArgument("--needs", argT::SPACE_ARGUMENT, &options.Needs, "skip unless this exists");
+  if (!args.Parse())
+  {
+    std::fprintf(stderr, "bad driver option %s\n", argv[args.GetLastArgument() + 1]);
+    return EXIT_FAILURE;
+  }
+  return Run(options, std::vector<const char*>(argv + separator + 1, argv + argc));
+}
