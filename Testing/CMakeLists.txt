@@ -1,4 +1,6 @@
 add_subdirectory(Cxx)
-if (TARGET VarianceOcclusion::Python)
+# The Python package is wrapped after vtk_module_build has processed these
+# tests, so test for what will create it rather than for its target.
+if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   add_subdirectory(Python)
 endif ()
