@@ -14,7 +14,6 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedShortArray.h"
 
 #include <vtksys/SystemInformation.hxx>
@@ -43,34 +42,11 @@ vtkStandardNewMacro(vtkVarianceOcclusionMap);
 
 namespace
 {
-constexpr int MaximumMoments = 4;
-
 /// Dimensions after one halving: every second sample, the last kept.
 int HalvedSize(int n)
 {
   return (n - 1) / 2 + 1;
 }
-
-/// A C-channel float volume stored channel after channel (planar), so that
-/// every filter pass runs over contiguous rows.
-struct PlanarVolume
-{
-  int Dims[3] = { 0, 0, 0 };
-  int Channels = 0;
-  std::vector<float> Data;
-
-  vtkIdType SliceSize() const { return static_cast<vtkIdType>(this->Dims[0]) * this->Dims[1]; }
-  vtkIdType VoxelCount() const { return this->SliceSize() * this->Dims[2]; }
-  float* Channel(int c) { return this->Data.data() + c * this->VoxelCount(); }
-  const float* Channel(int c) const { return this->Data.data() + c * this->VoxelCount(); }
-  void Resize(const int dims[3], int channels)
-  {
-    std::copy(dims, dims + 3, this->Dims);
-    this->Channels = channels;
-    // resize() keeps the pages of an earlier, larger build: no new page faults.
-    this->Data.resize(static_cast<size_t>(this->VoxelCount()) * channels);
-  }
-};
 
 /// Sampled Gaussian on [-r, r], normalised, whose discrete variance (in
 /// samples^2) equals the requested one. A variance of ~0 gives the identity.
@@ -792,8 +768,6 @@ int vtkVarianceOcclusionMap::RequestData(
     }
 
     internals.Levels.resize(this->NumberOfLevels);
-    double origin[3];
-    input->GetOrigin(origin);
     int extent[6];
     input->GetExtent(extent);
     double indexOrigin[3] = { static_cast<double>(extent[0]), static_cast<double>(extent[2]),
