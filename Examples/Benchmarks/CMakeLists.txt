@@ -9,3 +9,13 @@ target_compile_definitions(vtkVarianceOcclusionMapBenchmark PRIVATE
   "VARIANCE_OCCLUSION_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
   MODULES VTK::RenderingVarianceOcclusion VTK::IOImage)
+
+# Frame times of the mapper against the stock ray caster.
+add_executable(vtkVarianceOcclusionMapperBenchmark vtkVarianceOcclusionMapperBenchmark.cxx)
+target_link_libraries(vtkVarianceOcclusionMapperBenchmark PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonSystem VTK::IOImage
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::vtksys)
+target_compile_definitions(vtkVarianceOcclusionMapperBenchmark PRIVATE
+  "VARIANCE_OCCLUSION_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapperBenchmark
+  MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,0 +1,196 @@
+// Frame times of the variance occlusion mapper against VTK's stock ray
+// caster, measured in one process and one window, one after another: the
+// stock mapper in isosurface mode with shading, then this mapper with Phong
+// only, ambient occlusion, hard shadows, soft shadows, and occlusion plus
+// soft shadows. Each row is the median over several frames with the camera
+// turning a little between frames. Not a test: it prints figures.
+//
+// Usage: vtkVarianceOcclusionMapperBenchmark [--size N] [--frames N] [--json]
+//        [--data DIR]
+
+#include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <vtksys/CommandLineArguments.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Row
+{
+  std::string Data;
+  std::string Mode;
+  double Milliseconds;
+};
+
+double MedianFrame(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
+{
+  window->Render(); // builds shaders, uploads textures
+  std::vector<double> times;
+  vtkNew<vtkTimerLog> timer;
+  for (int f = 0; f < frames; ++f)
+  {
+    renderer->GetActiveCamera()->Azimuth(2.0);
+    timer->StartTimer();
+    window->Render();
+    timer->StopTimer();
+    times.push_back(1000.0 * timer->GetElapsedTime());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+void Measure(const std::string& name, vtkImageData* image, double isovalue, double sampleDistance,
+  int size, int frames, std::vector<Row>& rows)
+{
+  double range[2];
+  image->GetScalarRange(range);
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(range[0], 0.95, 0.85, 0.65);
+  color->AddRGBPoint(range[1], 0.95, 0.85, 0.65);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(range[0], 1.0);
+  opacity->AddPoint(range[1], 1.0);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->ShadeOn();
+  property->SetInterpolationTypeToLinear();
+  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(size, size);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetPosition(-0.5, 0.8, 1.0);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(light);
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  vtkGPUVolumeRayCastMapper* both[2] = { stock, mapper };
+  for (vtkGPUVolumeRayCastMapper* m : both)
+  {
+    m->SetInputData(image);
+    m->SetBlendModeToIsoSurface();
+    m->SetSampleDistance(sampleDistance);
+    m->AutoAdjustSampleDistancesOff();
+  }
+  volume->SetMapper(stock);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(30.0);
+  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->ResetCameraClippingRange();
+  rows.push_back({ name, "stock isosurface, shaded", MedianFrame(window, renderer, frames) });
+
+  volume->SetMapper(mapper);
+  struct Mode
+  {
+    const char* Name;
+    bool Occlusion;
+    int Shadow;
+  };
+  const Mode modes[] = { { "Phong only", false, 0 }, { "ambient occlusion", true, 0 },
+    { "hard shadows", false, 1 }, { "soft shadows", false, 2 },
+    { "occlusion + soft shadows", true, 2 } };
+  for (const Mode& mode : modes)
+  {
+    mapper->SetAmbientOcclusion(mode.Occlusion);
+    mapper->SetShadowMode(mode.Shadow);
+    rows.push_back({ name, mode.Name, MedianFrame(window, renderer, frames) });
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  int size = 512, frames = 7;
+  bool json = false;
+  std::string data = std::string(VARIANCE_OCCLUSION_SOURCE_DIR) + "/../shared/data";
+  vtksys::CommandLineArguments arguments;
+  arguments.Initialize(argc, argv);
+  using Args = vtksys::CommandLineArguments;
+  arguments.AddArgument("--size", Args::SPACE_ARGUMENT, &size, "Window size (default 512)");
+  arguments.AddArgument("--frames", Args::SPACE_ARGUMENT, &frames, "Frames per row (default 7)");
+  arguments.AddBooleanArgument("--json", &json, "Print JSON");
+  arguments.AddArgument("--data", Args::SPACE_ARGUMENT, &data, "The CT scans' folder");
+  if (!arguments.Parse())
+  {
+    std::fprintf(stderr, "usage: %s\n%s", argv[0], arguments.GetHelp());
+    return 1;
+  }
+  frames = std::max(1, frames);
+
+  std::vector<Row> rows;
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(128);
+  scene->Update();
+  Measure("synthetic 128^3", scene->GetOutput(), 110.0, 0.5 * 2.0 / 127, size, frames, rows);
+  if (vtksys::SystemTools::FileExists(data + "/engine.mha"))
+  {
+    vtkNew<vtkMetaImageReader> reader;
+    reader->SetFileName((data + "/engine.mha").c_str());
+    reader->Update();
+    Measure("engine 256x256x128", reader->GetOutput(), 80.0, 0.5, size, frames, rows);
+  }
+
+  if (json)
+  {
+    std::printf("{\"size\": %d, \"frames\": %d, \"rows\": [\n", size, frames);
+    for (size_t r = 0; r < rows.size(); ++r)
+    {
+      std::printf("  {\"data\": \"%s\", \"mode\": \"%s\", \"ms\": %.1f}%s\n", rows[r].Data.c_str(),
+        rows[r].Mode.c_str(), rows[r].Milliseconds, r + 1 < rows.size() ? "," : "");
+    }
+    std::printf("]}\n");
+    return 0;
+  }
+  std::printf("%dx%d window, median of %d frames, sample distance half a voxel\n", size, size,
+    frames);
+  std::printf("%-20s %-26s %10s %9s %9s\n", "data", "mode", "ms/frame", "x stock", "x Phong");
+  for (const Row& row : rows)
+  {
+    // Ratios against the same data set's stock and Phong-only rows.
+    double stockTime = row.Milliseconds, phongTime = row.Milliseconds;
+    for (const Row& other : rows)
+    {
+      if (other.Data == row.Data && other.Mode.rfind("stock", 0) == 0)
+      {
+        stockTime = other.Milliseconds;
+      }
+      if (other.Data == row.Data && other.Mode == "Phong only")
+      {
+        phongTime = other.Milliseconds;
+      }
+    }
+    std::printf("%-20s %-26s %10.1f %9.2f %9.2f\n", row.Data.c_str(), row.Mode.c_str(),
+      row.Milliseconds, row.Milliseconds / stockTime, row.Milliseconds / phongTime);
+  }
+  return 0;
+}
