@@ -1,6 +1,8 @@
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -855,14 +857,27 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
   const vtkIdType voxels = scalars->GetNumberOfTuples();
   field.Values.resize(static_cast<size_t>(voxels));
-  vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
+  auto copyField = [&](auto* array) {
+    const auto values = vtk::DataArrayTupleRange(array);
+    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        const double value = static_cast<double>(values[v][0]);
+        field.Values[v] = static_cast<float>(
+          std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
+      }
+    });
+  };
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, copyField))
+  {
+    // Any other array type, through the generic API (not thread-safe).
+    for (vtkIdType v = 0; v < voxels; ++v)
     {
       const double value = scalars->GetComponent(v, 0);
       field.Values[v] = static_cast<float>(
         std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
     }
-  });
+  }
   this->UpdateProgress(0.02);
 
   // The map: the user's, or one built from the input.

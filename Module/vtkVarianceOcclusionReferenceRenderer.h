@@ -27,7 +27,8 @@
  *   component 0 (data units, held as float like a 3-D texture) at world point
  *   p, from point samples at the voxel positions, clamped to the image bounds
  *   (clamp to edge). Only an identity direction matrix is supported; any
- *   other is an error.
+ *   other is an error. Non-finite voxels are read as the map reads them:
+ *   NaN and -Inf as the lowest finite value, +Inf as the highest.
  * - Rays: pixel (i, j) of a W x H image has its ray through NDC
  *   x = 2(i+0.5)/W - 1, y = 2(j+0.5)/H - 1, from NDC z = -1 to z = +1
  *   un-projected with the inverse of
@@ -35,7 +36,8 @@
  *   is clipped to the volume bounds and marched from its entry point e with
  *   step SampleDistance: samples e + k * SampleDistance * d, k = 0, 1, ...
  *   while inside the bounds. The first sample with f >= Isovalue is the hit
- *   sample; if it is the entry sample (k = 0) the hit is e. Otherwise
+ *   sample; if it is the entry sample (k = 0), i.e. the ray enters the volume
+ *   inside the surface, the hit is e, on the bounds. Otherwise
  *   NumberOfRefinementSteps bisections of [previous sample, hit sample]
  *   (keeping the half whose far end has f >= Isovalue) refine it and the hit
  *   p is the midpoint of the final bracket.
@@ -74,7 +76,7 @@
  * separable 1-D operators per axis, and the sum runs over the voxels by brute
  * force, per pixel, because t_data differs per pixel. It is accelerated, not
  * approximated: blocks of 4^3 voxels that lie entirely on one side of t
- * contribute the product of their 1-D weight sums. NaN voxels never occlude.
+ * contribute the product of their 1-D weight sums.
  * Comparing MapOcclusion with this isolates the error of the statistical
  * bound; comparing this with RayTracedOcclusion isolates the error of the
  * neighbourhood model itself.
@@ -102,10 +104,11 @@
  *
  * @par Shadow visibility
  * A hard shadow ray from p toward the light: along LightDirection (a
- * directional light; the direction toward the light) up to the volume's
- * bounds, or toward LightPosition (PositionalLight on) up to the light. It
- * starts and is marched like an occlusion ray; visibility is 0 if it enters the isosurface
- * and 1 otherwise. A surface facing away from the light (n . L <= 0) shadows
+ * directional light; the direction toward the light, for a vtkLight
+ * Position - FocalPoint) up to the volume's bounds, or toward LightPosition
+ * (PositionalLight on) up to the light. It starts and is marched like an
+ * occlusion ray; visibility is 0 if it enters the isosurface and 1
+ * otherwise. A surface facing away from the light (n . L <= 0) shadows
  * itself: visibility 0.
  *
  * The work runs in parallel with vtkSMPTools, row block by row block, firing
