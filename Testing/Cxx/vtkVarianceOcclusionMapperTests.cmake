@@ -9,6 +9,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperStock.cxx
   TestVarianceOcclusionMapperSceneShadows.cxx
   TestVarianceOcclusionMapperEngine.cxx
+  TestVarianceOcclusionMapperCropClip.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapperCxxTests mapper_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
