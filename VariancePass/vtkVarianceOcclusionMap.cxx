@@ -283,7 +283,7 @@ const KernelSet& SelectKernels()
   static const KernelSet selected = []() -> KernelSet {
     const char* off = std::getenv("VTK_VARIANCE_OCCLUSION_NO_SIMD");
     const bool allowed = !(off && *off && std::string(off) != "0");
-#if VARIANCE_OCCLUSION_HAVE_AVX2
+#ifdef VARIANCE_OCCLUSION_HAVE_AVX2
     if (allowed && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
     {
       return { &avx2::RunPass, &avx2::GetRowLoader, &avx2::GetRangeFunction, "AVX2+FMA" };

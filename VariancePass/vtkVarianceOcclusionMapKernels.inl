@@ -171,6 +171,34 @@ static void BlurRowX(const float* __restrict in, int n, const float* w, int taps
   CombineRows(out, rows, w, taps, n);
 }
 
+/// out = sum_t w[t] * rows[t] for planar rows [C][n], written as n
+/// interleaved C-tuples: the z blur and the store in one pass.
+template <int C, int Taps>
+static void CombineRowsInterleavedFixed(
+  float* __restrict out, const float* const* rows, const float* w, int n)
+{
+  const float* __restrict r[Taps];
+  float k[Taps];
+  for (int t = 0; t < Taps; ++t)
+  {
+    r[t] = rows[t];
+    k[t] = w[t];
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < C; ++c)
+    {
+      const size_t at = static_cast<size_t>(c) * n + i;
+      float sum = k[0] * r[0][at];
+      for (int t = 1; t < Taps; ++t)
+      {
+        sum += k[t] * r[t][at];
+      }
+      out[i * C + c] = sum;
+    }
+  }
+}
+
 /// Planar row [C][n] into n interleaved C-tuples.
 template <int C>
 static void Interleave(const float* __restrict in, int n, float* __restrict out)
@@ -514,6 +542,11 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
         rows[t] = slices[t] + j * rowLen;
       }
       const size_t offset = (static_cast<size_t>(k) * nyo + j) * rowLen;
+      if (ctx.OutFloat && !ctx.OutHalf && tz == 5)
+      {
+        CombineRowsInterleavedFixed<C, 5>(ctx.OutFloat + offset, rows, ctx.Kernels[2], nxo);
+        continue;
+      }
       CombineRows(blurredZ, rows, ctx.Kernels[2], tz, static_cast<int>(rowLen));
       if (ctx.OutFloat)
       {
