@@ -1,7 +1,8 @@
 // Every level of the fast separable map matches a brute-force 3-D convolution
 // plus decimation within float32 rounding, for every scalar type VTK has, odd
 // and tiny sizes, each start level, 2 and 4 moments, a selected component of
-// multi-component data, and float16 storage within half precision.
+// multi-component data, a non-AOS (SOA) array, and float16 storage within
+// half precision.
 
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionMapReference.h"
@@ -10,6 +11,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSOADataArrayTemplate.h"
 #include "vtkSmartPointer.h"
 
 #include <cmath>
@@ -89,6 +91,23 @@ int TestVarianceOcclusionMapReference(int, char*[])
     vtkNew<vtkVarianceOcclusionMap> map;
     map->SetInputComponent(1);
     ok &= Check("3 components, component 1", MakeVolume(12, 9, 7, VTK_FLOAT, 3), map, 2e-6);
+  }
+  {
+    // A non-AOS array (structure of arrays): read through the generic API.
+    auto image = MakeVolume(13, 10, 9, VTK_FLOAT, 2);
+    vtkDataArray* aos = image->GetPointData()->GetScalars();
+    vtkNew<vtkSOADataArrayTemplate<double>> soa;
+    soa->SetNumberOfComponents(2);
+    soa->SetNumberOfTuples(aos->GetNumberOfTuples());
+    for (vtkIdType t = 0; t < aos->GetNumberOfTuples(); ++t)
+    {
+      soa->SetComponent(t, 0, aos->GetComponent(t, 0));
+      soa->SetComponent(t, 1, aos->GetComponent(t, 1));
+    }
+    image->GetPointData()->SetScalars(soa);
+    vtkNew<vtkVarianceOcclusionMap> map;
+    map->SetInputComponent(1);
+    ok &= Check("SOA double array, component 1", image, map, 2e-6);
   }
   for (auto dims : std::vector<std::vector<int>>{ { 1, 1, 1 }, { 2, 1, 3 }, { 5, 2, 1 }, { 3, 3, 2 } })
   {
