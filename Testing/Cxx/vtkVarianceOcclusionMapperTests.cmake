@@ -3,6 +3,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestVarianceOcclusionMapperHalfSpace.cxx
   TestVarianceOcclusionMapperShadows.cxx
+  TestVarianceOcclusionMapperBadInput.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
