@@ -56,12 +56,11 @@ bool ExpectError(vtkVarianceOcclusionReferenceRenderer* renderer, const char* te
   renderer->Update();
   renderer->RemoveObserver(a);
   renderer->GetExecutive()->RemoveObserver(b);
-  const bool pass = errors->GetError() &&
-    errors->GetErrorMessage().find(text) != std::string::npos;
+  const std::string message = errors->GetErrorMessage() + executiveErrors->GetErrorMessage();
+  const bool pass = message.find(text) != std::string::npos;
   if (!pass)
   {
-    std::printf("  expected an error with \"%s\", got \"%s\"\n", text,
-      errors->GetErrorMessage().c_str());
+    std::printf("  expected an error with \"%s\", got \"%s\"\n", text, message.c_str());
   }
   return pass;
 }
@@ -211,6 +210,15 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
   empty->SetDimensions(4, 4, 4);
   renderer->SetInputData(empty);
   ok &= Report("error: no scalars", ExpectError(renderer, "no point scalars"));
+  vtkNew<vtkImageData> rotated;
+  rotated->DeepCopy(scene->GetOutput());
+  rotated->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  renderer->SetInputData(rotated);
+  ok &= Report("error: a direction matrix other than the identity",
+    ExpectError(renderer, "direction matrix"));
+  vtkNew<vtkVarianceOcclusionReferenceRenderer> unconnected;
+  unconnected->SetCamera(SceneCamera());
+  ok &= Report("error: no input", ExpectError(unconnected, "0 connections"));
 
   std::ostringstream printed;
   renderer->Print(printed);
