@@ -17,9 +17,10 @@
 // error mean(A - B) and Pearson's r. map-neighbourhood is the error of
 // Chebyshev's bound alone; neighbourhood-raytraced the error of the
 // neighbourhood model alone; map-raytraced their sum; mapper-map the GPU
-// implementation's (without the pixels whose ray enters the volume inside
-// the surface: the reference's hit is then the entry point, the mapper's the
-// next crossing).
+// implementation's. Pixels whose ray enters the volume inside the surface
+// are counted but left out of every pair: the reference's hit is then the
+// entry point, a cut face of the volume's box, and the mapper's the next
+// crossing.
 //
 // It writes <output>/fidelity-<case>.png: side by side, the mapper (when
 // rendered), map, neighbourhood and ray-traced occlusion (grey = 1 -
@@ -446,14 +447,11 @@ int main(int argc, char* argv[])
       mask[p] = hitMask[p] > 0.5f;
     }
 
-    std::vector<Metrics> metrics;
-    metrics.push_back(Compare("map-neighbourhood", map, exact, mask));
-    metrics.push_back(Compare("neighbourhood-raytraced", exact, rays, mask));
-    metrics.push_back(Compare("map-raytraced", map, rays, mask));
     // Rays that enter the volume already inside the surface: by the
-    // reference's convention the hit is the entry point on the bounds; the
+    // reference's convention the hit is the entry point, a cut face on the
+    // bounds (whose occlusion says nothing about the paper's question); the
     // mapper (like VTK) needs a crossing between two samples and shades the
-    // first one further on. Those pixels are left out of the mapper's pairs.
+    // first one further on. Those pixels are left out of every pair.
     double bounds[6];
     volume->GetBounds(bounds);
     const double* spacing = volume->GetSpacing();
@@ -485,6 +483,16 @@ int main(int argc, char* argv[])
       entryHits += entryHit[p] ? 1 : 0;
     }
 
+    std::vector<bool> compared(mask.size());
+    for (size_t p = 0; p < mask.size(); ++p)
+    {
+      compared[p] = mask[p] && !entryHit[p];
+    }
+    std::vector<Metrics> metrics;
+    metrics.push_back(Compare("map-neighbourhood", map, exact, compared));
+    metrics.push_back(Compare("neighbourhood-raytraced", exact, rays, compared));
+    metrics.push_back(Compare("map-raytraced", map, rays, compared));
+
     std::vector<float> mapper;
     std::vector<bool> mapperMask;
     double gpuSeconds = 0.0;
@@ -496,7 +504,7 @@ int main(int argc, char* argv[])
       std::vector<bool> both(mask.size());
       for (size_t p = 0; p < mask.size(); ++p)
       {
-        both[p] = mask[p] && mapperMask[p] && !entryHit[p];
+        both[p] = compared[p] && mapperMask[p];
         maskMismatch += mask[p] != mapperMask[p] ? 1 : 0;
       }
       metrics.push_back(Compare("mapper-map", mapper, map, both));
@@ -524,14 +532,14 @@ int main(int argc, char* argv[])
     GreyPanel(pixels + 3 * size * panel++, stride, map, mask, size);
     GreyPanel(pixels + 3 * size * panel++, stride, exact, mask, size);
     GreyPanel(pixels + 3 * size * panel++, stride, rays, mask, size);
-    HeatPanel(pixels + 3 * size * panel++, stride, map, exact, mask, size);
-    HeatPanel(pixels + 3 * size * panel++, stride, map, rays, mask, size);
+    HeatPanel(pixels + 3 * size * panel++, stride, map, exact, compared, size);
+    HeatPanel(pixels + 3 * size * panel++, stride, map, rays, compared, size);
     if (!mapper.empty())
     {
       std::vector<bool> both(mask.size());
       for (size_t p = 0; p < mask.size(); ++p)
       {
-        both[p] = mask[p] && mapperMask[p] && !entryHit[p];
+        both[p] = compared[p] && mapperMask[p];
       }
       HeatPanel(pixels + 3 * size * panel++, stride, mapper, map, both, size);
     }
