@@ -76,6 +76,10 @@ class vtkVarianceOcclusionVolumeMapper::vtkInternals
 {
 public:
   vtkSmartPointer<vtkVarianceOcclusionMap> Map;
+  vtkVarianceOcclusionMap* OwnMap = nullptr;
+  bool WarnedMoments = false;
+  int MomentsOnGPU = 2;
+  bool HalfOnGPU = false;
   vtkSmartPointer<vtkVarianceOcclusionPass> Pass;
   std::vector<vtkSmartPointer<vtkTextureObject>> LevelTextures;
   int UploadedBuild = -1;
@@ -235,6 +239,11 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformi("vo_outputMode", self->OutputMode);
   program->SetUniformf("vo_halfVoxel", in.HalfVoxel);
   program->SetUniformf("vo_minimumVariance", 1e-6f);
+  const bool hamburger =
+    self->OcclusionBound == vtkVarianceOcclusionVolumeMapper::BoundHamburger && in.MomentsOnGPU == 4;
+  program->SetUniformi("vo_boundMode", hamburger ? 1 : 0);
+  // Half floats keep ~3 digits of x^3 and x^4: they need a larger bias.
+  program->SetUniformf("vo_momentBias", in.HalfOnGPU ? 1e-3f : 2e-5f);
   program->SetUniformi("vo_shadowMode", self->ShadowMode);
   program->SetUniformf("vo_shadowStrength", static_cast<float>(self->ShadowStrength));
   program->SetUniformf("vo_lightSize", static_cast<float>(self->ShadowLightSize));
@@ -258,6 +267,7 @@ vtkVarianceOcclusionVolumeMapper::vtkVarianceOcclusionVolumeMapper()
   : Internals(new vtkInternals)
 {
   this->Internals->Map = vtkSmartPointer<vtkVarianceOcclusionMap>::New();
+  this->Internals->OwnMap = this->Internals->Map;
   this->Internals->Pass = vtkSmartPointer<vtkVarianceOcclusionPass>::New();
   this->Internals->Pass->Mapper = this;
   this->SetBlendModeToIsoSurface();
@@ -285,6 +295,7 @@ vtkVarianceOcclusionUniformSetter(
   OcclusionThresholdMode, int, ThresholdHalfVoxelBelow, ThresholdFixedValue);
 vtkVarianceOcclusionUniformSetter(OcclusionThresholdValue, double, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionUniformSetter(ViewDependentOcclusion, bool, false, true);
+vtkVarianceOcclusionUniformSetter(OcclusionBound, int, BoundChebyshev, BoundHamburger);
 vtkVarianceOcclusionUniformSetter(OutputMode, int, OutputShaded, OutputShadowOnly);
 vtkVarianceOcclusionUniformSetter(ShadowMode, int, ShadowNone, ShadowSoft);
 vtkVarianceOcclusionUniformSetter(ShadowStrength, double, 0.0, 1.0);
@@ -303,6 +314,7 @@ void vtkVarianceOcclusionVolumeMapper::SetOcclusionMap(vtkVarianceOcclusionMap* 
   }
   this->Internals->Map = map;
   this->Internals->UploadedBuild = -1;
+  this->Internals->WarnedMoments = false;
 }
 
 //------------------------------------------------------------------------------
@@ -375,6 +387,20 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
       map->SetInputData(input);
     }
   }
+  if (this->OcclusionBound == BoundHamburger && map->GetNumberOfMoments() < 4)
+  {
+    if (map == in.OwnMap)
+    {
+      map->SetNumberOfMoments(4);
+    }
+    else if (!in.WarnedMoments)
+    {
+      vtkErrorMacro("BoundHamburger needs an occlusion map of four moments "
+                    "(SetNumberOfMoments(4)); this map has "
+                    << map->GetNumberOfMoments() << ". Using Chebyshev's bound.");
+      in.WarnedMoments = true;
+    }
+  }
   map->Update();
   if (map->GetNumberOfBuiltLevels() == 0)
   {
@@ -411,31 +437,43 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
       }
       texture->SetContext(window);
       const bool half = moments->GetDataType() == VTK_UNSIGNED_SHORT;
-      // Only the first two moments drive the two-moment bound.
-      const int components = moments->GetNumberOfComponents();
+      // Two moments as RG, four as RGBA: the shader reads .rg or all four.
+      const int components = moments->GetNumberOfComponents() >= 4 ? 4 : 2;
       std::vector<char> packed;
       void* data = moments->GetVoidPointer(0);
-      if (components != 2)
+      if (components != moments->GetNumberOfComponents())
       {
+        const int stored = moments->GetNumberOfComponents();
         const int size = moments->GetDataTypeSize();
         const vtkIdType n = moments->GetNumberOfTuples();
-        packed.resize(static_cast<size_t>(n) * 2 * size);
+        packed.resize(static_cast<size_t>(n) * components * size);
         const char* source = static_cast<const char*>(data);
         for (vtkIdType t = 0; t < n; ++t)
         {
-          std::copy_n(source + t * components * size, 2 * size, packed.data() + t * 2 * size);
+          std::copy_n(source + t * stored * size, components * size,
+            packed.data() + t * components * size);
         }
         data = packed.data();
       }
-      texture->SetInternalFormat(half ? GL_RG16F : GL_RG32F);
-      texture->SetFormat(GL_RG);
+      if (components == 4)
+      {
+        texture->SetInternalFormat(half ? GL_RGBA16F : GL_RGBA32F);
+        texture->SetFormat(GL_RGBA);
+      }
+      else
+      {
+        texture->SetInternalFormat(half ? GL_RG16F : GL_RG32F);
+        texture->SetFormat(GL_RG);
+      }
       texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
+      in.MomentsOnGPU = components;
+      in.HalfOnGPU = half;
       texture->SetWrapS(vtkTextureObject::ClampToEdge);
       texture->SetWrapT(vtkTextureObject::ClampToEdge);
       texture->SetWrapR(vtkTextureObject::ClampToEdge);
       texture->SetMinificationFilter(vtkTextureObject::Linear);
       texture->SetMagnificationFilter(vtkTextureObject::Linear);
-      if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], 2,
+      if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], in.MomentsOnGPU,
             half ? VTK_UNSIGNED_SHORT : VTK_FLOAT, data))
       {
         vtkErrorMacro("Could not upload occlusion map level " << level << " to the GPU.");
@@ -637,6 +675,7 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   const char* threshold[] = { "HalfVoxelBelow", "Isovalue", "FixedValue" };
   const char* output[] = { "Shaded", "OcclusionOnly", "ShadowOnly" };
   const char* shadow[] = { "None", "Hard", "Soft" };
+  const char* bound[] = { "Chebyshev", "Hamburger" };
   os << indent << "AmbientOcclusion: " << (this->AmbientOcclusion ? "On" : "Off") << "\n";
   os << indent << "OcclusionStrength: " << this->OcclusionStrength << "\n";
   os << indent << "NumberOfOcclusionLevels: " << this->NumberOfOcclusionLevels << "\n";
@@ -646,6 +685,7 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OcclusionThresholdValue: " << this->OcclusionThresholdValue << "\n";
   os << indent << "ViewDependentOcclusion: " << (this->ViewDependentOcclusion ? "On" : "Off")
      << "\n";
+  os << indent << "OcclusionBound: " << bound[this->OcclusionBound] << "\n";
   os << indent << "OutputMode: " << output[this->OutputMode] << "\n";
   os << indent << "NumberOfRefinementSteps: " << this->NumberOfRefinementSteps << "\n";
   os << indent << "ShadowMode: " << shadow[this->ShadowMode] << "\n";

@@ -83,6 +83,12 @@ public:
     OutputShadowOnly = 2
   };
 
+  enum OcclusionBounds
+  {
+    BoundChebyshev = 0,
+    BoundHamburger = 1
+  };
+
   enum ShadowModes
   {
     ShadowNone = 0,
@@ -165,6 +171,22 @@ public:
    */
   void SetOcclusionThresholdValue(double value);
   vtkGetMacro(OcclusionThresholdValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * How the occluding fraction is estimated from a level's moments:
+   * BoundChebyshev, the paper's one-sided bound on E[x] and E[x^2]; or
+   * BoundHamburger, the sharp upper bound on four moments (as in moment
+   * shadow mapping), which is exact for up to three materials and never
+   * looser than Chebyshev's. It needs a map of four moments: the mapper's
+   * own map switches to four; a map set with SetOcclusionMap must have them.
+   * Used by ambient occlusion and soft shadows. Default is BoundChebyshev.
+   */
+  void SetOcclusionBound(int bound);
+  vtkGetMacro(OcclusionBound, int);
+  void SetOcclusionBoundToChebyshev() { this->SetOcclusionBound(BoundChebyshev); }
+  void SetOcclusionBoundToHamburger() { this->SetOcclusionBound(BoundHamburger); }
   ///@}
 
   ///@{
@@ -285,6 +307,7 @@ protected:
   int OcclusionThresholdMode = ThresholdHalfVoxelBelow;
   double OcclusionThresholdValue = 0.0;
   bool ViewDependentOcclusion = false;
+  int OcclusionBound = BoundChebyshev;
   int OutputMode = OutputShaded;
   int NumberOfRefinementSteps = 8;
   int ShadowMode = ShadowNone;

@@ -8,7 +8,9 @@
 // bound at the hit moved along the normal by OcclusionOffsetScale * sigma.
 // It also checks the bimodal exactness through the renderer: with the
 // threshold at the filled value, the occlusion of level l is the filled
-// fraction, the Gaussian CDF of -OcclusionOffsetScale.
+// fraction, the Gaussian CDF of -OcclusionOffsetScale. The same holds for
+// the four-moment bound, which is then exact at the isovalue too: it gives
+// the same grey for both thresholds, where Chebyshev's darkens.
 // A correct picture is a uniform grey, 1 - Phi(-0.5) ~ 0.69, with the
 // isovalue threshold a darker uniform grey.
 
@@ -75,14 +77,22 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
     const char* Name;
     int Mode;
     float Threshold; // normalised
+    int Bound;
   };
-  const Case cases[] = { { "half voxel below", vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow, 1.0f },
-    { "fixed value 200", vtkVarianceOcclusionVolumeMapper::ThresholdFixedValue, 1.0f },
-    { "isovalue 110", vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue, 0.5f } };
+  using Mapper = vtkVarianceOcclusionVolumeMapper;
+  const Case cases[] = {
+    { "half voxel below", Mapper::ThresholdHalfVoxelBelow, 1.0f, Mapper::BoundChebyshev },
+    { "fixed value 200", Mapper::ThresholdFixedValue, 1.0f, Mapper::BoundChebyshev },
+    { "isovalue 110", Mapper::ThresholdIsovalue, 0.5f, Mapper::BoundChebyshev },
+    { "4 moments, 200", Mapper::ThresholdFixedValue, 1.0f, Mapper::BoundHamburger },
+    { "4 moments, 110", Mapper::ThresholdIsovalue, 0.5f, Mapper::BoundHamburger }
+  };
   mapper->SetOcclusionThresholdValue(200.0);
+  double exactCentre = -1.0;
   for (const Case& c : cases)
   {
     mapper->SetOcclusionThresholdMode(c.Mode);
+    mapper->SetOcclusionBound(c.Bound);
     window->Render();
     vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
     int size[2];
@@ -102,8 +112,12 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
         for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
         {
           const glm::dvec3 q = p + normal * double(offsetScale * map->GetLevelSigma(level));
-          occlusion = glm::max(occlusion, vtkVarianceOcclusionTest::Chebyshev(
-            vtkVarianceOcclusionTest::SampleLevel(map->GetLevel(level), q), c.Threshold));
+          const float o = c.Bound == Mapper::BoundHamburger
+            ? vtkVarianceOcclusionTest::Hamburger(
+                vtkVarianceOcclusionTest::SampleLevel4(map->GetLevel(level), q), c.Threshold)
+            : vtkVarianceOcclusionTest::Chebyshev(
+                vtkVarianceOcclusionTest::SampleLevel(map->GetLevel(level), q), c.Threshold);
+          occlusion = glm::max(occlusion, o);
         }
         const double expected = 1.0 - occlusion;
         const double measured = pixels[3 * (j * size[0] + i)] / 255.0;
@@ -121,7 +135,17 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
     std::printf("%-18s pixels %d, off by > 2/255: %d, worst %.4f, centre %.4f (cpu %.4f)\n", c.Name,
       covered, bad, worst, centre, expectedCentre);
     ok &= bad == 0;
-    if (c.Mode != vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue)
+    if (c.Mode == Mapper::ThresholdFixedValue)
+    {
+      exactCentre = centre;
+    }
+    if (c.Bound == Mapper::BoundHamburger && c.Mode == Mapper::ThresholdIsovalue)
+    {
+      // Two materials: the four-moment bound is exact for any threshold
+      // between them, so the isovalue gives the filled fraction as well.
+      ok &= std::abs(centre - exactCentre) < 0.01;
+    }
+    if (c.Mode != Mapper::ThresholdIsovalue)
     {
       // Bimodal exactness: the bound is the filled fraction at 0.5 sigma
       // above the plane, ~Phi(-0.5). The maximum over four levels of a

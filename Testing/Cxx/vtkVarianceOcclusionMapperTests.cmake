@@ -4,6 +4,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperHalfSpace.cxx
   TestVarianceOcclusionMapperShadows.cxx
   TestVarianceOcclusionMapperBadInput.cxx
+  TestVarianceOcclusionMomentBound.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx

@@ -22,7 +22,7 @@ namespace vtkVarianceOcclusionTest
 /// Trilinear interpolation of components [0, count) of a point array of an
 /// image at world point q, clamped to the image bounds (voxel centres at
 /// texture coordinates (i + 0.5) / n on the GPU).
-inline glm::dvec2 Trilinear(vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count)
+inline glm::dvec4 Trilinear4(vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count)
 {
   double origin[3], spacing[3];
   int dims[3];
@@ -35,7 +35,7 @@ inline glm::dvec2 Trilinear(vtkImageData* image, vtkDataArray* array, const glm:
   index = glm::clamp(index, glm::dvec3(0.0), last);
   const glm::ivec3 low = glm::ivec3(glm::floor(index));
   const glm::dvec3 f = index - glm::dvec3(low);
-  glm::dvec2 sum(0.0);
+  glm::dvec4 sum(0.0);
   for (int corner = 0; corner < 8; ++corner)
   {
     const glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
@@ -43,13 +43,17 @@ inline glm::dvec2 Trilinear(vtkImageData* image, vtkDataArray* array, const glm:
     const glm::dvec3 w = glm::mix(glm::dvec3(1.0) - f, f, glm::dvec3(offset));
     const vtkIdType id = (static_cast<vtkIdType>(v.z) * dims[1] + v.y) * dims[0] + v.x;
     const double weight = w.x * w.y * w.z;
-    sum.x += weight * array->GetComponent(id, 0);
-    if (count > 1)
+    for (int c = 0; c < count; ++c)
     {
-      sum.y += weight * array->GetComponent(id, 1);
+      sum[c] += weight * array->GetComponent(id, c);
     }
   }
   return sum;
+}
+
+inline glm::dvec2 Trilinear(vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count)
+{
+  return glm::dvec2(Trilinear4(image, array, q, count));
 }
 
 /// vo_scalar: the field in data units.
@@ -62,6 +66,37 @@ inline double Scalar(vtkImageData* volume, const glm::dvec3& q)
 inline glm::vec2 SampleLevel(vtkImageData* level, const glm::dvec3& q)
 {
   return glm::vec2(Trilinear(level, level->GetPointData()->GetArray("Moments"), q, 2));
+}
+
+/// All four moments of a map level of four moments at q.
+inline glm::vec4 SampleLevel4(vtkImageData* level, const glm::dvec3& q)
+{
+  return glm::vec4(Trilinear4(level, level->GetPointData()->GetArray("Moments"), q, 4));
+}
+
+/// vo_hamburger: the sharp upper bound of P(x >= t) from four moments.
+inline float Hamburger(glm::vec4 m, float t, float bias = 2e-5f)
+{
+  glm::vec4 b(1.0f - m.x, 1.0f - 2.0f * m.x + m.y, 1.0f - 3.0f * m.x + 3.0f * m.y - m.z,
+    1.0f - 4.0f * m.x + 6.0f * m.y - 4.0f * m.z + m.w);
+  b = glm::mix(b, glm::vec4(1.0f / 2.0f, 1.0f / 3.0f, 1.0f / 4.0f, 1.0f / 5.0f), bias);
+  const float z0 = 1.0f - t;
+  const float d2 = b.y - b.x * b.x;
+  const float l32 = (b.z - b.x * b.y) / d2;
+  const float d3 = b.w - b.y * b.y - l32 * l32 * d2;
+  const float y2 = z0 - b.x;
+  const float y3 = z0 * z0 - b.y - l32 * y2;
+  const float c2 = y3 / d3;
+  const float c1 = y2 / d2 - l32 * c2;
+  const float c0 = 1.0f - b.x * c1 - b.y * c2;
+  const float centre = -0.5f * c1 / c2;
+  const float root = std::sqrt(glm::max(centre * centre - c0 / c2, 0.0f));
+  const float z1 = centre - root, z2 = centre + root;
+  const float w0 = (b.y - b.x * (z1 + z2) + z1 * z2) / ((z0 - z1) * (z0 - z2));
+  const float w1 = (b.y - b.x * (z0 + z2) + z0 * z2) / ((z1 - z0) * (z1 - z2));
+  const float w2 = 1.0f - w0 - w1;
+  const float bound = w0 + (z1 < z0 ? w1 : 0.0f) + (z2 < z0 ? w2 : 0.0f);
+  return glm::clamp(bound, 0.0f, 1.0f);
 }
 
 /// vo_chebyshev.

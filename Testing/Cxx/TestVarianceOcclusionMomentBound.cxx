@@ -1,0 +1,97 @@
+// The four-moment (Hamburger) bound against distributions whose answer is
+// known, in the CPU version that mirrors the GLSL (the shader itself is
+// compared with it pixel by pixel in TestVarianceOcclusionMapperHalfSpace):
+// - two materials, threshold at the upper one: the occluding fraction
+//   exactly, as Chebyshev's bound also gives;
+// - three materials, threshold at the middle one, where Chebyshev's bound
+//   is loose: the fraction at or above it exactly;
+// - random mixtures and thresholds: never below the true fraction (it is
+//   a bound) and never above Chebyshev's (it uses more of the moments).
+
+#include "vtkVarianceOcclusionTestOracle.h"
+
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace
+{
+struct Distribution
+{
+  std::vector<float> Atoms, Weights;
+  glm::vec4 Moments() const
+  {
+    glm::dvec4 m(0.0);
+    for (size_t i = 0; i < this->Atoms.size(); ++i)
+    {
+      const double x = this->Atoms[i];
+      m += double(this->Weights[i]) * glm::dvec4(x, x * x, x * x * x, x * x * x * x);
+    }
+    return glm::vec4(m);
+  }
+  float AtOrAbove(float t) const
+  {
+    float sum = 0.0f;
+    for (size_t i = 0; i < this->Atoms.size(); ++i)
+    {
+      sum += this->Atoms[i] >= t ? this->Weights[i] : 0.0f;
+    }
+    return sum;
+  }
+};
+} // namespace
+
+int TestVarianceOcclusionMomentBound(int, char*[])
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  double worstTwo = 0.0, worstThree = 0.0, chebyshevThree = 0.0;
+  int invalid = 0, looser = 0;
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    // Two materials, 0.15 apart at least.
+    const float d1 = 0.7f * unit(random), d2 = d1 + 0.15f + (0.85f - d1) * unit(random);
+    const float p = 0.02f + 0.96f * unit(random);
+    const Distribution two{ { d1, d2 }, { 1.0f - p, p } };
+    worstTwo = std::max(worstTwo,
+      double(std::abs(vtkVarianceOcclusionTest::Hamburger(two.Moments(), d2) - p)));
+
+    // Three materials, threshold at the middle one.
+    const float a = 0.3f * unit(random), b = a + 0.15f + 0.2f * unit(random),
+                c = b + 0.15f + (0.85f - b) * unit(random);
+    const float wa = 0.1f + 0.5f * unit(random), wb = (1.0f - wa) * (0.2f + 0.6f * unit(random));
+    const Distribution three{ { a, b, c }, { wa, wb, 1.0f - wa - wb } };
+    const glm::vec4 m3 = three.Moments();
+    worstThree = std::max(worstThree,
+      double(std::abs(vtkVarianceOcclusionTest::Hamburger(m3, b) - three.AtOrAbove(b))));
+    chebyshevThree = std::max(chebyshevThree,
+      double(vtkVarianceOcclusionTest::Chebyshev(glm::vec2(m3), b) - three.AtOrAbove(b)));
+
+    // Ten random atoms, a random threshold.
+    Distribution mixture;
+    float total = 0.0f;
+    for (int i = 0; i < 10; ++i)
+    {
+      mixture.Atoms.push_back(unit(random));
+      mixture.Weights.push_back(unit(random));
+      total += mixture.Weights.back();
+    }
+    for (float& w : mixture.Weights)
+    {
+      w /= total;
+    }
+    const float t = 0.05f + 0.9f * unit(random);
+    const glm::vec4 m = mixture.Moments();
+    const float bound = vtkVarianceOcclusionTest::Hamburger(m, t);
+    invalid += bound < mixture.AtOrAbove(t) - 2e-3f ? 1 : 0;
+    looser += bound > vtkVarianceOcclusionTest::Chebyshev(glm::vec2(m), t) + 2e-3f ? 1 : 0;
+  }
+  std::printf("two materials: worst error %.2e; three materials: worst error %.2e (Chebyshev's "
+              "bound up to %.3f too high); random mixtures: %d below the truth, %d looser than "
+              "Chebyshev, of 2000\n",
+    worstTwo, worstThree, chebyshevThree, invalid, looser);
+  return (worstTwo < 2e-3 && worstThree < 2e-3 && chebyshevThree > 0.1 && invalid == 0 &&
+           looser == 0)
+    ? 0
+    : 1;
+}
