@@ -21,6 +21,7 @@
 #include "vtkImageAccumulate.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
+#include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkLight.h"
 #include "vtkMetaImageReader.h"
@@ -52,42 +53,10 @@
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace
 {
-//------------------------------------------------------------------------------
-// Shadows come to the mapper separately (SetShadowMode 0 none, 1 hard,
-// 2 soft; SetShadowLightSize; SetShadowStrength; output mode 2 = shadow only).
-// These overloads compile against either header: the first is chosen where
-// the mapper declares SetShadowMode, the second otherwise.
-template <typename Mapper>
-auto HasShadows(Mapper* mapper, int) -> decltype(mapper->SetShadowMode(0), true)
-{
-  return true;
-}
-template <typename Mapper>
-bool HasShadows(Mapper*, long)
-{
-  return false;
-}
-
-template <typename Mapper>
-auto ApplyShadows(Mapper* mapper, int mode, double lightSize, double strength, int)
-  -> decltype(mapper->SetShadowMode(mode), void())
-{
-  mapper->SetShadowMode(mode);
-  mapper->SetShadowLightSize(lightSize);
-  mapper->SetShadowStrength(strength);
-}
-template <typename Mapper>
-void ApplyShadows(Mapper*, int, double, double, long)
-{
-}
-
-constexpr int OutputShadowOnly = 2;
-
 //------------------------------------------------------------------------------
 struct Options
 {
@@ -113,7 +82,7 @@ struct Options
   std::string Shadows = "none";
   double LightSize = 0.1;
   double ShadowStrength = 1.0;
-  std::vector<double> Light{ -0.5, 1.0, 0.6 };
+  std::vector<double> Light{ -0.4, 1.0, -0.2 };
 
   std::string View = "shaded";
   std::vector<double> Size{ 512, 512 };
@@ -122,6 +91,8 @@ struct Options
   double Zoom = 1.15;
   std::string Output;
   bool Interactive = false;
+  std::string Record;
+  std::string Play;
   int Frames = 5;
   bool Help = false;
 };
@@ -395,49 +366,64 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
 }
 
 //------------------------------------------------------------------------------
-// Otsu's threshold of a 256-bin histogram: the cut that maximises the
-// variance between the two classes it separates, placed midway between the
-// two class means (where that variance is stationary). The midpoint, not the
-// bin edge, because two-valued data give a plateau of equally good cuts.
-double OtsuThreshold(vtkImageData* image, const double range[2])
+// The isovalue from the histogram: Otsu's method for three classes (the two
+// cuts that maximise the variance between the classes' means), and of its
+// two thresholds the lower one, the boundary of the lowest values. On CT that
+// is air against the object, which two classes miss where a third population
+// is large (the bunny scan's out-of-view ring at 65535 takes two-class Otsu's
+// cut to 32000). Each threshold is placed midway between the means of the
+// classes it separates (where the variance is stationary), not at a bin
+// edge, because two-valued data give a plateau of equally good cuts.
+double AutomaticIsovalue(vtkImageData* image, const double range[2])
 {
+  // Bin b is centred on range[0] + b * width: the extremes fall inside
+  // (vtkImageAccumulate drops values outside its bins).
   constexpr int bins = 256;
-  const double width = (range[1] - range[0]) / bins;
+  const double width = (range[1] - range[0]) / (bins - 1);
   vtkNew<vtkImageAccumulate> histogram;
   histogram->SetInputData(image);
   histogram->SetComponentExtent(0, bins - 1, 0, 0, 0, 0);
-  histogram->SetComponentOrigin(range[0] + 0.5 * width, 0.0, 0.0);
+  histogram->SetComponentOrigin(range[0], 0.0, 0.0);
   histogram->SetComponentSpacing(width, 1.0, 1.0);
   histogram->Update();
   vtkDataArray* counts = histogram->GetOutput()->GetPointData()->GetScalars();
 
-  double total = 0.0, totalSum = 0.0;
+  // Cumulative weights and first moments: a class [a, b] is O(1).
+  std::vector<double> weight(bins + 1, 0.0), moment(bins + 1, 0.0);
   for (int b = 0; b < bins; ++b)
   {
-    total += counts->GetTuple1(b);
-    totalSum += b * counts->GetTuple1(b);
+    weight[b + 1] = weight[b] + counts->GetTuple1(b);
+    moment[b + 1] = moment[b] + b * counts->GetTuple1(b);
   }
-  double below = 0.0, belowSum = 0.0, best = -1.0, midpoint = 0.5 * bins;
-  for (int b = 0; b < bins - 1; ++b)
+  // Classes [0, t1], [t1 + 1, t2], [t2 + 1, bins - 1]; maximise sum w m^2.
+  double best = -1.0, threshold = 0.5 * bins;
+  for (int t1 = 0; t1 < bins - 2; ++t1)
   {
-    below += counts->GetTuple1(b);
-    belowSum += b * counts->GetTuple1(b);
-    const double above = total - below;
-    if (below == 0.0 || above == 0.0)
+    const double w0 = weight[t1 + 1];
+    if (w0 == 0.0)
     {
       continue;
     }
-    const double lowMean = belowSum / below;
-    const double highMean = (totalSum - belowSum) / above;
-    const double between = below * above * (highMean - lowMean) * (highMean - lowMean);
-    if (between > best)
+    const double m0 = moment[t1 + 1] / w0;
+    for (int t2 = t1 + 1; t2 < bins - 1; ++t2)
     {
-      best = between;
-      midpoint = 0.5 * (lowMean + highMean);
+      const double w1 = weight[t2 + 1] - w0;
+      const double w2 = weight[bins] - weight[t2 + 1];
+      if (w1 == 0.0 || w2 == 0.0)
+      {
+        continue;
+      }
+      const double m1 = (moment[t2 + 1] - moment[t1 + 1]) / w1;
+      const double m2 = (moment[bins] - moment[t2 + 1]) / w2;
+      const double between = w0 * m0 * m0 + w1 * m1 * m1 + w2 * m2 * m2;
+      if (between > best)
+      {
+        best = between;
+        threshold = 0.5 * (m0 + m1);
+      }
     }
   }
-  // Bin b is centred on range[0] + (b + 0.5) * width.
-  return range[0] + (midpoint + 0.5) * width;
+  return range[0] + threshold * width;
 }
 
 double Median(std::vector<double> values)
@@ -457,12 +443,11 @@ struct ViewerState
   vtkTextActor* Status = nullptr;
   double Range[2] = { 0.0, 1.0 };
   double Isovalue = 0.0;
-  int ShadowMode = 0;
-  double LightSize = 0.1;
-  double ShadowStrength = 1.0;
   double SampleDistance = 1.0;
   double FrameStart = 0.0;
   double FrameSeconds = 0.0;
+  bool Moving = false;
+  std::vector<double> MovingFrames;
 };
 
 const char* const ShadowNames[] = { "none", "hard", "soft" };
@@ -473,7 +458,7 @@ std::string StatusText(const ViewerState& state)
   char text[256];
   std::snprintf(text, sizeof(text), "isovalue %g   occlusion %s   shadows %s   view %s   %.0f ms",
     state.Isovalue, state.Mapper->GetAmbientOcclusion() ? "on" : "off",
-    ShadowNames[state.ShadowMode], ViewNames[state.Mapper->GetOutputMode()],
+    ShadowNames[state.Mapper->GetShadowMode()], ViewNames[state.Mapper->GetOutputMode()],
     1000.0 * state.FrameSeconds);
   return text;
 }
@@ -490,21 +475,21 @@ public:
     vtkRenderWindowInteractor* interactor = this->GetInteractor();
     const std::string key = interactor->GetKeySym() ? interactor->GetKeySym() : "";
     ViewerState& s = *this->State;
-    const bool shadows = HasShadows(s.Mapper, 0);
     const double step = (s.Range[1] - s.Range[0]) / 100.0;
     if (key == "o")
     {
       s.Mapper->SetAmbientOcclusion(!s.Mapper->GetAmbientOcclusion());
+      std::printf("occlusion %s\n", s.Mapper->GetAmbientOcclusion() ? "on" : "off");
     }
-    else if (key == "s" && shadows)
+    else if (key == "s")
     {
-      s.ShadowMode = (s.ShadowMode + 1) % 3;
-      ApplyShadows(s.Mapper, s.ShadowMode, s.LightSize, s.ShadowStrength, 0);
+      s.Mapper->SetShadowMode((s.Mapper->GetShadowMode() + 1) % 3);
+      std::printf("shadows %s\n", ShadowNames[s.Mapper->GetShadowMode()]);
     }
     else if (key == "v")
     {
-      const int modes = shadows ? 3 : 2;
-      s.Mapper->SetOutputMode((s.Mapper->GetOutputMode() + 1) % modes);
+      s.Mapper->SetOutputMode((s.Mapper->GetOutputMode() + 1) % 3);
+      std::printf("view %s\n", ViewNames[s.Mapper->GetOutputMode()]);
     }
     else if (key == "Up" || key == "plus" || key == "equal" || key == "Down" || key == "minus")
     {
@@ -520,6 +505,7 @@ public:
     else if (key == "h" || key == "question")
     {
       s.Help->SetVisibility(!s.Help->GetVisibility());
+      std::printf("help %s\n", s.Help->GetVisibility() ? "shown" : "hidden");
     }
     else
     {
@@ -535,11 +521,21 @@ public:
 vtkStandardNewMacro(vtkVarianceOcclusionViewerStyle);
 
 // Coarser sampling while the camera moves; the full rate when it stops.
+// The frame rate reached while moving is printed when it stops.
+constexpr double MovingStepFactor = 3.0;
 void OnInteraction(vtkObject*, unsigned long event, void* clientData, void*)
 {
   auto* state = static_cast<ViewerState*>(clientData);
+  state->Moving = event == vtkCommand::StartInteractionEvent;
   state->Mapper->SetSampleDistance(
-    event == vtkCommand::StartInteractionEvent ? 3.0 * state->SampleDistance : state->SampleDistance);
+    state->Moving ? MovingStepFactor * state->SampleDistance : state->SampleDistance);
+  if (!state->Moving && !state->MovingFrames.empty())
+  {
+    std::printf("moved: %d frames, median %.0f ms at a %gx longer ray step\n",
+      static_cast<int>(state->MovingFrames.size()), 1000.0 * Median(state->MovingFrames),
+      MovingStepFactor);
+  }
+  state->MovingFrames.clear();
 }
 
 // Frame time, measured around each render and shown in the status line.
@@ -553,6 +549,10 @@ void OnRender(vtkObject* caller, unsigned long event, void* clientData, void*)
   }
   static_cast<vtkRenderWindow*>(caller)->WaitForCompletion();
   state->FrameSeconds = vtkTimerLog::GetUniversalTime() - state->FrameStart;
+  if (state->Moving)
+  {
+    state->MovingFrames.push_back(state->FrameSeconds);
+  }
   // Shown from the next frame on: changing it here would not redraw.
   state->Status->SetInput(StatusText(*state).c_str());
 }
@@ -603,7 +603,7 @@ int main(int argc, char* argv[])
   args.AddCallback("--scene-resolution", argT::SPACE_ARGUMENT, ParseInt, &options.SceneResolution,
     "Samples per axis of the synthetic scene used when no file is given. Default 128.");
   args.AddCallback("--isovalue", argT::SPACE_ARGUMENT, ParseDouble, &options.Isovalue,
-    "Isovalue in data units. Default: Otsu's threshold of the histogram.");
+    "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
   args.AddCallback("--sample-distance", argT::SPACE_ARGUMENT, ParseDouble,
     &options.SampleDistance, "Ray step in world units. Default: half the smallest spacing.");
   args.AddBooleanArgument("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
@@ -627,7 +627,7 @@ int main(int argc, char* argv[])
     &options.ShadowStrength, "Shadow strength, 0 to 1. Default 1.");
   args.AddCallback("--light", argT::SPACE_ARGUMENT, ParseList, &options.Light,
     "x,y,z: direction to the light in camera coordinates (x right, y up, z to the viewer). "
-    "Default -0.5,1,0.6.");
+    "Default -0.4,1,-0.2 (above, a little left and behind).");
   args.AddArgument("--view", argT::SPACE_ARGUMENT, &options.View,
     "What to show: shaded (default), occlusion (1 - occlusion as grey) or shadow.");
   args.AddCallback(
@@ -642,6 +642,10 @@ int main(int argc, char* argv[])
     "Write a PNG here. Default variance-occlusion.png unless --interactive.");
   args.AddBooleanArgument(
     "--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
+  args.AddArgument("--record", argT::SPACE_ARGUMENT, &options.Record,
+    "With --interactive: save the mouse and key events to this file.");
+  args.AddArgument("--play", argT::SPACE_ARGUMENT, &options.Play,
+    "Replay events saved by --record in the window, then write --output and quit.");
   args.AddCallback("--frames", argT::SPACE_ARGUMENT, ParseInt, &options.Frames,
     "Frames timed after the first one (median printed). Default 5.");
 
@@ -694,14 +698,22 @@ int main(int argc, char* argv[])
   }
 
   // Options that are words.
-  const int combine = options.Combine == "max" ? 0 : options.Combine == "average" ? 1 : -1;
+  using Mapper = vtkVarianceOcclusionVolumeMapper;
+  const int combine = options.Combine == "max" ? Mapper::CombineMaximum
+    : options.Combine == "average"             ? Mapper::CombineAverage
+                                               : -1;
   const int shadowMode =
-    options.Shadows == "none" ? 0 : options.Shadows == "hard" ? 1 : options.Shadows == "soft" ? 2 : -1;
-  const int view = options.View == "shaded" ? 0
-    : options.View == "occlusion"           ? 1
-    : options.View == "shadow"              ? OutputShadowOnly
+    options.Shadows == "none" ? Mapper::ShadowNone
+    : options.Shadows == "hard" ? Mapper::ShadowHard
+    : options.Shadows == "soft" ? Mapper::ShadowSoft
+                                : -1;
+  const int view = options.View == "shaded" ? Mapper::OutputShaded
+    : options.View == "occlusion"           ? Mapper::OutputOcclusionOnly
+    : options.View == "shadow"              ? Mapper::OutputShadowOnly
                                             : -1;
-  int thresholdMode = options.Threshold == "half-voxel" ? 0 : options.Threshold == "isovalue" ? 1 : 2;
+  const int thresholdMode = options.Threshold == "half-voxel" ? Mapper::ThresholdHalfVoxelBelow
+    : options.Threshold == "isovalue"                         ? Mapper::ThresholdIsovalue
+                                                              : Mapper::ThresholdFixedValue;
   double thresholdValue = 0.0;
   if (combine < 0)
   {
@@ -715,7 +727,7 @@ int main(int argc, char* argv[])
   {
     return Fail("--view expects shaded, occlusion or shadow, got '" + options.View + "'");
   }
-  if (thresholdMode == 2 && !ToNumber(options.Threshold.c_str(), thresholdValue))
+  if (thresholdMode == Mapper::ThresholdFixedValue && !ToNumber(options.Threshold.c_str(), thresholdValue))
   {
     return Fail(
       "--threshold expects half-voxel, isovalue or a number, got '" + options.Threshold + "'");
@@ -728,11 +740,13 @@ int main(int argc, char* argv[])
     return Fail("an option is out of range: --levels 1..8, --strength 0..1, --size 16..8192, "
                 "--zoom > 0, --frames >= 0, --scene-resolution 8..1024");
   }
-  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
-  const bool shadowsAvailable = HasShadows(mapper.Get(), 0);
-  if ((shadowMode != 0 || view == OutputShadowOnly) && !shadowsAvailable)
+  if (options.LightSize < 0 || options.ShadowStrength < 0 || options.ShadowStrength > 1)
   {
-    std::printf("note: this build's mapper has no shadows yet; rendering without them\n");
+    return Fail("an option is out of range: --light-size >= 0, --shadow-strength 0..1");
+  }
+  if (!options.Play.empty() && !vtksys::SystemTools::FileExists(options.Play, true))
+  {
+    return Fail("cannot read the events in '" + options.Play + "': no such file");
   }
   if (options.Output.empty() && !options.Interactive)
   {
@@ -740,6 +754,7 @@ int main(int argc, char* argv[])
   }
 
   // Load.
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   vtkNew<vtkTimerLog> timer;
   vtkNew<vtkErrorCatcher> errors;
   vtkNew<vtkProgressPrinter> loadProgress;
@@ -822,10 +837,19 @@ int main(int argc, char* argv[])
 
   // Isovalue.
   double isovalue = options.Isovalue;
-  if (std::isnan(isovalue))
+  auto* scene = vtkVarianceOcclusionSceneSource::SafeDownCast(source);
+  if (std::isnan(isovalue) && scene)
   {
-    isovalue = OtsuThreshold(image, range);
-    std::printf("isovalue %g: Otsu's threshold of the histogram (set one with --isovalue)\n",
+    // The scene ramps from outside to inside: its shapes' boundaries lie at
+    // the middle value.
+    isovalue = 0.5 * (scene->GetInsideValue() + scene->GetOutsideValue());
+    std::printf("isovalue %g: midway between the scene's outside and inside values\n", isovalue);
+  }
+  else if (std::isnan(isovalue))
+  {
+    isovalue = AutomaticIsovalue(image, range);
+    std::printf("isovalue %g: the lower of Otsu's thresholds for three classes of the histogram "
+                "(set one with --isovalue)\n",
       isovalue);
   }
   else if (!(isovalue > range[0] && isovalue < range[1]))
@@ -872,8 +896,10 @@ int main(int argc, char* argv[])
   mapper->SetOcclusionThresholdMode(thresholdMode);
   mapper->SetOcclusionThresholdValue(thresholdValue);
   mapper->SetViewDependentOcclusion(options.ViewDependent);
-  ApplyShadows(mapper.Get(), shadowMode, options.LightSize, options.ShadowStrength, 0);
-  mapper->SetOutputMode(view == OutputShadowOnly && !shadowsAvailable ? 0 : view);
+  mapper->SetShadowMode(shadowMode);
+  mapper->SetShadowLightSize(options.LightSize);
+  mapper->SetShadowStrength(options.ShadowStrength);
+  mapper->SetOutputMode(view);
   errors->Watch(mapper);
 
   vtkNew<vtkVolumeProperty> property;
@@ -922,7 +948,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   window->SetSize(static_cast<int>(options.Size[0]), static_cast<int>(options.Size[1]));
   window->SetMultiSamples(0);
-  window->SetOffScreenRendering(!options.Interactive);
+  const bool replay = !options.Play.empty();
+  window->SetOffScreenRendering(!options.Interactive && !replay);
   window->SetWindowName(("vtkVarianceOcclusionViewer: " + name).c_str());
   window->AddRenderer(renderer);
   errors->Watch(window);
@@ -955,8 +982,7 @@ int main(int argc, char* argv[])
   }
   std::printf("\n");
 
-  if (!options.Output.empty())
-  {
+  auto writeImage = [&]() {
     vtkNew<vtkWindowToImageFilter> grabber;
     grabber->SetInput(window);
     grabber->SetInputBufferTypeToRGB();
@@ -968,11 +994,16 @@ int main(int argc, char* argv[])
     writer->Write();
     if (writer->GetErrorCode() != 0 || !errors->Message.empty())
     {
-      return Fail("cannot write '" + options.Output + "'");
+      return false;
     }
     std::printf("wrote %s\n", vtksys::SystemTools::CollapseFullPath(options.Output).c_str());
+    return true;
+  };
+  if (!options.Output.empty() && !replay && !writeImage())
+  {
+    return Fail("cannot write '" + options.Output + "'");
   }
-  if (!options.Interactive)
+  if (!options.Interactive && !replay)
   {
     return EXIT_SUCCESS;
   }
@@ -984,9 +1015,6 @@ int main(int argc, char* argv[])
   state.Range[0] = range[0];
   state.Range[1] = range[1];
   state.Isovalue = isovalue;
-  state.ShadowMode = shadowsAvailable ? shadowMode : 0;
-  state.LightSize = options.LightSize;
-  state.ShadowStrength = options.ShadowStrength;
   state.SampleDistance = sampleDistance;
   state.FrameSeconds = frameSeconds.empty() ? firstSeconds : Median(frameSeconds);
 
@@ -1021,9 +1049,31 @@ int main(int argc, char* argv[])
   onRender->SetClientData(&state);
   window->AddObserver(vtkCommand::StartEvent, onRender);
   window->AddObserver(vtkCommand::EndEvent, onRender);
-  std::printf("window open: press h for the keys, q to quit\n");
   interactor->Initialize();
   window->Render();
+
+  // Event logs: demos, and tests of the keys and of the interaction.
+  vtkNew<vtkInteractorEventRecorder> recorder;
+  recorder->SetInteractor(interactor);
+  if (replay)
+  {
+    recorder->SetFileName(options.Play.c_str());
+    recorder->Play();
+    recorder->Off();
+    if (!options.Output.empty() && !writeImage())
+    {
+      return Fail("cannot write '" + options.Output + "'");
+    }
+    return EXIT_SUCCESS;
+  }
+  if (!options.Record.empty())
+  {
+    recorder->SetFileName(options.Record.c_str());
+    recorder->On();
+    recorder->Record();
+  }
+  std::printf("window open: press h for the keys, q to quit\n");
   interactor->Start();
+  recorder->Stop();
   return EXIT_SUCCESS;
 }

@@ -38,7 +38,7 @@ vo_cli_test(TestVarianceOcclusionRenderHelp
 vo_cli_test(TestVarianceOcclusionRenderDefault
   --image "${_cli_out}/render-default.png"
   --baseline "${_cli_baselines}/TestVarianceOcclusionRenderDefault.png"
-  --stdout "isovalue [0-9.]+: Otsu.*occlusion map: 4 levels.*time: load [0-9]+ ms, map [0-9]+ ms, first frame [0-9]+ ms, per frame [0-9]+ ms.*wrote "
+  --stdout "isovalue 110: midway between the scene's outside and inside values.*occlusion map: 4 levels.*time: load [0-9]+ ms, map [0-9]+ ms, first frame [0-9]+ ms, per frame [0-9]+ ms.*wrote "
   -- "${_viewer}" --size 300,300 --frames 2
      --output "${_cli_out}/render-default.png")
 
@@ -55,6 +55,28 @@ vo_cli_test(TestVarianceOcclusionRenderOcclusionOnly
   -- "${_viewer}" --size 300,300 --frames 0 --view occlusion --threshold isovalue --levels 3
      --isovalue 100 --output "${_cli_out}/render-occlusion-only.png")
 
+# Soft shadows from the default light (upper left, in camera coordinates).
+# A correct picture: the default view with the shadows falling down and to
+# the right: the slab's on the floor beside its post, the bowl's across the
+# floor toward the torus, the box's to its right; their edges blur with the
+# distance from the caster; the shapes' own sides away from the light dark.
+vo_cli_test(TestVarianceOcclusionRenderSoftShadows
+  --image "${_cli_out}/render-soft-shadows.png"
+  --baseline "${_cli_baselines}/TestVarianceOcclusionRenderSoftShadows.png"
+  --stdout "wrote "
+  -- "${_viewer}" --size 300,300 --frames 0 --shadows soft --light-size 0.15
+     --output "${_cli_out}/render-soft-shadows.png")
+
+# The window's keys and the coarser sampling while moving, by replaying a
+# vtkInteractorEventRecorder log: help off, occlusion off and on, shadows
+# hard then soft, the three views, isovalue up twice and down once, a drag.
+# No baseline: the window shows the measured frame time.
+vo_cli_test(TestVarianceOcclusionRenderKeys
+  --stdout "help hidden occlusion off occlusion on shadows hard shadows soft view occlusion only view shadow only view shaded isovalue [0-9.]+ isovalue [0-9.]+ isovalue [0-9.]+ moved: 3 frames, median [0-9]+ ms at a 3x longer ray step wrote "
+  -- "${_viewer}" --scene-resolution 48 --size 128,128 --frames 0
+     --play "${CMAKE_CURRENT_SOURCE_DIR}/TestVarianceOcclusionRenderKeys.log"
+     --output "${_cli_out}/render-keys.png")
+
 # Every format the viewer reads, written by the driver from one small scene:
 # each must report the same dimensions, type, spacing and range, and render.
 # DICOM is not tested: VTK has no DICOM writer and vtkDICOMImageReader needs
@@ -63,7 +85,7 @@ add_test(NAME TestVarianceOcclusionRenderWriteVolumes
   COMMAND vtkVarianceOcclusionCLITest write-volumes "${_cli_volumes}")
 set_tests_properties(TestVarianceOcclusionRenderWriteVolumes PROPERTIES
   FIXTURES_SETUP vo_cli_volumes LABELS "RenderingVarianceOcclusion;CLI")
-set(_scene_info "24 x 24 x 24 unsigned char, spacing 0.0869565 0.0869565 0.0869565, range \\[20, 200\\].*isovalue [0-9.]+: Otsu")
+set(_scene_info "24 x 24 x 24 unsigned char, spacing 0.0869565 0.0869565 0.0869565, range \\[20, 200\\].*isovalue [0-9.]+: the lower of Otsu")
 foreach (_format IN ITEMS mha vti nrrd nhdr raw)
   set(_extra)
   if (_format STREQUAL "raw")
@@ -96,6 +118,7 @@ vo_cli_bad(BadChoice "--shadows expects none, hard or soft" --shadows blurry)
 vo_cli_bad(IsovalueOutOfRange "outside the data range" --scene-resolution 16 --isovalue 1000)
 vo_cli_bad(EmptyVolume "empty volume" "${_cli_volumes}/empty.vti")
 vo_cli_bad(ConstantVolume "constant" "${_cli_volumes}/constant.mha")
+vo_cli_bad(MissingEvents "cannot read the events" --play "${_cli_volumes}/absent.log")
 vo_cli_bad(UnwritableOutput "cannot write" --scene-resolution 16
   --output "${_cli_out}/no/such/folder/out.png")
 # Last, so that nothing follows the option that lacks its value.

@@ -17,6 +17,8 @@
 #include "vtkImageWriter.h"
 #include "vtkMetaImageWriter.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkTesting.h"
 #include "vtkUnsignedCharArray.h"
@@ -28,6 +30,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -122,6 +125,42 @@ int WriteVolumes(const std::string& dir)
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
+// vtkTesting forgives differences below about 100 levels (summed over RGB)
+// and one-pixel shifts: a changed light or isovalue passes it. Rendering is
+// deterministic on this platform, so also require that at most 0.1% of the
+// pixels differ by more than 8 levels in any channel.
+bool StrictlyEqual(const std::string& imageFile, const std::string& baselineFile)
+{
+  vtkNew<vtkPNGReader> image, baseline;
+  image->SetFileName(imageFile.c_str());
+  baseline->SetFileName(baselineFile.c_str());
+  image->Update();
+  baseline->Update();
+  vtkDataArray* a = image->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* b = baseline->GetOutput()->GetPointData()->GetScalars();
+  if (!a || !b || a->GetNumberOfTuples() != b->GetNumberOfTuples())
+  {
+    std::printf("FAIL: the image and its baseline differ in size\n");
+    return false;
+  }
+  const int components = std::min(3, std::min(a->GetNumberOfComponents(), b->GetNumberOfComponents()));
+  vtkIdType differing = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      if (std::abs(a->GetComponent(i, c) - b->GetComponent(i, c)) > 8.0)
+      {
+        ++differing;
+        break;
+      }
+    }
+  }
+  std::printf("%lld of %lld pixels differ from the baseline by more than 8 levels\n",
+    static_cast<long long>(differing), static_cast<long long>(a->GetNumberOfTuples()));
+  return differing <= a->GetNumberOfTuples() / 1000;
+}
+
 struct RunOptions
 {
   bool Fail = false;
@@ -206,6 +245,7 @@ int Run(const RunOptions& options, const std::vector<const char*>& command)
     testing->AddArgument("-T");
     testing->AddArgument(options.Temp.c_str());
     ok = testing->RegressionTest(options.Image, options.Threshold) == vtkTesting::PASSED;
+    ok = ok && StrictlyEqual(options.Image, options.Baseline);
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
