@@ -10,3 +10,5 @@ function (variance_occlusion_add_python_test name)
 endfunction ()
 
 variance_occlusion_add_python_test(TestVarianceOcclusionMapper)
+# The map against numpy, from numpy data and vtkRTAnalyticSource.
+variance_occlusion_add_python_test(TestVarianceOcclusionMapNumpy)
