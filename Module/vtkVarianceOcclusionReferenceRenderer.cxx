@@ -391,12 +391,14 @@ struct Renderer
   }
 
   /// Bisection of [a, b] along o + t d, f(a) < iso <= f(b): the final midpoint.
-  double Refine(const dvec3& o, const dvec3& d, double a, double b) const
+  /// Bisects [a, b], keeping the half whose far end lies on the other side
+  /// of the isovalue than a (inside: f >= Isovalue).
+  double Refine(const dvec3& o, const dvec3& d, double a, double b, bool insideAtA) const
   {
     for (int s = 0; s < this->Refinements; ++s)
     {
       const double middle = 0.5 * (a + b);
-      if (this->Volume->Sample(o + middle * d) >= this->Isovalue)
+      if ((this->Volume->Sample(o + middle * d) >= this->Isovalue) != insideAtA)
       {
         b = middle;
       }
@@ -429,7 +431,7 @@ struct Renderer
       const bool now = this->Volume->Sample(p + t * d) >= this->Isovalue;
       if (now && !inside)
       {
-        return this->Refine(p, d, t - this->Step, t);
+        return this->Refine(p, d, t - this->Step, t, false);
       }
       inside = now;
     }
@@ -616,18 +618,22 @@ struct Renderer
       return;
     }
     const dvec3 entry = nearPoint + t0 * d;
+    // VTK's rule, and the mapper's: the first crossing of the isovalue
+    // between two samples, in either direction. A ray that enters the volume
+    // inside the surface is shaded where it first leaves it.
+    const bool insideAtEntry = this->Volume->Sample(entry) >= this->Isovalue;
     bool found = false;
     dvec3 p;
-    for (int k = 0;; ++k)
+    for (int k = 1;; ++k)
     {
       const double t = k * this->Step;
       if (t0 + t > t1)
       {
         break;
       }
-      if (this->Volume->Sample(entry + t * d) >= this->Isovalue)
+      if ((this->Volume->Sample(entry + t * d) >= this->Isovalue) != insideAtEntry)
       {
-        p = k == 0 ? entry : entry + this->Refine(entry, d, t - this->Step, t) * d;
+        p = entry + this->Refine(entry, d, t - this->Step, t, insideAtEntry) * d;
         found = true;
         break;
       }

@@ -35,12 +35,14 @@
  *   camera->GetCompositeProjectionTransformMatrix(W/(double)H, -1, 1). The ray
  *   is clipped to the volume bounds and marched from its entry point e with
  *   step SampleDistance: samples e + k * SampleDistance * d, k = 0, 1, ...
- *   while inside the bounds. The first sample with f >= Isovalue is the hit
- *   sample; if it is the entry sample (k = 0), i.e. the ray enters the volume
- *   inside the surface, the hit is e, on the bounds. Otherwise
- *   NumberOfRefinementSteps bisections of [previous sample, hit sample]
- *   (keeping the half whose far end has f >= Isovalue) refine it and the hit
- *   p is the midpoint of the final bracket.
+ *   while inside the bounds. The hit sample is the first one on the other
+ *   side of the isovalue (inside: f >= Isovalue) than the entry sample: the
+ *   first crossing in either direction, as in VTK's ray caster and the
+ *   mapper, so a ray that enters the volume inside the surface is shaded
+ *   where it first leaves it. NumberOfRefinementSteps bisections of
+ *   [previous sample, hit sample] (keeping the half whose ends lie on
+ *   different sides) refine it and the hit p is the midpoint of the final
+ *   bracket.
  * - Normal: n = -normalize(grad f(p)), the gradient by central differences of
  *   f with offsets +-spacing[a] along each axis a. Where |grad f| <= 1e-12
  *   (data units per world unit, as in the mapper's shader), n = -d.

@@ -17,10 +17,8 @@
 // error mean(A - B) and Pearson's r. map-neighbourhood is the error of
 // Chebyshev's bound alone; neighbourhood-raytraced the error of the
 // neighbourhood model alone; map-raytraced their sum; mapper-map the GPU
-// implementation's. Pixels whose ray enters the volume inside the surface
-// are counted but left out of every pair: the reference's hit is then the
-// entry point, a cut face of the volume's box, and the mapper's the next
-// crossing.
+// implementation's. A ray that enters the volume inside the surface is, in
+// the reference as in the mapper (and VTK), shaded at its first crossing.
 //
 // It writes <output>/fidelity-<case>.png: side by side, the mapper (when
 // rendered), map, neighbourhood and ray-traced occlusion (grey = 1 -
@@ -447,46 +445,10 @@ int main(int argc, char* argv[])
       mask[p] = hitMask[p] > 0.5f;
     }
 
-    // Rays that enter the volume already inside the surface: by the
-    // reference's convention the hit is the entry point, a cut face on the
-    // bounds (whose occlusion says nothing about the paper's question); the
-    // mapper (like VTK) needs a crossing between two samples and shades the
-    // first one further on. Those pixels are left out of every pair.
-    double bounds[6];
-    volume->GetBounds(bounds);
-    const double* spacing = volume->GetSpacing();
-    const double tolerance = 1e-3 * std::min({ spacing[0], spacing[1], spacing[2] });
-    const std::vector<float> positions = [&]() {
-      vtkDataArray* array = image->GetPointData()->GetArray("HitPosition");
-      std::vector<float> values(3 * array->GetNumberOfTuples());
-      for (vtkIdType p = 0; p < array->GetNumberOfTuples(); ++p)
-      {
-        for (int a = 0; a < 3; ++a)
-        {
-          values[3 * p + a] = static_cast<float>(array->GetComponent(p, a));
-        }
-      }
-      return values;
-    }();
-    std::vector<bool> entryHit(mask.size(), false);
-    int entryHits = 0;
-    for (size_t p = 0; p < mask.size(); ++p)
-    {
-      for (int a = 0; a < 3 && mask[p]; ++a)
-      {
-        if (std::abs(positions[3 * p + a] - bounds[2 * a]) < tolerance ||
-          std::abs(positions[3 * p + a] - bounds[2 * a + 1]) < tolerance)
-        {
-          entryHit[p] = true;
-        }
-      }
-      entryHits += entryHit[p] ? 1 : 0;
-    }
-
     std::vector<bool> compared(mask.size());
     for (size_t p = 0; p < mask.size(); ++p)
     {
-      compared[p] = mask[p] && !entryHit[p];
+      compared[p] = mask[p];
     }
     std::vector<Metrics> metrics;
     metrics.push_back(Compare("map-neighbourhood", map, exact, compared));
@@ -566,7 +528,7 @@ int main(int argc, char* argv[])
     {
       json << (reported++ ? "," : "") << "\n    {\"name\": \"" << name
            << "\", \"isovalue\": " << isovalue << ", \"hits\": " << hits
-           << ", \"entry_hits\": " << entryHits << ", \"reference_seconds\": " << cpuSeconds;
+           << ", \"reference_seconds\": " << cpuSeconds;
       if (!mapper.empty())
       {
         json << ", \"mapper_frame_seconds\": " << gpuSeconds
@@ -587,9 +549,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::printf("\n%s, isovalue %g: %d surface pixels of %d x %d (%d entering inside), "
-                  "reference %.1f s",
-        name.c_str(), isovalue, hits, size, size, entryHits, cpuSeconds);
+      std::printf("\n%s, isovalue %g: %d surface pixels of %d x %d, reference %.1f s",
+        name.c_str(), isovalue, hits, size, size, cpuSeconds);
       if (!mapper.empty())
       {
         std::printf(", mapper %.3f s/frame, %d pixels where only one has a surface", gpuSeconds,
