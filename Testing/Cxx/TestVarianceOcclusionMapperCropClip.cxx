@@ -86,30 +86,12 @@ int TestVarianceOcclusionMapperCropClip(int argc, char* argv[])
 
   int size[2];
   std::vector<unsigned char> pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
-  const int half = size[0] / 2;
-  double sum = 0.0;
-  int visible = 0, count = 0;
-  for (int j = 0; j < size[1]; ++j)
-  {
-    for (int i = 0; i < half; ++i)
-    {
-      int worst = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const int d = std::abs(int(pixels[3 * (j * size[0] + i) + c]) -
-          int(pixels[3 * (j * size[0] + i + half) + c]));
-        worst = std::max(worst, d);
-        sum += d;
-      }
-      visible += worst > 24 ? 1 : 0;
-      ++count;
-    }
-  }
-  const double mean = sum / (3.0 * count * 255.0);
+  double mean = 0.0, visibleFraction = 0.0;
+  vtkVarianceOcclusionTest::CompareHalves(pixels, size, 24, mean, visibleFraction);
   std::printf("cropped and clipped, stock vs this mapper: mean |difference| %.4f, visibly "
               "different pixels %.4f\n",
-    mean, double(visible) / count);
-  bool ok = mean < 0.025 && visible < 0.06 * count;
+    mean, visibleFraction);
+  bool ok = mean < 0.025 && visibleFraction < 0.06;
 
   const int result = vtkRegressionTestImageThreshold(window, 0.05);
   // With occlusion the same cut scenes only darken.
@@ -122,7 +104,7 @@ int TestVarianceOcclusionMapperCropClip(int argc, char* argv[])
   int brighter = 0;
   for (int j = 0; j < size[1]; ++j)
   {
-    for (int i = half; i < size[0]; ++i)
+    for (int i = size[0] / 2; i < size[0]; ++i)
     {
       brighter += occluded[3 * (j * size[0] + i)] > pixels[3 * (j * size[0] + i)] + 1 ? 1 : 0;
     }

@@ -34,23 +34,14 @@ int TestVarianceOcclusionMapperEngine(int argc, char* argv[])
   reader->SetFileName((data + "/engine.mha").c_str());
   reader->Update();
   vtkNew<vtkVarianceOcclusionMap> map;
-  map->SetInputConnection(reader->GetOutputPort());
-
   vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->SetMultiSamples(0);
-  vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> mappers[4];
-  const double viewports[4][4] = { { 0, 0.5, 0.5, 1 }, { 0.5, 0.5, 1, 1 }, { 0, 0, 0.5, 0.5 },
-    { 0.5, 0, 1, 0.5 } };
   auto property = vtkVarianceOcclusionTest::MakeProperty(80.0, 0.0, 255.0);
-  for (int v = 0; v < 4; ++v)
+  vtkVarianceOcclusionTest::FourViews views(window, reader, map, property, 0.5);
+  auto& mappers = views.Mappers;
+  for (auto& renderer : views.Renderers)
   {
-    mappers[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
-    mappers[v]->SetInputConnection(reader->GetOutputPort());
-    mappers[v]->SetOcclusionMap(map);
-    mappers[v]->SetSampleDistance(0.5);
-    mappers[v]->AutoAdjustSampleDistancesOff();
-    auto renderer = vtkVarianceOcclusionTest::AddView(window, mappers[v], property, viewports[v]);
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->SetFocalPoint(127.5, 127.5, 63.5);
     camera->SetPosition(127.5 - 300.0, 127.5 - 420.0, 63.5 + 330.0);

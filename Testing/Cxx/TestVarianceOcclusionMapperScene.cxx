@@ -33,26 +33,16 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
   scene->SetResolution(96);
   vtkNew<vtkVarianceOcclusionMap> map;
-  map->SetInputConnection(scene->GetOutputPort());
-
   vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->SetMultiSamples(0);
-  vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> mappers[4];
-  vtkSmartPointer<vtkVolumeProperty> properties[4];
-  vtkSmartPointer<vtkRenderer> renderers[4];
-  const double viewports[4][4] = { { 0, 0.5, 0.5, 1 }, { 0.5, 0.5, 1, 1 }, { 0, 0, 0.5, 0.5 },
-    { 0.5, 0, 1, 0.5 } };
-  for (int v = 0; v < 4; ++v)
+  auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
+  vtkVarianceOcclusionTest::FourViews views(window, scene, map, property, 0.01);
+  auto& mappers = views.Mappers;
+  auto& renderers = views.Renderers;
+  for (auto& renderer : renderers)
   {
-    mappers[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
-    mappers[v]->SetInputConnection(scene->GetOutputPort());
-    mappers[v]->SetOcclusionMap(map);
-    mappers[v]->SetSampleDistance(0.01);
-    mappers[v]->AutoAdjustSampleDistancesOff();
-    properties[v] = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
-    renderers[v] = vtkVarianceOcclusionTest::AddView(window, mappers[v], properties[v], viewports[v]);
-    vtkVarianceOcclusionTest::SetSceneCamera(renderers[v]);
+    vtkVarianceOcclusionTest::SetSceneCamera(renderer);
   }
   mappers[0]->AmbientOcclusionOff();
   mappers[2]->SetOutputModeToOcclusionOnly();
@@ -70,20 +60,14 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   const int shaderBuildsBefore = mappers[1]->GetNumberOfShaderBuilds();
   for (int frame = 0; frame < 10; ++frame)
   {
-    for (auto& property : properties)
-    {
-      property->GetIsoSurfaceValues()->SetValue(0, 80.0 + 6.0 * frame);
-    }
+    property->GetIsoSurfaceValues()->SetValue(0, 80.0 + 6.0 * frame);
     window->Render();
   }
   std::printf("map builds after 10 isovalues: %d, shader builds %d\n", map->GetNumberOfBuilds(),
     mappers[1]->GetNumberOfShaderBuilds() - shaderBuildsBefore);
   ok &= map->GetNumberOfBuilds() == 1;
   ok &= mappers[1]->GetNumberOfShaderBuilds() == shaderBuildsBefore;
-  for (auto& property : properties)
-  {
-    property->GetIsoSurfaceValues()->SetValue(0, 110.0);
-  }
+  property->GetIsoSurfaceValues()->SetValue(0, 110.0);
   window->Render();
 
   // Occlusion strength changes: uniforms only.

@@ -26,24 +26,18 @@ int TestVarianceOcclusionMapperSceneShadows(int argc, char* argv[])
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
   scene->SetResolution(96);
   vtkNew<vtkVarianceOcclusionMap> map;
-  map->SetInputConnection(scene->GetOutputPort());
-
   vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->SetMultiSamples(0);
-  vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> mappers[4];
-  const double viewports[4][4] = { { 0, 0.5, 0.5, 1 }, { 0.5, 0.5, 1, 1 }, { 0, 0, 0.5, 0.5 },
-    { 0.5, 0, 1, 0.5 } };
   auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
-  for (int v = 0; v < 4; ++v)
+  vtkVarianceOcclusionTest::FourViews views(window, scene, map, property, 0.01);
+  auto& mappers = views.Mappers;
+  for (auto& mapper : mappers)
   {
-    mappers[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
-    mappers[v]->SetInputConnection(scene->GetOutputPort());
-    mappers[v]->SetOcclusionMap(map);
-    mappers[v]->SetSampleDistance(0.01);
-    mappers[v]->AutoAdjustSampleDistancesOff();
-    mappers[v]->AmbientOcclusionOff();
-    auto renderer = vtkVarianceOcclusionTest::AddView(window, mappers[v], property, viewports[v]);
+    mapper->AmbientOcclusionOff();
+  }
+  for (auto& renderer : views.Renderers)
+  {
     vtkVarianceOcclusionTest::SetSceneCamera(renderer);
     vtkVarianceOcclusionTest::AddKeyLight(renderer, -1.0, -0.6, 2.0);
   }

@@ -22,10 +22,14 @@
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkLight.h"
 
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
+#include <cstdlib>
 #include <string>
 
 #include <vector>
@@ -69,6 +73,32 @@ inline vtkSmartPointer<vtkRenderer> AddView(vtkRenderWindow* window, vtkVolumeMa
   return renderer;
 }
 
+/// Four views in the window's quarters (top left, top right, bottom left,
+/// bottom right) of one input with one property, their mappers sharing one
+/// map. Each mapper starts with its defaults.
+struct FourViews
+{
+  vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> Mappers[4];
+  vtkSmartPointer<vtkRenderer> Renderers[4];
+
+  FourViews(vtkRenderWindow* window, vtkAlgorithm* input, vtkVarianceOcclusionMap* map,
+    vtkVolumeProperty* property, double sampleDistance)
+  {
+    const double viewports[4][4] = { { 0, 0.5, 0.5, 1 }, { 0.5, 0.5, 1, 1 }, { 0, 0, 0.5, 0.5 },
+      { 0.5, 0, 1, 0.5 } };
+    map->SetInputConnection(input->GetOutputPort());
+    for (int v = 0; v < 4; ++v)
+    {
+      this->Mappers[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
+      this->Mappers[v]->SetInputConnection(input->GetOutputPort());
+      this->Mappers[v]->SetOcclusionMap(map);
+      this->Mappers[v]->SetSampleDistance(sampleDistance);
+      this->Mappers[v]->AutoAdjustSampleDistancesOff();
+      this->Renderers[v] = AddView(window, this->Mappers[v], property, viewports[v]);
+    }
+  }
+};
+
 /// The three-quarter view of the synthetic scene used by every test.
 inline void SetSceneCamera(vtkRenderer* renderer)
 {
@@ -96,6 +126,35 @@ inline std::vector<unsigned char> ReadPixels(vtkRenderWindow* window, int size[2
   vtkUnsignedCharArray* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   return std::vector<unsigned char>(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * dims[0] * dims[1]);
 }
+/// Compares the left and right halves of a side-by-side picture: the mean
+/// absolute channel difference (0..1) and the fraction of pixels where some
+/// channel differs by more than `visible` levels.
+inline void CompareHalves(const std::vector<unsigned char>& pixels, const int size[2],
+  int visible, double& mean, double& visibleFraction)
+{
+  const int half = size[0] / 2;
+  double sum = 0.0;
+  int count = 0, different = 0;
+  for (int j = 0; j < size[1]; ++j)
+  {
+    for (int i = 0; i < half; ++i)
+    {
+      int worst = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const int d = std::abs(int(pixels[3 * (j * size[0] + i) + c]) -
+          int(pixels[3 * (j * size[0] + i + half) + c]));
+        worst = std::max(worst, d);
+        sum += d;
+      }
+      different += worst > visible ? 1 : 0;
+      ++count;
+    }
+  }
+  mean = sum / (3.0 * count * 255.0);
+  visibleFraction = double(different) / count;
+}
+
 /// A scene light from the upper left, the one the shadow pictures use.
 inline void AddKeyLight(vtkRenderer* renderer, double x, double y, double z)
 {
