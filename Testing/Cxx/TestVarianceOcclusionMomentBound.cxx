@@ -10,6 +10,7 @@
 
 #include "vtkVarianceOcclusionTestOracle.h"
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -86,11 +87,25 @@ int TestVarianceOcclusionMomentBound(int, char*[])
     invalid += bound < mixture.AtOrAbove(t) - 2e-3f ? 1 : 0;
     looser += bound > vtkVarianceOcclusionTest::Chebyshev(glm::vec2(m), t) + 2e-3f ? 1 : 0;
   }
+  // A single material (no variance at all, as in empty space or solid
+  // material): finite, and right wherever the threshold is not at it.
+  int constantWrong = 0, notFinite = 0;
+  for (float c = 0.0f; c <= 1.0f; c += 0.05f)
+  {
+    for (float t = 0.025f; t < 1.0f; t += 0.05f)
+    {
+      const Distribution one{ { c }, { 1.0f } };
+      const float bound = vtkVarianceOcclusionTest::Hamburger(one.Moments(), t);
+      notFinite += std::isfinite(bound) ? 0 : 1;
+      constantWrong += std::abs(bound - one.AtOrAbove(t)) > 0.02f ? 1 : 0;
+    }
+  }
+  std::printf("single materials: %d wrong, %d not finite, of 420\n", constantWrong, notFinite);
   std::printf("two materials: worst error %.2e; three materials: worst error %.2e (Chebyshev's "
               "bound up to %.3f too high); random mixtures: %d below the truth, %d looser than "
               "Chebyshev, of 2000\n",
     worstTwo, worstThree, chebyshevThree, invalid, looser);
-  return (worstTwo < 2e-3 && worstThree < 2e-3 && chebyshevThree > 0.1 && invalid == 0 &&
+  return (constantWrong == 0 && notFinite == 0 && worstTwo < 2e-3 && worstThree < 2e-3 && chebyshevThree > 0.1 && invalid == 0 &&
            looser == 0)
     ? 0
     : 1;
