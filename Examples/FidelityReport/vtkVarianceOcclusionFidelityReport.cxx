@@ -83,6 +83,7 @@ struct Options
   int Size = 128;
   int Rays = 256;
   bool HalfVoxelThreshold = true;
+  bool Hamburger = false; // the mapper's four-moment bound instead of Chebyshev's
   bool CpuOnly = false;
   bool Json = false;
   std::vector<std::pair<std::string, double>> Cases;
@@ -186,6 +187,8 @@ bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& option
   mapper->SetOcclusionThresholdMode(options.HalfVoxelThreshold
       ? vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow
       : vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue);
+  mapper->SetOcclusionBound(options.Hamburger ? vtkVarianceOcclusionVolumeMapper::BoundHamburger
+                                              : vtkVarianceOcclusionVolumeMapper::BoundChebyshev);
   double range[2];
   volume->GetPointData()->GetScalars()->GetRange(range);
   vtkNew<vtkVolumeProperty> property;
@@ -308,7 +311,9 @@ int Usage(const char* program)
 {
   std::fprintf(stderr,
     "Usage: %s [--data DIR] [--size N] [--rays N] [--output DIR] [--threshold half|iso]\n"
-    "          [--cpu-only] [--json] [name:isovalue ...]\n",
+    "          [--bound chebyshev|hamburger] [--cpu-only] [--json] [name:isovalue ...]\n"
+    "--bound hamburger renders the mapper with the four-moment bound; the CPU map\n"
+    "column stays Chebyshev's, so compare mapper-neighbourhood with and without.\n",
     program);
   return 2;
 }
@@ -322,7 +327,7 @@ int main(int argc, char* argv[])
     const std::string arg = argv[a];
     auto next = [&]() -> const char* { return a + 1 < argc ? argv[++a] : nullptr; };
     if (arg == "--data" || arg == "--output" || arg == "--size" || arg == "--rays" ||
-      arg == "--threshold")
+      arg == "--threshold" || arg == "--bound")
     {
       const char* value = next();
       if (!value)
@@ -344,6 +349,10 @@ int main(int argc, char* argv[])
       else if (arg == "--rays")
       {
         options.Rays = std::max(1, std::atoi(value));
+      }
+      else if (arg == "--bound")
+      {
+        options.Hamburger = std::string(value) == "hamburger";
       }
       else
       {
@@ -387,6 +396,7 @@ int main(int argc, char* argv[])
 
   std::ostringstream json;
   json << "{\n  \"size\": " << options.Size << ",\n  \"rays\": " << options.Rays
+       << ",\n  \"bound\": \"" << (options.Hamburger ? "hamburger" : "chebyshev") << "\""
        << ",\n  \"threshold\": \"" << (options.HalfVoxelThreshold ? "half-voxel-below" : "isovalue")
        << "\",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
   int failures = 0, reported = 0;
