@@ -42,9 +42,10 @@
  * The loops are compiled for the baseline instruction set and for AVX2+FMA
  * and chosen at run time (the environment variable
  * VTK_VARIANCE_OCCLUSION_NO_SIMD=1 forces the baseline). The output arrays
- * and working buffers are kept between builds, so a rebuild allocates
- * nothing; large ones are 2 MiB aligned and advised for transparent huge
- * pages where Linux offers them, which makes first builds cheaper too.
+ * and working buffers are kept between builds, so a rebuild makes no large
+ * allocation and no page faults; large buffers are 2 MiB aligned and advised
+ * for transparent huge pages where Linux offers them, which makes first
+ * builds cheaper too.
  *
  * ProgressEvent is fired from the calling thread only, with increasing
  * values; AbortExecute set from an observer stops the build within a slice,
