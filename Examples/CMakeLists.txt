@@ -5,7 +5,7 @@
 add_executable(vtkVarianceOcclusionViewer vtkVarianceOcclusionViewer.cxx)
 target_link_libraries(vtkVarianceOcclusionViewer PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
-  VTK::IOImage VTK::IOXML VTK::ImagingStatistics VTK::InteractionStyle
+  VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::ImagingStatistics VTK::InteractionStyle
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::vtksys)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionViewer MODULES
   VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingFreeType

@@ -21,6 +21,7 @@
 #include "vtkImageAccumulate.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
+#include "vtkImageThreshold.h"
 #include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkLight.h"
@@ -67,6 +68,7 @@ struct Options
   int RawHeaderSize = 0;
   bool RawBigEndian = false;
   int SceneResolution = 128;
+  double MaskAbove = std::nan("");
 
   double Isovalue = std::nan("");
   double SampleDistance = 0.0;
@@ -89,6 +91,7 @@ struct Options
   double Azimuth = 35.0;
   double Elevation = 30.0;
   double Zoom = 1.15;
+  double Roll = 0.0;
   std::string Output;
   bool Interactive = false;
   std::string Record;
@@ -600,6 +603,8 @@ int main(int argc, char* argv[])
     "Bytes to skip at the start of a raw file. Default 0.");
   args.AddBooleanArgument("--raw-big-endian", &options.RawBigEndian,
     "Raw voxels are big endian (default little endian).");
+  args.AddCallback("--mask-above", argT::SPACE_ARGUMENT, ParseDouble, &options.MaskAbove,
+    "Voxels at or above this value become the lowest value (a scanner's out-of-view mark).");
   args.AddCallback("--scene-resolution", argT::SPACE_ARGUMENT, ParseInt, &options.SceneResolution,
     "Samples per axis of the synthetic scene used when no file is given. Default 128.");
   args.AddCallback("--isovalue", argT::SPACE_ARGUMENT, ParseDouble, &options.Isovalue,
@@ -638,6 +643,8 @@ int main(int argc, char* argv[])
     "Camera elevation in degrees. Default 30.");
   args.AddCallback("--zoom", argT::SPACE_ARGUMENT, ParseDouble, &options.Zoom,
     "Camera zoom after fitting the volume. Default 1.15.");
+  args.AddCallback("--roll", argT::SPACE_ARGUMENT, ParseDouble, &options.Roll,
+    "Camera roll in degrees (180 turns data whose z axis points down upright). Default 0.");
   args.AddArgument("--output", argT::SPACE_ARGUMENT, &options.Output,
     "Write a PNG here. Default variance-occlusion.png unless --interactive.");
   args.AddBooleanArgument(
@@ -744,6 +751,15 @@ int main(int argc, char* argv[])
   {
     return Fail("an option is out of range: --light-size >= 0, --shadow-strength 0..1");
   }
+#if defined(__linux__)
+  // Debian's VTK draws only through X and aborts without a display.
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return Fail("no X display (DISPLAY is unset): run it under xvfb-run -a -s \"-screen 0 "
+                "1280x1024x24\" or in a desktop session");
+  }
+#endif
   if (!options.Play.empty() && !vtksys::SystemTools::FileExists(options.Play, true))
   {
     return Fail("cannot read the events in '" + options.Play + "': no such file");
@@ -808,6 +824,21 @@ int main(int argc, char* argv[])
           : !readerSaid.empty() ? readerSaid
           : dicom               ? std::string("no readable DICOM series in the folder")
                                 : std::string("read error")));
+  }
+  // Scanners mark the voxels outside their field of view with a high value,
+  // which would wall the object in; --mask-above turns them into the lowest.
+  vtkNew<vtkImageThreshold> mask;
+  if (!std::isnan(options.MaskAbove) && !unusable)
+  {
+    mask->SetInputData(image);
+    mask->ThresholdByUpper(options.MaskAbove);
+    mask->ReplaceInOn();
+    mask->SetInValue(range[0]);
+    mask->ReplaceOutOff();
+    mask->Update();
+    image = mask->GetOutput();
+    scalars = image->GetPointData()->GetScalars();
+    scalars->GetRange(range, 0);
   }
   int dims[3] = { 0, 0, 0 };
   if (image)
@@ -942,6 +973,7 @@ int main(int argc, char* argv[])
   camera->Azimuth(options.Azimuth);
   camera->Elevation(options.Elevation);
   camera->OrthogonalizeViewUp();
+  camera->Roll(options.Roll);
   camera->Zoom(options.Zoom);
   renderer->ResetCameraClippingRange(volume->GetBounds());
 

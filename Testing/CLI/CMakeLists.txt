@@ -99,6 +99,14 @@ foreach (_format IN ITEMS mha vti nrrd nhdr raw)
     FIXTURES_REQUIRED vo_cli_volumes)
 endforeach ()
 
+# --mask-above: voxels from 150 up become the lowest value (20).
+vo_cli_test(TestVarianceOcclusionRenderMaskAbove
+  --stdout "range \\[20, 14[0-9.]+\\].*wrote "
+  -- "${_viewer}" "${_cli_volumes}/scene.mha" --mask-above 150 --size 64,64 --frames 0
+     --output "${_cli_out}/mask-above.png")
+set_tests_properties(TestVarianceOcclusionRenderMaskAbove PROPERTIES
+  FIXTURES_REQUIRED vo_cli_volumes)
+
 # Bad input: one line on stderr saying what is wrong, a non-zero exit.
 function (vo_cli_bad name message)
   vo_cli_test(TestVarianceOcclusionRenderBad-${name}
@@ -121,6 +129,9 @@ vo_cli_bad(ConstantVolume "constant" "${_cli_volumes}/constant.mha")
 vo_cli_bad(MissingEvents "cannot read the events" --play "${_cli_volumes}/absent.log")
 vo_cli_bad(UnwritableOutput "cannot write" --scene-resolution 16
   --output "${_cli_out}/no/such/folder/out.png")
+# Debian's VTK would abort with no X display; the viewer says so first.
+vo_cli_bad(NoDisplay "no X display")
+set_tests_properties(TestVarianceOcclusionRenderBad-NoDisplay PROPERTIES ENVIRONMENT "DISPLAY=")
 # Last, so that nothing follows the option that lacks its value.
 vo_cli_test(TestVarianceOcclusionRenderBad-MissingValue
   --fail --stderr "^vtkVarianceOcclusionViewer: option '--isovalue' needs a value"
