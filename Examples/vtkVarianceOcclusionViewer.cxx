@@ -610,7 +610,7 @@ int main(int argc, char* argv[])
   args.AddCallback("--isovalue", argT::SPACE_ARGUMENT, ParseDouble, &options.Isovalue,
     "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
   args.AddCallback("--sample-distance", argT::SPACE_ARGUMENT, ParseDouble,
-    &options.SampleDistance, "Ray step in world units. Default: half the smallest spacing.");
+    &options.SampleDistance, "Ray step in world units. Default: the smallest spacing.");
   args.AddBooleanArgument("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
   args.AddCallback("--strength", argT::SPACE_ARGUMENT, ParseDouble, &options.Strength,
     "Occlusion strength, 0 to 1. Default 1.");
@@ -912,10 +912,12 @@ int main(int argc, char* argv[])
   std::printf("occlusion map: %d levels, %.1f MiB, built in %.0f ms\n",
     map->GetNumberOfBuiltLevels(), map->GetMapMemorySize() / 1048576.0, 1000.0 * mapSeconds);
 
-  // Mapper and property.
+  // Mapper and property. A step of one voxel: the mapper refines each hit
+  // by bisection, and half a voxel doubles the frame time to change 0.3% of
+  // the synthetic scene's pixels.
   const double sampleDistance = options.SampleDistance > 0
     ? options.SampleDistance
-    : 0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+    : std::min(spacing[0], std::min(spacing[1], spacing[2]));
   mapper->SetInputData(image);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(sampleDistance);

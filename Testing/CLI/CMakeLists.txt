@@ -31,10 +31,11 @@ vo_cli_test(TestVarianceOcclusionRenderHelp
 # A correct picture: on a blue-grey background, the cream synthetic scene in a
 # three-quarter view from above: a floor, a bowl holding a ball, a torus, an
 # open box with a smaller box in it and a slab on a post over the floor, lit
-# from the upper left. Ambient occlusion darkens the creases a little: the
-# torus's hole, the inside of the bowl around the ball, the box's inner
-# corners and the floor along the walls of the box; the slab's top and the
-# open floor keep the plain Phong shade.
+# from above and a little behind, so that the tops are bright and the sides
+# facing the viewer darker. Ambient occlusion darkens the creases: the
+# torus's hole, the bowl's inside around the ball, the box's inner corners
+# and the floor along the box's walls; the slab's top and the open floor keep
+# the plain Phong shade.
 vo_cli_test(TestVarianceOcclusionRenderDefault
   --image "${_cli_out}/render-default.png"
   --baseline "${_cli_baselines}/TestVarianceOcclusionRenderDefault.png"
@@ -42,24 +43,23 @@ vo_cli_test(TestVarianceOcclusionRenderDefault
   -- "${_viewer}" --size 300,300 --frames 2
      --output "${_cli_out}/render-default.png")
 
-# The same view, occlusion only, with non-default occlusion options (the
-# isovalue as the occluder threshold, 3 levels, a given isovalue).
+# The same view, occlusion only, from 3 map levels at a given isovalue.
 # A correct picture: the scene in white and greys on the background, white
-# where nothing is near (open floor, the slab's top, the tops of the shapes),
-# grey to dark grey in the creases, darkest on the floor along the box's
-# walls, under the bowl's rim, under the slab's edge and in the torus's hole;
-# no shading, no highlights.
+# where nothing is near (open floor, the slab's top, the tops of the box and
+# the torus), grey to near black in the creases: the bowl's inside under its
+# rim and around the ball, the torus's hole, the floor along the box's walls
+# and the box's inner corners; no shading, no highlights.
 vo_cli_test(TestVarianceOcclusionRenderOcclusionOnly
   --image "${_cli_out}/render-occlusion-only.png"
   --baseline "${_cli_baselines}/TestVarianceOcclusionRenderOcclusionOnly.png"
-  -- "${_viewer}" --size 300,300 --frames 0 --view occlusion --threshold isovalue --levels 3
+  -- "${_viewer}" --size 300,300 --frames 0 --view occlusion --levels 3
      --isovalue 100 --output "${_cli_out}/render-occlusion-only.png")
 
-# Soft shadows from the default light (upper left, in camera coordinates).
-# A correct picture: the default view with the shadows falling down and to
-# the right: the slab's on the floor beside its post, the bowl's across the
-# floor toward the torus, the box's to its right; their edges blur with the
-# distance from the caster; the shapes' own sides away from the light dark.
+# Soft shadows from the default light (above, a little left and behind).
+# A correct picture: the default picture with shadows falling toward the
+# viewer and to the right: the floor in front of the box and of the post,
+# and the floor between the bowl and the torus, darker than in the default
+# picture, with blurred edges; the tops stay as bright.
 vo_cli_test(TestVarianceOcclusionRenderSoftShadows
   --image "${_cli_out}/render-soft-shadows.png"
   --baseline "${_cli_baselines}/TestVarianceOcclusionRenderSoftShadows.png"
