@@ -101,7 +101,7 @@ struct Options
 };
 
 // The message of the first failure; main prints it as one line.
-std::string ParseError;
+std::string Failure;
 
 // Numbers must be numbers: vtksys would read "abc" as 0.
 bool ToNumber(const char* text, double& value)
@@ -116,7 +116,7 @@ int ParseDouble(const char* argument, const char* value, void* target)
   double number;
   if (!value || !ToNumber(value, number))
   {
-    ParseError = std::string(argument) + " expects a number, got '" + (value ? value : "") + "'";
+    Failure = std::string(argument) + " expects a number, got '" + (value ? value : "") + "'";
     return 0;
   }
   *static_cast<double*>(target) = number;
@@ -129,7 +129,7 @@ int ParseInt(const char* argument, const char* value, void* target)
   if (!value || !ToNumber(value, number) || number != std::floor(number) ||
     std::abs(number) > VTK_INT_MAX)
   {
-    ParseError = std::string(argument) + " expects an integer, got '" + (value ? value : "") + "'";
+    Failure = std::string(argument) + " expects an integer, got '" + (value ? value : "") + "'";
     return 0;
   }
   *static_cast<int*>(target) = static_cast<int>(number);
@@ -153,7 +153,7 @@ int ParseList(const char* argument, const char* value, void* target)
   }
   if (parsed.size() != values->size() || parsed.size() != items.size())
   {
-    ParseError = std::string(argument) + " expects " + std::to_string(values->size()) +
+    Failure = std::string(argument) + " expects " + std::to_string(values->size()) +
       " comma-separated numbers, got '" + (value ? value : "") + "'";
     return 0;
   }
@@ -281,13 +281,13 @@ int RawScalarType(const std::string& name)
 }
 
 // The reader for a file or folder, chosen by its extension; nullptr with the
-// reason in ParseError.
+// reason in Failure.
 vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
 {
   const std::string& path = options.Input;
   if (!vtksys::SystemTools::FileExists(path))
   {
-    ParseError = "cannot read '" + path + "': no such file or folder";
+    Failure = "cannot read '" + path + "': no such file or folder";
     return nullptr;
   }
   if (options.RawDimensions[0] > 0)
@@ -295,7 +295,7 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
     const int type = RawScalarType(options.RawType);
     if (type < 0)
     {
-      ParseError = "unknown --raw-type '" + options.RawType +
+      Failure = "unknown --raw-type '" + options.RawType +
         "' (uint8, int8, uint16, int16, uint32, int32, float, double)";
       return nullptr;
     }
@@ -303,10 +303,10 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
     const double bytes =
       options.RawHeaderSize + d[0] * d[1] * d[2] * vtkDataArray::GetDataTypeSize(type);
     const double fileBytes = static_cast<double>(vtksys::SystemTools::FileLength(path));
-    if (d[0] < 1 || d[1] < 1 || d[2] < 1 || d[0] != std::floor(d[0]) ||
-      d[1] != std::floor(d[1]) || d[2] != std::floor(d[2]))
+    if (d[0] < 1 || d[1] < 1 || d[2] < 1 || d[0] != std::floor(d[0]) || d[1] != std::floor(d[1]) ||
+      d[2] != std::floor(d[2]))
     {
-      ParseError = "--raw-dims expects three positive integers";
+      Failure = "--raw-dims expects three positive integers";
       return nullptr;
     }
     if (fileBytes < bytes)
@@ -314,19 +314,19 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
       char message[256];
       std::snprintf(message, sizeof(message), "%g x %g x %g %s needs %.0f bytes, the file has %.0f",
         d[0], d[1], d[2], options.RawType.c_str(), bytes, fileBytes);
-      ParseError = "cannot read '" + path + "' as raw: " + message;
+      Failure = "cannot read '" + path + "' as raw: " + message;
       return nullptr;
     }
     vtkNew<vtkImageReader2> reader;
     reader->SetFileName(path.c_str());
     reader->SetFileDimensionality(3);
-    reader->SetDataExtent(0, static_cast<int>(d[0]) - 1, 0, static_cast<int>(d[1]) - 1, 0,
-      static_cast<int>(d[2]) - 1);
+    reader->SetDataExtent(
+      0, static_cast<int>(d[0]) - 1, 0, static_cast<int>(d[1]) - 1, 0, static_cast<int>(d[2]) - 1);
     reader->SetDataScalarType(type);
     reader->SetDataSpacing(options.RawSpacing.data());
     reader->SetHeaderSize(options.RawHeaderSize);
-    reader->SetDataByteOrder(options.RawBigEndian ? VTK_FILE_BYTE_ORDER_BIG_ENDIAN
-                                                  : VTK_FILE_BYTE_ORDER_LITTLE_ENDIAN);
+    reader->SetDataByteOrder(
+      options.RawBigEndian ? VTK_FILE_BYTE_ORDER_BIG_ENDIAN : VTK_FILE_BYTE_ORDER_LITTLE_ENDIAN);
     return reader;
   }
   if (vtksys::SystemTools::FileIsDirectory(path))
@@ -352,7 +352,7 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
   }
   else
   {
-    ParseError = "unknown format '" + path +
+    Failure = "unknown format '" + path +
       "': expected .mha, .mhd, .vti, .nrrd, .nhdr, a DICOM folder, or raw data with --raw-dims";
     return nullptr;
   }
@@ -579,12 +579,10 @@ int Fail(const std::string& message)
 } // namespace
 
 //------------------------------------------------------------------------------
-int main(int argc, char* argv[])
+// Fills the options from the command line. Returns -1 to go on, or the exit
+// status after printing the help or the error.
+int ParseOptions(int argc, char* argv[], Options& options)
 {
-  // Errors are caught by observers and reported in one line.
-  vtkObject::GlobalWarningDisplayOff();
-
-  Options options;
   using argT = vtksys::CommandLineArguments;
   argT args;
   args.Initialize(argc, argv);
@@ -609,8 +607,8 @@ int main(int argc, char* argv[])
     "Samples per axis of the synthetic scene used when no file is given. Default 128.");
   args.AddCallback("--isovalue", argT::SPACE_ARGUMENT, ParseDouble, &options.Isovalue,
     "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
-  args.AddCallback("--sample-distance", argT::SPACE_ARGUMENT, ParseDouble,
-    &options.SampleDistance, "Ray step in world units. Default: the smallest spacing.");
+  args.AddCallback("--sample-distance", argT::SPACE_ARGUMENT, ParseDouble, &options.SampleDistance,
+    "Ray step in world units. Default: the smallest spacing.");
   args.AddBooleanArgument("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
   args.AddCallback("--strength", argT::SPACE_ARGUMENT, ParseDouble, &options.Strength,
     "Occlusion strength, 0 to 1. Default 1.");
@@ -624,12 +622,12 @@ int main(int argc, char* argv[])
     "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
   args.AddBooleanArgument(
     "--view-dependent", &options.ViewDependent, "View-dependent occlusion (normal + view).");
-  args.AddArgument("--shadows", argT::SPACE_ARGUMENT, &options.Shadows,
-    "Shadows: none (default), hard or soft.");
+  args.AddArgument(
+    "--shadows", argT::SPACE_ARGUMENT, &options.Shadows, "Shadows: none (default), hard or soft.");
   args.AddCallback("--light-size", argT::SPACE_ARGUMENT, ParseDouble, &options.LightSize,
     "Size of the light for soft shadows. Default 0.1.");
-  args.AddCallback("--shadow-strength", argT::SPACE_ARGUMENT, ParseDouble,
-    &options.ShadowStrength, "Shadow strength, 0 to 1. Default 1.");
+  args.AddCallback("--shadow-strength", argT::SPACE_ARGUMENT, ParseDouble, &options.ShadowStrength,
+    "Shadow strength, 0 to 1. Default 1.");
   args.AddCallback("--light", argT::SPACE_ARGUMENT, ParseList, &options.Light,
     "x,y,z: direction to the light in camera coordinates (x right, y up, z to the viewer). "
     "Default -0.4,1,-0.2 (above, a little left and behind).");
@@ -658,33 +656,33 @@ int main(int argc, char* argv[])
 
   if (!args.Parse())
   {
-    if (ParseError.empty())
+    if (Failure.empty())
     {
       // vtksys says nothing when the last option lacks its value.
-      ParseError = std::string("option '") + argv[argc - 1] + "' needs a value (see --help)";
+      Failure = std::string("option '") + argv[argc - 1] + "' needs a value (see --help)";
     }
-    return Fail(ParseError);
+    return Fail(Failure);
   }
   int unusedCount = 0;
   char** unused = nullptr;
   args.GetUnusedArguments(&unusedCount, &unused);
-  for (int i = 1; i < unusedCount && ParseError.empty(); ++i) // unused[0] is the program
+  for (int i = 1; i < unusedCount && Failure.empty(); ++i) // unused[0] is the program
   {
     const std::string argument = unused[i];
     if (argument.size() > 1 && argument[0] == '-')
     {
-      ParseError = "unknown option '" + argument + "' (see --help)";
+      Failure = "unknown option '" + argument + "' (see --help)";
     }
     else if (!options.Input.empty())
     {
-      ParseError = "more than one input: '" + options.Input + "' and '" + argument + "'";
+      Failure = "more than one input: '" + options.Input + "' and '" + argument + "'";
     }
     options.Input = argument;
   }
   args.DeleteRemainingArguments(unusedCount, &unused);
-  if (!ParseError.empty())
+  if (!Failure.empty())
   {
-    return Fail(ParseError);
+    return Fail(Failure);
   }
   if (options.Help)
   {
@@ -703,38 +701,53 @@ int main(int argc, char* argv[])
       help.c_str());
     return EXIT_SUCCESS;
   }
+  return -1;
+}
 
+// The mapper's modes named by the options' words.
+struct Choices
+{
+  int Combine = 0;
+  int ShadowMode = 0;
+  int View = 0;
+  int ThresholdMode = 0;
+  double ThresholdValue = 0.0;
+};
+
+// Checks the options before anything is loaded. Returns -1 to go on, or the
+// exit status after printing the error.
+int CheckOptions(Options& options, Choices& choices)
+{
   // Options that are words.
   using Mapper = vtkVarianceOcclusionVolumeMapper;
-  const int combine = options.Combine == "max" ? Mapper::CombineMaximum
-    : options.Combine == "average"             ? Mapper::CombineAverage
-                                               : -1;
-  const int shadowMode =
-    options.Shadows == "none" ? Mapper::ShadowNone
-    : options.Shadows == "hard" ? Mapper::ShadowHard
-    : options.Shadows == "soft" ? Mapper::ShadowSoft
-                                : -1;
-  const int view = options.View == "shaded" ? Mapper::OutputShaded
-    : options.View == "occlusion"           ? Mapper::OutputOcclusionOnly
-    : options.View == "shadow"              ? Mapper::OutputShadowOnly
-                                            : -1;
-  const int thresholdMode = options.Threshold == "half-voxel" ? Mapper::ThresholdHalfVoxelBelow
-    : options.Threshold == "isovalue"                         ? Mapper::ThresholdIsovalue
-                                                              : Mapper::ThresholdFixedValue;
-  double thresholdValue = 0.0;
-  if (combine < 0)
+  choices.Combine = options.Combine == "max" ? Mapper::CombineMaximum
+    : options.Combine == "average"           ? Mapper::CombineAverage
+                                             : -1;
+  choices.ShadowMode = options.Shadows == "none" ? Mapper::ShadowNone
+    : options.Shadows == "hard"                  ? Mapper::ShadowHard
+    : options.Shadows == "soft"                  ? Mapper::ShadowSoft
+                                                 : -1;
+  choices.View = options.View == "shaded" ? Mapper::OutputShaded
+    : options.View == "occlusion"         ? Mapper::OutputOcclusionOnly
+    : options.View == "shadow"            ? Mapper::OutputShadowOnly
+                                          : -1;
+  choices.ThresholdMode = options.Threshold == "half-voxel" ? Mapper::ThresholdHalfVoxelBelow
+    : options.Threshold == "isovalue"                       ? Mapper::ThresholdIsovalue
+                                                            : Mapper::ThresholdFixedValue;
+  if (choices.Combine < 0)
   {
     return Fail("--combine expects max or average, got '" + options.Combine + "'");
   }
-  if (shadowMode < 0)
+  if (choices.ShadowMode < 0)
   {
     return Fail("--shadows expects none, hard or soft, got '" + options.Shadows + "'");
   }
-  if (view < 0)
+  if (choices.View < 0)
   {
     return Fail("--view expects shaded, occlusion or shadow, got '" + options.View + "'");
   }
-  if (thresholdMode == Mapper::ThresholdFixedValue && !ToNumber(options.Threshold.c_str(), thresholdValue))
+  if (choices.ThresholdMode == Mapper::ThresholdFixedValue &&
+    !ToNumber(options.Threshold.c_str(), choices.ThresholdValue))
   {
     return Fail(
       "--threshold expects half-voxel, isovalue or a number, got '" + options.Threshold + "'");
@@ -768,27 +781,49 @@ int main(int argc, char* argv[])
   {
     options.Output = "variance-occlusion.png";
   }
+  return -1;
+}
 
-  // Load.
-  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+// What was loaded: the volume (after --mask-above), its name and range.
+struct Volume
+{
+  vtkSmartPointer<vtkImageData> Image;
+  std::string Name;
+  double Range[2] = { 0.0, 0.0 };
+  double Seconds = 0.0;
+  double NaturalIsovalue = std::nan(""); // the synthetic scene's own surface
+};
+
+bool Refuse(const std::string& reason)
+{
+  Failure = reason;
+  return false;
+}
+
+// Reads the input, or makes the synthetic scene, showing progress, and
+// refuses what has no isosurface. Returns false with the reason in
+// Failure.
+bool LoadVolume(const Options& options, Volume& volume)
+{
+  std::string& name = volume.Name;
   vtkNew<vtkTimerLog> timer;
   vtkNew<vtkErrorCatcher> errors;
   vtkNew<vtkProgressPrinter> loadProgress;
   vtkSmartPointer<vtkAlgorithm> source;
-  std::string name;
   if (options.Input.empty())
   {
     auto scene = vtkSmartPointer<vtkVarianceOcclusionSceneSource>::New();
     scene->SetResolution(options.SceneResolution);
     source = scene;
     name = "synthetic scene";
+    volume.NaturalIsovalue = 0.5 * (scene->GetInsideValue() + scene->GetOutsideValue());
   }
   else
   {
     source = MakeReader(options);
     if (!source)
     {
-      return Fail(ParseError);
+      return false;
     }
     name = options.Input;
   }
@@ -799,7 +834,7 @@ int main(int argc, char* argv[])
   source->Update();
   silence.Restore();
   timer->StopTimer();
-  const double loadSeconds = timer->GetElapsedTime();
+  volume.Seconds = timer->GetElapsedTime();
   if (loadProgress->Last >= 0)
   {
     std::printf("\n");
@@ -807,19 +842,18 @@ int main(int argc, char* argv[])
   // Some readers only say on std::cerr that they failed (MetaIO with its
   // data file missing returns zeros): what they said explains a bad result.
   const std::string readerSaid = silence.FirstLine();
-  vtkImageData* image = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
+  vtkSmartPointer<vtkImageData> image = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  double range[2] = { 0.0, 0.0 };
+  double* range = volume.Range;
   if (scalars)
   {
     scalars->GetRange(range, 0);
   }
   const bool unusable = !scalars || !(range[1] > range[0]);
-  if (!errors->Message.empty() || source->GetErrorCode() != 0 ||
-    (unusable && !readerSaid.empty()))
+  if (!errors->Message.empty() || source->GetErrorCode() != 0 || (unusable && !readerSaid.empty()))
   {
     const bool dicom = vtkDICOMImageReader::SafeDownCast(source) != nullptr;
-    return Fail("cannot read '" + name + "': " +
+    return Refuse("cannot read '" + name + "': " +
       (!errors->Message.empty() ? errors->Message
           : !readerSaid.empty() ? readerSaid
           : dicom               ? std::string("no readable DICOM series in the folder")
@@ -847,33 +881,154 @@ int main(int argc, char* argv[])
   }
   if (!scalars || scalars->GetNumberOfTuples() == 0 || image->GetNumberOfPoints() == 0)
   {
-    return Fail("'" + name + "' holds an empty volume (no voxels)");
+    return Refuse("'" + name + "' holds an empty volume (no voxels)");
   }
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
-    return Fail("'" + name + "' is not a volume: " + std::to_string(dims[0]) + " x " +
+    return Refuse("'" + name + "' is not a volume: " + std::to_string(dims[0]) + " x " +
       std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels");
   }
   if (!(range[1] > range[0]))
   {
     char value[64];
     std::snprintf(value, sizeof(value), "%g", range[0]);
-    return Fail("'" + name + "' is constant (every voxel " + value + "): it has no isosurface");
+    return Refuse("'" + name + "' is constant (every voxel " + value + "): it has no isosurface");
   }
   double spacing[3];
   image->GetSpacing(spacing);
   std::printf("%s: %d x %d x %d %s, spacing %g %g %g, range [%g, %g], loaded in %.0f ms\n",
-    name.c_str(), dims[0], dims[1], dims[2], scalars->GetDataTypeAsString(), spacing[0],
-    spacing[1], spacing[2], range[0], range[1], 1000.0 * loadSeconds);
+    name.c_str(), dims[0], dims[1], dims[2], scalars->GetDataTypeAsString(), spacing[0], spacing[1],
+    spacing[2], range[0], range[1], 1000.0 * volume.Seconds);
+  volume.Image = image;
+  return true;
+}
+
+// The window's back buffer as a PNG.
+bool WriteImage(vtkRenderWindow* window, const std::string& fileName)
+{
+  vtkNew<vtkWindowToImageFilter> grabber;
+  grabber->SetInput(window);
+  grabber->SetInputBufferTypeToRGB();
+  grabber->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grabber->GetOutputPort());
+  writer->SetFileName(fileName.c_str());
+  vtkNew<vtkErrorCatcher> errors;
+  errors->Watch(writer);
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || !errors->Message.empty())
+  {
+    return false;
+  }
+  std::printf("wrote %s\n", vtksys::SystemTools::CollapseFullPath(fileName).c_str());
+  return true;
+}
+
+// The window: keys, help, frame time, coarser sampling while moving; or the
+// replay of an event log. Returns the exit status.
+int RunWindow(
+  const Options& options, ViewerState& state, vtkRenderer* renderer, vtkRenderWindow* window)
+{
+  const bool replay = !options.Play.empty();
+  vtkNew<vtkTextActor> help;
+  help->SetInput(HelpText);
+  help->GetTextProperty()->SetFontFamilyToCourier();
+  help->GetTextProperty()->SetFontSize(14);
+  help->GetTextProperty()->SetVerticalJustificationToTop();
+  help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  help->SetPosition(0.02, 0.98);
+  vtkNew<vtkTextActor> status;
+  status->SetInput(StatusText(state).c_str());
+  status->GetTextProperty()->SetFontSize(14);
+  status->SetDisplayPosition(10, 10);
+  renderer->AddActor2D(help);
+  renderer->AddActor2D(status);
+  state.Help = help;
+  state.Status = status;
+
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkVarianceOcclusionViewerStyle> style;
+  style->State = &state;
+  interactor->SetInteractorStyle(style);
+  interactor->SetRenderWindow(window);
+  vtkNew<vtkCallbackCommand> onInteraction;
+  onInteraction->SetCallback(OnInteraction);
+  onInteraction->SetClientData(&state);
+  style->AddObserver(vtkCommand::StartInteractionEvent, onInteraction);
+  style->AddObserver(vtkCommand::EndInteractionEvent, onInteraction);
+  vtkNew<vtkCallbackCommand> onRender;
+  onRender->SetCallback(OnRender);
+  onRender->SetClientData(&state);
+  window->AddObserver(vtkCommand::StartEvent, onRender);
+  window->AddObserver(vtkCommand::EndEvent, onRender);
+  interactor->Initialize();
+  window->Render();
+
+  // Event logs: demos, and tests of the keys and of the interaction.
+  vtkNew<vtkInteractorEventRecorder> recorder;
+  recorder->SetInteractor(interactor);
+  if (replay)
+  {
+    recorder->SetFileName(options.Play.c_str());
+    recorder->Play();
+    recorder->Off();
+    if (!options.Output.empty() && !WriteImage(window, options.Output))
+    {
+      return Fail("cannot write '" + options.Output + "'");
+    }
+    return EXIT_SUCCESS;
+  }
+  if (!options.Record.empty())
+  {
+    recorder->SetFileName(options.Record.c_str());
+    recorder->On();
+    recorder->Record();
+  }
+  std::printf("window open: press h for the keys, q to quit\n");
+  interactor->Start();
+  recorder->Stop();
+  return EXIT_SUCCESS;
+}
+
+int main(int argc, char* argv[])
+{
+  // Errors are caught by observers and reported in one line.
+  vtkObject::GlobalWarningDisplayOff();
+
+  Options options;
+  Choices choices;
+  int exitStatus = ParseOptions(argc, argv, options);
+  if (exitStatus < 0)
+  {
+    exitStatus = CheckOptions(options, choices);
+  }
+  if (exitStatus >= 0)
+  {
+    return exitStatus;
+  }
+
+  // Load.
+  Volume loaded;
+  if (!LoadVolume(options, loaded))
+  {
+    return Fail(Failure);
+  }
+  vtkImageData* image = loaded.Image;
+  const double* range = loaded.Range;
+  const std::string& name = loaded.Name;
+  double spacing[3];
+  image->GetSpacing(spacing);
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  vtkNew<vtkTimerLog> timer;
+  vtkNew<vtkErrorCatcher> errors;
 
   // Isovalue.
   double isovalue = options.Isovalue;
-  auto* scene = vtkVarianceOcclusionSceneSource::SafeDownCast(source);
-  if (std::isnan(isovalue) && scene)
+  if (std::isnan(isovalue) && !std::isnan(loaded.NaturalIsovalue))
   {
     // The scene ramps from outside to inside: its shapes' boundaries lie at
     // the middle value.
-    isovalue = 0.5 * (scene->GetInsideValue() + scene->GetOutsideValue());
+    isovalue = loaded.NaturalIsovalue;
     std::printf("isovalue %g: midway between the scene's outside and inside values\n", isovalue);
   }
   else if (std::isnan(isovalue))
@@ -925,14 +1080,14 @@ int main(int argc, char* argv[])
   mapper->SetOcclusionStrength(options.Strength);
   mapper->SetNumberOfOcclusionLevels(std::min(options.Levels, map->GetNumberOfBuiltLevels()));
   mapper->SetOcclusionOffsetScale(options.OffsetScale);
-  mapper->SetOcclusionCombineMode(combine);
-  mapper->SetOcclusionThresholdMode(thresholdMode);
-  mapper->SetOcclusionThresholdValue(thresholdValue);
+  mapper->SetOcclusionCombineMode(choices.Combine);
+  mapper->SetOcclusionThresholdMode(choices.ThresholdMode);
+  mapper->SetOcclusionThresholdValue(choices.ThresholdValue);
   mapper->SetViewDependentOcclusion(options.ViewDependent);
-  mapper->SetShadowMode(shadowMode);
+  mapper->SetShadowMode(choices.ShadowMode);
   mapper->SetShadowLightSize(options.LightSize);
   mapper->SetShadowStrength(options.ShadowStrength);
-  mapper->SetOutputMode(view);
+  mapper->SetOutputMode(choices.View);
   errors->Watch(mapper);
 
   vtkNew<vtkVolumeProperty> property;
@@ -1007,7 +1162,7 @@ int main(int argc, char* argv[])
     timer->StopTimer();
     frameSeconds.push_back(timer->GetElapsedTime());
   }
-  std::printf("time: load %.0f ms, map %.0f ms, first frame %.0f ms", 1000.0 * loadSeconds,
+  std::printf("time: load %.0f ms, map %.0f ms, first frame %.0f ms", 1000.0 * loaded.Seconds,
     1000.0 * mapSeconds, 1000.0 * firstSeconds);
   if (!frameSeconds.empty())
   {
@@ -1016,24 +1171,7 @@ int main(int argc, char* argv[])
   }
   std::printf("\n");
 
-  auto writeImage = [&]() {
-    vtkNew<vtkWindowToImageFilter> grabber;
-    grabber->SetInput(window);
-    grabber->SetInputBufferTypeToRGB();
-    grabber->ReadFrontBufferOff();
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(grabber->GetOutputPort());
-    writer->SetFileName(options.Output.c_str());
-    errors->Watch(writer);
-    writer->Write();
-    if (writer->GetErrorCode() != 0 || !errors->Message.empty())
-    {
-      return false;
-    }
-    std::printf("wrote %s\n", vtksys::SystemTools::CollapseFullPath(options.Output).c_str());
-    return true;
-  };
-  if (!options.Output.empty() && !replay && !writeImage())
+  if (!options.Output.empty() && !replay && !WriteImage(window, options.Output))
   {
     return Fail("cannot write '" + options.Output + "'");
   }
@@ -1042,7 +1180,7 @@ int main(int argc, char* argv[])
     return EXIT_SUCCESS;
   }
 
-  // The window: keys, help, frame time, coarser sampling while moving.
+  // The window.
   ViewerState state;
   state.Mapper = mapper;
   state.Property = property;
@@ -1052,62 +1190,5 @@ int main(int argc, char* argv[])
   state.SampleDistance = sampleDistance;
   state.FrameSeconds = frameSeconds.empty() ? firstSeconds : Median(frameSeconds);
 
-  vtkNew<vtkTextActor> help;
-  help->SetInput(HelpText);
-  help->GetTextProperty()->SetFontFamilyToCourier();
-  help->GetTextProperty()->SetFontSize(14);
-  help->GetTextProperty()->SetVerticalJustificationToTop();
-  help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  help->SetPosition(0.02, 0.98);
-  vtkNew<vtkTextActor> status;
-  status->SetInput(StatusText(state).c_str());
-  status->GetTextProperty()->SetFontSize(14);
-  status->SetDisplayPosition(10, 10);
-  renderer->AddActor2D(help);
-  renderer->AddActor2D(status);
-  state.Help = help;
-  state.Status = status;
-
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<vtkVarianceOcclusionViewerStyle> style;
-  style->State = &state;
-  interactor->SetInteractorStyle(style);
-  interactor->SetRenderWindow(window);
-  vtkNew<vtkCallbackCommand> onInteraction;
-  onInteraction->SetCallback(OnInteraction);
-  onInteraction->SetClientData(&state);
-  style->AddObserver(vtkCommand::StartInteractionEvent, onInteraction);
-  style->AddObserver(vtkCommand::EndInteractionEvent, onInteraction);
-  vtkNew<vtkCallbackCommand> onRender;
-  onRender->SetCallback(OnRender);
-  onRender->SetClientData(&state);
-  window->AddObserver(vtkCommand::StartEvent, onRender);
-  window->AddObserver(vtkCommand::EndEvent, onRender);
-  interactor->Initialize();
-  window->Render();
-
-  // Event logs: demos, and tests of the keys and of the interaction.
-  vtkNew<vtkInteractorEventRecorder> recorder;
-  recorder->SetInteractor(interactor);
-  if (replay)
-  {
-    recorder->SetFileName(options.Play.c_str());
-    recorder->Play();
-    recorder->Off();
-    if (!options.Output.empty() && !writeImage())
-    {
-      return Fail("cannot write '" + options.Output + "'");
-    }
-    return EXIT_SUCCESS;
-  }
-  if (!options.Record.empty())
-  {
-    recorder->SetFileName(options.Record.c_str());
-    recorder->On();
-    recorder->Record();
-  }
-  std::printf("window open: press h for the keys, q to quit\n");
-  interactor->Start();
-  recorder->Stop();
-  return EXIT_SUCCESS;
+  return RunWindow(options, state, renderer, window);
 }

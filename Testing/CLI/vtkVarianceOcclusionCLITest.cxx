@@ -143,7 +143,8 @@ bool StrictlyEqual(const std::string& imageFile, const std::string& baselineFile
     std::printf("FAIL: the image and its baseline differ in size\n");
     return false;
   }
-  const int components = std::min(3, std::min(a->GetNumberOfComponents(), b->GetNumberOfComponents()));
+  const int components =
+    std::min(3, std::min(a->GetNumberOfComponents(), b->GetNumberOfComponents()));
   vtkIdType differing = 0;
   for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
   {
@@ -265,7 +266,8 @@ int main(int argc, char* argv[])
   }
   if (argc < 2 || std::string(argv[1]) != "run" || separator >= argc - 1)
   {
-    std::fprintf(stderr, "usage: %s write-volumes DIR | run [options] -- PROGRAM ARGS...\n", argv[0]);
+    std::fprintf(
+      stderr, "usage: %s write-volumes DIR | run [options] -- PROGRAM ARGS...\n", argv[0]);
     return EXIT_FAILURE;
   }
   RunOptions options;
