@@ -79,8 +79,9 @@ vo_cli_test(TestVarianceOcclusionRenderKeys
 
 # Every format the viewer reads, written by the driver from one small scene:
 # each must report the same dimensions, type, spacing and range, and render.
-# DICOM is not tested: VTK has no DICOM writer and vtkDICOMImageReader needs
-# a real series, which the project does not have.
+# NRRD and DICOM have no VTK writer: the driver writes them by hand (DICOM as
+# a folder of 24 uint16 slices, which vtkDICOMImageReader reads mirrored in y
+# and z, its own convention; the test checks what it reports).
 add_test(NAME TestVarianceOcclusionRenderWriteVolumes
   COMMAND vtkVarianceOcclusionCLITest write-volumes "${_cli_volumes}")
 set_tests_properties(TestVarianceOcclusionRenderWriteVolumes PROPERTIES
@@ -98,6 +99,12 @@ foreach (_format IN ITEMS mha vti nrrd nhdr raw)
   set_tests_properties(TestVarianceOcclusionRenderRead-${_format} PROPERTIES
     FIXTURES_REQUIRED vo_cli_volumes)
 endforeach ()
+vo_cli_test(TestVarianceOcclusionRenderRead-dicom
+  --stdout "24 x 24 x 24 unsigned short, spacing 0.0869565 0.0869565 0.0869565, range \\[20, 200\\].*wrote "
+  -- "${_viewer}" "${_cli_volumes}/dicom" --size 64,64 --frames 0
+     --output "${_cli_out}/read-dicom.png")
+set_tests_properties(TestVarianceOcclusionRenderRead-dicom PROPERTIES
+  FIXTURES_REQUIRED vo_cli_volumes)
 
 # --mask-above: voxels from 150 up become the lowest value (20).
 vo_cli_test(TestVarianceOcclusionRenderMaskAbove
@@ -116,6 +123,7 @@ function (vo_cli_bad name message)
     FIXTURES_REQUIRED vo_cli_volumes)
 endfunction ()
 vo_cli_bad(MissingFile "cannot read .*no such file" "${_cli_volumes}/absent.mha")
+vo_cli_bad(NotDicom "cannot read .*DICOM" "${_cli_volumes}/empty-folder")
 vo_cli_bad(UnknownFormat "unknown format" "${_cli_volumes}/unknown.xyz")
 vo_cli_bad(CorruptFile "cannot read .*corrupt.mha" "${_cli_volumes}/corrupt.mha")
 vo_cli_bad(TruncatedRaw "needs 13824 bytes, the file has 100"

@@ -74,6 +74,90 @@ bool WriteNrrd(const std::string& path, vtkImageData* image, bool detached)
   return WriteText(path, std::string(header) + bytes);
 }
 
+// DICOM has no VTK writer either: one file a slice, by hand, with the few
+// elements vtkDICOMImageReader needs. File meta in explicit VR, the data set
+// in implicit VR little endian, 16-bit unsigned pixels.
+void AppendElement(std::string& out, int group, int element, const std::string& value,
+  const char* explicitVR = nullptr)
+{
+  auto append16 = [&out](unsigned v)
+  {
+    out.push_back(static_cast<char>(v & 0xff));
+    out.push_back(static_cast<char>((v >> 8) & 0xff));
+  };
+  std::string padded = value;
+  if (padded.size() % 2)
+  {
+    padded.push_back(explicitVR && std::string(explicitVR) == "UI" ? '\0' : ' ');
+  }
+  append16(group);
+  append16(element);
+  if (explicitVR)
+  {
+    out.append(explicitVR, 2);
+    append16(static_cast<unsigned>(padded.size()));
+  }
+  else
+  {
+    append16(static_cast<unsigned>(padded.size() & 0xffff));
+    append16(static_cast<unsigned>(padded.size() >> 16));
+  }
+  out += padded;
+}
+
+std::string UnsignedShort(unsigned value)
+{
+  return std::string{ static_cast<char>(value & 0xff), static_cast<char>(value >> 8) };
+}
+
+bool WriteDicomSeries(const std::string& dir, vtkImageData* image)
+{
+  vtksys::SystemTools::MakeDirectory(dir);
+  int dims[3];
+  double spacing[3], origin[3];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  image->GetOrigin(origin);
+  auto* voxels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  char number[128];
+  bool ok = true;
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    std::string file(128, '\0');
+    file += "DICM";
+    AppendElement(file, 0x0002, 0x0010, "1.2.840.10008.1.2", "UI"); // implicit VR LE
+    AppendElement(file, 0x0008, 0x0060, "CT");
+    std::snprintf(number, sizeof(number), "%.10g", spacing[2]);
+    AppendElement(file, 0x0018, 0x0050, number);
+    AppendElement(file, 0x0020, 0x000e, "1.2.826.0.1.3680043.2.1125.1");
+    AppendElement(file, 0x0020, 0x0013, std::to_string(k + 1));
+    std::snprintf(number, sizeof(number), "%.10g\\%.10g\\%.10g", origin[0], origin[1],
+      origin[2] + k * spacing[2]);
+    AppendElement(file, 0x0020, 0x0032, number);
+    AppendElement(file, 0x0020, 0x0037, "1\\0\\0\\0\\1\\0");
+    AppendElement(file, 0x0028, 0x0002, UnsignedShort(1));
+    AppendElement(file, 0x0028, 0x0004, "MONOCHROME2");
+    AppendElement(file, 0x0028, 0x0010, UnsignedShort(dims[1]));
+    AppendElement(file, 0x0028, 0x0011, UnsignedShort(dims[0]));
+    std::snprintf(number, sizeof(number), "%.10g\\%.10g", spacing[1], spacing[0]);
+    AppendElement(file, 0x0028, 0x0030, number);
+    AppendElement(file, 0x0028, 0x0100, UnsignedShort(16));
+    AppendElement(file, 0x0028, 0x0101, UnsignedShort(16));
+    AppendElement(file, 0x0028, 0x0102, UnsignedShort(15));
+    AppendElement(file, 0x0028, 0x0103, UnsignedShort(0));
+    std::string pixels;
+    const unsigned char* slice = voxels->GetPointer(static_cast<vtkIdType>(k) * dims[0] * dims[1]);
+    for (int i = 0; i < dims[0] * dims[1]; ++i)
+    {
+      pixels += UnsignedShort(slice[i]);
+    }
+    AppendElement(file, 0x7fe0, 0x0010, pixels);
+    std::snprintf(number, sizeof(number), "/slice%03d.dcm", k);
+    ok &= WriteText(dir + number, file);
+  }
+  return ok;
+}
+
 int WriteVolumes(const std::string& dir)
 {
   vtksys::SystemTools::MakeDirectory(dir);
@@ -99,6 +183,8 @@ int WriteVolumes(const std::string& dir)
   bool ok = meta->GetErrorCode() == 0 && xml->GetErrorCode() == 0 && raw->GetErrorCode() == 0;
   ok &= WriteNrrd(dir + "/scene.nrrd", image, false);
   ok &= WriteNrrd(dir + "/scene.nhdr", image, true);
+  ok &= WriteDicomSeries(dir + "/dicom", image);
+  vtksys::SystemTools::MakeDirectory(dir + "/empty-folder");
 
   // Bad inputs: no voxels, one value everywhere, a header whose data is
   // missing, and a format nobody reads.
