@@ -625,7 +625,7 @@ int ParseOptions(int argc, char* argv[], Options& options)
   args.AddArgument(
     "--shadows", argT::SPACE_ARGUMENT, &options.Shadows, "Shadows: none (default), hard or soft.");
   args.AddCallback("--light-size", argT::SPACE_ARGUMENT, ParseDouble, &options.LightSize,
-    "Size of the light for soft shadows. Default 0.1.");
+    "Soft shadows: penumbra width per unit of distance from the occluder. Default 0.1.");
   args.AddCallback("--shadow-strength", argT::SPACE_ARGUMENT, ParseDouble, &options.ShadowStrength,
     "Shadow strength, 0 to 1. Default 1.");
   args.AddCallback("--light", argT::SPACE_ARGUMENT, ParseList, &options.Light,
