@@ -67,7 +67,10 @@ public:
   int ShaderBuilds = 0;
 
 protected:
-  vtkVarianceOcclusionPass() = default;
+  // VTK sizes the reduced-resolution target of ImageSampleDistance > 1 (and
+  // of automatic sample distances) by the last render pass's draw buffers;
+  // the default, 0, leaves that framebuffer without a color attachment.
+  vtkVarianceOcclusionPass() { this->SetActiveDrawBuffers(1); }
   ~vtkVarianceOcclusionPass() override = default;
 };
 vtkStandardNewMacro(vtkVarianceOcclusionPass);

@@ -1,9 +1,10 @@
 // Frame times of the variance occlusion mapper against VTK's stock ray
-// caster, measured in one process and one window, one after another: the
-// stock mapper in isosurface mode with shading, then this mapper with Phong
-// only, ambient occlusion, hard shadows, soft shadows, and occlusion plus
-// soft shadows. Each row is the median over several frames with the camera
-// turning a little between frames. Not a test: it prints figures.
+// caster, measured in one process and one window: the stock mapper in
+// isosurface mode with shading, then this mapper with Phong only, ambient
+// occlusion, hard shadows, soft shadows, and occlusion plus soft shadows.
+// The modes take turns frame by frame (the camera turning a little between
+// rounds) and each row is the median of its frames. Not a test: it prints
+// figures.
 //
 // Usage: vtkVarianceOcclusionMapperBenchmark [--size N] [--frames N] [--json]
 //        [--data DIR]
@@ -42,23 +43,6 @@ struct Row
   std::string Mode;
   double Milliseconds;
 };
-
-double MedianFrame(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
-{
-  window->Render(); // builds shaders, uploads textures
-  std::vector<double> times;
-  vtkNew<vtkTimerLog> timer;
-  for (int f = 0; f < frames; ++f)
-  {
-    renderer->GetActiveCamera()->Azimuth(2.0);
-    timer->StartTimer();
-    window->Render();
-    timer->StopTimer();
-    times.push_back(1000.0 * timer->GetElapsedTime());
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
 
 void Measure(const std::string& name, vtkImageData* image, double isovalue, double sampleDistance,
   int size, int frames, std::vector<Row>& rows)
@@ -107,23 +91,50 @@ void Measure(const std::string& name, vtkImageData* image, double isovalue, doub
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);
   renderer->ResetCameraClippingRange();
-  rows.push_back({ name, "stock isosurface, shaded", MedianFrame(window, renderer, frames) });
 
-  volume->SetMapper(mapper);
   struct Mode
   {
     const char* Name;
+    bool Stock;
     bool Occlusion;
     int Shadow;
+    std::vector<double> Times;
   };
-  const Mode modes[] = { { "Phong only", false, 0 }, { "ambient occlusion", true, 0 },
-    { "hard shadows", false, 1 }, { "soft shadows", false, 2 },
-    { "occlusion + soft shadows", true, 2 } };
-  for (const Mode& mode : modes)
-  {
+  Mode modes[] = { { "stock isosurface, shaded", true, false, 0, {} },
+    { "Phong only", false, false, 0, {} }, { "ambient occlusion", false, true, 0, {} },
+    { "hard shadows", false, false, 1, {} }, { "soft shadows", false, false, 2, {} },
+    { "occlusion + soft shadows", false, true, 2, {} } };
+  auto select = [&](const Mode& mode) {
+    volume->SetMapper(mode.Stock ? static_cast<vtkVolumeMapper*>(stock)
+                                 : static_cast<vtkVolumeMapper*>(mapper));
     mapper->SetAmbientOcclusion(mode.Occlusion);
     mapper->SetShadowMode(mode.Shadow);
-    rows.push_back({ name, mode.Name, MedianFrame(window, renderer, frames) });
+  };
+  // Untimed frames build both shaders and upload the textures.
+  for (const Mode& mode : modes)
+  {
+    select(mode);
+    window->Render();
+  }
+  // Round robin: every mode is timed once per camera position, so that the
+  // load of a shared machine falls on all rows alike.
+  vtkNew<vtkTimerLog> timer;
+  for (int f = 0; f < frames; ++f)
+  {
+    renderer->GetActiveCamera()->Azimuth(2.0);
+    for (Mode& mode : modes)
+    {
+      select(mode);
+      timer->StartTimer();
+      window->Render();
+      timer->StopTimer();
+      mode.Times.push_back(1000.0 * timer->GetElapsedTime());
+    }
+  }
+  for (Mode& mode : modes)
+  {
+    std::sort(mode.Times.begin(), mode.Times.end());
+    rows.push_back({ name, mode.Name, mode.Times[mode.Times.size() / 2] });
   }
 }
 } // namespace

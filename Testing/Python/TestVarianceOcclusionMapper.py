@@ -141,6 +141,18 @@ for setter, value in (("SetOcclusionStrength", 0.5), ("SetNumberOfOcclusionLevel
                       ("SetShadowLightSize", 0.2), ("SetShadowStrength", 0.8)):
     getattr(mapper, setter)(value)
 window.Render()
+# Reduced-resolution rendering (ImageSampleDistance > 1, also what automatic
+# sample distances do while interacting) needs a complete framebuffer.
+mapper.SetOutputModeToOcclusionOnly()
+reduced_before = pixels()
+mapper.SetImageSampleDistance(2.0)
+window.Render()
+reduced = pixels()
+print("image sample distance 2: mean grey %.1f (full resolution %.1f)" % (
+    reduced.mean(), reduced_before.mean()))
+if abs(reduced.mean() - reduced_before.mean()) > 8.0:
+    failures.append("ImageSampleDistance 2 does not render the same picture")
+mapper.SetImageSampleDistance(1.0)
 text = str(mapper)
 for name in ("OcclusionStrength: 0.5", "ShadowMode: Soft", "ViewDependentOcclusion: On"):
     if name not in text:
