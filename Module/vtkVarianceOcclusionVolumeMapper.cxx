@@ -186,8 +186,11 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
   vtkShaderProgram::Substitute(fragmentShader, "//VO::BlendLevels", blended, false);
   vtkShaderProgram::Substitute(
     fragmentShader, "//VTK::Shading::Init", "//VTK::Shading::Init\n  vo_initialize();\n", false);
-  // Replaces VTK's per-sample isosurface shading: the crossing is ours.
+  // Replaces VTK's per-sample isosurface shading: the crossing is ours, and
+  // so is the shading of it after the loop.
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::Shading::Impl", vtkVarianceOcclusionImpl, false);
+  vtkShaderProgram::Substitute(
+    fragmentShader, "//VTK::Shading::Exit", "//VTK::Shading::Exit\n  vo_finish();\n", false);
   ++this->ShaderBuilds;
   return true;
 }

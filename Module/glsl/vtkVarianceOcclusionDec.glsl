@@ -47,11 +47,15 @@ mat4 vo_textureToDataset;
 float vo_previousValue;
 vec3 vo_previousPosition;
 bool vo_hasPrevious;
+bool vo_hitFound;
+vec3 vo_hitPosition;
+float vo_hitIsovalue;
 
 void vo_initialize()
 {
   vo_textureToDataset = inverse(ip_inverseTextureDataAdjusted);
   vo_hasPrevious = false;
+  vo_hitFound = false;
 }
 
 // The scalar in data units: VTK stores it normalised over in_scalarsRange.
@@ -339,4 +343,14 @@ vec4 vo_shadeCrossing(vec3 a, float va, vec3 b, float iso)
     }
   }
   return vec4(clamp(result, 0.0, 1.0), 1.0);
+}
+
+// After the ray loop: shade the crossing the loop found, if any.
+void vo_finish()
+{
+  if (vo_hitFound)
+  {
+    g_fragColor =
+      vo_shadeCrossing(vo_previousPosition, vo_previousValue, vo_hitPosition, vo_hitIsovalue);
+  }
 }

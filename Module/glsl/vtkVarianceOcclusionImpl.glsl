@@ -1,6 +1,9 @@
 //VTK::VarianceOcclusion::Impl
     // Variance occlusion isosurface: find the first crossing of any
-    // isovalue between two samples, refine it, shade it, stop the ray.
+    // isovalue between two samples and stop the ray; the crossing is
+    // refined and shaded after the loop (vo_finish), once per ray: shading
+    // inside the loop would run for every sample at which any ray of a SIMD
+    // group or warp hits.
     if (!g_skip)
     {
       float vo_value = vo_scalar(g_dataPos);
@@ -21,14 +24,18 @@
         }
         if (vo_hit >= 0)
         {
-          g_fragColor = vo_shadeCrossing(
-            vo_previousPosition, vo_previousValue, g_dataPos, vo_isovalues[vo_hit]);
+          vo_hitIsovalue = vo_isovalues[vo_hit];
+          vo_hitPosition = g_dataPos;
+          vo_hitFound = true;
           g_exit = true;
         }
       }
-      vo_previousValue = vo_value;
-      vo_previousPosition = g_dataPos;
-      vo_hasPrevious = true;
+      if (!vo_hitFound)
+      {
+        vo_previousValue = vo_value;
+        vo_previousPosition = g_dataPos;
+        vo_hasPrevious = true;
+      }
     }
     else
     {
