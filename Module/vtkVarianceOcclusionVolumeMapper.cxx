@@ -666,6 +666,10 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   }
   proxy->SetAllocatedRenderTime(volume->GetAllocatedRenderTime(), renderer);
   this->Superclass::GPURender(renderer, proxy);
+  // Leave the user's keys as they were: another mapper given this volume
+  // must not find the pass (VTK's mapper treats any pass as a cue to render
+  // through a framebuffer).
+  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), in.Pass);
   in.ColorTable->Deactivate();
   for (auto& texture : in.LevelTextures)
   {

@@ -44,8 +44,8 @@ struct Row
   double Milliseconds;
 };
 
-void Measure(const std::string& name, vtkImageData* image, double isovalue, double sampleDistance,
-  int size, int frames, std::vector<Row>& rows)
+void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
+  double isovalue, double sampleDistance, bool headlight, int frames, std::vector<Row>& rows)
 {
   double range[2];
   image->GetScalarRange(range);
@@ -62,19 +62,29 @@ void Measure(const std::string& name, vtkImageData* image, double isovalue, doub
   property->SetInterpolationTypeToLinear();
   property->GetIsoSurfaceValues()->SetValue(0, isovalue);
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(size, size);
-  window->SetMultiSamples(0);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
+  // VTK's stock shader takes a cheaper path for a lone headlight than for
+  // any other light (it then takes the gradient at every sample).
   vtkNew<vtkLight> light;
-  light->SetLightTypeToCameraLight();
-  light->SetPosition(-0.5, 0.8, 1.0);
-  light->SetFocalPoint(0.0, 0.0, 0.0);
+  if (headlight)
+  {
+    light->SetLightTypeToHeadlight();
+  }
+  else
+  {
+    light->SetLightTypeToCameraLight();
+    light->SetPosition(-0.5, 0.8, 1.0);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+  }
   renderer->AddLight(light);
-  vtkNew<vtkVolume> volume;
-  volume->SetProperty(property);
-  renderer->AddVolume(volume);
+  // One volume per mapper, shown in turn: a mapper's state stays its own.
+  vtkNew<vtkVolume> stockVolume, volume;
+  for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume) })
+  {
+    v->SetProperty(property);
+    renderer->AddVolume(v);
+  }
 
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
@@ -86,7 +96,8 @@ void Measure(const std::string& name, vtkImageData* image, double isovalue, doub
     m->SetSampleDistance(sampleDistance);
     m->AutoAdjustSampleDistancesOff();
   }
-  volume->SetMapper(stock);
+  stockVolume->SetMapper(stock);
+  volume->SetMapper(mapper);
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);
@@ -105,8 +116,8 @@ void Measure(const std::string& name, vtkImageData* image, double isovalue, doub
     { "hard shadows", false, false, 1, {} }, { "soft shadows", false, false, 2, {} },
     { "occlusion + soft shadows", false, true, 2, {} } };
   auto select = [&](const Mode& mode) {
-    volume->SetMapper(mode.Stock ? static_cast<vtkVolumeMapper*>(stock)
-                                 : static_cast<vtkVolumeMapper*>(mapper));
+    stockVolume->SetVisibility(mode.Stock);
+    volume->SetVisibility(!mode.Stock);
     mapper->SetAmbientOcclusion(mode.Occlusion);
     mapper->SetShadowMode(mode.Shadow);
   };
@@ -136,6 +147,11 @@ void Measure(const std::string& name, vtkImageData* image, double isovalue, doub
     std::sort(mode.Times.begin(), mode.Times.end());
     rows.push_back({ name, mode.Name, mode.Times[mode.Times.size() / 2] });
   }
+  for (vtkGPUVolumeRayCastMapper* m : both)
+  {
+    m->ReleaseGraphicsResources(window);
+  }
+  window->RemoveRenderer(renderer);
 }
 } // namespace
 
@@ -158,17 +174,30 @@ int main(int argc, char* argv[])
   }
   frames = std::max(1, frames);
 
+  // One window for every row: a second X window in one process sometimes
+  // fails to open under Xvfb.
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(size, size);
+  window->SetMultiSamples(0);
   std::vector<Row> rows;
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
   scene->SetResolution(128);
   scene->Update();
-  Measure("synthetic 128^3", scene->GetOutput(), 110.0, 0.5 * 2.0 / 127, size, frames, rows);
+  for (bool headlight : { true, false })
+  {
+    Measure(window, headlight ? "scene 128^3, headlight" : "scene 128^3, key light",
+      scene->GetOutput(), 110.0, 0.5 * 2.0 / 127, headlight, frames, rows);
+  }
   if (vtksys::SystemTools::FileExists(data + "/engine.mha"))
   {
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName((data + "/engine.mha").c_str());
     reader->Update();
-    Measure("engine 256x256x128", reader->GetOutput(), 80.0, 0.5, size, frames, rows);
+    for (bool headlight : { true, false })
+    {
+      Measure(window, headlight ? "engine, headlight" : "engine, key light", reader->GetOutput(),
+        80.0, 0.5, headlight, frames, rows);
+    }
   }
 
   if (json)
@@ -184,7 +213,7 @@ int main(int argc, char* argv[])
   }
   std::printf("%dx%d window, median of %d frames, sample distance half a voxel\n", size, size,
     frames);
-  std::printf("%-20s %-26s %10s %9s %9s\n", "data", "mode", "ms/frame", "x stock", "x Phong");
+  std::printf("%-24s %-26s %10s %9s %9s\n", "data", "mode", "ms/frame", "x stock", "x Phong");
   for (const Row& row : rows)
   {
     // Ratios against the same data set's stock and Phong-only rows.
@@ -200,7 +229,7 @@ int main(int argc, char* argv[])
         phongTime = other.Milliseconds;
       }
     }
-    std::printf("%-20s %-26s %10.1f %9.2f %9.2f\n", row.Data.c_str(), row.Mode.c_str(),
+    std::printf("%-24s %-26s %10.1f %9.2f %9.2f\n", row.Data.c_str(), row.Mode.c_str(),
       row.Milliseconds, row.Milliseconds / stockTime, row.Milliseconds / phongTime);
   }
   return 0;
