@@ -79,7 +79,7 @@ class vtkVarianceOcclusionVolumeMapper::vtkInternals
 {
 public:
   vtkSmartPointer<vtkVarianceOcclusionMap> Map;
-  vtkVarianceOcclusionMap* OwnMap = nullptr;
+  vtkSmartPointer<vtkVarianceOcclusionMap> OwnMap; // kept, so that its address stays its own
   bool WarnedMoments = false;
   int MomentsOnGPU = 2;
   bool HalfOnGPU = false;
