@@ -9,12 +9,16 @@ if (DEFINED _vtk_build_module)
   set(_variance_occlusion_classes
     VariancePass/vtkVarianceOcclusionMap
     )
+  # The map's loops, compiled once per instruction set inside the .cxx.
+  set(_variance_occlusion_private_headers
+    VariancePass/vtkVarianceOcclusionMapKernels.inl
+    )
   # Module/ lists its classes and its GLSL (turned into C strings).
   include("${CMAKE_CURRENT_LIST_DIR}/Module/Module.cmake")
   vtk_module_add_module(VTK::RenderingVarianceOcclusion
     CLASSES ${_variance_occlusion_classes} ${_variance_occlusion_module_classes}
     SOURCES ${_variance_occlusion_module_sources}
-    PRIVATE_HEADERS ${_variance_occlusion_module_private_headers})
+    PRIVATE_HEADERS ${_variance_occlusion_private_headers} ${_variance_occlusion_module_private_headers})
   vtk_module_include(VTK::RenderingVarianceOcclusion
     PUBLIC
       "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/VariancePass>"
