@@ -10,6 +10,7 @@
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
+#include "vtkVarianceOcclusionExampleProperty.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -1090,22 +1091,13 @@ int main(int argc, char* argv[])
   mapper->SetOutputMode(choices.View);
   errors->Watch(mapper);
 
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(range[0], 0.95, 0.85, 0.65);
-  color->AddRGBPoint(range[1], 0.95, 0.85, 0.65);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(range[0], 1.0);
-  opacity->AddPoint(range[1], 1.0);
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetInterpolationTypeToLinear();
+  const double sand[3] = { 0.95, 0.85, 0.65 };
+  auto property = vtkVarianceOcclusionOpaqueIsosurface(range, isovalue, sand);
   property->ShadeOn();
   property->SetAmbient(0.35);
   property->SetDiffuse(0.65);
   property->SetSpecular(0.15);
   property->SetSpecularPower(20.0);
-  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);

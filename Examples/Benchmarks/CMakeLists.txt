@@ -19,3 +19,5 @@ target_compile_definitions(vtkVarianceOcclusionMapperBenchmark PRIVATE
   "VARIANCE_OCCLUSION_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapperBenchmark
   MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+# The example programs' shared property helper.
+target_include_directories(vtkVarianceOcclusionMapperBenchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -11,6 +11,7 @@
 
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
+#include "vtkVarianceOcclusionExampleProperty.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -49,18 +50,9 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
 {
   double range[2];
   image->GetScalarRange(range);
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(range[0], 0.95, 0.85, 0.65);
-  color->AddRGBPoint(range[1], 0.95, 0.85, 0.65);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(range[0], 1.0);
-  opacity->AddPoint(range[1], 1.0);
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
+  const double sand[3] = { 0.95, 0.85, 0.65 };
+  auto property = vtkVarianceOcclusionOpaqueIsosurface(range, isovalue, sand);
   property->ShadeOn();
-  property->SetInterpolationTypeToLinear();
-  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
 
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);

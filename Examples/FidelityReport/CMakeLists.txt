@@ -9,3 +9,5 @@ target_compile_definitions(vtkVarianceOcclusionFidelityReport PRIVATE
   "VARIANCE_OCCLUSION_DATA_DIR=\"${CMAKE_SOURCE_DIR}/../shared/data\"")
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionFidelityReport
   MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+# The example programs' shared property helper.
+target_include_directories(vtkVarianceOcclusionFidelityReport PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -38,6 +38,7 @@
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
+#include "vtkVarianceOcclusionExampleProperty.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -191,17 +192,8 @@ bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& option
                                               : vtkVarianceOcclusionVolumeMapper::BoundChebyshev);
   double range[2];
   volume->GetPointData()->GetScalars()->GetRange(range);
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(range[0], 1.0, 1.0, 1.0);
-  color->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(range[0], 1.0);
-  opacity->AddPoint(range[1], 1.0);
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetInterpolationTypeToLinear();
-  property->GetIsoSurfaceValues()->SetValue(0, isovalue);
+  const double white[3] = { 1.0, 1.0, 1.0 };
+  auto property = vtkVarianceOcclusionOpaqueIsosurface(range, isovalue, white);
   vtkNew<vtkVolume> actor;
   actor->SetMapper(mapper);
   actor->SetProperty(property);
