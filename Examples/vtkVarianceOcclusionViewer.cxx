@@ -1020,6 +1020,7 @@ int main(int argc, char* argv[])
   double spacing[3];
   image->GetSpacing(spacing);
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   vtkNew<vtkTimerLog> timer;
   vtkNew<vtkErrorCatcher> errors;
 
@@ -1111,6 +1112,11 @@ int main(int argc, char* argv[])
   light->SetPositional(false);
   light->SetPosition(options.Light.data());
   light->SetFocalPoint(0.0, 0.0, 0.0);
+  // With any light but a lone headlight, VTK's ray caster takes the ambient
+  // term from the lights' ambient colors (black by default, which leaves
+  // shadows black) and not from the material's: the material's color as the
+  // light's ambient gives ambient x color, as a headlight does.
+  light->SetAmbientColor(sand[0], sand[1], sand[2]);
   renderer->AddLight(light);
   vtkCamera* camera = renderer->GetActiveCamera();
   // z up, seen from -y, then turned: a three-quarter view of z-up data.

@@ -5,8 +5,14 @@ set(_variance_occlusion_module_classes
   Module/vtkVarianceOcclusionReferenceRenderer
   Module/vtkVarianceOcclusionVolumeMapper
   )
-set(_variance_occlusion_module_sources)
-set(_variance_occlusion_module_private_headers)
+# The render pass and its per-frame record are not wrapped.
+set(_variance_occlusion_module_sources
+  Module/vtkVarianceOcclusionPass.cxx
+  )
+set(_variance_occlusion_module_private_headers
+  Module/vtkVarianceOcclusionPass.h
+  Module/vtkVarianceOcclusionFrameUniforms.h
+  )
 
 set(_variance_occlusion_shaders
   glsl/vtkVarianceOcclusionDec

@@ -1,17 +1,21 @@
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
-#include "vtkVarianceOcclusionDec.h"
-#include "vtkVarianceOcclusionImpl.h"
+#include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionPass.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -20,250 +24,178 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace
 {
-constexpr int MaximumLights = 6;
-constexpr int MaximumIsovalues = 8;
-constexpr int ColorTableSize = 1024;
+using Frame = vtkVarianceOcclusionFrameUniforms;
+
+/// The property's gradient opacity function, or null: unlike the getters,
+/// creates no default one (which would turn gradient opacity on in VTK).
+vtkPiecewiseFunction* StoredGradientOpacity(vtkVolumeProperty* property, int component)
+{
+  return property->HasGradientOpacity(component) ? property->GetStoredGradientOpacity(component)
+                                                 : nullptr;
 }
+constexpr int ColorTableSize = 1024;
 
 /**
- * Injects the variance occlusion GLSL into the ray caster's fragment shader
- * and sets its uniforms on every frame, the first included: VTK calls a
- * render pass found in the volume's property keys at each shader build and
- * each draw (see vtkDualDepthPeelingPass).
+ * Switches off, for one render, the lights past the sixth that is on: VTK
+ * 9.1's ray caster writes every light on into arrays of six.
  */
-class vtkVarianceOcclusionPass : public vtkOpenGLRenderPass
+class vtkLightLimit
 {
 public:
-  static vtkVarianceOcclusionPass* New();
-  vtkTypeMacro(vtkVarianceOcclusionPass, vtkOpenGLRenderPass);
+  vtkLightLimit(vtkRenderer* renderer, vtkObject* reporter, bool& warned)
+  {
+    int on = 0;
+    vtkCollectionSimpleIterator it;
+    vtkLightCollection* lights = renderer->GetLights();
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      if (light->GetSwitch() && ++on > Frame::MaximumLights)
+      {
+        light->SwitchOff();
+        this->SwitchedOff.push_back(light);
+      }
+    }
+    if (!this->SwitchedOff.empty() && !warned)
+    {
+      vtkWarningWithObjectMacro(reporter,
+        "The renderer has " << on << " lights on; VTK's volume ray caster takes at most "
+                            << Frame::MaximumLights << ". The volume is lit by the first "
+                            << Frame::MaximumLights << " only.");
+      warned = true;
+    }
+  }
+  ~vtkLightLimit()
+  {
+    for (vtkLight* light : this->SwitchedOff)
+    {
+      light->SwitchOn();
+    }
+  }
+  vtkLightLimit(const vtkLightLimit&) = delete;
+  void operator=(const vtkLightLimit&) = delete;
 
-  void Render(const vtkRenderState*) override {}
-
-  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
-    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
-  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
-    vtkOpenGLVertexArrayObject* vao = nullptr) override;
-  vtkMTimeType GetShaderStageMTime() override { return this->StructureTime.GetMTime(); }
-
-  vtkVarianceOcclusionVolumeMapper* Mapper = nullptr;
-  /// Changes that need a new shader: the number of level samplers.
-  vtkTimeStamp StructureTime;
-  int ShaderLevels = 0;
-  int ShaderBuilds = 0;
-
-protected:
-  // VTK sizes the reduced-resolution target of ImageSampleDistance > 1 (and
-  // of automatic sample distances) by the last render pass's draw buffers;
-  // the default, 0, leaves that framebuffer without a color attachment.
-  vtkVarianceOcclusionPass() { this->SetActiveDrawBuffers(1); }
-  ~vtkVarianceOcclusionPass() override = default;
+private:
+  std::vector<vtkLight*> SwitchedOff;
 };
-vtkStandardNewMacro(vtkVarianceOcclusionPass);
+}
 
 class vtkVarianceOcclusionVolumeMapper::vtkInternals
 {
 public:
   vtkSmartPointer<vtkVarianceOcclusionMap> Map;
   vtkSmartPointer<vtkVarianceOcclusionMap> OwnMap; // kept, so that its address stays its own
-  bool WarnedMoments = false;
-  int MomentsOnGPU = 2;
-  bool HalfOnGPU = false;
   vtkSmartPointer<vtkVarianceOcclusionPass> Pass;
   std::vector<vtkSmartPointer<vtkTextureObject>> LevelTextures;
   int UploadedBuild = -1;
   vtkVarianceOcclusionMap* UploadedMap = nullptr;
   vtkSmartPointer<vtkTextureObject> ColorTable;
   vtkMTimeType ColorTableTime = 0;
-  double ColorRange[2] = { 0.0, 1.0 };
+  double ColorTableRange[2] = { 0.0, 1.0 };
+  int ColorTableComponent = -1;
+  Frame Uniforms;
+  vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
 
-  // Per-frame uniform values, gathered before the superclass draws.
-  int Levels = 0;
-  std::vector<float> LevelScale, LevelOffset, LevelSigma;
-  float Isovalues[MaximumIsovalues] = { 0 };
-  int NumberOfIsovalues = 0;
-  float CameraPosition[3] = { 0, 0, 0 };
-  float ViewDirection[3] = { 0, 0, -1 };
-  int Parallel = 0;
-  int NumberOfLights = 0;
-  float LightVector[3 * MaximumLights] = { 0 };
-  int LightPositional[MaximumLights] = { 0 };
-  float LightDiffuse[3 * MaximumLights] = { 0 };
-  float LightSpecular[3 * MaximumLights] = { 0 };
-  float Material[4] = { 0.1f, 0.7f, 0.2f, 10.0f };
-  int Shade = 1;
-  float MapNormalization[2] = { 0, 1 };
-  float HalfVoxel = 0.5f;
-  float MinimumSpacing = 1.0f;
+  std::string MapArraySelection; // empty: the active scalars
+  bool WarnedMoments = false;
+  bool WarnedLights = false;
+  bool WarnedIsovalues = false;
+  bool WarnedStock = false;
 
-  // What the superclass sees of the user's property. VTK rebuilds the
-  // shader whenever the property's MTime moves, isovalues included; this
-  // stand-in holds one fixed isovalue (the isovalues are our uniforms) and
-  // follows the user's property only when something else in it changes.
-  vtkNew<vtkVolume> ProxyVolume;
-  vtkSmartPointer<vtkVolumeProperty> RenderProperty;
-  vtkVolumeProperty* RenderPropertySource = nullptr;
-  vtkMTimeType RenderPropertyTime = 0;
+  // What the superclass renders: a stand-in of the user's volume. VTK
+  // rebuilds the shader whenever the property's MTime moves, isovalues
+  // included; the stand-in property holds as many placeholder isovalues as
+  // the user's (the values are our uniforms) and follows the rest of the
+  // user's property. The stand-in's own keys hold the pass, so that the
+  // user's volume keys are never touched.
+  vtkNew<vtkVolume> StandIn;
+  vtkNew<vtkInformation> StandInKeys;
+  vtkSmartPointer<vtkVolumeProperty> StandInProperty;
+  vtkVolumeProperty* StandInSource = nullptr;
+  vtkMTimeType StandInTime = 0;
 
-  vtkVolumeProperty* UpdateRenderProperty(vtkVolumeProperty* user)
-  {
-    if (!this->RenderProperty)
-    {
-      this->RenderProperty = vtkSmartPointer<vtkVolumeProperty>::New();
-      this->RenderProperty->GetIsoSurfaceValues()->SetValue(0, 0.0);
-    }
-    vtkVolumeProperty* stand = this->RenderProperty;
-    // vtkObject::GetMTime: the property's own settings, not its children's.
-    const vtkMTimeType userTime = user->vtkObject::GetMTime();
-    // Compare without the getters that create default functions.
-    const bool sameColor = user->GetColorChannels(0) == stand->GetColorChannels(0) &&
-      (user->GetColorChannels(0) == 1
-          ? user->GetGrayTransferFunction(0) == stand->GetGrayTransferFunction(0)
-          : user->GetRGBTransferFunction(0) == stand->GetRGBTransferFunction(0));
-    if (user != this->RenderPropertySource || userTime > this->RenderPropertyTime || !sameColor ||
-      stand->GetScalarOpacity(0) != user->GetScalarOpacity(0))
-    {
-      stand->SetIndependentComponents(user->GetIndependentComponents());
-      stand->SetInterpolationType(user->GetInterpolationType());
-      for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
-      {
-        if (user->GetColorChannels(c) == 1)
-        {
-          stand->SetColor(c, user->GetGrayTransferFunction(c));
-        }
-        else
-        {
-          stand->SetColor(c, user->GetRGBTransferFunction(c));
-        }
-        stand->SetScalarOpacity(c, user->GetScalarOpacity(c));
-        stand->SetScalarOpacityUnitDistance(c, user->GetScalarOpacityUnitDistance(c));
-        stand->SetShade(c, user->GetShade(c));
-        stand->SetComponentWeight(c, user->GetComponentWeight(c));
-      }
-      this->RenderPropertySource = user;
-      this->RenderPropertyTime = userTime;
-    }
-    return stand;
-  }
+  vtkVolumeProperty* UpdateStandInProperty(vtkVolumeProperty* user);
 };
 
 //------------------------------------------------------------------------------
-bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+vtkVolumeProperty* vtkVarianceOcclusionVolumeMapper::vtkInternals::UpdateStandInProperty(
+  vtkVolumeProperty* user)
 {
-  if (mapper != this->Mapper)
+  if (!this->StandInProperty)
   {
-    return true;
+    this->StandInProperty = vtkSmartPointer<vtkVolumeProperty>::New();
   }
-  std::ostringstream declarations;
-  declarations << "//VTK::DepthPeeling::Dec\n#define VO_NUMBER_OF_LEVELS " << this->ShaderLevels
-               << "\n"
-               << vtkVarianceOcclusionDec;
-  vtkShaderProgram::Substitute(
-    fragmentShader, "//VTK::DepthPeeling::Dec", declarations.str(), false);
-  std::ostringstream levels;
-  for (int level = 0; level < this->ShaderLevels; ++level)
+  vtkVolumeProperty* stand = this->StandInProperty;
+  vtkContourValues* placeholders = stand->GetIsoSurfaceValues();
+  const int count = user->GetIsoSurfaceValues()->GetNumberOfContours();
+  if (placeholders->GetNumberOfContours() != count)
   {
-    levels << "VO_LEVEL(" << level << ")\n  ";
+    placeholders->SetNumberOfContours(count);
+    for (int i = 0; i < count; ++i)
+    {
+      placeholders->SetValue(i, i);
+    }
   }
-  vtkShaderProgram::Substitute(fragmentShader, "//VO::Levels", levels.str(), false);
-  std::string blended = levels.str();
-  vtkShaderProgram::Substitute(blended, "VO_LEVEL(", "VO_BLEND_LEVEL(", true);
-  vtkShaderProgram::Substitute(fragmentShader, "//VO::BlendLevels", blended, false);
-  vtkShaderProgram::Substitute(
-    fragmentShader, "//VTK::Shading::Init", "//VTK::Shading::Init\n  vo_initialize();\n", false);
-  // Replaces VTK's per-sample isosurface shading: the crossing is ours, and
-  // so is the shading of it after the loop.
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::Shading::Impl", vtkVarianceOcclusionImpl, false);
-  vtkShaderProgram::Substitute(
-    fragmentShader, "//VTK::Shading::Exit", "//VTK::Shading::Exit\n  vo_finish();\n", false);
-  ++this->ShaderBuilds;
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkVarianceOcclusionPass::SetShaderParameters(
-  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
-{
-  if (mapper != this->Mapper || !this->Mapper)
+  // vtkObject::GetMTime: the property's own settings, not its children's
+  // (isovalues, transfer functions), which VTK reads on every frame.
+  const vtkMTimeType userTime = user->vtkObject::GetMTime();
+  bool sameFunctions = true;
+  for (int c = 0; c < VTK_MAX_VRCOMP && sameFunctions; ++c)
   {
-    return true;
+    // Compared through the stored pointers: the getters create defaults.
+    sameFunctions = user->GetColorChannels(c) == stand->GetColorChannels(c) &&
+      (user->GetColorChannels(c) == 1
+          ? user->GetGrayTransferFunction(c) == stand->GetGrayTransferFunction(c)
+          : user->GetRGBTransferFunction(c) == stand->GetRGBTransferFunction(c)) &&
+      user->GetScalarOpacity(c) == stand->GetScalarOpacity(c) &&
+      StoredGradientOpacity(user, c) == StoredGradientOpacity(stand, c);
   }
-  vtkVarianceOcclusionVolumeMapper* self = this->Mapper;
-  auto& in = *self->Internals;
-  for (int level = 0; level < in.Levels; ++level)
+  if (user == this->StandInSource && userTime <= this->StandInTime && sameFunctions)
   {
-    const std::string index = "[" + std::to_string(level) + "]";
-    program->SetUniformi(("vo_levels" + index).c_str(), in.LevelTextures[level]->GetTextureUnit());
-    program->SetUniform3f(("vo_levelScale" + index).c_str(), &in.LevelScale[3 * level]);
-    program->SetUniform3f(("vo_levelOffset" + index).c_str(), &in.LevelOffset[3 * level]);
-    program->SetUniformf(("vo_levelSigma" + index).c_str(), in.LevelSigma[level]);
+    return stand;
   }
-  program->SetUniformi("vo_colorTable", in.ColorTable->GetTextureUnit());
-  const float colorRange[2] = { static_cast<float>(in.ColorRange[0]),
-    static_cast<float>(in.ColorRange[1]) };
-  program->SetUniform2f("vo_colorRange", colorRange);
-  program->SetUniform2f("vo_mapNormalization", in.MapNormalization);
-  program->SetUniformi("vo_numberOfIsovalues", in.NumberOfIsovalues);
-  program->SetUniform1fv("vo_isovalues", MaximumIsovalues, in.Isovalues);
-  program->SetUniform3f("vo_cameraPosition", in.CameraPosition);
-  program->SetUniform3f("vo_viewDirection", in.ViewDirection);
-  program->SetUniformi("vo_parallelProjection", in.Parallel);
-  program->SetUniformi("vo_numberOfLights", in.NumberOfLights);
-  program->SetUniform3fv("vo_lightVector", MaximumLights, reinterpret_cast<float(*)[3]>(in.LightVector));
-  program->SetUniform1iv("vo_lightPositional", MaximumLights, in.LightPositional);
-  program->SetUniform3fv("vo_lightDiffuse", MaximumLights, reinterpret_cast<float(*)[3]>(in.LightDiffuse));
-  program->SetUniform3fv(
-    "vo_lightSpecular", MaximumLights, reinterpret_cast<float(*)[3]>(in.LightSpecular));
-  program->SetUniform4f("vo_material", in.Material);
-  program->SetUniformi("vo_shade", in.Shade);
-  program->SetUniformi("vo_refinementSteps", self->NumberOfRefinementSteps);
-  program->SetUniformi("vo_ambientOcclusion", self->AmbientOcclusion ? 1 : 0);
-  program->SetUniformf("vo_occlusionStrength", static_cast<float>(self->OcclusionStrength));
-  program->SetUniformi("vo_occlusionLevels", std::min(self->NumberOfOcclusionLevels, in.Levels));
-  program->SetUniformf("vo_offsetScale", static_cast<float>(self->OcclusionOffsetScale));
-  program->SetUniformi("vo_combineMode", self->OcclusionCombineMode);
-  program->SetUniformi("vo_thresholdMode", self->OcclusionThresholdMode);
-  program->SetUniformf("vo_thresholdValue",
-    static_cast<float>(
-      (self->OcclusionThresholdValue - in.MapNormalization[0]) * in.MapNormalization[1]));
-  program->SetUniformi("vo_viewDependent", self->ViewDependentOcclusion ? 1 : 0);
-  program->SetUniformi("vo_outputMode", self->OutputMode);
-  program->SetUniformf("vo_halfVoxel", in.HalfVoxel);
-  program->SetUniformf("vo_minimumVariance", 1e-6f);
-  const bool hamburger =
-    self->OcclusionBound == vtkVarianceOcclusionVolumeMapper::BoundHamburger && in.MomentsOnGPU == 4;
-  program->SetUniformi("vo_boundMode", hamburger ? 1 : 0);
-  // Half floats keep ~3 digits of x^3 and x^4: they need a larger bias.
-  program->SetUniformf("vo_momentBias", in.HalfOnGPU ? 1e-3f : 2e-5f);
-  program->SetUniformi("vo_shadowMode", self->ShadowMode);
-  program->SetUniformf("vo_shadowStrength", static_cast<float>(self->ShadowStrength));
-  program->SetUniformf("vo_lightSize", static_cast<float>(self->ShadowLightSize));
-  const float sigma0 = in.Levels > 0 ? in.LevelSigma[0] : 1.0f;
-  const float automaticStep = self->ShadowMode == vtkVarianceOcclusionVolumeMapper::ShadowSoft
-    ? sigma0
-    : in.MinimumSpacing * 0.5f;
-  program->SetUniformf("vo_shadowStep",
-    self->ShadowStepLength > 0.0 ? static_cast<float>(self->ShadowStepLength) : automaticStep);
-  program->SetUniformf(
-    "vo_shadowMaximumDistance", static_cast<float>(self->ShadowMaximumDistance));
-  // Soft rays start clear of the receiving surface's own footprint.
-  program->SetUniformf("vo_shadowStart", 2.0f * sigma0);
-  return true;
+  stand->SetIndependentComponents(user->GetIndependentComponents());
+  stand->SetInterpolationType(user->GetInterpolationType());
+  stand->SetUseClippedVoxelIntensity(user->GetUseClippedVoxelIntensity());
+  stand->SetClippedVoxelIntensity(user->GetClippedVoxelIntensity());
+  for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
+  {
+    if (user->GetColorChannels(c) == 1)
+    {
+      stand->SetColor(c, user->GetGrayTransferFunction(c));
+    }
+    else
+    {
+      stand->SetColor(c, user->GetRGBTransferFunction(c));
+    }
+    stand->SetScalarOpacity(c, user->GetScalarOpacity(c));
+    stand->SetGradientOpacity(c, StoredGradientOpacity(user, c));
+    stand->SetDisableGradientOpacity(c, user->GetDisableGradientOpacity(c));
+    stand->SetScalarOpacityUnitDistance(c, user->GetScalarOpacityUnitDistance(c));
+    stand->SetComponentWeight(c, user->GetComponentWeight(c));
+    stand->SetShade(c, user->GetShade(c));
+    stand->SetAmbient(c, user->GetAmbient(c));
+    stand->SetDiffuse(c, user->GetDiffuse(c));
+    stand->SetSpecular(c, user->GetSpecular(c));
+    stand->SetSpecularPower(c, user->GetSpecularPower(c));
+  }
+  this->StandInSource = user;
+  this->StandInTime = userTime;
+  return stand;
 }
 
 vtkStandardNewMacro(vtkVarianceOcclusionVolumeMapper);
@@ -276,15 +208,15 @@ vtkVarianceOcclusionVolumeMapper::vtkVarianceOcclusionVolumeMapper()
   this->Internals->OwnMap = this->Internals->Map;
   this->Internals->Pass = vtkSmartPointer<vtkVarianceOcclusionPass>::New();
   this->Internals->Pass->Mapper = this;
-  this->SetBlendModeToIsoSurface();
+  this->Internals->Pass->Uniforms = &this->Internals->Uniforms;
 }
 
 //------------------------------------------------------------------------------
 vtkVarianceOcclusionVolumeMapper::~vtkVarianceOcclusionVolumeMapper()
 {
   this->Internals->Pass->Mapper = nullptr;
+  this->Internals->Pass->Uniforms = nullptr;
 }
-
 // Setters of values that a uniform carries: no Modified(), which would
 // make VTK rebuild the shader (hundreds of ms on a software GL).
 #define vtkVarianceOcclusionUniformSetter(name, type, low, high)                                   \
@@ -338,7 +270,13 @@ int vtkVarianceOcclusionVolumeMapper::GetNumberOfMapBuilds()
 //------------------------------------------------------------------------------
 int vtkVarianceOcclusionVolumeMapper::GetNumberOfShaderBuilds()
 {
-  return this->Internals->Pass->ShaderBuilds;
+  return this->Internals->Pass->GetNumberOfShaderBuilds();
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::GetOcclusionInjectionFailed()
+{
+  return this->Internals->Pass->GetInjectionFailed();
 }
 
 //------------------------------------------------------------------------------
@@ -360,30 +298,89 @@ void vtkVarianceOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* windo
 }
 
 //------------------------------------------------------------------------------
-void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* volume)
+vtkDataArray* vtkVarianceOcclusionVolumeMapper::GetRenderedScalars(int& cellFlag)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  cellFlag = 0;
+  return input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode, this->ArrayAccessMode,
+                   this->ArrayId, this->ArrayName, cellFlag)
+               : nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
+{
+  if (this->GetBlendMode() != vtkVolumeMapper::ISOSURFACE_BLEND ||
+    volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    return false;
+  }
+  const char* reason = nullptr;
+  int cellFlag = 0;
+  vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
+  vtkVolumeProperty* property = volume->GetProperty();
+  if (this->Internals->Pass->GetInjectionFailed())
+  {
+    reason = "the shader injection failed (see the error above)";
+  }
+  else if (volume->IsA("vtkMultiVolume") || this->GetInputCount() > 1)
+  {
+    reason = "it renders several inputs (vtkMultiVolume)";
+  }
+  else if (!vtkImageData::SafeDownCast(this->GetInput()))
+  {
+    reason = "its input is not a vtkImageData";
+  }
+  else if (!scalars)
+  {
+    reason = "the input has no scalars to render";
+  }
+  else if (cellFlag)
+  {
+    reason = "the scalars are cell data, and the map is built from point data";
+  }
+  else if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    this->GetMaskInput())
+  {
+    reason = "it uses a 2-D transfer function or a mask";
+  }
+  if (!reason)
+  {
+    return true;
+  }
+  if (!this->Internals->WarnedStock)
+  {
+    vtkWarningMacro("Isosurface rendered without variance occlusion, as VTK renders it: "
+      << reason << ".");
+    this->Internals->WarnedStock = true;
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeMapper::GetCrossingComponent(
+  vtkVolumeProperty* property, int components)
+{
+  // VTK's rule: with independent components, the first of largest weight.
+  int crossing = 0;
+  if (components > 1 && property->GetIndependentComponents())
+  {
+    for (int c = 1; c < components && c < VTK_MAX_VRCOMP; ++c)
+    {
+      if (property->GetComponentWeight(c) > property->GetComponentWeight(crossing))
+      {
+        crossing = c;
+      }
+    }
+  }
+  return crossing;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
 {
   vtkInternals& in = *this->Internals;
-  vtkInformation* keys = volume->GetPropertyKeys();
-  if (this->GetBlendMode() != vtkVolumeMapper::ISOSURFACE_BLEND)
-  {
-    if (keys)
-    {
-      keys->Remove(vtkOpenGLRenderPass::RenderPasses(), in.Pass);
-    }
-    this->Superclass::GPURender(renderer, volume);
-    return;
-  }
-
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
-  if (!input || !scalars)
-  {
-    vtkErrorMacro("No input image with point scalars to render.");
-    return;
-  }
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-
-  // The map: rebuilt by its own pipeline only when the data changed.
   vtkVarianceOcclusionMap* map = in.Map;
   if (map->GetNumberOfInputConnections(0) == 0 || map->GetInputDataObject(0, 0) != input)
   {
@@ -392,6 +389,38 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     {
       map->SetInputData(input);
     }
+  }
+  if (map == in.OwnMap)
+  {
+    // The mapper's own map reads the array and component VTK renders.
+    int cellFlag = 0;
+    vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
+    // SetInputArrayToProcess marks the map modified even when nothing
+    // changes: only call it on a change of selection.
+    const bool active = scalars == input->GetPointData()->GetScalars();
+    if (!active && !scalars->GetName())
+    {
+      vtkErrorMacro("The selected point array has no name; the occlusion map can only select "
+                    "arrays by name. Name it, or make it the active scalars.");
+      return false;
+    }
+    const std::string selection = active ? std::string() : std::string("@") + scalars->GetName();
+    if (selection != in.MapArraySelection)
+    {
+      if (active)
+      {
+        map->SetInputArrayToProcess(
+          0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+      }
+      else
+      {
+        map->SetInputArrayToProcess(
+          0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
+      }
+      in.MapArraySelection = selection;
+    }
+    map->SetInputComponent(
+      this->GetCrossingComponent(volume->GetProperty(), scalars->GetNumberOfComponents()));
   }
   if (this->OcclusionBound == BoundHamburger && map->GetNumberOfMoments() < 4)
   {
@@ -411,95 +440,106 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   if (map->GetNumberOfBuiltLevels() == 0)
   {
     vtkErrorMacro("The variance occlusion map could not be built; see its error above.");
-    return;
+    return false;
   }
+  return true;
+}
 
-  // Level textures: uploaded once per build.
-  if (in.UploadedBuild != map->GetNumberOfBuilds() || in.UploadedMap != map ||
-    static_cast<int>(in.LevelTextures.size()) != map->GetNumberOfBuiltLevels() ||
-    (!in.LevelTextures.empty() && in.LevelTextures[0]->GetContext() != window))
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* window)
+{
+  vtkInternals& in = *this->Internals;
+  vtkVarianceOcclusionMap* map = in.Map;
+  const int levels = std::min(map->GetNumberOfBuiltLevels(), Frame::MaximumLevels);
+  bool current = in.UploadedBuild == map->GetNumberOfBuilds() && in.UploadedMap == map &&
+    static_cast<int>(in.LevelTextures.size()) == levels;
+  for (const auto& texture : in.LevelTextures)
   {
-    const int maximumSize = vtkTextureObject::GetMaximumTextureSize3D(window);
-    in.LevelTextures.resize(map->GetNumberOfBuiltLevels());
-    for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
+    current = current && texture->GetContext() == window && texture->GetHandle() != 0;
+  }
+  if (current)
+  {
+    return true;
+  }
+  const int maximumSize = vtkTextureObject::GetMaximumTextureSize3D(window);
+  in.LevelTextures.resize(levels);
+  for (int level = 0; level < levels; ++level)
+  {
+    vtkImageData* image = map->GetLevel(level);
+    int dims[3];
+    image->GetDimensions(dims);
+    if (maximumSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maximumSize)
     {
-      vtkImageData* image = map->GetLevel(level);
-      int dims[3];
-      image->GetDimensions(dims);
-      if (maximumSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maximumSize)
-      {
-        vtkErrorMacro("Occlusion map level " << level << " is " << dims[0] << " x " << dims[1]
-                                             << " x " << dims[2]
-                                             << ", larger than this GL's 3-D texture limit of "
-                                             << maximumSize << ".");
-        in.LevelTextures.clear();
-        return;
-      }
-      vtkDataArray* moments = image->GetPointData()->GetArray("Moments");
-      auto& texture = in.LevelTextures[level];
-      if (!texture)
-      {
-        texture = vtkSmartPointer<vtkTextureObject>::New();
-      }
-      texture->SetContext(window);
-      const bool half = moments->GetDataType() == VTK_UNSIGNED_SHORT;
-      // Two moments as RG, four as RGBA: the shader reads .rg or all four.
-      const int components = moments->GetNumberOfComponents() >= 4 ? 4 : 2;
-      std::vector<char> packed;
-      void* data = moments->GetVoidPointer(0);
-      if (components != moments->GetNumberOfComponents())
-      {
-        const int stored = moments->GetNumberOfComponents();
-        const int size = moments->GetDataTypeSize();
-        const vtkIdType n = moments->GetNumberOfTuples();
-        packed.resize(static_cast<size_t>(n) * components * size);
-        const char* source = static_cast<const char*>(data);
-        for (vtkIdType t = 0; t < n; ++t)
-        {
-          std::copy_n(source + t * stored * size, components * size,
-            packed.data() + t * components * size);
-        }
-        data = packed.data();
-      }
-      if (components == 4)
-      {
-        texture->SetInternalFormat(half ? GL_RGBA16F : GL_RGBA32F);
-        texture->SetFormat(GL_RGBA);
-      }
-      else
-      {
-        texture->SetInternalFormat(half ? GL_RG16F : GL_RG32F);
-        texture->SetFormat(GL_RG);
-      }
-      texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
-      in.MomentsOnGPU = components;
-      in.HalfOnGPU = half;
-      texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      texture->SetWrapR(vtkTextureObject::ClampToEdge);
-      texture->SetMinificationFilter(vtkTextureObject::Linear);
-      texture->SetMagnificationFilter(vtkTextureObject::Linear);
-      if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], in.MomentsOnGPU,
-            half ? VTK_UNSIGNED_SHORT : VTK_FLOAT, data))
-      {
-        vtkErrorMacro("Could not upload occlusion map level " << level << " to the GPU.");
-        in.LevelTextures.clear();
-        return;
-      }
+      vtkErrorMacro("Occlusion map level " << level << " is " << dims[0] << " x " << dims[1]
+                                           << " x " << dims[2]
+                                           << ", larger than this GL's 3-D texture limit of "
+                                           << maximumSize << ".");
+      in.LevelTextures.clear();
+      return false;
     }
-    in.UploadedBuild = map->GetNumberOfBuilds();
-    in.UploadedMap = map;
+    vtkDataArray* moments = image->GetPointData()->GetArray("Moments");
+    auto& texture = in.LevelTextures[level];
+    if (!texture)
+    {
+      texture = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    texture->SetContext(window);
+    const bool half = moments->GetDataType() == VTK_UNSIGNED_SHORT;
+    // Two moments as RG, four as RGBA: the shader reads .rg or all four.
+    const int components = moments->GetNumberOfComponents() >= 4 ? 4 : 2;
+    std::vector<char> packed;
+    void* data = moments->GetVoidPointer(0);
+    if (components != moments->GetNumberOfComponents())
+    {
+      const int stored = moments->GetNumberOfComponents();
+      const int size = moments->GetDataTypeSize();
+      const vtkIdType n = moments->GetNumberOfTuples();
+      packed.resize(static_cast<size_t>(n) * components * size);
+      const char* source = static_cast<const char*>(data);
+      for (vtkIdType t = 0; t < n; ++t)
+      {
+        std::copy_n(
+          source + t * stored * size, components * size, packed.data() + t * components * size);
+      }
+      data = packed.data();
+    }
+    texture->SetInternalFormat(
+      components == 4 ? (half ? GL_RGBA16F : GL_RGBA32F) : (half ? GL_RG16F : GL_RG32F));
+    texture->SetFormat(components == 4 ? GL_RGBA : GL_RG);
+    texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
+    in.Uniforms.MomentsOnGPU4 = components == 4;
+    in.Uniforms.HalfFloatOnGPU = half;
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    texture->SetMinificationFilter(vtkTextureObject::Linear);
+    texture->SetMagnificationFilter(vtkTextureObject::Linear);
+    if (!texture->Create3DFromRaw(
+          dims[0], dims[1], dims[2], components, half ? VTK_UNSIGNED_SHORT : VTK_FLOAT, data))
+    {
+      vtkErrorMacro("Could not upload occlusion map level " << level << " to the GPU.");
+      in.LevelTextures.clear();
+      return false;
+    }
   }
-  in.Levels = static_cast<int>(in.LevelTextures.size());
-  if (in.Pass->ShaderLevels != in.Levels)
-  {
-    in.Pass->ShaderLevels = in.Levels;
-    in.Pass->StructureTime.Modified();
-  }
-  in.LevelScale.resize(3 * in.Levels);
-  in.LevelOffset.resize(3 * in.Levels);
-  in.LevelSigma.resize(in.Levels);
-  for (int level = 0; level < in.Levels; ++level)
+  in.UploadedBuild = map->GetNumberOfBuilds();
+  in.UploadedMap = map;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::UpdateLevelGeometry(vtkImageData* input)
+{
+  vtkInternals& in = *this->Internals;
+  Frame& u = in.Uniforms;
+  vtkVarianceOcclusionMap* map = in.Map;
+  u.NumberOfLevels = static_cast<int>(in.LevelTextures.size());
+  // Dataset (physical) coordinates to the input's unrotated frame: the
+  // levels lie along the index axes, placed by origin and spacing.
+  double inputOrigin[3];
+  input->GetOrigin(inputOrigin);
+  vtkMatrix3x3* direction = input->GetDirectionMatrix();
+  for (int level = 0; level < u.NumberOfLevels; ++level)
   {
     vtkImageData* image = map->GetLevel(level);
     double origin[3], spacing[3];
@@ -507,35 +547,62 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     image->GetOrigin(origin);
     image->GetSpacing(spacing);
     image->GetDimensions(dims);
-    for (int a = 0; a < 3; ++a)
+    // texture = ((R^T (p - o_in) + o_in - o_level) / s + 0.5) / dims
+    float* m = u.LevelMatrix[level];
+    for (int row = 0; row < 3; ++row)
     {
-      // Voxel i's centre sits at texture coordinate (i + 0.5) / dims.
-      in.LevelScale[3 * level + a] = static_cast<float>(1.0 / (spacing[a] * dims[a]));
-      in.LevelOffset[3 * level + a] = static_cast<float>((0.5 - origin[a] / spacing[a]) / dims[a]);
+      const double scale = 1.0 / (spacing[row] * dims[row]);
+      double translation = inputOrigin[row] - origin[row];
+      for (int column = 0; column < 3; ++column)
+      {
+        const double r = direction->GetElement(column, row); // R^T
+        m[4 * column + row] = static_cast<float>(r * scale);
+        translation -= r * inputOrigin[column];
+      }
+      m[12 + row] = static_cast<float>(translation * scale + 0.5 / dims[row]);
     }
-    in.LevelSigma[level] = static_cast<float>(map->GetLevelSigma(level));
+    m[3] = m[7] = m[11] = 0.0f;
+    m[15] = 1.0f;
+    u.LevelSigma[level] = static_cast<float>(map->GetLevelSigma(level));
+    u.LevelTextureUnit[level] = 0;
   }
-  in.MapNormalization[0] = static_cast<float>(map->GetScalarShift());
-  in.MapNormalization[1] = static_cast<float>(map->GetScalarScale());
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int column = 0; column < 3; ++column)
+    {
+      u.IndexToDataset[3 * column + row] = static_cast<float>(direction->GetElement(row, column));
+    }
+  }
+  u.MapNormalization[0] = static_cast<float>(map->GetScalarShift());
+  u.MapNormalization[1] = static_cast<float>(map->GetScalarScale());
+  u.MapComponent = map->GetInputComponent();
   double spacing[3];
   input->GetSpacing(spacing);
-  in.HalfVoxel = static_cast<float>(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }));
-  in.MinimumSpacing = static_cast<float>(std::min({ spacing[0], spacing[1], spacing[2] }));
+  u.HalfVoxel = static_cast<float>(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }));
+}
 
-  // The color at the isovalue, from the property's transfer function.
-  vtkVolumeProperty* property = volume->GetProperty();
-  const double low = map->GetScalarShift(), high = low + 1.0 / map->GetScalarScale();
-  vtkObject* transfer = property->GetColorChannels() == 1
-    ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
-    : static_cast<vtkObject*>(property->GetRGBTransferFunction(0));
-  if (!in.ColorTable || in.ColorTable->GetContext() != window ||
-    transfer->GetMTime() > in.ColorTableTime || in.ColorRange[0] != low || in.ColorRange[1] != high)
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::UpdateColorTable(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property)
+{
+  // The color at an isovalue, for the ambient term VTK takes from it under
+  // a lone headlight.
+  vtkInternals& in = *this->Internals;
+  const int component = in.Uniforms.CrossingComponent;
+  const double low = in.Map->GetScalarShift(), high = low + 1.0 / in.Map->GetScalarScale();
+  vtkObject* transfer = property->GetColorChannels(component) == 1
+    ? static_cast<vtkObject*>(property->GetGrayTransferFunction(component))
+    : static_cast<vtkObject*>(property->GetRGBTransferFunction(component));
+  if (!in.ColorTable || in.ColorTable->GetContext() != window || in.ColorTable->GetHandle() == 0 ||
+    transfer->GetMTime() > in.ColorTableTime || in.ColorTableRange[0] != low ||
+    in.ColorTableRange[1] != high || in.ColorTableComponent != component)
   {
     std::vector<float> table(3 * ColorTableSize);
-    if (property->GetColorChannels() == 1)
+    if (property->GetColorChannels(component) == 1)
     {
       std::vector<float> gray(ColorTableSize);
-      property->GetGrayTransferFunction(0)->GetTable(low, high, ColorTableSize, gray.data());
+      property->GetGrayTransferFunction(component)->GetTable(
+        low, high, ColorTableSize, gray.data());
       for (int i = 0; i < ColorTableSize; ++i)
       {
         std::fill_n(&table[3 * i], 3, gray[i]);
@@ -543,7 +610,8 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     }
     else
     {
-      property->GetRGBTransferFunction(0)->GetTable(low, high, ColorTableSize, table.data());
+      property->GetRGBTransferFunction(component)->GetTable(
+        low, high, ColorTableSize, table.data());
     }
     if (!in.ColorTable)
     {
@@ -556,19 +624,45 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     in.ColorTable->SetMagnificationFilter(vtkTextureObject::Linear);
     in.ColorTable->Create2DFromRaw(ColorTableSize, 1, 3, VTK_FLOAT, table.data());
     in.ColorTableTime = transfer->GetMTime();
-    in.ColorRange[0] = low;
-    in.ColorRange[1] = high;
+    in.ColorTableRange[0] = low;
+    in.ColorTableRange[1] = high;
+    in.ColorTableComponent = component;
   }
+  in.Uniforms.ColorRange[0] = static_cast<float>(low);
+  in.Uniforms.ColorRange[1] = static_cast<float>(high);
+}
 
-  // Isovalues, in data units; the first crossing wins.
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
+  vtkRenderer* renderer, vtkVolume* volume, vtkImageData* input)
+{
+  vtkInternals& in = *this->Internals;
+  Frame& u = in.Uniforms;
+  vtkVolumeProperty* property = volume->GetProperty();
+
+  // Isovalues, in data units and ascending, as VTK sorts them.
   vtkContourValues* isovalues = property->GetIsoSurfaceValues();
-  in.NumberOfIsovalues = std::min(MaximumIsovalues, isovalues->GetNumberOfContours());
-  for (int i = 0; i < in.NumberOfIsovalues; ++i)
+  const int count = isovalues->GetNumberOfContours();
+  if (count > Frame::MaximumIsovalues && !in.WarnedIsovalues)
   {
-    in.Isovalues[i] = static_cast<float>(isovalues->GetValue(i));
+    vtkWarningMacro("The property has " << count << " isovalues; the mapper draws the "
+                                        << Frame::MaximumIsovalues << " lowest.");
+    in.WarnedIsovalues = true;
   }
+  std::vector<double> sorted(isovalues->GetValues(), isovalues->GetValues() + count);
+  std::sort(sorted.begin(), sorted.end());
+  u.NumberOfIsovalues = std::min(Frame::MaximumIsovalues, count);
+  for (int i = 0; i < u.NumberOfIsovalues; ++i)
+  {
+    u.Isovalues[i] = static_cast<float>(sorted[i]);
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
+  u.CrossingComponent = this->GetCrossingComponent(property, scalars->GetNumberOfComponents());
+  u.RefinementSteps = this->NumberOfRefinementSteps;
+  u.Shade = property->GetShade(u.CrossingComponent) ? 1 : 0;
 
-  // Camera and lights, moved into the volume's dataset coordinates.
+  // Camera and lights, in the volume's dataset coordinates.
   vtkNew<vtkMatrix4x4> worldToDataset;
   vtkMatrix4x4::Invert(volume->GetMatrix(), worldToDataset);
   auto toDatasetPoint = [&](const double world[3], float out[3]) {
@@ -589,92 +683,202 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     }
   };
   vtkCamera* camera = renderer->GetActiveCamera();
-  toDatasetPoint(camera->GetPosition(), in.CameraPosition);
-  toDatasetDirection(camera->GetDirectionOfProjection(), in.ViewDirection);
-  in.Parallel = camera->GetParallelProjection() ? 1 : 0;
+  toDatasetPoint(camera->GetPosition(), u.CameraPosition);
+  toDatasetDirection(camera->GetDirectionOfProjection(), u.ViewDirection);
+  u.ParallelProjection = camera->GetParallelProjection() ? 1 : 0;
 
-  in.NumberOfLights = 0;
+  u.NumberOfLights = 0;
   vtkLightCollection* lights = renderer->GetLights();
   vtkCollectionSimpleIterator it;
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
-    if (!light->GetSwitch() || in.NumberOfLights >= MaximumLights)
+    if (!light->GetSwitch() || u.NumberOfLights >= Frame::MaximumLights)
     {
       continue;
     }
-    const int l = in.NumberOfLights++;
+    const int l = u.NumberOfLights++;
     double position[3], focal[3];
     light->GetTransformedPosition(position);
     light->GetTransformedFocalPoint(focal);
-    in.LightPositional[l] = light->GetPositional() ? 1 : 0;
+    const double fromLight[3] = { focal[0] - position[0], focal[1] - position[1],
+      focal[2] - position[2] };
+    const double toLight[3] = { -fromLight[0], -fromLight[1], -fromLight[2] };
+    u.LightPositional[l] = light->GetPositional() ? 1 : 0;
     if (light->GetPositional())
     {
-      toDatasetPoint(position, &in.LightVector[3 * l]);
+      toDatasetPoint(position, u.LightVector[l]);
     }
     else
     {
-      const double toLight[3] = { position[0] - focal[0], position[1] - focal[1],
-        position[2] - focal[2] };
-      toDatasetDirection(toLight, &in.LightVector[3 * l]);
+      toDatasetDirection(toLight, u.LightVector[l]);
     }
-    const double intensity = light->GetIntensity();
+    toDatasetDirection(fromLight, u.LightAxis[l]);
+    const double* color = light->GetDiffuseColor();
+    u.LightLuminance[l] = static_cast<float>(
+      light->GetIntensity() * (0.2126 * color[0] + 0.7152 * color[1] + 0.0722 * color[2]));
     for (int a = 0; a < 3; ++a)
     {
-      in.LightDiffuse[3 * l + a] = static_cast<float>(light->GetDiffuseColor()[a] * intensity);
-      in.LightSpecular[3 * l + a] = static_cast<float>(light->GetSpecularColor()[a] * intensity);
+      u.LightAttenuation[l][a] = static_cast<float>(light->GetAttenuationValues()[a]);
+    }
+    // VTK treats a cone angle of 90 degrees or less as a spot light.
+    u.LightConeCosine[l] = light->GetConeAngle() <= 90.0
+      ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light->GetConeAngle())))
+      : -2.0f;
+    u.LightExponent[l] = static_cast<float>(light->GetExponent());
+  }
+
+  // Occlusion and shadow parameters.
+  u.AmbientOcclusion = this->AmbientOcclusion ? 1 : 0;
+  u.OcclusionStrength = static_cast<float>(this->OcclusionStrength);
+  u.OcclusionLevels = std::min(this->NumberOfOcclusionLevels, u.NumberOfLevels);
+  u.OffsetScale = static_cast<float>(this->OcclusionOffsetScale);
+  u.CombineMode = this->OcclusionCombineMode;
+  u.ThresholdMode = this->OcclusionThresholdMode;
+  u.ThresholdValue = static_cast<float>(
+    (this->OcclusionThresholdValue - u.MapNormalization[0]) * u.MapNormalization[1]);
+  u.ViewDependent = this->ViewDependentOcclusion ? 1 : 0;
+  u.OutputMode = this->OutputMode;
+  u.BoundMode = this->OcclusionBound == BoundHamburger && u.MomentsOnGPU4 ? BoundHamburger
+                                                                           : BoundChebyshev;
+  // Half floats keep ~3 digits of x^3 and x^4: they need a larger bias.
+  u.MomentBias = u.HalfFloatOnGPU ? 1e-3f : 2e-5f;
+  u.ShadowMode = this->ShadowMode;
+  u.ShadowStrength = static_cast<float>(this->ShadowStrength);
+  u.LightSize = static_cast<float>(this->ShadowLightSize);
+  double spacing[3];
+  input->GetSpacing(spacing);
+  const double sigma0 = u.NumberOfLevels > 0 ? u.LevelSigma[0] : 1.0;
+  const double automaticStep =
+    this->ShadowMode == ShadowSoft ? sigma0 : 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
+  double step = this->ShadowStepLength > 0.0 ? this->ShadowStepLength : automaticStep;
+  // A step that float rounds away would never advance the march.
+  const double diagonal = input->GetLength();
+  step = std::max(step, 1e-6 * diagonal);
+  u.ShadowStep = static_cast<float>(step);
+  u.ShadowMaximumDistance = static_cast<float>(this->ShadowMaximumDistance);
+  // Soft rays start clear of the receiving surface's own footprint.
+  u.ShadowStart = static_cast<float>(2.0 * sigma0);
+  // No march is longer than the volume's diagonal: bound the loops by it.
+  u.ShadowMaximumSteps = static_cast<int>(std::min(1e6, std::ceil(diagonal / step) + 8.0));
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::HasTranslucentIsovalue(
+  vtkVolumeProperty* property, int component)
+{
+  // The shader defers a crossing whose opacity saturates the ray (above
+  // VTK's g_opacityThreshold, 1 - 1/255). VTK corrects opacities for the
+  // sample distance, which leaves only 1 unchanged: anything below counts.
+  const Frame& u = this->Internals->Uniforms;
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(component);
+  for (int i = 0; i < u.NumberOfIsovalues; ++i)
+  {
+    const double value = opacity->GetValue(u.Isovalues[i]);
+    if (value > 0.0 && !(value >= 1.0))
+    {
+      return true;
     }
   }
-  in.Material[0] = static_cast<float>(property->GetAmbient(0));
-  in.Material[1] = static_cast<float>(property->GetDiffuse(0));
-  in.Material[2] = static_cast<float>(property->GetSpecular(0));
-  in.Material[3] = static_cast<float>(property->GetSpecularPower(0));
-  in.Shade = property->GetShade(0) ? 1 : 0;
+  return false;
+}
 
-  // Attach the pass to this volume, so that VTK calls it for this mapper.
-  if (!keys)
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
+  vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkInternals& in = *this->Internals;
+  // The stand-in's keys: the pass first, then whatever passes the user's
+  // volume carries (vtkDualDepthPeelingPass), so that the last pass, whose
+  // draw buffers VTK sizes its framebuffer by, stays theirs.
+  vtkInformation* keys = in.StandInKeys;
+  keys->Clear();
+  keys->Append(vtkOpenGLRenderPass::RenderPasses(), in.Pass);
+  vtkInformation* userKeys = volume->GetPropertyKeys();
+  if (userKeys && userKeys->Has(vtkOpenGLRenderPass::RenderPasses()))
   {
-    vtkNew<vtkInformation> created;
-    volume->SetPropertyKeys(created);
-    keys = created;
-  }
-  bool attached = false;
-  for (int i = 0; i < keys->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
-  {
-    attached = attached || keys->Get(vtkOpenGLRenderPass::RenderPasses(), i) == in.Pass;
-  }
-  if (!attached)
-  {
-    keys->Append(vtkOpenGLRenderPass::RenderPasses(), in.Pass);
+    for (int i = 0; i < userKeys->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
+    {
+      keys->Append(
+        vtkOpenGLRenderPass::RenderPasses(), userKeys->Get(vtkOpenGLRenderPass::RenderPasses(), i));
+    }
   }
 
-  for (auto& texture : in.LevelTextures)
+  Frame& u = in.Uniforms;
+  for (int level = 0; level < u.NumberOfLevels; ++level)
   {
-    texture->Activate();
+    in.LevelTextures[level]->Activate();
+    u.LevelTextureUnit[level] = in.LevelTextures[level]->GetTextureUnit();
   }
   in.ColorTable->Activate();
-  // The superclass renders a stand-in volume: the user's matrix, keys and
-  // render time, with the stand-in property, so that isovalue changes (our
-  // uniforms) do not rebuild VTK's shader. Swapping the user's volume's
-  // property instead would touch the user's property's MTime every frame.
-  vtkVolume* proxy = in.ProxyVolume;
-  proxy->SetProperty(in.UpdateRenderProperty(property));
-  proxy->SetPropertyKeys(keys);
-  if (proxy->GetUserMatrix() != volume->GetMatrix())
+  u.ColorTableUnit = in.ColorTable->GetTextureUnit();
+
+  // The stand-in: the user's matrix, shader property and render time, with
+  // the stand-in property, so that isovalue changes do not rebuild VTK's
+  // shader. Swapping the user's volume's property instead would touch its
+  // MTime on every frame.
+  vtkVolume* standIn = in.StandIn;
+  standIn->SetProperty(in.UpdateStandInProperty(volume->GetProperty()));
+  standIn->SetShaderProperty(volume->GetShaderProperty());
+  standIn->SetPropertyKeys(keys);
+  if (standIn->GetUserMatrix() != volume->GetMatrix())
   {
-    proxy->SetUserMatrix(volume->GetMatrix());
+    standIn->SetUserMatrix(volume->GetMatrix());
   }
-  proxy->SetAllocatedRenderTime(volume->GetAllocatedRenderTime(), renderer);
-  this->Superclass::GPURender(renderer, proxy);
-  // Leave the user's keys as they were: another mapper given this volume
-  // must not find the pass (VTK's mapper treats any pass as a cue to render
-  // through a framebuffer).
-  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), in.Pass);
+  standIn->SetAllocatedRenderTime(volume->GetAllocatedRenderTime(), renderer);
+  this->Superclass::GPURender(renderer, standIn);
+
   in.ColorTable->Deactivate();
   for (auto& texture : in.LevelTextures)
   {
     texture->Deactivate();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  // On a change of window the superclass releases this mapper's resources,
+  // ours included, from inside its render; release them before ours are
+  // made for the new window instead.
+  if (in.LastWindow && in.LastWindow != window)
+  {
+    this->ReleaseGraphicsResources(in.LastWindow);
+  }
+  in.LastWindow = window;
+  vtkLightLimit lightLimit(renderer, this, in.WarnedLights);
+  if (!this->CanInjectOcclusion(volume))
+  {
+    this->Superclass::GPURender(renderer, volume);
+    return;
+  }
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  window->MakeCurrent();
+
+  if (!this->UpdateOcclusionMap(volume) || !this->UploadLevels(window))
+  {
+    return;
+  }
+  this->UpdateLevelGeometry(input);
+  vtkVolumeProperty* property = volume->GetProperty();
+  int cellFlag = 0;
+  const int components = this->GetRenderedScalars(cellFlag)->GetNumberOfComponents();
+  in.Uniforms.CrossingComponent = this->GetCrossingComponent(property, components);
+  this->UpdateColorTable(window, property);
+  this->FillFrameUniforms(renderer, volume, input);
+  vtkVarianceOcclusionPass::Structure structure;
+  structure.Levels = in.Uniforms.NumberOfLevels;
+  structure.IndependentComponents = components > 1 && property->GetIndependentComponents();
+  structure.GradientOpacity =
+    property->HasGradientOpacity(0) || property->HasGradientOpacity(in.Uniforms.CrossingComponent);
+  structure.CrossingComponent = in.Uniforms.CrossingComponent;
+  structure.MapComponent = in.Uniforms.MapComponent;
+  structure.TranslucentCrossings = structure.GradientOpacity ||
+    this->HasTranslucentIsovalue(property, in.Uniforms.CrossingComponent);
+  in.Pass->SetShaderStructure(structure);
+  this->RenderThroughStandIn(renderer, volume);
 }
 
 //------------------------------------------------------------------------------

@@ -1,47 +1,53 @@
 /**
  * @class   vtkVarianceOcclusionVolumeMapper
- * @brief   GPU isosurface ray caster with dynamic ambient occlusion.
+ * @brief   GPU ray caster with dynamic ambient occlusion and soft shadows.
  *
- * A drop-in replacement of vtkOpenGLGPUVolumeRayCastMapper for the
- * isosurface blend mode that adds the ambient occlusion of Penner and
- * Mitchell, "Isosurface Ambient Occlusion and Soft Shadows with Filterable
- * Occlusion Maps" (2008). It takes what VTK users already set: the isovalues
- * of the vtkVolumeProperty (several values: the first hit wins), its
- * ambient, diffuse, specular and specular power, the color transfer function
- * (sampled at the isovalue), and the renderer's lights.
+ * A drop-in replacement of vtkOpenGLGPUVolumeRayCastMapper that adds, in the
+ * isosurface blend mode, the ambient occlusion and soft shadows of Penner
+ * and Mitchell, "Isosurface Ambient Occlusion and Soft Shadows with
+ * Filterable Occlusion Maps" (2008). Its blend mode defaults to composite,
+ * as VTK's does; every other blend mode renders exactly as the superclass.
  *
- * Per ray it marches to the first isovalue crossing, refines the hit by
- * NumberOfRefinementSteps bisections (VTK 9.1 itself shades the sample after
- * the crossing), takes the gradient by central differences and shades
- * Blinn-Phong. The occlusion o is evaluated on the vtkVarianceOcclusionMap of
- * the input: for the first NumberOfOcclusionLevels levels, at the hit point
- * moved along the normal by OcclusionOffsetScale times the level's sigma,
- * Chebyshev's one-sided bound for the threshold (by default the value half
- * a voxel under the surface), combined by the maximum or the average.
+ * In isosurface mode it follows VTK: the crossing of each isovalue of the
+ * vtkVolumeProperty is found by VTK's own rule, given the scalar opacity at
+ * its value and composited front to back (a crossing that saturates the ray
+ * ends it), and shaded by VTK's own color and lighting functions, so that
+ * light ambient colors, spot cones, attenuation, the renderer's two-sided
+ * flag and gradient opacity act as they do in VTK. What the mapper adds:
+ *  - NumberOfRefinementSteps bisections of each hit between the samples
+ *    around it (0 keeps VTK's hit, the sample after the crossing, and with
+ *    occlusion and shadows off then draws what VTK draws);
+ *  - ambient occlusion o from the vtkVarianceOcclusionMap of the input: for
+ *    the first NumberOfOcclusionLevels levels, at the hit moved along the
+ *    normal by OcclusionOffsetScale times the level's sigma, an estimate of
+ *    the fraction above a threshold (by default the value half a voxel under
+ *    the surface), combined by the maximum or the average;
+ *  - hard or soft shadows: a visibility V per light.
+ * With A = 1 - OcclusionStrength * o, VTK's lighting is split into its
+ * ambient, diffuse and specular terms and recombined as
+ *   A ambient + V (A diffuse + specular),
+ * with V the lights' visibilities weighted by what each contributes.
  *
- * Lighting, exactly: with A = 1 - OcclusionStrength * o and the color c of
- * the color transfer function at the isovalue,
- *   I = ka A c + sum over lights [ kd A max(N.L, 0) c Ld + ks max(N.H, 0)^p Ls ]
- * where N faces the viewer (two-sided lighting). Occlusion darkens the ambient
- * and the diffuse terms; the specular highlight is left as it is. With the
- * property's shading off, I = A c.
+ * The map is rebuilt only when the input data changes, from the array and
+ * component VTK renders (SelectScalarArray, SetArrayAccessMode; the crossing
+ * component of independent components). The image's direction matrix is
+ * honoured by the gradient and the map's placement. Everything a uniform can
+ * carry (occlusion and shadow parameters, isovalues, lights, camera, output
+ * mode) changes without rebuilding the shader: those setters do not call
+ * Modified(), and VTK's ray caster, which rebuilds its shader whenever the
+ * volume property's MTime moves, renders a stand-in volume whose property
+ * follows the user's except for the isovalue values. A change of the number
+ * of isovalues, of the transfer functions' objects or of the shading flag
+ * still rebuilds, as in VTK. GetNumberOfMapBuilds and GetNumberOfShaderBuilds
+ * let tests check.
  *
- * The map is rebuilt only when the input data changes. Everything that a
- * uniform can carry (occlusion and shadow parameters, isovalues, lights,
- * camera, colors, output mode) changes without rebuilding the shader: those
- * setters do not call Modified() on the mapper, and VTK's ray caster, which
- * rebuilds its shader whenever the volume property's MTime moves, renders a
- * stand-in volume whose property follows the user's except for the
- * isovalues. GetNumberOfMapBuilds and GetNumberOfShaderBuilds let tests
- * check. (A change of the number of isovalues, of the transfer functions'
- * objects or of the shading flag still rebuilds, as in VTK.)
+ * Where the occlusion cannot apply (several inputs or a vtkMultiVolume, cell
+ * scalars, a 2-D transfer function or a mask, a VTK whose shader template
+ * lacks a tag the injection needs) it warns once and renders exactly as the
+ * superclass. More than six lights, which overflow VTK's arrays, are cut to
+ * the first six with a warning.
  *
- * Shadows, hard or soft, darken each light's own diffuse and specular terms
- * by that light's visibility V: kd A max(N.L, 0) c Ld V + ks max(N.H, 0)^p Ls V.
- *
- * In a blend mode other than isosurface it renders exactly as its superclass.
- *
- * @sa vtkVarianceOcclusionMap vtkOpenGLGPUVolumeRayCastMapper
+ * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionPass vtkOpenGLGPUVolumeRayCastMapper
  */
 
 #ifndef vtkVarianceOcclusionVolumeMapper_h
@@ -52,8 +58,11 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
 class vtkVarianceOcclusionMap;
-class vtkVarianceOcclusionPass;
+class vtkVolumeProperty;
 
 class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionVolumeMapper
   : public vtkOpenGLGPUVolumeRayCastMapper
@@ -268,7 +277,10 @@ public:
 
   ///@{
   /**
-   * Bisection steps that refine each isosurface hit. Default is 8.
+   * Bisection steps that refine each isosurface hit between the samples
+   * before and after the crossing. 0 keeps VTK's own hit, the sample after
+   * the crossing: with occlusion and shadows off the mapper then draws what
+   * VTK draws. Default is 8.
    */
   void SetNumberOfRefinementSteps(int steps);
   vtkGetMacro(NumberOfRefinementSteps, int);
@@ -291,6 +303,12 @@ public:
    */
   int GetNumberOfMapBuilds();
   int GetNumberOfShaderBuilds();
+
+  /**
+   * True once a shader build found a tag of VTK's template missing: the
+   * mapper then renders as its superclass.
+   */
+  bool GetOcclusionInjectionFailed();
 
   void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
@@ -316,11 +334,30 @@ protected:
   double ShadowStepLength = 0.0;
   double ShadowMaximumDistance = 0.0;
 
+  ///@{
+  /**
+   * The steps of GPURender, in order.
+   */
+  bool CanInjectOcclusion(vtkVolume* volume);
+  bool UpdateOcclusionMap(vtkVolume* volume);
+  bool UploadLevels(vtkOpenGLRenderWindow* window);
+  void UpdateLevelGeometry(vtkImageData* input);
+  void UpdateColorTable(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
+  void FillFrameUniforms(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* input);
+  void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
+  ///@}
+
+  /// The scalars VTK renders: the selected array.
+  vtkDataArray* GetRenderedScalars(int& cellFlag);
+  /// Whether some isovalue's opacity is above 0 but cannot saturate a ray.
+  bool HasTranslucentIsovalue(vtkVolumeProperty* property, int component);
+  /// The component VTK tests the isovalues on.
+  static int GetCrossingComponent(vtkVolumeProperty* property, int components);
+
 private:
   vtkVarianceOcclusionVolumeMapper(const vtkVarianceOcclusionVolumeMapper&) = delete;
   void operator=(const vtkVarianceOcclusionVolumeMapper&) = delete;
 
-  friend class vtkVarianceOcclusionPass;
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 };

@@ -1,5 +1,7 @@
 #include "vtkVarianceOcclusionMap.h"
 
+#include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -390,6 +392,9 @@ vtkVarianceOcclusionMap::vtkVarianceOcclusionMap()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
+  // The active point scalars, unless SetInputArrayToProcess selects another.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
 //------------------------------------------------------------------------------
@@ -522,10 +527,18 @@ int vtkVarianceOcclusionMap::RequestData(
                                                           << dims[2] << ").");
     return 0;
   }
-  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
   if (!scalars)
   {
-    vtkErrorMacro("The input image has no point scalars to build the map from.");
+    vtkErrorMacro("The input image has no point scalars to build the map from (or not the "
+                  "array SetInputArrayToProcess selects).");
+    return 0;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The selected array \"" << (scalars->GetName() ? scalars->GetName() : "")
+                                          << "\" is not point data; the map needs point data.");
     return 0;
   }
   const int components = scalars->GetNumberOfComponents();

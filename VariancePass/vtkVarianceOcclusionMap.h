@@ -88,7 +88,9 @@ public:
 
   ///@{
   /**
-   * Which component of multi-component scalars to build the map from.
+   * Which component of multi-component scalars to build the map from. The
+   * array is the active point scalars unless SetInputArrayToProcess(0, 0, 0,
+   * vtkDataObject::FIELD_ASSOCIATION_POINTS, name) selects another.
    * Default is 0.
    */
   vtkSetClampMacro(InputComponent, int, 0, VTK_INT_MAX);

@@ -35,6 +35,7 @@ int main(int argc, char* argv[])
   scene->SetResolution(96);
   vtkNew<vtkMetaImageReader> reader;
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   double isovalue = 110.0; // between the scene's outside (20) and inside (200)
   if (inputs == 2)
   {

@@ -181,6 +181,7 @@ bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& option
   double sampleDistance, std::vector<float>& occlusion, std::vector<bool>& mask, double& seconds)
 {
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   mapper->SetInputData(volume);
   mapper->SetSampleDistance(sampleDistance);
   mapper->AutoAdjustSampleDistancesOff();

@@ -36,6 +36,7 @@ def main(argv):
     inputs = argv[1:-2] if output else argv[1:]
 
     mapper = vtkVarianceOcclusionVolumeMapper()
+    mapper.SetBlendModeToIsoSurface()
     isovalue = 110.0  # between the scene's outside (20) and inside (200)
     if len(inputs) == 2:
         reader = vtkMetaImageReader()

@@ -1,43 +1,38 @@
 //VTK::VarianceOcclusion::Impl
-    // Variance occlusion isosurface: find the first crossing of any
-    // isovalue between two samples and stop the ray; the crossing is
-    // refined and shaded after the loop (vo_finish), once per ray: shading
-    // inside the loop would run for every sample at which any ray of a SIMD
-    // group or warp hits.
+    // Variance occlusion isosurface, with VTK's own crossing rule: the
+    // interval of isovalues the first sample lies in is tracked, and a
+    // sample that leaves it crosses one isovalue. The crossing is shaded and
+    // composited front to back (vo_crossing).
     if (!g_skip)
     {
-      float vo_value = vo_scalar(g_dataPos);
-      if (vo_hasPrevious && vo_value != vo_previousValue)
+      float vo_value = vo_crossingValue(g_dataPos);
+      if (g_currentT == 0)
       {
-        int vo_hit = -1;
-        float vo_nearest = 1e30;
-        for (int i = 0; i < vo_numberOfIsovalues; ++i)
+        vo_interval = vo_findInterval(vo_value);
+      }
+      else
+      {
+        int vo_crossed = -1;
+        vo_interval = clamp(vo_interval, 0, vo_numberOfIsovalues);
+        if (vo_value < vo_isoBound(vo_interval))
         {
-          float iso = vo_isovalues[i];
-          // Several crossed in one step: the one nearest the previous value comes first.
-          if ((vo_previousValue - iso) * (vo_value - iso) <= 0.0 &&
-            abs(iso - vo_previousValue) < vo_nearest)
-          {
-            vo_hit = i;
-            vo_nearest = abs(iso - vo_previousValue);
-          }
+          vo_crossed = vo_interval - 1;
+          --vo_interval;
         }
-        if (vo_hit >= 0)
+        if (vo_value > vo_isoBound(vo_interval + 1))
         {
-          vo_hitIsovalue = vo_isovalues[vo_hit];
-          vo_hitPosition = g_dataPos;
-          vo_hitFound = true;
-          g_exit = true;
+          vo_crossed = vo_interval;
+          ++vo_interval;
+        }
+        if (vo_crossed >= 0)
+        {
+          vo_crossing(vo_crossed);
         }
       }
-      if (!vo_hitFound)
-      {
-        vo_previousValue = vo_value;
-        vo_previousPosition = g_dataPos;
-        vo_hasPrevious = true;
-      }
+      vo_previousPosition = g_dataPos;
+      vo_previousSampled = true;
     }
     else
     {
-      vo_hasPrevious = false;
+      vo_previousSampled = false;
     }

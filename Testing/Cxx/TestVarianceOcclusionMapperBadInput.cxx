@@ -30,6 +30,7 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   window->SetSize(64, 64);
   window->SetMultiSamples(0);
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   vtkNew<vtkTest::ErrorObserver> errors;
   mapper->AddObserver(vtkCommand::ErrorEvent, errors);
   mapper->GetOcclusionMap()->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -98,6 +99,7 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   for (int pass = 0; pass < 2; ++pass)
   {
     vtkNew<vtkVarianceOcclusionVolumeMapper> m;
+    m->SetBlendModeToIsoSurface();
     m->SetInputData(ball(pass == 1));
     m->SetSampleDistance(0.01);
     m->AutoAdjustSampleDistancesOff();

@@ -51,6 +51,7 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
   const float offsetScale = 0.5f;
 
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   mapper->SetInputData(image);
   mapper->SetSampleDistance(0.25 * h);
   mapper->AutoAdjustSampleDistancesOff();

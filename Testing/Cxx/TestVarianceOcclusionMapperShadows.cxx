@@ -53,6 +53,7 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   const double iso = 110.0;
 
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   mapper->SetInputData(volume);
   mapper->SetSampleDistance(0.25 * h);
   mapper->AutoAdjustSampleDistancesOff();

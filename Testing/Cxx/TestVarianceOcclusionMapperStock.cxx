@@ -32,6 +32,7 @@ int TestVarianceOcclusionMapperStock(int argc, char* argv[])
 
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
   vtkGPUVolumeRayCastMapper* mappers[2] = { stock, mapper };
   vtkNew<vtkRenderWindow> window;
   window->SetSize(400, 200);

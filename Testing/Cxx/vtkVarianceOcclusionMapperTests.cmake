@@ -5,6 +5,9 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperShadows.cxx
   TestVarianceOcclusionMapperBadInput.cxx
   TestVarianceOcclusionMomentBound.cxx
+  TestVarianceOcclusionMapperDropIn.cxx
+  TestVarianceOcclusionMapperBlendSwitch.cxx
+  TestVarianceOcclusionMapperTwoWindows.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx

@@ -90,6 +90,7 @@ struct FourViews
     for (int v = 0; v < 4; ++v)
     {
       this->Mappers[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
+      this->Mappers[v]->SetBlendModeToIsoSurface();
       this->Mappers[v]->SetInputConnection(input->GetOutputPort());
       this->Mappers[v]->SetOcclusionMap(map);
       this->Mappers[v]->SetSampleDistance(sampleDistance);
@@ -155,10 +156,13 @@ inline void CompareHalves(const std::vector<unsigned char>& pixels, const int si
   visibleFraction = double(different) / count;
 }
 
-/// A scene light from the upper left, the one the shadow pictures use.
+/// A scene light from the upper left, the one the shadow pictures use. Its
+/// ambient color is MakeProperty's color: VTK takes the ambient term of a
+/// scene light from the light's ambient color, not the material's.
 inline void AddKeyLight(vtkRenderer* renderer, double x, double y, double z)
 {
   vtkNew<vtkLight> light;
+  light->SetAmbientColor(0.95, 0.85, 0.65);
   light->SetLightTypeToSceneLight();
   light->SetPositional(false);
   light->SetFocalPoint(0.0, 0.0, 0.0);

@@ -33,6 +33,7 @@ values[:layers] = 200
 image.Modified()
 
 mapper = vo.vtkVarianceOcclusionVolumeMapper()
+mapper.SetBlendModeToIsoSurface()
 mapper.SetInputData(image)
 mapper.SetSampleDistance(0.25 * h)
 mapper.AutoAdjustSampleDistancesOff()

@@ -1,0 +1,91 @@
+/**
+ * @class   vtkVarianceOcclusionFrameUniforms
+ * @brief   What vtkVarianceOcclusionPass hands the shader on one frame.
+ *
+ * A plain record that vtkVarianceOcclusionVolumeMapper fills before each
+ * render and vtkVarianceOcclusionPass uploads as uniforms; the pass reads
+ * nothing else of the mapper. Its constants are also the GLSL's: the
+ * pass emits them as VO_ definitions (GetShaderDefinitions), so that array
+ * sizes and mode numbers are written once.
+ *
+ * @sa vtkVarianceOcclusionPass vtkVarianceOcclusionVolumeMapper
+ */
+
+#ifndef vtkVarianceOcclusionFrameUniforms_h
+#define vtkVarianceOcclusionFrameUniforms_h
+
+#include "vtkVarianceOcclusionVolumeMapper.h" // For the mode enums
+
+#include <string> // For std::string
+
+struct vtkVarianceOcclusionFrameUniforms
+{
+  /// VTK 9.1's ray caster declares six lights; more overflow its arrays.
+  static constexpr int MaximumLights = 6;
+  static constexpr int MaximumIsovalues = 32;
+  static constexpr int MaximumLevels = 8;
+
+  /// The VO_ preprocessor definitions of these constants and of the mapper's
+  /// mode enums, for the GLSL.
+  static std::string GetShaderDefinitions();
+
+  // The map.
+  int NumberOfLevels = 0;
+  int LevelTextureUnit[MaximumLevels] = {};
+  float LevelMatrix[MaximumLevels][16] = {}; // dataset point to level texture, column-major
+  float LevelSigma[MaximumLevels] = {};
+  float MapNormalization[2] = { 0.0f, 1.0f }; // map value = (data - [0]) * [1]
+  int MapComponent = 0;
+  float IndexToDataset[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // column-major
+  float HalfVoxel = 0.5f;
+  int ColorTableUnit = 0;
+  float ColorRange[2] = { 0.0f, 1.0f };
+  bool MomentsOnGPU4 = false;
+  bool HalfFloatOnGPU = false;
+
+  // The isosurfaces.
+  int NumberOfIsovalues = 0;
+  float Isovalues[MaximumIsovalues] = {}; // data units, ascending
+  int CrossingComponent = 0;
+  int RefinementSteps = 8;
+  int Shade = 1;
+
+  // Camera and lights, in the volume's dataset coordinates.
+  float CameraPosition[3] = { 0.0f, 0.0f, 0.0f };
+  float ViewDirection[3] = { 0.0f, 0.0f, -1.0f };
+  int ParallelProjection = 0;
+  int NumberOfLights = 0;
+  float LightVector[MaximumLights][3] = {}; // position, or direction toward the light
+  int LightPositional[MaximumLights] = {};
+  float LightLuminance[MaximumLights] = {};
+  float LightAttenuation[MaximumLights][3] = {};
+  float LightAxis[MaximumLights][3] = {};
+  float LightConeCosine[MaximumLights] = {};
+  float LightExponent[MaximumLights] = {};
+
+  // Occlusion.
+  int AmbientOcclusion = 1;
+  float OcclusionStrength = 1.0f;
+  int OcclusionLevels = 4;
+  float OffsetScale = 2.0f;
+  int CombineMode = 0;
+  int ThresholdMode = 0;
+  float ThresholdValue = 0.0f; // map units
+  int ViewDependent = 0;
+  int BoundMode = 0;
+  float MomentBias = 2e-5f;
+  float MinimumVariance = 1e-6f;
+  int OutputMode = 0;
+
+  // Shadows.
+  int ShadowMode = 0;
+  float ShadowStrength = 1.0f;
+  float LightSize = 0.1f;
+  float ShadowStep = 1.0f;
+  float ShadowMaximumDistance = 0.0f;
+  float ShadowStart = 0.0f;
+  int ShadowMaximumSteps = 0;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkVarianceOcclusionFrameUniforms.h

@@ -1,0 +1,255 @@
+#include "vtkVarianceOcclusionPass.h"
+
+#include "vtkVarianceOcclusionDec.h"
+#include "vtkVarianceOcclusionFrameUniforms.h"
+#include "vtkVarianceOcclusionImpl.h"
+
+#include "vtkContourValues.h"
+#include "vtkObjectFactory.h"
+#include "vtkShaderProgram.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkVarianceOcclusionPass);
+
+namespace
+{
+// The tags of VTK's ray-casting template the injection needs, and what goes
+// there. The declarations sit at Picking::Dec, after VTK's color and
+// lighting functions, and keep the tag for VTK (DepthPeeling::Dec, the
+// last one, is consumed by vtkDualDepthPeelingPass before VTK sees it).
+constexpr const char* DeclarationTag = "//VTK::Picking::Dec";
+constexpr const char* InitializationTag = "//VTK::Shading::Init";
+constexpr const char* SampleTag = "//VTK::Shading::Impl";
+constexpr const char* ExitTag = "//VTK::Shading::Exit";
+constexpr const char* LightModelTag = "//VO::LightModel";
+// Identifiers of VTK's shader the injected code reads.
+constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalarsRange",
+  "in_cellStep", "ip_inverseTextureDataAdjusted", "computeLighting", "computeColor",
+  "computeOpacity" };
+}
+
+//------------------------------------------------------------------------------
+std::string vtkVarianceOcclusionFrameUniforms::GetShaderDefinitions()
+{
+  using Mapper = vtkVarianceOcclusionVolumeMapper;
+  std::ostringstream s;
+  s << "#define VO_MAXIMUM_LIGHTS " << MaximumLights << "\n"
+    << "#define VO_MAXIMUM_ISOVALUES " << MaximumIsovalues << "\n"
+    << "#define VO_COMBINE_MAXIMUM " << Mapper::CombineMaximum << "\n"
+    << "#define VO_THRESHOLD_HALF_VOXEL_BELOW " << Mapper::ThresholdHalfVoxelBelow << "\n"
+    << "#define VO_THRESHOLD_ISOVALUE " << Mapper::ThresholdIsovalue << "\n"
+    << "#define VO_OUTPUT_OCCLUSION_ONLY " << Mapper::OutputOcclusionOnly << "\n"
+    << "#define VO_OUTPUT_SHADOW_ONLY " << Mapper::OutputShadowOnly << "\n"
+    << "#define VO_BOUND_HAMBURGER " << Mapper::BoundHamburger << "\n"
+    << "#define VO_SHADOW_NONE " << Mapper::ShadowNone << "\n"
+    << "#define VO_SHADOW_HARD " << Mapper::ShadowHard << "\n"
+    << "#define VO_SHADOW_SOFT " << Mapper::ShadowSoft << "\n";
+  return s.str();
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) const
+{
+  return this->Levels != other.Levels ||
+    this->IndependentComponents != other.IndependentComponents ||
+    this->GradientOpacity != other.GradientOpacity ||
+    this->CrossingComponent != other.CrossingComponent ||
+    this->MapComponent != other.MapComponent ||
+    this->TranslucentCrossings != other.TranslucentCrossings;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionPass::SetShaderStructure(const Structure& structure)
+{
+  if (structure != this->Shader)
+  {
+    this->Shader = structure;
+    this->StructureTime.Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  if (mapper != this->Mapper)
+  {
+    return true;
+  }
+  this->ShaderInjected = false;
+  for (const char* tag : { DeclarationTag, InitializationTag, SampleTag, ExitTag })
+  {
+    if (fragmentShader.find(tag) == std::string::npos)
+    {
+      vtkErrorMacro("The ray caster's fragment shader has no " << tag
+                                                              << " tag: variance occlusion is off, "
+                                                                 "and the volume renders as VTK "
+                                                                 "renders it.");
+      this->InjectionFailed = true;
+      this->RestoreIsovalues(prop);
+      return true;
+    }
+  }
+
+  std::ostringstream declarations;
+  declarations << vtkVarianceOcclusionFrameUniforms::GetShaderDefinitions()
+               << "#define VO_NUMBER_OF_LEVELS " << this->Shader.Levels << "\n"
+               << "#define VO_INDEPENDENT_COMPONENTS " << (this->Shader.IndependentComponents ? 1 : 0)
+               << "\n"
+               << "#define VO_GRADIENT_OPACITY " << (this->Shader.GradientOpacity ? 1 : 0) << "\n"
+               << "#define VO_CROSSING_COMPONENT " << this->Shader.CrossingComponent << "\n"
+               << "#define VO_MAP_COMPONENT " << this->Shader.MapComponent << "\n"
+               << "#define VO_TRANSLUCENT_CROSSINGS " << (this->Shader.TranslucentCrossings ? 1 : 0)
+               << "\n"
+               << LightModelTag << "\n"
+               << vtkVarianceOcclusionDec << "\n"
+               << DeclarationTag << "\n";
+  std::string source = fragmentShader;
+  vtkShaderProgram::Substitute(source, DeclarationTag, declarations.str(), false);
+  std::ostringstream levels;
+  for (int level = 0; level < this->Shader.Levels; ++level)
+  {
+    levels << "VO_LEVEL(" << level << ")\n  ";
+  }
+  std::string blended = levels.str();
+  vtkShaderProgram::Substitute(blended, "VO_LEVEL(", "VO_BLEND_LEVEL(", true);
+  vtkShaderProgram::Substitute(source, "//VO::Levels", levels.str(), false);
+  vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
+  vtkShaderProgram::Substitute(
+    source, InitializationTag, std::string(InitializationTag) + "\n  vo_initialize();\n", false);
+  // Replaces VTK's isosurface sample: the crossing and its shading are ours.
+  vtkShaderProgram::Substitute(source, SampleTag, vtkVarianceOcclusionImpl, false);
+  vtkShaderProgram::Substitute(
+    source, ExitTag, std::string(ExitTag) + "\n  vo_finish();\n", false);
+  fragmentShader = source;
+  this->ShaderInjected = true;
+  ++this->ShaderBuilds;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionPass::RestoreIsovalues(vtkProp* prop)
+{
+  // The stand-in property holds placeholder isovalues (ours are uniforms);
+  // VTK's own shader, left as it is, needs the real ones on this frame.
+  vtkVolume* volume = vtkVolume::SafeDownCast(prop);
+  if (volume && volume->GetProperty() && this->Uniforms)
+  {
+    vtkContourValues* values = volume->GetProperty()->GetIsoSurfaceValues();
+    for (int i = 0; i < this->Uniforms->NumberOfIsovalues; ++i)
+    {
+      values->SetValue(i, this->Uniforms->Isovalues[i]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionPass::PostReplaceShaderValues(std::string&, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+{
+  if (mapper != this->Mapper || !this->ShaderInjected)
+  {
+    return true;
+  }
+  for (const char* identifier : RequiredIdentifiers)
+  {
+    if (fragmentShader.find(identifier) == std::string::npos)
+    {
+      vtkErrorMacro("The ray caster's fragment shader declares no "
+        << identifier << ", which variance occlusion reads: the shader will not compile.");
+      this->InjectionFailed = true;
+    }
+  }
+  // With more than a lone headlight VTK lights the ambient term with the
+  // lights' ambient colors (its "light complexity" 2 and 3), which declare
+  // in_numberOfLights; a headlight's ambient takes the material's color.
+  const bool fromLights = fragmentShader.find("uniform int in_numberOfLights") != std::string::npos;
+  vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
+    std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0"), false);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionPass::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
+{
+  if (mapper != this->Mapper || !this->ShaderInjected)
+  {
+    return true;
+  }
+  const vtkVarianceOcclusionFrameUniforms* u = this->Uniforms;
+  if (!u || u->NumberOfLevels != this->Shader.Levels)
+  {
+    vtkErrorMacro("No occlusion map levels for this frame (" << (u ? u->NumberOfLevels : 0)
+                                                            << " of " << this->Shader.Levels
+                                                            << ").");
+    return false;
+  }
+  using Frame = vtkVarianceOcclusionFrameUniforms;
+  for (int level = 0; level < u->NumberOfLevels; ++level)
+  {
+    const std::string index = "[" + std::to_string(level) + "]";
+    program->SetUniformi(("vo_levels" + index).c_str(), u->LevelTextureUnit[level]);
+    program->SetUniformf(("vo_levelSigma" + index).c_str(), u->LevelSigma[level]);
+  }
+  program->SetUniformMatrix4x4v(
+    "vo_levelMatrix", u->NumberOfLevels, const_cast<float*>(&u->LevelMatrix[0][0]));
+  program->SetUniformMatrix3x3("vo_indexToDataset", const_cast<float*>(u->IndexToDataset));
+  program->SetUniformi("vo_colorTable", u->ColorTableUnit);
+  program->SetUniform2f("vo_colorRange", u->ColorRange);
+  program->SetUniform2f("vo_mapNormalization", u->MapNormalization);
+  program->SetUniformi("vo_numberOfIsovalues", u->NumberOfIsovalues);
+  program->SetUniform1fv("vo_isovalues", Frame::MaximumIsovalues, u->Isovalues);
+  program->SetUniform3f("vo_cameraPosition", u->CameraPosition);
+  program->SetUniform3f("vo_viewDirection", u->ViewDirection);
+  program->SetUniformi("vo_parallelProjection", u->ParallelProjection);
+  program->SetUniformi("vo_numberOfLights", u->NumberOfLights);
+  program->SetUniform3fv("vo_lightVector", Frame::MaximumLights, u->LightVector);
+  program->SetUniform1iv("vo_lightPositional", Frame::MaximumLights, u->LightPositional);
+  program->SetUniform1fv("vo_lightLuminance", Frame::MaximumLights, u->LightLuminance);
+  program->SetUniform3fv("vo_lightAttenuation", Frame::MaximumLights, u->LightAttenuation);
+  program->SetUniform3fv("vo_lightAxis", Frame::MaximumLights, u->LightAxis);
+  program->SetUniform1fv("vo_lightConeCosine", Frame::MaximumLights, u->LightConeCosine);
+  program->SetUniform1fv("vo_lightExponent", Frame::MaximumLights, u->LightExponent);
+  program->SetUniformi("vo_shade", u->Shade);
+  program->SetUniformi("vo_refinementSteps", u->RefinementSteps);
+  program->SetUniformi("vo_ambientOcclusion", u->AmbientOcclusion);
+  program->SetUniformf("vo_occlusionStrength", u->OcclusionStrength);
+  program->SetUniformi("vo_occlusionLevels", u->OcclusionLevels);
+  program->SetUniformf("vo_offsetScale", u->OffsetScale);
+  program->SetUniformi("vo_combineMode", u->CombineMode);
+  program->SetUniformi("vo_thresholdMode", u->ThresholdMode);
+  program->SetUniformf("vo_thresholdValue", u->ThresholdValue);
+  program->SetUniformi("vo_viewDependent", u->ViewDependent);
+  program->SetUniformi("vo_outputMode", u->OutputMode);
+  program->SetUniformf("vo_halfVoxel", u->HalfVoxel);
+  program->SetUniformf("vo_minimumVariance", u->MinimumVariance);
+  program->SetUniformi("vo_boundMode", u->BoundMode);
+  program->SetUniformf("vo_momentBias", u->MomentBias);
+  program->SetUniformi("vo_shadowMode", u->ShadowMode);
+  program->SetUniformf("vo_shadowStrength", u->ShadowStrength);
+  program->SetUniformf("vo_lightSize", u->LightSize);
+  program->SetUniformf("vo_shadowStep", u->ShadowStep);
+  program->SetUniformf("vo_shadowMaximumDistance", u->ShadowMaximumDistance);
+  program->SetUniformf("vo_shadowStart", u->ShadowStart);
+  program->SetUniformi("vo_shadowMaximumSteps", u->ShadowMaximumSteps);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Levels: " << this->Shader.Levels << "\n";
+  os << indent << "IndependentComponents: " << this->Shader.IndependentComponents << "\n";
+  os << indent << "GradientOpacity: " << this->Shader.GradientOpacity << "\n";
+  os << indent << "CrossingComponent: " << this->Shader.CrossingComponent << "\n";
+  os << indent << "MapComponent: " << this->Shader.MapComponent << "\n";
+  os << indent << "TranslucentCrossings: " << this->Shader.TranslucentCrossings << "\n";
+  os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
+  os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
+  os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";
+}

@@ -1,0 +1,96 @@
+/**
+ * @class   vtkVarianceOcclusionPass
+ * @brief   Injects variance occlusion into VTK's GPU ray caster.
+ *
+ * A vtkOpenGLRenderPass that vtkVarianceOcclusionVolumeMapper places in the
+ * property keys of the volume its superclass renders. VTK's ray caster calls
+ * a pass found there at each shader build (PreReplaceShaderValues,
+ * PostReplaceShaderValues) and each draw (SetShaderParameters), the way
+ * vtkDualDepthPeelingPass reaches it.
+ *
+ * At a build it replaces VTK's isosurface sample with its own crossing and
+ * shading code. Every tag it needs is checked first: if one is missing (a
+ * VTK whose template differs), it reports the tag, leaves the shader as VTK
+ * wrote it and sets InjectionFailed, and the mapper then renders exactly as
+ * its superclass. At a draw it uploads a vtkVarianceOcclusionFrameUniforms,
+ * the only state of the mapper it reads.
+ *
+ * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionFrameUniforms
+ */
+
+#ifndef vtkVarianceOcclusionPass_h
+#define vtkVarianceOcclusionPass_h
+
+#include "vtkOpenGLRenderPass.h"
+
+#include <string> // For std::string
+
+struct vtkVarianceOcclusionFrameUniforms;
+
+class vtkVarianceOcclusionPass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkVarianceOcclusionPass* New();
+  vtkTypeMacro(vtkVarianceOcclusionPass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(const vtkRenderState*) override {}
+
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* vao = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override { return this->StructureTime.GetMTime(); }
+
+  /// The mapper the pass serves; other mappers' shaders are left alone.
+  vtkAbstractMapper* Mapper = nullptr;
+  /// The uniforms of the frame being drawn, owned by the mapper.
+  const vtkVarianceOcclusionFrameUniforms* Uniforms = nullptr;
+
+  /**
+   * What the shader's structure depends on. A change rebuilds the shader.
+   */
+  struct Structure
+  {
+    int Levels = 0;
+    bool IndependentComponents = false;
+    bool GradientOpacity = false;
+    int CrossingComponent = 0;
+    int MapComponent = 0;
+    /// Some crossing may not saturate the ray: compile in-loop shading.
+    bool TranslucentCrossings = false;
+    bool operator!=(const Structure& other) const;
+  };
+  void SetShaderStructure(const Structure& structure);
+
+  /// Shader builds with the injection, since creation.
+  int GetNumberOfShaderBuilds() const { return this->ShaderBuilds; }
+  /// True once a build found a tag missing; the mapper then renders stock.
+  bool GetInjectionFailed() const { return this->InjectionFailed; }
+  /// Where the last build injected the code, true until a build fails.
+  bool GetShaderInjected() const { return this->ShaderInjected; }
+
+protected:
+  // VTK sizes the reduced-resolution target of ImageSampleDistance > 1 (and
+  // of automatic sample distances) by the last render pass's draw buffers;
+  // the default, 0, leaves that framebuffer without a color attachment.
+  vtkVarianceOcclusionPass() { this->SetActiveDrawBuffers(1); }
+  ~vtkVarianceOcclusionPass() override = default;
+
+private:
+  vtkVarianceOcclusionPass(const vtkVarianceOcclusionPass&) = delete;
+  void operator=(const vtkVarianceOcclusionPass&) = delete;
+
+  void RestoreIsovalues(vtkProp* prop);
+
+  vtkTimeStamp StructureTime;
+  Structure Shader;
+  int ShaderBuilds = 0;
+  bool InjectionFailed = false;
+  bool ShaderInjected = false;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkVarianceOcclusionPass.h

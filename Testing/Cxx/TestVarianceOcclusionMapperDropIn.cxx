@@ -1,0 +1,178 @@
+// The drop-in suite: every scene of vtkVarianceOcclusionDropInScenes.h is
+// rendered with VTK's stock vtkOpenGLGPUVolumeRayCastMapper and with
+// vtkVarianceOcclusionVolumeMapper, in one process and one window, and the
+// two pictures are compared: the mean absolute channel difference and the
+// share of pixels off by more than 10/255 in some channel.
+//
+// With occlusion and shadows off and NumberOfRefinementSteps 0 (VTK's hit
+// rule) the mapper must draw what VTK draws: every non-isosurface scene
+// identical (mean <= 0.5/255; it renders through the superclass), every
+// isosurface scene within 1/255 and 0.5% of pixels (its crossing search,
+// compositing and lighting reproduce VTK's; a wrong light term, a missed
+// translucent surface or a wrong hit is several times that). The default
+// refinement must bring the picture closer to the truth: to the stock
+// mapper sampling eight times more finely, whose hit is eight times closer
+// to the crossing. With occlusion and soft shadows
+// on, each scene must render with no error (ctest fails the test on any
+// VTK error) and only darken: the mean signed difference from the
+// unoccluded picture must not be positive.
+//
+// A further case: seven lights, which overflow VTK's arrays of six. The
+// mapper must warn and light the volume with the first six, so that its
+// picture equals the stock mapper's with six lights.
+
+#include "vtkVarianceOcclusionDropInScenes.h"
+#include "vtkVarianceOcclusionTestScene.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkNew.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkTestErrorObserver.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace
+{
+using vtkVarianceOcclusionDropIn::Scene;
+
+struct Difference
+{
+  double Mean = 0.0;       // 0..255
+  double Signed = 0.0;     // 0..255, positive where the second is brighter
+  double Off = 0.0;        // share of pixels off by more than 10/255
+};
+
+Difference Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+{
+  Difference d;
+  if (a.size() != b.size() || a.empty())
+  {
+    d.Mean = d.Off = std::nan("");
+    return d;
+  }
+  const size_t pixels = a.size() / 3;
+  size_t off = 0;
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int delta = int(b[3 * p + c]) - int(a[3 * p + c]);
+      d.Mean += std::abs(delta);
+      d.Signed += delta;
+      worst = std::max(worst, std::abs(delta));
+    }
+    off += worst > 10 ? 1 : 0;
+  }
+  d.Mean /= 3.0 * pixels;
+  d.Signed /= 3.0 * pixels;
+  d.Off = double(off) / pixels;
+  return d;
+}
+
+std::vector<unsigned char> Render(vtkRenderWindow* window, const Scene& scene,
+  vtkGPUVolumeRayCastMapper* mapper, double sampleDistance = 0.0)
+{
+  window->GetRenderers()->RemoveAllItems();
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.1, 0.15);
+  window->AddRenderer(renderer);
+  scene.Build(renderer, mapper);
+  if (sampleDistance > 0.0)
+  {
+    mapper->SetSampleDistance(sampleDistance);
+  }
+  window->Render();
+  int size[2];
+  auto pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
+  window->GetRenderers()->RemoveAllItems();
+  return pixels;
+}
+
+vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> Ours(int refinement, bool occlusion)
+{
+  auto mapper = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
+  mapper->SetNumberOfRefinementSteps(refinement);
+  mapper->SetAmbientOcclusion(occlusion);
+  mapper->SetShadowMode(occlusion ? vtkVarianceOcclusionVolumeMapper::ShadowSoft
+                                  : vtkVarianceOcclusionVolumeMapper::ShadowNone);
+  return mapper;
+}
+
+bool SevenLights(vtkRenderWindow* window)
+{
+  auto build = [](int lights) {
+    return [lights](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+      vtkVarianceOcclusionDropIn::AddVolume(renderer, mapper, vtkVarianceOcclusionDropIn::Wavelet(),
+        vtkVarianceOcclusionDropIn::IsoProperty({ 150.0 }, { 1.0 }));
+      mapper->SetBlendModeToIsoSurface();
+      for (int l = 0; l < lights; ++l)
+      {
+        const double position[3] = { std::cos(l * 0.9), std::sin(l * 0.9), 0.5 };
+        vtkVarianceOcclusionDropIn::SceneLight(renderer, position, 0.3, 0.3, 0.3);
+      }
+      vtkVarianceOcclusionDropIn::ThreeQuarterCamera(renderer);
+    };
+  };
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  const auto reference = Render(window, Scene{ "six lights", true, build(6) }, stock);
+  auto ours = Ours(0, false);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  ours->AddObserver(vtkCommand::WarningEvent, warnings);
+  const auto picture = Render(window, Scene{ "seven lights", true, build(7) }, ours);
+  const Difference d = Compare(reference, picture);
+  const bool warned = warnings->GetWarning() &&
+    warnings->GetWarningMessage().find("at most 6") != std::string::npos;
+  const bool ok = warned && d.Mean <= 1.0 && d.Off <= 0.005;
+  std::printf("%-52s %8.3f %8.3f%%  %s%s\n", "seven lights (against stock with six)", d.Mean,
+    100.0 * d.Off, ok ? "ok" : "FAILED", warned ? "" : " (no warning)");
+  return ok;
+}
+}
+
+int TestVarianceOcclusionMapperDropIn(int, char*[])
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(200, 200);
+  window->SetMultiSamples(0);
+  window->SetAlphaBitPlanes(1);
+
+  bool ok = true;
+  std::printf("%-52s %8s %9s %8s %8s %8s\n", "scene", "mean", "off>10", "coarse", "refined",
+    "occluded");
+  for (const Scene& scene : vtkVarianceOcclusionDropIn::AllScenes())
+  {
+    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+    const auto reference = Render(window, scene, stock);
+    const auto exact = Render(window, scene, Ours(0, false));
+    const auto refined = Render(window, scene, Ours(8, false));
+    const auto occluded = Render(window, scene, Ours(8, true));
+    const Difference d = Compare(reference, exact);
+    const Difference o = Compare(refined, occluded);
+    // A NaN difference (an empty read-back) fails every comparison below.
+    bool passed = scene.Isosurface ? (d.Mean <= 1.0 && d.Off <= 0.005) : (d.Mean <= 0.5);
+    passed = passed && o.Signed <= 0.0 && !std::isnan(o.Mean);
+    Difference coarse, closer;
+    if (scene.Isosurface)
+    {
+      vtkNew<vtkOpenGLGPUVolumeRayCastMapper> fine;
+      const auto truth = Render(window, scene, fine, 0.5 / 8.0);
+      coarse = Compare(truth, exact);
+      closer = Compare(truth, refined);
+      passed = passed && closer.Mean < coarse.Mean;
+    }
+    std::printf("%-52s %8.3f %8.3f%% %8.3f %8.3f %8.3f  %s\n", scene.Name.c_str(), d.Mean,
+      100.0 * d.Off, coarse.Mean, closer.Mean, o.Signed, passed ? "ok" : "FAILED");
+    ok = ok && passed;
+  }
+  ok = SevenLights(window) && ok;
+  std::printf("(mean, off>10: NumberOfRefinementSteps 0 against stock; coarse, refined: 0 and 8 "
+              "steps against stock sampling 8x finer; occluded: mean signed change from "
+              "occlusion and soft shadows; all in 1/255)\n");
+  return ok ? 0 : 1;
+}
