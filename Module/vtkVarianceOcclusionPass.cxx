@@ -84,7 +84,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
   {
     if (fragmentShader.find(tag) == std::string::npos)
     {
-      vtkErrorMacro("The ray caster's fragment shader has no " << tag
+      vtkErrorWithObjectMacro(this->Mapper, "The ray caster's fragment shader has no " << tag
                                                               << " tag: variance occlusion is off, "
                                                                  "and the volume renders as VTK "
                                                                  "renders it.");
@@ -158,7 +158,7 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(std::string&, std::string
   {
     if (fragmentShader.find(identifier) == std::string::npos)
     {
-      vtkErrorMacro("The ray caster's fragment shader declares no "
+      vtkErrorWithObjectMacro(this->Mapper, "The ray caster's fragment shader declares no "
         << identifier << ", which variance occlusion reads: the shader will not compile.");
       this->InjectionFailed = true;
     }
@@ -183,7 +183,7 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   const vtkVarianceOcclusionFrameUniforms* u = this->Uniforms;
   if (!u || u->NumberOfLevels != this->Shader.Levels)
   {
-    vtkErrorMacro("No occlusion map levels for this frame (" << (u ? u->NumberOfLevels : 0)
+    vtkErrorWithObjectMacro(this->Mapper, "No occlusion map levels for this frame (" << (u ? u->NumberOfLevels : 0)
                                                             << " of " << this->Shader.Levels
                                                             << ").");
     return false;

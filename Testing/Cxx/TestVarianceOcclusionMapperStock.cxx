@@ -1,14 +1,13 @@
 // With occlusion off, the mapper draws what VTK's stock ray caster draws for
 // the same isosurface scene, up to the refinement of the hit (the stock one
-// shades the sample after the crossing): the synthetic scene, stock on the
-// left, this mapper on the right, same property, camera and headlight.
-// Checked: the mean absolute difference over the window and the share of
-// pixels that differ visibly (more than 24/255 in a channel). Measured 0.018
-// and 4.2%, spread thinly over curved surfaces: besides the refinement, VTK
-// 9.1's shader lights its headlight from the camera position toward the
-// ray's entry point on the bounding box, where this mapper uses the
-// vtkLight's own direction and the view vector at the refined hit. A wrong
-// normal, a missing term or a wrong coefficient gives several times more.
+// shades the sample after the crossing, the mapper the bisected crossing):
+// the synthetic scene, stock on the left, this mapper on the right, same
+// property, camera and headlight. The shading is VTK's own, so what is left
+// is the hit moving by less than one sample (0.01 here, 0.8 voxel), which
+// shows only where the surface turns away: measured 0.0015 mean and 0.29%
+// of pixels visibly different (more than 24/255 in a channel). Required:
+// below 0.004 and 1%; a wrong light term or a missed surface gives tens of
+// times more (the drop-in suite checks the exact hit rule to 1/255).
 // A correct picture: two nearly identical renderings side by side.
 
 #include "vtkVarianceOcclusionSceneSource.h"
@@ -56,7 +55,7 @@ int TestVarianceOcclusionMapperStock(int argc, char* argv[])
   vtkVarianceOcclusionTest::CompareHalves(pixels, size, 24, mean, visibleFraction);
   std::printf("stock vs Phong-only: mean |difference| %.4f, visibly different pixels %.4f\n", mean,
     visibleFraction);
-  const bool ok = mean < 0.025 && visibleFraction < 0.06;
+  const bool ok = mean < 0.004 && visibleFraction < 0.01;
   const int result = vtkRegressionTestImageThreshold(window, 0.05);
   return (ok && result != vtkRegressionTester::FAILED) ? 0 : 1;
 }

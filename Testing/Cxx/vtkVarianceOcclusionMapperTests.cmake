@@ -8,6 +8,8 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperDropIn.cxx
   TestVarianceOcclusionMapperBlendSwitch.cxx
   TestVarianceOcclusionMapperTwoWindows.cxx
+  TestVarianceOcclusionMapperMissingTag.cxx
+  TestVarianceOcclusionMapperInputs.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
