@@ -75,17 +75,27 @@ Difference Compare(const std::vector<unsigned char>& a, const std::vector<unsign
   return d;
 }
 
+using vtkVarianceOcclusionDropIn::MapperFactory;
+
 std::vector<unsigned char> Render(vtkRenderWindow* window, const Scene& scene,
-  vtkGPUVolumeRayCastMapper* mapper, double sampleDistance = 0.0)
+  const MapperFactory& make, double sampleDistance = 0.0)
 {
   window->GetRenderers()->RemoveAllItems();
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.1, 0.15);
   window->AddRenderer(renderer);
-  scene.Build(renderer, mapper);
+  std::vector<vtkSmartPointer<vtkGPUVolumeRayCastMapper>> made;
+  scene.Build(renderer, [&]() {
+    made.push_back(make());
+    return made.back();
+  });
   if (sampleDistance > 0.0)
   {
-    mapper->SetSampleDistance(sampleDistance);
+    for (auto& mapper : made)
+    {
+      // AddVolume sets the sample distance: override it after the build.
+      mapper->SetSampleDistance(sampleDistance);
+    }
   }
   window->Render();
   int size[2];
@@ -94,20 +104,34 @@ std::vector<unsigned char> Render(vtkRenderWindow* window, const Scene& scene,
   return pixels;
 }
 
-vtkSmartPointer<vtkVarianceOcclusionVolumeMapper> Ours(int refinement, bool occlusion)
+MapperFactory Ours(int refinement, bool occlusion, vtkCommand* warnings = nullptr)
 {
-  auto mapper = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
-  mapper->SetNumberOfRefinementSteps(refinement);
-  mapper->SetAmbientOcclusion(occlusion);
-  mapper->SetShadowMode(occlusion ? vtkVarianceOcclusionVolumeMapper::ShadowSoft
-                                  : vtkVarianceOcclusionVolumeMapper::ShadowNone);
-  return mapper;
+  return [=]() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper> {
+    auto mapper = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
+    mapper->SetNumberOfRefinementSteps(refinement);
+    mapper->SetAmbientOcclusion(occlusion);
+    mapper->SetShadowMode(occlusion ? vtkVarianceOcclusionVolumeMapper::ShadowSoft
+                                    : vtkVarianceOcclusionVolumeMapper::ShadowNone);
+    if (warnings)
+    {
+      mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    }
+    return mapper;
+  };
+}
+
+MapperFactory Stock()
+{
+  return []() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper> {
+    return vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
+  };
 }
 
 bool SevenLights(vtkRenderWindow* window)
 {
   auto build = [](int lights) {
-    return [lights](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    return [lights](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       vtkVarianceOcclusionDropIn::AddVolume(renderer, mapper, vtkVarianceOcclusionDropIn::Wavelet(),
         vtkVarianceOcclusionDropIn::IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -119,12 +143,9 @@ bool SevenLights(vtkRenderWindow* window)
       vtkVarianceOcclusionDropIn::ThreeQuarterCamera(renderer);
     };
   };
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  const auto reference = Render(window, Scene{ "six lights", true, build(6) }, stock);
-  auto ours = Ours(0, false);
+  const auto reference = Render(window, Scene{ "six lights", true, build(6) }, Stock());
   vtkNew<vtkTest::ErrorObserver> warnings;
-  ours->AddObserver(vtkCommand::WarningEvent, warnings);
-  const auto picture = Render(window, Scene{ "seven lights", true, build(7) }, ours);
+  const auto picture = Render(window, Scene{ "seven lights", true, build(7) }, Ours(0, false, warnings));
   const Difference d = Compare(reference, picture);
   const bool warned = warnings->GetWarning() &&
     warnings->GetWarningMessage().find("at most 6") != std::string::npos;
@@ -147,8 +168,7 @@ int TestVarianceOcclusionMapperDropIn(int, char*[])
     "occluded");
   for (const Scene& scene : vtkVarianceOcclusionDropIn::AllScenes())
   {
-    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-    const auto reference = Render(window, scene, stock);
+    const auto reference = Render(window, scene, Stock());
     const auto exact = Render(window, scene, Ours(0, false));
     const auto refined = Render(window, scene, Ours(8, false));
     const auto occluded = Render(window, scene, Ours(8, true));
@@ -160,8 +180,7 @@ int TestVarianceOcclusionMapperDropIn(int, char*[])
     Difference coarse, closer;
     if (scene.Isosurface)
     {
-      vtkNew<vtkOpenGLGPUVolumeRayCastMapper> fine;
-      const auto truth = Render(window, scene, fine, 0.5 / 8.0);
+      const auto truth = Render(window, scene, Stock(), 0.5 / 8.0);
       coarse = Compare(truth, exact);
       closer = Compare(truth, refined);
       passed = passed && closer.Mean < coarse.Mean;

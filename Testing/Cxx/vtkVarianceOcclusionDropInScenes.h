@@ -39,13 +39,16 @@
 
 namespace vtkVarianceOcclusionDropIn
 {
-/// A scene: how to fill a renderer for a given mapper (and, for a
-/// vtkMultiVolume, a second mapper-independent input).
+/// Makes a mapper of the kind under test, configured by the test.
+using MapperFactory = std::function<vtkSmartPointer<vtkGPUVolumeRayCastMapper>()>;
+
+/// A scene: how to fill a renderer with volumes whose mappers the factory
+/// makes.
 struct Scene
 {
   std::string Name;
   bool Isosurface;
-  std::function<void(vtkRenderer*, vtkGPUVolumeRayCastMapper*)> Build;
+  std::function<void(vtkRenderer*, const MapperFactory&)> Build;
 };
 
 /// VTK's wavelet on 64^3 points, values about 37 to 277, as float.
@@ -195,7 +198,8 @@ inline std::vector<Scene> AllScenes()
 {
   std::vector<Scene> scenes;
   auto blend = [](const char* name, int mode) {
-    return Scene{ name, false, [mode](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    return Scene{ name, false, [mode](vtkRenderer* renderer, const MapperFactory& make) {
+                   auto mapper = make();
                    auto image = Wavelet();
                    AddVolume(renderer, mapper, image, CompositeProperty());
                    mapper->SetBlendMode(mode);
@@ -210,7 +214,8 @@ inline std::vector<Scene> AllScenes()
   scenes.push_back(blend("average intensity", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND));
   scenes.push_back(blend("additive", vtkVolumeMapper::ADDITIVE_BLEND));
   scenes.push_back({ "composite, 4 dependent components", false,
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       auto property = CompositeProperty();
       property->IndependentComponentsOff();
       vtkNew<vtkPiecewiseFunction> opacity;
@@ -222,7 +227,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     } });
   scenes.push_back({ "composite, vtkMultiVolume", false,
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       // Two inputs on ports 0 and 2, as VTK's own multi-volume tests do.
       auto first = Wavelet();
       auto second = Wavelet();
@@ -244,18 +250,20 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     } });
 
-  auto iso = [](const char* name, std::function<void(vtkRenderer*, vtkGPUVolumeRayCastMapper*)> build) {
+  auto iso = [](const char* name, std::function<void(vtkRenderer*, const MapperFactory&)> build) {
     return Scene{ name, true, build };
   };
   scenes.push_back(iso("isosurface, headlight",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       Headlight(renderer);
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, translucent and opaque",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(
         renderer, mapper, Wavelet(), IsoProperty({ 110.0, 150.0, 190.0 }, { 0.25, 0.5, 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -263,7 +271,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, light kit",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       vtkNew<vtkLightKit> kit;
@@ -271,7 +280,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, red spot light, one-sided",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       vtkNew<vtkLight> spot;
@@ -289,7 +299,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, cropping",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       mapper->CroppingOn();
@@ -299,7 +310,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, clipping planes",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       vtkNew<vtkPlane> plane;
@@ -310,7 +322,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, image sample distance 2",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       mapper->SetImageSampleDistance(2.0);
@@ -318,7 +331,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, parallel camera",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       renderer->GetActiveCamera()->ParallelProjectionOn();
@@ -327,7 +341,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, direction matrix",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       auto image = Wavelet();
       const double c = std::cos(0.5), s = std::sin(0.5);
       const double rotation[9] = { c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0 };
@@ -338,7 +353,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, independent components",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       auto property = IsoProperty({ 150.0 }, { 1.0 }, 1);
       property->IndependentComponentsOn();
       property->SetComponentWeight(0, 0.2);
@@ -350,7 +366,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, selected array",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       // The active scalars are "pair"; the mapper is told to draw "wavelet".
       AddVolume(renderer, mapper, WaveletPair(), IsoProperty({ 170.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -359,8 +376,34 @@ inline std::vector<Scene> AllScenes()
       Headlight(renderer);
       ThreeQuarterCamera(renderer);
     }));
+  scenes.push_back(iso("isosurface, two volumes",
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto first = make();
+      auto second = make();
+      auto image = Wavelet();
+      AddVolume(renderer, first, image, IsoProperty({ 150.0 }, { 1.0 }));
+      vtkVolume* other = AddVolume(renderer, second, image, IsoProperty({ 190.0 }, { 1.0 }));
+      other->SetPosition(70.0, 0.0, 0.0);
+      first->SetBlendModeToIsoSurface();
+      second->SetBlendModeToIsoSurface();
+      const double key[3] = { -1.0, 2.0, 3.0 };
+      SceneLight(renderer, key);
+      ThreeQuarterCamera(renderer);
+    }));
+  scenes.push_back(iso("isosurface, 2 dependent components",
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
+      auto image = WaveletPair();
+      auto property = IsoProperty({ 150.0 }, { 1.0 });
+      property->IndependentComponentsOff();
+      AddVolume(renderer, mapper, image, property);
+      mapper->SetBlendModeToIsoSurface();
+      Headlight(renderer);
+      ThreeQuarterCamera(renderer);
+    }));
   scenes.push_back(iso("isosurface, depth peeling with a translucent sphere",
-    [](vtkRenderer* renderer, vtkGPUVolumeRayCastMapper* mapper) {
+    [](vtkRenderer* renderer, const MapperFactory& make) {
+      auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
       vtkNew<vtkSphereSource> sphere;
