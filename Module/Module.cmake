@@ -15,6 +15,7 @@ set(_variance_occlusion_module_private_headers
   )
 
 set(_variance_occlusion_shaders
+  glsl/vtkVarianceOcclusionBounds
   glsl/vtkVarianceOcclusionDec
   glsl/vtkVarianceOcclusionImpl
   )

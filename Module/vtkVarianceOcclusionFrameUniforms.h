@@ -75,6 +75,7 @@ struct vtkVarianceOcclusionFrameUniforms
   int BoundMode = 0;
   float MomentBias = 2e-5f;
   float MinimumVariance = 1e-6f;
+  float VarianceNoise = 0.0f; // relative rounding noise of the stored E[x^2]
   int OutputMode = 0;
 
   // Shadows.

@@ -1,5 +1,6 @@
 #include "vtkVarianceOcclusionPass.h"
 
+#include "vtkVarianceOcclusionBounds.h"
 #include "vtkVarianceOcclusionDec.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionImpl.h"
@@ -105,6 +106,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
                << "#define VO_TRANSLUCENT_CROSSINGS " << (this->Shader.TranslucentCrossings ? 1 : 0)
                << "\n"
                << LightModelTag << "\n"
+               << "#define VO_SHARED\n"
+               << vtkVarianceOcclusionBounds << "\n"
                << vtkVarianceOcclusionDec << "\n"
                << DeclarationTag << "\n";
   std::string source = fragmentShader;
@@ -229,6 +232,7 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformf("vo_minimumVariance", u->MinimumVariance);
   program->SetUniformi("vo_boundMode", u->BoundMode);
   program->SetUniformf("vo_momentBias", u->MomentBias);
+  program->SetUniformf("vo_varianceNoise", u->VarianceNoise);
   program->SetUniformi("vo_shadowMode", u->ShadowMode);
   program->SetUniformf("vo_shadowStrength", u->ShadowStrength);
   program->SetUniformf("vo_lightSize", u->LightSize);

@@ -743,6 +743,10 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
                                                                            : BoundChebyshev;
   // Half floats keep ~3 digits of x^3 and x^4: they need a larger bias.
   u.MomentBias = u.HalfFloatOnGPU ? 1e-3f : 2e-5f;
+  // E[x^2] - E[x]^2 of a uniform region is rounding: each stored moment is
+  // off by up to e relative (2^-11 for half floats, 2^-24 for float32), so
+  // the difference by up to 3 e E[x^2].
+  u.VarianceNoise = 3.0f * (u.HalfFloatOnGPU ? 0.00048828125f : 5.9604645e-8f);
   u.ShadowMode = this->ShadowMode;
   u.ShadowStrength = static_cast<float>(this->ShadowStrength);
   u.LightSize = static_cast<float>(this->ShadowLightSize);

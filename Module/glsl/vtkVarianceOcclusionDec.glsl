@@ -40,6 +40,7 @@ uniform int vo_outputMode;
 uniform float vo_halfVoxel;
 uniform float vo_minimumVariance;
 uniform float vo_momentBias;
+uniform float vo_varianceNoise; // relative rounding noise of the stored E[x^2]
 uniform int vo_boundMode;
 uniform int vo_shadowMode;
 uniform float vo_shadowStrength;
@@ -146,53 +147,13 @@ void vo_initialize()
 //------------------------------------------------------------------------------
 // Estimators of the occluding fraction from a level's moments.
 
-// Chebyshev's one-sided bound (eq. 12): the largest fraction of the
-// distribution with moments m that can lie above t.
-float vo_chebyshev(vec2 m, float t)
-{
-  float variance = max(m.y - m.x * m.x, vo_minimumVariance);
-  float d = t - m.x;
-  return t <= m.x ? 1.0 : variance / (variance + d * d);
-}
-
-// The sharp upper bound of P(x >= t) given E[x], E[x^2], E[x^3], E[x^4]
-// (the Hamburger moment problem, as in moment shadow mapping): the
-// distribution of three atoms, one at t, that has these moments puts the
-// most mass at or above t of all distributions that do.
-float vo_hamburger(vec4 m, float t)
-{
-  // Mirror (y = 1 - x) so that occluders lie at or below z0, and bias toward
-  // the moments of the uniform distribution to keep the Hankel matrix
-  // invertible when the distribution has fewer than three atoms.
-  vec4 b = vec4(1.0 - m.x, 1.0 - 2.0 * m.x + m.y, 1.0 - 3.0 * m.x + 3.0 * m.y - m.z,
-    1.0 - 4.0 * m.x + 6.0 * m.y - 4.0 * m.z + m.w);
-  b = mix(b, vec4(1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0, 1.0 / 5.0), vo_momentBias);
-  float z0 = 1.0 - t;
-  // Solve H c = (1, z0, z0^2), H = [1 b1 b2; b1 b2 b3; b2 b3 b4], by L D L^T.
-  float d2 = b.y - b.x * b.x;
-  float l32 = (b.z - b.x * b.y) / d2;
-  float d3 = b.w - b.y * b.y - l32 * l32 * d2;
-  float y2 = z0 - b.x;
-  float y3 = z0 * z0 - b.y - l32 * y2;
-  float c2 = y3 / d3;
-  float c1 = y2 / d2 - l32 * c2;
-  float c0 = 1.0 - b.x * c1 - b.y * c2;
-  // The other two atoms: the roots of c0 + c1 z + c2 z^2.
-  float centre = -0.5 * c1 / c2;
-  float root = sqrt(max(centre * centre - c0 / c2, 0.0));
-  float z1 = centre - root;
-  float z2 = centre + root;
-  // Their weights, from the first three moments (a Vandermonde system).
-  float w0 = (b.y - b.x * (z1 + z2) + z1 * z2) / ((z0 - z1) * (z0 - z2));
-  float w1 = (b.y - b.x * (z0 + z2) + z0 * z2) / ((z1 - z0) * (z1 - z2));
-  float w2 = 1.0 - w0 - w1;
-  float bound = w0 + (z1 < z0 ? w1 : 0.0) + (z2 < z0 ? w2 : 0.0);
-  return clamp(bound, 0.0, 1.0);
-}
-
+// The estimators are in vtkVarianceOcclusionBounds.glsl, shared with the
+// tests' C++ oracle.
 float vo_bound(vec4 m, float t)
 {
-  return vo_boundMode == VO_BOUND_HAMBURGER ? vo_hamburger(m, t) : vo_chebyshev(m.xy, t);
+  return vo_boundMode == VO_BOUND_HAMBURGER
+    ? vo_hamburgerBound(m, t, vo_momentBias)
+    : vo_chebyshevBound(m.xy, t, vo_minimumVariance, vo_varianceNoise);
 }
 
 vec4 vo_levelMoments(sampler3D levelTexture, int level, vec3 p)

@@ -7,6 +7,9 @@
 //   is loose: the fraction at or above it exactly;
 // - random mixtures and thresholds: never below the true fraction (it is
 //   a bound) and never above Chebyshev's (it uses more of the moments).
+// The functions are the shipped GLSL compiled as C++, in float32 as on the
+// GPU. Every comparison fails on NaN: a NaN worst error stays NaN (Worse),
+// and counts test that a value is inside its range rather than outside.
 
 #include "vtkVarianceOcclusionTestOracle.h"
 
@@ -40,6 +43,11 @@ struct Distribution
     return sum;
   }
 };
+/// The larger error, NaN winning: std::max(worst, NaN) would hide it.
+double Worse(double worst, double error)
+{
+  return (std::isnan(error) || error > worst) ? error : worst;
+}
 } // namespace
 
 int TestVarianceOcclusionMomentBound(int, char*[])
@@ -54,8 +62,8 @@ int TestVarianceOcclusionMomentBound(int, char*[])
     const float d1 = 0.7f * unit(random), d2 = d1 + 0.15f + (0.85f - d1) * unit(random);
     const float p = 0.02f + 0.96f * unit(random);
     const Distribution two{ { d1, d2 }, { 1.0f - p, p } };
-    worstTwo = std::max(worstTwo,
-      double(std::abs(vtkVarianceOcclusionTest::Hamburger(two.Moments(), d2) - p)));
+    worstTwo =
+      Worse(worstTwo, double(std::abs(vtkVarianceOcclusionTest::Hamburger(two.Moments(), d2) - p)));
 
     // Three materials, threshold at the middle one.
     const float a = 0.3f * unit(random), b = a + 0.15f + 0.2f * unit(random),
@@ -63,9 +71,9 @@ int TestVarianceOcclusionMomentBound(int, char*[])
     const float wa = 0.1f + 0.5f * unit(random), wb = (1.0f - wa) * (0.2f + 0.6f * unit(random));
     const Distribution three{ { a, b, c }, { wa, wb, 1.0f - wa - wb } };
     const glm::vec4 m3 = three.Moments();
-    worstThree = std::max(worstThree,
+    worstThree = Worse(worstThree,
       double(std::abs(vtkVarianceOcclusionTest::Hamburger(m3, b) - three.AtOrAbove(b))));
-    chebyshevThree = std::max(chebyshevThree,
+    chebyshevThree = Worse(chebyshevThree,
       double(vtkVarianceOcclusionTest::Chebyshev(glm::vec2(m3), b) - three.AtOrAbove(b)));
 
     // Ten random atoms, a random threshold.
@@ -84,8 +92,8 @@ int TestVarianceOcclusionMomentBound(int, char*[])
     const float t = 0.05f + 0.9f * unit(random);
     const glm::vec4 m = mixture.Moments();
     const float bound = vtkVarianceOcclusionTest::Hamburger(m, t);
-    invalid += bound < mixture.AtOrAbove(t) - 2e-3f ? 1 : 0;
-    looser += bound > vtkVarianceOcclusionTest::Chebyshev(glm::vec2(m), t) + 2e-3f ? 1 : 0;
+    invalid += bound >= mixture.AtOrAbove(t) - 2e-3f ? 0 : 1;
+    looser += bound <= vtkVarianceOcclusionTest::Chebyshev(glm::vec2(m), t) + 2e-3f ? 0 : 1;
   }
   // A single material (no variance at all, as in empty space or solid
   // material): finite, and right wherever the threshold is not at it.
@@ -97,7 +105,7 @@ int TestVarianceOcclusionMomentBound(int, char*[])
       const Distribution one{ { c }, { 1.0f } };
       const float bound = vtkVarianceOcclusionTest::Hamburger(one.Moments(), t);
       notFinite += std::isfinite(bound) ? 0 : 1;
-      constantWrong += std::abs(bound - one.AtOrAbove(t)) > 0.02f ? 1 : 0;
+      constantWrong += std::abs(bound - one.AtOrAbove(t)) <= 0.02f ? 0 : 1;
     }
   }
   std::printf("single materials: %d wrong, %d not finite, of 420\n", constantWrong, notFinite);

@@ -26,3 +26,6 @@ target_compile_definitions(vtkVarianceOcclusionMapperCxxTests PRIVATE
   "VARIANCE_OCCLUSION_DATA_DIRECTORY=\"${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data\"")
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperEngine
   PROPERTIES SKIP_RETURN_CODE 125)
+# The oracle compiles the shipped estimators (Module/glsl/*Bounds.glsl).
+target_include_directories(vtkVarianceOcclusionMapperCxxTests PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/glsl")

@@ -17,6 +17,24 @@
 
 #include <cmath>
 
+/// The estimators of Module/glsl/vtkVarianceOcclusionBounds.glsl, compiled
+/// as C++: the file keeps to the subset GLSL and GLM share.
+namespace vtkVarianceOcclusionGLSL
+{
+using glm::abs;
+using glm::clamp;
+using glm::isinf;
+using glm::isnan;
+using glm::max;
+using glm::mix;
+using glm::sqrt;
+using glm::vec2;
+using glm::vec4;
+#define VO_SHARED inline
+#include "vtkVarianceOcclusionBounds.glsl"
+#undef VO_SHARED
+}
+
 namespace vtkVarianceOcclusionTest
 {
 /// Trilinear interpolation of components [0, count) of a point array of an
@@ -74,37 +92,16 @@ inline glm::vec4 SampleLevel4(vtkImageData* level, const glm::dvec3& q)
   return glm::vec4(Trilinear4(level, level->GetPointData()->GetArray("Moments"), q, 4));
 }
 
-/// vo_hamburger: the sharp upper bound of P(x >= t) from four moments.
+/// vo_hamburgerBound, the shipped GLSL compiled as C++.
 inline float Hamburger(glm::vec4 m, float t, float bias = 2e-5f)
 {
-  glm::vec4 b(1.0f - m.x, 1.0f - 2.0f * m.x + m.y, 1.0f - 3.0f * m.x + 3.0f * m.y - m.z,
-    1.0f - 4.0f * m.x + 6.0f * m.y - 4.0f * m.z + m.w);
-  b = glm::mix(b, glm::vec4(1.0f / 2.0f, 1.0f / 3.0f, 1.0f / 4.0f, 1.0f / 5.0f), bias);
-  const float z0 = 1.0f - t;
-  const float d2 = b.y - b.x * b.x;
-  const float l32 = (b.z - b.x * b.y) / d2;
-  const float d3 = b.w - b.y * b.y - l32 * l32 * d2;
-  const float y2 = z0 - b.x;
-  const float y3 = z0 * z0 - b.y - l32 * y2;
-  const float c2 = y3 / d3;
-  const float c1 = y2 / d2 - l32 * c2;
-  const float c0 = 1.0f - b.x * c1 - b.y * c2;
-  const float centre = -0.5f * c1 / c2;
-  const float root = std::sqrt(glm::max(centre * centre - c0 / c2, 0.0f));
-  const float z1 = centre - root, z2 = centre + root;
-  const float w0 = (b.y - b.x * (z1 + z2) + z1 * z2) / ((z0 - z1) * (z0 - z2));
-  const float w1 = (b.y - b.x * (z0 + z2) + z0 * z2) / ((z1 - z0) * (z1 - z2));
-  const float w2 = 1.0f - w0 - w1;
-  const float bound = w0 + (z1 < z0 ? w1 : 0.0f) + (z2 < z0 ? w2 : 0.0f);
-  return glm::clamp(bound, 0.0f, 1.0f);
+  return vtkVarianceOcclusionGLSL::vo_hamburgerBound(m, t, bias);
 }
 
-/// vo_chebyshev.
-inline float Chebyshev(glm::vec2 m, float t)
+/// vo_chebyshevBound with the mapper's float32 floor and noise.
+inline float Chebyshev(glm::vec2 m, float t, float noise = 3.0f * 5.9604645e-8f)
 {
-  const float variance = glm::max(m.y - m.x * m.x, 1e-6f);
-  const float d = t - m.x;
-  return t <= m.x ? 1.0f : variance / (variance + d * d);
+  return vtkVarianceOcclusionGLSL::vo_chebyshevBound(m, t, 1e-6f, noise);
 }
 
 inline bool InsideBounds(vtkImageData* volume, const glm::dvec3& q)

@@ -1,0 +1,73 @@
+//VTK::VarianceOcclusion::Bounds
+// Estimators of the occluding fraction from a neighbourhood's moments.
+//
+// This file is compiled twice: as GLSL inside the ray caster's shader, and
+// as C++ with GLM by the tests' oracle (Testing/Cxx/
+// vtkVarianceOcclusionTestOracle.h), so that the oracle checks the code that
+// ships. It keeps to what both languages share: float literals with an f,
+// the functions GLM names as GLSL does, no overloads, and VO_SHARED before
+// each function (inline in C++, nothing in GLSL).
+
+// Smallest pivot of the four-moment Hankel system: float32 rounding of the
+// biased moments is about 1e-7, and a two-material mixture's last pivot is
+// at that level; dividing by it gives garbage or NaN.
+#define VO_PIVOT_FLOOR 1e-9f
+#define VO_DENOMINATOR_FLOOR 1e-7f
+
+// a / b, with b kept at least VO_DENOMINATOR_FLOOR from 0, its sign kept.
+VO_SHARED float vo_safeDivide(float a, float b)
+{
+  return a / (abs(b) < VO_DENOMINATOR_FLOOR ? (b < 0.0f ? -VO_DENOMINATOR_FLOOR : VO_DENOMINATOR_FLOOR) : b);
+}
+
+// Chebyshev's one-sided bound (eq. 12): the largest fraction of the
+// distribution with moments m that can lie above t. The variance loses its
+// storage's rounding noise (noise * E[x^2]: m.y - m.x^2 of a uniform region
+// is rounding, not spread) and keeps at least minimumVariance.
+VO_SHARED float vo_chebyshevBound(vec2 m, float t, float minimumVariance, float noise)
+{
+  float variance = max(m.y - m.x * m.x - noise * m.y, minimumVariance);
+  float d = t - m.x;
+  return t <= m.x ? 1.0f : variance / (variance + d * d);
+}
+
+// The sharp upper bound of P(x >= t) given E[x], E[x^2], E[x^3], E[x^4]
+// (the Hamburger moment problem, as in moment shadow mapping): the
+// distribution of three atoms, one at t, that has these moments puts the
+// most mass at or above t of all distributions that do. Exact for two
+// materials, and for three when t is one of the values.
+VO_SHARED float vo_hamburgerBound(vec4 m, float t, float bias)
+{
+  // Mirror (y = 1 - x) so that occluders lie at or below z0, and bias toward
+  // the moments of the uniform distribution to keep the Hankel matrix
+  // invertible when the distribution has fewer than three atoms.
+  vec4 b = vec4(1.0f - m.x, 1.0f - 2.0f * m.x + m.y, 1.0f - 3.0f * m.x + 3.0f * m.y - m.z,
+    1.0f - 4.0f * m.x + 6.0f * m.y - 4.0f * m.z + m.w);
+  b = mix(b, vec4(1.0f / 2.0f, 1.0f / 3.0f, 1.0f / 4.0f, 1.0f / 5.0f), bias);
+  float z0 = 1.0f - t;
+  // Solve H c = (1, z0, z0^2), H = [1 b1 b2; b1 b2 b3; b2 b3 b4], by L D L^T,
+  // with the pivots kept above float32 rounding.
+  float d2 = max(b.y - b.x * b.x, VO_PIVOT_FLOOR);
+  float l32 = (b.z - b.x * b.y) / d2;
+  float d3 = max(b.w - b.y * b.y - l32 * l32 * d2, VO_PIVOT_FLOOR);
+  float y2 = z0 - b.x;
+  float y3 = z0 * z0 - b.y - l32 * y2;
+  float c2 = y3 / d3;
+  float c1 = y2 / d2 - l32 * c2;
+  float c0 = 1.0f - b.x * c1 - b.y * c2;
+  // The other two atoms: the roots of c0 + c1 z + c2 z^2.
+  float centre = -0.5f * c1 / c2;
+  float root = sqrt(max(centre * centre - c0 / c2, 0.0f));
+  float z1 = centre - root;
+  float z2 = centre + root;
+  // Their weights, from the first three moments (a Vandermonde system).
+  float w0 = (b.y - b.x * (z1 + z2) + z1 * z2) / ((z0 - z1) * (z0 - z2));
+  float w1 = (b.y - b.x * (z0 + z2) + z0 * z2) / ((z1 - z0) * (z1 - z2));
+  float w2 = 1.0f - w0 - w1;
+  float bound = w0 + (z1 < z0 ? w1 : 0.0f) + (z2 < z0 ? w2 : 0.0f);
+  // Where rounding still wins (an atom at z0, 0 / 0), the two-moment bound,
+  // which is never below the truth either, stands in.
+  return isnan(bound) || isinf(bound)
+    ? vo_chebyshevBound(vec2(m.x, m.y), t, 1e-6f, 0.0f)
+    : clamp(bound, 0.0f, 1.0f);
+}
