@@ -7,11 +7,22 @@
 //   is loose: the fraction at or above it exactly;
 // - random mixtures and thresholds: never below the true fraction (it is
 //   a bound) and never above Chebyshev's (it uses more of the moments).
+// - float16 maps of uniform regions whose values are not half floats, with
+//   the threshold 5% above the value: nothing occludes, and the estimate
+//   must say so (at most 0.02). Rounding leaves E[x^2] - E[x]^2 at up to
+//   1e-4 there, which without the noise allowance reads as spread.
 // The functions are the shipped GLSL compiled as C++, in float32 as on the
 // GPU. Every comparison fails on NaN: a NaN worst error stays NaN (Worse),
 // and counts test that a value is inside its range rather than outside.
 
 #include "vtkVarianceOcclusionTestOracle.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkVarianceOcclusionMap.h"
+
+#include <glm/gtc/packing.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -109,12 +120,45 @@ int TestVarianceOcclusionMomentBound(int, char*[])
     }
   }
   std::printf("single materials: %d wrong, %d not finite, of 420\n", constantWrong, notFinite);
+
+  // Uniform regions of 40 values in [0, 200] (few of them half floats),
+  // the range's ends in two far corners, threshold 5% above the value.
+  float uniformOcclusion = 0.0f, withoutAllowance = 0.0f;
+  for (int k = 0; k < 40; ++k)
+  {
+    const float value = 40.3f + 3.37f * k;
+    vtkNew<vtkImageData> uniform;
+    uniform->SetDimensions(24, 24, 24);
+    uniform->AllocateScalars(VTK_FLOAT, 1);
+    float* values = static_cast<float*>(uniform->GetScalarPointer());
+    std::fill_n(values, 24 * 24 * 24, value);
+    values[0] = 0.0f;
+    values[24 * 24 * 24 - 1] = 200.0f;
+    vtkNew<vtkVarianceOcclusionMap> map;
+    map->SetInputData(uniform);
+    map->SetStorageTypeToFloat16();
+    map->Update();
+    vtkDataArray* moments = map->GetLevel(0)->GetPointData()->GetArray("Moments");
+    int levelDims[3];
+    map->GetLevel(0)->GetDimensions(levelDims);
+    const vtkIdType centre =
+      (vtkIdType(levelDims[2] / 2) * levelDims[1] + levelDims[1] / 2) * levelDims[0] +
+      levelDims[0] / 2;
+    const glm::vec2 m(glm::unpackHalf1x16(static_cast<glm::uint16>(moments->GetComponent(centre, 0))),
+      glm::unpackHalf1x16(static_cast<glm::uint16>(moments->GetComponent(centre, 1))));
+    const float t = (1.05f * value - float(map->GetScalarShift())) * float(map->GetScalarScale());
+    const float halfNoise = 3.0f * 0.00048828125f;
+    uniformOcclusion = float(Worse(uniformOcclusion, vtkVarianceOcclusionTest::Chebyshev(m, t, halfNoise)));
+    withoutAllowance = float(Worse(withoutAllowance, vtkVarianceOcclusionTest::Chebyshev(m, t, 0.0f)));
+  }
+  std::printf("float16 uniform regions: worst occlusion %.4f (%.4f without the noise allowance)\n",
+    uniformOcclusion, withoutAllowance);
   std::printf("two materials: worst error %.2e; three materials: worst error %.2e (Chebyshev's "
               "bound up to %.3f too high); random mixtures: %d below the truth, %d looser than "
               "Chebyshev, of 2000\n",
     worstTwo, worstThree, chebyshevThree, invalid, looser);
-  return (constantWrong == 0 && notFinite == 0 && worstTwo < 2e-3 && worstThree < 2e-3 && chebyshevThree > 0.1 && invalid == 0 &&
-           looser == 0)
+  return (constantWrong == 0 && notFinite == 0 && worstTwo < 2e-3 && worstThree < 2e-3 &&
+           chebyshevThree > 0.1 && invalid == 0 && looser == 0 && uniformOcclusion <= 0.02f)
     ? 0
     : 1;
 }
