@@ -62,10 +62,11 @@ std::vector<float> MakeKernel(double variance)
   // taps, which with the halvings' [1 2 1] give the closest step response to
   // a Gaussian's. Wider ones (the fine axes of anisotropic data) need 3 sigma:
   // cut at 2 sigma their step response is off by up to 0.018.
+  // The caller keeps the variance finite and at most MaximumKernelVariance.
   const double width = std::sqrt(variance);
   int radius = std::max(1, static_cast<int>(std::ceil((width <= 1.0 ? 2.0 : 3.0) * width)));
   // A kernel of radius r cannot exceed the box's variance r(r+1)/3.
-  while (radius * (radius + 1) / 3.0 < 1.05 * variance)
+  while (double(radius) * (radius + 1) / 3.0 < 1.05 * variance)
   {
     ++radius;
   }
@@ -79,7 +80,7 @@ std::vector<float> MakeKernel(double variance)
     }
     return second / sum;
   };
-  double low = 1e-3, high = 1e3;
+  double low = 1e-3, high = std::max(1e3, 2.0 * width);
   for (int iteration = 0; iteration < 100; ++iteration)
   {
     const double middle = 0.5 * (low + high);
@@ -108,7 +109,19 @@ struct LevelPlan
   double Spacing[3];
   double Sigma;
   std::array<std::vector<float>, 3> Kernels;
+  /// Axes whose footprint was limited to the level's extent.
+  bool Limited[3] = { false, false, false };
 };
+
+/// A blur wider than the axis it runs along (anisotropic spacing: sigma
+/// follows the largest spacing) is the same, on clamped edges, as one as
+/// wide as the axis: its variance in samples^2 is held at the axis length
+/// squared, which bounds every kernel's radius by 3 lengths of its axis.
+double MaximumKernelVariance(int samples)
+{
+  const double length = std::max(1, samples);
+  return length * length;
+}
 
 /// Plans the pyramid. The target footprint of level L is a Gaussian of
 /// sigma = 2^(start + L) * max spacing; each level's blur supplies, per axis,
@@ -147,7 +160,14 @@ std::vector<LevelPlan> PlanLevels(
       plan.Dims[a] = dims[a];
       plan.Spacing[a] = gridSpacing[a];
       const double missing = plan.Sigma * plan.Sigma - accumulated[a];
-      plan.Kernels[a] = MakeKernel(missing / (gridSpacing[a] * gridSpacing[a]));
+      double samples = missing / (gridSpacing[a] * gridSpacing[a]);
+      // !(<=) also catches NaN.
+      if (!(samples <= MaximumKernelVariance(dims[a])))
+      {
+        samples = MaximumKernelVariance(dims[a]);
+        plan.Limited[a] = true;
+      }
+      plan.Kernels[a] = MakeKernel(samples);
       accumulated[a] = plan.Sigma * plan.Sigma;
     }
   }
@@ -553,10 +573,13 @@ int vtkVarianceOcclusionMap::RequestData(
   input->GetSpacing(spacing);
   for (int a = 0; a < 3; ++a)
   {
-    if (!(std::isfinite(spacing[a]) && spacing[a] > 0.0))
+    // Squares of the spacing, and of sigmas up to 2^10 of it, must stay
+    // normal doubles: 1e-100 to 1e100 keeps them so.
+    if (!(std::isfinite(spacing[a]) && spacing[a] >= 1e-100 && spacing[a] <= 1e100))
     {
-      vtkErrorMacro("The input spacing must be positive and finite, axis " << a << " is "
-                                                                           << spacing[a] << ".");
+      vtkErrorMacro("The input spacing must be positive, finite and between 1e-100 and 1e100; "
+                    "axis "
+        << a << " is " << spacing[a] << ".");
       return 0;
     }
   }
@@ -564,6 +587,20 @@ int vtkVarianceOcclusionMap::RequestData(
   // Plan first: the memory check must come before any allocation, and before
   // the scalars are looked at (an image may declare more points than exist).
   internals.Plans = PlanLevels(dims, spacing, this->StartLevel, this->NumberOfLevels);
+  for (int level = 0; level < this->NumberOfLevels; ++level)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (internals.Plans[level].Limited[a])
+      {
+        vtkWarningMacro("The spacing is very anisotropic (" << spacing[0] << ", " << spacing[1]
+          << ", " << spacing[2] << "): level " << level << "'s footprint along axis " << a
+          << " is limited to the volume's extent.");
+        level = this->NumberOfLevels;
+        break;
+      }
+    }
+  }
   const int C = this->NumberOfMoments;
   const bool half = this->StorageType == Float16;
   auto voxelsOf = [](const int d[3]) { return static_cast<double>(d[0]) * d[1] * d[2]; };

@@ -11,6 +11,9 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   TestVarianceOcclusionMapAnisotropic.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
+# A hang (the kernel loops on extreme spacings) fails rather than stalls CI.
+set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapBadInput
+  PROPERTIES TIMEOUT 120)
 target_link_libraries(vtkVarianceOcclusionMapCxxTests PRIVATE glm::glm)
 # The same reference test on the baseline (non-AVX2) loops.
 add_test(NAME VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapReferenceNoSIMD

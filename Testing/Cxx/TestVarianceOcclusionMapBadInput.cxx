@@ -1,6 +1,8 @@
 // Every bad input gets a clear error (or, for non-finite voxels, a warning),
 // never a crash, and a map that exists is free of NaN: no input, an empty
-// extent, no scalars, a component out of range, bad spacing, too few tuples,
+// extent, no scalars, a component out of range, bad spacing (zero, NaN,
+// infinite, squares that under- or overflow), extreme anisotropy (a
+// warning, and a finite map at once), too few tuples,
 // a map larger than MaximumMemorySize or than any memory, no finite value.
 // A constant volume is no error: its map is valid and all zero.
 
@@ -124,6 +126,31 @@ int TestVarianceOcclusionMapBadInput(int, char*[])
     check.ExpectError("zero spacing", map, image, "spacing must be positive");
     image->SetSpacing(1.0, 1.0, std::numeric_limits<double>::quiet_NaN());
     check.ExpectError("NaN spacing", map, image, "spacing must be positive");
+    image->SetSpacing(1.0, std::numeric_limits<double>::infinity(), 1.0);
+    check.ExpectError("infinite spacing", map, image, "spacing must be positive");
+    // Squares that underflow or overflow a double.
+    image->SetSpacing(1e-200, 1.0, 1.0);
+    check.ExpectError("spacing 1e-200", map, image, "between 1e-100 and 1e100");
+    image->SetSpacing(1.0, 1e200, 1.0);
+    check.ExpectError("spacing 1e200", map, image, "between 1e-100 and 1e100");
+  }
+  // Extreme anisotropy: a blur wider than its axis is held at the axis'
+  // length, with a warning, so the build ends at once (it used to loop for
+  // ever past about 1.5e4) and the map is finite. The test's timeout
+  // catches a hang.
+  for (double anisotropy : { 1.5e4, 1e8, 1e90 })
+  {
+    vtkNew<vtkVarianceOcclusionMap> map;
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    map->AddObserver(vtkCommand::WarningEvent, warnings);
+    auto image = Ramp(12);
+    image->SetSpacing(1.0, 1.0 / anisotropy, 1.0);
+    const std::string what = "anisotropy " + std::to_string(anisotropy);
+    check.ExpectMap(what.c_str(), map, image);
+    const bool warned = warnings->GetWarning() &&
+      warnings->GetWarningMessage().find("limited to the volume's extent") != std::string::npos;
+    std::printf("  ... warned of the limited footprint: %s\n", warned ? "ok" : "FAILED");
+    check.Ok &= warned;
   }
   {
     vtkNew<vtkVarianceOcclusionMap> map;
