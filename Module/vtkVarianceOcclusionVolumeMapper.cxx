@@ -111,10 +111,17 @@ public:
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
 
   std::string MapArraySelection; // empty: the active scalars
+  // The rendered scalars with non-finite values replaced, and the array and
+  // time they were made from (or found finite at).
+  vtkSmartPointer<vtkDataArray> FiniteScalars;
+  vtkDataArray* CheckedScalars = nullptr;
+  vtkMTimeType CheckedTime = 0;
   bool WarnedMoments = false;
   bool WarnedLights = false;
   bool WarnedIsovalues = false;
   bool WarnedStock = false;
+  bool WarnedNoIsovalue = false;
+  bool WarnedNonFiniteIsovalue = false;
 
   // What the superclass renders: a stand-in of the user's volume. VTK
   // rebuilds the shader whenever the property's MTime moves, isovalues
@@ -219,9 +226,15 @@ vtkVarianceOcclusionVolumeMapper::~vtkVarianceOcclusionVolumeMapper()
 }
 // Setters of values that a uniform carries: no Modified(), which would
 // make VTK rebuild the shader (hundreds of ms on a software GL).
+// NaN is refused with an error, rather than clamped to a bound.
 #define vtkVarianceOcclusionUniformSetter(name, type, low, high)                                   \
   void vtkVarianceOcclusionVolumeMapper::Set##name(type value)                                     \
   {                                                                                                \
+    if (value != value)                                                                            \
+    {                                                                                              \
+      vtkErrorMacro("Set" #name ": NaN is not a value; it stays " << this->name << ".");        \
+      return;                                                                                      \
+    }                                                                                              \
     this->name = std::min<type>(high, std::max<type>(low, value));                                 \
   }
 vtkVarianceOcclusionUniformSetter(AmbientOcclusion, bool, false, true);
@@ -310,11 +323,22 @@ vtkDataArray* vtkVarianceOcclusionVolumeMapper::GetRenderedScalars(int& cellFlag
 //------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
 {
-  if (this->GetBlendMode() != vtkVolumeMapper::ISOSURFACE_BLEND ||
-    volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  if (this->GetBlendMode() != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     return false;
   }
+  if (volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    // VTK draws nothing, silently.
+    if (!this->Internals->WarnedNoIsovalue)
+    {
+      vtkErrorMacro("Isosurface blend mode, but the volume property has no isovalue: nothing "
+                    "to draw. Set one with GetIsoSurfaceValues()->SetValue(0, value).");
+      this->Internals->WarnedNoIsovalue = true;
+    }
+    return false;
+  }
+  this->Internals->WarnedNoIsovalue = false;
   const char* reason = nullptr;
   int cellFlag = 0;
   vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
@@ -443,6 +467,86 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::ReplaceNonFiniteScalars()
+{
+  // VTK interpolates NaN into every sample near a NaN voxel, where no
+  // crossing is then found (holes and speckles), and normalises by an
+  // infinite range. The superclass's own copy of the input (the transformed
+  // input, remade only when the input changes) gets the scalars with NaN
+  // and -Inf as the lowest finite value and +Inf as the highest, as the map
+  // treats them.
+  vtkInternals& in = *this->Internals;
+  vtkImageData* clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int cellFlag = 0;
+  vtkDataArray* scalars = clone ? vtkAbstractMapper::GetScalars(clone, this->ScalarMode,
+                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+                                : nullptr;
+  if (!scalars || scalars == in.FiniteScalars ||
+    (scalars == in.CheckedScalars && scalars->GetMTime() <= in.CheckedTime))
+  {
+    return;
+  }
+  in.CheckedScalars = scalars;
+  in.CheckedTime = scalars->GetMTime();
+  if (scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE)
+  {
+    return;
+  }
+  const int components = scalars->GetNumberOfComponents();
+  const vtkIdType tuples = scalars->GetNumberOfTuples();
+  std::vector<double> low(components, VTK_DOUBLE_MAX), high(components, -VTK_DOUBLE_MAX);
+  vtkIdType nonFinite = 0;
+  for (vtkIdType t = 0; t < tuples; ++t)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      const double v = scalars->GetComponent(t, c);
+      if (std::isfinite(v))
+      {
+        low[c] = std::min(low[c], v);
+        high[c] = std::max(high[c], v);
+      }
+      else
+      {
+        ++nonFinite;
+      }
+    }
+  }
+  if (nonFinite == 0)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> finite;
+  finite.TakeReference(scalars->NewInstance());
+  finite->DeepCopy(scalars);
+  finite->SetName(scalars->GetName());
+  for (vtkIdType t = 0; t < tuples; ++t)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      const double v = finite->GetComponent(t, c);
+      if (!std::isfinite(v))
+      {
+        const bool anyFinite = low[c] <= high[c];
+        finite->SetComponent(t, c, !anyFinite ? 0.0 : (v > 0.0 ? high[c] : low[c]));
+      }
+    }
+  }
+  vtkPointData* pointData = clone->GetPointData();
+  if (scalars == pointData->GetScalars())
+  {
+    pointData->SetScalars(finite);
+  }
+  else
+  {
+    pointData->AddArray(finite);
+  }
+  in.FiniteScalars = finite;
+  vtkWarningMacro(<< nonFinite << " non-finite value(s) in the rendered scalars: rendered with NaN "
+                                  "and -Inf as the lowest finite value, +Inf as the highest.");
 }
 
 //------------------------------------------------------------------------------
@@ -649,9 +753,22 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
                                         << Frame::MaximumIsovalues << " lowest.");
     in.WarnedIsovalues = true;
   }
-  std::vector<double> sorted(isovalues->GetValues(), isovalues->GetValues() + count);
+  std::vector<double> sorted;
+  for (int i = 0; i < count; ++i)
+  {
+    const double value = isovalues->GetValue(i);
+    if (std::isfinite(value))
+    {
+      sorted.push_back(value);
+    }
+    else if (!in.WarnedNonFiniteIsovalue)
+    {
+      vtkErrorMacro("Isovalue " << i << " is " << value << "; it is not drawn.");
+      in.WarnedNonFiniteIsovalue = true;
+    }
+  }
   std::sort(sorted.begin(), sorted.end());
-  u.NumberOfIsovalues = std::min(Frame::MaximumIsovalues, count);
+  u.NumberOfIsovalues = std::min(Frame::MaximumIsovalues, static_cast<int>(sorted.size()));
   for (int i = 0; i < u.NumberOfIsovalues; ++i)
   {
     u.Isovalues[i] = static_cast<float>(sorted[i]);
@@ -865,6 +982,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   {
     return;
   }
+  this->ReplaceNonFiniteScalars();
   this->UpdateLevelGeometry(input);
   vtkVolumeProperty* property = volume->GetProperty();
   int cellFlag = 0;

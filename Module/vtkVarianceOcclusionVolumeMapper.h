@@ -340,6 +340,7 @@ protected:
    */
   bool CanInjectOcclusion(vtkVolume* volume);
   bool UpdateOcclusionMap(vtkVolume* volume);
+  void ReplaceNonFiniteScalars();
   bool UploadLevels(vtkOpenGLRenderWindow* window);
   void UpdateLevelGeometry(vtkImageData* input);
   void UpdateColorTable(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
