@@ -228,7 +228,7 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformf("vo_thresholdValue", u->ThresholdValue);
   program->SetUniformi("vo_viewDependent", u->ViewDependent);
   program->SetUniformi("vo_outputMode", u->OutputMode);
-  program->SetUniformf("vo_halfVoxel", u->HalfVoxel);
+  program->SetUniform3f("vo_inverseSpacing", u->InverseSpacing);
   program->SetUniformf("vo_minimumVariance", u->MinimumVariance);
   program->SetUniformi("vo_boundMode", u->BoundMode);
   program->SetUniformf("vo_momentBias", u->MomentBias);

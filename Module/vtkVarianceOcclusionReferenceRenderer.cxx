@@ -60,6 +60,19 @@ Cell1D ClampedCell(double c, int n)
   return cell;
 }
 
+/// The trilinear cell of continuous index c, unclamped: indices outside the
+/// grid read as the border (see MapLevel::Fetch). Far outside, both are.
+Cell1D BorderCell(double c)
+{
+  Cell1D cell;
+  const double x = std::min(1e9, std::max(-1e9, c));
+  const int i = static_cast<int>(std::floor(x));
+  cell.I0 = i;
+  cell.I1 = i + 1;
+  cell.F = x - i;
+  return cell;
+}
+
 /// Component 0 of the input as float (like a 3-D texture), with the blocks'
 /// value ranges for the neighbourhood sums.
 struct Field
@@ -165,8 +178,8 @@ struct Field
   }
 };
 
-/// One level of the map, sampled like a linear-filtered, clamp-to-edge
-/// texture.
+/// One level of the map, sampled like the mapper's linear-filtered,
+/// clamp-to-border texture: zero moments (nothing) beyond the border.
 struct MapLevel
 {
   const float* Float32 = nullptr;
@@ -178,6 +191,10 @@ struct MapLevel
 
   dvec2 Fetch(int i, int j, int k) const
   {
+    if (i < 0 || j < 0 || k < 0 || i >= this->Dims[0] || j >= this->Dims[1] || k >= this->Dims[2])
+    {
+      return dvec2(0.0);
+    }
     const size_t index =
       ((static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i) * this->Components;
     if (this->Float32)
@@ -194,9 +211,9 @@ struct MapLevel
   dvec2 Sample(const dvec3& q) const
   {
     const dvec3 c = this->ContinuousIndex(q);
-    const Cell1D x = ClampedCell(c.x, this->Dims[0]);
-    const Cell1D y = ClampedCell(c.y, this->Dims[1]);
-    const Cell1D z = ClampedCell(c.z, this->Dims[2]);
+    const Cell1D x = BorderCell(c.x);
+    const Cell1D y = BorderCell(c.y);
+    const Cell1D z = BorderCell(c.z);
     auto row = [&](int j, int k) {
       return (1.0 - x.F) * this->Fetch(x.I0, j, k) + x.F * this->Fetch(x.I1, j, k);
     };
@@ -366,7 +383,6 @@ struct Renderer
   double FixedThreshold = 0.0;
   bool ViewDependent = false;
   double MinimumVariance = 1e-6;
-  double HalfVoxel = 0.5;
   double Lift = 0.01;
   double Shift = 0.0, Scale = 1.0;
   std::uint64_t Seed = 0;
@@ -483,22 +499,36 @@ struct Renderer
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
+      // Level voxels past the border weigh nothing, as the map's
+      // clamp-to-border texture reads zero moments there.
       const Operator1D& op = this->Operators[a][level];
-      const Cell1D cell = ClampedCell(c[a], static_cast<int>(op.First.size()));
-      const int f0 = op.First[cell.I0], f1 = op.First[cell.I1];
-      const int l0 = f0 + static_cast<int>(op.Rows[cell.I0].size()) - 1;
-      const int l1 = f1 + static_cast<int>(op.Rows[cell.I1].size()) - 1;
-      lo[a] = std::min(f0, f1);
-      hi[a] = std::max(l0, l1);
+      const int n = static_cast<int>(op.First.size());
+      const Cell1D cell = BorderCell(c[a]);
       std::vector<double>& w = scratch.Weights[a];
       w.assign(v.Dims[a], 0.0);
-      for (int i = f0; i <= l0; ++i)
+      lo[a] = v.Dims[a];
+      hi[a] = -1;
+      const int corners[2] = { cell.I0, cell.I1 };
+      const double weights[2] = { 1.0 - cell.F, cell.F };
+      for (int corner = 0; corner < 2; ++corner)
       {
-        w[i] += (1.0 - cell.F) * op.Rows[cell.I0][i - f0];
+        const int j = corners[corner];
+        if (j < 0 || j >= n || weights[corner] == 0.0)
+        {
+          continue;
+        }
+        const int first = op.First[j];
+        const int last = first + static_cast<int>(op.Rows[j].size()) - 1;
+        lo[a] = std::min(lo[a], first);
+        hi[a] = std::max(hi[a], last);
+        for (int i = first; i <= last; ++i)
+        {
+          w[i] += weights[corner] * op.Rows[j][i - first];
+        }
       }
-      for (int i = f1; i <= l1; ++i)
+      if (hi[a] < lo[a])
       {
-        w[i] += cell.F * op.Rows[cell.I1][i - f1];
+        return 0.0;
       }
       std::vector<double>& bw = scratch.BrickWeights[a];
       bw.assign(v.Bricks[a], 0.0);
@@ -653,7 +683,9 @@ struct Renderer
     double tData;
     if (this->ThresholdMode == vtkVarianceOcclusionReferenceRenderer::ThresholdHalfVoxelBelow)
     {
-      tData = this->Volume->Sample(p - n * this->HalfVoxel);
+      // Half a voxel along n (half the spacing when it is isotropic).
+      const double along = 0.5 / glm::max(glm::length(n / this->Volume->Spacing), 1e-300);
+      tData = this->Volume->Sample(p - n * along);
     }
     else if (this->ThresholdMode == vtkVarianceOcclusionReferenceRenderer::ThresholdIsovalue)
     {
@@ -1021,7 +1053,6 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.FixedThreshold = this->OcclusionThresholdValue;
   renderer.ViewDependent = this->ViewDependentOcclusion;
   renderer.MinimumVariance = this->MinimumVariance;
-  renderer.HalfVoxel = 0.5 * maxSpacing;
   renderer.Lift = 0.01 * minSpacing;
   renderer.Seed = this->RandomSeed;
   renderer.DoRays = this->ComputeRayTracedOcclusion;

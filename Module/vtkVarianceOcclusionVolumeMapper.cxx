@@ -121,6 +121,7 @@ public:
   bool WarnedIsovalues = false;
   bool WarnedStock = false;
   bool WarnedNoIsovalue = false;
+  bool WarnedShadowStep = false;
   bool WarnedNonFiniteIsovalue = false;
 
   // What the superclass renders: a stand-in of the user's volume. VTK
@@ -613,9 +614,12 @@ bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* windo
     texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
     in.Uniforms.MomentsOnGPU4 = components == 4;
     in.Uniforms.HalfFloatOnGPU = half;
-    texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    // Outside the volume there is nothing: zero moments (the lowest value)
+    // beyond its border, not its edge material repeated.
+    texture->SetWrapS(vtkTextureObject::ClampToBorder);
+    texture->SetWrapT(vtkTextureObject::ClampToBorder);
+    texture->SetWrapR(vtkTextureObject::ClampToBorder);
+    texture->SetBorderColor(0.0f, 0.0f, 0.0f, 0.0f);
     texture->SetMinificationFilter(vtkTextureObject::Linear);
     texture->SetMagnificationFilter(vtkTextureObject::Linear);
     if (!texture->Create3DFromRaw(
@@ -682,7 +686,10 @@ void vtkVarianceOcclusionVolumeMapper::UpdateLevelGeometry(vtkImageData* input)
   u.MapComponent = map->GetInputComponent();
   double spacing[3];
   input->GetSpacing(spacing);
-  u.HalfVoxel = static_cast<float>(0.5 * std::max({ spacing[0], spacing[1], spacing[2] }));
+  for (int a = 0; a < 3; ++a)
+  {
+    u.InverseSpacing[a] = static_cast<float>(1.0 / spacing[a]);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -873,15 +880,27 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   const double automaticStep =
     this->ShadowMode == ShadowSoft ? sigma0 : 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
   double step = this->ShadowStepLength > 0.0 ? this->ShadowStepLength : automaticStep;
-  // A step that float rounds away would never advance the march.
-  const double diagonal = input->GetLength();
-  step = std::max(step, 1e-6 * diagonal);
+  // Steps finer than a sixteenth of a voxel see nothing new in trilinear
+  // data, and one that float rounds away would never advance the march.
+  const double finest = std::min({ spacing[0], spacing[1], spacing[2] }) / 16.0;
+  if (step < finest)
+  {
+    if (!in.WarnedShadowStep)
+    {
+      vtkWarningMacro("ShadowStepLength " << step << " is below a sixteenth of the finest "
+                                          << "spacing; the shadow rays step by " << finest
+                                          << ".");
+      in.WarnedShadowStep = true;
+    }
+    step = finest;
+  }
   u.ShadowStep = static_cast<float>(step);
   u.ShadowMaximumDistance = static_cast<float>(this->ShadowMaximumDistance);
   // Soft rays start clear of the receiving surface's own footprint.
   u.ShadowStart = static_cast<float>(2.0 * sigma0);
-  // No march is longer than the volume's diagonal: bound the loops by it.
-  u.ShadowMaximumSteps = static_cast<int>(std::min(1e6, std::ceil(diagonal / step) + 8.0));
+  // No march is longer than the volume's diagonal: the loops are bounded by
+  // it, at most 16 steps per voxel along the diagonal.
+  u.ShadowMaximumSteps = static_cast<int>(std::min(1e7, std::ceil(input->GetLength() / step) + 8.0));
 }
 
 //------------------------------------------------------------------------------

@@ -37,7 +37,7 @@ uniform int vo_thresholdMode;
 uniform float vo_thresholdValue;
 uniform int vo_viewDependent;
 uniform int vo_outputMode;
-uniform float vo_halfVoxel;
+uniform vec3 vo_inverseSpacing; // 1 / the input's spacing, along its index axes
 uniform float vo_minimumVariance;
 uniform float vo_momentBias;
 uniform float vo_varianceNoise; // relative rounding noise of the stored E[x^2]
@@ -302,6 +302,14 @@ vec3 vo_outwardNormal(vec3 hit, vec3 fallback)
   return length(gradient) > 1e-12 ? -normalize(gradient) : fallback;
 }
 
+// Half a voxel along dataset direction n: the distance along n that moves
+// half a voxel in index space (half the spacing when it is isotropic; on a
+// thin anisotropic volume, half its thin spacing along a normal across it).
+float vo_halfVoxelAlong(vec3 n)
+{
+  return 0.5 / max(length((transpose(vo_indexToDataset) * n) * vo_inverseSpacing), 1e-30);
+}
+
 // Step 3: the threshold a neighbourhood value must exceed to occlude, in
 // map units.
 float vo_occlusionThreshold(vec3 p, vec3 n, float iso)
@@ -309,7 +317,7 @@ float vo_occlusionThreshold(vec3 p, vec3 n, float iso)
   if (vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW)
   {
     // The paper's threshold: the value half a voxel under the surface.
-    return (vo_scalar(vo_texturePosition(p - n * vo_halfVoxel)) - vo_mapNormalization.x) *
+    return (vo_scalar(vo_texturePosition(p - n * vo_halfVoxelAlong(n))) - vo_mapNormalization.x) *
       vo_mapNormalization.y;
   }
   if (vo_thresholdMode == VO_THRESHOLD_ISOVALUE)
@@ -349,7 +357,7 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
   meanVisibility = 0.0;
   for (int light = 0; light < vo_numberOfLights; ++light)
   {
-    vec3 origin = p + n * (2.0 * vo_halfVoxel);
+    vec3 origin = p + n * (2.0 * vo_halfVoxelAlong(n));
     vec3 toLight = vo_lightPositional[light] == 1 ? vo_lightVector[light] - origin
                                                   : vo_lightVector[light];
     float reach = vo_lightPositional[light] == 1 ? length(toLight) : 1e30;

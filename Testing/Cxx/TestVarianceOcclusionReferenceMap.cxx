@@ -55,6 +55,7 @@ double LargestDifference(vtkImageData* image, const char* a, const char* b, int&
 /// from the renderer's.
 double SampleM1(vtkImageData* level, const dvec3& q)
 {
+  // A clamp-to-border texture: corners past the grid read 0.
   int dims[3];
   level->GetDimensions(dims);
   const double* origin = level->GetOrigin();
@@ -64,23 +65,28 @@ double SampleM1(vtkImageData* level, const dvec3& q)
   double f[3];
   for (int a = 0; a < 3; ++a)
   {
-    const double c = std::min(dims[a] - 1.0, std::max(0.0, (q[a] - origin[a]) / spacing[a]));
-    i0[a] = std::min(static_cast<int>(c), std::max(dims[a] - 2, 0));
-    f[a] = dims[a] > 1 ? c - i0[a] : 0.0;
+    const double c = std::min(dims[a] + 1.0, std::max(-2.0, (q[a] - origin[a]) / spacing[a]));
+    i0[a] = static_cast<int>(std::floor(c));
+    f[a] = c - i0[a];
   }
   double sum = 0.0;
   for (int corner = 0; corner < 8; ++corner)
   {
     double w = 1.0;
     int index[3];
+    bool inside = true;
     for (int a = 0; a < 3; ++a)
     {
       const int bit = (corner >> a) & 1;
-      index[a] = std::min(i0[a] + bit, dims[a] - 1);
+      index[a] = i0[a] + bit;
+      inside = inside && index[a] >= 0 && index[a] < dims[a];
       w *= bit ? f[a] : 1.0 - f[a];
     }
-    sum += w * moments->GetComponent(
-                 (static_cast<vtkIdType>(index[2]) * dims[1] + index[1]) * dims[0] + index[0], 0);
+    if (inside)
+    {
+      sum += w * moments->GetComponent(
+                   (static_cast<vtkIdType>(index[2]) * dims[1] + index[1]) * dims[0] + index[0], 0);
+    }
   }
   return sum;
 }

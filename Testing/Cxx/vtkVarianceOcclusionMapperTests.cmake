@@ -10,6 +10,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperTwoWindows.cxx
   TestVarianceOcclusionMapperMissingTag.cxx
   TestVarianceOcclusionMapperInputs.cxx
+  TestVarianceOcclusionMapperThinVolume.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx

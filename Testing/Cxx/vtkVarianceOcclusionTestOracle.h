@@ -38,9 +38,11 @@ using glm::vec4;
 namespace vtkVarianceOcclusionTest
 {
 /// Trilinear interpolation of components [0, count) of a point array of an
-/// image at world point q, clamped to the image bounds (voxel centres at
-/// texture coordinates (i + 0.5) / n on the GPU).
-inline glm::dvec4 Trilinear4(vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count)
+/// image at world point q (voxel centres at texture coordinates
+/// (i + 0.5) / n on the GPU): clamped to the image bounds like the volume's
+/// texture, or, with border, reading 0 past them like the map's levels.
+inline glm::dvec4 Trilinear4(
+  vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count, bool border = false)
 {
   double origin[3], spacing[3];
   int dims[3];
@@ -50,14 +52,21 @@ inline glm::dvec4 Trilinear4(vtkImageData* image, vtkDataArray* array, const glm
   const glm::dvec3 last(dims[0] - 1, dims[1] - 1, dims[2] - 1);
   glm::dvec3 index = (q - glm::dvec3(origin[0], origin[1], origin[2])) /
     glm::dvec3(spacing[0], spacing[1], spacing[2]);
-  index = glm::clamp(index, glm::dvec3(0.0), last);
+  index = border ? glm::clamp(index, glm::dvec3(-2.0), last + 2.0)
+                 : glm::clamp(index, glm::dvec3(0.0), last);
   const glm::ivec3 low = glm::ivec3(glm::floor(index));
   const glm::dvec3 f = index - glm::dvec3(low);
   glm::dvec4 sum(0.0);
   for (int corner = 0; corner < 8; ++corner)
   {
     const glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    const glm::ivec3 v = glm::min(low + offset, glm::ivec3(last));
+    const glm::ivec3 unclamped = low + offset;
+    if (border && (glm::any(glm::lessThan(unclamped, glm::ivec3(0))) ||
+                    glm::any(glm::greaterThan(unclamped, glm::ivec3(last)))))
+    {
+      continue;
+    }
+    const glm::ivec3 v = glm::min(unclamped, glm::ivec3(last));
     const glm::dvec3 w = glm::mix(glm::dvec3(1.0) - f, f, glm::dvec3(offset));
     const vtkIdType id = (static_cast<vtkIdType>(v.z) * dims[1] + v.y) * dims[0] + v.x;
     const double weight = w.x * w.y * w.z;
@@ -69,9 +78,10 @@ inline glm::dvec4 Trilinear4(vtkImageData* image, vtkDataArray* array, const glm
   return sum;
 }
 
-inline glm::dvec2 Trilinear(vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count)
+inline glm::dvec2 Trilinear(
+  vtkImageData* image, vtkDataArray* array, const glm::dvec3& q, int count, bool border = false)
 {
-  return glm::dvec2(Trilinear4(image, array, q, count));
+  return glm::dvec2(Trilinear4(image, array, q, count, border));
 }
 
 /// vo_scalar: the field in data units.
@@ -83,13 +93,13 @@ inline double Scalar(vtkImageData* volume, const glm::dvec3& q)
 /// The moments of a map level at q.
 inline glm::vec2 SampleLevel(vtkImageData* level, const glm::dvec3& q)
 {
-  return glm::vec2(Trilinear(level, level->GetPointData()->GetArray("Moments"), q, 2));
+  return glm::vec2(Trilinear(level, level->GetPointData()->GetArray("Moments"), q, 2, true));
 }
 
 /// All four moments of a map level of four moments at q.
 inline glm::vec4 SampleLevel4(vtkImageData* level, const glm::dvec3& q)
 {
-  return glm::vec4(Trilinear4(level, level->GetPointData()->GetArray("Moments"), q, 4));
+  return glm::vec4(Trilinear4(level, level->GetPointData()->GetArray("Moments"), q, 4, true));
 }
 
 /// vo_hamburgerBound, the shipped GLSL compiled as C++.
