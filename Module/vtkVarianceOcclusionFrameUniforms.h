@@ -24,6 +24,8 @@ struct vtkVarianceOcclusionFrameUniforms
   static constexpr int MaximumLights = 6;
   static constexpr int MaximumIsovalues = 32;
   static constexpr int MaximumLevels = 8;
+  /// VTK's ray caster takes at most six clipping planes.
+  static constexpr int MaximumClipPlanes = 6;
 
   /// The VO_ preprocessor definitions of these constants and of the mapper's
   /// mode enums, for the GLSL.
@@ -77,6 +79,15 @@ struct vtkVarianceOcclusionFrameUniforms
   float MinimumVariance = 1e-6f;
   float VarianceNoise = 0.0f; // relative rounding noise of the stored E[x^2]
   int OutputMode = 0;
+
+  // What cropping and clipping planes cut away, in dataset coordinates:
+  // hard shadows pass through it (the map is built without it).
+  int RespectCuts = 0;
+  int Cropping = 0;
+  float CroppingPlanes[6] = {};
+  int CroppingFlags = 0;
+  int NumberOfClipPlanes = 0;
+  float ClipPlanes[MaximumClipPlanes][4] = {}; // kept where dot(n, p) + w >= 0
 
   // Shadows.
   int ShadowMode = 0;

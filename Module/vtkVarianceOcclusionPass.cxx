@@ -38,6 +38,7 @@ std::string vtkVarianceOcclusionFrameUniforms::GetShaderDefinitions()
   using Mapper = vtkVarianceOcclusionVolumeMapper;
   std::ostringstream s;
   s << "#define VO_MAXIMUM_LIGHTS " << MaximumLights << "\n"
+    << "#define VO_MAXIMUM_CLIP_PLANES " << MaximumClipPlanes << "\n"
     << "#define VO_MAXIMUM_ISOVALUES " << MaximumIsovalues << "\n"
     << "#define VO_COMBINE_MAXIMUM " << Mapper::CombineMaximum << "\n"
     << "#define VO_THRESHOLD_HALF_VOXEL_BELOW " << Mapper::ThresholdHalfVoxelBelow << "\n"
@@ -240,6 +241,12 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformf("vo_shadowMaximumDistance", u->ShadowMaximumDistance);
   program->SetUniformf("vo_shadowStart", u->ShadowStart);
   program->SetUniformi("vo_shadowMaximumSteps", u->ShadowMaximumSteps);
+  program->SetUniformi("vo_respectCuts", u->RespectCuts);
+  program->SetUniformi("vo_cropping", u->Cropping);
+  program->SetUniform1fv("vo_croppingPlanes", 6, u->CroppingPlanes);
+  program->SetUniformi("vo_croppingFlags", u->CroppingFlags);
+  program->SetUniformi("vo_numberOfClipPlanes", u->NumberOfClipPlanes);
+  program->SetUniform4fv("vo_clipPlanes", Frame::MaximumClipPlanes, u->ClipPlanes);
   return true;
 }
 

@@ -22,7 +22,10 @@
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -111,6 +114,14 @@ public:
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
 
   std::string MapArraySelection; // empty: the active scalars
+  // The map's input when cuts apply: the map's component, with what is cut
+  // away set to its lowest value; and what it was made from.
+  vtkNew<vtkImageData> VisibleInput;
+  std::vector<double> VisibleSignature;
+  vtkDataArray* VisibleSource = nullptr;
+  vtkMTimeType VisibleSourceTime = 0;
+  int VisibleComponent = -1;
+  bool WarnedExternalMap = false;
   // The rendered scalars with non-finite values replaced, and the array and
   // time they were made from (or found finite at).
   vtkSmartPointer<vtkDataArray> FiniteScalars;
@@ -255,6 +266,7 @@ vtkVarianceOcclusionUniformSetter(ShadowLightSize, double, 0.0, 100.0);
 vtkVarianceOcclusionUniformSetter(ShadowStepLength, double, 0.0, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionUniformSetter(ShadowMaximumDistance, double, 0.0, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionUniformSetter(NumberOfRefinementSteps, int, 0, 32);
+vtkVarianceOcclusionUniformSetter(CutAwayMaterialOccludes, bool, false, true);
 #undef vtkVarianceOcclusionUniformSetter
 
 //------------------------------------------------------------------------------
@@ -402,50 +414,236 @@ int vtkVarianceOcclusionVolumeMapper::GetCrossingComponent(
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::UpdateCuts(vtkVolume* volume)
+{
+  // Cropping planes are in dataset coordinates already; clipping planes are
+  // in world coordinates: n.(M p - o) = (A^T n).p + n.(t - o) for the
+  // volume's matrix M = [A t].
+  Frame& u = this->Internals->Uniforms;
+  u.RespectCuts = this->CutAwayMaterialOccludes ? 0 : 1;
+  u.Cropping = this->Cropping ? 1 : 0;
+  for (int i = 0; i < 6; ++i)
+  {
+    u.CroppingPlanes[i] = static_cast<float>(this->CroppingRegionPlanes[i]);
+  }
+  u.CroppingFlags = this->CroppingRegionFlags;
+  u.NumberOfClipPlanes = 0;
+  vtkMatrix4x4* matrix = volume->GetMatrix();
+  if (this->ClippingPlanes)
+  {
+    vtkCollectionSimpleIterator it;
+    this->ClippingPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+    {
+      if (u.NumberOfClipPlanes >= Frame::MaximumClipPlanes)
+      {
+        break;
+      }
+      const double* n = plane->GetNormal();
+      const double* o = plane->GetOrigin();
+      float* out = u.ClipPlanes[u.NumberOfClipPlanes++];
+      double w = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        out[a] = static_cast<float>(matrix->GetElement(0, a) * n[0] +
+          matrix->GetElement(1, a) * n[1] + matrix->GetElement(2, a) * n[2]);
+        w += n[a] * (matrix->GetElement(a, 3) - o[a]);
+      }
+      out[3] = static_cast<float>(w);
+    }
+  }
+}
+
+namespace
+{
+/// The mapper's visibility rule of vo_visible, on the CPU.
+bool VisibleAt(const vtkVarianceOcclusionFrameUniforms& u, const double p[3])
+{
+  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
+  {
+    const float* c = u.ClipPlanes[i];
+    if (c[0] * p[0] + c[1] * p[1] + c[2] * p[2] + c[3] < 0.0)
+    {
+      return false;
+    }
+  }
+  if (u.Cropping)
+  {
+    auto region = [](double x, double low, double high) { return x < low ? 0 : (x < high ? 1 : 2); };
+    const int r = region(p[0], u.CroppingPlanes[0], u.CroppingPlanes[1]) +
+      3 * region(p[1], u.CroppingPlanes[2], u.CroppingPlanes[3]) +
+      9 * region(p[2], u.CroppingPlanes[4], u.CroppingPlanes[5]);
+    return ((u.CroppingFlags >> r) & 1) != 0;
+  }
+  return true;
+}
+
+/// One component of the scalars, with what is not visible set to `lowest`.
+template <typename T>
+void CopyVisible(const T* source, int components, int component, T* target, T lowest,
+  vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u)
+{
+  int dims[3], extent[6];
+  image->GetDimensions(dims);
+  image->GetExtent(extent);
+  vtkSMPTools::For(0, dims[2], [&](vtkIdType kBegin, vtkIdType kEnd) {
+    double p[3];
+    for (vtkIdType k = kBegin; k < kEnd; ++k)
+    {
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          image->TransformIndexToPhysicalPoint(
+            extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
+          const T value = source[(row + i) * components + component];
+          target[row + i] = VisibleAt(u, p) ? value : lowest;
+        }
+      }
+    }
+  });
+}
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkVarianceOcclusionVolumeMapper::GetVisibleInput(
+  vtkImageData* input, vtkDataArray* scalars, int component)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = in.Uniforms;
+  std::vector<double> signature(u.CroppingPlanes, u.CroppingPlanes + 6);
+  signature.push_back(u.Cropping);
+  signature.push_back(u.CroppingFlags);
+  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
+  {
+    signature.insert(signature.end(), u.ClipPlanes[i], u.ClipPlanes[i] + 4);
+  }
+  if (signature == in.VisibleSignature && scalars == in.VisibleSource &&
+    scalars->GetMTime() <= in.VisibleSourceTime && input->GetMTime() <= in.VisibleSourceTime &&
+    component == in.VisibleComponent)
+  {
+    return in.VisibleInput;
+  }
+  vtkImageData* visible = in.VisibleInput;
+  visible->CopyStructure(input);
+  vtkSmartPointer<vtkDataArray> copy;
+  copy.TakeReference(scalars->NewInstance());
+  copy->SetName("VisibleScalars");
+  copy->SetNumberOfComponents(1);
+  copy->SetNumberOfTuples(scalars->GetNumberOfTuples());
+  double range[2];
+  scalars->GetRange(range, component);
+  const int components = scalars->GetNumberOfComponents();
+  bool copied = false;
+  if (scalars->HasStandardMemoryLayout())
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(CopyVisible(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+        components, component, static_cast<VTK_TT*>(copy->GetVoidPointer(0)),
+        static_cast<VTK_TT>(range[0]), input, u);
+        copied = true);
+    }
+  }
+  if (!copied)
+  {
+    double p[3];
+    int dims[3], extent[6];
+    input->GetDimensions(dims);
+    input->GetExtent(extent);
+    for (vtkIdType t = 0; t < scalars->GetNumberOfTuples(); ++t)
+    {
+      const int i = static_cast<int>(t % dims[0]);
+      const int j = static_cast<int>((t / dims[0]) % dims[1]);
+      const int k = static_cast<int>(t / (static_cast<vtkIdType>(dims[0]) * dims[1]));
+      input->TransformIndexToPhysicalPoint(extent[0] + i, extent[2] + j, extent[4] + k, p);
+      copy->SetComponent(t, 0, VisibleAt(u, p) ? scalars->GetComponent(t, component) : range[0]);
+    }
+  }
+  visible->GetPointData()->SetScalars(copy);
+  in.VisibleSignature = signature;
+  in.VisibleSource = scalars;
+  in.VisibleSourceTime = std::max(scalars->GetMTime(), input->GetMTime());
+  in.VisibleComponent = component;
+  return visible;
+}
+
+//------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
 {
   vtkInternals& in = *this->Internals;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   vtkVarianceOcclusionMap* map = in.Map;
-  if (map->GetNumberOfInputConnections(0) == 0 || map->GetInputDataObject(0, 0) != input)
+  int cellFlag = 0;
+  vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
+  const bool ownInput = map->GetNumberOfInputConnections(0) == 0 ||
+    map->GetInputAlgorithm() == nullptr || map->GetInputAlgorithm()->IsA("vtkTrivialProducer");
+  const Frame& u = in.Uniforms;
+  const bool cut = u.RespectCuts && (u.Cropping || u.NumberOfClipPlanes > 0);
+  if (cut && !ownInput && !in.WarnedExternalMap)
   {
-    if (map->GetNumberOfInputConnections(0) == 0 || map->GetInputAlgorithm() == nullptr ||
-      map->GetInputAlgorithm()->IsA("vtkTrivialProducer"))
+    vtkWarningMacro("Cut-away material still occludes: the occlusion map given by "
+                    "SetOcclusionMap is fed by its own pipeline.");
+    in.WarnedExternalMap = true;
+  }
+  // The component the map reads, of the array VTK renders.
+  const int component = map == in.OwnMap
+    ? this->GetCrossingComponent(volume->GetProperty(), scalars->GetNumberOfComponents())
+    : map->GetInputComponent();
+  in.Uniforms.MapComponent = component;
+  if (ownInput && cut)
+  {
+    // The visible part, one component: the map reads its only array.
+    vtkImageData* visible = this->GetVisibleInput(input, scalars, component);
+    if (map->GetInputDataObject(0, 0) != visible)
+    {
+      map->SetInputData(visible);
+    }
+    if (!in.MapArraySelection.empty() || map->GetInputComponent() != 0)
+    {
+      map->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+      in.MapArraySelection.clear();
+      map->SetInputComponent(0);
+    }
+  }
+  else
+  {
+    if (ownInput && map->GetInputDataObject(0, 0) != input)
     {
       map->SetInputData(input);
     }
-  }
-  if (map == in.OwnMap)
-  {
-    // The mapper's own map reads the array and component VTK renders.
-    int cellFlag = 0;
-    vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
-    // SetInputArrayToProcess marks the map modified even when nothing
-    // changes: only call it on a change of selection.
-    const bool active = scalars == input->GetPointData()->GetScalars();
-    if (!active && !scalars->GetName())
+    if (map == in.OwnMap)
     {
-      vtkErrorMacro("The selected point array has no name; the occlusion map can only select "
-                    "arrays by name. Name it, or make it the active scalars.");
-      return false;
-    }
-    const std::string selection = active ? std::string() : std::string("@") + scalars->GetName();
-    if (selection != in.MapArraySelection)
-    {
-      if (active)
+      // The mapper's own map reads the array and component VTK renders.
+      // SetInputArrayToProcess marks the map modified even when nothing
+      // changes: only call it on a change of selection.
+      const bool active = scalars == input->GetPointData()->GetScalars();
+      if (!active && !scalars->GetName())
       {
-        map->SetInputArrayToProcess(
-          0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+        vtkErrorMacro("The selected point array has no name; the occlusion map can only select "
+                      "arrays by name. Name it, or make it the active scalars.");
+        return false;
       }
-      else
+      const std::string selection =
+        active ? std::string() : std::string("@") + scalars->GetName();
+      if (selection != in.MapArraySelection)
       {
-        map->SetInputArrayToProcess(
-          0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
+        if (active)
+        {
+          map->SetInputArrayToProcess(
+            0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+        }
+        else
+        {
+          map->SetInputArrayToProcess(
+            0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
+        }
+        in.MapArraySelection = selection;
       }
-      in.MapArraySelection = selection;
+      map->SetInputComponent(component);
     }
-    map->SetInputComponent(
-      this->GetCrossingComponent(volume->GetProperty(), scalars->GetNumberOfComponents()));
   }
   if (this->OcclusionBound == BoundHamburger && map->GetNumberOfMoments() < 4)
   {
@@ -683,7 +881,6 @@ void vtkVarianceOcclusionVolumeMapper::UpdateLevelGeometry(vtkImageData* input)
   }
   u.MapNormalization[0] = static_cast<float>(map->GetScalarShift());
   u.MapNormalization[1] = static_cast<float>(map->GetScalarScale());
-  u.MapComponent = map->GetInputComponent();
   double spacing[3];
   input->GetSpacing(spacing);
   for (int a = 0; a < 3; ++a)
@@ -997,6 +1194,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   window->MakeCurrent();
 
+  this->UpdateCuts(volume);
   if (!this->UpdateOcclusionMap(volume) || !this->UploadLevels(window))
   {
     return;
@@ -1048,6 +1246,8 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadowLightSize: " << this->ShadowLightSize << "\n";
   os << indent << "ShadowStepLength: " << this->ShadowStepLength << "\n";
   os << indent << "ShadowMaximumDistance: " << this->ShadowMaximumDistance << "\n";
+  os << indent << "CutAwayMaterialOccludes: " << (this->CutAwayMaterialOccludes ? "On" : "Off")
+     << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";

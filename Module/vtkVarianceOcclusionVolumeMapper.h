@@ -277,6 +277,21 @@ public:
 
   ///@{
   /**
+   * Whether material that cropping or clipping planes remove still occludes
+   * and casts shadows. Off: the mapper's own map is built from what is left
+   * visible (rebuilt when the cropping or the planes move), and hard shadow
+   * rays pass through removed space, so a cut face is lit as a free one.
+   * On: the whole input occludes, for users who cut only to look inside. A
+   * map given with SetOcclusionMap and fed by its own pipeline keeps its
+   * input either way. Default is off.
+   */
+  void SetCutAwayMaterialOccludes(bool occludes);
+  vtkGetMacro(CutAwayMaterialOccludes, bool);
+  vtkBooleanMacro(CutAwayMaterialOccludes, bool);
+  ///@}
+
+  ///@{
+  /**
    * Bisection steps that refine each isosurface hit between the samples
    * before and after the crossing. 0 keeps VTK's own hit, the sample after
    * the crossing: with occlusion and shadows off the mapper then draws what
@@ -333,12 +348,14 @@ protected:
   double ShadowLightSize = 0.1;
   double ShadowStepLength = 0.0;
   double ShadowMaximumDistance = 0.0;
+  bool CutAwayMaterialOccludes = false;
 
   ///@{
   /**
    * The steps of GPURender, in order.
    */
   bool CanInjectOcclusion(vtkVolume* volume);
+  void UpdateCuts(vtkVolume* volume);
   bool UpdateOcclusionMap(vtkVolume* volume);
   void ReplaceNonFiniteScalars();
   bool UploadLevels(vtkOpenGLRenderWindow* window);
@@ -348,6 +365,9 @@ protected:
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}
 
+  /// The map's input when cuts apply: one component, what is cut away at
+  /// its lowest value; remade only when the cuts or the data change.
+  vtkImageData* GetVisibleInput(vtkImageData* input, vtkDataArray* scalars, int component);
   /// The scalars VTK renders: the selected array.
   vtkDataArray* GetRenderedScalars(int& cellFlag);
   /// Whether some isovalue's opacity is above 0 but cannot saturate a ray.

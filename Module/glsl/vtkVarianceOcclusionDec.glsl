@@ -49,6 +49,13 @@ uniform float vo_shadowStep; // dataset units
 uniform float vo_shadowMaximumDistance;
 uniform float vo_shadowStart;
 uniform int vo_shadowMaximumSteps; // a cap computed on the CPU from the volume's extent
+// What cropping and clipping planes cut away, in dataset coordinates.
+uniform int vo_respectCuts;
+uniform int vo_cropping;
+uniform float vo_croppingPlanes[6];
+uniform int vo_croppingFlags;
+uniform int vo_numberOfClipPlanes;
+uniform vec4 vo_clipPlanes[VO_MAXIMUM_CLIP_PLANES]; // kept where dot(xyz, p) + w >= 0
 
 mat4 vo_textureToDataset;
 int vo_interval;
@@ -200,24 +207,58 @@ float vo_pyramidOcclusion(vec3 q, float level, float t)
 }
 
 //------------------------------------------------------------------------------
+// Cut-away space: what the clipping planes and the cropping regions remove
+// neither occludes nor shadows (unless the user keeps it occluding). The
+// regions follow VTK's cropping: [min, max) is the middle one, region
+// x + 3 y + 9 z, visible where its bit of the flags is set.
+int vo_croppingRegion(float p, float low, float high)
+{
+  return p < low ? 0 : (p < high ? 1 : 2);
+}
+
+bool vo_visible(vec3 p)
+{
+  if (vo_respectCuts == 0)
+  {
+    return true;
+  }
+  for (int i = 0; i < vo_numberOfClipPlanes; ++i)
+  {
+    if (dot(vo_clipPlanes[i].xyz, p) + vo_clipPlanes[i].w < 0.0)
+    {
+      return false;
+    }
+  }
+  if (vo_cropping == 1)
+  {
+    int region = vo_croppingRegion(p.x, vo_croppingPlanes[0], vo_croppingPlanes[1]) +
+      3 * vo_croppingRegion(p.y, vo_croppingPlanes[2], vo_croppingPlanes[3]) +
+      9 * vo_croppingRegion(p.z, vo_croppingPlanes[4], vo_croppingPlanes[5]);
+    return ((vo_croppingFlags >> region) & 1) != 0;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 // Shadows. Both marches stop after vo_shadowMaximumSteps steps, a bound the
 // mapper computes from the volume's extent and the step.
 
 // Hard shadow: march from the origin (outside the surface) toward the light
-// through the field VTK tests the isovalues on; any sample on the other side
-// of the isovalue than the origin occludes.
+// through the field VTK tests the isovalues on; any visible sample on the
+// other side of the isovalue than the origin occludes.
 float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
 {
   float side = vo_crossingValue(vo_texturePosition(origin)) - iso;
   float d = vo_shadowStep;
   for (int s = 0; s < vo_shadowMaximumSteps && d < distance; ++s, d += vo_shadowStep)
   {
-    vec3 t = vo_texturePosition(origin + toLight * d);
+    vec3 q = origin + toLight * d;
+    vec3 t = vo_texturePosition(q);
     if (!vo_insideTexture(t))
     {
       break;
     }
-    if ((vo_crossingValue(t) - iso) * side <= 0.0)
+    if ((vo_crossingValue(t) - iso) * side <= 0.0 && vo_visible(q))
     {
       return 1.0;
     }

@@ -11,6 +11,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperMissingTag.cxx
   TestVarianceOcclusionMapperInputs.cxx
   TestVarianceOcclusionMapperThinVolume.cxx
+  TestVarianceOcclusionMapperCutAway.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx

@@ -1,0 +1,170 @@
+// What the user cuts away stops occluding and shadowing. Two volumes: a
+// floor, a box A, and a box B floating beside A, between A and a light
+// from the upper right; and the same without B. A clipping plane (then a
+// cropping region) removes everything right of x = 0.1, B with it. The
+// oracle is independent of the shader: the volume that never had B, cut the
+// same way. With the default (CutAwayMaterialOccludes off) the full
+// volume's occlusion-only, hard-shadow-only and soft-shadow-only pictures
+// must equal those of the volume without B (mean difference at most 1/255,
+// at most 0.5% of pixels off by more than 10/255): A's face toward B is lit
+// as a free face, and B's shadow on A and the floor is gone. With
+// CutAwayMaterialOccludes on, B must still show (mean difference at least
+// 1/255), so the test can tell the two apart.
+
+#include "vtkVarianceOcclusionTestScene.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPlane.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace
+{
+using Mapper = vtkVarianceOcclusionVolumeMapper;
+
+vtkSmartPointer<vtkImageData> Boxes(bool withB)
+{
+  const int n = 80;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1));
+  image->SetOrigin(-1.0, -1.0, -1.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  unsigned char* values = static_cast<unsigned char*>(image->GetScalarPointer());
+  auto in = [](double v, double low, double high) { return v >= low && v <= high; };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = -1.0 + 2.0 * i / (n - 1), y = -1.0 + 2.0 * j / (n - 1),
+                     z = -1.0 + 2.0 * k / (n - 1);
+        const bool floor = z < -0.6;
+        const bool a = in(x, -0.6, -0.05) && in(y, -0.4, 0.4) && in(z, -0.6, 0.1);
+        const bool b = withB && in(x, 0.15, 0.7) && in(y, -0.4, 0.4) && in(z, -0.1, 0.5);
+        values[(k * n + j) * n + i] = (floor || a || b) ? 200 : 20;
+      }
+  return image;
+}
+
+enum Cut
+{
+  ClippingPlane,
+  CroppingRegion
+};
+
+std::vector<unsigned char> Picture(vtkRenderWindow* window, bool withB, Cut cut, int output,
+  int shadows, bool cutAwayOccludes)
+{
+  window->GetRenderers()->RemoveAllItems();
+  vtkNew<Mapper> mapper;
+  mapper->SetBlendModeToIsoSurface();
+  mapper->SetInputData(Boxes(withB));
+  mapper->SetSampleDistance(0.01);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetOutputMode(output);
+  mapper->SetShadowMode(shadows);
+  mapper->SetCutAwayMaterialOccludes(cutAwayOccludes);
+  if (cut == ClippingPlane)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0.1, 0.0, 0.0);
+    plane->SetNormal(-1.0, 0.0, 0.0);
+    mapper->AddClippingPlane(plane);
+  }
+  else
+  {
+    mapper->CroppingOn();
+    mapper->SetCroppingRegionPlanes(-2.0, 0.1, -2.0, 2.0, -2.0, 2.0);
+    mapper->SetCroppingRegionFlagsToSubVolume();
+  }
+  const double full[4] = { 0, 0, 1, 1 };
+  auto renderer = vtkVarianceOcclusionTest::AddView(
+    window, mapper, vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0), full);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPosition(1.6, -0.4, 1.0);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(light);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(-0.1, 0.0, -0.3);
+  camera->SetPosition(3.0, -1.6, 1.4);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  int size[2];
+  auto pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
+  window->GetRenderers()->RemoveAllItems();
+  return pixels;
+}
+
+void Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
+  double& mean, double& off)
+{
+  mean = off = std::nan("");
+  if (a.size() != b.size() || a.empty())
+  {
+    return;
+  }
+  double sum = 0.0;
+  size_t different = 0;
+  for (size_t p = 0; p < a.size() / 3; ++p)
+  {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int d = std::abs(int(a[3 * p + c]) - int(b[3 * p + c]));
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    different += worst > 10 ? 1 : 0;
+  }
+  mean = sum / a.size();
+  off = double(different) / (a.size() / 3);
+}
+}
+
+int TestVarianceOcclusionMapperCutAway(int, char*[])
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(160, 160);
+  window->SetMultiSamples(0);
+  struct Case
+  {
+    const char* Name;
+    Cut How;
+    int Output;
+    int Shadows;
+  };
+  const Case cases[] = {
+    { "clipped, occlusion", ClippingPlane, Mapper::OutputOcclusionOnly, Mapper::ShadowNone },
+    { "clipped, hard shadows", ClippingPlane, Mapper::OutputShadowOnly, Mapper::ShadowHard },
+    { "clipped, soft shadows", ClippingPlane, Mapper::OutputShadowOnly, Mapper::ShadowSoft },
+    { "cropped, occlusion", CroppingRegion, Mapper::OutputOcclusionOnly, Mapper::ShadowNone },
+    { "cropped, hard shadows", CroppingRegion, Mapper::OutputShadowOnly, Mapper::ShadowHard },
+  };
+  bool ok = true;
+  for (const Case& c : cases)
+  {
+    const auto without = Picture(window, false, c.How, c.Output, c.Shadows, false);
+    const auto cut = Picture(window, true, c.How, c.Output, c.Shadows, false);
+    const auto kept = Picture(window, true, c.How, c.Output, c.Shadows, true);
+    double mean, off, keptMean, keptOff;
+    Compare(without, cut, mean, off);
+    Compare(without, kept, keptMean, keptOff);
+    const bool passed = mean <= 1.0 && off <= 0.005 && keptMean >= 1.0;
+    std::printf("%-24s cut away: mean %.3f/255, off %.2f%%; kept occluding: mean %.3f/255: %s\n",
+      c.Name, mean, 100.0 * off, keptMean, passed ? "ok" : "FAILED");
+    ok = ok && passed;
+  }
+  return ok ? 0 : 1;
+}
