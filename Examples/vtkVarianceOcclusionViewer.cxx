@@ -20,6 +20,7 @@
 #include "vtkDICOMImageReader.h"
 #include "vtkDataArray.h"
 #include "vtkImageAccumulate.h"
+#include "vtkImageExtractComponents.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkImageThreshold.h"
@@ -30,6 +31,8 @@
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
+#include "vtkLogger.h"
+#include "vtkOutputWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -45,14 +48,19 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
 
+#include "VolumeCheck/vtkVarianceOcclusionVolumeHeaderCheck.h"
+
 #include <vtksys/CommandLineArguments.hxx>
+#include <vtksys/SystemInformation.hxx>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +71,7 @@ namespace
 struct Options
 {
   std::string Input;
+  double MemoryLimit = 0.0; // MiB for the voxels; 0: half the physical memory
   std::vector<double> RawDimensions{ 0, 0, 0 }; // 0: not raw
   std::string RawType = "uint8";
   std::vector<double> RawSpacing{ 1.0, 1.0, 1.0 };
@@ -283,12 +292,33 @@ int RawScalarType(const std::string& name)
 
 // The reader for a file or folder, chosen by its extension; nullptr with the
 // reason in Failure.
+/// The bytes the input's voxels may take: --memory-limit, or half the
+/// physical memory.
+double MemoryBudget(const Options& options)
+{
+  if (options.MemoryLimit > 0.0)
+  {
+    return options.MemoryLimit * 1024.0 * 1024.0;
+  }
+  vtksys::SystemInformation system;
+  system.RunMemoryCheck();
+  const double physical = static_cast<double>(system.GetTotalPhysicalMemory()); // MiB
+  return 0.5 * (physical > 0.0 ? physical : 4096.0) * 1024.0 * 1024.0;
+}
+
 vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
 {
   const std::string& path = options.Input;
   if (!vtksys::SystemTools::FileExists(path))
   {
     Failure = "cannot read '" + path + "': no such file or folder";
+    return nullptr;
+  }
+  // The header before the reader: VTK's readers allocate and index by it.
+  const std::string problem = vtkVarianceOcclusionCheckVolumeHeader(path, MemoryBudget(options));
+  if (!problem.empty())
+  {
+    Failure = "cannot read: " + problem;
     return nullptr;
   }
   if (options.RawDimensions[0] > 0)
@@ -308,6 +338,11 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
       d[2] != std::floor(d[2]))
     {
       Failure = "--raw-dims expects three positive integers";
+      return nullptr;
+    }
+    if (bytes > MemoryBudget(options))
+    {
+      Failure = "--raw-dims declares more voxels than the memory budget (--memory-limit)";
       return nullptr;
     }
     if (fileBytes < bytes)
@@ -385,6 +420,17 @@ double AutomaticIsovalue(vtkImageData* image, const double range[2])
   constexpr int bins = 256;
   const double width = (range[1] - range[0]) / (bins - 1);
   vtkNew<vtkImageAccumulate> histogram;
+  // The component the mapper draws (0): vtkImageAccumulate bins up to three
+  // components jointly, and would count only the tuples whose others fall
+  // in their single bin.
+  vtkNew<vtkImageExtractComponents> first;
+  if (image->GetNumberOfScalarComponents() > 1)
+  {
+    first->SetInputData(image);
+    first->SetComponents(0);
+    first->Update();
+    image = first->GetOutput();
+  }
   histogram->SetInputData(image);
   histogram->SetComponentExtent(0, bins - 1, 0, 0, 0, 0);
   histogram->SetComponentOrigin(range[0], 0.0, 0.0);
@@ -592,6 +638,9 @@ int ParseOptions(int argc, char* argv[], Options& options)
   args.SetLineLength(100);
   args.AddBooleanArgument("--help", &options.Help, "Print this help and exit.");
   args.AddBooleanArgument("-h", &options.Help, "Same as --help.");
+  args.AddCallback("--memory-limit", argT::SPACE_ARGUMENT, ParseDouble, &options.MemoryLimit,
+    "MiB the input's voxels may take; larger inputs are refused before anything is read. "
+    "Default: half the physical memory.");
   args.AddCallback("--raw-dims", argT::SPACE_ARGUMENT, ParseList, &options.RawDimensions,
     "nx,ny,nz: read the input as raw voxels of these dimensions, x fastest.");
   args.AddArgument("--raw-type", argT::SPACE_ARGUMENT, &options.RawType,
@@ -854,11 +903,12 @@ bool LoadVolume(const Options& options, Volume& volume)
   if (!errors->Message.empty() || source->GetErrorCode() != 0 || (unusable && !readerSaid.empty()))
   {
     const bool dicom = vtkDICOMImageReader::SafeDownCast(source) != nullptr;
+    const std::string said = !errors->Message.empty() ? errors->Message
+      : !readerSaid.empty()                           ? readerSaid
+                                                      : std::string();
     return Refuse("cannot read '" + name + "': " +
-      (!errors->Message.empty() ? errors->Message
-          : !readerSaid.empty() ? readerSaid
-          : dicom               ? std::string("no readable DICOM series in the folder")
-                                : std::string("read error")));
+      (dicom ? "no readable DICOM series in the folder" + (said.empty() ? "" : " (" + said + ")")
+             : (said.empty() ? std::string("read error") : said)));
   }
   // Scanners mark the voxels outside their field of view with a high value,
   // which would wall the object in; --mask-above turns them into the lowest.
@@ -991,10 +1041,57 @@ int RunWindow(
   return EXIT_SUCCESS;
 }
 
+namespace
+{
+/// VTK's messages, kept from the terminal: errors reach the observers that
+/// report them in one line (vtkObject::GlobalWarningDisplayOff would stop
+/// the error macros from firing them at all).
+class vtkVarianceOcclusionQuietOutputWindow : public vtkOutputWindow
+{
+public:
+  static vtkVarianceOcclusionQuietOutputWindow* New();
+  vtkTypeMacro(vtkVarianceOcclusionQuietOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char*) override {}
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+};
+vtkStandardNewMacro(vtkVarianceOcclusionQuietOutputWindow);
+
+int Run(int argc, char* argv[]);
+}
+
 int main(int argc, char* argv[])
 {
-  // Errors are caught by observers and reported in one line.
-  vtkObject::GlobalWarningDisplayOff();
+  vtkNew<vtkVarianceOcclusionQuietOutputWindow> quiet;
+  vtkOutputWindow::SetInstance(quiet);
+  // VTK's logger writes errors to stderr besides the output window.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  // Whatever escapes (a reader's bad_alloc, a length_error) is one line and
+  // a failure, not an abort.
+  try
+  {
+    return Run(argc, argv);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return Fail("out of memory while reading or rendering the volume");
+  }
+  catch (const std::exception& exception)
+  {
+    return Fail(std::string("internal error: ") + exception.what());
+  }
+  catch (...)
+  {
+    return Fail("internal error (an unknown exception)");
+  }
+}
+
+namespace
+{
+int Run(int argc, char* argv[])
+{
 
   Options options;
   Choices choices;
@@ -1190,3 +1287,4 @@ int main(int argc, char* argv[])
 
   return RunWindow(options, state, renderer, window);
 }
+} // namespace

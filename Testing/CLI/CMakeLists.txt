@@ -106,6 +106,15 @@ vo_cli_test(TestVarianceOcclusionRenderRead-dicom
 set_tests_properties(TestVarianceOcclusionRenderRead-dicom PROPERTIES
   FIXTURES_REQUIRED vo_cli_volumes)
 
+# Two components, the scene first: the automatic isovalue is the scene's
+# (the histogram is of the component the mapper draws).
+vo_cli_test(TestVarianceOcclusionRenderTwoComponents
+  --stdout "isovalue 46.4655: the lower of Otsu.*wrote "
+  -- "${_viewer}" "${_cli_volumes}/two-components.vti" --size 64,64 --frames 0
+     --output "${_cli_out}/two-components.png")
+set_tests_properties(TestVarianceOcclusionRenderTwoComponents PROPERTIES
+  FIXTURES_REQUIRED vo_cli_volumes)
+
 # --mask-above: voxels from 150 up become the lowest value (20).
 vo_cli_test(TestVarianceOcclusionRenderMaskAbove
   --stdout "range \\[20, 14[0-9.]+\\].*wrote "
@@ -125,9 +134,27 @@ endfunction ()
 vo_cli_bad(MissingFile "cannot read .*no such file" "${_cli_volumes}/absent.mha")
 vo_cli_bad(NotDicom "cannot read .*DICOM" "${_cli_volumes}/empty-folder")
 vo_cli_bad(UnknownFormat "unknown format" "${_cli_volumes}/unknown.xyz")
-vo_cli_bad(CorruptFile "cannot read .*corrupt.mha" "${_cli_volumes}/corrupt.mha")
+vo_cli_bad(CorruptFile "cannot read: .*corrupt.mha. names a data file .missing.raw. that does not exist" "${_cli_volumes}/corrupt.mha")
 vo_cli_bad(TruncatedRaw "needs 13824 bytes, the file has 100"
   "${_cli_volumes}/truncated.raw" --raw-dims 24,24,24)
+# Hostile headers, refused before VTK's readers allocate by them (they
+# overflowed a heap buffer, aborted, threw bad_alloc, or read uninitialised
+# memory and exited 0).
+vo_cli_bad(NDims4 "NDims = 4: only 3-D volumes" "${_cli_volumes}/ndims4.mha")
+vo_cli_bad(RandomBytes "is not a MetaImage file" "${_cli_volumes}/random.mha")
+vo_cli_bad(HugeDimensions "more than the memory budget" "${_cli_volumes}/huge.mha")
+vo_cli_bad(NegativeDimension "declares a size of -5 voxels" "${_cli_volumes}/negative.mha")
+vo_cli_bad(HugeCompressedSize "declares 99999999999 compressed bytes"
+  "${_cli_volumes}/compressed-size.mha")
+vo_cli_bad(TruncatedMetaImage "declares 4096 bytes of voxels, the file holds 100: truncated"
+  "${_cli_volumes}/truncated.mha")
+vo_cli_bad(FiveGigabytes "declares 5368709120 bytes of voxels, the file holds 32768"
+  "${_cli_volumes}/five-gigabytes.mha")
+vo_cli_bad(MemoryLimit "more than the memory budget of 0 MiB" --memory-limit 0.001
+  "${_cli_volumes}/scene.mha")
+vo_cli_bad(Channels "ElementNumberOfChannels = 1000" "${_cli_volumes}/channels.mha")
+vo_cli_bad(NrrdDimension "dimension '5'" "${_cli_volumes}/dimension5.nrrd")
+vo_cli_bad(TruncatedNrrd "the file holds 100: truncated" "${_cli_volumes}/truncated.nrrd")
 vo_cli_bad(UnknownOption "unknown option '--bogus'" --bogus)
 vo_cli_bad(BadNumber "--strength expects a number" --strength abc)
 vo_cli_bad(BadChoice "--shadows expects none, hard or soft" --shadows blurry)

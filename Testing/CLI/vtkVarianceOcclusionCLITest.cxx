@@ -203,6 +203,61 @@ int WriteVolumes(const std::string& dir)
     "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = MET_UCHAR\n"
     "ElementDataFile = missing.raw\n");
   ok &= WriteText(dir + "/truncated.raw", std::string(100, '\0'));
+
+  // Hostile headers: each must be refused in one line, before any reader
+  // allocates by it (VTK's readers overflow, abort or allocate gigabytes).
+  const std::string uchar16 =
+    "ObjectType = Image\nNDims = 3\nDimSize = 16 16 16\nElementType = MET_UCHAR\n";
+  ok &= WriteText(dir + "/ndims4.mha",
+    "ObjectType = Image\nNDims = 4\nDimSize = 8 8 8 2\nElementType = MET_UCHAR\n"
+    "ElementDataFile = LOCAL\n" + std::string(1024, '\x10'));
+  std::string noise(4096, '\0');
+  unsigned state = 12345;
+  for (char& c : noise)
+  {
+    state = state * 1103515245u + 12345u;
+    c = static_cast<char>(state >> 24);
+  }
+  ok &= WriteText(dir + "/random.mha", noise);
+  ok &= WriteText(dir + "/huge.mha",
+    "ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\nElementType = MET_UCHAR\n"
+    "ElementDataFile = LOCAL\n" + std::string(64, '\0'));
+  ok &= WriteText(dir + "/negative.mha",
+    "ObjectType = Image\nNDims = 3\nDimSize = -5 8 8\nElementType = MET_UCHAR\n"
+    "ElementDataFile = LOCAL\n" + std::string(64, '\0'));
+  ok &= WriteText(dir + "/compressed-size.mha",
+    uchar16 + "CompressedData = True\nCompressedDataSize = 99999999999\nElementDataFile = LOCAL\n" +
+      std::string(64, '\x78'));
+  ok &= WriteText(dir + "/truncated.mha", uchar16 + "ElementDataFile = LOCAL\n" + std::string(100, '\0'));
+  // 5.4 GB declared, 32 KiB there.
+  ok &= WriteText(dir + "/five-gigabytes.mha",
+    "ObjectType = Image\nNDims = 3\nDimSize = 2048 2048 1280\nElementType = MET_UCHAR\n"
+    "ElementDataFile = LOCAL\n" + std::string(32768, '\0'));
+  ok &= WriteText(dir + "/channels.mha",
+    uchar16 + "ElementNumberOfChannels = 1000\nElementDataFile = LOCAL\n" + std::string(64, '\0'));
+  ok &= WriteText(dir + "/dimension5.nrrd",
+    "NRRD0004\ntype: uchar\ndimension: 5\nsizes: 2 2 2 2 2\nencoding: raw\n\n" +
+      std::string(32, '\0'));
+  ok &= WriteText(dir + "/truncated.nrrd",
+    "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n\n" +
+      std::string(100, '\0'));
+
+  // Two components, the scene first: the automatic isovalue must be the
+  // scene's.
+  vtkNew<vtkImageData> pair;
+  pair->SetDimensions(image->GetDimensions());
+  pair->SetSpacing(image->GetSpacing());
+  pair->SetOrigin(image->GetOrigin());
+  pair->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
+  for (vtkIdType t = 0; t < image->GetNumberOfPoints(); ++t)
+  {
+    pair->GetPointData()->GetScalars()->SetComponent(
+      t, 0, image->GetPointData()->GetScalars()->GetComponent(t, 0));
+    pair->GetPointData()->GetScalars()->SetComponent(t, 1, (t * 37) % 251);
+  }
+  xml->SetInputData(pair);
+  xml->SetFileName((dir + "/two-components.vti").c_str());
+  xml->Write();
   ok &= WriteText(dir + "/unknown.xyz", "not a volume\n");
 
   double spacing[3];
