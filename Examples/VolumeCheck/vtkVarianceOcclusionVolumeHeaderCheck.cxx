@@ -54,6 +54,25 @@ bool Integers(const std::string& text, std::vector<double>& values)
   return !values.empty();
 }
 
+/// Finite numbers in text, count of them, or false.
+bool Reals(const std::string& text, size_t count)
+{
+  std::istringstream stream(text);
+  std::string word;
+  size_t found = 0;
+  while (stream >> word)
+  {
+    char* end = nullptr;
+    const double value = std::strtod(word.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(value))
+    {
+      return false;
+    }
+    ++found;
+  }
+  return found == count;
+}
+
 std::string Number(double value)
 {
   char text[64];
@@ -146,6 +165,10 @@ std::string CheckVoxels(const std::string& path, const std::vector<double>& size
     {
       return "'" + path + "' declares a size of " + Number(size) + " voxels along an axis";
     }
+    if (size < 2.0)
+    {
+      return "'" + path + "' is not a volume: 1 voxel along an axis";
+    }
     voxels *= size;
   }
   bytes = voxels * elementSize;
@@ -204,7 +227,7 @@ std::string CheckData(const std::string& path, const std::string& dataFile, size
 
 bool IsMetaImageDataLine(const std::string& line)
 {
-  return Lower(line.substr(0, 15)) == "elementdatafile";
+  return line.compare(0, 15, "ElementDataFile") == 0;
 }
 
 std::string CheckMetaImage(const std::string& path, double memoryBudget)
@@ -217,6 +240,7 @@ std::string CheckMetaImage(const std::string& path, double memoryBudget)
     return error;
   }
   std::map<std::string, std::string> fields;
+  std::vector<double> values;
   for (const std::string& line : lines)
   {
     const size_t equals = line.find('=');
@@ -228,38 +252,76 @@ std::string CheckMetaImage(const std::string& path, double memoryBudget)
     {
       return "'" + path + "' is not a MetaImage file: '" + line.substr(0, 40) + "' is no field";
     }
-    fields[Lower(Trim(line.substr(0, equals)))] = Trim(line.substr(equals + 1));
+    // MetaIO matches field names exactly: so does the check.
+    const std::string key = Trim(line.substr(0, equals));
+    if (fields.count(key))
+    {
+      return "'" + path + "' has the field " + key.substr(0, 40) + " twice";
+    }
+    fields[key] = Trim(line.substr(equals + 1));
   }
-  std::vector<double> values;
-  if (!Integers(fields["ndims"], values) || values.size() != 1)
+  // MetaIO reads these whatever else the header says (it allocates
+  // CompressedDataSize bytes even for uncompressed data).
+  for (const char* flag : { "BinaryData", "CompressedData", "BinaryDataByteOrderMSB",
+         "ElementByteOrderMSB" })
+  {
+    if (fields.count(flag) && fields[flag] != "True" && fields[flag] != "False")
+    {
+      return "'" + path + "' has " + flag + " = '" + fields[flag].substr(0, 20) +
+        "': True or False";
+    }
+  }
+  for (const char* vector : { "ElementSpacing", "ElementSize", "Offset", "Position", "Origin",
+         "CenterOfRotation" })
+  {
+    if (fields.count(vector) && !Reals(fields[vector], 3))
+    {
+      return "'" + path + "' needs three numbers in " + vector + ", has '" +
+        fields[vector].substr(0, 40) + "'";
+    }
+  }
+  for (const char* matrix : { "TransformMatrix", "Rotation", "Orientation" })
+  {
+    if (fields.count(matrix) && !Reals(fields[matrix], 9))
+    {
+      return "'" + path + "' needs nine numbers in " + matrix;
+    }
+  }
+  if (fields.count("HeaderSize") &&
+    (!Integers(fields["HeaderSize"], values) || values.size() != 1 || values[0] < -1.0 ||
+      values[0] > static_cast<double>(vtksys::SystemTools::FileLength(path))))
+  {
+    return "'" + path + "' declares HeaderSize = " + fields["HeaderSize"].substr(0, 20);
+  }
+  if (!Integers(fields["NDims"], values) || values.size() != 1)
   {
     return "'" + path + "' has no NDims, or not a whole number";
   }
   const double dimensions = values[0];
   if (dimensions != 3.0)
   {
-    return "'" + path + "' has NDims = " + fields["ndims"] + ": only 3-D volumes are read";
+    return "'" + path + "' has NDims = " + fields["NDims"] + ": only 3-D volumes are read";
   }
   std::vector<double> sizes;
-  if (!Integers(fields["dimsize"], sizes) || sizes.size() != 3)
+  if (!Integers(fields["DimSize"], sizes) || sizes.size() != 3)
   {
-    return "'" + path + "' needs three whole numbers in DimSize, has '" + fields["dimsize"] + "'";
+    return "'" + path + "' needs three whole numbers in DimSize, has '" + fields["DimSize"] + "'";
   }
   double components = 1.0;
-  if (fields.count("elementnumberofchannels"))
+  if (fields.count("ElementNumberOfChannels"))
   {
-    if (!Integers(fields["elementnumberofchannels"], values) || values.size() != 1 ||
+    if (!Integers(fields["ElementNumberOfChannels"], values) || values.size() != 1 ||
       values[0] < 1.0 || values[0] > MaximumComponents)
     {
       return "'" + path + "' declares ElementNumberOfChannels = " +
-        fields["elementnumberofchannels"] + ": 1 to 4 are read";
+        fields["ElementNumberOfChannels"] + ": 1 to 4 are read";
     }
     components = values[0];
   }
-  const int elementSize = ElementSize(fields["elementtype"]);
+  const int elementSize = ElementSize(fields["ElementType"]);
   if (elementSize == 0)
   {
-    return "'" + path + "' has an unknown ElementType '" + fields["elementtype"] + "'";
+    return "'" + path + "' has an unknown ElementType '" + fields["ElementType"] + "'";
   }
   double bytes = 0.0;
   error = CheckVoxels(path, sizes, components, elementSize, memoryBudget, bytes);
@@ -267,24 +329,53 @@ std::string CheckMetaImage(const std::string& path, double memoryBudget)
   {
     return error;
   }
-  const std::string dataFile = fields["elementdatafile"];
+  const std::string dataFile = fields["ElementDataFile"];
   if (Lower(dataFile) == "list" || dataFile.find('%') != std::string::npos ||
     dataFile.find(' ') != std::string::npos)
   {
     return std::string(); // a list of slice files: the reader checks them
   }
-  const bool compressed = Lower(fields["compresseddata"]) == "true";
+  const bool compressed = Lower(fields["CompressedData"]) == "true";
   double compressedSize = -1.0;
-  if (fields.count("compresseddatasize"))
+  if (fields.count("CompressedDataSize"))
   {
-    if (!Integers(fields["compresseddatasize"], values) || values.size() != 1 || values[0] < 1.0)
+    if (!Integers(fields["CompressedDataSize"], values) || values.size() != 1 || values[0] < 1.0)
     {
-      return "'" + path + "' declares CompressedDataSize = " + fields["compresseddatasize"];
+      return "'" + path + "' declares CompressedDataSize = " + fields["CompressedDataSize"];
     }
     compressedSize = values[0];
   }
+  if (compressedSize >= 0.0 && !compressed)
+  {
+    // MetaIO allocates it anyway.
+    const double available =
+      static_cast<double>(vtksys::SystemTools::FileLength(path)) - static_cast<double>(offset);
+    if (compressedSize > available)
+    {
+      return "'" + path + "' declares " + Number(compressedSize) +
+        " compressed bytes, the file holds " + Number(available);
+    }
+  }
   return CheckData(path, Lower(dataFile) == "local" ? std::string() : dataFile, offset, bytes,
     compressed, compressedSize);
+}
+
+bool IsNrrdField(const std::string& key)
+{
+  static const char* const known[] = { "type", "dimension", "sizes", "spacings", "encoding",
+    "endian", "data file", "datafile", "space", "space dimension", "space directions",
+    "space origin", "space units", "measurement frame", "kinds", "centers", "centerings",
+    "labels", "units", "content", "thicknesses", "axis mins", "axismins", "axis maxs",
+    "axismaxs", "byte skip", "byteskip", "line skip", "lineskip", "sample units", "sampleunits",
+    "old min", "oldmin", "old max", "oldmax", "min", "max", "number", "block size", "blocksize" };
+  for (const char* name : known)
+  {
+    if (key == name)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool IsNrrdEnd(const std::string& line)
@@ -314,17 +405,30 @@ std::string CheckNrrd(const std::string& path, double memoryBudget)
     {
       continue;
     }
-    const size_t colon = line.find(':');
-    if (colon == std::string::npos)
+    const size_t pair = line.find(":=");
+    if (pair != std::string::npos)
     {
-      return "'" + path + "' is not a NRRD file: '" + line.substr(0, 40) + "' is no field";
+      continue; // a key/value pair, which the reader keeps as text
     }
-    std::string value = line.substr(colon + 1);
-    if (!value.empty() && value[0] == '=')
+    // "<field>: <description>", as VTK's reader splits it: exact names, a
+    // colon and a space.
+    const size_t colon = line.find(": ");
+    const std::string key = colon == std::string::npos ? line : line.substr(0, colon);
+    if (colon == std::string::npos || !IsNrrdField(key))
     {
-      value = value.substr(1); // a key/value pair
+      return "'" + path + "' has a NRRD line '" + line.substr(0, 40) +
+        "' that is no field VTK reads";
     }
-    fields[Lower(Trim(line.substr(0, colon)))] = Trim(value);
+    if (fields.count(key))
+    {
+      return "'" + path + "' has the NRRD field '" + key + "' twice";
+    }
+    if (key != "dimension" && key != "type" && key != "encoding" && key != "endian" &&
+      key.find("data") != 0 && key != "content" && !fields.count("dimension"))
+    {
+      return "'" + path + "' gives '" + key + "' before its dimension";
+    }
+    fields[key] = Trim(line.substr(colon + 2));
   }
   std::vector<double> values;
   if (!Integers(fields["dimension"], values) || values.size() != 1 ||

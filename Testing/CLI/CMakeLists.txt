@@ -7,6 +7,12 @@ add_executable(vtkVarianceOcclusionCLITest vtkVarianceOcclusionCLITest.cxx)
 target_link_libraries(vtkVarianceOcclusionCLITest PRIVATE
   VTK::RenderingVarianceOcclusion VTK::IOImage VTK::IOXML VTK::TestingRendering VTK::vtksys)
 
+# The input path's fuzz driver: mutated MetaImage and NRRD files through the
+# header check and VTK's readers (scripts/fuzz.sh runs it longer).
+add_executable(vtkVarianceOcclusionInputFuzz vtkVarianceOcclusionInputFuzz.cxx)
+target_link_libraries(vtkVarianceOcclusionInputFuzz PRIVATE
+  vtkVarianceOcclusionVolumeCheck VTK::IOImage VTK::CommonCore VTK::vtksys)
+
 set(_cli_baselines "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
 set(_cli_out "${CMAKE_BINARY_DIR}/Testing/Temporary/CLI")
 set(_cli_volumes "${_cli_out}/volumes")
@@ -195,3 +201,11 @@ if (TARGET VarianceOcclusion::Python)
   set_tests_properties(TestVarianceOcclusionExamplePython PROPERTIES ENVIRONMENT
     "PYTHONPATH=${VARIANCE_OCCLUSION_PYTHONPATH};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 endif ()
+
+# 400 mutated files and the crash corpus, bounded by the timeout.
+add_test(NAME TestVarianceOcclusionInputFuzz
+  COMMAND vtkVarianceOcclusionInputFuzz "${_cli_out}/fuzz" 400 1
+    "${CMAKE_SOURCE_DIR}/Testing/Data/Fuzz/input-corpus")
+set_tests_properties(TestVarianceOcclusionInputFuzz PROPERTIES
+  LABELS "RenderingVarianceOcclusion;CLI" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "no crash")

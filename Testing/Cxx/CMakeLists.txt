@@ -9,8 +9,11 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapCxxTests map_tests
   TestVarianceOcclusionMapBimodal.cxx
   TestVarianceOcclusionMapHalfSpace.cxx
   TestVarianceOcclusionMapAnisotropic.cxx
+  TestVarianceOcclusionMapFuzz.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapCxxTests map_tests)
+target_compile_definitions(vtkVarianceOcclusionMapCxxTests PRIVATE
+  "VARIANCE_OCCLUSION_FUZZ_CORPUS_DIRECTORY=\"${CMAKE_CURRENT_SOURCE_DIR}/../Data/Fuzz\"")
 # A hang (the kernel loops on extreme spacings) fails rather than stalls CI.
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapBadInput
   PROPERTIES TIMEOUT 120)
