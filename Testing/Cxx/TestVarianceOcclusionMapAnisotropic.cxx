@@ -19,6 +19,7 @@
 // blurred in voxels rather than world units would differ by 0.6 to 0.96
 // here; the test prints that figure too.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionMapReference.h"
 
@@ -110,14 +111,14 @@ bool Check(const double spacing[3], double tolerance, double& worstAll)
     const double hx = built->GetSpacing()[0], hz = built->GetSpacing()[2];
     for (size_t o = 0; o < alongZ.size() && o * hz < (alongX.size() - 2) * hx; ++o)
     {
-      worst = std::max(worst, std::abs(alongZ[o] - Interpolate(alongX, hx, o * hz)));
+      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(alongZ[o] - Interpolate(alongX, hx, o * hz)));
       if (o < alongX.size())
       {
-        voxelSpace = std::max(voxelSpace, std::abs(alongZ[o] - alongX[o]));
+        voxelSpace = vtkVarianceOcclusionTest::Worse(voxelSpace, std::abs(alongZ[o] - alongX[o]));
       }
     }
   }
-  worstAll = std::max(worstAll, worst);
+  worstAll = vtkVarianceOcclusionTest::Worse(worstAll, worst);
   const bool ok = worst <= tolerance;
   std::printf("spacing %g %g %g: |z profile - x profile| at equal world distances %.3g "
               "(tolerance %g; at equal voxel offsets it would be %.3g) %s\n",

@@ -18,6 +18,7 @@
 // how close to that cancellation the data came (measured: about 2e-7 worst
 // error with 1 - p down to 4e-8).
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionMapReference.h"
 #include "vtkVarianceOcclusionSceneSource.h"
@@ -83,8 +84,8 @@ Errors Measure(vtkImageData* image, double d2, vtkVarianceOcclusionMap* map)
       const float m1 = static_cast<float>(vtkVarianceOcclusionTest::LevelValue(built, v, 0));
       const float m2 = static_cast<float>(vtkVarianceOcclusionTest::LevelValue(built, v, 1));
       const double p = reference[level].Data[v];
-      errors.Double = std::max(errors.Double, std::abs(Chebyshev<double>(m1, m2, t) - p));
-      errors.Float = std::max(
+      errors.Double = vtkVarianceOcclusionTest::Worse(errors.Double, std::abs(Chebyshev<double>(m1, m2, t) - p));
+      errors.Float = vtkVarianceOcclusionTest::Worse(
         errors.Float, std::abs(Chebyshev<float>(m1, m2, static_cast<float>(t)) - p));
       if (p < 1.0)
       {

@@ -15,6 +15,7 @@
 // 0.01 passes the map and fails a wrong width; the test asserts that
 // sigma * 1.1 and sigma / 1.1 both fail.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionMapReference.h"
 
@@ -47,7 +48,7 @@ double MaximumError(vtkVarianceOcclusionMap* map, int axis, double surface, doub
       double point[3];
       built->GetPoint(v, point);
       const double d = point[axis] - surface;
-      worst = std::max(worst,
+      worst = vtkVarianceOcclusionTest::Worse(worst,
         std::abs(vtkVarianceOcclusionTest::LevelValue(built, v, 0) - Phi(-d / sigma)));
     }
   }

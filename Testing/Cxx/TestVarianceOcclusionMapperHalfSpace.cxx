@@ -14,6 +14,7 @@
 // A correct picture is a uniform grey, 1 - Phi(-0.5) ~ 0.69, with the
 // isovalue threshold a darker uniform grey.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionTestOracle.h"
 #include "vtkVarianceOcclusionTestScene.h"
@@ -123,7 +124,7 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
         const double expected = 1.0 - occlusion;
         const double measured = pixels[3 * (j * size[0] + i)] / 255.0;
         const double error = std::abs(measured - expected);
-        worst = std::max(worst, error);
+        worst = vtkVarianceOcclusionTest::Worse(worst, error);
         bad += error > 2.0 / 255.0 ? 1 : 0;
         ++covered;
         if (i == size[0] / 2 && j == size[1] / 2)

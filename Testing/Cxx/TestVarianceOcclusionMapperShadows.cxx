@@ -12,6 +12,7 @@
 // A correct picture: a white floor with a dark square shadow shifted from
 // the (white) slab, hard-edged for hard shadows, blurred for soft ones.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionTestOracle.h"
 #include "vtkVarianceOcclusionTestScene.h"
@@ -150,7 +151,7 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
         vtkVarianceOcclusionTest::SoftShadow(volume, map, origin, toLight, step,
           static_cast<float>(lightSize), static_cast<float>(t));
       const double error = std::abs(pixels[3 * pixel.Index] / 255.0 - expected);
-      worst = std::max(worst, error);
+      worst = vtkVarianceOcclusionTest::Worse(worst, error);
       off += error > 3.0 / 255.0 ? 1 : 0;
     }
     // 3. The profile across the shadow's left edge along the row y = -0.4.

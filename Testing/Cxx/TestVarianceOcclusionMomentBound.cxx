@@ -15,6 +15,7 @@
 // GPU. Every comparison fails on NaN: a NaN worst error stays NaN (Worse),
 // and counts test that a value is inside its range rather than outside.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestOracle.h"
 
 #include "vtkImageData.h"
@@ -54,11 +55,7 @@ struct Distribution
     return sum;
   }
 };
-/// The larger error, NaN winning: std::max(worst, NaN) would hide it.
-double Worse(double worst, double error)
-{
-  return (std::isnan(error) || error > worst) ? error : worst;
-}
+using vtkVarianceOcclusionTest::Worse;
 } // namespace
 
 int TestVarianceOcclusionMomentBound(int, char*[])

@@ -10,6 +10,7 @@
 //  - Chebyshev's bound is an upper bound: MapOcclusion >= NeighbourhoodOcclusion
 //    everywhere, for any threshold (here the paper's half voxel below).
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "TestVarianceOcclusionReferenceUtilities.h"
 
 #include "vtkNew.h"
@@ -45,7 +46,7 @@ double LargestDifference(vtkImageData* image, const char* a, const char* b, int&
     if (Value(image, "HitMask", p) > 0.5)
     {
       ++hits;
-      largest = std::max(largest, std::abs(Value(image, a, p) - Value(image, b, p)));
+      largest = vtkVarianceOcclusionTest::Worse(largest, std::abs(Value(image, a, p) - Value(image, b, p)));
     }
   }
   return largest;
@@ -233,10 +234,10 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
       for (int level = 0; level < renderer->GetLastNumberOfOcclusionLevels(); ++level)
       {
         const dvec3 q = x + n * (renderer->GetOcclusionOffsetScale() * map->GetLevelSigma(level));
-        expected = std::max(expected, SampleM1(indicatorMap->GetLevel(level), q));
+        expected = vtkVarianceOcclusionTest::Worse(expected, SampleM1(indicatorMap->GetLevel(level), q));
       }
       // HitPosition and Normal are stored as float: allow for their rounding.
-      largest = std::max(largest, std::abs(expected - Value(image, "NeighbourhoodOcclusion", p)));
+      largest = vtkVarianceOcclusionTest::Worse(largest, std::abs(expected - Value(image, "NeighbourhoodOcclusion", p)));
     }
     const bool pass = hits > 1500 && largest < 1e-5;
     std::printf("smooth, constant threshold: %d hits, largest |exact - indicator map M1| %.2e "

@@ -29,6 +29,7 @@
 // distance to the first wall, whose mean and variance come from a quadrature
 // over the disk.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "TestVarianceOcclusionReferenceUtilities.h"
 
 #include "vtkNew.h"
@@ -120,7 +121,7 @@ bool TestFloor(const char* what, const std::function<double(const dvec3&)>& fiel
       if (Value(image, "HitMask", p) > 0.5 && interior)
       {
         ++hits;
-        largest = std::max(largest, Value(image, "RayTracedOcclusion", p));
+        largest = vtkVarianceOcclusionTest::Worse(largest, Value(image, "RayTracedOcclusion", p));
       }
     }
     const bool pass = hits > 800 && largest == 0.0;
@@ -219,8 +220,8 @@ bool TestCorner()
       const double error = measured - expected;
       sumError += error;
       sumVariance += variance / N;
-      largestError = std::max(largestError, std::abs(error));
-      largestZ = std::max(largestZ, std::abs(error) / std::sqrt(std::max(variance / N, 1e-12)));
+      largestError = vtkVarianceOcclusionTest::Worse(largestError, std::abs(error));
+      largestZ = vtkVarianceOcclusionTest::Worse(largestZ, std::abs(error) / std::sqrt(std::max(variance / N, 1e-12)));
       ++pixels;
     }
     // The mean error over the pixels, in standard errors of that mean.

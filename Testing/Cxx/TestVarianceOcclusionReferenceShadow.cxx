@@ -5,6 +5,7 @@
 // analytic shadow's outline (where the sampled field may round either way)
 // are not compared; every other floor pixel must match.
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "TestVarianceOcclusionReferenceUtilities.h"
 
 #include "vtkNew.h"
@@ -126,7 +127,7 @@ int TestVarianceOcclusionReferenceShadow(int, char*[])
   double visible = 0.0;
   for (vtkIdType p = 0; p < renderer->GetOutput()->GetNumberOfPoints(); ++p)
   {
-    visible = std::max(visible, Value(renderer->GetOutput(), "ShadowVisibility", p));
+    visible = vtkVarianceOcclusionTest::Worse(visible, Value(renderer->GetOutput(), "ShadowVisibility", p));
   }
   std::printf("light from below: largest visibility %g (0) %s\n", visible,
     visible == 0.0 ? "ok" : "FAILED");

@@ -10,6 +10,7 @@
 #ifndef vtkVarianceOcclusionMapReference_h
 #define vtkVarianceOcclusionMapReference_h
 
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
@@ -166,7 +167,7 @@ inline double MaximumError(vtkImageData* image, vtkVarianceOcclusionMap* map)
     {
       for (int c = 0; c < ref.Channels; ++c)
       {
-        worst = std::max(worst, std::abs(LevelValue(built, v, c) - ref.Data[v * ref.Channels + c]));
+        worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(LevelValue(built, v, c) - ref.Data[v * ref.Channels + c]));
       }
     }
   }
