@@ -12,6 +12,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -31,6 +33,7 @@
 vtkStandardNewMacro(vtkVarianceOcclusionReferenceRenderer);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, OcclusionMap, vtkVarianceOcclusionMap);
+vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, ClippingPlanes, vtkPlaneCollection);
 
 namespace
 {
@@ -360,6 +363,61 @@ struct Random
 struct Renderer
 {
   const Field* Volume = nullptr;
+  /// What occludes and shadows: Volume, or Volume with the cut-away space at
+  /// the lowest value.
+  const Field* Occluder = nullptr;
+  /// Clipping planes, kept where dot(xyz, p) + w >= 0, and VTK's cropping.
+  std::vector<dvec4> Planes;
+  bool Cropping = false;
+  double Crop[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
+  int CropFlags = 0;
+
+  bool Cropped(const dvec3& p) const
+  {
+    if (!this->Cropping)
+    {
+      return false;
+    }
+    auto region = [](double x, double low, double high) { return x < low ? 0 : (x < high ? 1 : 2); };
+    const int r = region(p.x, this->Crop[0], this->Crop[1]) +
+      3 * region(p.y, this->Crop[2], this->Crop[3]) + 9 * region(p.z, this->Crop[4], this->Crop[5]);
+    return ((this->CropFlags >> r) & 1) == 0;
+  }
+
+  bool Visible(const dvec3& p) const
+  {
+    for (const dvec4& plane : this->Planes)
+    {
+      if (glm::dot(dvec3(plane), p) + plane.w < 0.0)
+      {
+        return false;
+      }
+    }
+    return !this->Cropped(p);
+  }
+
+  /// Narrows [t0, t1] of o + t d to the clipping planes' kept side.
+  bool ClipToPlanes(const dvec3& o, const dvec3& d, double& t0, double& t1) const
+  {
+    for (const dvec4& plane : this->Planes)
+    {
+      const double s = glm::dot(dvec3(plane), o) + plane.w;
+      const double dn = glm::dot(dvec3(plane), d);
+      if (dn > 0.0)
+      {
+        t0 = std::max(t0, -s / dn);
+      }
+      else if (dn < 0.0)
+      {
+        t1 = std::min(t1, -s / dn);
+      }
+      else if (s < 0.0)
+      {
+        return false;
+      }
+    }
+    return t0 <= t1;
+  }
   std::vector<MapLevel> Levels;
   std::vector<Operator1D> Operators[3]; // [axis][level]
   double InverseMatrix[16];
@@ -409,12 +467,13 @@ struct Renderer
   /// Bisection of [a, b] along o + t d, f(a) < iso <= f(b): the final midpoint.
   /// Bisects [a, b], keeping the half whose far end lies on the other side
   /// of the isovalue than a (inside: f >= Isovalue).
-  double Refine(const dvec3& o, const dvec3& d, double a, double b, bool insideAtA) const
+  double Refine(
+    const Field& field, const dvec3& o, const dvec3& d, double a, double b, bool insideAtA) const
   {
     for (int s = 0; s < this->Refinements; ++s)
     {
       const double middle = 0.5 * (a + b);
-      if ((this->Volume->Sample(o + middle * d) >= this->Isovalue) != insideAtA)
+      if ((field.Sample(o + middle * d) >= this->Isovalue) != insideAtA)
       {
         b = middle;
       }
@@ -432,11 +491,12 @@ struct Renderer
   {
     // p lies in the bounds (up to rounding): only the exit matters.
     double t0 = 0.0, t1 = maximum;
-    if (!this->Volume->Clip(p, d, t0, t1))
+    const Field& field = *this->Occluder;
+    if (!field.Clip(p, d, t0, t1))
     {
       return -1.0;
     }
-    bool inside = this->Volume->Sample(p) >= this->Isovalue;
+    bool inside = field.Sample(p) >= this->Isovalue;
     for (int k = 1;; ++k)
     {
       const double t = k * this->Step;
@@ -444,10 +504,10 @@ struct Renderer
       {
         return -1.0;
       }
-      const bool now = this->Volume->Sample(p + t * d) >= this->Isovalue;
+      const bool now = field.Sample(p + t * d) >= this->Isovalue;
       if (now && !inside)
       {
-        return this->Refine(p, d, t - this->Step, t, false);
+        return this->Refine(field, p, d, t - this->Step, t, false);
       }
       inside = now;
     }
@@ -494,7 +554,7 @@ struct Renderer
   double NeighbourhoodLevel(int level, const dvec3& q, double t) const
   {
     NeighbourhoodScratch& scratch = this->Scratch.Local();
-    const Field& v = *this->Volume;
+    const Field& v = *this->Occluder;
     const dvec3 c = this->Levels[level].ContinuousIndex(q);
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
@@ -643,15 +703,19 @@ struct Renderer
     }
     d /= length;
     double t0 = 0.0, t1 = length;
-    if (!this->Volume->Clip(nearPoint, d, t0, t1))
+    if (!this->Volume->Clip(nearPoint, d, t0, t1) || !this->ClipToPlanes(nearPoint, d, t0, t1))
     {
       return;
     }
     const dvec3 entry = nearPoint + t0 * d;
     // VTK's rule, and the mapper's: the first crossing of the isovalue
     // between two samples, in either direction. A ray that enters the volume
-    // inside the surface is shaded where it first leaves it.
-    const bool insideAtEntry = this->Volume->Sample(entry) >= this->Isovalue;
+    // inside the surface is shaded where it first leaves it. Cropped samples
+    // leave the state as it was (it starts outside if the first is cropped),
+    // and a crossing just after them is not refined.
+    auto inside = [&](const dvec3& q) { return this->Volume->Sample(q) >= this->Isovalue; };
+    bool state = !this->Cropped(entry) && inside(entry);
+    bool previousSampled = !this->Cropped(entry);
     bool found = false;
     dvec3 p;
     for (int k = 1;; ++k)
@@ -661,12 +725,20 @@ struct Renderer
       {
         break;
       }
-      if ((this->Volume->Sample(entry + t * d) >= this->Isovalue) != insideAtEntry)
+      const dvec3 q = entry + t * d;
+      if (this->Cropped(q))
       {
-        p = entry + this->Refine(entry, d, t - this->Step, t, insideAtEntry) * d;
+        previousSampled = false;
+        continue;
+      }
+      if (inside(q) != state)
+      {
+        p = previousSampled ? entry + this->Refine(*this->Volume, entry, d, t - this->Step, t, state) * d
+                            : q;
         found = true;
         break;
       }
+      previousSampled = true;
     }
     if (!found)
     {
@@ -755,6 +827,7 @@ vtkVarianceOcclusionReferenceRenderer::~vtkVarianceOcclusionReferenceRenderer()
 {
   this->SetCamera(nullptr);
   this->SetOcclusionMap(nullptr);
+  this->SetClippingPlanes(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -774,6 +847,16 @@ vtkMTimeType vtkVarianceOcclusionReferenceRenderer::GetMTime()
   if (this->OcclusionMap)
   {
     time = std::max(time, this->OcclusionMap->GetMTime());
+  }
+  if (this->ClippingPlanes)
+  {
+    time = std::max(time, this->ClippingPlanes->GetMTime());
+    vtkCollectionSimpleIterator it;
+    this->ClippingPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+    {
+      time = std::max(time, plane->GetMTime());
+    }
   }
   return time;
 }
@@ -918,7 +1001,57 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
   this->UpdateProgress(0.02);
 
-  // The map: the user's, or one built from the input.
+  // What is cut away, and the field that occludes: with the cut-away space
+  // at the lowest value unless it is to keep occluding.
+  Renderer renderer;
+  if (this->ClippingPlanes)
+  {
+    vtkCollectionSimpleIterator it;
+    this->ClippingPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+    {
+      const double* n = plane->GetNormal();
+      const double* o = plane->GetOrigin();
+      renderer.Planes.emplace_back(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
+    }
+  }
+  renderer.Cropping = this->Cropping;
+  std::copy(this->CroppingRegionPlanes, this->CroppingRegionPlanes + 6, renderer.Crop);
+  renderer.CropFlags = this->CroppingRegionFlags;
+  const bool cut = !this->CutAwayMaterialOccludes && (this->Cropping || !renderer.Planes.empty());
+  Field visible;
+  vtkNew<vtkImageData> visibleImage;
+  if (cut)
+  {
+    visible = field;
+    vtkSMPTools::For(0, dims[2], [&](vtkIdType kBegin, vtkIdType kEnd) {
+      for (vtkIdType k = kBegin; k < kEnd; ++k)
+      {
+        for (int j = 0; j < dims[1]; ++j)
+        {
+          for (int i = 0; i < dims[0]; ++i)
+          {
+            const dvec3 p = field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
+            if (!renderer.Visible(p))
+            {
+              visible.Values[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i] =
+                static_cast<float>(range[0]);
+            }
+          }
+        }
+      }
+    });
+    visibleImage->SetDimensions(dims);
+    visibleImage->SetOrigin(field.Origin.x, field.Origin.y, field.Origin.z);
+    visibleImage->SetSpacing(field.Spacing.x, field.Spacing.y, field.Spacing.z);
+    vtkNew<vtkFloatArray> values;
+    values->SetName("VisibleScalars");
+    values->SetNumberOfTuples(voxels);
+    std::copy(visible.Values.begin(), visible.Values.end(), values->GetPointer(0));
+    visibleImage->GetPointData()->SetScalars(values);
+  }
+
+  // The map: the user's, or one built from the input (its visible part).
   vtkVarianceOcclusionMap* map = this->OcclusionMap;
   if (!map)
   {
@@ -934,7 +1067,11 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
       this->InternalMap->SetInputData(copy);
       mapInput = copy;
     }
-    if (mapInput->GetMTime() < input->GetMTime() ||
+    if (cut)
+    {
+      mapInput->ShallowCopy(visibleImage);
+    }
+    else if (mapInput->GetMTime() < input->GetMTime() ||
       mapInput->GetPointData()->GetScalars() != scalars)
     {
       mapInput->ShallowCopy(input);
@@ -953,8 +1090,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     return 0;
   }
 
-  Renderer renderer;
   renderer.Volume = &field;
+  renderer.Occluder = &field;
   renderer.Levels.resize(levels);
   for (int level = 0; level < levels; ++level)
   {
@@ -1010,8 +1147,9 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
         }
       }
     }
-    field.BuildBricks();
+    (cut ? visible : field).BuildBricks();
   }
+  renderer.Occluder = cut ? &visible : &field;
   this->UpdateProgress(0.05);
 
   // Parameters, after the automatic choices.
@@ -1121,6 +1259,15 @@ void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent ind
      << " " << this->LightPosition[2] << "\n";
   os << indent << "PositionalLight: " << (this->PositionalLight ? "On" : "Off") << "\n";
   os << indent << "OcclusionMap: " << this->OcclusionMap << "\n";
+  os << indent << "ClippingPlanes: " << this->ClippingPlanes << "\n";
+  os << indent << "Cropping: " << (this->Cropping ? "On" : "Off") << "\n";
+  os << indent << "CroppingRegionPlanes: " << this->CroppingRegionPlanes[0] << " "
+     << this->CroppingRegionPlanes[1] << " " << this->CroppingRegionPlanes[2] << " "
+     << this->CroppingRegionPlanes[3] << " " << this->CroppingRegionPlanes[4] << " "
+     << this->CroppingRegionPlanes[5] << "\n";
+  os << indent << "CroppingRegionFlags: " << this->CroppingRegionFlags << "\n";
+  os << indent << "CutAwayMaterialOccludes: " << (this->CutAwayMaterialOccludes ? "On" : "Off")
+     << "\n";
   os << indent << "NumberOfOcclusionLevels: " << this->NumberOfOcclusionLevels << "\n";
   os << indent << "OcclusionOffsetScale: " << this->OcclusionOffsetScale << "\n";
   os << indent << "OcclusionCombineMode: "

@@ -130,6 +130,7 @@
 #include "vtkSmartPointer.h"                      // For the internal map
 
 class vtkCamera;
+class vtkPlaneCollection;
 class vtkVarianceOcclusionMap;
 
 class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionReferenceRenderer
@@ -388,8 +389,35 @@ public:
   int GetLastNumberOfOcclusionLevels() { return this->LastNumberOfOcclusionLevels; }
   ///@}
 
+  ///@{
   /**
-   * Includes the camera's and the map's modification times.
+   * What a mapper's clipping planes and cropping regions cut away, in the
+   * input's coordinates, with vtkVolumeMapper's meaning. The view rays skip
+   * it as VTK's do (clipping planes move the ray's start; cropped samples
+   * leave the crossing search as it was). Unless CutAwayMaterialOccludes,
+   * it neither occludes nor shadows: the internal map, the neighbourhood
+   * sums, the occlusion rays and the shadow rays see it at the lowest value,
+   * as vtkVarianceOcclusionVolumeMapper does. Defaults: no planes, cropping
+   * off (planes 0 1 0 1 0 1, the subvolume flags), CutAwayMaterialOccludes
+   * off.
+   */
+  void SetClippingPlanes(vtkPlaneCollection* planes);
+  vtkGetObjectMacro(ClippingPlanes, vtkPlaneCollection);
+  vtkSetMacro(Cropping, bool);
+  vtkGetMacro(Cropping, bool);
+  vtkBooleanMacro(Cropping, bool);
+  vtkSetVector6Macro(CroppingRegionPlanes, double);
+  vtkGetVector6Macro(CroppingRegionPlanes, double);
+  vtkSetClampMacro(CroppingRegionFlags, int, 0x0, 0x7ffffff);
+  vtkGetMacro(CroppingRegionFlags, int);
+  vtkSetMacro(CutAwayMaterialOccludes, bool);
+  vtkGetMacro(CutAwayMaterialOccludes, bool);
+  vtkBooleanMacro(CutAwayMaterialOccludes, bool);
+  ///@}
+
+  /**
+   * Includes the camera's, the map's and the clipping planes' modification
+   * times.
    */
   vtkMTimeType GetMTime() override;
 
@@ -425,6 +453,11 @@ protected:
   bool ComputeRayTracedOcclusion = true;
   bool ComputeNeighbourhoodOcclusion = true;
   bool ComputeShadowVisibility = true;
+  vtkPlaneCollection* ClippingPlanes = nullptr;
+  bool Cropping = false;
+  double CroppingRegionPlanes[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
+  int CroppingRegionFlags = 0x2000; // VTK_CROP_SUBVOLUME
+  bool CutAwayMaterialOccludes = false;
 
   double LastSampleDistance = 0.0;
   double LastMaximumDistance = 0.0;

@@ -31,6 +31,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionReferenceCxxTests reference_tests
   TestVarianceOcclusionReferenceMap.cxx
   TestVarianceOcclusionReferenceRays.cxx
   TestVarianceOcclusionReferenceShadow.cxx
+  TestVarianceOcclusionReferenceCut.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionReferenceCxxTests reference_tests)
 target_link_libraries(vtkVarianceOcclusionReferenceCxxTests PRIVATE glm::glm)

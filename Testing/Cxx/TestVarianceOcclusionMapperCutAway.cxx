@@ -11,6 +11,7 @@
 // CutAwayMaterialOccludes on, B must still show (mean difference at least
 // 1/255), so the test can tell the two apart.
 
+#include "vtkVarianceOcclusionCutScene.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
@@ -31,30 +32,6 @@ namespace
 {
 using Mapper = vtkVarianceOcclusionVolumeMapper;
 
-vtkSmartPointer<vtkImageData> Boxes(bool withB)
-{
-  const int n = 80;
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(2.0 / (n - 1), 2.0 / (n - 1), 2.0 / (n - 1));
-  image->SetOrigin(-1.0, -1.0, -1.0);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  unsigned char* values = static_cast<unsigned char*>(image->GetScalarPointer());
-  auto in = [](double v, double low, double high) { return v >= low && v <= high; };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = -1.0 + 2.0 * i / (n - 1), y = -1.0 + 2.0 * j / (n - 1),
-                     z = -1.0 + 2.0 * k / (n - 1);
-        const bool floor = z < -0.6;
-        const bool a = in(x, -0.6, -0.05) && in(y, -0.4, 0.4) && in(z, -0.6, 0.1);
-        const bool b = withB && in(x, 0.15, 0.7) && in(y, -0.4, 0.4) && in(z, -0.1, 0.5);
-        values[(k * n + j) * n + i] = (floor || a || b) ? 200 : 20;
-      }
-  return image;
-}
-
 enum Cut
 {
   ClippingPlane,
@@ -67,7 +44,7 @@ std::vector<unsigned char> Picture(vtkRenderWindow* window, bool withB, Cut cut,
   window->GetRenderers()->RemoveAllItems();
   vtkNew<Mapper> mapper;
   mapper->SetBlendModeToIsoSurface();
-  mapper->SetInputData(Boxes(withB));
+  mapper->SetInputData(vtkVarianceOcclusionTest::Boxes(withB));
   mapper->SetSampleDistance(0.01);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOutputMode(output);
