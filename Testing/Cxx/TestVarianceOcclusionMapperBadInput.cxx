@@ -107,6 +107,19 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   valuesWindow->Render();
   expect("NaN isovalue", "is nan; it is not drawn");
 
+  // A shadow step that float rounds to nothing (an endless loop on a GPU):
+  // a warning, a step of a sixteenth of a voxel, and a frame that ends.
+  noIsovalue->GetIsoSurfaceValues()->SetValue(0, 3.0);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  values->AddObserver(vtkCommand::WarningEvent, warnings);
+  values->SetShadowModeToHard();
+  values->SetShadowStepLength(1e-30);
+  valuesWindow->Render();
+  const bool stepWarned = warnings->GetWarning() &&
+    warnings->GetWarningMessage().find("below a sixteenth") != std::string::npos;
+  std::printf("%-28s %s\n", "shadow step 1e-30", stepWarned ? "ok" : "FAILED");
+  ok &= stepWarned;
+
   // Non-finite voxels: the same picture as with NaN and -Inf voxels at the
   // lowest value and +Inf at the highest, as the map treats them. Far from
   // the surface (a corner column), and at it: a shell quadrant of NaN
