@@ -20,23 +20,6 @@
 #include <cmath>
 #include <cstdio>
 
-namespace
-{
-double MeanDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
-{
-  if (a.size() != b.size() || a.empty())
-  {
-    return std::nan("");
-  }
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    sum += std::abs(int(a[i]) - int(b[i]));
-  }
-  return sum / a.size();
-}
-}
-
 int TestVarianceOcclusionMapperBlendSwitch(int, char*[])
 {
   using namespace vtkVarianceOcclusionDropIn;
@@ -80,16 +63,12 @@ int TestVarianceOcclusionMapperBlendSwitch(int, char*[])
     const auto picture = vtkVarianceOcclusionTest::ReadPixels(window, size);
     vtkInformation* keys = volume->GetPropertyKeys();
     const bool clean = !keys || !keys->Has(vtkOpenGLRenderPass::RenderPasses());
-    const double mean = MeanDifference(reference, picture);
+    const auto difference = vtkVarianceOcclusionTest::ComparePictures(reference, picture);
+    const double mean = difference.Mean;
     bool passed = clean;
     if (mode == vtkVolumeMapper::ISOSURFACE_BLEND)
     {
-      double signedSum = 0.0;
-      for (size_t i = 0; i < picture.size(); ++i)
-      {
-        signedSum += int(picture[i]) - int(reference[i]);
-      }
-      passed = passed && mean > 1.0 && signedSum < 0.0;
+      passed = passed && mean > 1.0 && difference.Signed < 0.0;
     }
     else
     {

@@ -87,26 +87,9 @@ std::vector<unsigned char> Picture(vtkRenderWindow* window, bool withB, Cut cut,
 void Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
   double& mean, double& off)
 {
-  mean = off = std::nan("");
-  if (a.size() != b.size() || a.empty())
-  {
-    return;
-  }
-  double sum = 0.0;
-  size_t different = 0;
-  for (size_t p = 0; p < a.size() / 3; ++p)
-  {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const int d = std::abs(int(a[3 * p + c]) - int(b[3 * p + c]));
-      sum += d;
-      worst = std::max(worst, d);
-    }
-    different += worst > 10 ? 1 : 0;
-  }
-  mean = sum / a.size();
-  off = double(different) / (a.size() / 3);
+  const auto difference = vtkVarianceOcclusionTest::ComparePictures(a, b);
+  mean = difference.Mean;
+  off = difference.Off;
 }
 }
 

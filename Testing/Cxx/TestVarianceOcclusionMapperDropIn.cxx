@@ -40,40 +40,8 @@ namespace
 {
 using vtkVarianceOcclusionDropIn::Scene;
 
-struct Difference
-{
-  double Mean = 0.0;       // 0..255
-  double Signed = 0.0;     // 0..255, positive where the second is brighter
-  double Off = 0.0;        // share of pixels off by more than 10/255
-};
-
-Difference Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
-{
-  Difference d;
-  if (a.size() != b.size() || a.empty())
-  {
-    d.Mean = d.Off = std::nan("");
-    return d;
-  }
-  const size_t pixels = a.size() / 3;
-  size_t off = 0;
-  for (size_t p = 0; p < pixels; ++p)
-  {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const int delta = int(b[3 * p + c]) - int(a[3 * p + c]);
-      d.Mean += std::abs(delta);
-      d.Signed += delta;
-      worst = std::max(worst, std::abs(delta));
-    }
-    off += worst > 10 ? 1 : 0;
-  }
-  d.Mean /= 3.0 * pixels;
-  d.Signed /= 3.0 * pixels;
-  d.Off = double(off) / pixels;
-  return d;
-}
+using Difference = vtkVarianceOcclusionTest::PictureDifference;
+using vtkVarianceOcclusionTest::ComparePictures;
 
 using vtkVarianceOcclusionDropIn::MapperFactory;
 
@@ -146,7 +114,7 @@ bool SevenLights(vtkRenderWindow* window)
   const auto reference = Render(window, Scene{ "six lights", true, build(6) }, Stock());
   vtkNew<vtkTest::ErrorObserver> warnings;
   const auto picture = Render(window, Scene{ "seven lights", true, build(7) }, Ours(0, false, warnings));
-  const Difference d = Compare(reference, picture);
+  const Difference d = ComparePictures(reference, picture);
   const bool warned = warnings->GetWarning() &&
     warnings->GetWarningMessage().find("at most 6") != std::string::npos;
   const bool ok = warned && d.Mean <= 1.0 && d.Off <= 0.005;
@@ -172,8 +140,8 @@ int TestVarianceOcclusionMapperDropIn(int, char*[])
     const auto exact = Render(window, scene, Ours(0, false));
     const auto refined = Render(window, scene, Ours(8, false));
     const auto occluded = Render(window, scene, Ours(8, true));
-    const Difference d = Compare(reference, exact);
-    const Difference o = Compare(refined, occluded);
+    const Difference d = ComparePictures(reference, exact);
+    const Difference o = ComparePictures(refined, occluded);
     // A NaN difference (an empty read-back) fails every comparison below.
     bool passed = scene.Isosurface ? (d.Mean <= 1.0 && d.Off <= 0.005) : (d.Mean <= 0.5);
     passed = passed && o.Signed <= 0.0 && !std::isnan(o.Mean);
@@ -181,8 +149,8 @@ int TestVarianceOcclusionMapperDropIn(int, char*[])
     if (scene.Isosurface)
     {
       const auto truth = Render(window, scene, Stock(), 0.5 / 8.0);
-      coarse = Compare(truth, exact);
-      closer = Compare(truth, refined);
+      coarse = ComparePictures(truth, exact);
+      closer = ComparePictures(truth, refined);
       passed = passed && closer.Mean < coarse.Mean;
     }
     std::printf("%-52s %8.3f %8.3f%% %8.3f %8.3f %8.3f  %s\n", scene.Name.c_str(), d.Mean,

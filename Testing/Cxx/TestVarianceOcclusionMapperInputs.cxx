@@ -112,30 +112,22 @@ void Camera(vtkRenderer* renderer, const double rotation[9])
 
 bool Agree(const char* what, const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
-  double mean = std::nan(""), grey = std::nan(""), off = std::nan("");
-  if (a.size() == b.size() && !a.empty())
+  const auto difference = vtkVarianceOcclusionTest::ComparePictures(a, b);
+  const double mean = difference.Mean, off = difference.Off;
+  double grey = std::nan("");
+  double surface = 0.0;
+  size_t surfacePixels = 0;
+  for (size_t p = 0; p < a.size() / 3; ++p)
   {
-    double sum = 0.0, surface = 0.0;
-    size_t different = 0, surfacePixels = 0;
-    for (size_t p = 0; p < a.size() / 3; ++p)
+    if (!(a[3 * p] == 0 && a[3 * p + 1] == 0 && a[3 * p + 2] == 255))
     {
-      int worst = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const int delta = std::abs(int(a[3 * p + c]) - int(b[3 * p + c]));
-        sum += delta;
-        worst = std::max(worst, delta);
-      }
-      different += worst > 10 ? 1 : 0;
-      if (!(a[3 * p] == 0 && a[3 * p + 1] == 0 && a[3 * p + 2] == 255))
-      {
-        surface += a[3 * p];
-        ++surfacePixels;
-      }
+      surface += a[3 * p];
+      ++surfacePixels;
     }
-    mean = sum / a.size();
-    grey = surfacePixels > 0 ? surface / surfacePixels : std::nan("");
-    off = double(different) / (a.size() / 3);
+  }
+  if (surfacePixels > 0)
+  {
+    grey = surface / surfacePixels;
   }
   const bool ok = mean <= 1.0 && off <= 0.005 && grey >= 5.0 && grey <= 250.0;
   std::printf("%-44s mean %.3f/255, off %.3f%%, surface grey %.1f/255: %s\n", what, mean,

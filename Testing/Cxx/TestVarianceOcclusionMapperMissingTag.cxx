@@ -24,25 +24,11 @@
 
 namespace
 {
-std::vector<unsigned char> Frame(vtkRenderWindow* window)
-{
-  window->Render();
-  int size[2];
-  return vtkVarianceOcclusionTest::ReadPixels(window, size);
-}
+using vtkVarianceOcclusionTest::RenderAndRead;
 
 double MeanDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
-  if (a.size() != b.size() || a.empty())
-  {
-    return std::nan("");
-  }
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    sum += std::abs(int(a[i]) - int(b[i]));
-  }
-  return sum / a.size();
+  return vtkVarianceOcclusionTest::ComparePictures(a, b).Mean;
 }
 }
 
@@ -69,15 +55,15 @@ int TestVarianceOcclusionMapperMissingTag(int, char*[])
   volume->GetShaderProperty()->AddFragmentShaderReplacement(
     "//VTK::Shading::Exit", true, "", false);
   ThreeQuarterCamera(renderer);
-  const auto reference = Frame(window);
+  const auto reference = RenderAndRead(window);
 
   vtkNew<vtkTest::ErrorObserver> errors;
   ours->AddObserver(vtkCommand::ErrorEvent, errors);
   volume->SetMapper(ours);
-  const auto failing = Frame(window);
+  const auto failing = RenderAndRead(window);
   const bool named = errors->GetError() &&
     errors->GetErrorMessage().find("//VTK::Shading::Exit") != std::string::npos;
-  const auto after = Frame(window);
+  const auto after = RenderAndRead(window);
   const double first = MeanDifference(reference, failing);
   const double second = MeanDifference(reference, after);
   const bool ok = named && ours->GetOcclusionInjectionFailed() && first <= 0.5 && second <= 0.5;

@@ -61,12 +61,7 @@ int TestVarianceOcclusionMapperTwoWindows(int, char*[])
     {
       first = picture;
     }
-    double sum = 0.0;
-    for (size_t i = 0; i < picture.size() && picture.size() == first.size(); ++i)
-    {
-      sum += std::abs(int(picture[i]) - int(first[i]));
-    }
-    const double mean = picture.size() == first.size() ? sum / picture.size() : std::nan("");
+    const double mean = vtkVarianceOcclusionTest::ComparePictures(first, picture).Mean;
     const bool passed = mean <= 0.5;
     std::printf("turn %d, window %d: mean |difference| from the first picture %.3f/255: %s\n",
       turn, w, mean, passed ? "ok" : "FAILED");
@@ -77,13 +72,9 @@ int TestVarianceOcclusionMapperTwoWindows(int, char*[])
   mapper->SetShadowModeToNone();
   windows[0]->Render();
   const auto plain = vtkVarianceOcclusionTest::ReadPixels(windows[0], size);
-  double sum = 0.0;
-  for (size_t i = 0; i < plain.size() && plain.size() == first.size(); ++i)
-  {
-    sum += int(plain[i]) - int(first[i]);
-  }
-  const bool darkened = plain.size() == first.size() && sum / plain.size() > 1.0;
-  std::printf("occlusion and shadows darken the picture by %.3f/255: %s\n",
-    plain.size() ? sum / plain.size() : 0.0, darkened ? "ok" : "FAILED");
+  const double darkening = vtkVarianceOcclusionTest::ComparePictures(first, plain).Signed;
+  const bool darkened = darkening > 1.0;
+  std::printf("occlusion and shadows darken the picture by %.3f/255: %s\n", darkening,
+    darkened ? "ok" : "FAILED");
   return ok && darkened ? 0 : 1;
 }

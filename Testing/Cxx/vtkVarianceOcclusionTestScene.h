@@ -29,6 +29,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -154,6 +155,55 @@ inline void CompareHalves(const std::vector<unsigned char>& pixels, const int si
   }
   mean = sum / (3.0 * count * 255.0);
   visibleFraction = double(different) / count;
+}
+
+/// How two pictures of the same size differ, per channel in levels of
+/// 1/255: the mean absolute and the mean signed difference (b - a), and the
+/// share of pixels whose worst channel is off by more than `visible`. All
+/// NaN when the sizes differ or a picture is empty, so every comparison
+/// against a tolerance fails.
+struct PictureDifference
+{
+  double Mean = 0.0;
+  double Signed = 0.0;
+  double Off = 0.0;
+};
+
+inline PictureDifference ComparePictures(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int visible = 10)
+{
+  PictureDifference d;
+  if (a.size() != b.size() || a.empty())
+  {
+    d.Mean = d.Signed = d.Off = std::nan("");
+    return d;
+  }
+  const size_t pixels = a.size() / 3;
+  size_t off = 0;
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int delta = int(b[3 * p + c]) - int(a[3 * p + c]);
+      d.Mean += std::abs(delta);
+      d.Signed += delta;
+      worst = std::max(worst, std::abs(delta));
+    }
+    off += worst > visible ? 1 : 0;
+  }
+  d.Mean /= 3.0 * pixels;
+  d.Signed /= 3.0 * pixels;
+  d.Off = double(off) / pixels;
+  return d;
+}
+
+/// Renders the window and reads it back.
+inline std::vector<unsigned char> RenderAndRead(vtkRenderWindow* window)
+{
+  window->Render();
+  int size[2];
+  return ReadPixels(window, size);
 }
 
 /// A scene light from the upper left, the one the shadow pictures use. Its
