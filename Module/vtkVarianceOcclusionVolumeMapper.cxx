@@ -977,9 +977,6 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   {
     u.Isovalues[i] = static_cast<float>(sorted[i]);
   }
-  int cellFlag = 0;
-  vtkDataArray* scalars = this->GetRenderedScalars(cellFlag);
-  u.CrossingComponent = this->GetCrossingComponent(property, scalars->GetNumberOfComponents());
   u.RefinementSteps = this->NumberOfRefinementSteps;
   u.Shade = property->GetShade(u.CrossingComponent) ? 1 : 0;
 
@@ -1101,6 +1098,24 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
+  vtkVolumeProperty* property, int components)
+{
+  // What the shader is compiled for; a change rebuilds it.
+  const Frame& u = this->Internals->Uniforms;
+  vtkVarianceOcclusionPass::Structure structure;
+  structure.Levels = u.NumberOfLevels;
+  structure.IndependentComponents = components > 1 && property->GetIndependentComponents();
+  structure.GradientOpacity =
+    property->HasGradientOpacity(0) || property->HasGradientOpacity(u.CrossingComponent);
+  structure.CrossingComponent = u.CrossingComponent;
+  structure.MapComponent = u.MapComponent;
+  structure.TranslucentCrossings =
+    structure.GradientOpacity || this->HasTranslucentIsovalue(property, u.CrossingComponent);
+  this->Internals->Pass->SetShaderStructure(structure);
+}
+
+//------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::HasTranslucentIsovalue(
   vtkVolumeProperty* property, int component)
 {
@@ -1207,16 +1222,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   in.Uniforms.CrossingComponent = this->GetCrossingComponent(property, components);
   this->UpdateColorTable(window, property);
   this->FillFrameUniforms(renderer, volume, input);
-  vtkVarianceOcclusionPass::Structure structure;
-  structure.Levels = in.Uniforms.NumberOfLevels;
-  structure.IndependentComponents = components > 1 && property->GetIndependentComponents();
-  structure.GradientOpacity =
-    property->HasGradientOpacity(0) || property->HasGradientOpacity(in.Uniforms.CrossingComponent);
-  structure.CrossingComponent = in.Uniforms.CrossingComponent;
-  structure.MapComponent = in.Uniforms.MapComponent;
-  structure.TranslucentCrossings = structure.GradientOpacity ||
-    this->HasTranslucentIsovalue(property, in.Uniforms.CrossingComponent);
-  in.Pass->SetShaderStructure(structure);
+  this->UpdateShaderStructure(property, components);
   this->RenderThroughStandIn(renderer, volume);
 }
 

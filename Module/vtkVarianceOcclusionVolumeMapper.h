@@ -362,6 +362,7 @@ protected:
   void UpdateLevelGeometry(vtkImageData* input);
   void UpdateColorTable(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
   void FillFrameUniforms(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* input);
+  void UpdateShaderStructure(vtkVolumeProperty* property, int components);
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}
 
