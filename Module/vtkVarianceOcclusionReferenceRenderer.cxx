@@ -713,7 +713,13 @@ struct Renderer
     // inside the surface is shaded where it first leaves it. Cropped samples
     // leave the state as it was (it starts outside if the first is cropped),
     // and a crossing just after them is not refined.
+    // As VTK, a sample equal to the isovalue crosses nothing: the state
+    // turns inside above it and outside below it.
     auto inside = [&](const dvec3& q) { return this->Volume->Sample(q) >= this->Isovalue; };
+    auto crosses = [&](const dvec3& q, bool from) {
+      const double v = this->Volume->Sample(q);
+      return from ? v < this->Isovalue : v > this->Isovalue;
+    };
     bool state = !this->Cropped(entry) && inside(entry);
     bool previousSampled = !this->Cropped(entry);
     bool found = false;
@@ -731,7 +737,7 @@ struct Renderer
         previousSampled = false;
         continue;
       }
-      if (inside(q) != state)
+      if (crosses(q, state))
       {
         p = previousSampled ? entry + this->Refine(*this->Volume, entry, d, t - this->Step, t, state) * d
                             : q;
