@@ -139,7 +139,8 @@ if not shaded.mean() < phong.mean() - 1.0 or (shaded > phong + 1).any():
 for setter, value in (("SetOcclusionStrength", 0.5), ("SetNumberOfOcclusionLevels", 3),
                       ("SetOcclusionCombineMode", 1), ("SetViewDependentOcclusion", True),
                       ("SetNumberOfRefinementSteps", 4), ("SetShadowMode", 2),
-                      ("SetShadowLightSize", 0.2), ("SetShadowStrength", 0.8)):
+                      ("SetShadowLightSize", 0.2), ("SetShadowStrength", 0.8),
+                      ("SetCutAwayMaterialOccludes", True)):
     getattr(mapper, setter)(value)
 window.Render()
 # Reduced-resolution rendering (ImageSampleDistance > 1, also what automatic
@@ -155,7 +156,10 @@ if abs(reduced.mean() - reduced_before.mean()) > 8.0:
     failures.append("ImageSampleDistance 2 does not render the same picture")
 mapper.SetImageSampleDistance(1.0)
 text = str(mapper)
-for name in ("OcclusionStrength: 0.5", "ShadowMode: Soft", "ViewDependentOcclusion: On"):
+if mapper.GetOcclusionInjectionFailed():
+    failures.append("the shader injection failed")
+for name in ("OcclusionStrength: 0.5", "ShadowMode: Soft", "ViewDependentOcclusion: On",
+             "CutAwayMaterialOccludes: On"):
     if name not in text:
         failures.append("PrintSelf lacks " + name)
 
