@@ -90,6 +90,17 @@ vtk_module_build(
   TEST_INPUT_DATA_DIRECTORY  "${CMAKE_SOURCE_DIR}/Testing"
   TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/Testing")
 
+# find_package(VarianceOcclusion) for downstream projects.
+include(CMakePackageConfigHelpers)
+set(_variance_occlusion_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/VarianceOcclusion")
+configure_file(CMake/VarianceOcclusionConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/VarianceOcclusionConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/VarianceOcclusionConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/VarianceOcclusionConfig.cmake"
+  "${CMAKE_BINARY_DIR}/VarianceOcclusionConfigVersion.cmake"
+  DESTINATION "${_variance_occlusion_cmake_destination}")
+
 if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${CMAKE_SOURCE_DIR}/CMake/Python.cmake")
 endif ()
@@ -100,4 +111,9 @@ endif ()
 
 if (BUILD_TESTING)
   ExternalData_Add_Target(VarianceOcclusionData)
+  # The install tree, used by another project and by Python.
+  add_test(NAME TestVarianceOcclusionInstall
+    COMMAND "${CMAKE_SOURCE_DIR}/Testing/Install/run-install-test.sh" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(TestVarianceOcclusionInstall PROPERTIES
+    PASS_REGULAR_EXPRESSION "downstream ok.*imported ok" TIMEOUT 600 RUN_SERIAL TRUE)
 endif ()

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the build tree BUILD into a temporary prefix, then builds and runs
+# a downstream C++ program with find_package(VarianceOcclusion), and imports
+# the Python package from the prefix with nothing but PYTHONPATH set (its
+# extension finds the library through its RUNPATH).
+set -euo pipefail
+build="$1"
+source_dir="$(cd "$(dirname "$0")" && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+cmake -S "$source_dir" -B "$work/downstream" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/downstream" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+"$work/downstream/downstream"
+package="$(find "$work/prefix" -name __init__.py -path "*vtkvarianceocclusion*" | head -n 1)"
+if [ -n "$package" ]; then
+  PYTHONPATH="$(dirname "$(dirname "$package")")" /usr/bin/python3 -c \
+    "import vtkvarianceocclusion as vo; print(vo.vtkVarianceOcclusionVolumeMapper().GetClassName(), 'imported ok')"
+fi
