@@ -58,6 +58,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersSources CommonColor TestingCore TestingRendering
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
 
+if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+  include("${CMAKE_SOURCE_DIR}/CMake/PythonDestination.cmake")
+endif ()
+
 # vtk_module_build adds the folder that holds vtk.module, and cannot add the
 # project's own root a second time into the same binary folder. Scan a copy
 # of vtk.module from a folder that forwards back to this one.
@@ -115,5 +119,5 @@ if (BUILD_TESTING)
   add_test(NAME TestVarianceOcclusionInstall
     COMMAND "${CMAKE_SOURCE_DIR}/Testing/Install/run-install-test.sh" "${CMAKE_BINARY_DIR}")
   set_tests_properties(TestVarianceOcclusionInstall PROPERTIES
-    PASS_REGULAR_EXPRESSION "downstream ok.*imported ok" TIMEOUT 600 RUN_SERIAL TRUE)
+    PASS_REGULAR_EXPRESSION "downstream ok.*viewer runs.*fidelity report runs.*imported ok" TIMEOUT 600 RUN_SERIAL TRUE)
 endif ()

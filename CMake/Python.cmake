@@ -2,7 +2,9 @@
 # __init__.py that loads the vtkmodules it depends on first, so that
 # `import vtkvarianceocclusion` works on its own from /usr/bin/python3.
 find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module)
-vtk_module_python_default_destination(_variance_occlusion_python_destination)
+# VARIANCE_OCCLUSION_PYTHON_DESTINATION and VARIANCE_OCCLUSION_PYTHONPATH
+# come from PythonDestination.cmake, included before the module is built.
+set(_variance_occlusion_python_destination "${VARIANCE_OCCLUSION_PYTHON_DESTINATION}")
 
 vtk_module_wrap_python(
   MODULES         ${variance_occlusion_modules}
@@ -14,8 +16,6 @@ vtk_module_wrap_python(
   MODULE_DESTINATION  "${_variance_occlusion_python_destination}"
   BUILD_STATIC    OFF)
 
-set(VARIANCE_OCCLUSION_PYTHONPATH "${CMAKE_BINARY_DIR}/${_variance_occlusion_python_destination}"
-  CACHE INTERNAL "Where the built Python package lives")
 configure_file("${CMAKE_SOURCE_DIR}/CMake/__init__.py.in"
   "${VARIANCE_OCCLUSION_PYTHONPATH}/vtkvarianceocclusion/__init__.py" @ONLY)
 install(

@@ -26,6 +26,12 @@ target_link_libraries(VarianceOcclusionPipeline PRIVATE
 vtk_module_autoinit(TARGETS VarianceOcclusionPipeline MODULES
   VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingOpenGL2)
 
+# The programs are installed beside the library, which they find through
+# their RUNPATH.
+set_target_properties(vtkVarianceOcclusionViewer PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS vtkVarianceOcclusionViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
 add_subdirectory(Benchmarks)
 add_subdirectory(FidelityReport)
 

@@ -11,3 +11,7 @@ vtk_module_autoinit(TARGETS vtkVarianceOcclusionFidelityReport
   MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # The example programs' shared property helper.
 target_include_directories(vtkVarianceOcclusionFidelityReport PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+
+set_target_properties(vtkVarianceOcclusionFidelityReport PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS vtkVarianceOcclusionFidelityReport RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -7,7 +7,8 @@ isosurface volume property, a renderer.
 
 Usage: variance_occlusion_pipeline.py [volume.mha isovalue] [-o image.png]
 Without -o it opens a window. The package is built into
-build/lib/python3/dist-packages and needs LD_LIBRARY_PATH=build/lib.
+build/lib/python3.11/dist-packages (python3 finds the installed one in
+/usr/local/lib/python3.11/dist-packages on its own).
 """
 
 import sys

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build tree BUILD into a temporary prefix, then builds and runs
-# a downstream C++ program with find_package(VarianceOcclusion), and imports
+# a downstream C++ program with find_package(VarianceOcclusion), runs the
+# installed programs, and imports
 # the Python package from the prefix with nothing but PYTHONPATH set (its
 # extension finds the library through its RUNPATH).
 set -euo pipefail
@@ -13,6 +14,11 @@ cmake -S "$source_dir" -B "$work/downstream" -DCMAKE_PREFIX_PATH="$work/prefix" 
   -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/downstream" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 "$work/downstream/downstream"
+# The installed programs run from the prefix with no environment set.
+"$work/prefix/bin/vtkVarianceOcclusionViewer" --help | grep -q "Usage: " && echo "viewer runs"
+# (The report prints its usage and exits 1 for --help.)
+report="$("$work/prefix/bin/vtkVarianceOcclusionFidelityReport" --help 2>&1 || true)"
+grep -q "Usage: " <<< "$report" && echo "fidelity report runs"
 package="$(find "$work/prefix" -name __init__.py -path "*vtkvarianceocclusion*" | head -n 1)"
 if [ -n "$package" ]; then
   PYTHONPATH="$(dirname "$(dirname "$package")")" /usr/bin/python3 -c \

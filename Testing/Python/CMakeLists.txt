@@ -1,12 +1,11 @@
 # Python tests run the build tree's package with /usr/bin/python3 (Debian's
 # VTK exports no vtkpython target, and rtImageTest.py is not installed).
-vtk_module_python_default_destination(_variance_occlusion_python_destination)
 function (variance_occlusion_add_python_test name)
   add_test(NAME "VTK::RenderingVarianceOcclusionPython-${name}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")
   set_tests_properties("VTK::RenderingVarianceOcclusionPython-${name}"
     PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/${_variance_occlusion_python_destination};LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+      "PYTHONPATH=${VARIANCE_OCCLUSION_PYTHONPATH};LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 endfunction ()
 
 variance_occlusion_add_python_test(TestVarianceOcclusionMapper)
