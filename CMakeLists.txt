@@ -113,8 +113,30 @@ if (VARIANCE_OCCLUSION_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
+# A Debian package of the install tree: `cpack -G DEB` in a build configured
+# with -DCMAKE_INSTALL_PREFIX=/usr (see the README). Its dependencies come
+# from the libraries' own (dpkg-shlibdeps), plus VTK's Python modules.
+set(CPACK_GENERATOR "DEB")
+set(CPACK_PACKAGE_NAME "variance-occlusion")
+set(CPACK_PACKAGE_VENDOR "VarianceOcclusion")
+set(CPACK_PACKAGE_CONTACT "VarianceOcclusion developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "VTK volume mapper with isosurface ambient occlusion and soft shadows")
+set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3-vtk9, libvtk9-dev")
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+include(CPack)
+
 if (BUILD_TESTING)
   ExternalData_Add_Target(VarianceOcclusionData)
+  # The Debian package holds the library, the package config, the programs
+  # and the Python package, and depends on VTK's libraries.
+  add_test(NAME TestVarianceOcclusionPackage
+    COMMAND "${CMAKE_SOURCE_DIR}/Testing/Install/run-package-test.sh" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(TestVarianceOcclusionPackage PROPERTIES
+    PASS_REGULAR_EXPRESSION "package ok" TIMEOUT 600 RUN_SERIAL TRUE)
   # The install tree, used by another project and by Python.
   add_test(NAME TestVarianceOcclusionInstall
     COMMAND "${CMAKE_SOURCE_DIR}/Testing/Install/run-install-test.sh" "${CMAKE_BINARY_DIR}")

@@ -4,7 +4,7 @@
 # under a virtual X server. Any report fails the run. Leak checking stays on
 # for the tests that draw nothing; rendering tests turn it off, since Mesa's
 # driver keeps allocations until exit. The Python tests are left out: the
-# interpreter is not instrumented, and so is the install test, whose
+# interpreter is not instrumented, and so are the install and package tests, whose
 # downstream program is not.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +21,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 quiet="OcclusionMap(Reference|BadInput|Pipeline|Bimodal|HalfSpace|Anisotropic|Fuzz)|OcclusionReference|MomentBound|InputFuzz"
 echo "== sanitizers: tests that draw nothing, with leak checking"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -R "$quiet" -E "Python|Install"
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -R "$quiet" -E "Python|Install|Package"
 echo "== sanitizers: rendering tests, without leak checking"
 ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" xvfb-run -a -s "-screen 0 1280x1024x24" \
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E "$quiet|Python|Install"
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E "$quiet|Python|Install|Package"

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Builds the Debian package of the build tree BUILD with CPack (nothing is
+# installed) and checks what it holds and what it depends on.
+set -euo pipefail
+build="$1"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+(cd "$build" && cpack -G DEB -B "$work" > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; exit 1; }
+deb="$(find "$work" -maxdepth 1 -name '*.deb' | head -n 1)"
+[ -n "$deb" ] || { echo "no .deb made"; cat "$work/cpack.log"; exit 1; }
+contents="$(dpkg-deb -c "$deb")"
+depends="$(dpkg-deb -f "$deb" Depends)"
+missing=0
+for wanted in libvtkRenderingVarianceOcclusion.so VarianceOcclusionConfig.cmake \
+  bin/vtkVarianceOcclusionViewer bin/vtkVarianceOcclusionFidelityReport \
+  vtkvarianceocclusion/__init__.py vtkVarianceOcclusionVolumeMapper.h; do
+  if ! grep -q "$wanted" <<< "$contents"; then
+    echo "the package lacks $wanted"
+    missing=1
+  fi
+done
+for wanted in libvtk9.1 python3-vtk9; do
+  if ! grep -q "$wanted" <<< "$depends"; then
+    echo "the package does not depend on $wanted (Depends: $depends)"
+    missing=1
+  fi
+done
+[ "$missing" -eq 0 ] && echo "package ok: $(basename "$deb"), Depends: $depends"
