@@ -12,6 +12,7 @@ set(_variance_occlusion_module_sources
 set(_variance_occlusion_module_private_headers
   Module/vtkVarianceOcclusionPass.h
   Module/vtkVarianceOcclusionFrameUniforms.h
+  Module/vtkVarianceOcclusionCutRule.h
   )
 
 set(_variance_occlusion_shaders

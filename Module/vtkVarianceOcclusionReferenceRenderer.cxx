@@ -1,5 +1,7 @@
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 
+#include "vtkVarianceOcclusionCutRule.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkDataArrayRange.h"
@@ -374,26 +376,14 @@ struct Renderer
 
   bool Cropped(const dvec3& p) const
   {
-    if (!this->Cropping)
-    {
-      return false;
-    }
-    auto region = [](double x, double low, double high) { return x < low ? 0 : (x < high ? 1 : 2); };
-    const int r = region(p.x, this->Crop[0], this->Crop[1]) +
-      3 * region(p.y, this->Crop[2], this->Crop[3]) + 9 * region(p.z, this->Crop[4], this->Crop[5]);
-    return ((this->CropFlags >> r) & 1) == 0;
+    return this->Cropping && vtkVarianceOcclusionIsCropped(this->Crop, this->CropFlags, &p.x);
   }
 
   bool Visible(const dvec3& p) const
   {
-    for (const dvec4& plane : this->Planes)
-    {
-      if (glm::dot(dvec3(plane), p) + plane.w < 0.0)
-      {
-        return false;
-      }
-    }
-    return !this->Cropped(p);
+    return !vtkVarianceOcclusionIsClipped(
+             this->Planes.data(), static_cast<int>(this->Planes.size()), &p.x) &&
+      !this->Cropped(p);
   }
 
   /// Narrows [t0, t1] of o + t d to the clipping planes' kept side.

@@ -1,5 +1,6 @@
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
+#include "vtkVarianceOcclusionCutRule.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionPass.h"
@@ -459,23 +460,8 @@ namespace
 /// The mapper's visibility rule of vo_visible, on the CPU.
 bool VisibleAt(const vtkVarianceOcclusionFrameUniforms& u, const double p[3])
 {
-  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
-  {
-    const float* c = u.ClipPlanes[i];
-    if (c[0] * p[0] + c[1] * p[1] + c[2] * p[2] + c[3] < 0.0)
-    {
-      return false;
-    }
-  }
-  if (u.Cropping)
-  {
-    auto region = [](double x, double low, double high) { return x < low ? 0 : (x < high ? 1 : 2); };
-    const int r = region(p[0], u.CroppingPlanes[0], u.CroppingPlanes[1]) +
-      3 * region(p[1], u.CroppingPlanes[2], u.CroppingPlanes[3]) +
-      9 * region(p[2], u.CroppingPlanes[4], u.CroppingPlanes[5]);
-    return ((u.CroppingFlags >> r) & 1) != 0;
-  }
-  return true;
+  return !vtkVarianceOcclusionIsClipped(u.ClipPlanes, u.NumberOfClipPlanes, p) &&
+    !(u.Cropping && vtkVarianceOcclusionIsCropped(u.CroppingPlanes, u.CroppingFlags, p));
 }
 
 /// One component of the scalars, with what is not visible set to `lowest`.
