@@ -42,8 +42,6 @@ struct vtkVarianceOcclusionFrameUniforms
   float InverseSpacing[3] = { 1.0f, 1.0f, 1.0f }; // along the index axes
   int ColorTableUnit = 0;
   float ColorRange[2] = { 0.0f, 1.0f };
-  bool MomentsOnGPU4 = false;
-  bool HalfFloatOnGPU = false;
 
   // The isosurfaces.
   int NumberOfIsovalues = 0;

@@ -106,6 +106,9 @@ public:
   vtkSmartPointer<vtkVarianceOcclusionPass> Pass;
   std::vector<vtkSmartPointer<vtkTextureObject>> LevelTextures;
   int UploadedBuild = -1;
+  // What the level textures hold: four moments or two, half floats or not.
+  bool FourMomentsUploaded = false;
+  bool HalfFloatsUploaded = false;
   vtkVarianceOcclusionMap* UploadedMap = nullptr;
   vtkSmartPointer<vtkTextureObject> ColorTable;
   vtkMTimeType ColorTableTime = 0;
@@ -796,8 +799,8 @@ bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* windo
       components == 4 ? (half ? GL_RGBA16F : GL_RGBA32F) : (half ? GL_RG16F : GL_RG32F));
     texture->SetFormat(components == 4 ? GL_RGBA : GL_RG);
     texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
-    in.Uniforms.MomentsOnGPU4 = components == 4;
-    in.Uniforms.HalfFloatOnGPU = half;
+    in.FourMomentsUploaded = components == 4;
+    in.HalfFloatsUploaded = half;
     // Outside the volume there is nothing: zero moments (the lowest value)
     // beyond its border, not its edge material repeated.
     texture->SetWrapS(vtkTextureObject::ClampToBorder);
@@ -1043,14 +1046,14 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
     (this->OcclusionThresholdValue - u.MapNormalization[0]) * u.MapNormalization[1]);
   u.ViewDependent = this->ViewDependentOcclusion ? 1 : 0;
   u.OutputMode = this->OutputMode;
-  u.BoundMode = this->OcclusionBound == BoundHamburger && u.MomentsOnGPU4 ? BoundHamburger
+  u.BoundMode = this->OcclusionBound == BoundHamburger && in.FourMomentsUploaded ? BoundHamburger
                                                                            : BoundChebyshev;
   // Half floats keep ~3 digits of x^3 and x^4: they need a larger bias.
-  u.MomentBias = u.HalfFloatOnGPU ? 1e-3f : 2e-5f;
+  u.MomentBias = in.HalfFloatsUploaded ? 1e-3f : 2e-5f;
   // E[x^2] - E[x]^2 of a uniform region is rounding: each stored moment is
   // off by up to e relative (2^-11 for half floats, 2^-24 for float32), so
   // the difference by up to 3 e E[x^2].
-  u.VarianceNoise = 3.0f * (u.HalfFloatOnGPU ? 0.00048828125f : 5.9604645e-8f);
+  u.VarianceNoise = 3.0f * (in.HalfFloatsUploaded ? 0.00048828125f : 5.9604645e-8f);
   u.ShadowMode = this->ShadowMode;
   u.ShadowStrength = static_cast<float>(this->ShadowStrength);
   u.LightSize = static_cast<float>(this->ShadowLightSize);
