@@ -770,20 +770,20 @@ int CheckOptions(Options& options, Choices& choices)
 {
   // Options that are words.
   using Mapper = vtkVarianceOcclusionVolumeMapper;
-  choices.Combine = options.Combine == "max" ? Mapper::CombineMaximum
-    : options.Combine == "average"           ? Mapper::CombineAverage
+  choices.Combine = options.Combine == "max" ? vtkVarianceOcclusionParameters::CombineMaximum
+    : options.Combine == "average"           ? vtkVarianceOcclusionParameters::CombineAverage
                                              : -1;
-  choices.ShadowMode = options.Shadows == "none" ? Mapper::ShadowNone
-    : options.Shadows == "hard"                  ? Mapper::ShadowHard
-    : options.Shadows == "soft"                  ? Mapper::ShadowSoft
+  choices.ShadowMode = options.Shadows == "none" ? vtkVarianceOcclusionParameters::ShadowNone
+    : options.Shadows == "hard"                  ? vtkVarianceOcclusionParameters::ShadowHard
+    : options.Shadows == "soft"                  ? vtkVarianceOcclusionParameters::ShadowSoft
                                                  : -1;
   choices.View = options.View == "shaded" ? Mapper::OutputShaded
     : options.View == "occlusion"         ? Mapper::OutputOcclusionOnly
     : options.View == "shadow"            ? Mapper::OutputShadowOnly
                                           : -1;
-  choices.ThresholdMode = options.Threshold == "half-voxel" ? Mapper::ThresholdHalfVoxelBelow
-    : options.Threshold == "isovalue"                       ? Mapper::ThresholdIsovalue
-                                                            : Mapper::ThresholdFixedValue;
+  choices.ThresholdMode = options.Threshold == "half-voxel" ? vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow
+    : options.Threshold == "isovalue"                       ? vtkVarianceOcclusionParameters::ThresholdIsovalue
+                                                            : vtkVarianceOcclusionParameters::ThresholdFixedValue;
   if (choices.Combine < 0)
   {
     return Fail("--combine expects max or average, got '" + options.Combine + "'");
@@ -796,7 +796,7 @@ int CheckOptions(Options& options, Choices& choices)
   {
     return Fail("--view expects shaded, occlusion or shadow, got '" + options.View + "'");
   }
-  if (choices.ThresholdMode == Mapper::ThresholdFixedValue &&
+  if (choices.ThresholdMode == vtkVarianceOcclusionParameters::ThresholdFixedValue &&
     !ToNumber(options.Threshold.c_str(), choices.ThresholdValue))
   {
     return Fail(

@@ -1,6 +1,7 @@
 # The rendering side of the module: classes, and GLSL kept in .glsl files
 # that vtk_encode_string turns into C strings at build time.
 set(_variance_occlusion_module_classes
+  Module/vtkVarianceOcclusionParameters
   Module/vtkVarianceOcclusionSceneSource
   Module/vtkVarianceOcclusionReferenceRenderer
   Module/vtkVarianceOcclusionVolumeMapper
@@ -13,11 +14,18 @@ set(_variance_occlusion_module_private_headers
   Module/vtkVarianceOcclusionPass.h
   Module/vtkVarianceOcclusionFrameUniforms.h
   Module/vtkVarianceOcclusionCutRule.h
+  Module/vtkVarianceOcclusionShaderFunctions.h
   )
 
 set(_variance_occlusion_shaders
   glsl/vtkVarianceOcclusionBounds
-  glsl/vtkVarianceOcclusionDec
+  glsl/vtkVarianceOcclusionCones
+  glsl/vtkVarianceOcclusionFields
+  glsl/vtkVarianceOcclusionAmbient
+  glsl/vtkVarianceOcclusionCuts
+  glsl/vtkVarianceOcclusionShadows
+  glsl/vtkVarianceOcclusionShading
+  glsl/vtkVarianceOcclusionRayLoop
   glsl/vtkVarianceOcclusionImpl
   )
 foreach (_shader IN LISTS _variance_occlusion_shaders)

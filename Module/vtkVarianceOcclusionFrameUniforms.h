@@ -72,7 +72,10 @@ struct vtkVarianceOcclusionFrameUniforms
   int ThresholdMode = 0;
   float ThresholdValue = 0.0f; // map units
   int ViewDependent = 0;
-  int BoundMode = 0;
+  int Estimator = 0;
+  float EstimatorBlend = 1.0f; // the four-moment estimate's weight of the upper bound
+  int Sampling = 0;
+  int NumberOfCones = 6;
   float MomentBias = 2e-5f;
   float MinimumVariance = 1e-6f;
   float VarianceNoise = 0.0f; // relative rounding noise of the stored E[x^2]

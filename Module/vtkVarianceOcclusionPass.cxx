@@ -1,9 +1,15 @@
 #include "vtkVarianceOcclusionPass.h"
 
+#include "vtkVarianceOcclusionAmbient.h"
 #include "vtkVarianceOcclusionBounds.h"
-#include "vtkVarianceOcclusionDec.h"
+#include "vtkVarianceOcclusionCones.h"
+#include "vtkVarianceOcclusionCuts.h"
+#include "vtkVarianceOcclusionFields.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionImpl.h"
+#include "vtkVarianceOcclusionRayLoop.h"
+#include "vtkVarianceOcclusionShading.h"
+#include "vtkVarianceOcclusionShadows.h"
 
 #include "vtkContourValues.h"
 #include "vtkObjectFactory.h"
@@ -36,19 +42,21 @@ constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalar
 std::string vtkVarianceOcclusionFrameUniforms::GetShaderDefinitions()
 {
   using Mapper = vtkVarianceOcclusionVolumeMapper;
+  using Parameters = vtkVarianceOcclusionParameters;
   std::ostringstream s;
   s << "#define VO_MAXIMUM_LIGHTS " << MaximumLights << "\n"
     << "#define VO_MAXIMUM_CLIP_PLANES " << MaximumClipPlanes << "\n"
     << "#define VO_MAXIMUM_ISOVALUES " << MaximumIsovalues << "\n"
-    << "#define VO_COMBINE_MAXIMUM " << Mapper::CombineMaximum << "\n"
-    << "#define VO_THRESHOLD_HALF_VOXEL_BELOW " << Mapper::ThresholdHalfVoxelBelow << "\n"
-    << "#define VO_THRESHOLD_ISOVALUE " << Mapper::ThresholdIsovalue << "\n"
+    << "#define VO_COMBINE_MAXIMUM " << Parameters::CombineMaximum << "\n"
+    << "#define VO_THRESHOLD_HALF_VOXEL_BELOW " << Parameters::ThresholdHalfVoxelBelow << "\n"
+    << "#define VO_THRESHOLD_ISOVALUE " << Parameters::ThresholdIsovalue << "\n"
     << "#define VO_OUTPUT_OCCLUSION_ONLY " << Mapper::OutputOcclusionOnly << "\n"
     << "#define VO_OUTPUT_SHADOW_ONLY " << Mapper::OutputShadowOnly << "\n"
-    << "#define VO_BOUND_HAMBURGER " << Mapper::BoundHamburger << "\n"
-    << "#define VO_SHADOW_NONE " << Mapper::ShadowNone << "\n"
-    << "#define VO_SHADOW_HARD " << Mapper::ShadowHard << "\n"
-    << "#define VO_SHADOW_SOFT " << Mapper::ShadowSoft << "\n";
+    << "#define VO_ESTIMATOR_CHEBYSHEV " << Parameters::EstimatorChebyshev << "\n"
+    << "#define VO_SAMPLING_CONES " << Parameters::SamplingCones << "\n"
+    << "#define VO_SHADOW_NONE " << Parameters::ShadowNone << "\n"
+    << "#define VO_SHADOW_HARD " << Parameters::ShadowHard << "\n"
+    << "#define VO_SHADOW_SOFT " << Parameters::ShadowSoft << "\n";
   return s.str();
 }
 
@@ -109,7 +117,13 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
                << LightModelTag << "\n"
                << "#define VO_SHARED\n"
                << vtkVarianceOcclusionBounds << "\n"
-               << vtkVarianceOcclusionDec << "\n"
+               << vtkVarianceOcclusionCones << "\n"
+               << vtkVarianceOcclusionFields << "\n"
+               << vtkVarianceOcclusionAmbient << "\n"
+               << vtkVarianceOcclusionCuts << "\n"
+               << vtkVarianceOcclusionShadows << "\n"
+               << vtkVarianceOcclusionShading << "\n"
+               << vtkVarianceOcclusionRayLoop << "\n"
                << DeclarationTag << "\n";
   std::string source = fragmentShader;
   vtkShaderProgram::Substitute(source, DeclarationTag, declarations.str(), false);
@@ -120,8 +134,11 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
   }
   std::string blended = levels.str();
   vtkShaderProgram::Substitute(blended, "VO_LEVEL(", "VO_BLEND_LEVEL(", true);
+  std::string cones = levels.str();
+  vtkShaderProgram::Substitute(cones, "VO_LEVEL(", "VO_CONE_LEVEL(", true);
   vtkShaderProgram::Substitute(source, "//VO::Levels", levels.str(), false);
   vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
+  vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
   vtkShaderProgram::Substitute(
     source, InitializationTag, std::string(InitializationTag) + "\n  vo_initialize();\n", false);
   // Replaces VTK's isosurface sample: the crossing and its shading are ours.
@@ -231,7 +248,10 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformi("vo_outputMode", u->OutputMode);
   program->SetUniform3f("vo_inverseSpacing", u->InverseSpacing);
   program->SetUniformf("vo_minimumVariance", u->MinimumVariance);
-  program->SetUniformi("vo_boundMode", u->BoundMode);
+  program->SetUniformi("vo_estimator", u->Estimator);
+  program->SetUniformf("vo_estimatorBlend", u->EstimatorBlend);
+  program->SetUniformi("vo_sampling", u->Sampling);
+  program->SetUniformi("vo_numberOfCones", u->NumberOfCones);
   program->SetUniformf("vo_momentBias", u->MomentBias);
   program->SetUniformf("vo_varianceNoise", u->VarianceNoise);
   program->SetUniformi("vo_shadowMode", u->ShadowMode);

@@ -1,6 +1,7 @@
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 
 #include "vtkVarianceOcclusionCutRule.h"
+#include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
@@ -194,26 +195,27 @@ struct MapLevel
   dvec3 Origin{ 0.0 }, Spacing{ 1.0 };
   double Sigma = 0.0;
 
-  dvec2 Fetch(int i, int j, int k) const
+  dvec4 Fetch(int i, int j, int k) const
   {
     if (i < 0 || j < 0 || k < 0 || i >= this->Dims[0] || j >= this->Dims[1] || k >= this->Dims[2])
     {
-      return dvec2(0.0);
+      return dvec4(0.0);
     }
     const size_t index =
       ((static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i) * this->Components;
-    if (this->Float32)
+    dvec4 m(0.0);
+    for (int c = 0; c < std::min(this->Components, 4); ++c)
     {
-      return dvec2(this->Float32[index], this->Float32[index + 1]);
+      m[c] = this->Float32 ? this->Float32[index + c]
+                           : glm::unpackHalf1x16(this->Float16[index + c]);
     }
-    return dvec2(glm::unpackHalf1x16(this->Float16[index]),
-      glm::unpackHalf1x16(this->Float16[index + 1]));
+    return m;
   }
 
   dvec3 ContinuousIndex(const dvec3& q) const { return (q - this->Origin) / this->Spacing; }
 
-  /// (M1, M2) at world point q: texture(level, q).rg
-  dvec2 Sample(const dvec3& q) const
+  /// (M1 .. M4) at world point q: texture(level, q), 0 past the border.
+  dvec4 Sample(const dvec3& q) const
   {
     const dvec3 c = this->ContinuousIndex(q);
     const Cell1D x = BorderCell(c.x);
@@ -222,20 +224,11 @@ struct MapLevel
     auto row = [&](int j, int k) {
       return (1.0 - x.F) * this->Fetch(x.I0, j, k) + x.F * this->Fetch(x.I1, j, k);
     };
-    const dvec2 m0 = (1.0 - y.F) * row(y.I0, z.I0) + y.F * row(y.I1, z.I0);
-    const dvec2 m1 = (1.0 - y.F) * row(y.I0, z.I1) + y.F * row(y.I1, z.I1);
+    const dvec4 m0 = (1.0 - y.F) * row(y.I0, z.I0) + y.F * row(y.I1, z.I0);
+    const dvec4 m1 = (1.0 - y.F) * row(y.I0, z.I1) + y.F * row(y.I1, z.I1);
     return (1.0 - z.F) * m0 + z.F * m1;
   }
 };
-
-/// Chebyshev's one-sided bound (eq. 12): the largest fraction of a
-/// distribution with moments m that can lie at or above t.
-double Chebyshev(const dvec2& m, double t, double minimumVariance)
-{
-  const double variance = glm::max(m.y - m.x * m.x, minimumVariance);
-  const double d = t - m.x;
-  return t <= m.x ? 1.0 : variance / (variance + d * d);
-}
 
 /// The linear map from the input's samples along one axis to one level's
 /// samples along it: the start halvings, then per level a halving (after
@@ -431,6 +424,10 @@ struct Renderer
   double FixedThreshold = 0.0;
   bool ViewDependent = false;
   double MinimumVariance = 1e-6;
+  int Estimator = 0;
+  double UpperWeight = 1.0;
+  int Sampling = 0;
+  int Cones = 6;
   double Lift = 0.01;
   double Shift = 0.0, Scale = 1.0;
   std::uint64_t Seed = 0;
@@ -538,6 +535,12 @@ struct Renderer
       }
     }
     return occluded / this->Rays;
+  }
+
+  /// Half a voxel along n (half the spacing when it is isotropic).
+  double HalfVoxelAlong(const dvec3& n) const
+  {
+    return 0.5 / glm::max(glm::length(n / this->Volume->Spacing), 1e-300);
   }
 
   /// Sum over the voxels of the level's filter weights at q of [value >= t].
@@ -749,13 +752,11 @@ struct Renderer
 
     // The map's occlusion, as the mapper's shader computes it.
     double tData;
-    if (this->ThresholdMode == vtkVarianceOcclusionReferenceRenderer::ThresholdHalfVoxelBelow)
+    if (this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow)
     {
-      // Half a voxel along n (half the spacing when it is isotropic).
-      const double along = 0.5 / glm::max(glm::length(n / this->Volume->Spacing), 1e-300);
-      tData = this->Volume->Sample(p - n * along);
+      tData = this->Volume->Sample(p - n * this->HalfVoxelAlong(n));
     }
-    else if (this->ThresholdMode == vtkVarianceOcclusionReferenceRenderer::ThresholdIsovalue)
+    else if (this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdIsovalue)
     {
       tData = this->Isovalue;
     }
@@ -764,23 +765,71 @@ struct Renderer
       tData = this->FixedThreshold;
     }
     const double t = (tData - this->Shift) * this->Scale;
-    const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
+    // The estimate from the map, by the shader's own functions (float, as
+    // on the GPU), and the exact fraction it estimates.
+    auto mapFraction = [&](int level, const dvec3& q) {
+      const glm::vec4 m(this->Levels[level].Sample(q));
+      const bool half = this->Levels[level].Float16 != nullptr;
+      return static_cast<double>(this->Estimator == vtkVarianceOcclusionParameters::EstimatorChebyshev
+          ? vtkVarianceOcclusionGLSL::vo_chebyshevBound(glm::vec2(m), static_cast<float>(t),
+              static_cast<float>(this->MinimumVariance),
+              half ? VO_VARIANCE_NOISE_FLOAT16 : VO_VARIANCE_NOISE_FLOAT32)
+          : vtkVarianceOcclusionGLSL::vo_fourMomentEstimate(m, static_cast<float>(t),
+              half ? VO_MOMENT_BIAS_FLOAT16 : VO_MOMENT_BIAS_FLOAT32,
+              static_cast<float>(this->UpperWeight)));
+    };
+    auto exactFraction = [&](int level, const dvec3& q) {
+      return this->DoNeighbourhood ? this->NeighbourhoodLevel(level, q, tData) : 0.0;
+    };
     double mapCombined = 0.0, exactCombined = 0.0;
     const int levels = static_cast<int>(this->Levels.size());
-    for (int level = 0; level < levels; ++level)
+    if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
     {
-      const dvec3 q = p + direction * (this->OffsetScale * this->Levels[level].Sigma);
-      const double o = Chebyshev(this->Levels[level].Sample(q), t, this->MinimumVariance);
-      const double e = this->DoNeighbourhood ? this->NeighbourhoodLevel(level, q, tData) : 0.0;
-      if (this->Combine == vtkVarianceOcclusionReferenceRenderer::CombineMaximum)
+      // Where the field reaches the threshold under a flat surface.
+      const double planeOffset =
+        this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow
+        ? this->HalfVoxelAlong(n)
+        : 0.0;
+      for (int k = 0; k < this->Cones; ++k)
       {
-        mapCombined = glm::max(mapCombined, o);
-        exactCombined = glm::max(exactCombined, e);
+        const dvec3 axis(vtkVarianceOcclusionGLSL::vo_coneAxis(glm::vec3(n), k, this->Cones));
+        double mapCone = 0.0, exactCone = 0.0;
+        for (int level = 0; level < levels; ++level)
+        {
+          const float sigma = static_cast<float>(this->Levels[level].Sigma);
+          const double s = vtkVarianceOcclusionGLSL::vo_coneDistance(this->Cones, sigma);
+          const dvec3 q = p + axis * s;
+          const float height = static_cast<float>(s * glm::dot(axis, n) + planeOffset);
+          const double o = vtkVarianceOcclusionGLSL::vo_beyondTangentPlane(
+            static_cast<float>(mapFraction(level, q)), height, sigma);
+          const double e = vtkVarianceOcclusionGLSL::vo_beyondTangentPlane(
+            static_cast<float>(exactFraction(level, q)), height, sigma);
+          mapCone += (1.0 - mapCone) * o;
+          exactCone += (1.0 - exactCone) * e;
+        }
+        const double weight = vtkVarianceOcclusionGLSL::vo_coneWeight(k, this->Cones);
+        mapCombined += weight * mapCone;
+        exactCombined += weight * exactCone;
       }
-      else
+    }
+    else
+    {
+      const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
+      for (int level = 0; level < levels; ++level)
       {
-        mapCombined += o / levels;
-        exactCombined += e / levels;
+        const dvec3 q = p + direction * (this->OffsetScale * this->Levels[level].Sigma);
+        const double o = mapFraction(level, q);
+        const double e = exactFraction(level, q);
+        if (this->Combine == vtkVarianceOcclusionParameters::CombineMaximum)
+        {
+          mapCombined = glm::max(mapCombined, o);
+          exactCombined = glm::max(exactCombined, e);
+        }
+        else
+        {
+          mapCombined += o / levels;
+          exactCombined += e / levels;
+        }
       }
     }
 
@@ -816,7 +865,21 @@ vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdT
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkVarianceOcclusionReferenceRenderer::vtkVarianceOcclusionReferenceRenderer() = default;
+vtkVarianceOcclusionReferenceRenderer::vtkVarianceOcclusionReferenceRenderer()
+  : Parameters(vtkSmartPointer<vtkVarianceOcclusionParameters>::New())
+{
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionReferenceRenderer::SetOcclusionParameters(
+  vtkVarianceOcclusionParameters* parameters)
+{
+  if (parameters && parameters != this->Parameters)
+  {
+    this->Parameters = parameters;
+    this->Modified();
+  }
+}
 
 //------------------------------------------------------------------------------
 vtkVarianceOcclusionReferenceRenderer::~vtkVarianceOcclusionReferenceRenderer()
@@ -844,6 +907,7 @@ vtkMTimeType vtkVarianceOcclusionReferenceRenderer::GetMTime()
   {
     time = std::max(time, this->OcclusionMap->GetMTime());
   }
+  time = std::max(time, this->Parameters->GetMTime());
   if (this->ClippingPlanes)
   {
     time = std::max(time, this->ClippingPlanes->GetMTime());
@@ -1014,7 +1078,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.Cropping = this->Cropping;
   std::copy(this->CroppingRegionPlanes, this->CroppingRegionPlanes + 6, renderer.Crop);
   renderer.CropFlags = this->CroppingRegionFlags;
-  const bool cut = !this->CutAwayMaterialOccludes && (this->Cropping || !renderer.Planes.empty());
+  const bool cut = !this->Parameters->GetCutAwayMaterialOccludes() && (this->Cropping || !renderer.Planes.empty());
   Field visible;
   vtkNew<vtkImageData> visibleImage;
   if (cut)
@@ -1072,14 +1136,19 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     {
       mapInput->ShallowCopy(input);
     }
-    this->InternalMap->SetNumberOfLevels(this->NumberOfOcclusionLevels);
+    this->InternalMap->SetNumberOfLevels(this->Parameters->GetNumberOfOcclusionLevels());
+    this->InternalMap->SetNumberOfMoments(
+      vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(
+        this->Parameters->GetOcclusionEstimator())
+        ? 4
+        : 2);
     map = this->InternalMap;
   }
   if (map->GetNumberOfInputConnections(0) > 0)
   {
     map->Update();
   }
-  const int levels = std::min(this->NumberOfOcclusionLevels, map->GetNumberOfBuiltLevels());
+  const int levels = std::min(this->Parameters->GetNumberOfOcclusionLevels(), map->GetNumberOfBuiltLevels());
   if (levels < 1)
   {
     vtkErrorMacro("The occlusion map has no levels: it failed to build or was never updated.");
@@ -1123,6 +1192,17 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
   renderer.Shift = map->GetScalarShift();
   renderer.Scale = map->GetScalarScale();
+  // As the mapper: a map of two moments gets Chebyshev's bound.
+  int estimator = this->Parameters->GetOcclusionEstimator();
+  if (vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(estimator) &&
+    renderer.Levels[0].Components < 4)
+  {
+    vtkErrorMacro("The estimator " << this->Parameters->GetOcclusionEstimatorAsString()
+                                   << " needs an occlusion map of four moments; this map has "
+                                   << renderer.Levels[0].Components
+                                   << ". Using Chebyshev's bound.");
+    estimator = vtkVarianceOcclusionParameters::EstimatorChebyshev;
+  }
 
   // The map's filter as 1-D operators, for the exact neighbourhood sums.
   if (this->ComputeNeighbourhoodOcclusion)
@@ -1154,7 +1234,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   this->LastSampleDistance = this->SampleDistance > 0.0 ? this->SampleDistance : 0.5 * minSpacing;
   this->LastMaximumDistance = this->MaximumDistance > 0.0
     ? this->MaximumDistance
-    : (this->OcclusionOffsetScale + 2.0) * renderer.Levels[levels - 1].Sigma;
+    : (this->Parameters->GetOcclusionOffsetScale() + 2.0) * renderer.Levels[levels - 1].Sigma;
   this->LastNumberOfOcclusionLevels = levels;
   this->LastMap = map;
 
@@ -1172,7 +1252,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.Parallel = this->Camera->GetParallelProjection() != 0;
   renderer.Isovalue = this->Isovalue;
   renderer.Step = this->LastSampleDistance;
-  renderer.Refinements = this->NumberOfRefinementSteps;
+  renderer.Refinements = this->Parameters->GetNumberOfRefinementSteps();
   renderer.Rays = this->NumberOfRays;
   renderer.MaximumDistance = this->LastMaximumDistance;
   renderer.Model = this->OcclusionModel;
@@ -1181,12 +1261,17 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.LightPosition =
     dvec3(this->LightPosition[0], this->LightPosition[1], this->LightPosition[2]);
   renderer.Positional = this->PositionalLight;
-  renderer.OffsetScale = this->OcclusionOffsetScale;
-  renderer.Combine = this->OcclusionCombineMode;
-  renderer.ThresholdMode = this->OcclusionThresholdMode;
-  renderer.FixedThreshold = this->OcclusionThresholdValue;
-  renderer.ViewDependent = this->ViewDependentOcclusion;
-  renderer.MinimumVariance = this->MinimumVariance;
+  renderer.OffsetScale = this->Parameters->GetOcclusionOffsetScale();
+  renderer.Combine = this->Parameters->GetOcclusionCombineMode();
+  renderer.ThresholdMode = this->Parameters->GetOcclusionThresholdMode();
+  renderer.FixedThreshold = this->Parameters->GetOcclusionThresholdValue();
+  renderer.ViewDependent = this->Parameters->GetViewDependentOcclusion();
+  renderer.MinimumVariance = this->Parameters->GetMinimumVariance();
+  renderer.Estimator = estimator;
+  renderer.UpperWeight = vtkVarianceOcclusionParameters::GetUpperBoundWeight(
+    estimator, this->Parameters->GetOcclusionEstimatorBlend());
+  renderer.Sampling = this->Parameters->GetOcclusionSampling();
+  renderer.Cones = this->Parameters->GetNumberOfOcclusionCones();
   renderer.Lift = 0.01 * minSpacing;
   renderer.Seed = this->RandomSeed;
   renderer.DoRays = this->ComputeRayTracedOcclusion;
@@ -1244,7 +1329,6 @@ void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent ind
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
-  os << indent << "NumberOfRefinementSteps: " << this->NumberOfRefinementSteps << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
   os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
   os << indent << "OcclusionModel: "
@@ -1262,21 +1346,8 @@ void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent ind
      << this->CroppingRegionPlanes[3] << " " << this->CroppingRegionPlanes[4] << " "
      << this->CroppingRegionPlanes[5] << "\n";
   os << indent << "CroppingRegionFlags: " << this->CroppingRegionFlags << "\n";
-  os << indent << "CutAwayMaterialOccludes: " << (this->CutAwayMaterialOccludes ? "On" : "Off")
-     << "\n";
-  os << indent << "NumberOfOcclusionLevels: " << this->NumberOfOcclusionLevels << "\n";
-  os << indent << "OcclusionOffsetScale: " << this->OcclusionOffsetScale << "\n";
-  os << indent << "OcclusionCombineMode: "
-     << (this->OcclusionCombineMode == CombineMaximum ? "CombineMaximum" : "CombineAverage")
-     << "\n";
-  const char* thresholdModes[] = { "ThresholdHalfVoxelBelow", "ThresholdIsovalue",
-    "ThresholdFixedValue" };
-  os << indent << "OcclusionThresholdMode: " << thresholdModes[this->OcclusionThresholdMode]
-     << "\n";
-  os << indent << "OcclusionThresholdValue: " << this->OcclusionThresholdValue << "\n";
-  os << indent << "ViewDependentOcclusion: " << (this->ViewDependentOcclusion ? "On" : "Off")
-     << "\n";
-  os << indent << "MinimumVariance: " << this->MinimumVariance << "\n";
+  os << indent << "OcclusionParameters:\n";
+  this->Parameters->PrintSelf(os, indent.GetNextIndent());
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "ComputeRayTracedOcclusion: " << (this->ComputeRayTracedOcclusion ? "On" : "Off")
      << "\n";

@@ -128,6 +128,7 @@
 #include "vtkImageAlgorithm.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
 #include "vtkSmartPointer.h"                      // For the internal map
+#include "vtkVarianceOcclusionParameters.h"       // For the forwarded parameters
 
 class vtkCamera;
 class vtkPlaneCollection;
@@ -145,20 +146,6 @@ public:
   {
     AllOrNothing = 0,
     LinearFalloff = 1
-  };
-
-  // The same names as vtkVarianceOcclusionVolumeMapper's.
-  enum CombineModes
-  {
-    CombineMaximum = 0,
-    CombineAverage = 1
-  };
-
-  enum ThresholdModes
-  {
-    ThresholdHalfVoxelBelow = 0,
-    ThresholdIsovalue = 1,
-    ThresholdFixedValue = 2
   };
 
   ///@{
@@ -193,14 +180,6 @@ public:
    */
   vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SampleDistance, double);
-  ///@}
-
-  ///@{
-  /**
-   * Bisections that refine each isosurface crossing. Default is 8.
-   */
-  vtkSetClampMacro(NumberOfRefinementSteps, int, 0, 64);
-  vtkGetMacro(NumberOfRefinementSteps, int);
   ///@}
 
   ///@{
@@ -279,79 +258,63 @@ public:
 
   ///@{
   /**
-   * Number of map levels evaluated (capped by the levels the map has).
-   * Default is 4.
+   * The occlusion parameters, shared with vtkVarianceOcclusionVolumeMapper:
+   * set the mapper's own (GetOcclusionParameters()) here to compute the
+   * reference of what it draws. The reference reads the levels, offsets,
+   * combination, threshold, estimator, sampling and cones, the minimum
+   * variance, the refinement steps and CutAwayMaterialOccludes. Default is
+   * a vtkVarianceOcclusionParameters of its own.
    */
-  vtkSetClampMacro(NumberOfOcclusionLevels, int, 1, 8);
-  vtkGetMacro(NumberOfOcclusionLevels, int);
+  void SetOcclusionParameters(vtkVarianceOcclusionParameters* parameters);
+  vtkVarianceOcclusionParameters* GetOcclusionParameters() { return this->Parameters; }
   ///@}
 
   ///@{
   /**
-   * Offset of level l's sample point from the surface along the normal, in
-   * units of that level's sigma. Default is 2.0.
+   * Forwarded to GetOcclusionParameters(), where they are documented.
    */
-  vtkSetClampMacro(OcclusionOffsetScale, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(OcclusionOffsetScale, double);
-  ///@}
-
-  ///@{
-  /**
-   * How the levels' occlusions combine: CombineMaximum (the paper's choice)
-   * or CombineAverage. Default is CombineMaximum.
-   */
-  vtkSetClampMacro(OcclusionCombineMode, int, CombineMaximum, CombineAverage);
-  vtkGetMacro(OcclusionCombineMode, int);
-  void SetOcclusionCombineModeToMaximum() { this->SetOcclusionCombineMode(CombineMaximum); }
-  void SetOcclusionCombineModeToAverage() { this->SetOcclusionCombineMode(CombineAverage); }
-  ///@}
-
-  ///@{
-  /**
-   * Where the occlusion threshold comes from: ThresholdHalfVoxelBelow (the
-   * field half a voxel under the surface, section 4.3), ThresholdIsovalue, or
-   * ThresholdFixedValue (OcclusionThresholdValue). Default is
-   * ThresholdHalfVoxelBelow.
-   */
-  vtkSetClampMacro(OcclusionThresholdMode, int, ThresholdHalfVoxelBelow, ThresholdFixedValue);
-  vtkGetMacro(OcclusionThresholdMode, int);
-  void SetOcclusionThresholdModeToHalfVoxelBelow()
-  {
-    this->SetOcclusionThresholdMode(ThresholdHalfVoxelBelow);
-  }
-  void SetOcclusionThresholdModeToIsovalue() { this->SetOcclusionThresholdMode(ThresholdIsovalue); }
-  void SetOcclusionThresholdModeToFixedValue()
-  {
-    this->SetOcclusionThresholdMode(ThresholdFixedValue);
-  }
-  ///@}
-
-  ///@{
-  /**
-   * The threshold, in data units, of ThresholdFixedValue. Default is 0.
-   */
-  vtkSetMacro(OcclusionThresholdValue, double);
-  vtkGetMacro(OcclusionThresholdValue, double);
-  ///@}
-
-  ///@{
-  /**
-   * Offset the map's sample points along normalize(n + v), v toward the
-   * camera, instead of n (view-dependent ambient occlusion, section 4.2).
-   * Default is off.
-   */
-  vtkSetMacro(ViewDependentOcclusion, bool);
-  vtkGetMacro(ViewDependentOcclusion, bool);
-  vtkBooleanMacro(ViewDependentOcclusion, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Lower bound of the variance in eq. 12, in normalised units squared.
-   * Default is 1e-6.
-   */
-  vtkSetClampMacro(MinimumVariance, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(MinimumVariance, double);
+  void SetNumberOfOcclusionLevels(int value) { this->Parameters->SetNumberOfOcclusionLevels(value); }
+  int GetNumberOfOcclusionLevels() { return this->Parameters->GetNumberOfOcclusionLevels(); }
+  void SetOcclusionOffsetScale(double value) { this->Parameters->SetOcclusionOffsetScale(value); }
+  double GetOcclusionOffsetScale() { return this->Parameters->GetOcclusionOffsetScale(); }
+  void SetOcclusionCombineMode(int value) { this->Parameters->SetOcclusionCombineMode(value); }
+  int GetOcclusionCombineMode() { return this->Parameters->GetOcclusionCombineMode(); }
+  void SetOcclusionThresholdMode(int value) { this->Parameters->SetOcclusionThresholdMode(value); }
+  int GetOcclusionThresholdMode() { return this->Parameters->GetOcclusionThresholdMode(); }
+  void SetOcclusionThresholdValue(double value) { this->Parameters->SetOcclusionThresholdValue(value); }
+  double GetOcclusionThresholdValue() { return this->Parameters->GetOcclusionThresholdValue(); }
+  void SetViewDependentOcclusion(bool value) { this->Parameters->SetViewDependentOcclusion(value); }
+  bool GetViewDependentOcclusion() { return this->Parameters->GetViewDependentOcclusion(); }
+  void ViewDependentOcclusionOn() { this->Parameters->ViewDependentOcclusionOn(); }
+  void ViewDependentOcclusionOff() { this->Parameters->ViewDependentOcclusionOff(); }
+  void SetOcclusionEstimator(int value) { this->Parameters->SetOcclusionEstimator(value); }
+  int GetOcclusionEstimator() { return this->Parameters->GetOcclusionEstimator(); }
+  void SetOcclusionEstimatorBlend(double value) { this->Parameters->SetOcclusionEstimatorBlend(value); }
+  double GetOcclusionEstimatorBlend() { return this->Parameters->GetOcclusionEstimatorBlend(); }
+  void SetOcclusionSampling(int value) { this->Parameters->SetOcclusionSampling(value); }
+  int GetOcclusionSampling() { return this->Parameters->GetOcclusionSampling(); }
+  void SetNumberOfOcclusionCones(int value) { this->Parameters->SetNumberOfOcclusionCones(value); }
+  int GetNumberOfOcclusionCones() { return this->Parameters->GetNumberOfOcclusionCones(); }
+  void SetMinimumVariance(double value) { this->Parameters->SetMinimumVariance(value); }
+  double GetMinimumVariance() { return this->Parameters->GetMinimumVariance(); }
+  void SetNumberOfRefinementSteps(int value) { this->Parameters->SetNumberOfRefinementSteps(value); }
+  int GetNumberOfRefinementSteps() { return this->Parameters->GetNumberOfRefinementSteps(); }
+  void SetCutAwayMaterialOccludes(bool value) { this->Parameters->SetCutAwayMaterialOccludes(value); }
+  bool GetCutAwayMaterialOccludes() { return this->Parameters->GetCutAwayMaterialOccludes(); }
+  void CutAwayMaterialOccludesOn() { this->Parameters->CutAwayMaterialOccludesOn(); }
+  void CutAwayMaterialOccludesOff() { this->Parameters->CutAwayMaterialOccludesOff(); }
+  void SetOcclusionCombineModeToMaximum() { this->Parameters->SetOcclusionCombineModeToMaximum(); }
+  void SetOcclusionCombineModeToAverage() { this->Parameters->SetOcclusionCombineModeToAverage(); }
+  void SetOcclusionThresholdModeToHalfVoxelBelow() { this->Parameters->SetOcclusionThresholdModeToHalfVoxelBelow(); }
+  void SetOcclusionThresholdModeToIsovalue() { this->Parameters->SetOcclusionThresholdModeToIsovalue(); }
+  void SetOcclusionThresholdModeToFixedValue() { this->Parameters->SetOcclusionThresholdModeToFixedValue(); }
+  void SetOcclusionEstimatorToChebyshev() { this->Parameters->SetOcclusionEstimatorToChebyshev(); }
+  void SetOcclusionEstimatorToFourMomentUpper() { this->Parameters->SetOcclusionEstimatorToFourMomentUpper(); }
+  void SetOcclusionEstimatorToFourMomentLower() { this->Parameters->SetOcclusionEstimatorToFourMomentLower(); }
+  void SetOcclusionEstimatorToFourMomentMidpoint() { this->Parameters->SetOcclusionEstimatorToFourMomentMidpoint(); }
+  void SetOcclusionEstimatorToFourMomentBlend() { this->Parameters->SetOcclusionEstimatorToFourMomentBlend(); }
+  void SetOcclusionSamplingToNormal() { this->Parameters->SetOcclusionSamplingToNormal(); }
+  void SetOcclusionSamplingToCones() { this->Parameters->SetOcclusionSamplingToCones(); }
   ///@}
 
   ///@{
@@ -410,14 +373,11 @@ public:
   vtkGetVector6Macro(CroppingRegionPlanes, double);
   vtkSetClampMacro(CroppingRegionFlags, int, 0x0, 0x7ffffff);
   vtkGetMacro(CroppingRegionFlags, int);
-  vtkSetMacro(CutAwayMaterialOccludes, bool);
-  vtkGetMacro(CutAwayMaterialOccludes, bool);
-  vtkBooleanMacro(CutAwayMaterialOccludes, bool);
   ///@}
 
   /**
-   * Includes the camera's, the map's and the clipping planes' modification
-   * times.
+   * Includes the camera's, the map's, the parameters' and the clipping
+   * planes' modification times.
    */
   vtkMTimeType GetMTime() override;
 
@@ -434,7 +394,6 @@ protected:
   int ImageSize[2] = { 128, 128 };
   vtkCamera* Camera = nullptr;
   double SampleDistance = 0.0;
-  int NumberOfRefinementSteps = 8;
   int NumberOfRays = 256;
   double MaximumDistance = 0.0;
   int OcclusionModel = AllOrNothing;
@@ -442,13 +401,7 @@ protected:
   double LightPosition[3] = { 0.0, 0.0, 0.0 };
   bool PositionalLight = false;
   vtkVarianceOcclusionMap* OcclusionMap = nullptr;
-  int NumberOfOcclusionLevels = 4;
-  double OcclusionOffsetScale = 2.0;
-  int OcclusionCombineMode = CombineMaximum;
-  int OcclusionThresholdMode = ThresholdHalfVoxelBelow;
-  double OcclusionThresholdValue = 0.0;
-  bool ViewDependentOcclusion = false;
-  double MinimumVariance = 1e-6;
+  vtkSmartPointer<vtkVarianceOcclusionParameters> Parameters;
   unsigned int RandomSeed = 0;
   bool ComputeRayTracedOcclusion = true;
   bool ComputeNeighbourhoodOcclusion = true;
@@ -457,7 +410,6 @@ protected:
   bool Cropping = false;
   double CroppingRegionPlanes[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
   int CroppingRegionFlags = 0x2000; // VTK_CROP_SUBVOLUME
-  bool CutAwayMaterialOccludes = false;
 
   double LastSampleDistance = 0.0;
   double LastMaximumDistance = 0.0;

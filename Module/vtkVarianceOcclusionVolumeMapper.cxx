@@ -4,6 +4,7 @@
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionPass.h"
+#include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -225,7 +226,8 @@ vtkStandardNewMacro(vtkVarianceOcclusionVolumeMapper);
 
 //------------------------------------------------------------------------------
 vtkVarianceOcclusionVolumeMapper::vtkVarianceOcclusionVolumeMapper()
-  : Internals(new vtkInternals)
+  : Parameters(vtkSmartPointer<vtkVarianceOcclusionParameters>::New())
+  , Internals(new vtkInternals)
 {
   this->Internals->Map = vtkSmartPointer<vtkVarianceOcclusionMap>::New();
   this->Internals->OwnMap = this->Internals->Map;
@@ -240,38 +242,30 @@ vtkVarianceOcclusionVolumeMapper::~vtkVarianceOcclusionVolumeMapper()
   this->Internals->Pass->Mapper = nullptr;
   this->Internals->Pass->Uniforms = nullptr;
 }
-// Setters of values that a uniform carries: no Modified(), which would
-// make VTK rebuild the shader (hundreds of ms on a software GL).
-// NaN is refused with an error, rather than clamped to a bound.
-#define vtkVarianceOcclusionUniformSetter(name, type, low, high)                                   \
-  void vtkVarianceOcclusionVolumeMapper::Set##name(type value)                                     \
-  {                                                                                                \
-    if (value != value)                                                                            \
-    {                                                                                              \
-      vtkErrorMacro("Set" #name ": NaN is not a value; it stays " << this->name << ".");        \
-      return;                                                                                      \
-    }                                                                                              \
-    this->name = std::min<type>(high, std::max<type>(low, value));                                 \
+//------------------------------------------------------------------------------
+// Setting the output mode needs no Modified(), which would make VTK rebuild
+// the shader (hundreds of ms on a software GL): a uniform carries it.
+void vtkVarianceOcclusionVolumeMapper::SetOutputMode(int mode)
+{
+  this->OutputMode = std::min<int>(OutputShadowOnly, std::max<int>(OutputShaded, mode));
+}
+
+//------------------------------------------------------------------------------
+const char* vtkVarianceOcclusionVolumeMapper::GetOutputModeAsString()
+{
+  const char* names[] = { "Shaded", "OcclusionOnly", "ShadowOnly" };
+  return names[this->OutputMode];
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::SetOcclusionParameters(
+  vtkVarianceOcclusionParameters* parameters)
+{
+  if (parameters)
+  {
+    this->Parameters = parameters;
   }
-vtkVarianceOcclusionUniformSetter(AmbientOcclusion, bool, false, true);
-vtkVarianceOcclusionUniformSetter(OcclusionStrength, double, 0.0, 1.0);
-vtkVarianceOcclusionUniformSetter(NumberOfOcclusionLevels, int, 1, 8);
-vtkVarianceOcclusionUniformSetter(OcclusionOffsetScale, double, 0.0, 16.0);
-vtkVarianceOcclusionUniformSetter(OcclusionCombineMode, int, CombineMaximum, CombineAverage);
-vtkVarianceOcclusionUniformSetter(
-  OcclusionThresholdMode, int, ThresholdHalfVoxelBelow, ThresholdFixedValue);
-vtkVarianceOcclusionUniformSetter(OcclusionThresholdValue, double, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX);
-vtkVarianceOcclusionUniformSetter(ViewDependentOcclusion, bool, false, true);
-vtkVarianceOcclusionUniformSetter(OcclusionBound, int, BoundChebyshev, BoundHamburger);
-vtkVarianceOcclusionUniformSetter(OutputMode, int, OutputShaded, OutputShadowOnly);
-vtkVarianceOcclusionUniformSetter(ShadowMode, int, ShadowNone, ShadowSoft);
-vtkVarianceOcclusionUniformSetter(ShadowStrength, double, 0.0, 1.0);
-vtkVarianceOcclusionUniformSetter(ShadowLightSize, double, 0.0, 100.0);
-vtkVarianceOcclusionUniformSetter(ShadowStepLength, double, 0.0, VTK_DOUBLE_MAX);
-vtkVarianceOcclusionUniformSetter(ShadowMaximumDistance, double, 0.0, VTK_DOUBLE_MAX);
-vtkVarianceOcclusionUniformSetter(NumberOfRefinementSteps, int, 0, 32);
-vtkVarianceOcclusionUniformSetter(CutAwayMaterialOccludes, bool, false, true);
-#undef vtkVarianceOcclusionUniformSetter
+}
 
 //------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::SetOcclusionMap(vtkVarianceOcclusionMap* map)
@@ -424,7 +418,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCuts(vtkVolume* volume)
   // in world coordinates: n.(M p - o) = (A^T n).p + n.(t - o) for the
   // volume's matrix M = [A t].
   Frame& u = this->Internals->Uniforms;
-  u.RespectCuts = this->CutAwayMaterialOccludes ? 0 : 1;
+  u.RespectCuts = this->Parameters->GetCutAwayMaterialOccludes() ? 0 : 1;
   u.Cropping = this->Cropping ? 1 : 0;
   for (int i = 0; i < 6; ++i)
   {
@@ -634,7 +628,9 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
       map->SetInputComponent(component);
     }
   }
-  if (this->OcclusionBound == BoundHamburger && map->GetNumberOfMoments() < 4)
+  if (vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(
+        this->Parameters->GetOcclusionEstimator()) &&
+    map->GetNumberOfMoments() < 4)
   {
     if (map == in.OwnMap)
     {
@@ -642,7 +638,9 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
     }
     else if (!in.WarnedMoments)
     {
-      vtkErrorMacro("BoundHamburger needs an occlusion map of four moments "
+      vtkErrorMacro("The estimator "
+        << this->Parameters->GetOcclusionEstimatorAsString()
+        << " needs an occlusion map of four moments "
                     "(SetNumberOfMoments(4)); this map has "
                     << map->GetNumberOfMoments() << ". Using Chebyshev's bound.");
       in.WarnedMoments = true;
@@ -966,7 +964,7 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   {
     u.Isovalues[i] = static_cast<float>(sorted[i]);
   }
-  u.RefinementSteps = this->NumberOfRefinementSteps;
+  u.RefinementSteps = this->Parameters->GetNumberOfRefinementSteps();
   u.Shade = property->GetShade(u.CrossingComponent) ? 1 : 0;
 
   // Camera and lights, in the volume's dataset coordinates.
@@ -1036,33 +1034,37 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   }
 
   // Occlusion and shadow parameters.
-  u.AmbientOcclusion = this->AmbientOcclusion ? 1 : 0;
-  u.OcclusionStrength = static_cast<float>(this->OcclusionStrength);
-  u.OcclusionLevels = std::min(this->NumberOfOcclusionLevels, u.NumberOfLevels);
-  u.OffsetScale = static_cast<float>(this->OcclusionOffsetScale);
-  u.CombineMode = this->OcclusionCombineMode;
-  u.ThresholdMode = this->OcclusionThresholdMode;
+  u.AmbientOcclusion = this->Parameters->GetAmbientOcclusion() ? 1 : 0;
+  u.OcclusionStrength = static_cast<float>(this->Parameters->GetOcclusionStrength());
+  u.OcclusionLevels = std::min(this->Parameters->GetNumberOfOcclusionLevels(), u.NumberOfLevels);
+  u.OffsetScale = static_cast<float>(this->Parameters->GetOcclusionOffsetScale());
+  u.CombineMode = this->Parameters->GetOcclusionCombineMode();
+  u.ThresholdMode = this->Parameters->GetOcclusionThresholdMode();
   u.ThresholdValue = static_cast<float>(
-    (this->OcclusionThresholdValue - u.MapNormalization[0]) * u.MapNormalization[1]);
-  u.ViewDependent = this->ViewDependentOcclusion ? 1 : 0;
+    (this->Parameters->GetOcclusionThresholdValue() - u.MapNormalization[0]) * u.MapNormalization[1]);
+  u.ViewDependent = this->Parameters->GetViewDependentOcclusion() ? 1 : 0;
   u.OutputMode = this->OutputMode;
-  u.BoundMode = this->OcclusionBound == BoundHamburger && in.FourMomentsUploaded ? BoundHamburger
-                                                                           : BoundChebyshev;
-  // Half floats keep ~3 digits of x^3 and x^4: they need a larger bias.
-  u.MomentBias = in.HalfFloatsUploaded ? 1e-3f : 2e-5f;
-  // E[x^2] - E[x]^2 of a uniform region is rounding: each stored moment is
-  // off by up to e relative (2^-11 for half floats, 2^-24 for float32), so
-  // the difference by up to 3 e E[x^2].
-  u.VarianceNoise = 3.0f * (in.HalfFloatsUploaded ? 0.00048828125f : 5.9604645e-8f);
-  u.ShadowMode = this->ShadowMode;
-  u.ShadowStrength = static_cast<float>(this->ShadowStrength);
-  u.LightSize = static_cast<float>(this->ShadowLightSize);
+  // Without four moments uploaded (a shared map of two), Chebyshev's bound.
+  using Parameters = vtkVarianceOcclusionParameters;
+  vtkVarianceOcclusionParameters* p = this->Parameters;
+  const int estimator = in.FourMomentsUploaded ? p->GetOcclusionEstimator()
+                                               : Parameters::EstimatorChebyshev;
+  u.Estimator = estimator;
+  u.EstimatorBlend = static_cast<float>(Parameters::GetUpperBoundWeight(estimator, p->GetOcclusionEstimatorBlend()));
+  u.Sampling = p->GetOcclusionSampling();
+  u.NumberOfCones = p->GetNumberOfOcclusionCones();
+  u.MomentBias = in.HalfFloatsUploaded ? VO_MOMENT_BIAS_FLOAT16 : VO_MOMENT_BIAS_FLOAT32;
+  u.VarianceNoise = in.HalfFloatsUploaded ? VO_VARIANCE_NOISE_FLOAT16 : VO_VARIANCE_NOISE_FLOAT32;
+  u.MinimumVariance = static_cast<float>(p->GetMinimumVariance());
+  u.ShadowMode = this->Parameters->GetShadowMode();
+  u.ShadowStrength = static_cast<float>(this->Parameters->GetShadowStrength());
+  u.LightSize = static_cast<float>(this->Parameters->GetShadowLightSize());
   double spacing[3];
   input->GetSpacing(spacing);
   const double sigma0 = u.NumberOfLevels > 0 ? u.LevelSigma[0] : 1.0;
   const double automaticStep =
-    this->ShadowMode == ShadowSoft ? sigma0 : 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
-  double step = this->ShadowStepLength > 0.0 ? this->ShadowStepLength : automaticStep;
+    this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft ? sigma0 : 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
+  double step = this->Parameters->GetShadowStepLength() > 0.0 ? this->Parameters->GetShadowStepLength() : automaticStep;
   // Steps finer than a sixteenth of a voxel see nothing new in trilinear
   // data, and one that float rounds away would never advance the march.
   const double finest = std::min({ spacing[0], spacing[1], spacing[2] }) / 16.0;
@@ -1078,7 +1080,7 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
     step = finest;
   }
   u.ShadowStep = static_cast<float>(step);
-  u.ShadowMaximumDistance = static_cast<float>(this->ShadowMaximumDistance);
+  u.ShadowMaximumDistance = static_cast<float>(this->Parameters->GetShadowMaximumDistance());
   // Soft rays start clear of the receiving surface's own footprint.
   u.ShadowStart = static_cast<float>(2.0 * sigma0);
   // No march is longer than the volume's diagonal: the loops are bounded by
@@ -1219,30 +1221,9 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
 void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* combine[] = { "Maximum", "Average" };
-  const char* threshold[] = { "HalfVoxelBelow", "Isovalue", "FixedValue" };
-  const char* output[] = { "Shaded", "OcclusionOnly", "ShadowOnly" };
-  const char* shadow[] = { "None", "Hard", "Soft" };
-  const char* bound[] = { "Chebyshev", "Hamburger" };
-  os << indent << "AmbientOcclusion: " << (this->AmbientOcclusion ? "On" : "Off") << "\n";
-  os << indent << "OcclusionStrength: " << this->OcclusionStrength << "\n";
-  os << indent << "NumberOfOcclusionLevels: " << this->NumberOfOcclusionLevels << "\n";
-  os << indent << "OcclusionOffsetScale: " << this->OcclusionOffsetScale << "\n";
-  os << indent << "OcclusionCombineMode: " << combine[this->OcclusionCombineMode] << "\n";
-  os << indent << "OcclusionThresholdMode: " << threshold[this->OcclusionThresholdMode] << "\n";
-  os << indent << "OcclusionThresholdValue: " << this->OcclusionThresholdValue << "\n";
-  os << indent << "ViewDependentOcclusion: " << (this->ViewDependentOcclusion ? "On" : "Off")
-     << "\n";
-  os << indent << "OcclusionBound: " << bound[this->OcclusionBound] << "\n";
-  os << indent << "OutputMode: " << output[this->OutputMode] << "\n";
-  os << indent << "NumberOfRefinementSteps: " << this->NumberOfRefinementSteps << "\n";
-  os << indent << "ShadowMode: " << shadow[this->ShadowMode] << "\n";
-  os << indent << "ShadowStrength: " << this->ShadowStrength << "\n";
-  os << indent << "ShadowLightSize: " << this->ShadowLightSize << "\n";
-  os << indent << "ShadowStepLength: " << this->ShadowStepLength << "\n";
-  os << indent << "ShadowMaximumDistance: " << this->ShadowMaximumDistance << "\n";
-  os << indent << "CutAwayMaterialOccludes: " << (this->CutAwayMaterialOccludes ? "On" : "Off")
-     << "\n";
+  os << indent << "OcclusionParameters:\n";
+  this->Parameters->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "OutputMode: " << this->GetOutputModeAsString() << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";

@@ -55,6 +55,8 @@
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkSmartPointer.h"                      // For the parameters
+#include "vtkVarianceOcclusionParameters.h"       // For the forwarded parameters
 
 #include <memory> // For std::unique_ptr
 
@@ -72,19 +74,6 @@ public:
   vtkTypeMacro(vtkVarianceOcclusionVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum CombineModes
-  {
-    CombineMaximum = 0,
-    CombineAverage = 1
-  };
-
-  enum ThresholdModes
-  {
-    ThresholdHalfVoxelBelow = 0,
-    ThresholdIsovalue = 1,
-    ThresholdFixedValue = 2
-  };
-
   enum OutputModes
   {
     OutputShaded = 0,
@@ -92,120 +81,83 @@ public:
     OutputShadowOnly = 2
   };
 
-  enum OcclusionBounds
-  {
-    BoundChebyshev = 0,
-    BoundHamburger = 1
-  };
-
-  enum ShadowModes
-  {
-    ShadowNone = 0,
-    ShadowHard = 1,
-    ShadowSoft = 2
-  };
-
   ///@{
   /**
-   * Darken the surface by ambient occlusion. Default is on.
+   * The occlusion and shadow parameters. Share one object with a
+   * vtkVarianceOcclusionReferenceRenderer to compute the CPU reference of
+   * exactly what the mapper draws. Changing them never rebuilds the shader.
+   * Default is a vtkVarianceOcclusionParameters of its own.
    */
-  void SetAmbientOcclusion(bool enabled);
-  vtkGetMacro(AmbientOcclusion, bool);
-  vtkBooleanMacro(AmbientOcclusion, bool);
+  void SetOcclusionParameters(vtkVarianceOcclusionParameters* parameters);
+  vtkVarianceOcclusionParameters* GetOcclusionParameters() { return this->Parameters; }
   ///@}
 
   ///@{
   /**
-   * How much of the ambient and diffuse light the occlusion removes, from 0
-   * (none) to 1 (all of it where fully occluded). Default is 1.
+   * The occlusion and shadow parameters, forwarded to
+   * GetOcclusionParameters(), where they are documented with their ranges
+   * and defaults (enums: vtkVarianceOcclusionParameters::EstimatorChebyshev
+   * and so on).
    */
-  void SetOcclusionStrength(double strength);
-  vtkGetMacro(OcclusionStrength, double);
-  ///@}
-
-  ///@{
-  /**
-   * How many map levels the occlusion samples, from the finest. At most the
-   * map's number of levels. Default is 4.
-   */
-  void SetNumberOfOcclusionLevels(int levels);
-  vtkGetMacro(NumberOfOcclusionLevels, int);
-  ///@}
-
-  ///@{
-  /**
-   * Distance of each level's sample from the surface along the normal, in
-   * units of that level's sigma. Default is 2.
-   */
-  void SetOcclusionOffsetScale(double scale);
-  vtkGetMacro(OcclusionOffsetScale, double);
-  ///@}
-
-  ///@{
-  /**
-   * How the levels' occlusions combine: CombineMaximum (the paper's
-   * choice) or CombineAverage. Default is CombineMaximum.
-   */
-  void SetOcclusionCombineMode(int mode);
-  vtkGetMacro(OcclusionCombineMode, int);
-  void SetOcclusionCombineModeToMaximum() { this->SetOcclusionCombineMode(CombineMaximum); }
-  void SetOcclusionCombineModeToAverage() { this->SetOcclusionCombineMode(CombineAverage); }
-  ///@}
-
-  ///@{
-  /**
-   * The value a voxel must exceed to occlude: ThresholdHalfVoxelBelow (the
-   * paper's: the value sampled half a voxel under the surface, along the
-   * gradient), ThresholdIsovalue (the isovalue itself) or
-   * ThresholdFixedValue (OcclusionThresholdValue, in data units). On real
-   * scans the first two differ as much as the estimators do.
-   * Default is ThresholdHalfVoxelBelow.
-   */
-  void SetOcclusionThresholdMode(int mode);
-  vtkGetMacro(OcclusionThresholdMode, int);
-  void SetOcclusionThresholdModeToHalfVoxelBelow()
-  {
-    this->SetOcclusionThresholdMode(ThresholdHalfVoxelBelow);
-  }
-  void SetOcclusionThresholdModeToIsovalue() { this->SetOcclusionThresholdMode(ThresholdIsovalue); }
-  void SetOcclusionThresholdModeToFixedValue()
-  {
-    this->SetOcclusionThresholdMode(ThresholdFixedValue);
-  }
-  ///@}
-
-  ///@{
-  /**
-   * The threshold, in data units, of ThresholdFixedValue. Default is 0.
-   */
-  void SetOcclusionThresholdValue(double value);
-  vtkGetMacro(OcclusionThresholdValue, double);
-  ///@}
-
-  ///@{
-  /**
-   * How the occluding fraction is estimated from a level's moments:
-   * BoundChebyshev, the paper's one-sided bound on E[x] and E[x^2]; or
-   * BoundHamburger, the sharp upper bound on four moments (as in moment
-   * shadow mapping), which is exact for up to three materials and never
-   * looser than Chebyshev's. It needs a map of four moments: the mapper's
-   * own map switches to four; a map set with SetOcclusionMap must have them.
-   * Used by ambient occlusion and soft shadows. Default is BoundChebyshev.
-   */
-  void SetOcclusionBound(int bound);
-  vtkGetMacro(OcclusionBound, int);
-  void SetOcclusionBoundToChebyshev() { this->SetOcclusionBound(BoundChebyshev); }
-  void SetOcclusionBoundToHamburger() { this->SetOcclusionBound(BoundHamburger); }
-  ///@}
-
-  ///@{
-  /**
-   * Sample along the normal averaged with the view vector, the paper's
-   * view-dependent occlusion. Default is off.
-   */
-  void SetViewDependentOcclusion(bool enabled);
-  vtkGetMacro(ViewDependentOcclusion, bool);
-  vtkBooleanMacro(ViewDependentOcclusion, bool);
+  void SetAmbientOcclusion(bool value) { this->Parameters->SetAmbientOcclusion(value); }
+  bool GetAmbientOcclusion() { return this->Parameters->GetAmbientOcclusion(); }
+  void AmbientOcclusionOn() { this->Parameters->AmbientOcclusionOn(); }
+  void AmbientOcclusionOff() { this->Parameters->AmbientOcclusionOff(); }
+  void SetOcclusionStrength(double value) { this->Parameters->SetOcclusionStrength(value); }
+  double GetOcclusionStrength() { return this->Parameters->GetOcclusionStrength(); }
+  void SetNumberOfOcclusionLevels(int value) { this->Parameters->SetNumberOfOcclusionLevels(value); }
+  int GetNumberOfOcclusionLevels() { return this->Parameters->GetNumberOfOcclusionLevels(); }
+  void SetOcclusionOffsetScale(double value) { this->Parameters->SetOcclusionOffsetScale(value); }
+  double GetOcclusionOffsetScale() { return this->Parameters->GetOcclusionOffsetScale(); }
+  void SetOcclusionCombineMode(int value) { this->Parameters->SetOcclusionCombineMode(value); }
+  int GetOcclusionCombineMode() { return this->Parameters->GetOcclusionCombineMode(); }
+  void SetOcclusionThresholdMode(int value) { this->Parameters->SetOcclusionThresholdMode(value); }
+  int GetOcclusionThresholdMode() { return this->Parameters->GetOcclusionThresholdMode(); }
+  void SetOcclusionThresholdValue(double value) { this->Parameters->SetOcclusionThresholdValue(value); }
+  double GetOcclusionThresholdValue() { return this->Parameters->GetOcclusionThresholdValue(); }
+  void SetViewDependentOcclusion(bool value) { this->Parameters->SetViewDependentOcclusion(value); }
+  bool GetViewDependentOcclusion() { return this->Parameters->GetViewDependentOcclusion(); }
+  void ViewDependentOcclusionOn() { this->Parameters->ViewDependentOcclusionOn(); }
+  void ViewDependentOcclusionOff() { this->Parameters->ViewDependentOcclusionOff(); }
+  void SetOcclusionEstimator(int value) { this->Parameters->SetOcclusionEstimator(value); }
+  int GetOcclusionEstimator() { return this->Parameters->GetOcclusionEstimator(); }
+  void SetOcclusionEstimatorBlend(double value) { this->Parameters->SetOcclusionEstimatorBlend(value); }
+  double GetOcclusionEstimatorBlend() { return this->Parameters->GetOcclusionEstimatorBlend(); }
+  void SetOcclusionSampling(int value) { this->Parameters->SetOcclusionSampling(value); }
+  int GetOcclusionSampling() { return this->Parameters->GetOcclusionSampling(); }
+  void SetNumberOfOcclusionCones(int value) { this->Parameters->SetNumberOfOcclusionCones(value); }
+  int GetNumberOfOcclusionCones() { return this->Parameters->GetNumberOfOcclusionCones(); }
+  void SetNumberOfRefinementSteps(int value) { this->Parameters->SetNumberOfRefinementSteps(value); }
+  int GetNumberOfRefinementSteps() { return this->Parameters->GetNumberOfRefinementSteps(); }
+  void SetShadowMode(int value) { this->Parameters->SetShadowMode(value); }
+  int GetShadowMode() { return this->Parameters->GetShadowMode(); }
+  void SetShadowStrength(double value) { this->Parameters->SetShadowStrength(value); }
+  double GetShadowStrength() { return this->Parameters->GetShadowStrength(); }
+  void SetShadowLightSize(double value) { this->Parameters->SetShadowLightSize(value); }
+  double GetShadowLightSize() { return this->Parameters->GetShadowLightSize(); }
+  void SetShadowStepLength(double value) { this->Parameters->SetShadowStepLength(value); }
+  double GetShadowStepLength() { return this->Parameters->GetShadowStepLength(); }
+  void SetShadowMaximumDistance(double value) { this->Parameters->SetShadowMaximumDistance(value); }
+  double GetShadowMaximumDistance() { return this->Parameters->GetShadowMaximumDistance(); }
+  void SetCutAwayMaterialOccludes(bool value) { this->Parameters->SetCutAwayMaterialOccludes(value); }
+  bool GetCutAwayMaterialOccludes() { return this->Parameters->GetCutAwayMaterialOccludes(); }
+  void CutAwayMaterialOccludesOn() { this->Parameters->CutAwayMaterialOccludesOn(); }
+  void CutAwayMaterialOccludesOff() { this->Parameters->CutAwayMaterialOccludesOff(); }
+  void SetOcclusionCombineModeToMaximum() { this->Parameters->SetOcclusionCombineModeToMaximum(); }
+  void SetOcclusionCombineModeToAverage() { this->Parameters->SetOcclusionCombineModeToAverage(); }
+  void SetOcclusionThresholdModeToHalfVoxelBelow() { this->Parameters->SetOcclusionThresholdModeToHalfVoxelBelow(); }
+  void SetOcclusionThresholdModeToIsovalue() { this->Parameters->SetOcclusionThresholdModeToIsovalue(); }
+  void SetOcclusionThresholdModeToFixedValue() { this->Parameters->SetOcclusionThresholdModeToFixedValue(); }
+  void SetOcclusionEstimatorToChebyshev() { this->Parameters->SetOcclusionEstimatorToChebyshev(); }
+  void SetOcclusionEstimatorToFourMomentUpper() { this->Parameters->SetOcclusionEstimatorToFourMomentUpper(); }
+  void SetOcclusionEstimatorToFourMomentLower() { this->Parameters->SetOcclusionEstimatorToFourMomentLower(); }
+  void SetOcclusionEstimatorToFourMomentMidpoint() { this->Parameters->SetOcclusionEstimatorToFourMomentMidpoint(); }
+  void SetOcclusionEstimatorToFourMomentBlend() { this->Parameters->SetOcclusionEstimatorToFourMomentBlend(); }
+  void SetOcclusionSamplingToNormal() { this->Parameters->SetOcclusionSamplingToNormal(); }
+  void SetOcclusionSamplingToCones() { this->Parameters->SetOcclusionSamplingToCones(); }
+  void SetShadowModeToNone() { this->Parameters->SetShadowModeToNone(); }
+  void SetShadowModeToHard() { this->Parameters->SetShadowModeToHard(); }
+  void SetShadowModeToSoft() { this->Parameters->SetShadowModeToSoft(); }
   ///@}
 
   ///@{
@@ -219,86 +171,7 @@ public:
   void SetOutputModeToShaded() { this->SetOutputMode(OutputShaded); }
   void SetOutputModeToOcclusionOnly() { this->SetOutputMode(OutputOcclusionOnly); }
   void SetOutputModeToShadowOnly() { this->SetOutputMode(OutputShadowOnly); }
-  ///@}
-
-  ///@{
-  /**
-   * Shadows toward each light: ShadowNone; ShadowHard, a ray through the
-   * scalar field that any isosurface crossing blocks (the paper's "HS");
-   * or ShadowSoft, one ray that evaluates Chebyshev's bound on the map at a
-   * level rising with the distance travelled, which imitates an area light
-   * (section 4.3). A light's visibility scales its own diffuse and specular
-   * terms. Default is ShadowNone.
-   */
-  void SetShadowMode(int mode);
-  vtkGetMacro(ShadowMode, int);
-  void SetShadowModeToNone() { this->SetShadowMode(ShadowNone); }
-  void SetShadowModeToHard() { this->SetShadowMode(ShadowHard); }
-  void SetShadowModeToSoft() { this->SetShadowMode(ShadowSoft); }
-  ///@}
-
-  ///@{
-  /**
-   * How much light a full shadow removes, from 0 to 1. Default is 1.
-   */
-  void SetShadowStrength(double strength);
-  vtkGetMacro(ShadowStrength, double);
-  ///@}
-
-  ///@{
-  /**
-   * Size of the light for soft shadows, as the ratio of the penumbra's
-   * width to the distance from the occluder: the map level used at distance
-   * d has a sigma of about ShadowLightSize * d. 0 gives the sharpest shadow
-   * the finest level allows. Default is 0.1.
-   */
-  void SetShadowLightSize(double size);
-  vtkGetMacro(ShadowLightSize, double);
-  ///@}
-
-  ///@{
-  /**
-   * Step of the shadow rays, in world units. 0 picks half the smallest
-   * voxel spacing for hard shadows and the finest level's sigma for soft
-   * ones. Default is 0.
-   */
-  void SetShadowStepLength(double length);
-  vtkGetMacro(ShadowStepLength, double);
-  ///@}
-
-  ///@{
-  /**
-   * Longest shadow ray, in world units; 0 marches until the ray leaves the
-   * volume (or reaches a positional light). Default is 0.
-   */
-  void SetShadowMaximumDistance(double distance);
-  vtkGetMacro(ShadowMaximumDistance, double);
-  ///@}
-
-  ///@{
-  /**
-   * Whether material that cropping or clipping planes remove still occludes
-   * and casts shadows. Off: the mapper's own map is built from what is left
-   * visible (rebuilt when the cropping or the planes move), and hard shadow
-   * rays pass through removed space, so a cut face is lit as a free one.
-   * On: the whole input occludes, for users who cut only to look inside. A
-   * map given with SetOcclusionMap and fed by its own pipeline keeps its
-   * input either way. Default is off.
-   */
-  void SetCutAwayMaterialOccludes(bool occludes);
-  vtkGetMacro(CutAwayMaterialOccludes, bool);
-  vtkBooleanMacro(CutAwayMaterialOccludes, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Bisection steps that refine each isosurface hit between the samples
-   * before and after the crossing. 0 keeps VTK's own hit, the sample after
-   * the crossing: with occlusion and shadows off the mapper then draws what
-   * VTK draws. Default is 8.
-   */
-  void SetNumberOfRefinementSteps(int steps);
-  vtkGetMacro(NumberOfRefinementSteps, int);
+  const char* GetOutputModeAsString();
   ///@}
 
   ///@{
@@ -332,23 +205,8 @@ protected:
   vtkVarianceOcclusionVolumeMapper();
   ~vtkVarianceOcclusionVolumeMapper() override;
 
-  bool AmbientOcclusion = true;
-  double OcclusionStrength = 1.0;
-  int NumberOfOcclusionLevels = 4;
-  double OcclusionOffsetScale = 2.0;
-  int OcclusionCombineMode = CombineMaximum;
-  int OcclusionThresholdMode = ThresholdHalfVoxelBelow;
-  double OcclusionThresholdValue = 0.0;
-  bool ViewDependentOcclusion = false;
-  int OcclusionBound = BoundChebyshev;
+  vtkSmartPointer<vtkVarianceOcclusionParameters> Parameters;
   int OutputMode = OutputShaded;
-  int NumberOfRefinementSteps = 8;
-  int ShadowMode = ShadowNone;
-  double ShadowStrength = 1.0;
-  double ShadowLightSize = 0.1;
-  double ShadowStepLength = 0.0;
-  double ShadowMaximumDistance = 0.0;
-  bool CutAwayMaterialOccludes = false;
 
   ///@{
   /**

@@ -1,41 +1,49 @@
-// Fidelity report: how close is the variance occlusion map's ambient
-// occlusion to the ground truth, and how close is the GPU mapper to the map?
+// Fidelity report: how close is each estimator of the variance occlusion
+// map's ambient occlusion to what it estimates, and to the ground truth?
 //
-// For each case (a scan and an isovalue) it renders, from the same camera and
-// at the same image size:
-//  - "mapper": vtkVarianceOcclusionVolumeMapper in occlusion-only output
-//    (grey = 1 - occlusion), read back from the window;
-//  - "map": the same formula on the CPU (vtkVarianceOcclusionReferenceRenderer's
-//    MapOcclusion);
-//  - "neighbourhood": the exact Gaussian-weighted fraction of occluding voxels
-//    that the map approximates (NeighbourhoodOcclusion);
-//  - "raytraced": cosine-weighted ray-traced ambient occlusion
-//    (RayTracedOcclusion), the ground truth of section 3.1.
-// and prints, per pair (A, B) over the pixels where both have a surface: the
-// RMSE, the MAE, the largest |A - B|, the fraction of pixels with
-// |A - B| > 0.1, the mean signed
-// error mean(A - B) and Pearson's r. map-neighbourhood is the error of
-// Chebyshev's bound alone; neighbourhood-raytraced the error of the
-// neighbourhood model alone; map-raytraced their sum; mapper-map the GPU
-// implementation's. A ray that enters the volume inside the surface is, in
-// the reference as in the mapper (and VTK), shaded at its first crossing.
+// For each case (a scan and an isovalue, or the synthetic scene) it computes
+// with vtkVarianceOcclusionReferenceRenderer, from one camera and at one
+// image size:
+//  - "raytraced": cosine-weighted ray-traced ambient occlusion, the ground
+//    truth of section 3.1;
+//  - for each sampling (the paper's, along the normal; and cones over the
+//    hemisphere), "exact": the same sampling of the exact Gaussian-weighted
+//    fraction of occluding voxels that the map's moments summarise;
+//  - for each sampling and estimator (Chebyshev's bound, the four-moment
+//    upper and lower bounds, their midpoint), the map's occlusion, by the
+//    shader's own functions compiled as C++;
+// and renders the default parameters with vtkVarianceOcclusionVolumeMapper
+// (occlusion-only output, read back) for "mapper".
+// It prints per row, over the pixels with a surface: MAE and the mean signed
+// error (bias) against the exact neighbourhood of the same sampling (the
+// estimator's own error), and MAE and Pearson's r against ray tracing (what
+// a viewer sees); then the medians over the cases, the figures the defaults
+// are chosen by. A ray that enters the volume inside the surface is, in the
+// reference as in the mapper (and VTK), shaded at its first crossing.
 //
-// It writes <output>/fidelity-<case>.png: side by side, the mapper (when
-// rendered), map, neighbourhood and ray-traced occlusion (grey = 1 -
-// occlusion, no surface dark blue), then heat maps of map - neighbourhood,
-// map - raytraced and (when rendered) mapper - map (blue negative, white 0,
-// red positive, saturating at +-0.5).
+// It writes <output>/fidelity-<case>.png: side by side (grey = 1 -
+// occlusion, no surface dark blue) the ray-traced occlusion, the paper's
+// (Chebyshev, along the normal), the exact neighbourhood along the normal,
+// the default estimator, the mapper (when rendered), then heat maps of the
+// paper's and the default's minus the rays (blue negative, white 0, red
+// positive, saturating at +-0.5).
 //
 // Usage: vtkVarianceOcclusionFidelityReport [--data DIR] [--size N]
-//   [--rays N] [--output DIR] [--threshold half|iso] [--cpu-only] [--json]
+//   [--rays N] [--output DIR] [--threshold half|iso] [--cones N]
+//   [--estimator NAME] [--sampling normal|cones] [--cpu-only] [--json]
 //   [name:isovalue ...]
-// The default cases are engine:80 bunny:1500 foot:40 foot:120 headsq:500
-// headsq:1150 from ../shared/data beside the project. The mapper needs an X
-// display (run under xvfb-run); without DISPLAY, or with --cpu-only, only the
-// CPU pairs are reported. Bunny voxels >= 60000 (outside the scanner's field
-// of view) are set to 0, air, before anything else.
+// --estimator, --sampling and --cones set the default row (the mapper's);
+// the table has every estimator either way. The default cases are
+// scene:110 (vtkVarianceOcclusionSceneSource) engine:80 bunny:1500 foot:40
+// foot:120 headsq:500 headsq:1150, the scans from ../shared/data beside the
+// project. The mapper needs an X display (run under xvfb-run); without
+// DISPLAY, or with --cpu-only, it is skipped. Bunny voxels >= 60000
+// (outside the scanner's field of view) are set to 0, air, before anything
+// else.
 
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVarianceOcclusionExampleProperty.h"
@@ -84,7 +92,10 @@ struct Options
   int Size = 128;
   int Rays = 256;
   bool HalfVoxelThreshold = true;
-  bool Hamburger = false; // the mapper's four-moment bound instead of Chebyshev's
+  // The default row, and the mapper's: the parameters' defaults unless set.
+  int Estimator = -1;
+  int Sampling = -1;
+  int Cones = 0;
   bool CpuOnly = false;
   bool Json = false;
   std::vector<std::pair<std::string, double>> Cases;
@@ -177,8 +188,9 @@ void FrameVolume(vtkCamera* camera, vtkImageData* volume)
 
 /// The mapper's occlusion-only picture: 1 - grey where the pixel is grey, and
 /// the mask of those pixels (the background is magenta).
-bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& options, double isovalue,
-  double sampleDistance, std::vector<float>& occlusion, std::vector<bool>& mask, double& seconds)
+bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& options,
+  vtkVarianceOcclusionParameters* parameters, double isovalue, double sampleDistance,
+  std::vector<float>& occlusion, std::vector<bool>& mask, double& seconds)
 {
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetBlendModeToIsoSurface();
@@ -186,11 +198,7 @@ bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& option
   mapper->SetSampleDistance(sampleDistance);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOutputModeToOcclusionOnly();
-  mapper->SetOcclusionThresholdMode(options.HalfVoxelThreshold
-      ? vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow
-      : vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue);
-  mapper->SetOcclusionBound(options.Hamburger ? vtkVarianceOcclusionVolumeMapper::BoundHamburger
-                                              : vtkVarianceOcclusionVolumeMapper::BoundChebyshev);
+  mapper->SetOcclusionParameters(parameters);
   double range[2];
   volume->GetPointData()->GetScalars()->GetRange(range);
   const double white[3] = { 1.0, 1.0, 1.0 };
@@ -304,23 +312,22 @@ int Usage(const char* program)
 {
   std::fprintf(stderr,
     "Usage: %s [--data DIR] [--size N] [--rays N] [--output DIR] [--threshold half|iso]\n"
-    "          [--bound chebyshev|hamburger] [--cpu-only] [--json] [name:isovalue ...]\n"
-    "--bound hamburger renders the mapper with the four-moment bound; the CPU map\n"
-    "column stays Chebyshev's, so compare mapper-neighbourhood with and without.\n",
+    "          [--cones N] [--estimator NAME] [--sampling normal|cones] [--cpu-only]\n"
+    "          [--json] [name:isovalue ...]\n"
+    "NAME: chebyshev, fourmomentupper, fourmomentlower, fourmomentmidpoint.\n",
     program);
   return 2;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+/// Reads the arguments into options; 0 when they are valid.
+int ParseOptions(int argc, char* argv[], Options& options)
 {
-  Options options;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
     auto next = [&]() -> const char* { return a + 1 < argc ? argv[++a] : nullptr; };
     if (arg == "--data" || arg == "--output" || arg == "--size" || arg == "--rays" ||
-      arg == "--threshold" || arg == "--bound")
+      arg == "--threshold" || arg == "--cones" || arg == "--estimator" || arg == "--sampling")
     {
       const char* value = next();
       if (!value)
@@ -343,9 +350,25 @@ int main(int argc, char* argv[])
       {
         options.Rays = std::max(1, std::atoi(value));
       }
-      else if (arg == "--bound")
+      else if (arg == "--cones")
       {
-        options.Hamburger = std::string(value) == "hamburger";
+        options.Cones = std::max(1, std::atoi(value));
+      }
+      else if (arg == "--estimator")
+      {
+        options.Estimator = vtkVarianceOcclusionParameters::EstimatorFromString(value);
+        if (options.Estimator < 0)
+        {
+          return Usage(argv[0]);
+        }
+      }
+      else if (arg == "--sampling")
+      {
+        options.Sampling = vtkVarianceOcclusionParameters::SamplingModeFromString(value);
+        if (options.Sampling < 0)
+        {
+          return Usage(argv[0]);
+        }
       }
       else
       {
@@ -372,8 +395,77 @@ int main(int argc, char* argv[])
   }
   if (options.Cases.empty())
   {
-    options.Cases = { { "engine", 80.0 }, { "bunny", 1500.0 }, { "foot", 40.0 },
-      { "foot", 120.0 }, { "headsq", 500.0 }, { "headsq", 1150.0 } };
+    options.Cases = { { "scene", 110.0 }, { "engine", 80.0 }, { "bunny", 1500.0 },
+      { "foot", 40.0 }, { "foot", 120.0 }, { "headsq", 500.0 }, { "headsq", 1150.0 } };
+  }
+  return 0;
+}
+
+/// The volume of a case: the synthetic scene, or a scan read from the data
+/// folder (nullptr when it cannot be read).
+vtkSmartPointer<vtkImageData> LoadCase(const std::string& name, const Options& options)
+{
+  if (name == "scene")
+  {
+    vtkNew<vtkVarianceOcclusionSceneSource> scene;
+    scene->Update();
+    return scene->GetOutput();
+  }
+  const std::string path = options.DataDirectory + "/" + name + ".mha";
+  vtkNew<vtkMetaImageReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    std::fprintf(stderr, "Cannot read %s: skipped.\n", path.c_str());
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkImageData> volume = reader->GetOutput();
+  if (name == "bunny")
+  {
+    vtkNew<vtkImageThreshold> outOfView;
+    outOfView->SetInputData(volume);
+    outOfView->ThresholdByUpper(60000.0);
+    outOfView->ReplaceInOn();
+    outOfView->SetInValue(0.0);
+    outOfView->ReplaceOutOff();
+    outOfView->Update();
+    volume = outOfView->GetOutput();
+  }
+  return volume;
+}
+
+/// One row of the table: a sampling with an estimator, or its exact
+/// neighbourhood; the occlusion per pixel and the figures.
+struct Row
+{
+  std::string Name;
+  int Sampling = 0;
+  int Estimator = 0;
+  bool Exact = false;
+  bool Default = false;
+  std::vector<float> Occlusion;
+  Metrics AgainstExact, AgainstRays;
+};
+
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return std::nan("");
+  }
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  if (const int status = ParseOptions(argc, argv, options))
+  {
+    return status;
   }
   if (!vtksys::SystemTools::MakeDirectory(options.OutputDirectory))
   {
@@ -387,94 +479,179 @@ int main(int argc, char* argv[])
     std::printf("No DISPLAY: the mapper is skipped (run under xvfb-run for it).\n");
   }
 
+  // The default row's parameters: the library's defaults, with the options.
+  using Parameters = vtkVarianceOcclusionParameters;
+  vtkNew<Parameters> defaults;
+  defaults->SetOcclusionThresholdMode(
+    options.HalfVoxelThreshold ? Parameters::ThresholdHalfVoxelBelow : Parameters::ThresholdIsovalue);
+  if (options.Estimator >= 0)
+  {
+    defaults->SetOcclusionEstimator(options.Estimator);
+  }
+  if (options.Sampling >= 0)
+  {
+    defaults->SetOcclusionSampling(options.Sampling);
+  }
+  if (options.Cones > 0)
+  {
+    defaults->SetNumberOfOcclusionCones(options.Cones);
+  }
+
+  // The rows, the same for every case.
+  std::vector<Row> rowTemplate;
+  for (int sampling : { Parameters::SamplingNormal, Parameters::SamplingCones })
+  {
+    Row exact;
+    exact.Name = std::string(Parameters::SamplingModeToString(sampling)) + ", exact";
+    exact.Sampling = sampling;
+    exact.Exact = true;
+    rowTemplate.push_back(exact);
+    for (int estimator : { Parameters::EstimatorChebyshev, Parameters::EstimatorFourMomentUpper,
+           Parameters::EstimatorFourMomentLower, Parameters::EstimatorFourMomentMidpoint })
+    {
+      Row row;
+      row.Name = std::string(Parameters::SamplingModeToString(sampling)) + ", " +
+        Parameters::EstimatorToString(estimator);
+      row.Sampling = sampling;
+      row.Estimator = estimator;
+      row.Default = sampling == defaults->GetOcclusionSampling() &&
+        estimator == defaults->GetOcclusionEstimator();
+      rowTemplate.push_back(row);
+    }
+  }
+  std::vector<std::vector<Row>> allRows;
+  std::vector<Metrics> mapperMetrics;
+
   std::ostringstream json;
   json << "{\n  \"size\": " << options.Size << ",\n  \"rays\": " << options.Rays
-       << ",\n  \"bound\": \"" << (options.Hamburger ? "hamburger" : "chebyshev") << "\""
-       << ",\n  \"threshold\": \"" << (options.HalfVoxelThreshold ? "half-voxel-below" : "isovalue")
-       << "\",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
+       << ",\n  \"threshold\": \"" << defaults->GetOcclusionThresholdModeAsString() << "\""
+       << ",\n  \"default\": \"" << defaults->GetOcclusionSamplingAsString() << ", "
+       << defaults->GetOcclusionEstimatorAsString() << "\", \"cones\": "
+       << defaults->GetNumberOfOcclusionCones()
+       << ",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
   int failures = 0, reported = 0;
-  for (size_t c = 0; c < options.Cases.size(); ++c)
+  for (const auto& caseEntry : options.Cases)
   {
-    const std::string& name = options.Cases[c].first;
-    const double isovalue = options.Cases[c].second;
-    const std::string path = options.DataDirectory + "/" + name + ".mha";
-    vtkNew<vtkMetaImageReader> reader;
-    if (!reader->CanReadFile(path.c_str()))
+    const std::string& name = caseEntry.first;
+    const double isovalue = caseEntry.second;
+    vtkSmartPointer<vtkImageData> volume = LoadCase(name, options);
+    if (!volume)
     {
-      std::fprintf(stderr, "Cannot read %s: skipped.\n", path.c_str());
       ++failures;
       continue;
-    }
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    vtkSmartPointer<vtkImageData> volume = reader->GetOutput();
-    if (name == "bunny")
-    {
-      vtkNew<vtkImageThreshold> outOfView;
-      outOfView->SetInputData(volume);
-      outOfView->ThresholdByUpper(60000.0);
-      outOfView->ReplaceInOn();
-      outOfView->SetInValue(0.0);
-      outOfView->ReplaceOutOff();
-      outOfView->Update();
-      volume = outOfView->GetOutput();
     }
     vtkNew<vtkCamera> camera;
     FrameVolume(camera, volume);
 
-    vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
-    reference->SetInputData(volume);
-    reference->SetCamera(camera);
-    reference->SetImageSize(options.Size, options.Size);
-    reference->SetIsovalue(isovalue);
-    reference->SetNumberOfRays(options.Rays);
-    reference->SetOcclusionThresholdMode(options.HalfVoxelThreshold
-        ? vtkVarianceOcclusionReferenceRenderer::ThresholdHalfVoxelBelow
-        : vtkVarianceOcclusionReferenceRenderer::ThresholdIsovalue);
-    reference->ComputeShadowVisibilityOff();
+    // One map of four moments serves every estimator (Chebyshev's reads the
+    // first two).
+    vtkNew<vtkVarianceOcclusionMap> map;
+    map->SetInputData(volume);
+    map->SetNumberOfMoments(4);
+    map->SetNumberOfLevels(defaults->GetNumberOfOcclusionLevels());
+    map->Update();
+
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
-    reference->Update();
+    std::vector<Row> rows = rowTemplate;
+    std::vector<float> rays, hitMask;
+    double sampleDistance = 0.0;
+    for (int sampling : { Parameters::SamplingNormal, Parameters::SamplingCones })
+    {
+      std::vector<float> exact;
+      for (Row& row : rows)
+      {
+        if (row.Sampling != sampling || row.Exact)
+        {
+          continue;
+        }
+        vtkNew<Parameters> parameters;
+        parameters->DeepCopy(defaults);
+        parameters->SetOcclusionSampling(sampling);
+        parameters->SetOcclusionEstimator(row.Estimator);
+        vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
+        reference->SetInputData(volume);
+        reference->SetOcclusionMap(map);
+        reference->SetOcclusionParameters(parameters);
+        reference->SetCamera(camera);
+        reference->SetImageSize(options.Size, options.Size);
+        reference->SetIsovalue(isovalue);
+        reference->SetNumberOfRays(options.Rays);
+        reference->ComputeShadowVisibilityOff();
+        // The rays once per case, the exact neighbourhood once per sampling.
+        reference->SetComputeRayTracedOcclusion(rays.empty());
+        reference->SetComputeNeighbourhoodOcclusion(exact.empty());
+        reference->Update();
+        vtkImageData* image = reference->GetOutput();
+        if (rays.empty())
+        {
+          rays = ArrayValues(image, "RayTracedOcclusion");
+          hitMask = ArrayValues(image, "HitMask");
+          sampleDistance = reference->GetLastSampleDistance();
+        }
+        if (exact.empty())
+        {
+          exact = ArrayValues(image, "NeighbourhoodOcclusion");
+        }
+        row.Occlusion = ArrayValues(image, "MapOcclusion");
+      }
+      for (Row& row : rows)
+      {
+        if (row.Sampling == sampling && row.Exact)
+        {
+          row.Occlusion = exact;
+        }
+      }
+    }
     timer->StopTimer();
     const double cpuSeconds = timer->GetElapsedTime();
-    vtkImageData* image = reference->GetOutput();
-    const std::vector<float> hitMask = ArrayValues(image, "HitMask");
-    const std::vector<float> map = ArrayValues(image, "MapOcclusion");
-    const std::vector<float> exact = ArrayValues(image, "NeighbourhoodOcclusion");
-    const std::vector<float> rays = ArrayValues(image, "RayTracedOcclusion");
     std::vector<bool> mask(hitMask.size());
+    int hits = 0;
     for (size_t p = 0; p < mask.size(); ++p)
     {
       mask[p] = hitMask[p] > 0.5f;
+      hits += mask[p] ? 1 : 0;
     }
-
-    std::vector<bool> compared(mask.size());
-    for (size_t p = 0; p < mask.size(); ++p)
+    const Row* paper = nullptr;
+    const Row* exactNormal = nullptr;
+    const Row* chosen = nullptr;
+    for (Row& row : rows)
     {
-      compared[p] = mask[p];
+      const Row* exact = nullptr;
+      for (const Row& other : rows)
+      {
+        exact = other.Exact && other.Sampling == row.Sampling ? &other : exact;
+      }
+      if (!row.Exact)
+      {
+        row.AgainstExact = Compare(row.Name, row.Occlusion, exact->Occlusion, mask);
+      }
+      row.AgainstRays = Compare(row.Name, row.Occlusion, rays, mask);
+      paper = row.Sampling == Parameters::SamplingNormal &&
+          row.Estimator == Parameters::EstimatorChebyshev && !row.Exact
+        ? &row
+        : paper;
+      exactNormal = row.Sampling == Parameters::SamplingNormal && row.Exact ? &row : exactNormal;
+      chosen = row.Default ? &row : chosen;
     }
-    std::vector<Metrics> metrics;
-    metrics.push_back(Compare("map-neighbourhood", map, exact, compared));
-    metrics.push_back(Compare("neighbourhood-raytraced", exact, rays, compared));
-    metrics.push_back(Compare("map-raytraced", map, rays, compared));
 
     std::vector<float> mapper;
     std::vector<bool> mapperMask;
     double gpuSeconds = 0.0;
     int maskMismatch = 0;
-    if (gpu &&
-      RenderMapper(volume, camera, options, isovalue, reference->GetLastSampleDistance(), mapper,
-        mapperMask, gpuSeconds))
+    Metrics mapperAgainstReference;
+    if (gpu && chosen &&
+      RenderMapper(volume, camera, options, defaults, isovalue, sampleDistance, mapper, mapperMask,
+        gpuSeconds))
     {
       std::vector<bool> both(mask.size());
       for (size_t p = 0; p < mask.size(); ++p)
       {
-        both[p] = compared[p] && mapperMask[p];
+        both[p] = mask[p] && mapperMask[p];
         maskMismatch += mask[p] != mapperMask[p] ? 1 : 0;
       }
-      metrics.push_back(Compare("mapper-map", mapper, map, both));
-      metrics.push_back(Compare("mapper-neighbourhood", mapper, exact, both));
-      metrics.push_back(Compare("mapper-raytraced", mapper, rays, both));
+      mapperAgainstReference = Compare("mapper-reference", mapper, chosen->Occlusion, both);
+      mapperMetrics.push_back(mapperAgainstReference);
     }
     else
     {
@@ -483,30 +660,31 @@ int main(int argc, char* argv[])
 
     // The picture.
     const int size = options.Size;
-    const int panels = mapper.empty() ? 5 : 7;
+    std::vector<const std::vector<float>*> greys = { &rays, &paper->Occlusion,
+      &exactNormal->Occlusion };
+    if (chosen)
+    {
+      greys.push_back(&chosen->Occlusion);
+    }
+    const int panels = static_cast<int>(greys.size()) + (mapper.empty() ? 0 : 1) + (chosen ? 2 : 1);
     vtkNew<vtkImageData> picture;
     picture->SetDimensions(panels * size, size, 1);
     picture->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
     unsigned char* pixels = static_cast<unsigned char*>(picture->GetScalarPointer());
     const int stride = panels * size;
     int panel = 0;
+    for (const std::vector<float>* grey : greys)
+    {
+      GreyPanel(pixels + 3 * size * panel++, stride, *grey, mask, size);
+    }
     if (!mapper.empty())
     {
       GreyPanel(pixels + 3 * size * panel++, stride, mapper, mapperMask, size);
     }
-    GreyPanel(pixels + 3 * size * panel++, stride, map, mask, size);
-    GreyPanel(pixels + 3 * size * panel++, stride, exact, mask, size);
-    GreyPanel(pixels + 3 * size * panel++, stride, rays, mask, size);
-    HeatPanel(pixels + 3 * size * panel++, stride, map, exact, compared, size);
-    HeatPanel(pixels + 3 * size * panel++, stride, map, rays, compared, size);
-    if (!mapper.empty())
+    HeatPanel(pixels + 3 * size * panel++, stride, paper->Occlusion, rays, mask, size);
+    if (chosen)
     {
-      std::vector<bool> both(mask.size());
-      for (size_t p = 0; p < mask.size(); ++p)
-      {
-        both[p] = compared[p] && mapperMask[p];
-      }
-      HeatPanel(pixels + 3 * size * panel++, stride, mapper, map, both, size);
+      HeatPanel(pixels + 3 * size * panel++, stride, chosen->Occlusion, rays, mask, size);
     }
     std::ostringstream caseName;
     caseName << name << "-" << isovalue;
@@ -522,11 +700,6 @@ int main(int argc, char* argv[])
       ++failures;
     }
 
-    int hits = 0;
-    for (bool m : mask)
-    {
-      hits += m ? 1 : 0;
-    }
     if (options.Json)
     {
       json << (reported++ ? "," : "") << "\n    {\"name\": \"" << name
@@ -535,43 +708,111 @@ int main(int argc, char* argv[])
       if (!mapper.empty())
       {
         json << ", \"mapper_frame_seconds\": " << gpuSeconds
-             << ", \"hit_mask_mismatches\": " << maskMismatch;
+             << ", \"hit_mask_mismatches\": " << maskMismatch
+             << ", \"mapper_against_reference\": {\"rmse\": " << mapperAgainstReference.RMSE
+             << ", \"mae\": " << mapperAgainstReference.MAE << "}";
       }
-      json << ", \"png\": \"" << png << "\", \"pairs\": {";
-      for (size_t m = 0; m < metrics.size(); ++m)
+      json << ", \"png\": \"" << png << "\", \"rows\": [";
+      for (size_t r = 0; r < rows.size(); ++r)
       {
-        const Metrics& x = metrics[m];
-        json << (m ? ", " : "") << "\"" << x.Name << "\": {\"pixels\": " << x.Pixels
-             << ", \"rmse\": " << x.RMSE << ", \"mae\": " << x.MAE
-             << ", \"fraction_over_0.1\": " << x.FractionOver
-             << ", \"max_abs_error\": " << x.Largest
-             << ", \"mean_signed_error\": " << x.MeanSigned << ", \"pearson_r\": " << x.Pearson
-             << "}";
+        const Row& row = rows[r];
+        json << (r ? ", " : "") << "{\"row\": \"" << row.Name << "\"";
+        if (!row.Exact)
+        {
+          json << ", \"exact_mae\": " << row.AgainstExact.MAE
+               << ", \"exact_bias\": " << row.AgainstExact.MeanSigned;
+        }
+        json << ", \"raytraced_mae\": " << row.AgainstRays.MAE
+             << ", \"raytraced_bias\": " << row.AgainstRays.MeanSigned
+             << ", \"raytraced_r\": " << row.AgainstRays.Pearson << "}";
       }
-      json << "}}";
+      json << "]}";
     }
     else
     {
-      std::printf("\n%s, isovalue %g: %d surface pixels of %d x %d, reference %.1f s",
-        name.c_str(), isovalue, hits, size, size, cpuSeconds);
+      std::printf("\n%s, isovalue %g: %d surface pixels of %d x %d, reference %.1f s", name.c_str(),
+        isovalue, hits, size, size, cpuSeconds);
       if (!mapper.empty())
       {
-        std::printf(", mapper %.3f s/frame, %d pixels where only one has a surface", gpuSeconds,
-          maskMismatch);
+        std::printf(", mapper %.3f s/frame; mapper - reference RMSE %.4f, %d pixels where only "
+                    "one has a surface",
+          gpuSeconds, mapperAgainstReference.RMSE, maskMismatch);
       }
-      std::printf("\n  %-24s %7s %7s %7s %7s %9s %8s %7s\n", "pair (A - B)", "pixels", "RMSE",
-        "MAE", "max", ">0.1", "mean A-B", "r");
-      for (const Metrics& x : metrics)
+      std::printf("\n  %-28s %10s %10s %10s %10s %8s\n", "sampling, estimator", "MAE exact",
+        "bias exact", "MAE rays", "bias rays", "r rays");
+      for (const Row& row : rows)
       {
-        std::printf("  %-24s %7d %7.4f %7.4f %7.4f %8.1f%% %+8.4f %7.3f\n", x.Name.c_str(),
-          x.Pixels, x.RMSE, x.MAE, x.Largest, 100.0 * x.FractionOver, x.MeanSigned, x.Pearson);
+        if (row.Exact)
+        {
+          std::printf("  %-28s %10s %10s", row.Name.c_str(), "", "");
+        }
+        else
+        {
+          std::printf("  %-28s %10.4f %+10.4f", row.Name.c_str(), row.AgainstExact.MAE,
+            row.AgainstExact.MeanSigned);
+        }
+        std::printf(" %10.4f %+10.4f %8.3f%s\n", row.AgainstRays.MAE, row.AgainstRays.MeanSigned,
+          row.AgainstRays.Pearson, row.Default ? "  (default)" : "");
       }
       std::printf("  picture: %s\n", png.c_str());
+    }
+    allRows.push_back(rows);
+  }
+
+  // The medians over the cases: what the defaults are chosen by.
+  if (!allRows.empty())
+  {
+    if (options.Json)
+    {
+      json << "\n  ],\n  \"medians\": [";
+    }
+    else
+    {
+      std::printf("\nMedians over %zu cases\n  %-28s %10s %10s %10s %10s\n", allRows.size(),
+        "sampling, estimator", "MAE exact", "bias exact", "MAE rays", "r rays");
+    }
+    for (size_t r = 0; r < rowTemplate.size(); ++r)
+    {
+      std::vector<double> maeExact, biasExact, maeRays, rRays;
+      for (const std::vector<Row>& rows : allRows)
+      {
+        maeExact.push_back(rows[r].AgainstExact.MAE);
+        biasExact.push_back(rows[r].AgainstExact.MeanSigned);
+        maeRays.push_back(rows[r].AgainstRays.MAE);
+        rRays.push_back(rows[r].AgainstRays.Pearson);
+      }
+      const Row& row = rowTemplate[r];
+      if (options.Json)
+      {
+        json << (r ? ", " : "") << "{\"row\": \"" << row.Name << "\"";
+        if (!row.Exact)
+        {
+          json << ", \"exact_mae\": " << Median(maeExact)
+               << ", \"exact_bias\": " << Median(biasExact);
+        }
+        json << ", \"raytraced_mae\": " << Median(maeRays)
+             << ", \"raytraced_r\": " << Median(rRays) << "}";
+      }
+      else if (row.Exact)
+      {
+        std::printf("  %-28s %10s %10s %10.4f %10.3f\n", row.Name.c_str(), "", "",
+          Median(maeRays), Median(rRays));
+      }
+      else
+      {
+        std::printf("  %-28s %10.4f %+10.4f %10.4f %10.3f%s\n", row.Name.c_str(),
+          Median(maeExact), Median(biasExact), Median(maeRays), Median(rRays),
+          row.Default ? "  (default)" : "");
+      }
+    }
+    if (options.Json)
+    {
+      json << "]";
     }
   }
   if (options.Json)
   {
-    json << "\n  ]\n}\n";
+    json << (allRows.empty() ? "\n  ]" : "") << "\n}\n";
     std::printf("%s", json.str().c_str());
   }
   return failures == 0 ? 0 : 1;

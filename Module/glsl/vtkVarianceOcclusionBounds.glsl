@@ -20,23 +20,45 @@ VO_SHARED float vo_safeDivide(float a, float b)
   return a / (abs(b) < VO_DENOMINATOR_FLOOR ? (b < 0.0f ? -VO_DENOMINATOR_FLOOR : VO_DENOMINATOR_FLOOR) : b);
 }
 
-// Chebyshev's one-sided bound (eq. 12): the largest fraction of the
-// distribution with moments m that can lie above t. The variance loses its
-// storage's rounding noise (noise * E[x^2]: m.y - m.x^2 of a uniform region
-// is rounding, not spread) and keeps at least minimumVariance.
-VO_SHARED float vo_chebyshevBound(vec2 m, float t, float minimumVariance, float noise)
+// Rounding of the stored moments, per storage: the four-moment bias toward
+// the uniform distribution's moments must stay well above it (a bias that
+// rounds away in float32 leaves the Hankel matrix singular), and the
+// variance of a uniform region, E[x^2] - E[x]^2, is this rounding times
+// E[x^2], not spread (3 e: each moment is off by up to e relative).
+#define VO_MOMENT_BIAS_FLOAT32 2e-5f
+#define VO_MOMENT_BIAS_FLOAT16 1e-3f
+#define VO_VARIANCE_NOISE_FLOAT32 1.7881393e-7f
+#define VO_VARIANCE_NOISE_FLOAT16 1.4648438e-3f
+
+// Chebyshev's one-sided bounds (eq. 12) on the fraction of a distribution
+// with moments m at or above t, blended: blend 1 gives the upper bound (the
+// paper's), 0 the lower one (Cantelli's, 0 above the mean). The variance
+// loses its storage's rounding noise and keeps at least minimumVariance.
+VO_SHARED float vo_chebyshevEstimate(vec2 m, float t, float minimumVariance, float noise, float blend)
 {
   float variance = max(m.y - m.x * m.x - noise * m.y, minimumVariance);
   float d = t - m.x;
-  return t <= m.x ? 1.0f : variance / (variance + d * d);
+  float tail = variance / (variance + d * d);
+  float upper = t <= m.x ? 1.0f : tail;
+  float lower = t <= m.x ? 1.0f - tail : 0.0f;
+  return lower + blend * (upper - lower);
 }
 
-// The sharp upper bound of P(x >= t) given E[x], E[x^2], E[x^3], E[x^4]
-// (the Hamburger moment problem, as in moment shadow mapping): the
-// distribution of three atoms, one at t, that has these moments puts the
-// most mass at or above t of all distributions that do. Exact for two
-// materials, and for three when t is one of the values.
-VO_SHARED float vo_hamburgerBound(vec4 m, float t, float bias)
+// The paper's estimator: Chebyshev's upper bound.
+VO_SHARED float vo_chebyshevBound(vec2 m, float t, float minimumVariance, float noise)
+{
+  return vo_chebyshevEstimate(m, t, minimumVariance, noise, 1.0f);
+}
+
+// The sharp bounds of P(x >= t) given E[x], E[x^2], E[x^3], E[x^4] (the
+// Hamburger moment problem, as in moment shadow mapping): of the
+// distributions with these moments, the one of three atoms with one at t
+// puts the most mass at or above t (the upper bound, its atom at t
+// counted) and the least (the lower bound, not counted). blend 1 gives the
+// upper bound, 0 the lower, 0.5 their midpoint. Exact for two materials at
+// any threshold (the atom at t then has no weight), and for three only where
+// t is one of the values (the upper bound).
+VO_SHARED float vo_fourMomentEstimate(vec4 m, float t, float bias, float blend)
 {
   // Mirror (y = 1 - x) so that occluders lie at or below z0, and bias toward
   // the moments of the uniform distribution to keep the Hankel matrix
@@ -64,10 +86,17 @@ VO_SHARED float vo_hamburgerBound(vec4 m, float t, float bias)
   float w0 = (b.y - b.x * (z1 + z2) + z1 * z2) / ((z0 - z1) * (z0 - z2));
   float w1 = (b.y - b.x * (z0 + z2) + z0 * z2) / ((z1 - z0) * (z1 - z2));
   float w2 = 1.0f - w0 - w1;
-  float bound = w0 + (z1 < z0 ? w1 : 0.0f) + (z2 < z0 ? w2 : 0.0f);
-  // Where rounding still wins (an atom at z0, 0 / 0), the two-moment bound,
-  // which is never below the truth either, stands in.
-  return isnan(bound) || isinf(bound)
-    ? vo_chebyshevBound(vec2(m.x, m.y), t, 1e-6f, 0.0f)
-    : clamp(bound, 0.0f, 1.0f);
+  float lower = (z1 < z0 ? w1 : 0.0f) + (z2 < z0 ? w2 : 0.0f);
+  float estimate = lower + blend * w0;
+  // Where rounding still wins (an atom at z0, 0 / 0), the two-moment
+  // estimate with the same blend stands in.
+  return isnan(estimate) || isinf(estimate)
+    ? vo_chebyshevEstimate(vec2(m.x, m.y), t, 1e-6f, 0.0f, blend)
+    : clamp(estimate, 0.0f, 1.0f);
+}
+
+// The sharp four-moment upper bound.
+VO_SHARED float vo_hamburgerBound(vec4 m, float t, float bias)
+{
+  return vo_fourMomentEstimate(m, t, bias, 1.0f);
 }

@@ -37,6 +37,7 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   vtkNew<vtkTest::ErrorObserver> errors;
   mapper->AddObserver(vtkCommand::ErrorEvent, errors);
   mapper->GetOcclusionMap()->AddObserver(vtkCommand::ErrorEvent, errors);
+  mapper->GetOcclusionParameters()->AddObserver(vtkCommand::ErrorEvent, errors);
   auto property = vtkVarianceOcclusionTest::MakeProperty(0.5, 0.0, 1.0);
   const double full[4] = { 0, 0, 1, 1 };
   auto renderer = vtkVarianceOcclusionTest::AddView(window, mapper, property, full);
@@ -79,6 +80,8 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   vtkNew<vtkVarianceOcclusionVolumeMapper> values;
   values->SetBlendModeToIsoSurface();
   values->AddObserver(vtkCommand::ErrorEvent, errors);
+  // The parameters object, which the setters forward to, reports them.
+  values->GetOcclusionParameters()->AddObserver(vtkCommand::ErrorEvent, errors);
   values->SetOcclusionThresholdValue(3.0);
   values->SetOcclusionThresholdValue(std::numeric_limits<double>::quiet_NaN());
   expect("NaN threshold value", "NaN is not a value");

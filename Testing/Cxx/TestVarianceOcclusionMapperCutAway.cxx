@@ -106,11 +106,11 @@ int TestVarianceOcclusionMapperCutAway(int, char*[])
     int Shadows;
   };
   const Case cases[] = {
-    { "clipped, occlusion", ClippingPlane, Mapper::OutputOcclusionOnly, Mapper::ShadowNone },
-    { "clipped, hard shadows", ClippingPlane, Mapper::OutputShadowOnly, Mapper::ShadowHard },
-    { "clipped, soft shadows", ClippingPlane, Mapper::OutputShadowOnly, Mapper::ShadowSoft },
-    { "cropped, occlusion", CroppingRegion, Mapper::OutputOcclusionOnly, Mapper::ShadowNone },
-    { "cropped, hard shadows", CroppingRegion, Mapper::OutputShadowOnly, Mapper::ShadowHard },
+    { "clipped, occlusion", ClippingPlane, Mapper::OutputOcclusionOnly, vtkVarianceOcclusionParameters::ShadowNone },
+    { "clipped, hard shadows", ClippingPlane, Mapper::OutputShadowOnly, vtkVarianceOcclusionParameters::ShadowHard },
+    { "clipped, soft shadows", ClippingPlane, Mapper::OutputShadowOnly, vtkVarianceOcclusionParameters::ShadowSoft },
+    { "cropped, occlusion", CroppingRegion, Mapper::OutputOcclusionOnly, vtkVarianceOcclusionParameters::ShadowNone },
+    { "cropped, hard shadows", CroppingRegion, Mapper::OutputShadowOnly, vtkVarianceOcclusionParameters::ShadowHard },
   };
   bool ok = true;
   for (const Case& c : cases)

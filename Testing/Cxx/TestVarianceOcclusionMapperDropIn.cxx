@@ -78,8 +78,8 @@ MapperFactory Ours(int refinement, bool occlusion, vtkCommand* warnings = nullpt
     auto mapper = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
     mapper->SetNumberOfRefinementSteps(refinement);
     mapper->SetAmbientOcclusion(occlusion);
-    mapper->SetShadowMode(occlusion ? vtkVarianceOcclusionVolumeMapper::ShadowSoft
-                                    : vtkVarianceOcclusionVolumeMapper::ShadowNone);
+    mapper->SetShadowMode(occlusion ? vtkVarianceOcclusionParameters::ShadowSoft
+                                    : vtkVarianceOcclusionParameters::ShadowNone);
     if (warnings)
     {
       mapper->AddObserver(vtkCommand::WarningEvent, warnings);

@@ -83,18 +83,18 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
   };
   using Mapper = vtkVarianceOcclusionVolumeMapper;
   const Case cases[] = {
-    { "half voxel below", Mapper::ThresholdHalfVoxelBelow, 1.0f, Mapper::BoundChebyshev },
-    { "fixed value 200", Mapper::ThresholdFixedValue, 1.0f, Mapper::BoundChebyshev },
-    { "isovalue 110", Mapper::ThresholdIsovalue, 0.5f, Mapper::BoundChebyshev },
-    { "4 moments, 200", Mapper::ThresholdFixedValue, 1.0f, Mapper::BoundHamburger },
-    { "4 moments, 110", Mapper::ThresholdIsovalue, 0.5f, Mapper::BoundHamburger }
+    { "half voxel below", vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow, 1.0f, vtkVarianceOcclusionParameters::EstimatorChebyshev },
+    { "fixed value 200", vtkVarianceOcclusionParameters::ThresholdFixedValue, 1.0f, vtkVarianceOcclusionParameters::EstimatorChebyshev },
+    { "isovalue 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f, vtkVarianceOcclusionParameters::EstimatorChebyshev },
+    { "4 moments, 200", vtkVarianceOcclusionParameters::ThresholdFixedValue, 1.0f, vtkVarianceOcclusionParameters::EstimatorFourMomentUpper },
+    { "4 moments, 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f, vtkVarianceOcclusionParameters::EstimatorFourMomentUpper }
   };
   mapper->SetOcclusionThresholdValue(200.0);
   double exactCentre = -1.0;
   for (const Case& c : cases)
   {
     mapper->SetOcclusionThresholdMode(c.Mode);
-    mapper->SetOcclusionBound(c.Bound);
+    mapper->SetOcclusionEstimator(c.Bound);
     window->Render();
     vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
     int size[2];
@@ -114,7 +114,7 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
         for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
         {
           const glm::dvec3 q = p + normal * double(offsetScale * map->GetLevelSigma(level));
-          const float o = c.Bound == Mapper::BoundHamburger
+          const float o = c.Bound == vtkVarianceOcclusionParameters::EstimatorFourMomentUpper
             ? vtkVarianceOcclusionTest::Hamburger(
                 vtkVarianceOcclusionTest::SampleLevel4(map->GetLevel(level), q), c.Threshold)
             : vtkVarianceOcclusionTest::Chebyshev(
@@ -137,17 +137,17 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
     std::printf("%-18s pixels %d, off by > 2/255: %d, worst %.4f, centre %.4f (cpu %.4f)\n", c.Name,
       covered, bad, worst, centre, expectedCentre);
     ok &= bad == 0;
-    if (c.Mode == Mapper::ThresholdFixedValue)
+    if (c.Mode == vtkVarianceOcclusionParameters::ThresholdFixedValue)
     {
       exactCentre = centre;
     }
-    if (c.Bound == Mapper::BoundHamburger && c.Mode == Mapper::ThresholdIsovalue)
+    if (c.Bound == vtkVarianceOcclusionParameters::EstimatorFourMomentUpper && c.Mode == vtkVarianceOcclusionParameters::ThresholdIsovalue)
     {
       // Two materials: the four-moment bound is exact for any threshold
       // between them, so the isovalue gives the filled fraction as well.
       ok &= std::abs(centre - exactCentre) < 0.01;
     }
-    if (c.Mode != Mapper::ThresholdIsovalue)
+    if (c.Mode != vtkVarianceOcclusionParameters::ThresholdIsovalue)
     {
       // Bimodal exactness: the bound is the filled fraction at 0.5 sigma
       // above the plane, ~Phi(-0.5). The maximum over four levels of a

@@ -223,7 +223,7 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
   std::ostringstream printed;
   renderer->Print(printed);
   ok &= Report("PrintSelf prints the properties",
-    printed.str().find("OcclusionThresholdMode: ThresholdHalfVoxelBelow") != std::string::npos &&
+    printed.str().find("OcclusionThresholdMode: HalfVoxelBelow") != std::string::npos &&
       printed.str().find("NumberOfRays: 16") != std::string::npos);
   return ok ? 0 : 1;
 }

@@ -116,9 +116,9 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
     int Combine;
     bool ViewDependent;
   };
-  for (const Case& c : { Case{ "maximum", vtkVarianceOcclusionReferenceRenderer::CombineMaximum, false },
-         Case{ "average", vtkVarianceOcclusionReferenceRenderer::CombineAverage, false },
-         Case{ "maximum, view-dependent", vtkVarianceOcclusionReferenceRenderer::CombineMaximum,
+  for (const Case& c : { Case{ "maximum", vtkVarianceOcclusionParameters::CombineMaximum, false },
+         Case{ "average", vtkVarianceOcclusionParameters::CombineAverage, false },
+         Case{ "maximum, view-dependent", vtkVarianceOcclusionParameters::CombineMaximum,
            true } })
   {
     renderer->SetOcclusionCombineMode(c.Combine);
@@ -157,10 +157,12 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   renderer->SetOcclusionCombineModeToMaximum();
   renderer->ViewDependentOcclusionOff();
   renderer->SetImageSize(48, 48);
+  // float16 keeps 11 bits (4.9e-4 relative), and Chebyshev's bound then
+  // sets aside three roundings of E[x^2] as noise, not variance: 3e-3.
   for (const MapCase& c : { MapCase{ "full-resolution start", 0, 0, 2, false, 1e-5 },
          MapCase{ "quarter-resolution start", 2, 0, 2, false, 1e-5 },
          MapCase{ "four moments", 1, 0, 4, false, 1e-5 },
-         MapCase{ "float16 storage", 1, 1, 2, false, 1e-3 },
+         MapCase{ "float16 storage", 1, 1, 2, false, 3e-3 },
          MapCase{ "anisotropic spacing", 1, 0, 2, true, 1e-5 } })
   {
     vtkNew<vtkVarianceOcclusionMap> map;
@@ -248,8 +250,8 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
 
   // The paper's threshold: the bound holds pixel by pixel.
   renderer->SetOcclusionThresholdModeToHalfVoxelBelow();
-  for (int combine : { vtkVarianceOcclusionReferenceRenderer::CombineMaximum,
-         vtkVarianceOcclusionReferenceRenderer::CombineAverage })
+  for (int combine : { vtkVarianceOcclusionParameters::CombineMaximum,
+         vtkVarianceOcclusionParameters::CombineAverage })
   {
     renderer->SetOcclusionCombineMode(combine);
     renderer->Update();

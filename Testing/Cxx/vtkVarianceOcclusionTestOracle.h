@@ -17,23 +17,8 @@
 
 #include <cmath>
 
-/// The estimators of Module/glsl/vtkVarianceOcclusionBounds.glsl, compiled
-/// as C++: the file keeps to the subset GLSL and GLM share.
-namespace vtkVarianceOcclusionGLSL
-{
-using glm::abs;
-using glm::clamp;
-using glm::isinf;
-using glm::isnan;
-using glm::max;
-using glm::mix;
-using glm::sqrt;
-using glm::vec2;
-using glm::vec4;
-#define VO_SHARED inline
-#include "vtkVarianceOcclusionBounds.glsl"
-#undef VO_SHARED
-}
+// The shader's estimators and cone geometry, compiled as C++.
+#include "vtkVarianceOcclusionShaderFunctions.h"
 
 namespace vtkVarianceOcclusionTest
 {

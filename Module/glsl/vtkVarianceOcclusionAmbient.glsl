@@ -1,0 +1,80 @@
+//VTK::VarianceOcclusion::Ambient
+// Ambient occlusion from the map's levels (section 4.2), and the
+// estimator on the level pyramid that soft shadows read.
+
+// The estimate of the fraction at or above t from a level's moments; the
+// estimators are in vtkVarianceOcclusionBounds.glsl, shared with the C++
+// reference renderer.
+float vo_estimate(vec4 m, float t)
+{
+  return vo_estimator == VO_ESTIMATOR_CHEBYSHEV
+    ? vo_chebyshevBound(m.xy, t, vo_minimumVariance, vo_varianceNoise)
+    : vo_fourMomentEstimate(m, t, vo_momentBias, vo_estimatorBlend);
+}
+
+vec4 vo_levelMoments(sampler3D levelTexture, int level, vec3 p)
+{
+  return texture(levelTexture, (vo_levelMatrix[level] * vec4(p, 1.0)).xyz);
+}
+
+// The paper's sampling: the estimate on each level at p moved along n by the
+// level's offset. GLSL forbids indexing sampler arrays with a loop counter:
+// the mapper writes one VO_LEVEL(i) line per level.
+#define VO_LEVEL(i)                                                                                \
+  if (i < vo_occlusionLevels)                                                                      \
+  {                                                                                                \
+    vec3 q = p + n * (vo_offsetScale * vo_levelSigma[i]);                                          \
+    float o = vo_estimate(vo_levelMoments(vo_levels[i], i, q), t);                                 \
+    combined = vo_combineMode == VO_COMBINE_MAXIMUM ? max(combined, o) : combined + o;             \
+    ++used;                                                                                        \
+  }
+float vo_normalOcclusion(vec3 p, vec3 n, float t)
+{
+  float combined = 0.0;
+  int used = 0;
+  //VO::Levels
+  return vo_combineMode == VO_COMBINE_MAXIMUM ? combined : combined / float(max(used, 1));
+}
+
+// Cone-traced occlusion (vtkVarianceOcclusionCones.glsl): along each cone,
+// level i where the cone is as wide as its sigma, less the share of the
+// tangent plane (planeOffset under p: where the field reaches t), composited
+// front to back; the cones weighted by the cosine.
+#define VO_CONE_LEVEL(i)                                                                           \
+  if (i < vo_occlusionLevels)                                                                      \
+  {                                                                                                \
+    float s = vo_coneDistance(vo_numberOfCones, vo_levelSigma[i]);                                 \
+    float f = vo_estimate(vo_levelMoments(vo_levels[i], i, p + axis * s), t);                      \
+    f = vo_beyondTangentPlane(f, s * dot(axis, n) + planeOffset, vo_levelSigma[i]);                \
+    cone += (1.0 - cone) * f;                                                                      \
+  }
+float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)
+{
+  float occlusion = 0.0;
+  for (int k = 0; k < vo_numberOfCones; ++k)
+  {
+    vec3 axis = vo_coneAxis(n, k, vo_numberOfCones);
+    float cone = 0.0;
+    //VO::ConeLevels
+    occlusion += vo_coneWeight(k, vo_numberOfCones) * cone;
+  }
+  return occlusion;
+}
+
+// The estimate on the level pyramid at a continuous level: the two nearest
+// levels, blended, so that the footprint grows smoothly.
+#define VO_BLEND_LEVEL(i)                                                                          \
+  if (i == lower || i == lower + 1)                                                                \
+  {                                                                                                \
+    float o = vo_estimate(vo_levelMoments(vo_levels[i], i, q), t);                                 \
+    result += (i == lower ? 1.0 - blend : blend) * o;                                              \
+  }
+float vo_pyramidOcclusion(vec3 q, float level, float t)
+{
+  level = clamp(level, 0.0, float(VO_NUMBER_OF_LEVELS - 1));
+  int lower = min(int(floor(level)), VO_NUMBER_OF_LEVELS - 1);
+  float blend = level - float(lower);
+  float result = 0.0;
+  //VO::BlendLevels
+  return result;
+}

@@ -1,0 +1,77 @@
+//VTK::VarianceOcclusion::Cones
+// The geometry of cone-traced occlusion through the map (beyond the paper):
+// count cones tile the hemisphere around the normal n, one around n and the
+// others in a ring, each of the same solid angle 2 pi / count. Along a cone,
+// level l is sampled where the cone is as wide as the level's Gaussian
+// (three sigma), and the fractions found accumulate front to back as in
+// voxel cone tracing; the
+// cones are weighted by the cosine-weighted solid angle each stands for, so
+// that the result estimates what cosine-weighted rays see (eq. 2).
+//
+// Shared with the C++ reference renderer and the tests, as
+// vtkVarianceOcclusionBounds.glsl is (same subset of GLSL and GLM).
+
+// The standard normal distribution function (Bowling et al. 2009; off by
+// at most 1.4e-4).
+VO_SHARED float vo_normalDistribution(float x)
+{
+  return 1.0f / (1.0f + exp(-1.5976f * x - 0.070566f * x * x * x));
+}
+
+// Cosine of the cones' half angle: each covers 2 pi / count steradians.
+VO_SHARED float vo_coneCosine(int count)
+{
+  return 1.0f - 1.0f / float(count);
+}
+
+// Distance along a cone at which its radius is three sigma, the width of
+// a level's Gaussian: 3 sigma / tan of the half angle, the tangent kept in
+// [0.25, 1] (one cone would be the whole hemisphere, with no distance at
+// all). Measured with the fidelity report: closer samples (one sigma) see
+// too little of the concavities rays find (median r 0.73 against 0.87).
+VO_SHARED float vo_coneDistance(int count, float sigma)
+{
+  float c = vo_coneCosine(count);
+  float tangent = clamp(sqrt(max(1.0f - c * c, 0.0f)) / max(c, 1e-6f), 0.25f, 1.0f);
+  return 3.0f * sigma / tangent;
+}
+
+// The axis of cone k: n for k = 0; the others at the polar angle that
+// halves the area of the band outside the first cone, evenly around n.
+// The tangent frame is Duff et al.'s (2017), continuous except where n.z
+// changes sign.
+VO_SHARED vec3 vo_coneAxis(vec3 n, int k, int count)
+{
+  if (k == 0)
+  {
+    return n;
+  }
+  float s = n.z >= 0.0f ? 1.0f : -1.0f;
+  float a = -1.0f / (s + n.z);
+  float b = n.x * n.y * a;
+  vec3 t1 = vec3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
+  vec3 t2 = vec3(b, s + n.y * n.y * a, -n.y);
+  float polarCosine = 0.5f * vo_coneCosine(count);
+  float polarSine = sqrt(1.0f - polarCosine * polarCosine);
+  float azimuth = 6.2831853f * float(k - 1) / float(count - 1);
+  return normalize(polarCosine * n + polarSine * (cos(azimuth) * t1 + sin(azimuth) * t2));
+}
+
+// The share of cosine-weighted solid angle cone k stands for: sin^2 of the
+// half angle for the central cone, the rest shared by the ring.
+VO_SHARED float vo_coneWeight(int k, int count)
+{
+  float c = vo_coneCosine(count);
+  return k == 0 ? 1.0f - c * c : c * c / float(count - 1);
+}
+
+// A sample's fraction, less what the surface's own tangent plane would put
+// there: the occluding half-space under a plane height h below the sample
+// fills Phi(-h / sigma) of a Gaussian neighbourhood. Rescaled to what is
+// left, so that a flat surface is unoccluded and a full neighbourhood still
+// occludes fully.
+VO_SHARED float vo_beyondTangentPlane(float fraction, float height, float sigma)
+{
+  float plane = vo_normalDistribution(-height / max(sigma, 1e-30f));
+  return clamp((fraction - plane) / max(1.0f - plane, 1e-3f), 0.0f, 1.0f);
+}

@@ -1,0 +1,162 @@
+//VTK::VarianceOcclusion::Fields
+// Declarations of the variance occlusion isosurface shading (Penner and
+// Mitchell 2008), inserted after VTK's own declarations, so that VTK's
+// computeOpacity, computeColor and computeLighting are in scope. Everything
+// here is prefixed vo_. The VO_ constants are defined by
+// vtkVarianceOcclusionFrameUniforms from its C++ constants.
+//
+// This file: the uniforms every step reads, the fields sampled from VTK's
+// volume texture, positions, and VTK's intervals of isovalues. The other
+// steps follow in vtkVarianceOcclusionAmbient (ambient occlusion),
+// vtkVarianceOcclusionCuts, vtkVarianceOcclusionShadows,
+// vtkVarianceOcclusionShading and vtkVarianceOcclusionRayLoop.
+uniform sampler3D vo_levels[VO_NUMBER_OF_LEVELS];
+// Dataset coordinates to each level's texture coordinates.
+uniform mat4 vo_levelMatrix[VO_NUMBER_OF_LEVELS];
+uniform float vo_levelSigma[VO_NUMBER_OF_LEVELS];
+// Index-axis gradients to dataset axes: the image's direction matrix.
+uniform mat3 vo_indexToDataset;
+uniform sampler2D vo_colorTable;
+uniform vec2 vo_colorRange;
+uniform vec2 vo_mapNormalization; // map value = (data - x) * y
+uniform int vo_numberOfIsovalues;
+uniform float vo_isovalues[VO_MAXIMUM_ISOVALUES]; // data units, ascending
+uniform vec3 vo_cameraPosition;
+uniform int vo_parallelProjection;
+uniform vec3 vo_viewDirection;
+uniform int vo_numberOfLights;
+uniform vec3 vo_lightVector[VO_MAXIMUM_LIGHTS]; // position, or direction toward the light
+uniform int vo_lightPositional[VO_MAXIMUM_LIGHTS];
+uniform float vo_lightLuminance[VO_MAXIMUM_LIGHTS];
+uniform vec3 vo_lightAttenuation[VO_MAXIMUM_LIGHTS];
+uniform vec3 vo_lightAxis[VO_MAXIMUM_LIGHTS]; // spot axis, from the light
+uniform float vo_lightConeCosine[VO_MAXIMUM_LIGHTS]; // -2: not a spot
+uniform float vo_lightExponent[VO_MAXIMUM_LIGHTS];
+uniform int vo_shade;
+uniform int vo_refinementSteps;
+uniform int vo_ambientOcclusion;
+uniform float vo_occlusionStrength;
+uniform int vo_occlusionLevels;
+uniform float vo_offsetScale;
+uniform int vo_combineMode;
+uniform int vo_thresholdMode;
+uniform float vo_thresholdValue;
+uniform int vo_viewDependent;
+uniform int vo_outputMode;
+uniform vec3 vo_inverseSpacing; // 1 / the input's spacing, along its index axes
+uniform float vo_minimumVariance;
+uniform float vo_momentBias;
+uniform float vo_varianceNoise; // relative rounding noise of the stored E[x^2]
+uniform int vo_estimator;
+uniform float vo_estimatorBlend; // the four-moment estimate's weight of the upper bound
+uniform int vo_sampling;
+uniform int vo_numberOfCones;
+uniform int vo_shadowMode;
+uniform float vo_shadowStrength;
+uniform float vo_lightSize;
+uniform float vo_shadowStep; // dataset units
+uniform float vo_shadowMaximumDistance;
+uniform float vo_shadowStart;
+uniform int vo_shadowMaximumSteps; // a cap computed on the CPU from the volume's extent
+// What cropping and clipping planes cut away, in dataset coordinates.
+uniform int vo_respectCuts;
+uniform int vo_cropping;
+uniform float vo_croppingPlanes[6];
+uniform int vo_croppingFlags;
+uniform int vo_numberOfClipPlanes;
+uniform vec4 vo_clipPlanes[VO_MAXIMUM_CLIP_PLANES]; // kept where dot(xyz, p) + w >= 0
+
+mat4 vo_textureToDataset;
+int vo_interval;
+vec3 vo_previousPosition;
+bool vo_previousSampled;
+bool vo_hitFound;
+vec3 vo_hitPosition;
+vec3 vo_hitPrevious;
+bool vo_hitBracketed;
+int vo_hitIsovalue;
+
+// VTK's opacity and color functions take a component for independent
+// components and none otherwise.
+// VO_CROSSING_COMPONENT is the component VTK tests the isovalues on,
+// VO_MAP_COMPONENT the one the map was built from.
+#if VO_INDEPENDENT_COMPONENTS
+#define VO_COMPUTE_OPACITY(s) computeOpacity(s, VO_CROSSING_COMPONENT)
+#define VO_COMPUTE_COLOR(s, a) computeColor(s, a, VO_CROSSING_COMPONENT)
+#define VO_LIGHTING_COMPONENT VO_CROSSING_COMPONENT
+#else
+#define VO_COMPUTE_OPACITY(s) computeOpacity(s)
+#define VO_COMPUTE_COLOR(s, a) computeColor(s, a)
+#define VO_LIGHTING_COMPONENT 0
+#endif
+
+// The sample as VTK's isosurface reads it: normalised over
+// in_scalarsRange[0], as VTK normalises the isovalues.
+float vo_crossingValue(vec3 texturePosition)
+{
+  vec4 s = texture(in_volume[0], texturePosition);
+  return s[VO_CROSSING_COMPONENT] * in_volume_scale[0][VO_CROSSING_COMPONENT] +
+    in_volume_bias[0][VO_CROSSING_COMPONENT];
+}
+
+// The map's component in data units.
+float vo_scalar(vec3 texturePosition)
+{
+  vec4 s = texture(in_volume[0], texturePosition);
+  float normalized =
+    s[VO_MAP_COMPONENT] * in_volume_scale[0][VO_MAP_COMPONENT] + in_volume_bias[0][VO_MAP_COMPONENT];
+  vec2 range = in_scalarsRange[VO_MAP_COMPONENT];
+  return range.x + (range.y - range.x) * normalized;
+}
+
+vec3 vo_datasetPosition(vec3 texturePosition)
+{
+  return (vo_textureToDataset * vec4(texturePosition, 1.0)).xyz;
+}
+
+vec3 vo_texturePosition(vec3 datasetPosition)
+{
+  return (ip_inverseTextureDataAdjusted * vec4(datasetPosition, 1.0)).xyz;
+}
+
+bool vo_insideTexture(vec3 texturePosition)
+{
+  return all(greaterThanEqual(texturePosition, vec3(0.0))) &&
+    all(lessThanEqual(texturePosition, vec3(1.0)));
+}
+
+// Bound i of the isovalue intervals, as VTK's l_normValues: -inf, the
+// normalised isovalues, +inf. Computed from the uniforms: a local array
+// indexed by a variable is slow on software GL.
+float vo_isoBound(int i)
+{
+  return i <= 0 ? -1e20
+                : (i > vo_numberOfIsovalues
+                      ? 1e20
+                      : (vo_isovalues[i - 1] - in_scalarsRange[0].x) /
+                          (in_scalarsRange[0].y - in_scalarsRange[0].x));
+}
+
+// VTK's isovalue search (findIsoSurfaceIndex), on our bounds.
+int vo_findInterval(float value)
+{
+  int index = vo_numberOfIsovalues >> 1;
+  while (value > vo_isoBound(index))
+  {
+    ++index;
+  }
+  while (value < vo_isoBound(index))
+  {
+    --index;
+  }
+  return index;
+}
+
+void vo_initialize()
+{
+  vo_textureToDataset = inverse(ip_inverseTextureDataAdjusted);
+  vo_interval = 0;
+  vo_previousSampled = false;
+  vo_hitFound = false;
+}
+

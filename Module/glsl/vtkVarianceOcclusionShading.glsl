@@ -1,0 +1,220 @@
+//VTK::VarianceOcclusion::Shading
+// Shading of one crossing, in named steps.
+
+// Step 1: the hit. Bisection between the samples around the crossing; with
+// no steps, or when the sample before lay in skipped (cropped) space, the
+// sample after the crossing, which is VTK's own rule.
+vec3 vo_refineCrossing(vec3 before, vec3 after, bool bracketed, float iso)
+{
+  if (vo_refinementSteps == 0 || !bracketed)
+  {
+    return after;
+  }
+  vec3 low = before;
+  vec3 high = after;
+  float side = vo_crossingValue(before) - iso;
+  for (int s = 0; s < vo_refinementSteps; ++s)
+  {
+    vec3 middle = 0.5 * (low + high);
+    if ((vo_crossingValue(middle) - iso) * side > 0.0)
+    {
+      low = middle;
+    }
+    else
+    {
+      high = middle;
+    }
+  }
+  return 0.5 * (low + high);
+}
+
+// Step 2: the outward normal of the map's field, in dataset coordinates
+// (toward lower values, where the unoccluded space is).
+vec3 vo_outwardNormal(vec3 hit, vec3 fallback)
+{
+  vec3 step = in_cellStep[0];
+  vec3 gradient = vec3(
+    vo_scalar(hit + vec3(step.x, 0.0, 0.0)) - vo_scalar(hit - vec3(step.x, 0.0, 0.0)),
+    vo_scalar(hit + vec3(0.0, step.y, 0.0)) - vo_scalar(hit - vec3(0.0, step.y, 0.0)),
+    vo_scalar(hit + vec3(0.0, 0.0, step.z)) - vo_scalar(hit - vec3(0.0, 0.0, step.z))) /
+    (2.0 * abs(in_cellSpacing[0]));
+  gradient = vo_indexToDataset * gradient;
+  return length(gradient) > 1e-12 ? -normalize(gradient) : fallback;
+}
+
+// Half a voxel along dataset direction n: the distance along n that moves
+// half a voxel in index space (half the spacing when it is isotropic; on a
+// thin anisotropic volume, half its thin spacing along a normal across it).
+float vo_halfVoxelAlong(vec3 n)
+{
+  return 0.5 / max(length((transpose(vo_indexToDataset) * n) * vo_inverseSpacing), 1e-30);
+}
+
+// Step 3: the threshold a neighbourhood value must exceed to occlude, in
+// map units.
+float vo_occlusionThreshold(vec3 p, vec3 n, float iso)
+{
+  if (vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW)
+  {
+    // The paper's threshold: the value half a voxel under the surface.
+    return (vo_scalar(vo_texturePosition(p - n * vo_halfVoxelAlong(n))) - vo_mapNormalization.x) *
+      vo_mapNormalization.y;
+  }
+  if (vo_thresholdMode == VO_THRESHOLD_ISOVALUE)
+  {
+    return (iso - vo_mapNormalization.x) * vo_mapNormalization.y;
+  }
+  return vo_thresholdValue;
+}
+
+// Step 4: the ambient occlusion at p, by the paper's sampling along the
+// normal or by cones over the hemisphere.
+float vo_occlusion(vec3 p, vec3 n, vec3 toEye, float threshold)
+{
+  if (vo_sampling == VO_SAMPLING_CONES)
+  {
+    // Where the field reaches the threshold under a flat surface.
+    float planeOffset = vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW ? vo_halfVoxelAlong(n) : 0.0;
+    return vo_coneOcclusion(p, n, threshold, planeOffset);
+  }
+  return vo_normalOcclusion(p, vo_viewDependent == 1 ? normalize(n + toEye) : n, threshold);
+}
+
+// Step 5: how much a light's direct term counts at p, the weight of its
+// visibility when several lights share VTK's lighting result: its
+// luminance, cosine, attenuation and spot cone.
+float vo_lightWeight(int light, vec3 p, vec3 facing, vec3 toLight)
+{
+  float weight = vo_lightLuminance[light] * max(dot(facing, toLight), 0.0);
+  if (vo_lightPositional[light] == 1)
+  {
+    float distance = length(vo_lightVector[light] - p);
+    vec3 a = vo_lightAttenuation[light];
+    weight /= max(a.x + a.y * distance + a.z * distance * distance, 1e-30);
+    float coneDot = dot(-toLight, vo_lightAxis[light]);
+    if (vo_lightConeCosine[light] > -1.5)
+    {
+      weight *= coneDot >= vo_lightConeCosine[light] ? pow(coneDot, vo_lightExponent[light]) : 0.0;
+    }
+  }
+  return weight;
+}
+
+// Step 6: the lights' visibility, 1 where unshadowed, weighted by what each
+// light contributes.
+float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
+  out float meanVisibility)
+{
+  float weighted = 0.0;
+  float weights = 0.0;
+  meanVisibility = 0.0;
+  for (int light = 0; light < vo_numberOfLights; ++light)
+  {
+    vec3 origin = p + n * (2.0 * vo_halfVoxelAlong(n));
+    vec3 toLight = vo_lightPositional[light] == 1 ? vo_lightVector[light] - origin
+                                                  : vo_lightVector[light];
+    float reach = vo_lightPositional[light] == 1 ? length(toLight) : 1e30;
+    reach = vo_shadowMaximumDistance > 0.0 ? min(reach, vo_shadowMaximumDistance) : reach;
+    toLight = normalize(toLight);
+    float shadow = 0.0;
+    if (vo_shadowMode == VO_SHADOW_HARD)
+    {
+      shadow = vo_hardShadow(origin, toLight, reach, iso);
+    }
+    else if (vo_shadowMode == VO_SHADOW_SOFT)
+    {
+      shadow = vo_softShadow(origin, toLight, reach, threshold);
+    }
+    float visibility = 1.0 - vo_shadowStrength * shadow;
+    float weight = vo_lightWeight(light, p, facing, toLight);
+    weighted += weight * visibility;
+    weights += weight;
+    meanVisibility += visibility;
+  }
+  meanVisibility /= float(max(vo_numberOfLights, 1));
+  return weights > 0.0 ? weighted / weights : meanVisibility;
+}
+
+// Step 7: VTK's own lighting of the hit, split into the ambient, diffuse and
+// specular terms that occlusion and shadows attenuate. computeLighting is
+// affine in the color: with the color zeroed only the light-colored ambient
+// (VTK's model for more than a headlight) and the specular remain.
+vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float visibility)
+{
+  vec4 lit = VO_COMPUTE_COLOR(scalar, opacity);
+  if (vo_shade == 0)
+  {
+    return vec4(ambientLight * lit.rgb, lit.a);
+  }
+  vec3 withoutColor =
+    clamp(computeLighting(vec4(vec3(0.0), opacity), VO_LIGHTING_COMPONENT, 0.0).rgb, 0.0, 1.0);
+#if VO_LIGHT_AMBIENT_FROM_LIGHTS
+  vec3 lightAmbient = vec3(0.0);
+  for (int light = 0; light < in_numberOfLights; ++light)
+  {
+    lightAmbient += in_lightAmbientColor[light];
+  }
+  vec3 ambient = min(in_ambient[VO_LIGHTING_COMPONENT] * lightAmbient, withoutColor);
+  vec3 diffuse = lit.rgb - withoutColor;
+#else
+  float u = (vo_isovalues[vo_hitIsovalue] - vo_colorRange.x) /
+    max(vo_colorRange.y - vo_colorRange.x, 1e-30);
+  vec3 color = texture(vo_colorTable, vec2(clamp(u, 0.0, 1.0), 0.5)).rgb;
+  vec3 ambient = min(in_ambient[VO_LIGHTING_COMPONENT] * color, lit.rgb - withoutColor);
+  vec3 diffuse = lit.rgb - withoutColor - ambient;
+#endif
+  vec3 specular = withoutColor - (VO_LIGHT_AMBIENT_FROM_LIGHTS == 1 ? ambient : vec3(0.0));
+  vec3 result = ambientLight * ambient + visibility * (ambientLight * diffuse + specular);
+  return vec4(clamp(result, 0.0, 1.0), lit.a);
+}
+
+// The shaded crossing of isovalue index iso between texture positions
+// before and after, as VTK composites it (color not yet premultiplied).
+vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso)
+{
+  float normalizedIso = vo_isoBound(iso + 1);
+  vec4 scalar = vec4(normalizedIso);
+  float opacity = VO_COMPUTE_OPACITY(scalar);
+  vo_hitIsovalue = iso;
+
+  vec3 hit = vo_refineCrossing(before, after, bracketed, normalizedIso);
+  vec3 p = vo_datasetPosition(hit);
+  vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
+  vec3 n = vo_outwardNormal(hit, toEye);
+  vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
+
+  float threshold = 1.0;
+  if (vo_ambientOcclusion == 1 || vo_shadowMode == VO_SHADOW_SOFT)
+  {
+    threshold = vo_occlusionThreshold(p, n, vo_isovalues[iso]);
+  }
+  float occlusion = 0.0;
+  if (vo_ambientOcclusion == 1)
+  {
+    occlusion = vo_occlusion(p, n, toEye, threshold);
+  }
+  float meanVisibility = 1.0;
+  float visibility = 1.0;
+  if (vo_shadowMode != VO_SHADOW_NONE && vo_shade == 1)
+  {
+    visibility = vo_visibility(p, n, facing, normalizedIso, threshold, meanVisibility);
+  }
+
+  // VTK's color and lighting functions read the global sample position.
+  vec3 samplePosition = g_dataPos;
+  g_dataPos = hit;
+  vec4 color = vo_attenuatedLighting(scalar, opacity, 1.0 - vo_occlusionStrength * occlusion,
+    visibility);
+  g_dataPos = samplePosition;
+
+  if (vo_outputMode == VO_OUTPUT_OCCLUSION_ONLY)
+  {
+    return vec4(vec3(1.0 - occlusion), color.a);
+  }
+  if (vo_outputMode == VO_OUTPUT_SHADOW_ONLY)
+  {
+    return vec4(vec3(meanVisibility), color.a);
+  }
+  return color;
+}
+

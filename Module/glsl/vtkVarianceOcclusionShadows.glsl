@@ -1,0 +1,60 @@
+//VTK::VarianceOcclusion::Shadows
+// Shadows. Both marches stop after vo_shadowMaximumSteps steps, a bound the
+// mapper computes from the volume's extent and the step.
+
+// Hard shadow: march from the origin (outside the surface) toward the light
+// through the field VTK tests the isovalues on; any visible sample on the
+// other side of the isovalue than the origin occludes.
+float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
+{
+  float side = vo_crossingValue(vo_texturePosition(origin)) - iso;
+  float d = vo_shadowStep;
+  for (int s = 0; s < vo_shadowMaximumSteps && d < distance; ++s, d += vo_shadowStep)
+  {
+    vec3 q = origin + toLight * d;
+    vec3 t = vo_texturePosition(q);
+    if (!vo_insideTexture(t))
+    {
+      break;
+    }
+    if ((vo_crossingValue(t) - iso) * side <= 0.0 && vo_visible(q))
+    {
+      return 1.0;
+    }
+  }
+  return 0.0;
+}
+
+// Soft shadow (section 4.3): one ray toward the light, four steps at a time;
+// at each step the bound on the map, at a level whose footprint grows with
+// the distance travelled as an area light's penumbra does. The strongest
+// occlusion wins; the ray stops where it leaves the volume or is fully
+// occluded.
+float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
+{
+  float strongest = 0.0;
+  float sigma0 = vo_levelSigma[0];
+  float d = vo_shadowStart;
+  for (int s = 0; s < vo_shadowMaximumSteps && d < distance; s += 4, d += 4.0 * vo_shadowStep)
+  {
+    vec4 o = vec4(0.0);
+    for (int k = 0; k < 4; ++k)
+    {
+      float dk = d + float(k) * vo_shadowStep;
+      vec3 q = p + toLight * dk;
+      if (dk < distance && vo_insideTexture(vo_texturePosition(q)))
+      {
+        // The penumbra of a light of size s at distance d is ~ s d wide.
+        float level = log2(max(vo_lightSize * dk / sigma0, 1.0));
+        o[k] = vo_pyramidOcclusion(q, level, t);
+      }
+    }
+    strongest = max(strongest, max(max(o.x, o.y), max(o.z, o.w)));
+    if (strongest >= 0.999 || !vo_insideTexture(vo_texturePosition(p + toLight * d)))
+    {
+      break;
+    }
+  }
+  return strongest;
+}
+

@@ -1,0 +1,387 @@
+/**
+ * @class   vtkVarianceOcclusionParameters
+ * @brief   The ambient occlusion and shadow parameters, defined once.
+ *
+ * What vtkVarianceOcclusionVolumeMapper draws and what
+ * vtkVarianceOcclusionReferenceRenderer computes on the CPU are set by the
+ * same parameters; both hold one of these (and can share one, so that a
+ * reference is always computed with the mapper's settings). The enums, the
+ * ranges the setters clamp to and the names the programs and PrintSelf use
+ * are here and nowhere else. A NaN is refused with an error and the value
+ * kept.
+ *
+ * Occlusion. At a surface point p with outward normal n, each map level l
+ * of the first NumberOfOcclusionLevels (sigma_l its Gaussian's standard
+ * deviation) gives an estimate of the fraction of its neighbourhood above a
+ * threshold t (OcclusionThresholdMode). OcclusionSampling chooses where:
+ *  - SamplingNormal, the paper's: at p + OcclusionOffsetScale sigma_l n, the
+ *    levels combined by OcclusionCombineMode;
+ *  - SamplingCones, beyond the paper: NumberOfOcclusionCones cones tile
+ *    the hemisphere around n; along each, level l is sampled where the
+ *    cone is three sigma_l wide, and the occlusion accumulates front to back
+ *    as in voxel cone tracing, minus what the surface's own tangent plane
+ *    would contribute; the cones are weighted by the cosine. It estimates
+ *    the visible fraction of the hemisphere, as ray-traced occlusion does.
+ * OcclusionEstimator chooses the estimate of the fraction from a level's
+ * moments.
+ *
+ * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionReferenceRenderer
+ * vtkVarianceOcclusionMap
+ */
+
+#ifndef vtkVarianceOcclusionParameters_h
+#define vtkVarianceOcclusionParameters_h
+
+#include "vtkObject.h"
+#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+
+class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionParameters : public vtkObject
+{
+public:
+  static vtkVarianceOcclusionParameters* New();
+  vtkTypeMacro(vtkVarianceOcclusionParameters, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum CombineModes
+  {
+    CombineMaximum = 0,
+    CombineAverage = 1
+  };
+
+  enum ThresholdModes
+  {
+    ThresholdHalfVoxelBelow = 0,
+    ThresholdIsovalue = 1,
+    ThresholdFixedValue = 2
+  };
+
+  enum Estimators
+  {
+    EstimatorChebyshev = 0,
+    EstimatorFourMomentUpper = 1,
+    EstimatorFourMomentLower = 2,
+    EstimatorFourMomentMidpoint = 3,
+    EstimatorFourMomentBlend = 4
+  };
+
+  enum SamplingModes
+  {
+    SamplingNormal = 0,
+    SamplingCones = 1
+  };
+
+  enum ShadowModes
+  {
+    ShadowNone = 0,
+    ShadowHard = 1,
+    ShadowSoft = 2
+  };
+
+  /// The ranges the setters clamp to.
+  static constexpr int MaximumNumberOfOcclusionLevels = 8;
+  static constexpr int MaximumNumberOfOcclusionCones = 16;
+  static constexpr int MaximumNumberOfRefinementSteps = 32;
+  static constexpr double MaximumOcclusionOffsetScale = 16.0;
+  static constexpr double MaximumShadowLightSize = 100.0;
+
+  ///@{
+  /**
+   * Darken surfaces by ambient occlusion. Default is on.
+   */
+  void SetAmbientOcclusion(bool enabled);
+  vtkGetMacro(AmbientOcclusion, bool);
+  vtkBooleanMacro(AmbientOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How much of the ambient and diffuse light the occlusion removes, from 0
+   * (none) to 1 (all of it where fully occluded). Default is 1.
+   */
+  void SetOcclusionStrength(double strength);
+  vtkGetMacro(OcclusionStrength, double);
+  ///@}
+
+  ///@{
+  /**
+   * How many map levels the occlusion samples, from the finest, 1 to 8 (at
+   * most the map's number of levels is used). Default is 4.
+   */
+  void SetNumberOfOcclusionLevels(int levels);
+  vtkGetMacro(NumberOfOcclusionLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * SamplingNormal: distance of each level's sample from the surface along
+   * the normal, in units of that level's sigma, 0 to 16. Default is 2.
+   */
+  void SetOcclusionOffsetScale(double scale);
+  vtkGetMacro(OcclusionOffsetScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * SamplingNormal: how the levels' occlusions combine, CombineMaximum (the
+   * paper's) or CombineAverage. Default is CombineMaximum.
+   */
+  void SetOcclusionCombineMode(int mode);
+  vtkGetMacro(OcclusionCombineMode, int);
+  void SetOcclusionCombineModeToMaximum() { this->SetOcclusionCombineMode(CombineMaximum); }
+  void SetOcclusionCombineModeToAverage() { this->SetOcclusionCombineMode(CombineAverage); }
+  const char* GetOcclusionCombineModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The value a voxel must exceed to occlude: ThresholdHalfVoxelBelow (the
+   * paper's: the value half a voxel under the surface, along the normal),
+   * ThresholdIsovalue or ThresholdFixedValue (OcclusionThresholdValue).
+   * Default is ThresholdHalfVoxelBelow.
+   */
+  void SetOcclusionThresholdMode(int mode);
+  vtkGetMacro(OcclusionThresholdMode, int);
+  void SetOcclusionThresholdModeToHalfVoxelBelow()
+  {
+    this->SetOcclusionThresholdMode(ThresholdHalfVoxelBelow);
+  }
+  void SetOcclusionThresholdModeToIsovalue() { this->SetOcclusionThresholdMode(ThresholdIsovalue); }
+  void SetOcclusionThresholdModeToFixedValue()
+  {
+    this->SetOcclusionThresholdMode(ThresholdFixedValue);
+  }
+  const char* GetOcclusionThresholdModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The threshold of ThresholdFixedValue, in data units. Default is 0.
+   */
+  void SetOcclusionThresholdValue(double value);
+  vtkGetMacro(OcclusionThresholdValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * SamplingNormal: sample along the normal averaged with the view vector,
+   * the paper's view-dependent occlusion. Default is off.
+   */
+  void SetViewDependentOcclusion(bool enabled);
+  vtkGetMacro(ViewDependentOcclusion, bool);
+  vtkBooleanMacro(ViewDependentOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How a level's moments estimate the fraction of its neighbourhood at or
+   * above the threshold t:
+   *  - EstimatorChebyshev: the paper's one-sided bound on E[x], E[x^2], an
+   *    upper bound (it never under-occludes);
+   *  - EstimatorFourMomentUpper: the sharp upper bound on E[x] .. E[x^4]
+   *    (the Hamburger moment problem, as in moment shadow mapping), never
+   *    looser than Chebyshev's;
+   *  - EstimatorFourMomentLower: the sharp lower bound;
+   *  - EstimatorFourMomentMidpoint: their midpoint;
+   *  - EstimatorFourMomentBlend: lower + OcclusionEstimatorBlend (upper -
+   *    lower).
+   * The four-moment estimators are exact for two materials at any threshold
+   * and, for three, only where t equals one of the values (there the upper
+   * bound). They need a map of four moments (the mapper's own map switches
+   * to four). Used by ambient occlusion and soft shadows. Default is
+   * EstimatorFourMomentUpper, the best against ray tracing with cones in the
+   * fidelity report (README); EstimatorFourMomentMidpoint is the closest to
+   * the exact neighbourhood.
+   */
+  void SetOcclusionEstimator(int estimator);
+  vtkGetMacro(OcclusionEstimator, int);
+  void SetOcclusionEstimatorToChebyshev() { this->SetOcclusionEstimator(EstimatorChebyshev); }
+  void SetOcclusionEstimatorToFourMomentUpper()
+  {
+    this->SetOcclusionEstimator(EstimatorFourMomentUpper);
+  }
+  void SetOcclusionEstimatorToFourMomentLower()
+  {
+    this->SetOcclusionEstimator(EstimatorFourMomentLower);
+  }
+  void SetOcclusionEstimatorToFourMomentMidpoint()
+  {
+    this->SetOcclusionEstimator(EstimatorFourMomentMidpoint);
+  }
+  void SetOcclusionEstimatorToFourMomentBlend()
+  {
+    this->SetOcclusionEstimator(EstimatorFourMomentBlend);
+  }
+  const char* GetOcclusionEstimatorAsString();
+  /// Whether an estimator reads four moments.
+  static bool EstimatorNeedsFourMoments(int estimator);
+  /// The weight of the upper bound in an estimator, from 0 (the lower
+  /// bound) to 1 (the upper bound); blend is EstimatorFourMomentBlend's.
+  static double GetUpperBoundWeight(int estimator, double blend);
+  /// This object's: GetUpperBoundWeight(OcclusionEstimator, OcclusionEstimatorBlend).
+  double GetOcclusionUpperBoundWeight();
+  ///@}
+
+  ///@{
+  /**
+   * EstimatorFourMomentBlend's weight of the upper bound, from 0 (the lower
+   * bound) to 1 (the upper bound). Default is 0.5.
+   */
+  void SetOcclusionEstimatorBlend(double blend);
+  vtkGetMacro(OcclusionEstimatorBlend, double);
+  ///@}
+
+  ///@{
+  /**
+   * Where the levels are sampled: SamplingNormal (the paper's) or
+   * SamplingCones (directional occlusion over the hemisphere). Default is
+   * SamplingCones, which correlates better with ray-traced occlusion.
+   */
+  void SetOcclusionSampling(int sampling);
+  vtkGetMacro(OcclusionSampling, int);
+  void SetOcclusionSamplingToNormal() { this->SetOcclusionSampling(SamplingNormal); }
+  void SetOcclusionSamplingToCones() { this->SetOcclusionSampling(SamplingCones); }
+  const char* GetOcclusionSamplingAsString();
+  ///@}
+
+  ///@{
+  /**
+   * SamplingCones: the number of cones, 1 to 16: one around the normal and
+   * the others in a ring, each covering an equal solid angle of the
+   * hemisphere. Default is 6.
+   */
+  void SetNumberOfOcclusionCones(int cones);
+  vtkGetMacro(NumberOfOcclusionCones, int);
+  ///@}
+
+  ///@{
+  /**
+   * The smallest variance Chebyshev's bound uses, in normalised map units
+   * squared. Default is 1e-6.
+   */
+  void SetMinimumVariance(double variance);
+  vtkGetMacro(MinimumVariance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Bisection steps that refine each isosurface hit between the samples
+   * around the crossing, 0 to 32; 0 keeps VTK's own hit. Default is 8.
+   */
+  void SetNumberOfRefinementSteps(int steps);
+  vtkGetMacro(NumberOfRefinementSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Shadows toward each light: ShadowNone, ShadowHard (a ray that any
+   * isosurface crossing blocks) or ShadowSoft (one ray that evaluates the
+   * estimator on the map at a level rising with the distance travelled, as
+   * an area light's penumbra grows). Default is ShadowNone.
+   */
+  void SetShadowMode(int mode);
+  vtkGetMacro(ShadowMode, int);
+  void SetShadowModeToNone() { this->SetShadowMode(ShadowNone); }
+  void SetShadowModeToHard() { this->SetShadowMode(ShadowHard); }
+  void SetShadowModeToSoft() { this->SetShadowMode(ShadowSoft); }
+  const char* GetShadowModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * How much light a full shadow removes, from 0 to 1. Default is 1.
+   */
+  void SetShadowStrength(double strength);
+  vtkGetMacro(ShadowStrength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Size of the light for soft shadows, 0 to 100: the ratio of the
+   * penumbra's width to the distance from the occluder. Default is 0.1.
+   */
+  void SetShadowLightSize(double size);
+  vtkGetMacro(ShadowLightSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Step of the shadow rays, in world units; 0 picks half the smallest
+   * spacing for hard shadows and the finest level's sigma for soft ones.
+   * Default is 0.
+   */
+  void SetShadowStepLength(double length);
+  vtkGetMacro(ShadowStepLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Longest shadow ray, in world units; 0 marches until the ray leaves the
+   * volume or reaches a positional light. Default is 0.
+   */
+  void SetShadowMaximumDistance(double distance);
+  vtkGetMacro(ShadowMaximumDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether material that cropping or clipping planes remove still occludes
+   * and casts shadows. Default is off.
+   */
+  void SetCutAwayMaterialOccludes(bool occludes);
+  vtkGetMacro(CutAwayMaterialOccludes, bool);
+  vtkBooleanMacro(CutAwayMaterialOccludes, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The names of the enums' values, without their prefix ("Maximum",
+   * "HalfVoxelBelow", "FourMomentMidpoint", "Cones", "Soft"), and the value
+   * of a name (case-insensitive; -1 when no value has it). The programs'
+   * option words are these names.
+   */
+  static const char* CombineModeToString(int mode);
+  static const char* ThresholdModeToString(int mode);
+  static const char* EstimatorToString(int estimator);
+  static const char* SamplingModeToString(int sampling);
+  static const char* ShadowModeToString(int mode);
+  static int CombineModeFromString(const char* name);
+  static int ThresholdModeFromString(const char* name);
+  static int EstimatorFromString(const char* name);
+  static int SamplingModeFromString(const char* name);
+  static int ShadowModeFromString(const char* name);
+  ///@}
+
+  /// Copies every parameter of another.
+  void DeepCopy(vtkVarianceOcclusionParameters* other);
+
+protected:
+  vtkVarianceOcclusionParameters() = default;
+  ~vtkVarianceOcclusionParameters() override = default;
+
+  bool AmbientOcclusion = true;
+  double OcclusionStrength = 1.0;
+  int NumberOfOcclusionLevels = 4;
+  double OcclusionOffsetScale = 2.0;
+  int OcclusionCombineMode = CombineMaximum;
+  int OcclusionThresholdMode = ThresholdHalfVoxelBelow;
+  double OcclusionThresholdValue = 0.0;
+  bool ViewDependentOcclusion = false;
+  int OcclusionEstimator = EstimatorFourMomentUpper;
+  double OcclusionEstimatorBlend = 0.5;
+  int OcclusionSampling = SamplingCones;
+  int NumberOfOcclusionCones = 6;
+  double MinimumVariance = 1e-6;
+  int NumberOfRefinementSteps = 8;
+  int ShadowMode = ShadowNone;
+  double ShadowStrength = 1.0;
+  double ShadowLightSize = 0.1;
+  double ShadowStepLength = 0.0;
+  double ShadowMaximumDistance = 0.0;
+  bool CutAwayMaterialOccludes = false;
+
+private:
+  vtkVarianceOcclusionParameters(const vtkVarianceOcclusionParameters&) = delete;
+  void operator=(const vtkVarianceOcclusionParameters&) = delete;
+};
+
+#endif

@@ -1,0 +1,39 @@
+/**
+ * @file    vtkVarianceOcclusionShaderFunctions.h
+ * @brief   The shader's pure functions, compiled as C++.
+ *
+ * The estimators (glsl/vtkVarianceOcclusionBounds.glsl) and the cone
+ * geometry (glsl/vtkVarianceOcclusionCones.glsl) are written once, in the
+ * subset of GLSL that C++ with GLM also compiles. The ray caster's shader
+ * includes them as text; the CPU reference renderer and the tests' oracle
+ * include them here, so that both run the code that ships. Not installed.
+ */
+#ifndef vtkVarianceOcclusionShaderFunctions_h
+#define vtkVarianceOcclusionShaderFunctions_h
+
+#include <glm/glm.hpp>
+
+namespace vtkVarianceOcclusionGLSL
+{
+using glm::abs;
+using glm::clamp;
+using glm::cos;
+using glm::exp;
+using glm::isinf;
+using glm::isnan;
+using glm::max;
+using glm::mix;
+using glm::normalize;
+using glm::sin;
+using glm::sqrt;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+#define VO_SHARED inline
+#include "glsl/vtkVarianceOcclusionBounds.glsl"
+#include "glsl/vtkVarianceOcclusionCones.glsl"
+#undef VO_SHARED
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkVarianceOcclusionShaderFunctions.h
