@@ -119,9 +119,10 @@ public:
 
   ///@{
   /**
-   * Number of moments stored per voxel: 2 (E[x], E[x^2], the paper's map) or
-   * 4 (up to E[x^4], for the tighter four-moment bound); 3 rounds up to 4.
-   * Default is 2.
+   * Number of moments stored per voxel: 2 (E[x], E[x^2], the paper's map,
+   * enough for Chebyshev's bound) or 4 (up to E[x^4], for the four-moment
+   * estimators); 3 rounds up to 4. Default is 4, what the mapper's default
+   * estimator reads; 2 halves the memory.
    */
   void SetNumberOfMoments(int count);
   vtkGetMacro(NumberOfMoments, int);
@@ -223,7 +224,7 @@ protected:
   int InputComponent = 0;
   int StartLevel = HalfResolution;
   int NumberOfLevels = 4;
-  int NumberOfMoments = 2;
+  int NumberOfMoments = 4;
   int StorageType = Float32;
   double MaximumMemorySize = 0.0;
 

@@ -95,23 +95,38 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   renderer->GetActiveCamera()->Zoom(1.3);
   renderer->ResetCameraClippingRange();
 
+  // Occlusion rows: the default (cones, four-moment upper bound), and the
+  // paper's sampling along the normal with Chebyshev's bound and with the
+  // four-moment midpoint.
+  using Parameters = vtkVarianceOcclusionParameters;
+  const int cones = Parameters::SamplingCones, normal = Parameters::SamplingNormal;
+  const int upper = Parameters::EstimatorFourMomentUpper;
   struct Mode
   {
     const char* Name;
     bool Stock;
     bool Occlusion;
     int Shadow;
+    int Sampling;
+    int Estimator;
     std::vector<double> Times;
   };
-  Mode modes[] = { { "stock isosurface, shaded", true, false, 0, {} },
-    { "Phong only", false, false, 0, {} }, { "ambient occlusion", false, true, 0, {} },
-    { "hard shadows", false, false, 1, {} }, { "soft shadows", false, false, 2, {} },
-    { "occlusion + soft shadows", false, true, 2, {} } };
+  Mode modes[] = { { "stock isosurface, shaded", true, false, 0, cones, upper, {} },
+    { "Phong only", false, false, 0, cones, upper, {} },
+    { "occlusion (default: cones)", false, true, 0, cones, upper, {} },
+    { "occlusion, paper", false, true, 0, normal, Parameters::EstimatorChebyshev, {} },
+    { "occlusion, normal midpoint", false, true, 0, normal, Parameters::EstimatorFourMomentMidpoint,
+      {} },
+    { "hard shadows", false, false, 1, cones, upper, {} },
+    { "soft shadows", false, false, 2, cones, upper, {} },
+    { "occlusion + soft shadows", false, true, 2, cones, upper, {} } };
   auto select = [&](const Mode& mode) {
     stockVolume->SetVisibility(mode.Stock);
     volume->SetVisibility(!mode.Stock);
     mapper->SetAmbientOcclusion(mode.Occlusion);
     mapper->SetShadowMode(mode.Shadow);
+    mapper->SetOcclusionSampling(mode.Sampling);
+    mapper->SetOcclusionEstimator(mode.Estimator);
   };
   // Untimed frames build both shaders and upload the textures.
   for (const Mode& mode : modes)

@@ -50,10 +50,14 @@ float vo_normalOcclusion(vec3 p, vec3 n, float t)
   }
 float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)
 {
+  // The cones' ring is laid out around the normal in the image's index
+  // frame, so that it turns with the data when the direction matrix (a
+  // rotation) does.
+  vec3 indexNormal = transpose(vo_indexToDataset) * n;
   float occlusion = 0.0;
   for (int k = 0; k < vo_numberOfCones; ++k)
   {
-    vec3 axis = vo_coneAxis(n, k, vo_numberOfCones);
+    vec3 axis = vo_indexToDataset * vo_coneAxis(indexNormal, k, vo_numberOfCones);
     float cone = 0.0;
     //VO::ConeLevels
     occlusion += vo_coneWeight(k, vo_numberOfCones) * cone;

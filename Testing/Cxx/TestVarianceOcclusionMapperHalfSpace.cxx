@@ -57,6 +57,8 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
   mapper->SetSampleDistance(0.25 * h);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOutputModeToOcclusionOnly();
+  // The oracle is the paper's sampling along the normal.
+  mapper->SetOcclusionSamplingToNormal();
   mapper->SetOcclusionOffsetScale(offsetScale);
   auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
 

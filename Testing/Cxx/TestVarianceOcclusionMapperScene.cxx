@@ -1,7 +1,8 @@
 // The synthetic scene (ball in a bowl, torus, nested boxes, a slab over the
 // floor) in four views that share one map: Phong only (top left), with
-// ambient occlusion (top right), occlusion only (bottom left) and
-// view-dependent occlusion only (bottom right).
+// ambient occlusion (top right, the default: cones and the four-moment
+// bound), occlusion only (bottom left, the same) and the paper's
+// view-dependent occlusion only (Chebyshev along the normal, bottom right).
 // A correct picture: the top-left view is lit like VTK's stock isosurface;
 // top right darkens the creases: under the slab, the ball's contact with the
 // bowl, the inner corners of the box and the torus's inner ring, while open
@@ -47,6 +48,8 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   mappers[0]->AmbientOcclusionOff();
   mappers[2]->SetOutputModeToOcclusionOnly();
   mappers[3]->SetOutputModeToOcclusionOnly();
+  mappers[3]->SetOcclusionSamplingToNormal();
+  mappers[3]->SetOcclusionEstimatorToChebyshev();
   mappers[3]->ViewDependentOcclusionOn();
 
   bool ok = true;

@@ -60,6 +60,8 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   mapper->AutoAdjustSampleDistancesOff();
   mapper->AmbientOcclusionOff();
   mapper->SetOutputModeToShadowOnly();
+  // The oracle marches the paper's soft shadow, Chebyshev's bound.
+  mapper->SetOcclusionEstimatorToChebyshev();
   auto property = vtkVarianceOcclusionTest::MakeProperty(iso, 0.0, 255.0);
 
   vtkNew<vtkRenderWindow> window;
