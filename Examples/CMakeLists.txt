@@ -1,19 +1,22 @@
 # Example programs and benchmarks, built against the module.
 
-# The main program: renders a volume (or the built-in scene) to a PNG or in a
-# window. scripts/run-demo.sh runs it.
+# What the programs share: options, errors, progress (Cli/).
+add_subdirectory(Cli)
+
 # The header check the programs run before a VTK reader sees a file.
 add_library(vtkVarianceOcclusionVolumeCheck STATIC
   VolumeCheck/vtkVarianceOcclusionVolumeHeaderCheck.cxx)
 target_include_directories(vtkVarianceOcclusionVolumeCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vtkVarianceOcclusionVolumeCheck PUBLIC VTK::vtksys)
 
+# The main program: renders a volume (or the built-in scene) to a PNG or in a
+# window. scripts/run-demo.sh runs it.
 add_executable(vtkVarianceOcclusionViewer vtkVarianceOcclusionViewer.cxx)
 target_link_libraries(vtkVarianceOcclusionViewer PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::ImagingStatistics VTK::InteractionStyle
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::vtksys
-  vtkVarianceOcclusionVolumeCheck)
+  vtkVarianceOcclusionCli vtkVarianceOcclusionVolumeCheck)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionViewer MODULES
   VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingFreeType
   VTK::RenderingOpenGL2)

@@ -12,6 +12,13 @@
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVarianceOcclusionExampleProperty.h"
 
+#include "vtkVarianceOcclusionCliArguments.h"
+#include "vtkVarianceOcclusionCliErrorObserver.h"
+#include "vtkVarianceOcclusionCliMedian.h"
+#include "vtkVarianceOcclusionCliProgram.h"
+#include "vtkVarianceOcclusionCliProgress.h"
+#include "vtkVarianceOcclusionCliWords.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -31,8 +38,6 @@
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
-#include "vtkLogger.h"
-#include "vtkOutputWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -50,7 +55,6 @@
 
 #include "VolumeCheck/vtkVarianceOcclusionVolumeHeaderCheck.h"
 
-#include <vtksys/CommandLineArguments.hxx>
 #include <vtksys/SystemInformation.hxx>
 #include <vtksys/SystemTools.hxx>
 
@@ -58,9 +62,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <iostream>
-#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,7 +75,7 @@ struct Options
   std::string Input;
   double MemoryLimit = 0.0; // MiB for the voxels; 0: half the physical memory
   std::vector<double> RawDimensions{ 0, 0, 0 }; // 0: not raw
-  std::string RawType = "uint8";
+  int RawType = VTK_UNSIGNED_CHAR;
   std::vector<double> RawSpacing{ 1.0, 1.0, 1.0 };
   int RawHeaderSize = 0;
   bool RawBigEndian = false;
@@ -87,17 +89,19 @@ struct Options
   double Strength = 1.0;
   int Levels = 4;
   double OffsetScale = 2.0;
-  std::string Combine = "max";
-  std::string Threshold = "half-voxel";
+  int Combine = vtkVarianceOcclusionVolumeMapper::CombineMaximum;
+  int ThresholdMode = vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow;
+  double ThresholdValue = 0.0; // of ThresholdFixedValue
+  int Bound = vtkVarianceOcclusionVolumeMapper::BoundChebyshev;
   bool ViewDependent = false;
 
-  std::string Shadows = "none";
+  int ShadowMode = vtkVarianceOcclusionVolumeMapper::ShadowNone;
   double LightSize = 0.1;
   double ShadowStrength = 1.0;
   std::vector<double> Light{ -0.4, 1.0, -0.2 };
 
-  std::string View = "shaded";
-  std::vector<double> Size{ 512, 512 };
+  int View = vtkVarianceOcclusionVolumeMapper::OutputShaded;
+  int Size[2] = { 512, 512 };
   double Azimuth = 35.0;
   double Elevation = 30.0;
   double Zoom = 1.15;
@@ -107,133 +111,10 @@ struct Options
   std::string Record;
   std::string Play;
   int Frames = 5;
-  bool Help = false;
 };
 
 // The message of the first failure; main prints it as one line.
 std::string Failure;
-
-// Numbers must be numbers: vtksys would read "abc" as 0.
-bool ToNumber(const char* text, double& value)
-{
-  char* end = nullptr;
-  value = std::strtod(text, &end);
-  return end != text && *end == '\0' && std::isfinite(value);
-}
-
-int ParseDouble(const char* argument, const char* value, void* target)
-{
-  double number;
-  if (!value || !ToNumber(value, number))
-  {
-    Failure = std::string(argument) + " expects a number, got '" + (value ? value : "") + "'";
-    return 0;
-  }
-  *static_cast<double*>(target) = number;
-  return 1;
-}
-
-int ParseInt(const char* argument, const char* value, void* target)
-{
-  double number;
-  if (!value || !ToNumber(value, number) || number != std::floor(number) ||
-    std::abs(number) > VTK_INT_MAX)
-  {
-    Failure = std::string(argument) + " expects an integer, got '" + (value ? value : "") + "'";
-    return 0;
-  }
-  *static_cast<int*>(target) = static_cast<int>(number);
-  return 1;
-}
-
-// "a,b,c" into a vector whose current size is the expected count.
-int ParseList(const char* argument, const char* value, void* target)
-{
-  auto* values = static_cast<std::vector<double>*>(target);
-  std::vector<std::string> items = vtksys::SystemTools::SplitString(value ? value : "", ',');
-  std::vector<double> parsed;
-  for (const std::string& item : items)
-  {
-    double number;
-    if (!ToNumber(item.c_str(), number))
-    {
-      break;
-    }
-    parsed.push_back(number);
-  }
-  if (parsed.size() != values->size() || parsed.size() != items.size())
-  {
-    Failure = std::string(argument) + " expects " + std::to_string(values->size()) +
-      " comma-separated numbers, got '" + (value ? value : "") + "'";
-    return 0;
-  }
-  *values = parsed;
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-// Keeps the last error or warning of an object instead of letting VTK print
-// several lines of it.
-class vtkErrorCatcher : public vtkCommand
-{
-public:
-  static vtkErrorCatcher* New() { return new vtkErrorCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* callData) override
-  {
-    if (event == vtkCommand::ErrorEvent && callData)
-    {
-      // "ERROR: In file, line n\nclass (0x...): message\n\n": keep the message.
-      std::string text = static_cast<const char*>(callData);
-      const size_t start = text.find("): ");
-      text = start == std::string::npos ? text : text.substr(start + 3);
-      text.erase(std::remove(text.begin(), text.end(), '\n'), text.end());
-      if (this->Message.empty())
-      {
-        this->Message = text;
-      }
-    }
-  }
-  void Watch(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this);
-    object->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  std::string Message;
-};
-
-//------------------------------------------------------------------------------
-// Prints "label  42%" on one terminal line from an algorithm's progress.
-class vtkProgressPrinter : public vtkCommand
-{
-public:
-  static vtkProgressPrinter* New() { return new vtkProgressPrinter; }
-  void Execute(vtkObject*, unsigned long event, void* callData) override
-  {
-    if (event == vtkCommand::ProgressEvent)
-    {
-      const int percent = static_cast<int>(100.0 * *static_cast<double*>(callData));
-      if (percent != this->Last)
-      {
-        this->Last = percent;
-        std::printf("\r%-16s %3d%%", this->Label.c_str(), percent);
-        std::fflush(stdout);
-      }
-    }
-    else if (event == vtkCommand::EndEvent && this->Last >= 0)
-    {
-      std::printf("\r%-16s done\n", this->Label.c_str());
-      this->Last = -1;
-    }
-  }
-  void Watch(vtkObject* object, const std::string& label)
-  {
-    this->Label = label;
-    object->AddObserver(vtkCommand::ProgressEvent, this);
-    object->AddObserver(vtkCommand::EndEvent, this);
-  }
-  std::string Label;
-  int Last = -1;
-};
 
 //------------------------------------------------------------------------------
 // Holds back what a reader writes to std::cout and std::cerr itself
@@ -270,26 +151,6 @@ private:
   std::streambuf* Err;
 };
 
-//------------------------------------------------------------------------------
-int RawScalarType(const std::string& name)
-{
-  const struct
-  {
-    const char* Name;
-    int Type;
-  } types[] = { { "uint8", VTK_UNSIGNED_CHAR }, { "int8", VTK_SIGNED_CHAR },
-    { "uint16", VTK_UNSIGNED_SHORT }, { "int16", VTK_SHORT }, { "uint32", VTK_UNSIGNED_INT },
-    { "int32", VTK_INT }, { "float", VTK_FLOAT }, { "double", VTK_DOUBLE } };
-  for (const auto& type : types)
-  {
-    if (name == type.Name)
-    {
-      return type.Type;
-    }
-  }
-  return -1;
-}
-
 // The reader for a file or folder, chosen by its extension; nullptr with the
 // reason in Failure.
 /// The bytes the input's voxels may take: --memory-limit, or half the
@@ -323,13 +184,7 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
   }
   if (options.RawDimensions[0] > 0)
   {
-    const int type = RawScalarType(options.RawType);
-    if (type < 0)
-    {
-      Failure = "unknown --raw-type '" + options.RawType +
-        "' (uint8, int8, uint16, int16, uint32, int32, float, double)";
-      return nullptr;
-    }
+    const int type = options.RawType;
     const std::vector<double>& d = options.RawDimensions;
     const double bytes =
       options.RawHeaderSize + d[0] * d[1] * d[2] * vtkDataArray::GetDataTypeSize(type);
@@ -349,7 +204,8 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const Options& options)
     {
       char message[256];
       std::snprintf(message, sizeof(message), "%g x %g x %g %s needs %.0f bytes, the file has %.0f",
-        d[0], d[1], d[2], options.RawType.c_str(), bytes, fileBytes);
+        d[0], d[1], d[2],
+        vtkVarianceOcclusionCliWords::RawType().GetWord(type), bytes, fileBytes);
       Failure = "cannot read '" + path + "' as raw: " + message;
       return nullptr;
     }
@@ -476,13 +332,6 @@ double AutomaticIsovalue(vtkImageData* image, const double range[2])
   return range[0] + threshold * width;
 }
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
-
 //------------------------------------------------------------------------------
 // What the keys change, shared by the interactor style and the observers.
 struct ViewerState
@@ -500,7 +349,6 @@ struct ViewerState
   std::vector<double> MovingFrames;
 };
 
-const char* const ShadowNames[] = { "none", "hard", "soft" };
 const char* const ViewNames[] = { "shaded", "occlusion only", "shadow only" };
 
 std::string StatusText(const ViewerState& state)
@@ -508,7 +356,7 @@ std::string StatusText(const ViewerState& state)
   char text[256];
   std::snprintf(text, sizeof(text), "isovalue %g   occlusion %s   shadows %s   view %s   %.0f ms",
     state.Isovalue, state.Mapper->GetAmbientOcclusion() ? "on" : "off",
-    ShadowNames[state.Mapper->GetShadowMode()], ViewNames[state.Mapper->GetOutputMode()],
+    vtkVarianceOcclusionCliWords::Shadows().GetWord(state.Mapper->GetShadowMode()), ViewNames[state.Mapper->GetOutputMode()],
     1000.0 * state.FrameSeconds);
   return text;
 }
@@ -534,7 +382,7 @@ public:
     else if (key == "s")
     {
       s.Mapper->SetShadowMode((s.Mapper->GetShadowMode() + 1) % 3);
-      std::printf("shadows %s\n", ShadowNames[s.Mapper->GetShadowMode()]);
+      std::printf("shadows %s\n", vtkVarianceOcclusionCliWords::Shadows().GetWord(s.Mapper->GetShadowMode()));
     }
     else if (key == "v")
     {
@@ -582,7 +430,7 @@ void OnInteraction(vtkObject*, unsigned long event, void* clientData, void*)
   if (!state->Moving && !state->MovingFrames.empty())
   {
     std::printf("moved: %d frames, median %.0f ms at a %gx longer ray step\n",
-      static_cast<int>(state->MovingFrames.size()), 1000.0 * Median(state->MovingFrames),
+      static_cast<int>(state->MovingFrames.size()), 1000.0 * vtkVarianceOcclusionCliMedian(state->MovingFrames),
       MovingStepFactor);
   }
   state->MovingFrames.clear();
@@ -617,215 +465,111 @@ const char* const HelpText = "mouse   rotate, pan (shift), zoom (right or wheel)
                              "h       this help\n"
                              "q       quit";
 
-int Fail(const std::string& message)
-{
-  std::fflush(stdout); // progress first, then the message
-  std::fprintf(stderr, "vtkVarianceOcclusionViewer: %s\n", message.c_str());
-  return EXIT_FAILURE;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
-// Fills the options from the command line. Returns -1 to go on, or the exit
-// status after printing the help or the error.
+// Fills the options from the command line and checks them before anything
+// is loaded. Returns -1 to go on, or the exit status after printing the help
+// or the error.
 int ParseOptions(int argc, char* argv[], Options& options)
 {
-  using argT = vtksys::CommandLineArguments;
-  argT args;
-  args.Initialize(argc, argv);
-  // What vtksys does not know is kept: the input file, or a mistyped option.
-  args.StoreUnusedArguments(true);
-  args.SetLineLength(100);
-  args.AddBooleanArgument("--help", &options.Help, "Print this help and exit.");
-  args.AddBooleanArgument("-h", &options.Help, "Same as --help.");
-  args.AddCallback("--memory-limit", argT::SPACE_ARGUMENT, ParseDouble, &options.MemoryLimit,
-    "MiB the input's voxels may take; larger inputs are refused before anything is read. "
-    "Default: half the physical memory.");
-  args.AddCallback("--raw-dims", argT::SPACE_ARGUMENT, ParseList, &options.RawDimensions,
-    "nx,ny,nz: read the input as raw voxels of these dimensions, x fastest.");
-  args.AddArgument("--raw-type", argT::SPACE_ARGUMENT, &options.RawType,
-    "Raw voxel type: uint8 (default), int8, uint16, int16, uint32, int32, float, double.");
-  args.AddCallback("--raw-spacing", argT::SPACE_ARGUMENT, ParseList, &options.RawSpacing,
-    "sx,sy,sz: raw voxel spacing. Default 1,1,1.");
-  args.AddCallback("--raw-header", argT::SPACE_ARGUMENT, ParseInt, &options.RawHeaderSize,
-    "Bytes to skip at the start of a raw file. Default 0.");
-  args.AddBooleanArgument("--raw-big-endian", &options.RawBigEndian,
-    "Raw voxels are big endian (default little endian).");
-  args.AddCallback("--mask-above", argT::SPACE_ARGUMENT, ParseDouble, &options.MaskAbove,
-    "Voxels at or above this value become the lowest value (a scanner's out-of-view mark).");
-  args.AddCallback("--scene-resolution", argT::SPACE_ARGUMENT, ParseInt, &options.SceneResolution,
-    "Samples per axis of the synthetic scene used when no file is given. Default 128.");
-  args.AddCallback("--isovalue", argT::SPACE_ARGUMENT, ParseDouble, &options.Isovalue,
-    "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
-  args.AddCallback("--sample-distance", argT::SPACE_ARGUMENT, ParseDouble, &options.SampleDistance,
-    "Ray step in world units. Default: the smallest spacing.");
-  args.AddBooleanArgument("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
-  args.AddCallback("--strength", argT::SPACE_ARGUMENT, ParseDouble, &options.Strength,
-    "Occlusion strength, 0 to 1. Default 1.");
-  args.AddCallback("--levels", argT::SPACE_ARGUMENT, ParseInt, &options.Levels,
-    "Map levels the occlusion samples, 1 to 8. Default 4.");
-  args.AddCallback("--offset-scale", argT::SPACE_ARGUMENT, ParseDouble, &options.OffsetScale,
-    "Sample offset along the normal in units of each level's sigma. Default 2.");
-  args.AddArgument("--combine", argT::SPACE_ARGUMENT, &options.Combine,
-    "How levels combine: max (default) or average.");
-  args.AddArgument("--threshold", argT::SPACE_ARGUMENT, &options.Threshold,
-    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
-  args.AddBooleanArgument(
-    "--view-dependent", &options.ViewDependent, "View-dependent occlusion (normal + view).");
-  args.AddArgument(
-    "--shadows", argT::SPACE_ARGUMENT, &options.Shadows, "Shadows: none (default), hard or soft.");
-  args.AddCallback("--light-size", argT::SPACE_ARGUMENT, ParseDouble, &options.LightSize,
-    "Soft shadows: penumbra width per unit of distance from the occluder. Default 0.1.");
-  args.AddCallback("--shadow-strength", argT::SPACE_ARGUMENT, ParseDouble, &options.ShadowStrength,
-    "Shadow strength, 0 to 1. Default 1.");
-  args.AddCallback("--light", argT::SPACE_ARGUMENT, ParseList, &options.Light,
-    "x,y,z: direction to the light in camera coordinates (x right, y up, z to the viewer). "
-    "Default -0.4,1,-0.2 (above, a little left and behind).");
-  args.AddArgument("--view", argT::SPACE_ARGUMENT, &options.View,
-    "What to show: shaded (default), occlusion (1 - occlusion as grey) or shadow.");
-  args.AddCallback(
-    "--size", argT::SPACE_ARGUMENT, ParseList, &options.Size, "w,h: image size. Default 512,512.");
-  args.AddCallback("--azimuth", argT::SPACE_ARGUMENT, ParseDouble, &options.Azimuth,
-    "Camera azimuth in degrees about the volume's z axis. Default 35.");
-  args.AddCallback("--elevation", argT::SPACE_ARGUMENT, ParseDouble, &options.Elevation,
-    "Camera elevation in degrees. Default 30.");
-  args.AddCallback("--zoom", argT::SPACE_ARGUMENT, ParseDouble, &options.Zoom,
-    "Camera zoom after fitting the volume. Default 1.15.");
-  args.AddCallback("--roll", argT::SPACE_ARGUMENT, ParseDouble, &options.Roll,
-    "Camera roll in degrees (180 turns data whose z axis points down upright). Default 0.");
-  args.AddArgument("--output", argT::SPACE_ARGUMENT, &options.Output,
-    "Write a PNG here. Default variance-occlusion.png unless --interactive.");
-  args.AddBooleanArgument(
-    "--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
-  args.AddArgument("--record", argT::SPACE_ARGUMENT, &options.Record,
-    "With --interactive: save the mouse and key events to this file.");
-  args.AddArgument("--play", argT::SPACE_ARGUMENT, &options.Play,
-    "Replay events saved by --record in the window, then write --output and quit.");
-  args.AddCallback("--frames", argT::SPACE_ARGUMENT, ParseInt, &options.Frames,
-    "Frames timed after the first one (median printed). Default 5.");
-
-  if (!args.Parse())
-  {
-    if (Failure.empty())
-    {
-      // vtksys says nothing when the last option lacks its value.
-      Failure = std::string("option '") + argv[argc - 1] + "' needs a value (see --help)";
-    }
-    return Fail(Failure);
-  }
-  int unusedCount = 0;
-  char** unused = nullptr;
-  args.GetUnusedArguments(&unusedCount, &unused);
-  for (int i = 1; i < unusedCount && Failure.empty(); ++i) // unused[0] is the program
-  {
-    const std::string argument = unused[i];
-    if (argument.size() > 1 && argument[0] == '-')
-    {
-      Failure = "unknown option '" + argument + "' (see --help)";
-    }
-    else if (!options.Input.empty())
-    {
-      Failure = "more than one input: '" + options.Input + "' and '" + argument + "'";
-    }
-    options.Input = argument;
-  }
-  args.DeleteRemainingArguments(unusedCount, &unused);
-  if (!Failure.empty())
-  {
-    return Fail(Failure);
-  }
-  if (options.Help)
-  {
-    // vtksys separates the options by blank lines; one option a line reads better.
-    std::istringstream lines(args.GetHelp());
-    std::string help, line;
-    while (std::getline(lines, line))
-    {
-      help += line.empty() ? "" : line + "\n";
-    }
-    std::printf("Usage: vtkVarianceOcclusionViewer [options] [volume]\n"
+  using Words = vtkVarianceOcclusionCliWords;
+  vtkVarianceOcclusionCliArguments args(argc, argv);
+  args.AcceptPositionalArguments(true);
+  args.SetUsage("Usage: vtkVarianceOcclusionViewer [options] [volume]\n"
                 "Renders an isosurface with variance occlusion map ambient occlusion.\n"
                 "volume: .mha/.mhd, .vti, .nrrd/.nhdr, a DICOM series folder, or raw with\n"
-                "--raw-dims. Without one: a synthetic scene of concavities and overhangs.\n\n"
-                "%s",
-      help.c_str());
-    return EXIT_SUCCESS;
+                "--raw-dims. Without one: a synthetic scene of concavities and overhangs.\n");
+  args.AddNumber("--memory-limit", &options.MemoryLimit,
+    "MiB the input's voxels may take; larger inputs are refused before anything is read. "
+    "Default: half the physical memory.");
+  args.AddNumbers("--raw-dims", &options.RawDimensions,
+    "nx,ny,nz: read the input as raw voxels of these dimensions, x fastest.");
+  args.AddWord("--raw-type", Words::RawType(), &options.RawType,
+    "Raw voxel type: uint8 (default), int8, uint16, int16, uint32, int32, float, double.");
+  args.AddNumbers("--raw-spacing", &options.RawSpacing, "sx,sy,sz: raw voxel spacing. Default 1,1,1.");
+  args.AddInteger("--raw-header", &options.RawHeaderSize, 0, VTK_INT_MAX,
+    "Bytes to skip at the start of a raw file. Default 0.");
+  args.AddFlag("--raw-big-endian", &options.RawBigEndian,
+    "Raw voxels are big endian (default little endian).");
+  args.AddNumber("--mask-above", &options.MaskAbove,
+    "Voxels at or above this value become the lowest value (a scanner's out-of-view mark).");
+  args.AddInteger("--scene-resolution", &options.SceneResolution, 8, 1024,
+    "Samples per axis of the synthetic scene used when no file is given. Default 128.");
+  args.AddNumber("--isovalue", &options.Isovalue,
+    "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
+  args.AddNumber("--sample-distance", &options.SampleDistance, 0.0, VTK_DOUBLE_MAX,
+    "Ray step in world units. Default: the smallest spacing.");
+  args.AddFlag("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
+  args.AddNumber(
+    "--strength", &options.Strength, 0.0, 1.0, "Occlusion strength, 0 to 1. Default 1.");
+  args.AddInteger("--levels", &options.Levels, 1, 8,
+    "Map levels the occlusion samples, 1 to 8. Default 4.");
+  args.AddNumber("--offset-scale", &options.OffsetScale,
+    "Sample offset along the normal in units of each level's sigma. Default 2.");
+  args.AddWord("--combine", Words::Combine(), &options.Combine,
+    "How levels combine: max (default) or average.");
+  args.AddWordOrNumber("--threshold", Words::Threshold(), &options.ThresholdMode,
+    vtkVarianceOcclusionVolumeMapper::ThresholdFixedValue, &options.ThresholdValue,
+    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
+  args.AddWord("--bound", Words::Bound(), &options.Bound,
+    "Occlusion bound: chebyshev (default, two moments) or hamburger (four moments).");
+  args.AddFlag(
+    "--view-dependent", &options.ViewDependent, "View-dependent occlusion (normal + view).");
+  args.AddWord("--shadows", Words::Shadows(), &options.ShadowMode,
+    "Shadows: none (default), hard or soft.");
+  args.AddNumber("--light-size", &options.LightSize, 0.0, VTK_DOUBLE_MAX,
+    "Soft shadows: penumbra width per unit of distance from the occluder. Default 0.1.");
+  args.AddNumber("--shadow-strength", &options.ShadowStrength, 0.0, 1.0,
+    "Shadow strength, 0 to 1. Default 1.");
+  args.AddNumbers("--light", &options.Light,
+    "x,y,z: direction to the light in camera coordinates (x right, y up, z to the viewer). "
+    "Default -0.4,1,-0.2 (above, a little left and behind).");
+  args.AddWord("--view", Words::View(), &options.View,
+    "What to show: shaded (default), occlusion (1 - occlusion as grey) or shadow.");
+  args.AddSize("--size", options.Size, 16, 8192, "w,h (or n for n,n): image size. Default 512,512.");
+  args.AddNumber("--azimuth", &options.Azimuth,
+    "Camera azimuth in degrees about the volume's z axis. Default 35.");
+  args.AddNumber("--elevation", &options.Elevation, "Camera elevation in degrees. Default 30.");
+  args.AddNumber("--zoom", &options.Zoom, "Camera zoom after fitting the volume, > 0. Default 1.15.");
+  args.AddNumber("--roll", &options.Roll,
+    "Camera roll in degrees (180 turns data whose z axis points down upright). Default 0.");
+  args.AddString("--output", &options.Output,
+    "Write a PNG here. Default variance-occlusion.png unless --interactive.");
+  args.AddFlag(
+    "--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
+  args.AddString("--record", &options.Record,
+    "With --interactive: save the mouse and key events to this file.");
+  args.AddString("--play", &options.Play,
+    "Replay events saved by --record in the window, then write --output and quit.");
+  args.AddInteger("--frames", &options.Frames, 0, VTK_INT_MAX,
+    "Frames timed after the first one (median printed). Default 5.");
+  const int status = args.Parse();
+  if (status >= 0)
+  {
+    return status;
   }
-  return -1;
-}
+  const std::vector<std::string>& inputs = args.GetPositionalArguments();
+  if (inputs.size() > 1)
+  {
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "more than one input: '" + inputs[0] + "' and '" + inputs[1] + "'");
+  }
+  options.Input = inputs.empty() ? "" : inputs[0];
 
-// The mapper's modes named by the options' words.
-struct Choices
-{
-  int Combine = 0;
-  int ShadowMode = 0;
-  int View = 0;
-  int ThresholdMode = 0;
-  double ThresholdValue = 0.0;
-};
-
-// Checks the options before anything is loaded. Returns -1 to go on, or the
-// exit status after printing the error.
-int CheckOptions(Options& options, Choices& choices)
-{
-  // Options that are words.
-  using Mapper = vtkVarianceOcclusionVolumeMapper;
-  choices.Combine = options.Combine == "max" ? Mapper::CombineMaximum
-    : options.Combine == "average"           ? Mapper::CombineAverage
-                                             : -1;
-  choices.ShadowMode = options.Shadows == "none" ? Mapper::ShadowNone
-    : options.Shadows == "hard"                  ? Mapper::ShadowHard
-    : options.Shadows == "soft"                  ? Mapper::ShadowSoft
-                                                 : -1;
-  choices.View = options.View == "shaded" ? Mapper::OutputShaded
-    : options.View == "occlusion"         ? Mapper::OutputOcclusionOnly
-    : options.View == "shadow"            ? Mapper::OutputShadowOnly
-                                          : -1;
-  choices.ThresholdMode = options.Threshold == "half-voxel" ? Mapper::ThresholdHalfVoxelBelow
-    : options.Threshold == "isovalue"                       ? Mapper::ThresholdIsovalue
-                                                            : Mapper::ThresholdFixedValue;
-  if (choices.Combine < 0)
+  if (!(options.Zoom > 0))
   {
-    return Fail("--combine expects max or average, got '" + options.Combine + "'");
+    return vtkVarianceOcclusionCliProgram::Fail("--zoom expects a number > 0");
   }
-  if (choices.ShadowMode < 0)
-  {
-    return Fail("--shadows expects none, hard or soft, got '" + options.Shadows + "'");
-  }
-  if (choices.View < 0)
-  {
-    return Fail("--view expects shaded, occlusion or shadow, got '" + options.View + "'");
-  }
-  if (choices.ThresholdMode == Mapper::ThresholdFixedValue &&
-    !ToNumber(options.Threshold.c_str(), choices.ThresholdValue))
-  {
-    return Fail(
-      "--threshold expects half-voxel, isovalue or a number, got '" + options.Threshold + "'");
-  }
-  if (options.Levels < 1 || options.Levels > 8 || options.Strength < 0 || options.Strength > 1 ||
-    options.Size[0] < 16 || options.Size[1] < 16 || options.Size[0] > 8192 ||
-    options.Size[1] > 8192 || options.Zoom <= 0 || options.Frames < 0 ||
-    options.SampleDistance < 0 || options.SceneResolution < 8 || options.SceneResolution > 1024)
-  {
-    return Fail("an option is out of range: --levels 1..8, --strength 0..1, --size 16..8192, "
-                "--zoom > 0, --frames >= 0, --scene-resolution 8..1024");
-  }
-  if (options.LightSize < 0 || options.ShadowStrength < 0 || options.ShadowStrength > 1)
-  {
-    return Fail("an option is out of range: --light-size >= 0, --shadow-strength 0..1");
-  }
-#if defined(__linux__)
   // Debian's VTK draws only through X and aborts without a display.
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
+  if (!vtkVarianceOcclusionCliProgram::HasDisplay())
   {
-    return Fail("no X display (DISPLAY is unset): run it under xvfb-run -a -s \"-screen 0 "
-                "1280x1024x24\" or in a desktop session");
+    return vtkVarianceOcclusionCliProgram::FailWithoutDisplay();
   }
-#endif
   if (!options.Play.empty() && !vtksys::SystemTools::FileExists(options.Play, true))
   {
-    return Fail("cannot read the events in '" + options.Play + "': no such file");
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "cannot read the events in '" + options.Play + "': no such file");
   }
   if (options.Output.empty() && !options.Interactive)
   {
@@ -857,8 +601,8 @@ bool LoadVolume(const Options& options, Volume& volume)
 {
   std::string& name = volume.Name;
   vtkNew<vtkTimerLog> timer;
-  vtkNew<vtkErrorCatcher> errors;
-  vtkNew<vtkProgressPrinter> loadProgress;
+  vtkNew<vtkVarianceOcclusionCliErrorObserver> errors;
+  vtkNew<vtkVarianceOcclusionCliProgress> loadProgress;
   vtkSmartPointer<vtkAlgorithm> source;
   if (options.Input.empty())
   {
@@ -885,10 +629,7 @@ bool LoadVolume(const Options& options, Volume& volume)
   silence.Restore();
   timer->StopTimer();
   volume.Seconds = timer->GetElapsedTime();
-  if (loadProgress->Last >= 0)
-  {
-    std::printf("\n");
-  }
+  loadProgress->EndLine();
   // Some readers only say on std::cerr that they failed (MetaIO with its
   // data file missing returns zeros): what they said explains a bad result.
   const std::string readerSaid = silence.FirstLine();
@@ -900,10 +641,10 @@ bool LoadVolume(const Options& options, Volume& volume)
     scalars->GetRange(range, 0);
   }
   const bool unusable = !scalars || !(range[1] > range[0]);
-  if (!errors->Message.empty() || source->GetErrorCode() != 0 || (unusable && !readerSaid.empty()))
+  if (!errors->GetMessage().empty() || source->GetErrorCode() != 0 || (unusable && !readerSaid.empty()))
   {
     const bool dicom = vtkDICOMImageReader::SafeDownCast(source) != nullptr;
-    const std::string said = !errors->Message.empty() ? errors->Message
+    const std::string said = !errors->GetMessage().empty() ? errors->GetMessage()
       : !readerSaid.empty()                           ? readerSaid
                                                       : std::string();
     return Refuse("cannot read '" + name + "': " +
@@ -964,10 +705,10 @@ bool WriteImage(vtkRenderWindow* window, const std::string& fileName)
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputConnection(grabber->GetOutputPort());
   writer->SetFileName(fileName.c_str());
-  vtkNew<vtkErrorCatcher> errors;
+  vtkNew<vtkVarianceOcclusionCliErrorObserver> errors;
   errors->Watch(writer);
   writer->Write();
-  if (writer->GetErrorCode() != 0 || !errors->Message.empty())
+  if (writer->GetErrorCode() != 0 || !errors->GetMessage().empty())
   {
     return false;
   }
@@ -1025,7 +766,7 @@ int RunWindow(
     recorder->Off();
     if (!options.Output.empty() && !WriteImage(window, options.Output))
     {
-      return Fail("cannot write '" + options.Output + "'");
+      return vtkVarianceOcclusionCliProgram::Fail("cannot write '" + options.Output + "'");
     }
     return EXIT_SUCCESS;
   }
@@ -1043,63 +784,10 @@ int RunWindow(
 
 namespace
 {
-/// VTK's messages, kept from the terminal: errors reach the observers that
-/// report them in one line (vtkObject::GlobalWarningDisplayOff would stop
-/// the error macros from firing them at all).
-class vtkVarianceOcclusionQuietOutputWindow : public vtkOutputWindow
-{
-public:
-  static vtkVarianceOcclusionQuietOutputWindow* New();
-  vtkTypeMacro(vtkVarianceOcclusionQuietOutputWindow, vtkOutputWindow);
-  void DisplayText(const char*) override {}
-  void DisplayErrorText(const char*) override {}
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
-  void DisplayDebugText(const char*) override {}
-};
-vtkStandardNewMacro(vtkVarianceOcclusionQuietOutputWindow);
-
-int Run(int argc, char* argv[]);
-}
-
-int main(int argc, char* argv[])
-{
-  vtkNew<vtkVarianceOcclusionQuietOutputWindow> quiet;
-  vtkOutputWindow::SetInstance(quiet);
-  // VTK's logger writes errors to stderr besides the output window.
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  // Whatever escapes (a reader's bad_alloc, a length_error) is one line and
-  // a failure, not an abort.
-  try
-  {
-    return Run(argc, argv);
-  }
-  catch (const std::bad_alloc&)
-  {
-    return Fail("out of memory while reading or rendering the volume");
-  }
-  catch (const std::exception& exception)
-  {
-    return Fail(std::string("internal error: ") + exception.what());
-  }
-  catch (...)
-  {
-    return Fail("internal error (an unknown exception)");
-  }
-}
-
-namespace
-{
 int Run(int argc, char* argv[])
 {
-
   Options options;
-  Choices choices;
-  int exitStatus = ParseOptions(argc, argv, options);
-  if (exitStatus < 0)
-  {
-    exitStatus = CheckOptions(options, choices);
-  }
+  const int exitStatus = ParseOptions(argc, argv, options);
   if (exitStatus >= 0)
   {
     return exitStatus;
@@ -1109,7 +797,7 @@ int Run(int argc, char* argv[])
   Volume loaded;
   if (!LoadVolume(options, loaded))
   {
-    return Fail(Failure);
+    return vtkVarianceOcclusionCliProgram::Fail(Failure);
   }
   vtkImageData* image = loaded.Image;
   const double* range = loaded.Range;
@@ -1119,7 +807,7 @@ int Run(int argc, char* argv[])
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetBlendModeToIsoSurface();
   vtkNew<vtkTimerLog> timer;
-  vtkNew<vtkErrorCatcher> errors;
+  vtkNew<vtkVarianceOcclusionCliErrorObserver> errors;
 
   // Isovalue.
   double isovalue = options.Isovalue;
@@ -1142,7 +830,7 @@ int Run(int argc, char* argv[])
     char message[128];
     std::snprintf(message, sizeof(message), "isovalue %g is outside the data range (%g, %g)",
       isovalue, range[0], range[1]);
-    return Fail(message);
+    return vtkVarianceOcclusionCliProgram::Fail(message);
   }
   else
   {
@@ -1151,7 +839,7 @@ int Run(int argc, char* argv[])
 
   // Map: built here, with progress, so that the first frame only renders.
   vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
-  vtkNew<vtkProgressPrinter> mapProgress;
+  vtkNew<vtkVarianceOcclusionCliProgress> mapProgress;
   errors->Watch(map);
   mapProgress->Watch(map, "occlusion map");
   map->SetInputData(image);
@@ -1161,7 +849,7 @@ int Run(int argc, char* argv[])
   const double mapSeconds = timer->GetElapsedTime();
   if (map->GetNumberOfBuiltLevels() == 0)
   {
-    return Fail("cannot build the occlusion map: " + errors->Message);
+    return vtkVarianceOcclusionCliProgram::Fail("cannot build the occlusion map: " + errors->GetMessage());
   }
   std::printf("occlusion map: %d levels, %.1f MiB, built in %.0f ms\n",
     map->GetNumberOfBuiltLevels(), map->GetMapMemorySize() / 1048576.0, 1000.0 * mapSeconds);
@@ -1179,14 +867,15 @@ int Run(int argc, char* argv[])
   mapper->SetOcclusionStrength(options.Strength);
   mapper->SetNumberOfOcclusionLevels(std::min(options.Levels, map->GetNumberOfBuiltLevels()));
   mapper->SetOcclusionOffsetScale(options.OffsetScale);
-  mapper->SetOcclusionCombineMode(choices.Combine);
-  mapper->SetOcclusionThresholdMode(choices.ThresholdMode);
-  mapper->SetOcclusionThresholdValue(choices.ThresholdValue);
+  mapper->SetOcclusionCombineMode(options.Combine);
+  mapper->SetOcclusionThresholdMode(options.ThresholdMode);
+  mapper->SetOcclusionThresholdValue(options.ThresholdValue);
+  mapper->SetOcclusionBound(options.Bound);
   mapper->SetViewDependentOcclusion(options.ViewDependent);
-  mapper->SetShadowMode(choices.ShadowMode);
+  mapper->SetShadowMode(options.ShadowMode);
   mapper->SetShadowLightSize(options.LightSize);
   mapper->SetShadowStrength(options.ShadowStrength);
-  mapper->SetOutputMode(choices.View);
+  mapper->SetOutputMode(options.View);
   errors->Watch(mapper);
 
   const double sand[3] = { 0.95, 0.85, 0.65 };
@@ -1230,7 +919,7 @@ int Run(int argc, char* argv[])
   renderer->ResetCameraClippingRange(volume->GetBounds());
 
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(static_cast<int>(options.Size[0]), static_cast<int>(options.Size[1]));
+  window->SetSize(options.Size[0], options.Size[1]);
   window->SetMultiSamples(0);
   const bool replay = !options.Play.empty();
   window->SetOffScreenRendering(!options.Interactive && !replay);
@@ -1244,9 +933,9 @@ int Run(int argc, char* argv[])
   window->WaitForCompletion();
   timer->StopTimer();
   const double firstSeconds = timer->GetElapsedTime();
-  if (!errors->Message.empty())
+  if (!errors->GetMessage().empty())
   {
-    return Fail("rendering failed: " + errors->Message);
+    return vtkVarianceOcclusionCliProgram::Fail("rendering failed: " + errors->GetMessage());
   }
   std::vector<double> frameSeconds;
   for (int frame = 0; frame < options.Frames; ++frame)
@@ -1261,14 +950,14 @@ int Run(int argc, char* argv[])
     1000.0 * mapSeconds, 1000.0 * firstSeconds);
   if (!frameSeconds.empty())
   {
-    std::printf(", per frame %.0f ms (median of %d at %d x %d)", 1000.0 * Median(frameSeconds),
-      options.Frames, static_cast<int>(options.Size[0]), static_cast<int>(options.Size[1]));
+    std::printf(", per frame %.0f ms (median of %d at %d x %d)", 1000.0 * vtkVarianceOcclusionCliMedian(frameSeconds),
+      options.Frames, options.Size[0], options.Size[1]);
   }
   std::printf("\n");
 
   if (!options.Output.empty() && !replay && !WriteImage(window, options.Output))
   {
-    return Fail("cannot write '" + options.Output + "'");
+    return vtkVarianceOcclusionCliProgram::Fail("cannot write '" + options.Output + "'");
   }
   if (!options.Interactive && !replay)
   {
@@ -1283,8 +972,14 @@ int Run(int argc, char* argv[])
   state.Range[1] = range[1];
   state.Isovalue = isovalue;
   state.SampleDistance = sampleDistance;
-  state.FrameSeconds = frameSeconds.empty() ? firstSeconds : Median(frameSeconds);
+  state.FrameSeconds = frameSeconds.empty() ? firstSeconds : vtkVarianceOcclusionCliMedian(frameSeconds);
 
   return RunWindow(options, state, renderer, window);
 }
 } // namespace
+
+int main(int argc, char* argv[])
+{
+  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionViewer", argc, argv, Run,
+    vtkVarianceOcclusionCliProgram::MessagesHidden);
+}

@@ -3,10 +3,7 @@
 add_executable(vtkVarianceOcclusionMapBenchmark vtkVarianceOcclusionMapBenchmark.cxx)
 target_link_libraries(vtkVarianceOcclusionMapBenchmark PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
-  VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::IOImage)
-# Where to find ../shared/data by default.
-target_compile_definitions(vtkVarianceOcclusionMapBenchmark PRIVATE
-  "VARIANCE_OCCLUSION_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+  VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::IOImage vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
   MODULES VTK::RenderingVarianceOcclusion VTK::IOImage)
 
@@ -14,9 +11,7 @@ vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
 add_executable(vtkVarianceOcclusionMapperBenchmark vtkVarianceOcclusionMapperBenchmark.cxx)
 target_link_libraries(vtkVarianceOcclusionMapperBenchmark PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonSystem VTK::IOImage
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::vtksys)
-target_compile_definitions(vtkVarianceOcclusionMapperBenchmark PRIVATE
-  "VARIANCE_OCCLUSION_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::vtksys vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapperBenchmark
   MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # The example programs' shared property helper.

@@ -7,10 +7,14 @@
 // Prints a table, or JSON with --json. Nothing here is a pass/fail test.
 //
 // Usage: vtkVarianceOcclusionMapBenchmark [--json] [--quick] [--map-only] [--runs N]
-//          [--data-dir DIR] [--sizes 128,256,512]
+//          [--data DIR] [--sizes 128,256,512]
 
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionSceneSource.h"
+
+#include "vtkVarianceOcclusionCliArguments.h"
+#include "vtkVarianceOcclusionCliMedian.h"
+#include "vtkVarianceOcclusionCliProgram.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageAppendComponents.h"
@@ -43,13 +47,6 @@
 
 namespace
 {
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 /// CPU time of the whole process (all threads), in seconds.
 double ProcessCpuSeconds()
 {
@@ -73,9 +70,9 @@ double MedianMs(int runs, const std::function<void()>& f, double* cpuMs = nullpt
   }
   if (cpuMs)
   {
-    *cpuMs = Median(cpu);
+    *cpuMs = vtkVarianceOcclusionCliMedian(cpu);
   }
-  return Median(times);
+  return vtkVarianceOcclusionCliMedian(times);
 }
 
 /// The 1-minute load average: other work on the machine skews timings.
@@ -290,61 +287,31 @@ vtkSmartPointer<vtkImageData> Synthetic(int n, int type)
   widen->Update();
   return widen->GetOutput();
 }
-} // namespace
 
-int main(int argc, char* argv[])
+int Run(int argc, char* argv[])
 {
   bool json = false;
   bool quick = false;
   bool mapOnly = false;
   int runs = 7;
-  std::string dataDir;
+  std::string dataDir = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
   std::vector<int> sizes = { 128, 256, 512 };
-  for (int a = 1; a < argc; ++a)
+  vtkVarianceOcclusionCliArguments args(argc, argv);
+  args.SetUsage("Usage: vtkVarianceOcclusionMapBenchmark [options]\n"
+                "Times the occlusion map's build beside a memcpy floor and stock VTK filters.\n");
+  args.AddFlag("--json", &json, "Print JSON instead of a table.");
+  args.AddFlag("--quick", &quick, "Stock filters once per volume, none at 512^3.");
+  args.AddFlag("--map-only", &mapOnly, "Leave the stock filters out.");
+  args.AddInteger("--runs", &runs, 1, 1000, "Map rebuilds per volume (median printed). Default 7.");
+  args.AddString(
+    "--data", &dataDir, "The scans' folder. Default: ../shared/data beside the source tree.");
+  args.AddString("--data-dir", &dataDir, "Same as --data.");
+  args.AddIntegers("--sizes", &sizes, 8, 1024,
+    "n,n,...: the synthetic scene's resolutions. Default 128,256,512.");
+  const int status = args.Parse();
+  if (status >= 0)
   {
-    const std::string arg = argv[a];
-    if (arg == "--json")
-    {
-      json = true;
-    }
-    else if (arg == "--quick")
-    {
-      quick = true;
-    }
-    else if (arg == "--map-only")
-    {
-      mapOnly = true;
-    }
-    else if (arg == "--runs" && a + 1 < argc)
-    {
-      runs = std::max(1, std::atoi(argv[++a]));
-    }
-    else if (arg == "--data-dir" && a + 1 < argc)
-    {
-      dataDir = argv[++a];
-    }
-    else if (arg == "--sizes" && a + 1 < argc)
-    {
-      sizes.clear();
-      std::stringstream list(argv[++a]);
-      std::string item;
-      while (std::getline(list, item, ','))
-      {
-        sizes.push_back(std::atoi(item.c_str()));
-      }
-    }
-    else
-    {
-      std::fprintf(stderr,
-        "usage: %s [--json] [--quick] [--map-only] [--runs N] [--data-dir DIR] [--sizes 128,256,512]\n",
-        argv[0]);
-      return arg == "--help" ? 0 : 1;
-    }
-  }
-  if (dataDir.empty())
-  {
-    // The scans sit beside the project: ../shared/data from the source root.
-    dataDir = std::string(VARIANCE_OCCLUSION_SOURCE_DIR) + "/../shared/data";
+    return status;
   }
 
   const double loadBefore = LoadAverage();
@@ -434,4 +401,11 @@ int main(int argc, char* argv[])
     std::printf("# %s\n", note.c_str());
   }
   return 0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionMapBenchmark", argc, argv, Run,
+    vtkVarianceOcclusionCliProgram::MessagesOneLine);
 }

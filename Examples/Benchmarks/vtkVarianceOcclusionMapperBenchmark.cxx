@@ -6,12 +6,16 @@
 // rounds) and each row is the median of its frames. Not a test: it prints
 // figures.
 //
-// Usage: vtkVarianceOcclusionMapperBenchmark [--size N] [--frames N] [--json]
+// Usage: vtkVarianceOcclusionMapperBenchmark [--size N|W,H] [--frames N] [--json]
 //        [--data DIR]
 
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVarianceOcclusionExampleProperty.h"
+
+#include "vtkVarianceOcclusionCliArguments.h"
+#include "vtkVarianceOcclusionCliMedian.h"
+#include "vtkVarianceOcclusionCliProgram.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -28,7 +32,6 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
-#include <vtksys/CommandLineArguments.hxx>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
@@ -136,8 +139,7 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   }
   for (Mode& mode : modes)
   {
-    std::sort(mode.Times.begin(), mode.Times.end());
-    rows.push_back({ name, mode.Name, mode.Times[mode.Times.size() / 2] });
+    rows.push_back({ name, mode.Name, vtkVarianceOcclusionCliMedian(mode.Times) });
   }
   for (vtkGPUVolumeRayCastMapper* m : both)
   {
@@ -145,31 +147,37 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   }
   window->RemoveRenderer(renderer);
 }
-} // namespace
 
-int main(int argc, char* argv[])
+int Run(int argc, char* argv[])
 {
-  int size = 512, frames = 7;
+  int size[2] = { 512, 512 };
+  int frames = 7;
   bool json = false;
-  std::string data = std::string(VARIANCE_OCCLUSION_SOURCE_DIR) + "/../shared/data";
-  vtksys::CommandLineArguments arguments;
-  arguments.Initialize(argc, argv);
-  using Args = vtksys::CommandLineArguments;
-  arguments.AddArgument("--size", Args::SPACE_ARGUMENT, &size, "Window size (default 512)");
-  arguments.AddArgument("--frames", Args::SPACE_ARGUMENT, &frames, "Frames per row (default 7)");
-  arguments.AddBooleanArgument("--json", &json, "Print JSON");
-  arguments.AddArgument("--data", Args::SPACE_ARGUMENT, &data, "The CT scans' folder");
-  if (!arguments.Parse())
+  std::string data = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
+  vtkVarianceOcclusionCliArguments args(argc, argv);
+  args.SetUsage("Usage: vtkVarianceOcclusionMapperBenchmark [options]\n"
+                "Frame times of the mapper's modes beside VTK's stock ray caster.\n");
+  args.AddSize("--size", size, 16, 8192, "w,h (or n for n,n): window size. Default 512.");
+  args.AddInteger("--frames", &frames, 1, 1000, "Frames per row (median printed). Default 7.");
+  args.AddFlag("--json", &json, "Print JSON instead of a table.");
+  args.AddString(
+    "--data", &data, "The CT scans' folder. Default: ../shared/data beside the source tree.");
+  args.AddString("--data-dir", &data, "Same as --data.");
+  const int status = args.Parse();
+  if (status >= 0)
   {
-    std::fprintf(stderr, "usage: %s\n%s", argv[0], arguments.GetHelp());
-    return 1;
+    return status;
   }
-  frames = std::max(1, frames);
+  // Debian's VTK draws only through X and aborts without a display.
+  if (!vtkVarianceOcclusionCliProgram::HasDisplay())
+  {
+    return vtkVarianceOcclusionCliProgram::FailWithoutDisplay();
+  }
 
   // One window for every row: a second X window in one process sometimes
   // fails to open under Xvfb.
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(size, size);
+  window->SetSize(size[0], size[1]);
   window->SetMultiSamples(0);
   std::vector<Row> rows;
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
@@ -194,7 +202,8 @@ int main(int argc, char* argv[])
 
   if (json)
   {
-    std::printf("{\"size\": %d, \"frames\": %d, \"rows\": [\n", size, frames);
+    std::printf(
+      "{\"size\": [%d, %d], \"frames\": %d, \"rows\": [\n", size[0], size[1], frames);
     for (size_t r = 0; r < rows.size(); ++r)
     {
       std::printf("  {\"data\": \"%s\", \"mode\": \"%s\", \"ms\": %.1f}%s\n", rows[r].Data.c_str(),
@@ -203,8 +212,8 @@ int main(int argc, char* argv[])
     std::printf("]}\n");
     return 0;
   }
-  std::printf("%dx%d window, median of %d frames, sample distance half a voxel\n", size, size,
-    frames);
+  std::printf("%dx%d window, median of %d frames, sample distance half a voxel\n", size[0],
+    size[1], frames);
   std::printf("%-24s %-26s %10s %9s %9s\n", "data", "mode", "ms/frame", "x stock", "x Phong");
   for (const Row& row : rows)
   {
@@ -225,4 +234,11 @@ int main(int argc, char* argv[])
       row.Milliseconds, row.Milliseconds / stockTime, row.Milliseconds / phongTime);
   }
   return 0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionMapperBenchmark", argc, argv,
+    Run, vtkVarianceOcclusionCliProgram::MessagesOneLine);
 }

@@ -3,10 +3,7 @@ add_executable(vtkVarianceOcclusionFidelityReport vtkVarianceOcclusionFidelityRe
 target_link_libraries(vtkVarianceOcclusionFidelityReport PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
-  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::vtksys)
-# The scans sit beside the project, in ../shared/data (override with --data).
-target_compile_definitions(vtkVarianceOcclusionFidelityReport PRIVATE
-  "VARIANCE_OCCLUSION_DATA_DIR=\"${CMAKE_SOURCE_DIR}/../shared/data\"")
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::vtksys vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionFidelityReport
   MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # The example programs' shared property helper.

@@ -27,8 +27,9 @@
 // red positive, saturating at +-0.5).
 //
 // Usage: vtkVarianceOcclusionFidelityReport [--data DIR] [--size N]
-//   [--rays N] [--output DIR] [--threshold half|iso] [--cpu-only] [--json]
-//   [name:isovalue ...]
+//   [--rays N] [--output DIR] [--threshold half-voxel|isovalue|VALUE]
+//   [--bound chebyshev|hamburger] [--levels N] [--combine max|average]
+//   [--cpu-only] [--json] [name:isovalue ...]
 // The default cases are engine:80 bunny:1500 foot:40 foot:120 headsq:500
 // headsq:1150 from ../shared/data beside the project. The mapper needs an X
 // display (run under xvfb-run); without DISPLAY, or with --cpu-only, only the
@@ -39,6 +40,10 @@
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVarianceOcclusionExampleProperty.h"
+
+#include "vtkVarianceOcclusionCliArguments.h"
+#include "vtkVarianceOcclusionCliProgram.h"
+#include "vtkVarianceOcclusionCliWords.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -71,20 +76,22 @@
 #include <string>
 #include <vector>
 
-#ifndef VARIANCE_OCCLUSION_DATA_DIR
-#define VARIANCE_OCCLUSION_DATA_DIR "../shared/data"
-#endif
-
 namespace
 {
+using Mapper = vtkVarianceOcclusionVolumeMapper;
+
 struct Options
 {
-  std::string DataDirectory = VARIANCE_OCCLUSION_DATA_DIR;
+  std::string DataDirectory = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
   std::string OutputDirectory = ".";
-  int Size = 128;
+  int Size = 128; // pixels of each square panel
   int Rays = 256;
-  bool HalfVoxelThreshold = true;
-  bool Hamburger = false; // the mapper's four-moment bound instead of Chebyshev's
+  // The mapper's and the reference's, which number their modes alike.
+  int ThresholdMode = Mapper::ThresholdHalfVoxelBelow;
+  double ThresholdValue = 0.0; // of ThresholdFixedValue
+  int Levels = 4;
+  int Combine = Mapper::CombineMaximum;
+  int Bound = Mapper::BoundChebyshev; // the mapper's only: the CPU map is Chebyshev's
   bool CpuOnly = false;
   bool Json = false;
   std::vector<std::pair<std::string, double>> Cases;
@@ -186,11 +193,11 @@ bool RenderMapper(vtkImageData* volume, vtkCamera* camera, const Options& option
   mapper->SetSampleDistance(sampleDistance);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOutputModeToOcclusionOnly();
-  mapper->SetOcclusionThresholdMode(options.HalfVoxelThreshold
-      ? vtkVarianceOcclusionVolumeMapper::ThresholdHalfVoxelBelow
-      : vtkVarianceOcclusionVolumeMapper::ThresholdIsovalue);
-  mapper->SetOcclusionBound(options.Hamburger ? vtkVarianceOcclusionVolumeMapper::BoundHamburger
-                                              : vtkVarianceOcclusionVolumeMapper::BoundChebyshev);
+  mapper->SetOcclusionThresholdMode(options.ThresholdMode);
+  mapper->SetOcclusionThresholdValue(options.ThresholdValue);
+  mapper->SetNumberOfOcclusionLevels(options.Levels);
+  mapper->SetOcclusionCombineMode(options.Combine);
+  mapper->SetOcclusionBound(options.Bound);
   double range[2];
   volume->GetPointData()->GetScalars()->GetRange(range);
   const double white[3] = { 1.0, 1.0, 1.0 };
@@ -300,75 +307,70 @@ std::string Sanitize(const std::string& name)
   return out;
 }
 
-int Usage(const char* program)
+/// Fills the options from the command line. Returns -1 to go on, or the
+/// exit status after printing the help or the error.
+int ParseOptions(int argc, char* argv[], Options& options)
 {
-  std::fprintf(stderr,
-    "Usage: %s [--data DIR] [--size N] [--rays N] [--output DIR] [--threshold half|iso]\n"
-    "          [--bound chebyshev|hamburger] [--cpu-only] [--json] [name:isovalue ...]\n"
-    "--bound hamburger renders the mapper with the four-moment bound; the CPU map\n"
-    "column stays Chebyshev's, so compare mapper-neighbourhood with and without.\n",
-    program);
-  return 2;
+  using Words = vtkVarianceOcclusionCliWords;
+  vtkVarianceOcclusionCliArguments args(argc, argv);
+  args.AcceptPositionalArguments(true);
+  args.SetUsage(
+    "Usage: vtkVarianceOcclusionFidelityReport [options] [name:isovalue ...]\n"
+    "Compares the mapper's occlusion, the CPU map, the exact neighbourhood and ray-traced\n"
+    "occlusion on the scans in --data (name.mha), and writes a picture of each case.\n"
+    "Default cases: engine:80 bunny:1500 foot:40 foot:120 headsq:500 headsq:1150.\n");
+  args.AddString("--data", &options.DataDirectory, "The scans' folder. Default: ../shared/data beside the source tree.");
+  args.AddString("--data-dir", &options.DataDirectory, "Same as --data.");
+  args.AddString("--output", &options.OutputDirectory, "Folder for the pictures. Default '.'.");
+  int size[2] = { options.Size, options.Size };
+  args.AddSize("--size", size, 8, 4096, "n (or n,n): image size, square. Default 128.");
+  args.AddInteger("--rays", &options.Rays, 1, 1 << 20,
+    "Ray-traced occlusion: rays per pixel. Default 256.");
+  args.AddWordOrNumber("--threshold", Words::Threshold(), &options.ThresholdMode,
+    Mapper::ThresholdFixedValue, &options.ThresholdValue,
+    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
+  args.AddInteger("--levels", &options.Levels, 1, 8,
+    "Map levels the occlusion samples, 1 to 8. Default 4.");
+  args.AddWord("--combine", Words::Combine(), &options.Combine,
+    "How levels combine: max (default) or average.");
+  args.AddWord("--bound", Words::Bound(), &options.Bound,
+    "The mapper's bound: chebyshev (default) or hamburger (four moments). The CPU map "
+    "column stays Chebyshev's: compare mapper-neighbourhood with and without.");
+  args.AddFlag("--cpu-only", &options.CpuOnly, "Leave the mapper out (no display needed).");
+  args.AddFlag("--json", &options.Json, "Print JSON instead of tables.");
+  const int status = args.Parse();
+  if (status >= 0)
+  {
+    return status;
+  }
+  if (size[0] != size[1])
+  {
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "--size expects a square (n or n,n): the panels are square");
+  }
+  options.Size = size[0];
+  for (const std::string& argument : args.GetPositionalArguments())
+  {
+    const size_t colon = argument.find(':');
+    double isovalue;
+    if (colon == 0 || colon == std::string::npos ||
+      !vtkVarianceOcclusionCliArguments::ToNumber(argument.substr(colon + 1), isovalue))
+    {
+      return vtkVarianceOcclusionCliProgram::Fail(
+        "a case is name:isovalue, e.g. engine:80, got '" + argument + "'");
+    }
+    options.Cases.emplace_back(argument.substr(0, colon), isovalue);
+  }
+  return -1;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+int Run(int argc, char* argv[])
 {
   Options options;
-  for (int a = 1; a < argc; ++a)
+  const int exitStatus = ParseOptions(argc, argv, options);
+  if (exitStatus >= 0)
   {
-    const std::string arg = argv[a];
-    auto next = [&]() -> const char* { return a + 1 < argc ? argv[++a] : nullptr; };
-    if (arg == "--data" || arg == "--output" || arg == "--size" || arg == "--rays" ||
-      arg == "--threshold" || arg == "--bound")
-    {
-      const char* value = next();
-      if (!value)
-      {
-        return Usage(argv[0]);
-      }
-      if (arg == "--data")
-      {
-        options.DataDirectory = value;
-      }
-      else if (arg == "--output")
-      {
-        options.OutputDirectory = value;
-      }
-      else if (arg == "--size")
-      {
-        options.Size = std::max(8, std::atoi(value));
-      }
-      else if (arg == "--rays")
-      {
-        options.Rays = std::max(1, std::atoi(value));
-      }
-      else if (arg == "--bound")
-      {
-        options.Hamburger = std::string(value) == "hamburger";
-      }
-      else
-      {
-        options.HalfVoxelThreshold = std::string(value) != "iso";
-      }
-    }
-    else if (arg == "--cpu-only")
-    {
-      options.CpuOnly = true;
-    }
-    else if (arg == "--json")
-    {
-      options.Json = true;
-    }
-    else if (arg.find(':') != std::string::npos && arg[0] != '-')
-    {
-      const size_t colon = arg.find(':');
-      options.Cases.emplace_back(arg.substr(0, colon), std::atof(arg.c_str() + colon + 1));
-    }
-    else
-    {
-      return Usage(argv[0]);
-    }
+    return exitStatus;
   }
   if (options.Cases.empty())
   {
@@ -377,21 +379,31 @@ int main(int argc, char* argv[])
   }
   if (!vtksys::SystemTools::MakeDirectory(options.OutputDirectory))
   {
-    std::fprintf(stderr, "Cannot create the output folder %s.\n", options.OutputDirectory.c_str());
-    return 1;
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "cannot create the output folder '" + options.OutputDirectory + "'");
   }
-  const char* display = std::getenv("DISPLAY");
-  const bool gpu = !options.CpuOnly && display && *display;
+  const bool gpu = !options.CpuOnly && vtkVarianceOcclusionCliProgram::HasDisplay();
   if (!options.CpuOnly && !gpu && !options.Json)
   {
     std::printf("No DISPLAY: the mapper is skipped (run under xvfb-run for it).\n");
   }
 
   std::ostringstream json;
+  using Words = vtkVarianceOcclusionCliWords;
+  std::ostringstream threshold;
+  if (options.ThresholdMode == Mapper::ThresholdFixedValue)
+  {
+    threshold << options.ThresholdValue;
+  }
+  else
+  {
+    threshold << "\"" << Words::Threshold().GetWord(options.ThresholdMode) << "\"";
+  }
   json << "{\n  \"size\": " << options.Size << ",\n  \"rays\": " << options.Rays
-       << ",\n  \"bound\": \"" << (options.Hamburger ? "hamburger" : "chebyshev") << "\""
-       << ",\n  \"threshold\": \"" << (options.HalfVoxelThreshold ? "half-voxel-below" : "isovalue")
-       << "\",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
+       << ",\n  \"bound\": \"" << Words::Bound().GetWord(options.Bound) << "\""
+       << ",\n  \"threshold\": " << threshold.str() << ",\n  \"levels\": " << options.Levels
+       << ",\n  \"combine\": \"" << Words::Combine().GetWord(options.Combine) << "\""
+       << ",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
   int failures = 0, reported = 0;
   for (size_t c = 0; c < options.Cases.size(); ++c)
   {
@@ -401,7 +413,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkMetaImageReader> reader;
     if (!reader->CanReadFile(path.c_str()))
     {
-      std::fprintf(stderr, "Cannot read %s: skipped.\n", path.c_str());
+      vtkVarianceOcclusionCliProgram::Warn("cannot read '" + path + "': skipped");
       ++failures;
       continue;
     }
@@ -428,9 +440,10 @@ int main(int argc, char* argv[])
     reference->SetImageSize(options.Size, options.Size);
     reference->SetIsovalue(isovalue);
     reference->SetNumberOfRays(options.Rays);
-    reference->SetOcclusionThresholdMode(options.HalfVoxelThreshold
-        ? vtkVarianceOcclusionReferenceRenderer::ThresholdHalfVoxelBelow
-        : vtkVarianceOcclusionReferenceRenderer::ThresholdIsovalue);
+    reference->SetOcclusionThresholdMode(options.ThresholdMode);
+    reference->SetOcclusionThresholdValue(options.ThresholdValue);
+    reference->SetNumberOfOcclusionLevels(options.Levels);
+    reference->SetOcclusionCombineMode(options.Combine);
     reference->ComputeShadowVisibilityOff();
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
@@ -518,7 +531,7 @@ int main(int argc, char* argv[])
     writer->Write();
     if (writer->GetErrorCode() != 0)
     {
-      std::fprintf(stderr, "Cannot write %s.\n", png.c_str());
+      vtkVarianceOcclusionCliProgram::Warn("cannot write '" + png + "'");
       ++failures;
     }
 
@@ -574,5 +587,12 @@ int main(int argc, char* argv[])
     json << "\n  ]\n}\n";
     std::printf("%s", json.str().c_str());
   }
-  return failures == 0 ? 0 : 1;
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionFidelityReport", argc, argv, Run,
+    vtkVarianceOcclusionCliProgram::MessagesOneLine);
 }

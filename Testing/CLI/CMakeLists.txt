@@ -1,5 +1,5 @@
-# Tests of the viewer (Examples/vtkVarianceOcclusionViewer.cxx) and of the
-# pipeline examples. Every test runs a program through
+# Tests of the viewer (Examples/vtkVarianceOcclusionViewer.cxx), of the
+# other programs' command lines and of the pipeline examples. Every test runs a program through
 # vtkVarianceOcclusionCLITest (see its header comment): it checks the exit
 # status, that a failure says one line, the output, and the image against
 # Testing/Data/Baseline by vtkTesting's comparison.
@@ -177,6 +177,38 @@ set_tests_properties(TestVarianceOcclusionRenderBad-NoDisplay PROPERTIES ENVIRON
 vo_cli_test(TestVarianceOcclusionRenderBad-MissingValue
   --fail --stderr "^vtkVarianceOcclusionViewer: option '--isovalue' needs a value"
   -- "${_viewer}" --isovalue)
+
+# The other programs read their options through the same library
+# (Examples/Cli): the same help, and the same one-line errors for the same
+# options.
+foreach (_program IN ITEMS FidelityReport MapBenchmark MapperBenchmark)
+  vo_cli_test(TestVarianceOcclusionProgramHelp-${_program}
+    --stdout "^Usage: vtkVarianceOcclusion${_program} .*--help"
+    -- "$<TARGET_FILE:vtkVarianceOcclusion${_program}>" --help)
+endforeach ()
+function (vo_cli_program_bad name program message)
+  vo_cli_test(TestVarianceOcclusionProgramBad-${name}
+    --fail --stderr "^vtkVarianceOcclusion${program}: ${message}"
+    -- "$<TARGET_FILE:vtkVarianceOcclusion${program}>" ${ARGN})
+endfunction ()
+vo_cli_program_bad(ReportThreshold FidelityReport
+  "--threshold expects half-voxel, isovalue or a number, got 'bogus'" --threshold bogus)
+vo_cli_program_bad(ReportBound FidelityReport
+  "--bound expects chebyshev or hamburger, got 'cheb'" --bound cheb)
+vo_cli_program_bad(ReportSize FidelityReport "--size expects a square" --size 64,32)
+vo_cli_program_bad(ReportLevels FidelityReport "--levels expects an integer from 1 to 8"
+  --levels 9)
+vo_cli_program_bad(ReportCase FidelityReport "a case is name:isovalue" engine)
+vo_cli_program_bad(MapSizes MapBenchmark "--sizes expects comma-separated integers"
+  --sizes 128,x)
+vo_cli_program_bad(MapArgument MapBenchmark "unexpected argument 'extra'" extra)
+vo_cli_program_bad(MapperSize MapperBenchmark "--size expects N or W,H" --size 2)
+vo_cli_program_bad(MapperFrames MapperBenchmark "option '--frames' needs a value" --frames)
+vo_cli_program_bad(MapperUnknown MapperBenchmark "unknown option '--bogus'" --bogus)
+# The viewer's words are the report's: the same table, the same message.
+vo_cli_bad(BadCombine "--combine expects max or average, got 'avg'" --combine avg)
+vo_cli_bad(BadThreshold "--threshold expects half-voxel, isovalue or a number" --threshold x)
+vo_cli_bad(BadLevels "--levels expects an integer from 1 to 8" --levels 0)
 
 # A real scan (../shared/data, see its README), when it is there.
 vo_cli_test(TestVarianceOcclusionRenderScan

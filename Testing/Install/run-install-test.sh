@@ -16,9 +16,8 @@ cmake --build "$work/downstream" > "$work/build.log" 2>&1 || { cat "$work/build.
 "$work/downstream/downstream"
 # The installed programs run from the prefix with no environment set.
 "$work/prefix/bin/vtkVarianceOcclusionViewer" --help | grep -q "Usage: " && echo "viewer runs"
-# (The report prints its usage and exits 1 for --help.)
-report="$("$work/prefix/bin/vtkVarianceOcclusionFidelityReport" --help 2>&1 || true)"
-grep -q "Usage: " <<< "$report" && echo "fidelity report runs"
+"$work/prefix/bin/vtkVarianceOcclusionFidelityReport" --help | grep -q "Usage: " \
+  && echo "fidelity report runs"
 package="$(find "$work/prefix" -name __init__.py -path "*vtkvarianceocclusion*" | head -n 1)"
 if [ -n "$package" ]; then
   PYTHONPATH="$(dirname "$(dirname "$package")")" /usr/bin/python3 -c \

@@ -1,0 +1,17 @@
+# What the example programs share: argument parsing, the top-level error
+# handling, the progress line and the words of the options.
+add_library(vtkVarianceOcclusionCli STATIC
+  vtkVarianceOcclusionCliArguments.cxx
+  vtkVarianceOcclusionCliErrorObserver.cxx
+  vtkVarianceOcclusionCliMedian.cxx
+  vtkVarianceOcclusionCliProgram.cxx
+  vtkVarianceOcclusionCliProgress.cxx
+  vtkVarianceOcclusionCliWordTable.cxx
+  vtkVarianceOcclusionCliWords.cxx)
+target_include_directories(vtkVarianceOcclusionCli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vtkVarianceOcclusionCli
+  PUBLIC VTK::CommonCore VTK::vtksys
+  PRIVATE VTK::RenderingVarianceOcclusion)
+# The scans sit beside the project, in ../shared/data (the programs' --data).
+target_compile_definitions(vtkVarianceOcclusionCli PRIVATE
+  "VARIANCE_OCCLUSION_DATA_DIR=\"${CMAKE_SOURCE_DIR}/../shared/data\"")
