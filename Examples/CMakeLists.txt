@@ -10,8 +10,14 @@ target_include_directories(vtkVarianceOcclusionVolumeCheck PUBLIC "${CMAKE_CURRE
 target_link_libraries(vtkVarianceOcclusionVolumeCheck PUBLIC VTK::vtksys)
 
 # The main program: renders a volume (or the built-in scene) to a PNG or in a
-# window. scripts/run-demo.sh runs it.
-add_executable(vtkVarianceOcclusionViewer vtkVarianceOcclusionViewer.cxx)
+# window. scripts/run-demo.sh runs it. Options, loading, scene and window
+# each have their own source in Viewer/.
+add_executable(vtkVarianceOcclusionViewer
+  Viewer/vtkVarianceOcclusionViewer.cxx
+  Viewer/vtkVarianceOcclusionViewerLoading.cxx
+  Viewer/vtkVarianceOcclusionViewerOptions.cxx
+  Viewer/vtkVarianceOcclusionViewerScene.cxx
+  Viewer/vtkVarianceOcclusionViewerWindow.cxx)
 target_link_libraries(vtkVarianceOcclusionViewer PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::ImagingStatistics VTK::InteractionStyle

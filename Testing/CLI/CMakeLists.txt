@@ -1,5 +1,5 @@
-# Tests of the viewer (Examples/vtkVarianceOcclusionViewer.cxx), of the
-# other programs' command lines and of the pipeline examples. Every test runs a program through
+# Tests of the viewer (Examples/Viewer), of the other programs' command lines
+# and of the pipeline examples. Every test runs a program through
 # vtkVarianceOcclusionCLITest (see its header comment): it checks the exit
 # status, that a failure says one line, the output, and the image against
 # Testing/Data/Baseline by vtkTesting's comparison.

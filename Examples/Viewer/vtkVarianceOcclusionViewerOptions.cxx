@@ -1,0 +1,116 @@
+#include "vtkVarianceOcclusionViewerOptions.h"
+
+#include "vtkVarianceOcclusionCliArguments.h"
+#include "vtkVarianceOcclusionCliProgram.h"
+#include "vtkVarianceOcclusionCliWords.h"
+
+#include <vtksys/SystemTools.hxx>
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionParseViewerOptions(
+  int argc, char* argv[], vtkVarianceOcclusionViewerOptions& options)
+{
+  using Words = vtkVarianceOcclusionCliWords;
+  vtkVarianceOcclusionCliArguments args(argc, argv);
+  args.AcceptPositionalArguments(true);
+  args.SetUsage("Usage: vtkVarianceOcclusionViewer [options] [volume]\n"
+                "Renders an isosurface with variance occlusion map ambient occlusion.\n"
+                "volume: .mha/.mhd, .vti, .nrrd/.nhdr, a DICOM series folder, or raw with\n"
+                "--raw-dims. Without one: a synthetic scene of concavities and overhangs.\n");
+  args.AddNumber("--memory-limit", &options.MemoryLimit,
+    "MiB the input's voxels may take; larger inputs are refused before anything is read. "
+    "Default: half the physical memory.");
+  args.AddNumbers("--raw-dims", &options.RawDimensions,
+    "nx,ny,nz: read the input as raw voxels of these dimensions, x fastest.");
+  args.AddWord("--raw-type", Words::RawType(), &options.RawType,
+    "Raw voxel type: uint8 (default), int8, uint16, int16, uint32, int32, float, double.");
+  args.AddNumbers("--raw-spacing", &options.RawSpacing, "sx,sy,sz: raw voxel spacing. Default 1,1,1.");
+  args.AddInteger("--raw-header", &options.RawHeaderSize, 0, VTK_INT_MAX,
+    "Bytes to skip at the start of a raw file. Default 0.");
+  args.AddFlag("--raw-big-endian", &options.RawBigEndian,
+    "Raw voxels are big endian (default little endian).");
+  args.AddNumber("--mask-above", &options.MaskAbove,
+    "Voxels at or above this value become the lowest value (a scanner's out-of-view mark).");
+  args.AddInteger("--scene-resolution", &options.SceneResolution, 8, 1024,
+    "Samples per axis of the synthetic scene used when no file is given. Default 128.");
+  args.AddNumber("--isovalue", &options.Isovalue,
+    "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
+  args.AddNumber("--sample-distance", &options.SampleDistance, 0.0, VTK_DOUBLE_MAX,
+    "Ray step in world units. Default: the smallest spacing.");
+  args.AddFlag("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
+  args.AddNumber(
+    "--strength", &options.Strength, 0.0, 1.0, "Occlusion strength, 0 to 1. Default 1.");
+  args.AddInteger("--levels", &options.Levels, 1, 8,
+    "Map levels the occlusion samples, 1 to 8. Default 4.");
+  args.AddNumber("--offset-scale", &options.OffsetScale,
+    "Sample offset along the normal in units of each level's sigma. Default 2.");
+  args.AddWord("--combine", Words::Combine(), &options.Combine,
+    "How levels combine: max (default) or average.");
+  args.AddWordOrNumber("--threshold", Words::Threshold(), &options.ThresholdMode,
+    vtkVarianceOcclusionVolumeMapper::ThresholdFixedValue, &options.ThresholdValue,
+    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
+  args.AddWord("--bound", Words::Bound(), &options.Bound,
+    "Occlusion bound: chebyshev (default, two moments) or hamburger (four moments).");
+  args.AddFlag(
+    "--view-dependent", &options.ViewDependent, "View-dependent occlusion (normal + view).");
+  args.AddWord("--shadows", Words::Shadows(), &options.ShadowMode,
+    "Shadows: none (default), hard or soft.");
+  args.AddNumber("--light-size", &options.LightSize, 0.0, VTK_DOUBLE_MAX,
+    "Soft shadows: penumbra width per unit of distance from the occluder. Default 0.1.");
+  args.AddNumber("--shadow-strength", &options.ShadowStrength, 0.0, 1.0,
+    "Shadow strength, 0 to 1. Default 1.");
+  args.AddNumbers("--light", &options.Light,
+    "x,y,z: direction to the light in camera coordinates (x right, y up, z to the viewer). "
+    "Default -0.4,1,-0.2 (above, a little left and behind).");
+  args.AddWord("--view", Words::View(), &options.View,
+    "What to show: shaded (default), occlusion (1 - occlusion as grey) or shadow.");
+  args.AddSize("--size", options.Size, 16, 8192, "w,h (or n for n,n): image size. Default 512,512.");
+  args.AddNumber("--azimuth", &options.Azimuth,
+    "Camera azimuth in degrees about the volume's z axis. Default 35.");
+  args.AddNumber("--elevation", &options.Elevation, "Camera elevation in degrees. Default 30.");
+  args.AddNumber("--zoom", &options.Zoom, "Camera zoom after fitting the volume, > 0. Default 1.15.");
+  args.AddNumber("--roll", &options.Roll,
+    "Camera roll in degrees (180 turns data whose z axis points down upright). Default 0.");
+  args.AddString("--output", &options.Output,
+    "Write a PNG here. Default variance-occlusion.png unless --interactive.");
+  args.AddFlag(
+    "--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
+  args.AddString("--record", &options.Record,
+    "With --interactive: save the mouse and key events to this file.");
+  args.AddString("--play", &options.Play,
+    "Replay events saved by --record in the window, then write --output and quit.");
+  args.AddInteger("--frames", &options.Frames, 0, VTK_INT_MAX,
+    "Frames timed after the first one (median printed). Default 5.");
+  const int status = args.Parse();
+  if (status >= 0)
+  {
+    return status;
+  }
+  const std::vector<std::string>& inputs = args.GetPositionalArguments();
+  if (inputs.size() > 1)
+  {
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "more than one input: '" + inputs[0] + "' and '" + inputs[1] + "'");
+  }
+  options.Input = inputs.empty() ? "" : inputs[0];
+
+  if (!(options.Zoom > 0))
+  {
+    return vtkVarianceOcclusionCliProgram::Fail("--zoom expects a number > 0");
+  }
+  // Debian's VTK draws only through X and aborts without a display.
+  if (!vtkVarianceOcclusionCliProgram::HasDisplay())
+  {
+    return vtkVarianceOcclusionCliProgram::FailWithoutDisplay();
+  }
+  if (!options.Play.empty() && !vtksys::SystemTools::FileExists(options.Play, true))
+  {
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "cannot read the events in '" + options.Play + "': no such file");
+  }
+  if (options.Output.empty() && !options.Interactive)
+  {
+    options.Output = "variance-occlusion.png";
+  }
+  return -1;
+}
