@@ -36,5 +36,17 @@ vtk_add_test_cxx(vtkVarianceOcclusionReferenceCxxTests reference_tests
 vtk_test_cxx_executable(vtkVarianceOcclusionReferenceCxxTests reference_tests)
 target_link_libraries(vtkVarianceOcclusionReferenceCxxTests PRIVATE glm::glm)
 
+# The mapper's estimators, the shipped GLSL (Module/glsl/*Bounds.glsl)
+# compiled as C++ by vtkVarianceOcclusionTestOracle.h: arithmetic only, no
+# rendering, no baselines.
+vtk_add_test_cxx(vtkVarianceOcclusionBoundCxxTests bound_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestVarianceOcclusionMomentBound.cxx
+  )
+vtk_test_cxx_executable(vtkVarianceOcclusionBoundCxxTests bound_tests)
+target_link_libraries(vtkVarianceOcclusionBoundCxxTests PRIVATE glm::glm)
+target_include_directories(vtkVarianceOcclusionBoundCxxTests PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/glsl")
+
 # The mapper's tests are listed beside their sources.
 include(vtkVarianceOcclusionMapperTests.cmake)

@@ -7,7 +7,7 @@
 // A constant volume is no error: its map is valid and all zero.
 
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionMapReference.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"

@@ -20,7 +20,7 @@
 
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionMapReference.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 
 #include "vtkDataArray.h"

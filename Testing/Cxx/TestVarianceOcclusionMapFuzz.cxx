@@ -8,7 +8,7 @@
 // (200 by default; scripts/fuzz.sh runs as many as asked).
 
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionMapReference.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"

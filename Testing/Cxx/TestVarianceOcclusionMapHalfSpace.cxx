@@ -17,7 +17,7 @@
 
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionMapReference.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkImageData.h"
 #include "vtkNew.h"

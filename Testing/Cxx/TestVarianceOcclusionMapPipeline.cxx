@@ -5,7 +5,7 @@
 // not depend on the number of threads.
 
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionMapReference.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"

@@ -5,7 +5,7 @@
 // half precision.
 
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionMapReference.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"

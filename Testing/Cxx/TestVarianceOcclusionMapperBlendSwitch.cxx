@@ -6,7 +6,7 @@
 // isosurface frames differ from stock only by occlusion, so they are only
 // checked to darken.
 
-#include "vtkVarianceOcclusionDropInScenes.h"
+#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 

@@ -11,7 +11,7 @@
 // CutAwayMaterialOccludes on, B must still show (mean difference at least
 // 1/255), so the test can tell the two apart.
 
-#include "vtkVarianceOcclusionCutScene.h"
+#include "vtkVarianceOcclusionTestCutScene.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 

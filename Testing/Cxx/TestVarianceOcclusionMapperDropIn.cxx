@@ -1,4 +1,4 @@
-// The drop-in suite: every scene of vtkVarianceOcclusionDropInScenes.h is
+// The drop-in suite: every scene of vtkVarianceOcclusionTestDropInScenes.h is
 // rendered with VTK's stock vtkOpenGLGPUVolumeRayCastMapper and with
 // vtkVarianceOcclusionVolumeMapper, in one process and one window, and the
 // two pictures are compared: the mean absolute channel difference and the
@@ -21,7 +21,7 @@
 // mapper must warn and light the volume with the first six, so that its
 // picture equals the stock mapper's with six lights.
 
-#include "vtkVarianceOcclusionDropInScenes.h"
+#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 

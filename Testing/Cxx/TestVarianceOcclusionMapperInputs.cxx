@@ -14,7 +14,7 @@
 // And the occlusion must be there at all: over the surface (every pixel but
 // the blue background) the mean grey lies between 5/255 and 250/255.
 
-#include "vtkVarianceOcclusionDropInScenes.h"
+#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"

@@ -7,7 +7,7 @@
 // 0.5/255 over the picture; a silently broken shader draws nothing or a
 // surface at the wrong isovalue).
 
-#include "vtkVarianceOcclusionDropInScenes.h"
+#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 

@@ -6,7 +6,7 @@
 // first picture (mean difference 0.5/255 at most): a crash, a missing
 // texture (no occlusion) or a stale one shows.
 
-#include "vtkVarianceOcclusionDropInScenes.h"
+#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 

@@ -2,7 +2,7 @@
 // clear errors for bad input, deterministic and NaN-free output, the
 // automatic parameters, a user-supplied map, and PrintSelf.
 
-#include "TestVarianceOcclusionReferenceUtilities.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkExecutive.h"

@@ -1,5 +1,5 @@
 // The CPU reference renderer cuts as the mapper does: on the scene of
-// vtkVarianceOcclusionCutScene.h, cut by a clipping plane and then by a
+// vtkVarianceOcclusionTestCutScene.h, cut by a clipping plane and then by a
 // cropping region that remove box B, every output (hit mask, map
 // occlusion, exact neighbourhood occlusion, ray-traced occlusion, shadow
 // visibility) must equal that of the volume that never had B, cut the same
@@ -7,8 +7,8 @@
 // on the occlusions and shadows must not (B still counts: a largest
 // difference of at least 0.1 in each).
 
-#include "TestVarianceOcclusionReferenceUtilities.h"
-#include "vtkVarianceOcclusionCutScene.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
+#include "vtkVarianceOcclusionTestCutScene.h"
 #include "vtkVarianceOcclusionTestCompare.h"
 
 #include "vtkNew.h"

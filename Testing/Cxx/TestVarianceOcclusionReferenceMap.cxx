@@ -11,7 +11,7 @@
 //    everywhere, for any threshold (here the paper's half voxel below).
 
 #include "vtkVarianceOcclusionTestCompare.h"
-#include "TestVarianceOcclusionReferenceUtilities.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkNew.h"
 #include "vtkVarianceOcclusionMap.h"

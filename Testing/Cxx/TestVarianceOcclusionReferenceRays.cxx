@@ -30,7 +30,7 @@
 // over the disk.
 
 #include "vtkVarianceOcclusionTestCompare.h"
-#include "TestVarianceOcclusionReferenceUtilities.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkNew.h"
 

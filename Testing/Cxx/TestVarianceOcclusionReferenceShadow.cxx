@@ -6,7 +6,7 @@
 // are not compared; every other floor pixel must match.
 
 #include "vtkVarianceOcclusionTestCompare.h"
-#include "TestVarianceOcclusionReferenceUtilities.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkNew.h"
 

@@ -4,7 +4,6 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperHalfSpace.cxx
   TestVarianceOcclusionMapperShadows.cxx
   TestVarianceOcclusionMapperBadInput.cxx
-  TestVarianceOcclusionMomentBound.cxx
   TestVarianceOcclusionMapperDropIn.cxx
   TestVarianceOcclusionMapperBlendSwitch.cxx
   TestVarianceOcclusionMapperTwoWindows.cxx

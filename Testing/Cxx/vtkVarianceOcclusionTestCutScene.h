@@ -1,13 +1,13 @@
 /**
- * @file vtkVarianceOcclusionCutScene.h
+ * @file vtkVarianceOcclusionTestCutScene.h
  * @brief Test helper: a floor, a box A and a box B floating beside it,
  * between A and a light from the upper right; with or without B. A
  * clipping plane or a cropping region at x = 0.1 removes B (and the floor
  * past it), so the volume without B, cut the same way, is what the cut
  * volume must look like when cut-away material does not occlude.
  */
-#ifndef vtkVarianceOcclusionCutScene_h
-#define vtkVarianceOcclusionCutScene_h
+#ifndef vtkVarianceOcclusionTestCutScene_h
+#define vtkVarianceOcclusionTestCutScene_h
 
 #include "vtkImageData.h"
 #include "vtkSmartPointer.h"

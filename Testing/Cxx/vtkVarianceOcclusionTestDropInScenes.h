@@ -1,11 +1,11 @@
 /**
- * @file vtkVarianceOcclusionDropInScenes.h
+ * @file vtkVarianceOcclusionTestDropInScenes.h
  * @brief Test helper: the kinds of GPU ray-cast scenes VTK users build,
  * each made for any vtkGPUVolumeRayCastMapper, so that the stock mapper and
  * vtkVarianceOcclusionVolumeMapper render the same scene in one process.
  */
-#ifndef vtkVarianceOcclusionDropInScenes_h
-#define vtkVarianceOcclusionDropInScenes_h
+#ifndef vtkVarianceOcclusionTestDropInScenes_h
+#define vtkVarianceOcclusionTestDropInScenes_h
 
 #include "vtkActor.h"
 #include "vtkCamera.h"

@@ -1,14 +1,14 @@
 /**
- * @file vtkVarianceOcclusionMapReference.h
- * @brief Brute-force reference of the variance occlusion map, for tests.
+ * @file vtkVarianceOcclusionTestMapReference.h
+ * @brief Test helper: a brute-force reference of the variance occlusion map.
  *
  * Written independently of the fast separable path: moments in double
  * precision and direct (non-separable) 3-D convolutions with clamped borders.
  * It shares only the 1-D kernel weights, which the tests check on their own
  * (sum, variance, the doubling of the footprint).
  */
-#ifndef vtkVarianceOcclusionMapReference_h
-#define vtkVarianceOcclusionMapReference_h
+#ifndef vtkVarianceOcclusionTestMapReference_h
+#define vtkVarianceOcclusionTestMapReference_h
 
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkDataArray.h"

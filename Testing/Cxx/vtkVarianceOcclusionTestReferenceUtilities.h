@@ -1,12 +1,13 @@
 /**
- * @file TestVarianceOcclusionReferenceUtilities.h
- * @brief Small helpers shared by the tests of vtkVarianceOcclusionReferenceRenderer.
+ * @file vtkVarianceOcclusionTestReferenceUtilities.h
+ * @brief Test helper: small pieces shared by the tests of
+ * vtkVarianceOcclusionReferenceRenderer.
  *
  * Volumes sampled from an analytic field, cameras looking straight down, and
  * access to the renderer's output arrays.
  */
-#ifndef TestVarianceOcclusionReferenceUtilities_h
-#define TestVarianceOcclusionReferenceUtilities_h
+#ifndef vtkVarianceOcclusionTestReferenceUtilities_h
+#define vtkVarianceOcclusionTestReferenceUtilities_h
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
