@@ -113,6 +113,11 @@ if (VARIANCE_OCCLUSION_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
+# LICENSE is installed here, not named in vtk.module: Debian's VTK 9.1 vtk_module_scan has no LICENSE_FILES key.
+# The package holds it as /usr/share/doc/variance-occlusion/copyright, where Debian keeps licenses.
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/variance-occlusion"
+  RENAME copyright)
+
 # A Debian package of the install tree: `cpack -G DEB` in a build configured
 # with -DCMAKE_INSTALL_PREFIX=/usr (see the README). Its dependencies come
 # from the libraries' own (dpkg-shlibdeps), plus VTK's Python modules.

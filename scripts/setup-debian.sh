@@ -3,7 +3,7 @@
 # Nothing else is downloaded: VTK, GLM and Mesa all come from Debian.
 set -euo pipefail
 packages=(build-essential cmake libvtk9-dev vtk9 python3-vtk9 python3-numpy
-          libglm-dev xvfb xauth libgl1-mesa-dri)
+          libglm-dev xvfb xauth libgl1-mesa-dri clang-format)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -13,7 +13,8 @@ depends="$(dpkg-deb -f "$deb" Depends)"
 missing=0
 for wanted in libvtkRenderingVarianceOcclusion.so VarianceOcclusionConfig.cmake \
   bin/vtkVarianceOcclusionViewer bin/vtkVarianceOcclusionFidelityReport \
-  vtkvarianceocclusion/__init__.py vtkVarianceOcclusionVolumeMapper.h; do
+  vtkvarianceocclusion/__init__.py vtkVarianceOcclusionVolumeMapper.h \
+  doc/variance-occlusion/copyright; do
   if ! grep -q "$wanted" <<< "$contents"; then
     echo "the package lacks $wanted"
     missing=1
