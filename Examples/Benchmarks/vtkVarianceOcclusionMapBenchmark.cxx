@@ -294,7 +294,7 @@ int Run(int argc, char* argv[])
   bool quick = false;
   bool mapOnly = false;
   int runs = 7;
-  std::string dataDir = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
+  std::string dataDir;
   std::vector<int> sizes = { 128, 256, 512 };
   vtkVarianceOcclusionCliArguments args(argc, argv);
   args.SetUsage("Usage: vtkVarianceOcclusionMapBenchmark [options]\n"
@@ -303,9 +303,7 @@ int Run(int argc, char* argv[])
   args.AddFlag("--quick", &quick, "Stock filters once per volume, none at 512^3.");
   args.AddFlag("--map-only", &mapOnly, "Leave the stock filters out.");
   args.AddInteger("--runs", &runs, 1, 1000, "Map rebuilds per volume (median printed). Default 7.");
-  args.AddString(
-    "--data", &dataDir, "The scans' folder. Default: ../shared/data beside the source tree.");
-  args.AddString("--data-dir", &dataDir, "Same as --data.");
+  args.AddDataDirectory(&dataDir);
   args.AddIntegers("--sizes", &sizes, 8, 1024,
     "n,n,...: the synthetic scene's resolutions. Default 128,256,512.");
   const int status = args.Parse();

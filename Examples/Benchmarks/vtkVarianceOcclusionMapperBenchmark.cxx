@@ -153,16 +153,14 @@ int Run(int argc, char* argv[])
   int size[2] = { 512, 512 };
   int frames = 7;
   bool json = false;
-  std::string data = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
+  std::string data;
   vtkVarianceOcclusionCliArguments args(argc, argv);
   args.SetUsage("Usage: vtkVarianceOcclusionMapperBenchmark [options]\n"
                 "Frame times of the mapper's modes beside VTK's stock ray caster.\n");
   args.AddSize("--size", size, 16, 8192, "w,h (or n for n,n): window size. Default 512.");
   args.AddInteger("--frames", &frames, 1, 1000, "Frames per row (median printed). Default 7.");
   args.AddFlag("--json", &json, "Print JSON instead of a table.");
-  args.AddString(
-    "--data", &data, "The CT scans' folder. Default: ../shared/data beside the source tree.");
-  args.AddString("--data-dir", &data, "Same as --data.");
+  args.AddDataDirectory(&data);
   const int status = args.Parse();
   if (status >= 0)
   {

@@ -2,6 +2,9 @@
 
 #include "vtkVarianceOcclusionCliProgram.h"
 #include "vtkVarianceOcclusionCliWordTable.h"
+#include "vtkVarianceOcclusionCliWords.h"
+
+#include "vtkVarianceOcclusionVolumeMapper.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -244,6 +247,44 @@ void vtkVarianceOcclusionCliArguments::AddWordOrNumber(const char* option,
       return "expects " + words.ListWords("a number") + Got(text);
     },
     help);
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionCliArguments::AddLevels(int* levels)
+{
+  this->AddInteger(
+    "--levels", levels, 1, 8, "Map levels the occlusion samples, 1 to 8. Default 4.");
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionCliArguments::AddCombine(int* combine)
+{
+  this->AddWord("--combine", vtkVarianceOcclusionCliWords::Combine(), combine,
+    "How levels combine: max (default) or average.");
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionCliArguments::AddThreshold(int* mode, double* value)
+{
+  this->AddWordOrNumber("--threshold", vtkVarianceOcclusionCliWords::Threshold(), mode,
+    vtkVarianceOcclusionVolumeMapper::ThresholdFixedValue, value,
+    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionCliArguments::AddBound(int* bound, const char* help)
+{
+  this->AddWord("--bound", vtkVarianceOcclusionCliWords::Bound(), bound,
+    help ? help : "Occlusion bound: chebyshev (default, two moments) or hamburger (four moments).");
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionCliArguments::AddDataDirectory(std::string* directory)
+{
+  *directory = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
+  this->AddString(
+    "--data", directory, "The CT scans' folder. Default: ../shared/data beside the source tree.");
+  this->AddString("--data-dir", directory, "Same as --data.");
 }
 
 //------------------------------------------------------------------------------

@@ -62,6 +62,20 @@ public:
   void AddWordOrNumber(const char* option, const vtkVarianceOcclusionCliWordTable& words,
     int* value, int numberValue, double* number, const char* help);
 
+  ///@{
+  /// The occlusion options of the mapper (and of the reference renderer),
+  /// spelled, read and explained alike in every program: --levels 1 to 8,
+  /// --combine, --threshold (a word or a value) and --bound.
+  void AddLevels(int* levels);
+  void AddCombine(int* combine);
+  void AddThreshold(int* mode, double* value);
+  void AddBound(int* bound, const char* help = nullptr);
+  ///@}
+
+  /// --data DIR, also spelled --data-dir: the CT scans' folder. Sets
+  /// *directory to the default, vtkVarianceOcclusionCliProgram's.
+  void AddDataDirectory(std::string* directory);
+
   /// Whether the program takes arguments besides the options. Default false.
   void AcceptPositionalArguments(bool accept) { this->AcceptsPositionals = accept; }
 

@@ -82,7 +82,7 @@ using Mapper = vtkVarianceOcclusionVolumeMapper;
 
 struct Options
 {
-  std::string DataDirectory = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
+  std::string DataDirectory; // --data
   std::string OutputDirectory = ".";
   int Size = 128; // pixels of each square panel
   int Rays = 256;
@@ -311,7 +311,6 @@ std::string Sanitize(const std::string& name)
 /// exit status after printing the help or the error.
 int ParseOptions(int argc, char* argv[], Options& options)
 {
-  using Words = vtkVarianceOcclusionCliWords;
   vtkVarianceOcclusionCliArguments args(argc, argv);
   args.AcceptPositionalArguments(true);
   args.SetUsage(
@@ -319,21 +318,16 @@ int ParseOptions(int argc, char* argv[], Options& options)
     "Compares the mapper's occlusion, the CPU map, the exact neighbourhood and ray-traced\n"
     "occlusion on the scans in --data (name.mha), and writes a picture of each case.\n"
     "Default cases: engine:80 bunny:1500 foot:40 foot:120 headsq:500 headsq:1150.\n");
-  args.AddString("--data", &options.DataDirectory, "The scans' folder. Default: ../shared/data beside the source tree.");
-  args.AddString("--data-dir", &options.DataDirectory, "Same as --data.");
+  args.AddDataDirectory(&options.DataDirectory);
   args.AddString("--output", &options.OutputDirectory, "Folder for the pictures. Default '.'.");
   int size[2] = { options.Size, options.Size };
   args.AddSize("--size", size, 8, 4096, "n (or n,n): image size, square. Default 128.");
   args.AddInteger("--rays", &options.Rays, 1, 1 << 20,
     "Ray-traced occlusion: rays per pixel. Default 256.");
-  args.AddWordOrNumber("--threshold", Words::Threshold(), &options.ThresholdMode,
-    Mapper::ThresholdFixedValue, &options.ThresholdValue,
-    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
-  args.AddInteger("--levels", &options.Levels, 1, 8,
-    "Map levels the occlusion samples, 1 to 8. Default 4.");
-  args.AddWord("--combine", Words::Combine(), &options.Combine,
-    "How levels combine: max (default) or average.");
-  args.AddWord("--bound", Words::Bound(), &options.Bound,
+  args.AddThreshold(&options.ThresholdMode, &options.ThresholdValue);
+  args.AddLevels(&options.Levels);
+  args.AddCombine(&options.Combine);
+  args.AddBound(&options.Bound,
     "The mapper's bound: chebyshev (default) or hamburger (four moments). The CPU map "
     "column stays Chebyshev's: compare mapper-neighbourhood with and without.");
   args.AddFlag("--cpu-only", &options.CpuOnly, "Leave the mapper out (no display needed).");

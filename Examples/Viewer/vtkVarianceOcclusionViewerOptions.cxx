@@ -40,17 +40,12 @@ int vtkVarianceOcclusionParseViewerOptions(
   args.AddFlag("--no-occlusion", &options.NoOcclusion, "Turn ambient occlusion off.");
   args.AddNumber(
     "--strength", &options.Strength, 0.0, 1.0, "Occlusion strength, 0 to 1. Default 1.");
-  args.AddInteger("--levels", &options.Levels, 1, 8,
-    "Map levels the occlusion samples, 1 to 8. Default 4.");
+  args.AddLevels(&options.Levels);
   args.AddNumber("--offset-scale", &options.OffsetScale,
     "Sample offset along the normal in units of each level's sigma. Default 2.");
-  args.AddWord("--combine", Words::Combine(), &options.Combine,
-    "How levels combine: max (default) or average.");
-  args.AddWordOrNumber("--threshold", Words::Threshold(), &options.ThresholdMode,
-    vtkVarianceOcclusionVolumeMapper::ThresholdFixedValue, &options.ThresholdValue,
-    "Occluder threshold: half-voxel (default), isovalue, or a value in data units.");
-  args.AddWord("--bound", Words::Bound(), &options.Bound,
-    "Occlusion bound: chebyshev (default, two moments) or hamburger (four moments).");
+  args.AddCombine(&options.Combine);
+  args.AddThreshold(&options.ThresholdMode, &options.ThresholdValue);
+  args.AddBound(&options.Bound);
   args.AddFlag(
     "--view-dependent", &options.ViewDependent, "View-dependent occlusion (normal + view).");
   args.AddWord("--shadows", Words::Shadows(), &options.ShadowMode,
