@@ -785,10 +785,11 @@ struct Renderer
     const int levels = static_cast<int>(this->Levels.size());
     if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
     {
-      // Where the field reaches the threshold under a flat surface.
+      // How far under p the occluding voxels of a flat surface end, as the
+      // shader takes it (vo_occlusion).
       const double planeOffset =
-        this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow
-        ? this->HalfVoxelAlong(n)
+        this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdIsovalue
+        ? -this->HalfVoxelAlong(n)
         : 0.0;
       for (int k = 0; k < this->Cones; ++k)
       {

@@ -28,12 +28,10 @@
 // paper's and the default's minus the rays (blue negative, white 0, red
 // positive, saturating at +-0.5).
 //
-// Usage: vtkVarianceOcclusionFidelityReport [--data DIR] [--size N]
-//   [--rays N] [--output DIR] [--threshold half|iso] [--cones N]
-//   [--estimator NAME] [--sampling normal|cones] [--cpu-only] [--json]
-//   [name:isovalue ...]
-// --estimator, --sampling and --cones set the default row (the mapper's);
-// the table has every estimator either way. The default cases are
+// Usage: vtkVarianceOcclusionFidelityReport [options] [name:isovalue ...]
+// (--help lists them). --estimator, --sampling, --cones, --levels,
+// --combine and --threshold set the default row (the mapper's); the table
+// has every sampling and estimator either way. The default cases are
 // scene:110 (vtkVarianceOcclusionSceneSource) engine:80 bunny:1500 foot:40
 // foot:120 headsq:500 headsq:1150, the scans from ../shared/data beside the
 // project. The mapper needs an X display (run under xvfb-run); without
@@ -47,6 +45,10 @@
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVarianceOcclusionExampleProperty.h"
+
+#include "vtkVarianceOcclusionCliArguments.h"
+#include "vtkVarianceOcclusionCliProgram.h"
+#include "vtkVarianceOcclusionCliWords.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -79,23 +81,18 @@
 #include <string>
 #include <vector>
 
-#ifndef VARIANCE_OCCLUSION_DATA_DIR
-#define VARIANCE_OCCLUSION_DATA_DIR "../shared/data"
-#endif
-
 namespace
 {
 struct Options
 {
-  std::string DataDirectory = VARIANCE_OCCLUSION_DATA_DIR;
+  std::string DataDirectory; // --data
   std::string OutputDirectory = ".";
-  int Size = 128;
+  int Size = 128; // pixels of each square panel
   int Rays = 256;
-  bool HalfVoxelThreshold = true;
-  // The default row, and the mapper's: the parameters' defaults unless set.
-  int Estimator = -1;
-  int Sampling = -1;
-  int Cones = 0;
+  // The default row's parameters, and the mapper's: the library's defaults
+  // with the options.
+  vtkSmartPointer<vtkVarianceOcclusionParameters> Defaults =
+    vtkSmartPointer<vtkVarianceOcclusionParameters>::New();
   bool CpuOnly = false;
   bool Json = false;
   std::vector<std::pair<std::string, double>> Cases;
@@ -308,97 +305,75 @@ std::string Sanitize(const std::string& name)
   return out;
 }
 
-int Usage(const char* program)
-{
-  std::fprintf(stderr,
-    "Usage: %s [--data DIR] [--size N] [--rays N] [--output DIR] [--threshold half|iso]\n"
-    "          [--cones N] [--estimator NAME] [--sampling normal|cones] [--cpu-only]\n"
-    "          [--json] [name:isovalue ...]\n"
-    "NAME: chebyshev, fourmomentupper, fourmomentlower, fourmomentmidpoint.\n",
-    program);
-  return 2;
-}
-
-/// Reads the arguments into options; 0 when they are valid.
+/// Fills the options from the command line. Returns -1 to go on, or the
+/// exit status after printing the help or the error.
 int ParseOptions(int argc, char* argv[], Options& options)
 {
-  for (int a = 1; a < argc; ++a)
+  vtkVarianceOcclusionCliArguments args(argc, argv);
+  args.AcceptPositionalArguments(true);
+  args.SetUsage(
+    "Usage: vtkVarianceOcclusionFidelityReport [options] [name:isovalue ...]\n"
+    "Compares every sampling and estimator of the map's occlusion with the exact\n"
+    "neighbourhood and with ray-traced occlusion, on the synthetic scene (scene) and the\n"
+    "scans in --data (name.mha), renders the default with the mapper, and writes a\n"
+    "picture of each case. Default cases: scene:110 engine:80 bunny:1500 foot:40\n"
+    "foot:120 headsq:500 headsq:1150.\n");
+  args.AddDataDirectory(&options.DataDirectory);
+  args.AddString("--output", &options.OutputDirectory, "Folder for the pictures. Default '.'.");
+  int size[2] = { options.Size, options.Size };
+  args.AddSize("--size", size, 8, 4096, "n (or n,n): image size, square. Default 128.");
+  args.AddInteger("--rays", &options.Rays, 1, 1 << 20,
+    "Ray-traced occlusion: rays per pixel. Default 256.");
+  vtkVarianceOcclusionParameters* p = options.Defaults;
+  int levels = p->GetNumberOfOcclusionLevels(), combine = p->GetOcclusionCombineMode();
+  int thresholdMode = p->GetOcclusionThresholdMode(), estimator = p->GetOcclusionEstimator();
+  int sampling = p->GetOcclusionSampling(), cones = p->GetNumberOfOcclusionCones();
+  double thresholdValue = p->GetOcclusionThresholdValue();
+  args.AddThreshold(&thresholdMode, &thresholdValue);
+  args.AddLevels(&levels);
+  args.AddCombine(&combine);
+  args.AddEstimator(&estimator,
+    "The default row's and the mapper's estimator: four-moment-upper (default), "
+    "four-moment-midpoint, four-moment-lower, four-moment-blend or chebyshev.");
+  args.AddSampling(&sampling, &cones);
+  args.AddFlag("--cpu-only", &options.CpuOnly, "Leave the mapper out (no display needed).");
+  args.AddFlag("--json", &options.Json, "Print JSON instead of tables.");
+  const int status = args.Parse();
+  if (status >= 0)
   {
-    const std::string arg = argv[a];
-    auto next = [&]() -> const char* { return a + 1 < argc ? argv[++a] : nullptr; };
-    if (arg == "--data" || arg == "--output" || arg == "--size" || arg == "--rays" ||
-      arg == "--threshold" || arg == "--cones" || arg == "--estimator" || arg == "--sampling")
+    return status;
+  }
+  p->SetNumberOfOcclusionLevels(levels);
+  p->SetOcclusionCombineMode(combine);
+  p->SetOcclusionThresholdMode(thresholdMode);
+  p->SetOcclusionThresholdValue(thresholdValue);
+  p->SetOcclusionEstimator(estimator);
+  p->SetOcclusionSampling(sampling);
+  p->SetNumberOfOcclusionCones(cones);
+  if (size[0] != size[1])
+  {
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "--size expects a square (n or n,n): the panels are square");
+  }
+  options.Size = size[0];
+  for (const std::string& argument : args.GetPositionalArguments())
+  {
+    const size_t colon = argument.find(':');
+    double isovalue;
+    if (colon == 0 || colon == std::string::npos ||
+      !vtkVarianceOcclusionCliArguments::ToNumber(argument.substr(colon + 1), isovalue))
     {
-      const char* value = next();
-      if (!value)
-      {
-        return Usage(argv[0]);
-      }
-      if (arg == "--data")
-      {
-        options.DataDirectory = value;
-      }
-      else if (arg == "--output")
-      {
-        options.OutputDirectory = value;
-      }
-      else if (arg == "--size")
-      {
-        options.Size = std::max(8, std::atoi(value));
-      }
-      else if (arg == "--rays")
-      {
-        options.Rays = std::max(1, std::atoi(value));
-      }
-      else if (arg == "--cones")
-      {
-        options.Cones = std::max(1, std::atoi(value));
-      }
-      else if (arg == "--estimator")
-      {
-        options.Estimator = vtkVarianceOcclusionParameters::EstimatorFromString(value);
-        if (options.Estimator < 0)
-        {
-          return Usage(argv[0]);
-        }
-      }
-      else if (arg == "--sampling")
-      {
-        options.Sampling = vtkVarianceOcclusionParameters::SamplingModeFromString(value);
-        if (options.Sampling < 0)
-        {
-          return Usage(argv[0]);
-        }
-      }
-      else
-      {
-        options.HalfVoxelThreshold = std::string(value) != "iso";
-      }
+      return vtkVarianceOcclusionCliProgram::Fail(
+        "a case is name:isovalue, e.g. engine:80, got '" + argument + "'");
     }
-    else if (arg == "--cpu-only")
-    {
-      options.CpuOnly = true;
-    }
-    else if (arg == "--json")
-    {
-      options.Json = true;
-    }
-    else if (arg.find(':') != std::string::npos && arg[0] != '-')
-    {
-      const size_t colon = arg.find(':');
-      options.Cases.emplace_back(arg.substr(0, colon), std::atof(arg.c_str() + colon + 1));
-    }
-    else
-    {
-      return Usage(argv[0]);
-    }
+    options.Cases.emplace_back(argument.substr(0, colon), isovalue);
   }
   if (options.Cases.empty())
   {
     options.Cases = { { "scene", 110.0 }, { "engine", 80.0 }, { "bunny", 1500.0 },
       { "foot", 40.0 }, { "foot", 120.0 }, { "headsq", 500.0 }, { "headsq", 1150.0 } };
   }
-  return 0;
+  return -1;
 }
 
 /// The volume of a case: the synthetic scene, or a scan read from the data
@@ -460,42 +435,27 @@ double Median(std::vector<double> values)
 }
 } // namespace
 
-int main(int argc, char* argv[])
+int Run(int argc, char* argv[])
 {
   Options options;
-  if (const int status = ParseOptions(argc, argv, options))
+  const int exitStatus = ParseOptions(argc, argv, options);
+  if (exitStatus >= 0)
   {
-    return status;
+    return exitStatus;
   }
   if (!vtksys::SystemTools::MakeDirectory(options.OutputDirectory))
   {
-    std::fprintf(stderr, "Cannot create the output folder %s.\n", options.OutputDirectory.c_str());
-    return 1;
+    return vtkVarianceOcclusionCliProgram::Fail(
+      "cannot create the output folder '" + options.OutputDirectory + "'");
   }
-  const char* display = std::getenv("DISPLAY");
-  const bool gpu = !options.CpuOnly && display && *display;
+  const bool gpu = !options.CpuOnly && vtkVarianceOcclusionCliProgram::HasDisplay();
   if (!options.CpuOnly && !gpu && !options.Json)
   {
     std::printf("No DISPLAY: the mapper is skipped (run under xvfb-run for it).\n");
   }
 
-  // The default row's parameters: the library's defaults, with the options.
   using Parameters = vtkVarianceOcclusionParameters;
-  vtkNew<Parameters> defaults;
-  defaults->SetOcclusionThresholdMode(
-    options.HalfVoxelThreshold ? Parameters::ThresholdHalfVoxelBelow : Parameters::ThresholdIsovalue);
-  if (options.Estimator >= 0)
-  {
-    defaults->SetOcclusionEstimator(options.Estimator);
-  }
-  if (options.Sampling >= 0)
-  {
-    defaults->SetOcclusionSampling(options.Sampling);
-  }
-  if (options.Cones > 0)
-  {
-    defaults->SetNumberOfOcclusionCones(options.Cones);
-  }
+  vtkVarianceOcclusionParameters* defaults = options.Defaults;
 
   // The rows, the same for every case.
   std::vector<Row> rowTemplate;
@@ -525,6 +485,9 @@ int main(int argc, char* argv[])
   std::ostringstream json;
   json << "{\n  \"size\": " << options.Size << ",\n  \"rays\": " << options.Rays
        << ",\n  \"threshold\": \"" << defaults->GetOcclusionThresholdModeAsString() << "\""
+       << ",\n  \"threshold_value\": " << defaults->GetOcclusionThresholdValue()
+       << ",\n  \"levels\": " << defaults->GetNumberOfOcclusionLevels()
+       << ",\n  \"combine\": \"" << defaults->GetOcclusionCombineModeAsString() << "\""
        << ",\n  \"default\": \"" << defaults->GetOcclusionSamplingAsString() << ", "
        << defaults->GetOcclusionEstimatorAsString() << "\", \"cones\": "
        << defaults->GetNumberOfOcclusionCones()
@@ -816,4 +779,10 @@ int main(int argc, char* argv[])
     std::printf("%s", json.str().c_str());
   }
   return failures == 0 ? 0 : 1;
+}
+
+int main(int argc, char* argv[])
+{
+  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionFidelityReport", argc, argv, Run,
+    vtkVarianceOcclusionCliProgram::MessagesOneLine);
 }

@@ -67,11 +67,13 @@ VO_SHARED float vo_coneWeight(int k, int count)
 
 // A sample's fraction, less what the surface's own tangent plane would put
 // there: the occluding half-space under a plane height h below the sample
-// fills Phi(-h / sigma) of a Gaussian neighbourhood. Rescaled to what is
-// left, so that a flat surface is unoccluded and a full neighbourhood still
-// occludes fully.
+// fills Phi(-h / s) of a Gaussian neighbourhood of deviation s. A level's
+// lookup is its Gaussian (sigma, one level voxel) and the trilinear
+// interpolation's tent, whose variance along an axis is f (1 - f) voxels^2,
+// 1/6 on average: s = sigma sqrt(7/6). Rescaled to what is left, so that a
+// flat surface is unoccluded and a full neighbourhood still occludes fully.
 VO_SHARED float vo_beyondTangentPlane(float fraction, float height, float sigma)
 {
-  float plane = vo_normalDistribution(-height / max(sigma, 1e-30f));
+  float plane = vo_normalDistribution(-height / max(1.0801234f * sigma, 1e-30f));
   return clamp((fraction - plane) / max(1.0f - plane, 1e-3f), 0.0f, 1.0f);
 }

@@ -73,8 +73,11 @@ float vo_occlusion(vec3 p, vec3 n, vec3 toEye, float threshold)
 {
   if (vo_sampling == VO_SAMPLING_CONES)
   {
-    // Where the field reaches the threshold under a flat surface.
-    float planeOffset = vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW ? vo_halfVoxelAlong(n) : 0.0;
+    // How far under p the occluding voxels of a flat surface end: each voxel
+    // stands for the half voxel around its centre, so those at or above the
+    // value half a voxel under p end at p; at or above the isovalue, a
+    // smooth field's end half a voxel above it.
+    float planeOffset = vo_thresholdMode == VO_THRESHOLD_ISOVALUE ? -vo_halfVoxelAlong(n) : 0.0;
     return vo_coneOcclusion(p, n, threshold, planeOffset);
   }
   return vo_normalOcclusion(p, vo_viewDependent == 1 ? normalize(n + toEye) : n, threshold);

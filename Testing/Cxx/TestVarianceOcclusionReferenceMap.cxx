@@ -11,7 +11,7 @@
 //    everywhere, for any threshold (here the paper's half voxel below).
 
 #include "vtkVarianceOcclusionTestCompare.h"
-#include "TestVarianceOcclusionReferenceUtilities.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkNew.h"
 #include "vtkVarianceOcclusionMap.h"
@@ -102,6 +102,9 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   bimodal->SetResolution(64);
   bimodal->SmoothEdgesOff();
   vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
+  // These are the paper's identities: Chebyshev's bound along the normal.
+  renderer->SetOcclusionSamplingToNormal();
+  renderer->SetOcclusionEstimatorToChebyshev();
   renderer->SetInputConnection(bimodal->GetOutputPort());
   renderer->SetCamera(SceneCamera());
   renderer->SetImageSize(64, 64);

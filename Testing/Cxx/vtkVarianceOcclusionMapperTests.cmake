@@ -4,7 +4,6 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperHalfSpace.cxx
   TestVarianceOcclusionMapperShadows.cxx
   TestVarianceOcclusionMapperBadInput.cxx
-  TestVarianceOcclusionMomentBound.cxx
   TestVarianceOcclusionMapperDropIn.cxx
   TestVarianceOcclusionMapperBlendSwitch.cxx
   TestVarianceOcclusionMapperTwoWindows.cxx
@@ -12,6 +11,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperInputs.cxx
   TestVarianceOcclusionMapperThinVolume.cxx
   TestVarianceOcclusionMapperCutAway.cxx
+  TestVarianceOcclusionMapperEstimators.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
