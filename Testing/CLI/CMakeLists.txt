@@ -192,9 +192,9 @@ function (vo_cli_program_bad name program message)
     -- "$<TARGET_FILE:vtkVarianceOcclusion${program}>" ${ARGN})
 endfunction ()
 vo_cli_program_bad(ReportThreshold FidelityReport
-  "--threshold expects half-voxel, isovalue or a number, got 'bogus'" --threshold bogus)
+  "--threshold expects half-voxel-below, isovalue or a number, got 'bogus'" --threshold bogus)
 vo_cli_program_bad(ReportBound FidelityReport
-  "--bound expects chebyshev or hamburger, got 'cheb'" --bound cheb)
+  "--bound expects chebyshev, four-moment-upper, four-moment-lower, four-moment-midpoint or four-moment-blend, got 'cheb'" --bound cheb)
 vo_cli_program_bad(ReportSize FidelityReport "--size expects a square" --size 64,32)
 vo_cli_program_bad(ReportLevels FidelityReport "--levels expects an integer from 1 to 8"
   --levels 9)
@@ -206,8 +206,11 @@ vo_cli_program_bad(MapperSize MapperBenchmark "--size expects N or W,H" --size 2
 vo_cli_program_bad(MapperFrames MapperBenchmark "option '--frames' needs a value" --frames)
 vo_cli_program_bad(MapperUnknown MapperBenchmark "unknown option '--bogus'" --bogus)
 # The viewer's words are the report's: the same table, the same message.
-vo_cli_bad(BadCombine "--combine expects max or average, got 'avg'" --combine avg)
-vo_cli_bad(BadThreshold "--threshold expects half-voxel, isovalue or a number" --threshold x)
+vo_cli_bad(BadCombine "--combine expects maximum or average, got 'avg'" --combine avg)
+vo_cli_bad(BadThreshold "--threshold expects half-voxel-below, isovalue or a number" --threshold x)
+vo_cli_bad(BadEstimator "--estimator expects chebyshev, four-moment-upper" --estimator upper)
+vo_cli_bad(BadSampling "--sampling expects normal or cones, got 'cone'" --sampling cone)
+vo_cli_bad(BadCones "--cones expects an integer from 1 to 16" --cones 17)
 vo_cli_bad(BadLevels "--levels expects an integer from 1 to 8" --levels 0)
 
 # A real scan (../shared/data, see its README), when it is there.
