@@ -39,7 +39,7 @@ struct vtkVarianceOcclusionFrameUniforms
   float MapNormalization[2] = { 0.0f, 1.0f }; // map value = (data - [0]) * [1]
   int MapComponent = 0;
   float IndexToDataset[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // column-major
-  float InverseSpacing[3] = { 1.0f, 1.0f, 1.0f }; // along the index axes
+  float InverseSpacing[3] = { 1.0f, 1.0f, 1.0f };          // along the index axes
   int ColorTableUnit = 0;
   float ColorRange[2] = { 0.0f, 1.0f };
 

@@ -46,7 +46,7 @@ int ValueOf(const char* const (&names)[Count], const char* name)
   {                                                                                                \
     if (value != value)                                                                            \
     {                                                                                              \
-      vtkErrorMacro("Set" #name ": NaN is not a value; it stays " << this->name << ".");          \
+      vtkErrorMacro("Set" #name ": NaN is not a value; it stays " << this->name << ".");           \
       return;                                                                                      \
     }                                                                                              \
     const type clamped = std::min<type>(high, std::max<type>(low, value));                         \
@@ -58,15 +58,12 @@ int ValueOf(const char* const (&names)[Count], const char* name)
   }
 vtkVarianceOcclusionClampedSetter(AmbientOcclusion, bool, false, true);
 vtkVarianceOcclusionClampedSetter(OcclusionStrength, double, 0.0, 1.0);
-vtkVarianceOcclusionClampedSetter(
-  NumberOfOcclusionLevels, int, 1, MaximumNumberOfOcclusionLevels);
-vtkVarianceOcclusionClampedSetter(
-  OcclusionOffsetScale, double, 0.0, MaximumOcclusionOffsetScale);
+vtkVarianceOcclusionClampedSetter(NumberOfOcclusionLevels, int, 1, MaximumNumberOfOcclusionLevels);
+vtkVarianceOcclusionClampedSetter(OcclusionOffsetScale, double, 0.0, MaximumOcclusionOffsetScale);
 vtkVarianceOcclusionClampedSetter(OcclusionCombineMode, int, CombineMaximum, CombineAverage);
 vtkVarianceOcclusionClampedSetter(
   OcclusionThresholdMode, int, ThresholdHalfVoxelBelow, ThresholdFixedValue);
-vtkVarianceOcclusionClampedSetter(
-  OcclusionThresholdValue, double, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX);
+vtkVarianceOcclusionClampedSetter(OcclusionThresholdValue, double, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionClampedSetter(ViewDependentOcclusion, bool, false, true);
 vtkVarianceOcclusionClampedSetter(
   OcclusionEstimator, int, EstimatorChebyshev, EstimatorFourMomentBlend);
@@ -74,8 +71,7 @@ vtkVarianceOcclusionClampedSetter(OcclusionEstimatorBlend, double, 0.0, 1.0);
 vtkVarianceOcclusionClampedSetter(OcclusionSampling, int, SamplingNormal, SamplingCones);
 vtkVarianceOcclusionClampedSetter(NumberOfOcclusionCones, int, 1, MaximumNumberOfOcclusionCones);
 vtkVarianceOcclusionClampedSetter(MinimumVariance, double, 0.0, VTK_DOUBLE_MAX);
-vtkVarianceOcclusionClampedSetter(
-  NumberOfRefinementSteps, int, 0, MaximumNumberOfRefinementSteps);
+vtkVarianceOcclusionClampedSetter(NumberOfRefinementSteps, int, 0, MaximumNumberOfRefinementSteps);
 vtkVarianceOcclusionClampedSetter(ShadowMode, int, ShadowNone, ShadowSoft);
 vtkVarianceOcclusionClampedSetter(ShadowStrength, double, 0.0, 1.0);
 vtkVarianceOcclusionClampedSetter(ShadowLightSize, double, 0.0, MaximumShadowLightSize);

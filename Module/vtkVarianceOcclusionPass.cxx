@@ -82,8 +82,8 @@ void vtkVarianceOcclusionPass::SetShaderStructure(const Structure& structure)
 }
 
 //------------------------------------------------------------------------------
-bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
+bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (mapper != this->Mapper)
   {
@@ -94,10 +94,11 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
   {
     if (fragmentShader.find(tag) == std::string::npos)
     {
-      vtkErrorWithObjectMacro(this->Mapper, "The ray caster's fragment shader has no " << tag
-                                                              << " tag: variance occlusion is off, "
-                                                                 "and the volume renders as VTK "
-                                                                 "renders it.");
+      vtkErrorWithObjectMacro(this->Mapper,
+        "The ray caster's fragment shader has no " << tag
+                                                   << " tag: variance occlusion is off, "
+                                                      "and the volume renders as VTK "
+                                                      "renders it.");
       this->InjectionFailed = true;
       this->RestoreIsovalues(prop);
       return true;
@@ -107,8 +108,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
   std::ostringstream declarations;
   declarations << vtkVarianceOcclusionFrameUniforms::GetShaderDefinitions()
                << "#define VO_NUMBER_OF_LEVELS " << this->Shader.Levels << "\n"
-               << "#define VO_INDEPENDENT_COMPONENTS " << (this->Shader.IndependentComponents ? 1 : 0)
-               << "\n"
+               << "#define VO_INDEPENDENT_COMPONENTS "
+               << (this->Shader.IndependentComponents ? 1 : 0) << "\n"
                << "#define VO_GRADIENT_OPACITY " << (this->Shader.GradientOpacity ? 1 : 0) << "\n"
                << "#define VO_CROSSING_COMPONENT " << this->Shader.CrossingComponent << "\n"
                << "#define VO_MAP_COMPONENT " << this->Shader.MapComponent << "\n"
@@ -143,8 +144,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(std::string&, std::string&
     source, InitializationTag, std::string(InitializationTag) + "\n  vo_initialize();\n", false);
   // Replaces VTK's isosurface sample: the crossing and its shading are ours.
   vtkShaderProgram::Substitute(source, SampleTag, vtkVarianceOcclusionImpl, false);
-  vtkShaderProgram::Substitute(
-    source, ExitTag, std::string(ExitTag) + "\n  vo_finish();\n", false);
+  vtkShaderProgram::Substitute(source, ExitTag, std::string(ExitTag) + "\n  vo_finish();\n", false);
   fragmentShader = source;
   this->ShaderInjected = true;
   ++this->ShaderBuilds;
@@ -168,8 +168,8 @@ void vtkVarianceOcclusionPass::RestoreIsovalues(vtkProp* prop)
 }
 
 //------------------------------------------------------------------------------
-bool vtkVarianceOcclusionPass::PostReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
+bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp*)
 {
   if (mapper != this->Mapper || !this->ShaderInjected)
   {
@@ -179,8 +179,9 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(std::string&, std::string
   {
     if (fragmentShader.find(identifier) == std::string::npos)
     {
-      vtkErrorWithObjectMacro(this->Mapper, "The ray caster's fragment shader declares no "
-        << identifier << ", which variance occlusion reads: the shader will not compile.");
+      vtkErrorWithObjectMacro(this->Mapper,
+        "The ray caster's fragment shader declares no "
+          << identifier << ", which variance occlusion reads: the shader will not compile.");
       this->InjectionFailed = true;
     }
   }
@@ -204,9 +205,9 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   const vtkVarianceOcclusionFrameUniforms* u = this->Uniforms;
   if (!u || u->NumberOfLevels != this->Shader.Levels)
   {
-    vtkErrorWithObjectMacro(this->Mapper, "No occlusion map levels for this frame (" << (u ? u->NumberOfLevels : 0)
-                                                            << " of " << this->Shader.Levels
-                                                            << ").");
+    vtkErrorWithObjectMacro(this->Mapper,
+      "No occlusion map levels for this frame (" << (u ? u->NumberOfLevels : 0) << " of "
+                                                 << this->Shader.Levels << ").");
     return false;
   }
   using Frame = vtkVarianceOcclusionFrameUniforms;

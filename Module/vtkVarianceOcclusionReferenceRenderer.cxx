@@ -5,8 +5,8 @@
 
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
-#include "vtkDataArrayRange.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -101,9 +101,8 @@ struct Field
     const Cell1D x = ClampedCell(c.x, this->Dims[0]);
     const Cell1D y = ClampedCell(c.y, this->Dims[1]);
     const Cell1D z = ClampedCell(c.z, this->Dims[2]);
-    auto row = [&](int j, int k) {
-      return (1.0 - x.F) * this->At(x.I0, j, k) + x.F * this->At(x.I1, j, k);
-    };
+    auto row = [&](int j, int k)
+    { return (1.0 - x.F) * this->At(x.I0, j, k) + x.F * this->At(x.I1, j, k); };
     const double v0 = (1.0 - y.F) * row(y.I0, z.I0) + y.F * row(y.I1, z.I0);
     const double v1 = (1.0 - y.F) * row(y.I0, z.I1) + y.F * row(y.I1, z.I1);
     return (1.0 - z.F) * v0 + z.F * v1;
@@ -161,26 +160,28 @@ struct Field
     const size_t count = static_cast<size_t>(this->Bricks[0]) * this->Bricks[1] * this->Bricks[2];
     this->BrickMin.assign(count, std::numeric_limits<float>::max());
     this->BrickMax.assign(count, std::numeric_limits<float>::lowest());
-    vtkSMPTools::For(0, this->Bricks[2], [this](vtkIdType begin, vtkIdType end) {
-      for (int bz = static_cast<int>(begin); bz < end; ++bz)
+    vtkSMPTools::For(0, this->Bricks[2],
+      [this](vtkIdType begin, vtkIdType end)
       {
-        for (int k = bz * BrickSize; k < std::min(this->Dims[2], (bz + 1) * BrickSize); ++k)
+        for (int bz = static_cast<int>(begin); bz < end; ++bz)
         {
-          for (int j = 0; j < this->Dims[1]; ++j)
+          for (int k = bz * BrickSize; k < std::min(this->Dims[2], (bz + 1) * BrickSize); ++k)
           {
-            const size_t rowBrick =
-              (static_cast<size_t>(bz) * this->Bricks[1] + j / BrickSize) * this->Bricks[0];
-            for (int i = 0; i < this->Dims[0]; ++i)
+            for (int j = 0; j < this->Dims[1]; ++j)
             {
-              const float v = this->At(i, j, k);
-              const size_t b = rowBrick + i / BrickSize;
-              this->BrickMin[b] = std::min(this->BrickMin[b], v);
-              this->BrickMax[b] = std::max(this->BrickMax[b], v);
+              const size_t rowBrick =
+                (static_cast<size_t>(bz) * this->Bricks[1] + j / BrickSize) * this->Bricks[0];
+              for (int i = 0; i < this->Dims[0]; ++i)
+              {
+                const float v = this->At(i, j, k);
+                const size_t b = rowBrick + i / BrickSize;
+                this->BrickMin[b] = std::min(this->BrickMin[b], v);
+                this->BrickMax[b] = std::max(this->BrickMax[b], v);
+              }
             }
           }
         }
-      }
-    });
+      });
   }
 };
 
@@ -206,8 +207,8 @@ struct MapLevel
     dvec4 m(0.0);
     for (int c = 0; c < std::min(this->Components, 4); ++c)
     {
-      m[c] = this->Float32 ? this->Float32[index + c]
-                           : glm::unpackHalf1x16(this->Float16[index + c]);
+      m[c] =
+        this->Float32 ? this->Float32[index + c] : glm::unpackHalf1x16(this->Float16[index + c]);
     }
     return m;
   }
@@ -221,9 +222,8 @@ struct MapLevel
     const Cell1D x = BorderCell(c.x);
     const Cell1D y = BorderCell(c.y);
     const Cell1D z = BorderCell(c.z);
-    auto row = [&](int j, int k) {
-      return (1.0 - x.F) * this->Fetch(x.I0, j, k) + x.F * this->Fetch(x.I1, j, k);
-    };
+    auto row = [&](int j, int k)
+    { return (1.0 - x.F) * this->Fetch(x.I0, j, k) + x.F * this->Fetch(x.I1, j, k); };
     const dvec4 m0 = (1.0 - y.F) * row(y.I0, z.I0) + y.F * row(y.I1, z.I0);
     const dvec4 m1 = (1.0 - y.F) * row(y.I0, z.I1) + y.F * row(y.I1, z.I1);
     return (1.0 - z.F) * m0 + z.F * m1;
@@ -285,8 +285,7 @@ std::vector<std::vector<double>> Blur(
 }
 
 /// The operators of levels 0 .. levels-1 along one axis of n input samples.
-std::vector<Operator1D> BuildOperators(
-  vtkVarianceOcclusionMap* map, int axis, int n, int levels)
+std::vector<Operator1D> BuildOperators(vtkVarianceOcclusionMap* map, int axis, int n, int levels)
 {
   std::vector<std::vector<double>> matrix(n, std::vector<double>(n, 0.0));
   for (int i = 0; i < n; ++i)
@@ -512,7 +511,8 @@ struct Renderer
 
   double RayTracedOcclusion(const dvec3& p, const dvec3& n, vtkIdType pixel) const
   {
-    Random random(this->Seed * 0x100000001b3ULL + static_cast<std::uint64_t>(pixel) * 0x9e3779b9ULL + 1);
+    Random random(
+      this->Seed * 0x100000001b3ULL + static_cast<std::uint64_t>(pixel) * 0x9e3779b9ULL + 1);
     random.Next();
     dvec3 tangent, bitangent;
     Basis(n, tangent, bitangent);
@@ -709,7 +709,8 @@ struct Renderer
     // As VTK, a sample equal to the isovalue crosses nothing: the state
     // turns inside above it and outside below it.
     auto inside = [&](const dvec3& q) { return this->Volume->Sample(q) >= this->Isovalue; };
-    auto crosses = [&](const dvec3& q, bool from) {
+    auto crosses = [&](const dvec3& q, bool from)
+    {
       const double v = this->Volume->Sample(q);
       return from ? v < this->Isovalue : v > this->Isovalue;
     };
@@ -732,8 +733,9 @@ struct Renderer
       }
       if (crosses(q, state))
       {
-        p = previousSampled ? entry + this->Refine(*this->Volume, entry, d, t - this->Step, t, state) * d
-                            : q;
+        p = previousSampled
+          ? entry + this->Refine(*this->Volume, entry, d, t - this->Step, t, state) * d
+          : q;
         found = true;
         break;
       }
@@ -767,10 +769,12 @@ struct Renderer
     const double t = (tData - this->Shift) * this->Scale;
     // The estimate from the map, by the shader's own functions (float, as
     // on the GPU), and the exact fraction it estimates.
-    auto mapFraction = [&](int level, const dvec3& q) {
+    auto mapFraction = [&](int level, const dvec3& q)
+    {
       const glm::vec4 m(this->Levels[level].Sample(q));
       const bool half = this->Levels[level].Float16 != nullptr;
-      return static_cast<double>(this->Estimator == vtkVarianceOcclusionParameters::EstimatorChebyshev
+      return static_cast<double>(
+        this->Estimator == vtkVarianceOcclusionParameters::EstimatorChebyshev
           ? vtkVarianceOcclusionGLSL::vo_chebyshevBound(glm::vec2(m), static_cast<float>(t),
               static_cast<float>(this->MinimumVariance),
               half ? VO_VARIANCE_NOISE_FLOAT16 : VO_VARIANCE_NOISE_FLOAT32)
@@ -778,9 +782,8 @@ struct Renderer
               half ? VO_MOMENT_BIAS_FLOAT16 : VO_MOMENT_BIAS_FLOAT32,
               static_cast<float>(this->UpperWeight)));
     };
-    auto exactFraction = [&](int level, const dvec3& q) {
-      return this->DoNeighbourhood ? this->NeighbourhoodLevel(level, q, tData) : 0.0;
-    };
+    auto exactFraction = [&](int level, const dvec3& q)
+    { return this->DoNeighbourhood ? this->NeighbourhoodLevel(level, q, tData) : 0.0; };
     double mapCombined = 0.0, exactCombined = 0.0;
     const int levels = static_cast<int>(this->Levels.size());
     if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
@@ -840,7 +843,8 @@ struct Renderer
       this->HitPosition[3 * pixel + c] = static_cast<float>(p[c]);
       this->Normal[3 * pixel + c] = static_cast<float>(n[c]);
     }
-    auto finite = [](double value) { return std::isfinite(value) ? static_cast<float>(value) : 0.0f; };
+    auto finite = [](double value)
+    { return std::isfinite(value) ? static_cast<float>(value) : 0.0f; };
     this->MapOcclusion[pixel] = finite(glm::clamp(mapCombined, 0.0, 1.0));
     this->Neighbourhood[pixel] = finite(exactCombined);
     if (this->DoRays)
@@ -1020,8 +1024,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     {
       if (!(spacing[a] > 0.0))
       {
-        vtkErrorMacro("The input's spacing must be positive, got " << spacing[a] << " on axis "
-                                                                   << a << ".");
+        vtkErrorMacro(
+          "The input's spacing must be positive, got " << spacing[a] << " on axis " << a << ".");
         return 0;
       }
       field.Spacing[a] = spacing[a];
@@ -1039,16 +1043,19 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
   const vtkIdType voxels = scalars->GetNumberOfTuples();
   field.Values.resize(static_cast<size_t>(voxels));
-  auto copyField = [&](auto* array) {
+  auto copyField = [&](auto* array)
+  {
     const auto values = vtk::DataArrayTupleRange(array);
-    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType v = begin; v < end; ++v)
+    vtkSMPTools::For(0, voxels,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const double value = static_cast<double>(values[v][0]);
-        field.Values[v] = static_cast<float>(
-          std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
-      }
-    });
+        for (vtkIdType v = begin; v < end; ++v)
+        {
+          const double value = static_cast<double>(values[v][0]);
+          field.Values[v] =
+            static_cast<float>(std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
+        }
+      });
   };
   if (!vtkArrayDispatch::Dispatch::Execute(scalars, copyField))
   {
@@ -1056,8 +1063,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     for (vtkIdType v = 0; v < voxels; ++v)
     {
       const double value = scalars->GetComponent(v, 0);
-      field.Values[v] = static_cast<float>(
-        std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
+      field.Values[v] =
+        static_cast<float>(std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
     }
   }
   this->UpdateProgress(0.02);
@@ -1079,29 +1086,32 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.Cropping = this->Cropping;
   std::copy(this->CroppingRegionPlanes, this->CroppingRegionPlanes + 6, renderer.Crop);
   renderer.CropFlags = this->CroppingRegionFlags;
-  const bool cut = !this->Parameters->GetCutAwayMaterialOccludes() && (this->Cropping || !renderer.Planes.empty());
+  const bool cut =
+    !this->Parameters->GetCutAwayMaterialOccludes() && (this->Cropping || !renderer.Planes.empty());
   Field visible;
   vtkNew<vtkImageData> visibleImage;
   if (cut)
   {
     visible = field;
-    vtkSMPTools::For(0, dims[2], [&](vtkIdType kBegin, vtkIdType kEnd) {
-      for (vtkIdType k = kBegin; k < kEnd; ++k)
+    vtkSMPTools::For(0, dims[2],
+      [&](vtkIdType kBegin, vtkIdType kEnd)
       {
-        for (int j = 0; j < dims[1]; ++j)
+        for (vtkIdType k = kBegin; k < kEnd; ++k)
         {
-          for (int i = 0; i < dims[0]; ++i)
+          for (int j = 0; j < dims[1]; ++j)
           {
-            const dvec3 p = field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
-            if (!renderer.Visible(p))
+            for (int i = 0; i < dims[0]; ++i)
             {
-              visible.Values[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i] =
-                static_cast<float>(range[0]);
+              const dvec3 p = field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
+              if (!renderer.Visible(p))
+              {
+                visible.Values[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i] =
+                  static_cast<float>(range[0]);
+              }
             }
           }
         }
-      }
-    });
+      });
     visibleImage->SetDimensions(dims);
     visibleImage->SetOrigin(field.Origin.x, field.Origin.y, field.Origin.z);
     visibleImage->SetSpacing(field.Spacing.x, field.Spacing.y, field.Spacing.z);
@@ -1120,8 +1130,10 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     {
       this->InternalMap = vtkSmartPointer<vtkVarianceOcclusionMap>::New();
     }
-    vtkImageData* mapInput = vtkImageData::SafeDownCast(
-      this->InternalMap->GetNumberOfInputConnections(0) > 0 ? this->InternalMap->GetInputDataObject(0, 0) : nullptr);
+    vtkImageData* mapInput =
+      vtkImageData::SafeDownCast(this->InternalMap->GetNumberOfInputConnections(0) > 0
+          ? this->InternalMap->GetInputDataObject(0, 0)
+          : nullptr);
     if (!mapInput)
     {
       vtkNew<vtkImageData> copy;
@@ -1138,9 +1150,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
       mapInput->ShallowCopy(input);
     }
     this->InternalMap->SetNumberOfLevels(this->Parameters->GetNumberOfOcclusionLevels());
-    this->InternalMap->SetNumberOfMoments(
-      vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(
-        this->Parameters->GetOcclusionEstimator())
+    this->InternalMap->SetNumberOfMoments(vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(
+                                            this->Parameters->GetOcclusionEstimator())
         ? 4
         : 2);
     map = this->InternalMap;
@@ -1149,7 +1160,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   {
     map->Update();
   }
-  const int levels = std::min(this->Parameters->GetNumberOfOcclusionLevels(), map->GetNumberOfBuiltLevels());
+  const int levels =
+    std::min(this->Parameters->GetNumberOfOcclusionLevels(), map->GetNumberOfBuiltLevels());
   if (levels < 1)
   {
     vtkErrorMacro("The occlusion map has no levels: it failed to build or was never updated.");
@@ -1286,7 +1298,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   vtkPointData* pointData = output->GetPointData();
   pointData->Initialize();
   const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
-  auto add = [&](const char* name, int components) {
+  auto add = [&](const char* name, int components)
+  {
     vtkSmartPointer<vtkFloatArray> array = NewArray(name, components, pixels);
     pointData->AddArray(array);
     return array->GetPointer(0);
@@ -1307,7 +1320,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     const int begin = height * b / batches, end = height * (b + 1) / batches;
     vtkSMPTools::For(begin * static_cast<vtkIdType>(width), end * static_cast<vtkIdType>(width),
       std::max(1, width / 4),
-      [&](vtkIdType first, vtkIdType last) {
+      [&](vtkIdType first, vtkIdType last)
+      {
         for (vtkIdType pixel = first; pixel < last; ++pixel)
         {
           renderer.Pixel(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
@@ -1352,8 +1366,9 @@ void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent ind
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "ComputeRayTracedOcclusion: " << (this->ComputeRayTracedOcclusion ? "On" : "Off")
      << "\n";
-  os << indent << "ComputeNeighbourhoodOcclusion: "
-     << (this->ComputeNeighbourhoodOcclusion ? "On" : "Off") << "\n";
+  os << indent
+     << "ComputeNeighbourhoodOcclusion: " << (this->ComputeNeighbourhoodOcclusion ? "On" : "Off")
+     << "\n";
   os << indent << "ComputeShadowVisibility: " << (this->ComputeShadowVisibility ? "On" : "Off")
      << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";

@@ -104,25 +104,27 @@ int vtkVarianceOcclusionSceneSource::RequestData(
   unsigned char* values = static_cast<unsigned char*>(output->GetScalarPointer());
   const double inside = this->InsideValue, outside = this->OutsideValue;
   const bool smooth = this->SmoothEdges;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType k = begin; k < end; ++k)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      for (int j = 0; j < n; ++j)
+      for (vtkIdType k = begin; k < end; ++k)
       {
-        for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
         {
-          const double p[3] = { -1.0 + i * spacing, -1.0 + j * spacing, -1.0 + k * spacing };
-          const double d = GetSignedDistance(p);
-          // Fraction inside: a linear ramp two voxels wide, centred on d = 0,
-          // wide enough that the trilinear field has smooth gradients.
-          const double inner = smooth ? std::min(1.0, std::max(0.0, 0.5 - 0.25 * d / spacing))
-                                      : (d < 0.0 ? 1.0 : 0.0);
-          values[(k * n + j) * n + i] =
-            static_cast<unsigned char>(std::lround(outside + (inside - outside) * inner));
+          for (int i = 0; i < n; ++i)
+          {
+            const double p[3] = { -1.0 + i * spacing, -1.0 + j * spacing, -1.0 + k * spacing };
+            const double d = GetSignedDistance(p);
+            // Fraction inside: a linear ramp two voxels wide, centred on d = 0,
+            // wide enough that the trilinear field has smooth gradients.
+            const double inner = smooth ? std::min(1.0, std::max(0.0, 0.5 - 0.25 * d / spacing))
+                                        : (d < 0.0 ? 1.0 : 0.0);
+            values[(k * n + j) * n + i] =
+              static_cast<unsigned char>(std::lround(outside + (inside - outside) * inner));
+          }
         }
       }
-    }
-  });
+    });
   return 1;
 }
 

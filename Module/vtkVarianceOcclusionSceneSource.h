@@ -24,7 +24,8 @@
 #include "vtkImageAlgorithm.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
 
-class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionSceneSource : public vtkImageAlgorithm
+class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionSceneSource
+  : public vtkImageAlgorithm
 {
 public:
   static vtkVarianceOcclusionSceneSource* New();

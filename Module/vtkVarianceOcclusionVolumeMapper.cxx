@@ -27,8 +27,8 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
@@ -374,8 +374,7 @@ bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
   {
     reason = "the scalars are cell data, and the map is built from point data";
   }
-  else if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
-    this->GetMaskInput())
+  else if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D || this->GetMaskInput())
   {
     reason = "it uses a 2-D transfer function or a mask";
   }
@@ -385,8 +384,8 @@ bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
   }
   if (!this->Internals->WarnedStock)
   {
-    vtkWarningMacro("Isosurface rendered without variance occlusion, as VTK renders it: "
-      << reason << ".");
+    vtkWarningMacro(
+      "Isosurface rendered without variance occlusion, as VTK renders it: " << reason << ".");
     this->Internals->WarnedStock = true;
   }
   return false;
@@ -469,23 +468,25 @@ void CopyVisible(const T* source, int components, int component, T* target, T lo
   int dims[3], extent[6];
   image->GetDimensions(dims);
   image->GetExtent(extent);
-  vtkSMPTools::For(0, dims[2], [&](vtkIdType kBegin, vtkIdType kEnd) {
-    double p[3];
-    for (vtkIdType k = kBegin; k < kEnd; ++k)
+  vtkSMPTools::For(0, dims[2],
+    [&](vtkIdType kBegin, vtkIdType kEnd)
     {
-      for (int j = 0; j < dims[1]; ++j)
+      double p[3];
+      for (vtkIdType k = kBegin; k < kEnd; ++k)
       {
-        const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
-        for (int i = 0; i < dims[0]; ++i)
+        for (int j = 0; j < dims[1]; ++j)
         {
-          image->TransformIndexToPhysicalPoint(
-            extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
-          const T value = source[(row + i) * components + component];
-          target[row + i] = VisibleAt(u, p) ? value : lowest;
+          const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
+          for (int i = 0; i < dims[0]; ++i)
+          {
+            image->TransformIndexToPhysicalPoint(
+              extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
+            const T value = source[(row + i) * components + component];
+            target[row + i] = VisibleAt(u, p) ? value : lowest;
+          }
         }
       }
-    }
-  });
+    });
 }
 }
 
@@ -523,9 +524,9 @@ vtkImageData* vtkVarianceOcclusionVolumeMapper::GetVisibleInput(
   {
     switch (scalars->GetDataType())
     {
-      vtkTemplateMacro(CopyVisible(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-        components, component, static_cast<VTK_TT*>(copy->GetVoidPointer(0)),
-        static_cast<VTK_TT>(range[0]), input, u);
+      vtkTemplateMacro(
+        CopyVisible(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), components, component,
+          static_cast<VTK_TT*>(copy->GetVoidPointer(0)), static_cast<VTK_TT>(range[0]), input, u);
         copied = true);
     }
   }
@@ -609,8 +610,7 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
                       "arrays by name. Name it, or make it the active scalars.");
         return false;
       }
-      const std::string selection =
-        active ? std::string() : std::string("@") + scalars->GetName();
+      const std::string selection = active ? std::string() : std::string("@") + scalars->GetName();
       if (selection != in.MapArraySelection)
       {
         if (active)
@@ -638,11 +638,10 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
     }
     else if (!in.WarnedMoments)
     {
-      vtkErrorMacro("The estimator "
-        << this->Parameters->GetOcclusionEstimatorAsString()
-        << " needs an occlusion map of four moments "
-                    "(SetNumberOfMoments(4)); this map has "
-                    << map->GetNumberOfMoments() << ". Using Chebyshev's bound.");
+      vtkErrorMacro("The estimator " << this->Parameters->GetOcclusionEstimatorAsString()
+                                     << " needs an occlusion map of four moments "
+                                        "(SetNumberOfMoments(4)); this map has "
+                                     << map->GetNumberOfMoments() << ". Using Chebyshev's bound.");
       in.WarnedMoments = true;
     }
   }
@@ -731,8 +730,9 @@ void vtkVarianceOcclusionVolumeMapper::ReplaceNonFiniteScalars()
     pointData->AddArray(finite);
   }
   in.FiniteScalars = finite;
-  vtkWarningMacro(<< nonFinite << " non-finite value(s) in the rendered scalars: rendered with NaN "
-                                  "and -Inf as the lowest finite value, +Inf as the highest.");
+  vtkWarningMacro(<< nonFinite
+                  << " non-finite value(s) in the rendered scalars: rendered with NaN "
+                     "and -Inf as the lowest finite value, +Inf as the highest.");
 }
 
 //------------------------------------------------------------------------------
@@ -760,10 +760,9 @@ bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* windo
     image->GetDimensions(dims);
     if (maximumSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maximumSize)
     {
-      vtkErrorMacro("Occlusion map level " << level << " is " << dims[0] << " x " << dims[1]
-                                           << " x " << dims[2]
-                                           << ", larger than this GL's 3-D texture limit of "
-                                           << maximumSize << ".");
+      vtkErrorMacro("Occlusion map level "
+        << level << " is " << dims[0] << " x " << dims[1] << " x " << dims[2]
+        << ", larger than this GL's 3-D texture limit of " << maximumSize << ".");
       in.LevelTextures.clear();
       return false;
     }
@@ -970,7 +969,8 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   // Camera and lights, in the volume's dataset coordinates.
   vtkNew<vtkMatrix4x4> worldToDataset;
   vtkMatrix4x4::Invert(volume->GetMatrix(), worldToDataset);
-  auto toDatasetPoint = [&](const double world[3], float out[3]) {
+  auto toDatasetPoint = [&](const double world[3], float out[3])
+  {
     double p[4] = { world[0], world[1], world[2], 1.0 };
     worldToDataset->MultiplyPoint(p, p);
     for (int a = 0; a < 3; ++a)
@@ -978,7 +978,8 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
       out[a] = static_cast<float>(p[a] / p[3]);
     }
   };
-  auto toDatasetDirection = [&](const double world[3], float out[3]) {
+  auto toDatasetDirection = [&](const double world[3], float out[3])
+  {
     double d[4] = { world[0], world[1], world[2], 0.0 };
     worldToDataset->MultiplyPoint(d, d);
     const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -1040,17 +1041,19 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   u.OffsetScale = static_cast<float>(this->Parameters->GetOcclusionOffsetScale());
   u.CombineMode = this->Parameters->GetOcclusionCombineMode();
   u.ThresholdMode = this->Parameters->GetOcclusionThresholdMode();
-  u.ThresholdValue = static_cast<float>(
-    (this->Parameters->GetOcclusionThresholdValue() - u.MapNormalization[0]) * u.MapNormalization[1]);
+  u.ThresholdValue =
+    static_cast<float>((this->Parameters->GetOcclusionThresholdValue() - u.MapNormalization[0]) *
+      u.MapNormalization[1]);
   u.ViewDependent = this->Parameters->GetViewDependentOcclusion() ? 1 : 0;
   u.OutputMode = this->OutputMode;
   // Without four moments uploaded (a shared map of two), Chebyshev's bound.
   using Parameters = vtkVarianceOcclusionParameters;
   vtkVarianceOcclusionParameters* p = this->Parameters;
-  const int estimator = in.FourMomentsUploaded ? p->GetOcclusionEstimator()
-                                               : Parameters::EstimatorChebyshev;
+  const int estimator =
+    in.FourMomentsUploaded ? p->GetOcclusionEstimator() : Parameters::EstimatorChebyshev;
   u.Estimator = estimator;
-  u.EstimatorBlend = static_cast<float>(Parameters::GetUpperBoundWeight(estimator, p->GetOcclusionEstimatorBlend()));
+  u.EstimatorBlend =
+    static_cast<float>(Parameters::GetUpperBoundWeight(estimator, p->GetOcclusionEstimatorBlend()));
   u.Sampling = p->GetOcclusionSampling();
   u.NumberOfCones = p->GetNumberOfOcclusionCones();
   u.MomentBias = in.HalfFloatsUploaded ? VO_MOMENT_BIAS_FLOAT16 : VO_MOMENT_BIAS_FLOAT32;
@@ -1063,8 +1066,12 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   input->GetSpacing(spacing);
   const double sigma0 = u.NumberOfLevels > 0 ? u.LevelSigma[0] : 1.0;
   const double automaticStep =
-    this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft ? sigma0 : 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
-  double step = this->Parameters->GetShadowStepLength() > 0.0 ? this->Parameters->GetShadowStepLength() : automaticStep;
+    this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft
+    ? sigma0
+    : 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
+  double step = this->Parameters->GetShadowStepLength() > 0.0
+    ? this->Parameters->GetShadowStepLength()
+    : automaticStep;
   // Steps finer than a sixteenth of a voxel see nothing new in trilinear
   // data, and one that float rounds away would never advance the march.
   const double finest = std::min({ spacing[0], spacing[1], spacing[2] }) / 16.0;
@@ -1073,8 +1080,7 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
     if (!in.WarnedShadowStep)
     {
       vtkWarningMacro("ShadowStepLength " << step << " is below a sixteenth of the finest "
-                                          << "spacing; the shadow rays step by " << finest
-                                          << ".");
+                                          << "spacing; the shadow rays step by " << finest << ".");
       in.WarnedShadowStep = true;
     }
     step = finest;
@@ -1085,7 +1091,8 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   u.ShadowStart = static_cast<float>(2.0 * sigma0);
   // No march is longer than the volume's diagonal: the loops are bounded by
   // it, at most 16 steps per voxel along the diagonal.
-  u.ShadowMaximumSteps = static_cast<int>(std::min(1e7, std::ceil(input->GetLength() / step) + 8.0));
+  u.ShadowMaximumSteps =
+    static_cast<int>(std::min(1e7, std::ceil(input->GetLength() / step) + 8.0));
 }
 
 //------------------------------------------------------------------------------

@@ -55,8 +55,8 @@
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
-#include "vtkSmartPointer.h"                      // For the parameters
-#include "vtkVarianceOcclusionParameters.h"       // For the forwarded parameters
+#include "vtkSmartPointer.h"                     // For the parameters
+#include "vtkVarianceOcclusionParameters.h"      // For the forwarded parameters
 
 #include <memory> // For std::unique_ptr
 
@@ -105,7 +105,10 @@ public:
   void AmbientOcclusionOff() { this->Parameters->AmbientOcclusionOff(); }
   void SetOcclusionStrength(double value) { this->Parameters->SetOcclusionStrength(value); }
   double GetOcclusionStrength() { return this->Parameters->GetOcclusionStrength(); }
-  void SetNumberOfOcclusionLevels(int value) { this->Parameters->SetNumberOfOcclusionLevels(value); }
+  void SetNumberOfOcclusionLevels(int value)
+  {
+    this->Parameters->SetNumberOfOcclusionLevels(value);
+  }
   int GetNumberOfOcclusionLevels() { return this->Parameters->GetNumberOfOcclusionLevels(); }
   void SetOcclusionOffsetScale(double value) { this->Parameters->SetOcclusionOffsetScale(value); }
   double GetOcclusionOffsetScale() { return this->Parameters->GetOcclusionOffsetScale(); }
@@ -113,7 +116,10 @@ public:
   int GetOcclusionCombineMode() { return this->Parameters->GetOcclusionCombineMode(); }
   void SetOcclusionThresholdMode(int value) { this->Parameters->SetOcclusionThresholdMode(value); }
   int GetOcclusionThresholdMode() { return this->Parameters->GetOcclusionThresholdMode(); }
-  void SetOcclusionThresholdValue(double value) { this->Parameters->SetOcclusionThresholdValue(value); }
+  void SetOcclusionThresholdValue(double value)
+  {
+    this->Parameters->SetOcclusionThresholdValue(value);
+  }
   double GetOcclusionThresholdValue() { return this->Parameters->GetOcclusionThresholdValue(); }
   void SetViewDependentOcclusion(bool value) { this->Parameters->SetViewDependentOcclusion(value); }
   bool GetViewDependentOcclusion() { return this->Parameters->GetViewDependentOcclusion(); }
@@ -121,13 +127,19 @@ public:
   void ViewDependentOcclusionOff() { this->Parameters->ViewDependentOcclusionOff(); }
   void SetOcclusionEstimator(int value) { this->Parameters->SetOcclusionEstimator(value); }
   int GetOcclusionEstimator() { return this->Parameters->GetOcclusionEstimator(); }
-  void SetOcclusionEstimatorBlend(double value) { this->Parameters->SetOcclusionEstimatorBlend(value); }
+  void SetOcclusionEstimatorBlend(double value)
+  {
+    this->Parameters->SetOcclusionEstimatorBlend(value);
+  }
   double GetOcclusionEstimatorBlend() { return this->Parameters->GetOcclusionEstimatorBlend(); }
   void SetOcclusionSampling(int value) { this->Parameters->SetOcclusionSampling(value); }
   int GetOcclusionSampling() { return this->Parameters->GetOcclusionSampling(); }
   void SetNumberOfOcclusionCones(int value) { this->Parameters->SetNumberOfOcclusionCones(value); }
   int GetNumberOfOcclusionCones() { return this->Parameters->GetNumberOfOcclusionCones(); }
-  void SetNumberOfRefinementSteps(int value) { this->Parameters->SetNumberOfRefinementSteps(value); }
+  void SetNumberOfRefinementSteps(int value)
+  {
+    this->Parameters->SetNumberOfRefinementSteps(value);
+  }
   int GetNumberOfRefinementSteps() { return this->Parameters->GetNumberOfRefinementSteps(); }
   void SetShadowMode(int value) { this->Parameters->SetShadowMode(value); }
   int GetShadowMode() { return this->Parameters->GetShadowMode(); }
@@ -139,20 +151,44 @@ public:
   double GetShadowStepLength() { return this->Parameters->GetShadowStepLength(); }
   void SetShadowMaximumDistance(double value) { this->Parameters->SetShadowMaximumDistance(value); }
   double GetShadowMaximumDistance() { return this->Parameters->GetShadowMaximumDistance(); }
-  void SetCutAwayMaterialOccludes(bool value) { this->Parameters->SetCutAwayMaterialOccludes(value); }
+  void SetCutAwayMaterialOccludes(bool value)
+  {
+    this->Parameters->SetCutAwayMaterialOccludes(value);
+  }
   bool GetCutAwayMaterialOccludes() { return this->Parameters->GetCutAwayMaterialOccludes(); }
   void CutAwayMaterialOccludesOn() { this->Parameters->CutAwayMaterialOccludesOn(); }
   void CutAwayMaterialOccludesOff() { this->Parameters->CutAwayMaterialOccludesOff(); }
   void SetOcclusionCombineModeToMaximum() { this->Parameters->SetOcclusionCombineModeToMaximum(); }
   void SetOcclusionCombineModeToAverage() { this->Parameters->SetOcclusionCombineModeToAverage(); }
-  void SetOcclusionThresholdModeToHalfVoxelBelow() { this->Parameters->SetOcclusionThresholdModeToHalfVoxelBelow(); }
-  void SetOcclusionThresholdModeToIsovalue() { this->Parameters->SetOcclusionThresholdModeToIsovalue(); }
-  void SetOcclusionThresholdModeToFixedValue() { this->Parameters->SetOcclusionThresholdModeToFixedValue(); }
+  void SetOcclusionThresholdModeToHalfVoxelBelow()
+  {
+    this->Parameters->SetOcclusionThresholdModeToHalfVoxelBelow();
+  }
+  void SetOcclusionThresholdModeToIsovalue()
+  {
+    this->Parameters->SetOcclusionThresholdModeToIsovalue();
+  }
+  void SetOcclusionThresholdModeToFixedValue()
+  {
+    this->Parameters->SetOcclusionThresholdModeToFixedValue();
+  }
   void SetOcclusionEstimatorToChebyshev() { this->Parameters->SetOcclusionEstimatorToChebyshev(); }
-  void SetOcclusionEstimatorToFourMomentUpper() { this->Parameters->SetOcclusionEstimatorToFourMomentUpper(); }
-  void SetOcclusionEstimatorToFourMomentLower() { this->Parameters->SetOcclusionEstimatorToFourMomentLower(); }
-  void SetOcclusionEstimatorToFourMomentMidpoint() { this->Parameters->SetOcclusionEstimatorToFourMomentMidpoint(); }
-  void SetOcclusionEstimatorToFourMomentBlend() { this->Parameters->SetOcclusionEstimatorToFourMomentBlend(); }
+  void SetOcclusionEstimatorToFourMomentUpper()
+  {
+    this->Parameters->SetOcclusionEstimatorToFourMomentUpper();
+  }
+  void SetOcclusionEstimatorToFourMomentLower()
+  {
+    this->Parameters->SetOcclusionEstimatorToFourMomentLower();
+  }
+  void SetOcclusionEstimatorToFourMomentMidpoint()
+  {
+    this->Parameters->SetOcclusionEstimatorToFourMomentMidpoint();
+  }
+  void SetOcclusionEstimatorToFourMomentBlend()
+  {
+    this->Parameters->SetOcclusionEstimatorToFourMomentBlend();
+  }
   void SetOcclusionSamplingToNormal() { this->Parameters->SetOcclusionSamplingToNormal(); }
   void SetOcclusionSamplingToCones() { this->Parameters->SetOcclusionSamplingToCones(); }
   void SetShadowModeToNone() { this->Parameters->SetShadowModeToNone(); }

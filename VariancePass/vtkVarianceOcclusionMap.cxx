@@ -70,7 +70,8 @@ std::vector<float> MakeKernel(double variance)
   {
     ++radius;
   }
-  auto discreteVariance = [radius](double sigma) {
+  auto discreteVariance = [radius](double sigma)
+  {
     double sum = 0.0, second = 0.0;
     for (int i = -radius; i <= radius; ++i)
     {
@@ -134,7 +135,8 @@ std::vector<LevelPlan> PlanLevels(
   int dims[3] = { inputDims[0], inputDims[1], inputDims[2] };
   double gridSpacing[3] = { spacing[0], spacing[1], spacing[2] };
   double accumulated[3] = { 0.0, 0.0, 0.0 };
-  auto halve = [&]() {
+  auto halve = [&]()
+  {
     for (int a = 0; a < 3; ++a)
     {
       // The [1 2 1]/4 prefilter has a variance of half a sample^2.
@@ -302,7 +304,8 @@ struct KernelSet
 /// in the environment forces the baseline, so that tests can cover both.
 const KernelSet& SelectKernels()
 {
-  static const KernelSet selected = []() -> KernelSet {
+  static const KernelSet selected = []() -> KernelSet
+  {
     const char* off = std::getenv("VTK_VARIANCE_OCCLUSION_NO_SIMD");
     const bool allowed = !(off && *off && std::string(off) != "0");
 #ifdef VARIANCE_OCCLUSION_HAVE_AVX2
@@ -312,8 +315,7 @@ const KernelSet& SelectKernels()
     }
 #endif
     (void)allowed;
-    return { &baseline::RunPass, &baseline::GetRowLoader, &baseline::GetRangeFunction,
-      "baseline" };
+    return { &baseline::RunPass, &baseline::GetRowLoader, &baseline::GetRangeFunction, "baseline" };
   }();
   return selected;
 }
@@ -470,8 +472,7 @@ double vtkVarianceOcclusionMap::GetLevelSigma(int level)
 //------------------------------------------------------------------------------
 int vtkVarianceOcclusionMap::GetLevelKernel(int level, int axis, double* weights, int maximumLength)
 {
-  if (level < 0 || level >= static_cast<int>(this->Internals->Plans.size()) || axis < 0 ||
-    axis > 2)
+  if (level < 0 || level >= static_cast<int>(this->Internals->Plans.size()) || axis < 0 || axis > 2)
   {
     return 0;
   }
@@ -565,8 +566,8 @@ int vtkVarianceOcclusionMap::RequestData(
   if (this->InputComponent >= components)
   {
     vtkErrorMacro("InputComponent " << this->InputComponent << " is out of range: the scalars \""
-                                    << (scalars->GetName() ? scalars->GetName() : "")
-                                    << "\" have " << components << " component(s).");
+                                    << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
+                                    << components << " component(s).");
     return 0;
   }
   double spacing[3];
@@ -593,9 +594,9 @@ int vtkVarianceOcclusionMap::RequestData(
     {
       if (internals.Plans[level].Limited[a])
       {
-        vtkWarningMacro("The spacing is very anisotropic (" << spacing[0] << ", " << spacing[1]
-          << ", " << spacing[2] << "): level " << level << "'s footprint along axis " << a
-          << " is limited to the volume's extent.");
+        vtkWarningMacro("The spacing is very anisotropic ("
+          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << "): level " << level
+          << "'s footprint along axis " << a << " is limited to the volume's extent.");
         level = this->NumberOfLevels;
         break;
       }
@@ -618,12 +619,12 @@ int vtkVarianceOcclusionMap::RequestData(
     maximumTaps = std::max(maximumTaps, static_cast<int>(plan.Kernels[2].size()));
   }
   const int halvedDims[3] = { HalvedSize(dims[0]), HalvedSize(dims[1]), HalvedSize(dims[2]) };
-  const double quarter = this->StartLevel == QuarterResolution ? voxelsOf(halvedDims) * C * 4.0 : 0.0;
+  const double quarter =
+    this->StartLevel == QuarterResolution ? voxelsOf(halvedDims) * C * 4.0 : 0.0;
   const bool standard = scalars->HasStandardMemoryLayout();
   const double copy = standard ? 0.0 : static_cast<double>(voxels) * sizeof(double);
   // Per thread: a ring of blurred slices plus a few rows.
-  const double rings =
-    vtkSMPTools::GetEstimatedNumberOfThreads() * (maximumTaps + 1.0) * slice;
+  const double rings = vtkSMPTools::GetEstimatedNumberOfThreads() * (maximumTaps + 1.0) * slice;
   const double needed = stored + floatCopies + quarter + copy + rings;
   double limit = this->MaximumMemorySize;
   if (limit <= 0.0)
@@ -647,8 +648,8 @@ int vtkVarianceOcclusionMap::RequestData(
   }
   if (scalars->GetNumberOfTuples() != voxels)
   {
-    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples but the image has "
-                                      << voxels << " points.");
+    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples()
+                                      << " tuples but the image has " << voxels << " points.");
     return 0;
   }
 
@@ -665,7 +666,8 @@ int vtkVarianceOcclusionMap::RequestData(
   total += quarter / (4.0 * C) + 0.1 * voxelsOf(internals.Plans[0].Dims);
   double passStart = 0.0, passWeight = 0.0, lastReported = 0.0;
   vtkIdType passSlices = 1;
-  const std::function<void()> report = [&]() {
+  const std::function<void()> report = [&]()
+  {
     const double fraction =
       std::min(0.999, passStart + passWeight * done.load(std::memory_order_relaxed) / passSlices);
     if (fraction >= lastReported + 0.02)
@@ -678,7 +680,8 @@ int vtkVarianceOcclusionMap::RequestData(
       }
     }
   };
-  auto endPass = [&]() {
+  auto endPass = [&]()
+  {
     aborted = abortFlag.load();
     if (!aborted)
     {
@@ -705,8 +708,8 @@ int vtkVarianceOcclusionMap::RequestData(
     else
     {
       // Any other layout: copy the component once, then treat it as AOS.
-      double* values = reinterpret_cast<double*>(
-        internals.ScalarCopy.Resize(static_cast<size_t>(voxels) * 2));
+      double* values =
+        reinterpret_cast<double*>(internals.ScalarCopy.Resize(static_cast<size_t>(voxels) * 2));
       for (vtkIdType t = 0; t < voxels; ++t)
       {
         values[t] = scalars->GetComponent(t, this->InputComponent);
@@ -732,7 +735,8 @@ int vtkVarianceOcclusionMap::RequestData(
     const char* first = static_cast<const char*>(data) +
       static_cast<size_t>(component) * vtkDataArray::GetDataTypeSize(dataType);
     vtkSMPTools::For(0, voxels, std::max<vtkIdType>(65536, voxels / 64),
-      [&](vtkIdType begin, vtkIdType end) {
+      [&](vtkIdType begin, vtkIdType end)
+      {
         Partial& partial = partials.Local();
         rangeOf(first, stride, begin, end, partial.Range, partial.NonFinite);
       });
@@ -767,7 +771,8 @@ int vtkVarianceOcclusionMap::RequestData(
     // One pass over a z-range of output slices; the grain leaves a few
     // chunks per thread for balance, each large against its halo.
     const std::thread::id mainThread = std::this_thread::get_id();
-    auto runPass = [&](PassContext& ctx) {
+    auto runPass = [&](PassContext& ctx)
+    {
       ctx.Moments = C;
       ctx.Pass = ++internals.Passes;
       ctx.Abort = &abortFlag;
@@ -779,12 +784,13 @@ int vtkVarianceOcclusionMap::RequestData(
       passWeight = voxelsOf(ctx.OutDims) / total;
       const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
       const vtkIdType grain = std::max<vtkIdType>(4, passSlices / (4 * threads));
-      vtkSMPTools::For(0, passSlices, grain, [&](vtkIdType begin, vtkIdType end) {
-        kernels.Run(ctx, internals.States.Local(), begin, end);
-      });
+      vtkSMPTools::For(0, passSlices, grain,
+        [&](vtkIdType begin, vtkIdType end)
+        { kernels.Run(ctx, internals.States.Local(), begin, end); });
       return endPass();
     };
-    auto fromScalars = [&](PassContext& ctx) {
+    auto fromScalars = [&](PassContext& ctx)
+    {
       ctx.Loader = loader;
       ctx.Scalars = data;
       ctx.Components = stride;
@@ -808,8 +814,7 @@ int vtkVarianceOcclusionMap::RequestData(
         ctx.Taps[a] = 1;
       }
       fromScalars(ctx);
-      ctx.OutFloat =
-        internals.QuarterBase.Resize(static_cast<size_t>(voxelsOf(halvedDims)) * C);
+      ctx.OutFloat = internals.QuarterBase.Resize(static_cast<size_t>(voxelsOf(halvedDims)) * C);
       quarterBase = ctx.OutFloat;
       if (!runPass(ctx))
       {
@@ -905,7 +910,8 @@ int vtkVarianceOcclusionMap::RequestData(
       image->SetDirectionMatrix(input->GetDirectionMatrix());
       vtkFieldData* fields = image->GetFieldData();
       fields->Initialize();
-      auto addValue = [fields](const char* name, int n, const double* values) {
+      auto addValue = [fields](const char* name, int n, const double* values)
+      {
         vtkNew<vtkDoubleArray> array;
         array->SetName(name);
         array->SetNumberOfComponents(n);
@@ -922,7 +928,7 @@ int vtkVarianceOcclusionMap::RequestData(
   catch (const std::bad_alloc&)
   {
     vtkErrorMacro("Out of memory while building the map of a " << dims[0] << " x " << dims[1]
-                                                              << " x " << dims[2] << " volume.");
+                                                               << " x " << dims[2] << " volume.");
     this->ReleaseWorkingMemory();
     output->Initialize();
     return 0;

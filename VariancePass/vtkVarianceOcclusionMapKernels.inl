@@ -145,7 +145,8 @@ static void HalveRowXInterleaved(const float* __restrict in, int n, float* __res
     if (o < no)
     {
       const int m = 2 * o;
-      o_[o] = 0.25f * v[(m - 1) * C] + 0.5f * v[m * C] + 0.25f * (m + 1 < n ? v[(m + 1) * C] : v[m * C]);
+      o_[o] =
+        0.25f * v[(m - 1) * C] + 0.5f * v[m * C] + 0.25f * (m + 1 < n ? v[(m + 1) * C] : v[m * C]);
     }
   }
 }
@@ -384,13 +385,13 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
 
   // Layout of the per-thread buffer.
   const size_t sizes[] = {
-    planeLen * tz,              // B: xy-blurred slices, ring over z
-    rowLen * ty,                // X: x-blurred rows, ring over y
-    inRowLen * 3,               // Z: z-halved input rows, ring over y
-    inRowLen,                   // the y-halved row
-    rowLen,                     // the halved (unblurred) row
+    planeLen * tz,                 // B: xy-blurred slices, ring over z
+    rowLen * ty,                   // X: x-blurred rows, ring over y
+    inRowLen * 3,                  // Z: z-halved input rows, ring over y
+    inRowLen,                      // the y-halved row
+    rowLen,                        // the halved (unblurred) row
     static_cast<size_t>(nxo + tx), // x padding
-    rowLen                      // the z-blurred row before interleaving
+    rowLen                         // the z-blurred row before interleaving
   };
   size_t total = 0;
   for (size_t s : sizes)
@@ -421,7 +422,8 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
 
   // Input row y of output slice b, halved along z (layout of the source:
   // planar moments for scalars, interleaved for a level).
-  auto inputRow = [&](int b, int y) -> const float* {
+  auto inputRow = [&](int b, int y) -> const float*
+  {
     float* slot = ringZ + (y % 3) * inRowLen;
     const long long tag = static_cast<long long>(b) * nyi + y;
     if (state.InputTags[y % 3] == tag)
@@ -450,15 +452,16 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
     }
     else
     {
-      ctx.Loader(ctx.Scalars, starts, weights, count, ctx.Components, ctx.Component, nxi,
-        ctx.Shift, ctx.Scale, slot);
+      ctx.Loader(ctx.Scalars, starts, weights, count, ctx.Components, ctx.Component, nxi, ctx.Shift,
+        ctx.Scale, slot);
     }
     state.InputTags[y % 3] = tag;
     return slot;
   };
 
   // Row j of slice b before the blur, planar [C][nxo].
-  auto halvedRow = [&](int b, int j) {
+  auto halvedRow = [&](int b, int j)
+  {
     if (!ctx.Halve) // only scalars are used at full resolution: planar already
     {
       const float* row = inputRow(b, j);
@@ -483,12 +486,14 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
     {
       for (int c = 0; c < C; ++c)
       {
-        HalveRowX(halvedY + static_cast<size_t>(c) * nxi, nxi, halved + static_cast<size_t>(c) * nxo);
+        HalveRowX(
+          halvedY + static_cast<size_t>(c) * nxi, nxi, halved + static_cast<size_t>(c) * nxo);
       }
     }
   };
 
-  auto blurredRow = [&](int b, int j) -> const float* {
+  auto blurredRow = [&](int b, int j) -> const float*
+  {
     float* slot = ringX + (j % ty) * rowLen;
     const long long tag = static_cast<long long>(b) * nyo + j;
     if (state.RowTags[j % ty] != tag)
@@ -496,15 +501,16 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
       halvedRow(b, j);
       for (int c = 0; c < C; ++c)
       {
-        BlurRowX(halved + static_cast<size_t>(c) * nxo, nxo, ctx.Kernels[0], tx, pad, pointers.data(),
-          slot + static_cast<size_t>(c) * nxo);
+        BlurRowX(halved + static_cast<size_t>(c) * nxo, nxo, ctx.Kernels[0], tx, pad,
+          pointers.data(), slot + static_cast<size_t>(c) * nxo);
       }
       state.RowTags[j % ty] = tag;
     }
     return slot;
   };
 
-  auto blurredSlice = [&](int b) -> const float* {
+  auto blurredSlice = [&](int b) -> const float*
+  {
     float* slot = ringB + (b % tz) * planeLen;
     if (state.SliceTags[b % tz] != b)
     {
@@ -533,7 +539,8 @@ static void RunPassChunk(const PassContext& ctx, PassState& state, vtkIdType k0,
     const float** rows = slices + tz;
     for (int t = 0; t < tz; ++t)
     {
-      slices[t] = blurredSlice(static_cast<int>(std::min<vtkIdType>(nzo - 1, std::max<vtkIdType>(0, k + t - rz))));
+      slices[t] = blurredSlice(
+        static_cast<int>(std::min<vtkIdType>(nzo - 1, std::max<vtkIdType>(0, k + t - rz))));
     }
     for (int j = 0; j < nyo; ++j)
     {

@@ -39,8 +39,8 @@
 #include <cstring>
 #include <functional>
 #include <sstream>
-#include <thread>
 #include <string>
+#include <thread>
 #include <time.h>
 #include <unistd.h>
 #include <vector>
@@ -122,24 +122,28 @@ struct BandwidthFloor
     char* out = this->Output.data();
     const vtkIdType inPieces = static_cast<vtkIdType>((inputBytes + piece - 1) / piece);
     const vtkIdType outPieces = static_cast<vtkIdType>((outputBytes + piece - 1) / piece);
-    return MedianMs(5, [&]() {
-      vtkSMPTools::For(0, inPieces + outPieces, 16, [&](vtkIdType begin, vtkIdType end) {
-        std::vector<char> buffer(piece);
-        for (vtkIdType p = begin; p < end; ++p)
-        {
-          if (p < inPieces)
+    return MedianMs(5,
+      [&]()
+      {
+        vtkSMPTools::For(0, inPieces + outPieces, 16,
+          [&](vtkIdType begin, vtkIdType end)
           {
-            const size_t offset = static_cast<size_t>(p) * piece;
-            std::memcpy(buffer.data(), in + offset, std::min(piece, inputBytes - offset));
-          }
-          else
-          {
-            const size_t offset = static_cast<size_t>(p - inPieces) * piece;
-            std::memcpy(out + offset, buffer.data(), std::min(piece, outputBytes - offset));
-          }
-        }
+            std::vector<char> buffer(piece);
+            for (vtkIdType p = begin; p < end; ++p)
+            {
+              if (p < inPieces)
+              {
+                const size_t offset = static_cast<size_t>(p) * piece;
+                std::memcpy(buffer.data(), in + offset, std::min(piece, inputBytes - offset));
+              }
+              else
+              {
+                const size_t offset = static_cast<size_t>(p - inPieces) * piece;
+                std::memcpy(out + offset, buffer.data(), std::min(piece, outputBytes - offset));
+              }
+            }
+          });
       });
-    });
   }
 };
 
@@ -242,7 +246,8 @@ Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRu
     vtkDataArray* input = volume->GetPointData()->GetScalars();
     row.MedianMs = MedianMs(
       runs,
-      [&]() {
+      [&]()
+      {
         input->Modified(); // as when the data changes: the image's MTime follows
         map->Update();
       },
@@ -258,13 +263,15 @@ Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRu
 
     if (stockRuns > 0)
     {
-      StockPipeline stock(volume, map->GetScalarShift(), map->GetScalarScale(),
-        map->GetNumberOfBuiltLevels());
+      StockPipeline stock(
+        volume, map->GetScalarShift(), map->GetScalarScale(), map->GetNumberOfBuiltLevels());
       stock.Update(); // first run allocates; not counted
-      row.StockMs = MedianMs(stockRuns, [&]() {
-        input->Modified();
-        stock.Update();
-      });
+      row.StockMs = MedianMs(stockRuns,
+        [&]()
+        {
+          input->Modified();
+          stock.Update();
+        });
     }
   }
   return row;
@@ -304,8 +311,8 @@ int Run(int argc, char* argv[])
   args.AddFlag("--map-only", &mapOnly, "Leave the stock filters out.");
   args.AddInteger("--runs", &runs, 1, 1000, "Map rebuilds per volume (median printed). Default 7.");
   args.AddDataDirectory(&dataDir);
-  args.AddIntegers("--sizes", &sizes, 8, 1024,
-    "n,n,...: the synthetic scene's resolutions. Default 128,256,512.");
+  args.AddIntegers(
+    "--sizes", &sizes, 8, 1024, "n,n,...: the synthetic scene's resolutions. Default 128,256,512.");
   const int status = args.Parse();
   if (status >= 0)
   {
@@ -338,12 +345,13 @@ int Run(int argc, char* argv[])
     reader->Update();
     rows.push_back(Measure(scan, reader->GetOutput(), runs, mapOnly ? 0 : quick ? 1 : 5));
   }
-  notes.push_back("threads: " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) +
-    " (" + vtkSMPTools::GetBackend() + ")");
+  notes.push_back("threads: " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " (" +
+    vtkSMPTools::GetBackend() + ")");
   notes.push_back("build: median of " + std::to_string(runs) +
     " rebuilds after scalars->Modified(), buffers reused (cpu: all threads); first: the first "
     "build of a new filter, page faults included");
-  notes.push_back("floor (a): input read once + map-sized buffer written once, memcpy, all threads");
+  notes.push_back(
+    "floor (a): input read once + map-sized buffer written once, memcpy, all threads");
   notes.push_back(std::string("stock (b): vtkImageShiftScale, vtkImageMathematics square, ") +
     "vtkImageAppendComponents, vtkImageShrink3D, vtkImageGaussianSmooth per level; median of " +
     (quick ? "1 run (none at 512^3)" : "5 runs (1 at 512^3)") + ", after one untimed run");
@@ -365,8 +373,8 @@ int Run(int argc, char* argv[])
                   "\"stock_ms\": %.3f, \"stock_runs\": %d, \"map_mib\": %.3f, "
                   "\"working_mib\": %.3f, \"rss_growth_mib\": %.3f}%s\n",
         row.Name.c_str(), row.Type.c_str(), row.Dims[0], row.Dims[1], row.Dims[2], row.FirstMs,
-        row.MedianMs, row.CpuMs, row.Runs, row.FloorMs, row.StockMs, row.StockRuns, row.MapMiB, row.WorkMiB,
-        row.ResidentGrowthMiB, r + 1 < rows.size() ? "," : "");
+        row.MedianMs, row.CpuMs, row.Runs, row.FloorMs, row.StockMs, row.StockRuns, row.MapMiB,
+        row.WorkMiB, row.ResidentGrowthMiB, r + 1 < rows.size() ? "," : "");
     }
     std::printf("  ],\n  \"notes\": [\n");
     for (size_t i = 0; i < notes.size(); ++i)

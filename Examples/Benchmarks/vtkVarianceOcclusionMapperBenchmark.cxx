@@ -9,9 +9,9 @@
 // Usage: vtkVarianceOcclusionMapperBenchmark [--size N|W,H] [--frames N] [--json]
 //        [--data DIR]
 
+#include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
-#include "vtkVarianceOcclusionExampleProperty.h"
 
 #include "vtkVarianceOcclusionCliArguments.h"
 #include "vtkVarianceOcclusionCliMedian.h"
@@ -48,8 +48,8 @@ struct Row
   double Milliseconds;
 };
 
-void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
-  double isovalue, double sampleDistance, bool headlight, int frames, std::vector<Row>& rows)
+void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image, double isovalue,
+  double sampleDistance, bool headlight, int frames, std::vector<Row>& rows)
 {
   double range[2];
   image->GetScalarRange(range);
@@ -123,7 +123,8 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
     { "hard shadows", false, false, 1, cones, upper, {} },
     { "soft shadows", false, false, 2, cones, upper, {} },
     { "occlusion + soft shadows", false, true, 2, cones, upper, {} } };
-  auto select = [&](const Mode& mode) {
+  auto select = [&](const Mode& mode)
+  {
     stockVolume->SetVisibility(mode.Stock);
     volume->SetVisibility(!mode.Stock);
     mapper->SetAmbientOcclusion(mode.Occlusion);
@@ -215,8 +216,7 @@ int Run(int argc, char* argv[])
 
   if (json)
   {
-    std::printf(
-      "{\"size\": [%d, %d], \"frames\": %d, \"rows\": [\n", size[0], size[1], frames);
+    std::printf("{\"size\": [%d, %d], \"frames\": %d, \"rows\": [\n", size[0], size[1], frames);
     for (size_t r = 0; r < rows.size(); ++r)
     {
       std::printf("  {\"data\": \"%s\", \"mode\": \"%s\", \"ms\": %.1f}%s\n", rows[r].Data.c_str(),
@@ -225,8 +225,8 @@ int Run(int argc, char* argv[])
     std::printf("]}\n");
     return 0;
   }
-  std::printf("%dx%d window, median of %d frames, sample distance half a voxel\n", size[0],
-    size[1], frames);
+  std::printf(
+    "%dx%d window, median of %d frames, sample distance half a voxel\n", size[0], size[1], frames);
   std::printf("%-24s %-26s %10s %9s %9s\n", "data", "mode", "ms/frame", "x stock", "x Phong");
   for (const Row& row : rows)
   {
@@ -252,6 +252,6 @@ int Run(int argc, char* argv[])
 
 int main(int argc, char* argv[])
 {
-  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionMapperBenchmark", argc, argv,
-    Run, vtkVarianceOcclusionCliProgram::MessagesOneLine);
+  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionMapperBenchmark", argc, argv, Run,
+    vtkVarianceOcclusionCliProgram::MessagesOneLine);
 }

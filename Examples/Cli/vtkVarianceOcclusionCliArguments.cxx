@@ -99,7 +99,8 @@ void vtkVarianceOcclusionCliArguments::AddString(
 }
 
 //------------------------------------------------------------------------------
-void vtkVarianceOcclusionCliArguments::AddNumber(const char* option, double* value, const char* help)
+void vtkVarianceOcclusionCliArguments::AddNumber(
+  const char* option, double* value, const char* help)
 {
   this->AddNumber(option, value, -Unbounded, Unbounded, help);
 }
@@ -108,8 +109,10 @@ void vtkVarianceOcclusionCliArguments::AddNumber(const char* option, double* val
 void vtkVarianceOcclusionCliArguments::AddNumber(
   const char* option, double* value, double minimum, double maximum, const char* help)
 {
-  this->AddReader(option,
-    [=](const std::string& text) -> std::string {
+  this->AddReader(
+    option,
+    [=](const std::string& text) -> std::string
+    {
       double number;
       if (!ToNumber(text, number) || number < minimum || number > maximum)
       {
@@ -131,8 +134,10 @@ void vtkVarianceOcclusionCliArguments::AddInteger(const char* option, int* value
 void vtkVarianceOcclusionCliArguments::AddInteger(
   const char* option, int* value, int minimum, int maximum, const char* help)
 {
-  this->AddReader(option,
-    [=](const std::string& text) -> std::string {
+  this->AddReader(
+    option,
+    [=](const std::string& text) -> std::string
+    {
       if (!ToInteger(text, minimum, maximum, *value))
       {
         return "expects an integer" + RangeText(Bound(minimum), Bound(maximum)) + Got(text);
@@ -146,8 +151,10 @@ void vtkVarianceOcclusionCliArguments::AddInteger(
 void vtkVarianceOcclusionCliArguments::AddNumbers(
   const char* option, std::vector<double>* values, const char* help)
 {
-  this->AddReader(option,
-    [=](const std::string& text) -> std::string {
+  this->AddReader(
+    option,
+    [=](const std::string& text) -> std::string
+    {
       std::vector<double> numbers;
       for (const std::string& item : vtksys::SystemTools::SplitString(text, ','))
       {
@@ -161,8 +168,7 @@ void vtkVarianceOcclusionCliArguments::AddNumbers(
       }
       if (numbers.size() != values->size())
       {
-        return "expects " + std::to_string(values->size()) + " comma-separated numbers" +
-          Got(text);
+        return "expects " + std::to_string(values->size()) + " comma-separated numbers" + Got(text);
       }
       *values = numbers;
       return "";
@@ -174,8 +180,10 @@ void vtkVarianceOcclusionCliArguments::AddNumbers(
 void vtkVarianceOcclusionCliArguments::AddIntegers(
   const char* option, std::vector<int>* values, int minimum, int maximum, const char* help)
 {
-  this->AddReader(option,
-    [=](const std::string& text) -> std::string {
+  this->AddReader(
+    option,
+    [=](const std::string& text) -> std::string
+    {
       // SplitString gives no item for "": a bad list too.
       std::vector<int> integers;
       for (const std::string& item : vtksys::SystemTools::SplitString(text, ','))
@@ -203,8 +211,10 @@ void vtkVarianceOcclusionCliArguments::AddIntegers(
 void vtkVarianceOcclusionCliArguments::AddSize(
   const char* option, int size[2], int minimum, int maximum, const char* help)
 {
-  this->AddReader(option,
-    [=](const std::string& text) -> std::string {
+  this->AddReader(
+    option,
+    [=](const std::string& text) -> std::string
+    {
       const std::vector<std::string> items = vtksys::SystemTools::SplitString(text, ',');
       int width, height;
       if (items.empty() || items.size() > 2 || !ToInteger(items[0], minimum, maximum, width) ||
@@ -220,13 +230,13 @@ void vtkVarianceOcclusionCliArguments::AddSize(
 }
 
 //------------------------------------------------------------------------------
-void vtkVarianceOcclusionCliArguments::AddWord(const char* option,
-  const vtkVarianceOcclusionCliWordTable& words, int* value, const char* help)
+void vtkVarianceOcclusionCliArguments::AddWord(
+  const char* option, const vtkVarianceOcclusionCliWordTable& words, int* value, const char* help)
 {
-  this->AddReader(option,
-    [=, &words](const std::string& text) -> std::string {
-      return words.Find(text, *value) ? "" : "expects " + words.ListWords() + Got(text);
-    },
+  this->AddReader(
+    option,
+    [=, &words](const std::string& text) -> std::string
+    { return words.Find(text, *value) ? "" : "expects " + words.ListWords() + Got(text); },
     help);
 }
 
@@ -235,8 +245,10 @@ void vtkVarianceOcclusionCliArguments::AddWordOrNumber(const char* option,
   const vtkVarianceOcclusionCliWordTable& words, int* value, int numberValue, double* number,
   const char* help)
 {
-  this->AddReader(option,
-    [=, &words](const std::string& text) -> std::string {
+  this->AddReader(
+    option,
+    [=, &words](const std::string& text) -> std::string
+    {
       if (words.Find(text, *value))
       {
         return "";
@@ -282,8 +294,8 @@ void vtkVarianceOcclusionCliArguments::AddEstimator(int* estimator, const char* 
                             "four-moment-midpoint, four-moment-lower, four-moment-blend or "
                             "chebyshev (the paper's).";
   this->AddWord("--estimator", vtkVarianceOcclusionCliWords::Estimator(), estimator, text);
-  this->AddWord("--bound", vtkVarianceOcclusionCliWords::Estimator(), estimator,
-    "Same as --estimator.");
+  this->AddWord(
+    "--bound", vtkVarianceOcclusionCliWords::Estimator(), estimator, "Same as --estimator.");
 }
 
 //------------------------------------------------------------------------------
@@ -292,7 +304,8 @@ void vtkVarianceOcclusionCliArguments::AddSampling(int* sampling, int* cones)
   this->AddWord("--sampling", vtkVarianceOcclusionCliWords::Sampling(), sampling,
     "Where the levels are sampled: cones (default) over the hemisphere, or normal (the "
     "paper's).");
-  this->AddInteger("--cones", cones, 1, vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones,
+  this->AddInteger("--cones", cones, 1,
+    vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones,
     "Cones of --sampling cones, 1 to 16. Default 6.");
 }
 

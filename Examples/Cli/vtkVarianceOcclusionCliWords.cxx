@@ -24,12 +24,11 @@ const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Threshold(
 {
   // The fixed value is a number, not a word; "half-voxel", "half" and "iso"
   // are the programs' first spellings.
-  static const vtkVarianceOcclusionCliWordTable table =
-    vtkVarianceOcclusionCliWordTable::FromNames(Parameters::ThresholdModeToString,
-      Parameters::ThresholdIsovalue + 1,
-      { { "half-voxel", Parameters::ThresholdHalfVoxelBelow, true },
-        { "half", Parameters::ThresholdHalfVoxelBelow, true },
-        { "iso", Parameters::ThresholdIsovalue, true } });
+  static const vtkVarianceOcclusionCliWordTable table = vtkVarianceOcclusionCliWordTable::FromNames(
+    Parameters::ThresholdModeToString, Parameters::ThresholdIsovalue + 1,
+    { { "half-voxel", Parameters::ThresholdHalfVoxelBelow, true },
+      { "half", Parameters::ThresholdHalfVoxelBelow, true },
+      { "iso", Parameters::ThresholdIsovalue, true } });
   return table;
 }
 
@@ -37,28 +36,25 @@ const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Threshold(
 const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Estimator()
 {
   // "hamburger": the first name of the four-moment upper bound.
-  static const vtkVarianceOcclusionCliWordTable table =
-    vtkVarianceOcclusionCliWordTable::FromNames(Parameters::EstimatorToString,
-      Parameters::EstimatorFourMomentBlend + 1,
-      { { "hamburger", Parameters::EstimatorFourMomentUpper, true } });
+  static const vtkVarianceOcclusionCliWordTable table = vtkVarianceOcclusionCliWordTable::FromNames(
+    Parameters::EstimatorToString, Parameters::EstimatorFourMomentBlend + 1,
+    { { "hamburger", Parameters::EstimatorFourMomentUpper, true } });
   return table;
 }
 
 //------------------------------------------------------------------------------
 const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Sampling()
 {
-  static const vtkVarianceOcclusionCliWordTable table =
-    vtkVarianceOcclusionCliWordTable::FromNames(
-      Parameters::SamplingModeToString, Parameters::SamplingCones + 1);
+  static const vtkVarianceOcclusionCliWordTable table = vtkVarianceOcclusionCliWordTable::FromNames(
+    Parameters::SamplingModeToString, Parameters::SamplingCones + 1);
   return table;
 }
 
 //------------------------------------------------------------------------------
 const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Shadows()
 {
-  static const vtkVarianceOcclusionCliWordTable table =
-    vtkVarianceOcclusionCliWordTable::FromNames(
-      Parameters::ShadowModeToString, Parameters::ShadowSoft + 1);
+  static const vtkVarianceOcclusionCliWordTable table = vtkVarianceOcclusionCliWordTable::FromNames(
+    Parameters::ShadowModeToString, Parameters::ShadowSoft + 1);
   return table;
 }
 

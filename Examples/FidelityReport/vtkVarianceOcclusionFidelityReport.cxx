@@ -39,12 +39,12 @@
 // (outside the scanner's field of view) are set to 0, air, before anything
 // else.
 
+#include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
-#include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionReferenceRenderer.h"
+#include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
-#include "vtkVarianceOcclusionExampleProperty.h"
 
 #include "vtkVarianceOcclusionCliArguments.h"
 #include "vtkVarianceOcclusionCliProgram.h"
@@ -171,8 +171,8 @@ void FrameVolume(vtkCamera* camera, vtkImageData* volume)
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   double direction[3] = { 0.45, -1.0, 0.4 };
-  const double length = std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
-    direction[2] * direction[2]);
+  const double length = std::sqrt(
+    direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2]);
   const double angle = 30.0;
   const double distance = 0.7 * radius / std::sin(0.5 * angle * 3.14159265358979 / 180.0);
   camera->SetFocalPoint(centre);
@@ -180,7 +180,8 @@ void FrameVolume(vtkCamera* camera, vtkImageData* volume)
     centre[1] + distance * direction[1] / length, centre[2] + distance * direction[2] / length);
   camera->SetViewUp(0.0, 0.0, 1.0);
   camera->SetViewAngle(angle);
-  camera->SetClippingRange(std::max(1e-3 * distance, distance - 1.5 * radius), distance + 1.5 * radius);
+  camera->SetClippingRange(
+    std::max(1e-3 * distance, distance - 1.5 * radius), distance + 1.5 * radius);
 }
 
 /// The mapper's occlusion-only picture: 1 - grey where the pixel is grey, and
@@ -322,8 +323,8 @@ int ParseOptions(int argc, char* argv[], Options& options)
   args.AddString("--output", &options.OutputDirectory, "Folder for the pictures. Default '.'.");
   int size[2] = { options.Size, options.Size };
   args.AddSize("--size", size, 8, 4096, "n (or n,n): image size, square. Default 128.");
-  args.AddInteger("--rays", &options.Rays, 1, 1 << 20,
-    "Ray-traced occlusion: rays per pixel. Default 256.");
+  args.AddInteger(
+    "--rays", &options.Rays, 1, 1 << 20, "Ray-traced occlusion: rays per pixel. Default 256.");
   vtkVarianceOcclusionParameters* p = options.Defaults;
   int levels = p->GetNumberOfOcclusionLevels(), combine = p->GetOcclusionCombineMode();
   int thresholdMode = p->GetOcclusionThresholdMode(), estimator = p->GetOcclusionEstimator();
@@ -370,8 +371,8 @@ int ParseOptions(int argc, char* argv[], Options& options)
   }
   if (options.Cases.empty())
   {
-    options.Cases = { { "scene", 110.0 }, { "engine", 80.0 }, { "bunny", 1500.0 },
-      { "foot", 40.0 }, { "foot", 120.0 }, { "headsq", 500.0 }, { "headsq", 1150.0 } };
+    options.Cases = { { "scene", 110.0 }, { "engine", 80.0 }, { "bunny", 1500.0 }, { "foot", 40.0 },
+      { "foot", 120.0 }, { "headsq", 500.0 }, { "headsq", 1150.0 } };
   }
   return -1;
 }
@@ -486,11 +487,11 @@ int Run(int argc, char* argv[])
   json << "{\n  \"size\": " << options.Size << ",\n  \"rays\": " << options.Rays
        << ",\n  \"threshold\": \"" << defaults->GetOcclusionThresholdModeAsString() << "\""
        << ",\n  \"threshold_value\": " << defaults->GetOcclusionThresholdValue()
-       << ",\n  \"levels\": " << defaults->GetNumberOfOcclusionLevels()
-       << ",\n  \"combine\": \"" << defaults->GetOcclusionCombineModeAsString() << "\""
+       << ",\n  \"levels\": " << defaults->GetNumberOfOcclusionLevels() << ",\n  \"combine\": \""
+       << defaults->GetOcclusionCombineModeAsString() << "\""
        << ",\n  \"default\": \"" << defaults->GetOcclusionSamplingAsString() << ", "
-       << defaults->GetOcclusionEstimatorAsString() << "\", \"cones\": "
-       << defaults->GetNumberOfOcclusionCones()
+       << defaults->GetOcclusionEstimatorAsString()
+       << "\", \"cones\": " << defaults->GetNumberOfOcclusionCones()
        << ",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
   int failures = 0, reported = 0;
   for (const auto& caseEntry : options.Cases)
@@ -753,19 +754,18 @@ int Run(int argc, char* argv[])
           json << ", \"exact_mae\": " << Median(maeExact)
                << ", \"exact_bias\": " << Median(biasExact);
         }
-        json << ", \"raytraced_mae\": " << Median(maeRays)
-             << ", \"raytraced_r\": " << Median(rRays) << "}";
+        json << ", \"raytraced_mae\": " << Median(maeRays) << ", \"raytraced_r\": " << Median(rRays)
+             << "}";
       }
       else if (row.Exact)
       {
-        std::printf("  %-28s %10s %10s %10.4f %10.3f\n", row.Name.c_str(), "", "",
-          Median(maeRays), Median(rRays));
+        std::printf("  %-28s %10s %10s %10.4f %10.3f\n", row.Name.c_str(), "", "", Median(maeRays),
+          Median(rRays));
       }
       else
       {
-        std::printf("  %-28s %10.4f %+10.4f %10.4f %10.3f%s\n", row.Name.c_str(),
-          Median(maeExact), Median(biasExact), Median(maeRays), Median(rRays),
-          row.Default ? "  (default)" : "");
+        std::printf("  %-28s %10.4f %+10.4f %10.4f %10.3f%s\n", row.Name.c_str(), Median(maeExact),
+          Median(biasExact), Median(maeRays), Median(rRays), row.Default ? "  (default)" : "");
       }
     }
     if (options.Json)

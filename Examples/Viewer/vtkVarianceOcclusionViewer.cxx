@@ -59,6 +59,6 @@ int Run(int argc, char* argv[])
 
 int main(int argc, char* argv[])
 {
-  return vtkVarianceOcclusionCliProgram::Run("vtkVarianceOcclusionViewer", argc, argv, Run,
-    vtkVarianceOcclusionCliProgram::MessagesHidden);
+  return vtkVarianceOcclusionCliProgram::Run(
+    "vtkVarianceOcclusionViewer", argc, argv, Run, vtkVarianceOcclusionCliProgram::MessagesHidden);
 }

@@ -123,8 +123,7 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(
     {
       char message[256];
       std::snprintf(message, sizeof(message), "%g x %g x %g %s needs %.0f bytes, the file has %.0f",
-        d[0], d[1], d[2],
-        vtkVarianceOcclusionCliWords::RawType().GetWord(type), bytes, fileBytes);
+        d[0], d[1], d[2], vtkVarianceOcclusionCliWords::RawType().GetWord(type), bytes, fileBytes);
       failure = "cannot read '" + path + "' as raw: " + message;
       return nullptr;
     }
@@ -304,15 +303,17 @@ bool vtkVarianceOcclusionLoadViewerVolume(const vtkVarianceOcclusionViewerOption
     scalars->GetRange(range, 0);
   }
   const bool unusable = !scalars || !(range[1] > range[0]);
-  if (!errors->GetMessage().empty() || source->GetErrorCode() != 0 || (unusable && !readerSaid.empty()))
+  if (!errors->GetMessage().empty() || source->GetErrorCode() != 0 ||
+    (unusable && !readerSaid.empty()))
   {
     const bool dicom = vtkDICOMImageReader::SafeDownCast(source) != nullptr;
     const std::string said = !errors->GetMessage().empty() ? errors->GetMessage()
-      : !readerSaid.empty()                           ? readerSaid
-                                                      : std::string();
-    return Refuse(failure, "cannot read '" + name + "': " +
-      (dicom ? "no readable DICOM series in the folder" + (said.empty() ? "" : " (" + said + ")")
-             : (said.empty() ? std::string("read error") : said)));
+      : !readerSaid.empty()                                ? readerSaid
+                                                           : std::string();
+    return Refuse(failure,
+      "cannot read '" + name + "': " +
+        (dicom ? "no readable DICOM series in the folder" + (said.empty() ? "" : " (" + said + ")")
+               : (said.empty() ? std::string("read error") : said)));
   }
   // Scanners mark the voxels outside their field of view with a high value,
   // which would wall the object in; --mask-above turns them into the lowest.
@@ -340,14 +341,16 @@ bool vtkVarianceOcclusionLoadViewerVolume(const vtkVarianceOcclusionViewerOption
   }
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
-    return Refuse(failure, "'" + name + "' is not a volume: " + std::to_string(dims[0]) + " x " +
-      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels");
+    return Refuse(failure,
+      "'" + name + "' is not a volume: " + std::to_string(dims[0]) + " x " +
+        std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels");
   }
   if (!(range[1] > range[0]))
   {
     char value[64];
     std::snprintf(value, sizeof(value), "%g", range[0]);
-    return Refuse(failure, "'" + name + "' is constant (every voxel " + value + "): it has no isosurface");
+    return Refuse(
+      failure, "'" + name + "' is constant (every voxel " + value + "): it has no isosurface");
   }
   double spacing[3];
   image->GetSpacing(spacing);

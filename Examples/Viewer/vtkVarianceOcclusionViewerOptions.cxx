@@ -24,7 +24,8 @@ int vtkVarianceOcclusionParseViewerOptions(
     "nx,ny,nz: read the input as raw voxels of these dimensions, x fastest.");
   args.AddWord("--raw-type", Words::RawType(), &options.RawType,
     "Raw voxel type: uint8 (default), int8, uint16, int16, uint32, int32, float, double.");
-  args.AddNumbers("--raw-spacing", &options.RawSpacing, "sx,sy,sz: raw voxel spacing. Default 1,1,1.");
+  args.AddNumbers(
+    "--raw-spacing", &options.RawSpacing, "sx,sy,sz: raw voxel spacing. Default 1,1,1.");
   args.AddInteger("--raw-header", &options.RawHeaderSize, 0, VTK_INT_MAX,
     "Bytes to skip at the start of a raw file. Default 0.");
   args.AddFlag("--raw-big-endian", &options.RawBigEndian,
@@ -59,7 +60,8 @@ int vtkVarianceOcclusionParseViewerOptions(
   args.AddSampling(&sampling, &cones);
   args.AddFlag("--view-dependent", &viewDependent,
     "Along the normal: view-dependent occlusion (normal + view).");
-  args.AddWord("--shadows", Words::Shadows(), &shadowMode, "Shadows: none (default), hard or soft.");
+  args.AddWord(
+    "--shadows", Words::Shadows(), &shadowMode, "Shadows: none (default), hard or soft.");
   args.AddNumber("--light-size", &lightSize, 0.0,
     vtkVarianceOcclusionParameters::MaximumShadowLightSize,
     "Soft shadows: penumbra width per unit of distance from the occluder. Default 0.1.");
@@ -70,19 +72,20 @@ int vtkVarianceOcclusionParseViewerOptions(
     "Default -0.4,1,-0.2 (above, a little left and behind).");
   args.AddWord("--view", Words::View(), &options.View,
     "What to show: shaded (default), occlusion (1 - occlusion as grey) or shadow.");
-  args.AddSize("--size", options.Size, 16, 8192, "w,h (or n for n,n): image size. Default 512,512.");
+  args.AddSize(
+    "--size", options.Size, 16, 8192, "w,h (or n for n,n): image size. Default 512,512.");
   args.AddNumber("--azimuth", &options.Azimuth,
     "Camera azimuth in degrees about the volume's z axis. Default 35.");
   args.AddNumber("--elevation", &options.Elevation, "Camera elevation in degrees. Default 30.");
-  args.AddNumber("--zoom", &options.Zoom, "Camera zoom after fitting the volume, > 0. Default 1.15.");
+  args.AddNumber(
+    "--zoom", &options.Zoom, "Camera zoom after fitting the volume, > 0. Default 1.15.");
   args.AddNumber("--roll", &options.Roll,
     "Camera roll in degrees (180 turns data whose z axis points down upright). Default 0.");
   args.AddString("--output", &options.Output,
     "Write a PNG here. Default variance-occlusion.png unless --interactive.");
-  args.AddFlag(
-    "--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
-  args.AddString("--record", &options.Record,
-    "With --interactive: save the mouse and key events to this file.");
+  args.AddFlag("--interactive", &options.Interactive, "Open a window (h in it lists the keys).");
+  args.AddString(
+    "--record", &options.Record, "With --interactive: save the mouse and key events to this file.");
   args.AddString("--play", &options.Play,
     "Replay events saved by --record in the window, then write --output and quit.");
   args.AddInteger("--frames", &options.Frames, 0, VTK_INT_MAX,

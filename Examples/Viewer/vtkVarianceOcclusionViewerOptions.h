@@ -20,7 +20,7 @@
 struct vtkVarianceOcclusionViewerOptions
 {
   std::string Input;
-  double MemoryLimit = 0.0; // MiB for the voxels; 0: half the physical memory
+  double MemoryLimit = 0.0;                     // MiB for the voxels; 0: half the physical memory
   std::vector<double> RawDimensions{ 0, 0, 0 }; // 0: not raw
   int RawType = VTK_UNSIGNED_CHAR;
   std::vector<double> RawSpacing{ 1.0, 1.0, 1.0 };

@@ -18,8 +18,8 @@
 #include "vtkVarianceOcclusionVolumeMapper.h"     // For the members
 
 #include "vtkNew.h"
-#include "vtkRenderWindow.h"   // For the members
-#include "vtkRenderer.h"       // For the members
+#include "vtkRenderWindow.h" // For the members
+#include "vtkRenderer.h"     // For the members
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"         // For the members
 #include "vtkVolumeProperty.h" // For the members

@@ -54,8 +54,8 @@ std::string StatusText(const ViewerState& state)
   char text[256];
   std::snprintf(text, sizeof(text), "isovalue %g   occlusion %s   shadows %s   view %s   %.0f ms",
     state.Isovalue, state.Mapper->GetAmbientOcclusion() ? "on" : "off",
-    vtkVarianceOcclusionCliWords::Shadows().GetWord(state.Mapper->GetShadowMode()), ViewNames[state.Mapper->GetOutputMode()],
-    1000.0 * state.FrameSeconds);
+    vtkVarianceOcclusionCliWords::Shadows().GetWord(state.Mapper->GetShadowMode()),
+    ViewNames[state.Mapper->GetOutputMode()], 1000.0 * state.FrameSeconds);
   return text;
 }
 
@@ -80,7 +80,8 @@ public:
     else if (key == "s")
     {
       s.Mapper->SetShadowMode((s.Mapper->GetShadowMode() + 1) % 3);
-      std::printf("shadows %s\n", vtkVarianceOcclusionCliWords::Shadows().GetWord(s.Mapper->GetShadowMode()));
+      std::printf(
+        "shadows %s\n", vtkVarianceOcclusionCliWords::Shadows().GetWord(s.Mapper->GetShadowMode()));
     }
     else if (key == "v")
     {
@@ -128,8 +129,8 @@ void OnInteraction(vtkObject*, unsigned long event, void* clientData, void*)
   if (!state->Moving && !state->MovingFrames.empty())
   {
     std::printf("moved: %d frames, median %.0f ms at a %gx longer ray step\n",
-      static_cast<int>(state->MovingFrames.size()), 1000.0 * vtkVarianceOcclusionCliMedian(state->MovingFrames),
-      MovingStepFactor);
+      static_cast<int>(state->MovingFrames.size()),
+      1000.0 * vtkVarianceOcclusionCliMedian(state->MovingFrames), MovingStepFactor);
   }
   state->MovingFrames.clear();
 }

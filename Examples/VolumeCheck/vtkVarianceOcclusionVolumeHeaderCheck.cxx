@@ -137,26 +137,25 @@ std::string ReadHeader(const std::string& path, const std::string& format,
 int ElementSize(const std::string& type)
 {
   static const std::map<std::string, int> sizes = { { "met_char", 1 }, { "met_uchar", 1 },
-    { "met_short", 2 }, { "met_ushort", 2 }, { "met_int", 4 }, { "met_uint", 4 },
-    { "met_long", 4 }, { "met_ulong", 4 }, { "met_long_long", 8 }, { "met_ulong_long", 8 },
-    { "met_float", 4 }, { "met_double", 8 }, { "signed char", 1 }, { "int8", 1 },
-    { "int8_t", 1 }, { "uchar", 1 }, { "unsigned char", 1 }, { "uint8", 1 }, { "uint8_t", 1 },
-    { "short", 2 }, { "short int", 2 }, { "signed short", 2 }, { "signed short int", 2 },
-    { "int16", 2 }, { "int16_t", 2 }, { "ushort", 2 }, { "unsigned short", 2 },
-    { "unsigned short int", 2 }, { "uint16", 2 }, { "uint16_t", 2 }, { "int", 4 },
-    { "signed int", 4 }, { "int32", 4 }, { "int32_t", 4 }, { "uint", 4 }, { "unsigned int", 4 },
-    { "uint32", 4 }, { "uint32_t", 4 }, { "longlong", 8 }, { "long long", 8 },
-    { "long long int", 8 }, { "signed long long", 8 }, { "signed long long int", 8 },
-    { "int64", 8 }, { "int64_t", 8 }, { "ulonglong", 8 }, { "unsigned long long", 8 },
-    { "unsigned long long int", 8 }, { "uint64", 8 }, { "uint64_t", 8 }, { "float", 4 },
-    { "double", 8 } };
+    { "met_short", 2 }, { "met_ushort", 2 }, { "met_int", 4 }, { "met_uint", 4 }, { "met_long", 4 },
+    { "met_ulong", 4 }, { "met_long_long", 8 }, { "met_ulong_long", 8 }, { "met_float", 4 },
+    { "met_double", 8 }, { "signed char", 1 }, { "int8", 1 }, { "int8_t", 1 }, { "uchar", 1 },
+    { "unsigned char", 1 }, { "uint8", 1 }, { "uint8_t", 1 }, { "short", 2 }, { "short int", 2 },
+    { "signed short", 2 }, { "signed short int", 2 }, { "int16", 2 }, { "int16_t", 2 },
+    { "ushort", 2 }, { "unsigned short", 2 }, { "unsigned short int", 2 }, { "uint16", 2 },
+    { "uint16_t", 2 }, { "int", 4 }, { "signed int", 4 }, { "int32", 4 }, { "int32_t", 4 },
+    { "uint", 4 }, { "unsigned int", 4 }, { "uint32", 4 }, { "uint32_t", 4 }, { "longlong", 8 },
+    { "long long", 8 }, { "long long int", 8 }, { "signed long long", 8 },
+    { "signed long long int", 8 }, { "int64", 8 }, { "int64_t", 8 }, { "ulonglong", 8 },
+    { "unsigned long long", 8 }, { "unsigned long long int", 8 }, { "uint64", 8 },
+    { "uint64_t", 8 }, { "float", 4 }, { "double", 8 } };
   const auto found = sizes.find(Lower(type));
   return found == sizes.end() ? 0 : found->second;
 }
 
 /// Dimensions, components and element size: the voxels' bytes, or an error.
-std::string CheckVoxels(const std::string& path, const std::vector<double>& sizes, double components,
-  int elementSize, double memoryBudget, double& bytes)
+std::string CheckVoxels(const std::string& path, const std::vector<double>& sizes,
+  double components, int elementSize, double memoryBudget, double& bytes)
 {
   double voxels = components;
   for (double size : sizes)
@@ -212,8 +211,8 @@ std::string CheckData(const std::string& path, const std::string& dataFile, size
     }
     if (compressedSize >= 0.0 && compressedSize > available)
     {
-      return "'" + path + "' declares " + Number(compressedSize) + " compressed bytes, the file holds " +
-        Number(available);
+      return "'" + path + "' declares " + Number(compressedSize) +
+        " compressed bytes, the file holds " + Number(available);
     }
     return std::string();
   }
@@ -262,8 +261,8 @@ std::string CheckMetaImage(const std::string& path, double memoryBudget)
   }
   // MetaIO reads these whatever else the header says (it allocates
   // CompressedDataSize bytes even for uncompressed data).
-  for (const char* flag : { "BinaryData", "CompressedData", "BinaryDataByteOrderMSB",
-         "ElementByteOrderMSB" })
+  for (const char* flag :
+    { "BinaryData", "CompressedData", "BinaryDataByteOrderMSB", "ElementByteOrderMSB" })
   {
     if (fields.count(flag) && fields[flag] != "True" && fields[flag] != "False")
     {
@@ -271,8 +270,8 @@ std::string CheckMetaImage(const std::string& path, double memoryBudget)
         "': True or False";
     }
   }
-  for (const char* vector : { "ElementSpacing", "ElementSize", "Offset", "Position", "Origin",
-         "CenterOfRotation" })
+  for (const char* vector :
+    { "ElementSpacing", "ElementSize", "Offset", "Position", "Origin", "CenterOfRotation" })
   {
     if (fields.count(vector) && !Reals(fields[vector], 3))
     {
@@ -313,8 +312,9 @@ std::string CheckMetaImage(const std::string& path, double memoryBudget)
     if (!Integers(fields["ElementNumberOfChannels"], values) || values.size() != 1 ||
       values[0] < 1.0 || values[0] > MaximumComponents)
     {
-      return "'" + path + "' declares ElementNumberOfChannels = " +
-        fields["ElementNumberOfChannels"] + ": 1 to 4 are read";
+      return "'" + path +
+        "' declares ElementNumberOfChannels = " + fields["ElementNumberOfChannels"] +
+        ": 1 to 4 are read";
     }
     components = values[0];
   }
@@ -364,10 +364,10 @@ bool IsNrrdField(const std::string& key)
 {
   static const char* const known[] = { "type", "dimension", "sizes", "spacings", "encoding",
     "endian", "data file", "datafile", "space", "space dimension", "space directions",
-    "space origin", "space units", "measurement frame", "kinds", "centers", "centerings",
-    "labels", "units", "content", "thicknesses", "axis mins", "axismins", "axis maxs",
-    "axismaxs", "byte skip", "byteskip", "line skip", "lineskip", "sample units", "sampleunits",
-    "old min", "oldmin", "old max", "oldmax", "min", "max", "number", "block size", "blocksize" };
+    "space origin", "space units", "measurement frame", "kinds", "centers", "centerings", "labels",
+    "units", "content", "thicknesses", "axis mins", "axismins", "axis maxs", "axismaxs",
+    "byte skip", "byteskip", "line skip", "lineskip", "sample units", "sampleunits", "old min",
+    "oldmin", "old max", "oldmax", "min", "max", "number", "block size", "blocksize" };
   for (const char* name : known)
   {
     if (key == name)
@@ -490,8 +490,7 @@ std::string CheckNrrd(const std::string& path, double memoryBudget)
 //------------------------------------------------------------------------------
 std::string vtkVarianceOcclusionCheckVolumeHeader(const std::string& path, double memoryBudget)
 {
-  const std::string extension =
-    Lower(vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string extension = Lower(vtksys::SystemTools::GetFilenameLastExtension(path));
   if (extension == ".mha" || extension == ".mhd")
   {
     return CheckMetaImage(path, memoryBudget);

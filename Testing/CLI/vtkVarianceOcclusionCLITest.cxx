@@ -13,12 +13,12 @@
 
 #include "vtkVarianceOcclusionSceneSource.h"
 
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageWriter.h"
 #include "vtkMetaImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
-#include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkTesting.h"
 #include "vtkUnsignedCharArray.h"
@@ -210,7 +210,8 @@ int WriteVolumes(const std::string& dir)
     "ObjectType = Image\nNDims = 3\nDimSize = 16 16 16\nElementType = MET_UCHAR\n";
   ok &= WriteText(dir + "/ndims4.mha",
     "ObjectType = Image\nNDims = 4\nDimSize = 8 8 8 2\nElementType = MET_UCHAR\n"
-    "ElementDataFile = LOCAL\n" + std::string(1024, '\x10'));
+    "ElementDataFile = LOCAL\n" +
+      std::string(1024, '\x10'));
   std::string noise(4096, '\0');
   unsigned state = 12345;
   for (char& c : noise)
@@ -221,18 +222,22 @@ int WriteVolumes(const std::string& dir)
   ok &= WriteText(dir + "/random.mha", noise);
   ok &= WriteText(dir + "/huge.mha",
     "ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\nElementType = MET_UCHAR\n"
-    "ElementDataFile = LOCAL\n" + std::string(64, '\0'));
+    "ElementDataFile = LOCAL\n" +
+      std::string(64, '\0'));
   ok &= WriteText(dir + "/negative.mha",
     "ObjectType = Image\nNDims = 3\nDimSize = -5 8 8\nElementType = MET_UCHAR\n"
-    "ElementDataFile = LOCAL\n" + std::string(64, '\0'));
+    "ElementDataFile = LOCAL\n" +
+      std::string(64, '\0'));
   ok &= WriteText(dir + "/compressed-size.mha",
     uchar16 + "CompressedData = True\nCompressedDataSize = 99999999999\nElementDataFile = LOCAL\n" +
       std::string(64, '\x78'));
-  ok &= WriteText(dir + "/truncated.mha", uchar16 + "ElementDataFile = LOCAL\n" + std::string(100, '\0'));
+  ok &= WriteText(
+    dir + "/truncated.mha", uchar16 + "ElementDataFile = LOCAL\n" + std::string(100, '\0'));
   // 5.4 GB declared, 32 KiB there.
   ok &= WriteText(dir + "/five-gigabytes.mha",
     "ObjectType = Image\nNDims = 3\nDimSize = 2048 2048 1280\nElementType = MET_UCHAR\n"
-    "ElementDataFile = LOCAL\n" + std::string(32768, '\0'));
+    "ElementDataFile = LOCAL\n" +
+      std::string(32768, '\0'));
   ok &= WriteText(dir + "/channels.mha",
     uchar16 + "ElementNumberOfChannels = 1000\nElementDataFile = LOCAL\n" + std::string(64, '\0'));
   ok &= WriteText(dir + "/dimension5.nrrd",

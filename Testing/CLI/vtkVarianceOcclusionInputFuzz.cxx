@@ -59,23 +59,24 @@ std::string Seed(bool nrrd)
   if (nrrd)
   {
     return "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nspacings: 1 1 1\n"
-           "encoding: raw\nendian: little\n\n" + voxels;
+           "encoding: raw\nendian: little\n\n" +
+      voxels;
   }
   return "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
          "CompressedData = False\nElementSpacing = 1 1 1\nDimSize = 8 8 8\n"
-         "ElementNumberOfChannels = 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + voxels;
+         "ElementNumberOfChannels = 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" +
+    voxels;
 }
 
 std::string Mutate(std::string file, std::mt19937_64& random)
 {
   std::uniform_int_distribution<int> kind(0, 7), count(1, 3);
-  const size_t headerEnd = std::min(file.size(), file.find("\n\n") != std::string::npos
-      ? file.find("\n\n") + 1
-      : file.find("LOCAL\n") + 6);
+  const size_t headerEnd = std::min(file.size(),
+    file.find("\n\n") != std::string::npos ? file.find("\n\n") + 1 : file.find("LOCAL\n") + 6);
   const char* numbers[] = { "-1", "0", "1", "4", "5", "1000000000", "4294967297",
     "99999999999999999999", "nan", "1e308", "", "2.5", "-2147483648" };
-  const char* words[] = { "MET_FLOAT", "MET_NONE", "True", "False", "LOCAL", "LIST",
-    "%d.raw", "gzip", "raw", "ascii", "block", "missing.raw" };
+  const char* words[] = { "MET_FLOAT", "MET_NONE", "True", "False", "LOCAL", "LIST", "%d.raw",
+    "gzip", "raw", "ascii", "block", "missing.raw" };
   for (int m = count(random); m > 0; --m)
   {
     std::uniform_int_distribution<size_t> at(0, std::max<size_t>(1, headerEnd) - 1);
@@ -120,7 +121,8 @@ std::string Mutate(std::string file, std::mt19937_64& random)
         const size_t e = file.find('\n', p);
         if (p < headerEnd && e != std::string::npos)
         {
-          file.replace(p + 1, e - p - 1, std::string(" ") + words[random() % (sizeof(words) / sizeof(*words))]);
+          file.replace(p + 1, e - p - 1,
+            std::string(" ") + words[random() % (sizeof(words) / sizeof(*words))]);
         }
         break;
       }

@@ -147,8 +147,8 @@ bool TestDistributions()
       worstTwo = Worse(worstTwo, error / (40.0 * bias / (gap * gap)));
     }
   }
-  ok &= Report("two materials: upper, lower, midpoint, blend 0.3 = truth (error / tolerance)",
-    worstTwo, 1.0);
+  ok &= Report(
+    "two materials: upper, lower, midpoint, blend 0.3 = truth (error / tolerance)", worstTwo, 1.0);
 
   // Three materials 0.2 apart: the truth lies between the bounds (float32
   // rounding is the only slack), and the upper bound is exact at each value
@@ -162,8 +162,7 @@ bool TestDistributions()
     const double truth = three.AtOrAbove(t);
     const double lower = FourMoment(m, t, 0.0), upper = FourMoment(m, t, 1.0);
     worstBracket = Worse(worstBracket, std::max(lower - truth, truth - upper));
-    worstMidpoint =
-      Worse(worstMidpoint, std::abs(FourMoment(m, t, 0.5) - 0.5 * (lower + upper)));
+    worstMidpoint = Worse(worstMidpoint, std::abs(FourMoment(m, t, 0.5) - 0.5 * (lower + upper)));
     const double value = three.Values[trial % 3];
     worstAtValue =
       Worse(worstAtValue, std::abs(FourMoment(m, value, 1.0) - three.AtOrAbove(value)));
@@ -209,15 +208,15 @@ bool TestDistributions()
         for (float value : { e, c })
         {
           worstRange = Worse(worstRange,
-            std::isfinite(value) ? std::max(0.0, std::max(-double(value), double(value) - 1.0)) : NAN);
+            std::isfinite(value) ? std::max(0.0, std::max(-double(value), double(value) - 1.0))
+                                 : NAN);
         }
       }
     }
   }
   ok &= Report("degenerate and invalid moments: distance outside [0, 1]", worstRange, 0.0);
   const bool biasSurvives = 1.0f - VO_MOMENT_BIAS_FLOAT32 != 1.0f &&
-    1.0f - VO_MOMENT_BIAS_FLOAT16 != 1.0f &&
-    glm::mix(1.0f, 0.2f, VO_MOMENT_BIAS_FLOAT32) != 1.0f;
+    1.0f - VO_MOMENT_BIAS_FLOAT16 != 1.0f && glm::mix(1.0f, 0.2f, VO_MOMENT_BIAS_FLOAT32) != 1.0f;
   std::printf("%-66s %s\n", "the biases survive float32 rounding", biasSurvives ? "ok" : "FAILED");
   ok &= biasSurvives;
 
@@ -247,8 +246,8 @@ bool TestDistributions()
 
 /// The reference renderer with cone sampling and estimator on volume seen
 /// by camera, four moments in its map.
-vtkSmartPointer<vtkImageData> RenderCones(vtkImageData* volume, vtkCamera* camera,
-  double isovalue, int estimator, bool neighbourhood = true, int cones = 6)
+vtkSmartPointer<vtkImageData> RenderCones(vtkImageData* volume, vtkCamera* camera, double isovalue,
+  int estimator, bool neighbourhood = true, int cones = 6)
 {
   vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
   renderer->SetInputData(volume);
@@ -364,9 +363,10 @@ bool TestCorner()
   // toward the corner (r >= 0.9), 16 cones are closer than 6, and 16 come
   // within 0.1 (the fidelity goal for the default against rays).
   const double h = 10.3, wallX = 90.3, wallY = 90.3;
-  auto volume = MakeVolume(112, 112, 96, [&](const dvec3& x) {
-    return std::max({ h - x.z, x.x - wallX, x.y - wallY });
-  });
+  auto volume = MakeVolume(112, 112, 96,
+    [&](const dvec3& x) {
+      return std::max({ h - x.z, x.x - wallX, x.y - wallY });
+    });
   auto camera = TopCamera(80.0, 80.0, 150.0, 9.0);
   vtkNew<vtkVarianceOcclusionReferenceRenderer> automatic;
   automatic->SetInputData(volume);

@@ -19,8 +19,8 @@
 // blurred in voxels rather than world units would differ by 0.6 to 0.96
 // here; the test prints that figure too.
 
-#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkImageData.h"
@@ -61,7 +61,8 @@ double Interpolate(const std::vector<double>& f, double h, double u)
   const double t = x - i;
   const double p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
   return p1 +
-    0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
+    0.5 * t *
+    (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
 }
 
 bool Check(const double spacing[3], double tolerance, double& worstAll)
@@ -88,8 +89,8 @@ bool Check(const double spacing[3], double tolerance, double& worstAll)
     for (int j = 0; j < dims[1]; ++j)
       for (int i = 0; i < dims[0]; ++i)
       {
-        const double r = std::hypot((i - centre[0]) * spacing[0], (j - centre[1]) * spacing[1],
-          (k - centre[2]) * spacing[2]);
+        const double r = std::hypot(
+          (i - centre[0]) * spacing[0], (j - centre[1]) * spacing[1], (k - centre[2]) * spacing[2]);
         *values++ = static_cast<float>(std::min(1.0, std::max(0.0, 0.5 - (r - radius) / largest)));
       }
   vtkNew<vtkVarianceOcclusionMap> map;
@@ -111,7 +112,8 @@ bool Check(const double spacing[3], double tolerance, double& worstAll)
     const double hx = built->GetSpacing()[0], hz = built->GetSpacing()[2];
     for (size_t o = 0; o < alongZ.size() && o * hz < (alongX.size() - 2) * hx; ++o)
     {
-      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(alongZ[o] - Interpolate(alongX, hx, o * hz)));
+      worst = vtkVarianceOcclusionTest::Worse(
+        worst, std::abs(alongZ[o] - Interpolate(alongX, hx, o * hz)));
       if (o < alongX.size())
       {
         voxelSpace = vtkVarianceOcclusionTest::Worse(voxelSpace, std::abs(alongZ[o] - alongX[o]));

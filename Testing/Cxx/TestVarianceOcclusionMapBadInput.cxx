@@ -231,15 +231,18 @@ int TestVarianceOcclusionMapBadInput(int, char*[])
     scalars->SetComponent(1500, 0, std::numeric_limits<double>::quiet_NaN());
     vtkNew<vtkTest::ErrorObserver> warnings;
     map->AddObserver(vtkCommand::WarningEvent, warnings);
-    check.ExpectMap(type == VTK_FLOAT ? "NaN/Inf voxels (float)" : "NaN/Inf voxels (double)", map,
-      image);
+    check.ExpectMap(
+      type == VTK_FLOAT ? "NaN/Inf voxels (float)" : "NaN/Inf voxels (double)", map, image);
     const double error = vtkVarianceOcclusionTest::MaximumError(image, map);
     const bool ok = warnings->GetWarning() &&
       warnings->GetWarningMessage().find("4 non-finite") != std::string::npos &&
       map->GetNumberOfNonFiniteValues() == 4 && map->GetScalarShift() == 0.0 &&
       map->GetScalarScale() == 1.0 / 22.0 && error < 2e-6;
     std::printf("  ... warning \"%s\", 4 counted, range of the finite values, error %.3g %s\n",
-      warnings->GetWarningMessage().substr(warnings->GetWarningMessage().find("): ") + 3, 40).c_str(), error, ok ? "ok" : "FAILED");
+      warnings->GetWarningMessage()
+        .substr(warnings->GetWarningMessage().find("): ") + 3, 40)
+        .c_str(),
+      error, ok ? "ok" : "FAILED");
     check.Ok &= ok;
   }
 

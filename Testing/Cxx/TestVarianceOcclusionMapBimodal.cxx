@@ -18,10 +18,10 @@
 // how close to that cancellation the data came (measured: about 2e-7 worst
 // error with 1 - p down to 4e-8).
 
-#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionTestMapReference.h"
 #include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -84,7 +84,8 @@ Errors Measure(vtkImageData* image, double d2, vtkVarianceOcclusionMap* map)
       const float m1 = static_cast<float>(vtkVarianceOcclusionTest::LevelValue(built, v, 0));
       const float m2 = static_cast<float>(vtkVarianceOcclusionTest::LevelValue(built, v, 1));
       const double p = reference[level].Data[v];
-      errors.Double = vtkVarianceOcclusionTest::Worse(errors.Double, std::abs(Chebyshev<double>(m1, m2, t) - p));
+      errors.Double =
+        vtkVarianceOcclusionTest::Worse(errors.Double, std::abs(Chebyshev<double>(m1, m2, t) - p));
       errors.Float = vtkVarianceOcclusionTest::Worse(
         errors.Float, std::abs(Chebyshev<float>(m1, m2, static_cast<float>(t)) - p));
       if (p < 1.0)
@@ -144,15 +145,15 @@ int TestVarianceOcclusionMapBimodal(int, char*[])
     vtkNew<vtkVarianceOcclusionMap> map;
     map->SetStartLevelToFullResolution();
     map->SetNumberOfLevels(3);
-    ok &= Check("blobs 37x30x26 float {-3.5, 7.25}, full start", Blobs(37, 30, 26, -3.5, 7.25),
-      7.25, map);
+    ok &= Check(
+      "blobs 37x30x26 float {-3.5, 7.25}, full start", Blobs(37, 30, 26, -3.5, 7.25), 7.25, map);
   }
   {
     vtkNew<vtkVarianceOcclusionMap> map;
     map->SetStartLevelToQuarterResolution();
     map->SetNumberOfLevels(3);
-    ok &= Check("blobs 41x44x39 float {0, 1}, quarter start", Blobs(41, 44, 39, 0.0, 1.0), 1.0,
-      map);
+    ok &=
+      Check("blobs 41x44x39 float {0, 1}, quarter start", Blobs(41, 44, 39, 0.0, 1.0), 1.0, map);
   }
   return ok ? 0 : 1;
 }

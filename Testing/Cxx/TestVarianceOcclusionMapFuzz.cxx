@@ -160,12 +160,12 @@ int TestVarianceOcclusionMapFuzz(int, char*[])
     std::string description;
     if (!RunCase(seeds[i], description))
     {
-      std::printf("FAILED seed %llu: %s\n", static_cast<unsigned long long>(seeds[i]),
-        description.c_str());
+      std::printf(
+        "FAILED seed %llu: %s\n", static_cast<unsigned long long>(seeds[i]), description.c_str());
       ++failures;
     }
   }
-  std::printf("map fuzz: %zu corpus cases and %d random cases, %d failed\n", corpusSize,
-    iterations, failures);
+  std::printf("map fuzz: %zu corpus cases and %d random cases, %d failed\n", corpusSize, iterations,
+    failures);
   return failures == 0 ? 0 : 1;
 }

@@ -15,8 +15,8 @@
 // 0.01 passes the map and fails a wrong width; the test asserts that
 // sigma * 1.1 and sigma / 1.1 both fail.
 
-#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestMapReference.h"
 
 #include "vtkImageData.h"
@@ -48,8 +48,8 @@ double MaximumError(vtkVarianceOcclusionMap* map, int axis, double surface, doub
       double point[3];
       built->GetPoint(v, point);
       const double d = point[axis] - surface;
-      worst = vtkVarianceOcclusionTest::Worse(worst,
-        std::abs(vtkVarianceOcclusionTest::LevelValue(built, v, 0) - Phi(-d / sigma)));
+      worst = vtkVarianceOcclusionTest::Worse(
+        worst, std::abs(vtkVarianceOcclusionTest::LevelValue(built, v, 0) - Phi(-d / sigma)));
     }
   }
   return worst;

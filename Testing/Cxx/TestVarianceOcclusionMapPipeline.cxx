@@ -88,8 +88,8 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   light->SetPosition(1.0, 2.0, 3.0);
   camera->Azimuth(30.0);
   map->Update();
-  ok &= Report("isovalue/transfer function/light/camera change: no rebuild",
-    map->GetNumberOfBuilds() == 1);
+  ok &= Report(
+    "isovalue/transfer function/light/camera change: no rebuild", map->GetNumberOfBuilds() == 1);
 
   source->SetMaximum(300.0); // the input data changes
   map->Update();
@@ -99,8 +99,8 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   ok &= Report("same property value: no rebuild", map->GetNumberOfBuilds() == 2);
   map->SetNumberOfLevels(3);
   map->Update();
-  ok &= Report("property changed: rebuild", map->GetNumberOfBuilds() == 3 &&
-      map->GetNumberOfBuiltLevels() == 3);
+  ok &= Report("property changed: rebuild",
+    map->GetNumberOfBuilds() == 3 && map->GetNumberOfBuiltLevels() == 3);
 
   // Progress: non-decreasing, several steps, ending at 1.
   ProgressLog log;
@@ -129,9 +129,9 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   source->SetMaximum(260.0);
   map->Update();
   const double last = log.Values.empty() ? 0.0 : log.Values.back();
-  ok &= Report("AbortExecute stops the build", map->GetNumberOfBuilds() == 4 &&
-      map->GetNumberOfBuiltLevels() == 0 && map->GetOutput()->GetNumberOfBlocks() == 0 &&
-      last < 0.5 && last >= 0.1);
+  ok &= Report("AbortExecute stops the build",
+    map->GetNumberOfBuilds() == 4 && map->GetNumberOfBuiltLevels() == 0 &&
+      map->GetOutput()->GetNumberOfBlocks() == 0 && last < 0.5 && last >= 0.1);
   std::printf("  aborted at progress %.3f after %zu events\n", last, log.Values.size());
 
   // The next change builds again, completely.
@@ -139,8 +139,9 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   log.AbortAt = 2.0;
   source->SetMaximum(270.0);
   map->Update();
-  ok &= Report("builds again after an abort", map->GetNumberOfBuilds() == 5 &&
-      map->GetNumberOfBuiltLevels() == 3 && !log.Values.empty() && log.Values.back() == 1.0);
+  ok &= Report("builds again after an abort",
+    map->GetNumberOfBuilds() == 5 && map->GetNumberOfBuiltLevels() == 3 && !log.Values.empty() &&
+      log.Values.back() == 1.0);
   map->RemoveObserver(progress);
 
   // Same values with one thread as with all of them: chunks only split work.
@@ -152,7 +153,8 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   map->Update();
   const std::vector<float> serial = Copy(map);
   vtkSMPTools::Initialize(0);
-  ok &= Report("one thread gives the same bits as several", !parallel.empty() && parallel == serial);
+  ok &=
+    Report("one thread gives the same bits as several", !parallel.empty() && parallel == serial);
   ok &= Report("and matches the reference",
     vtkVarianceOcclusionTest::MaximumError(source->GetOutput(), map) < 2e-6);
   return ok ? 0 : 1;

@@ -34,8 +34,8 @@ vtkSmartPointer<vtkImageData> MakeVolume(int nx, int ny, int nz, int type, int c
       for (int i = 0; i < nx; ++i, ++t)
       {
         // A ball plus a ramp: structure at several scales, values in [0, 100].
-        const double r = std::sqrt((i - nx / 2.0) * (i - nx / 2.0) + (j - ny / 3.0) * (j - ny / 3.0) +
-          (k - nz / 2.0) * (k - nz / 2.0));
+        const double r = std::sqrt((i - nx / 2.0) * (i - nx / 2.0) +
+          (j - ny / 3.0) * (j - ny / 3.0) + (k - nz / 2.0) * (k - nz / 2.0));
         const double value = (r < nx / 3.0 ? 80.0 : 10.0) + (i * 7 + j * 3 + k * 5) % 20;
         for (int c = 0; c < components; ++c)
         {
@@ -51,7 +51,8 @@ bool Check(const char* what, vtkImageData* image, vtkVarianceOcclusionMap* map, 
   map->Update();
   const double error = vtkVarianceOcclusionTest::MaximumError(image, map);
   const bool ok = error <= tolerance;
-  std::printf("%-48s max error %.3g (tolerance %.3g) %s\n", what, error, tolerance, ok ? "ok" : "FAILED");
+  std::printf(
+    "%-48s max error %.3g (tolerance %.3g) %s\n", what, error, tolerance, ok ? "ok" : "FAILED");
   return ok;
 }
 } // namespace
@@ -109,7 +110,8 @@ int TestVarianceOcclusionMapReference(int, char*[])
     map->SetInputComponent(1);
     ok &= Check("SOA double array, component 1", image, map, 2e-6);
   }
-  for (auto dims : std::vector<std::vector<int>>{ { 1, 1, 1 }, { 2, 1, 3 }, { 5, 2, 1 }, { 3, 3, 2 } })
+  for (auto dims :
+    std::vector<std::vector<int>>{ { 1, 1, 1 }, { 2, 1, 3 }, { 5, 2, 1 }, { 3, 3, 2 } })
   {
     vtkNew<vtkVarianceOcclusionMap> map;
     char what[96];

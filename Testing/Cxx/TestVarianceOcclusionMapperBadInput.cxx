@@ -42,8 +42,10 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   const double full[4] = { 0, 0, 1, 1 };
   auto renderer = vtkVarianceOcclusionTest::AddView(window, mapper, property, full);
 
-  auto expect = [&](const char* what, const char* message) {
-    const bool seen = errors->GetError() && errors->GetErrorMessage().find(message) != std::string::npos;
+  auto expect = [&](const char* what, const char* message)
+  {
+    const bool seen =
+      errors->GetError() && errors->GetErrorMessage().find(message) != std::string::npos;
     std::printf("%-28s %s: %s\n", what, seen ? "ok" : "FAILED",
       errors->GetError() ? errors->GetErrorMessage().c_str() : "(no error)\n");
     ok &= seen;
@@ -134,7 +136,8 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
     SurfaceClean,
     SurfaceNonFinite
   };
-  auto ball = [](int which) {
+  auto ball = [](int which)
+  {
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->SetDimensions(32, 32, 32);
     image->SetSpacing(1.0 / 31, 1.0 / 31, 1.0 / 31);
@@ -147,8 +150,8 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
       for (int j = 0; j < 32; ++j)
         for (int i = 0; i < 32; ++i)
         {
-          const double r = std::sqrt((i - 15.5) * (i - 15.5) + (j - 15.5) * (j - 15.5) +
-            (k - 15.5) * (k - 15.5));
+          const double r =
+            std::sqrt((i - 15.5) * (i - 15.5) + (j - 15.5) * (j - 15.5) + (k - 15.5) * (k - 15.5));
           float v = r < 9.0 ? 1.0f : 0.0f;
           if ((which == FarClean || which == FarNaN) && i > 25 && j > 25)
           {

@@ -38,8 +38,8 @@ enum Cut
   CroppingRegion
 };
 
-std::vector<unsigned char> Picture(vtkRenderWindow* window, bool withB, Cut cut, int output,
-  int shadows, bool cutAwayOccludes)
+std::vector<unsigned char> Picture(
+  vtkRenderWindow* window, bool withB, Cut cut, int output, int shadows, bool cutAwayOccludes)
 {
   window->GetRenderers()->RemoveAllItems();
   vtkNew<Mapper> mapper;
@@ -84,8 +84,8 @@ std::vector<unsigned char> Picture(vtkRenderWindow* window, bool withB, Cut cut,
   return pixels;
 }
 
-void Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
-  double& mean, double& off)
+void Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, double& mean,
+  double& off)
 {
   const auto difference = vtkVarianceOcclusionTest::ComparePictures(a, b);
   mean = difference.Mean;
@@ -106,11 +106,16 @@ int TestVarianceOcclusionMapperCutAway(int, char*[])
     int Shadows;
   };
   const Case cases[] = {
-    { "clipped, occlusion", ClippingPlane, Mapper::OutputOcclusionOnly, vtkVarianceOcclusionParameters::ShadowNone },
-    { "clipped, hard shadows", ClippingPlane, Mapper::OutputShadowOnly, vtkVarianceOcclusionParameters::ShadowHard },
-    { "clipped, soft shadows", ClippingPlane, Mapper::OutputShadowOnly, vtkVarianceOcclusionParameters::ShadowSoft },
-    { "cropped, occlusion", CroppingRegion, Mapper::OutputOcclusionOnly, vtkVarianceOcclusionParameters::ShadowNone },
-    { "cropped, hard shadows", CroppingRegion, Mapper::OutputShadowOnly, vtkVarianceOcclusionParameters::ShadowHard },
+    { "clipped, occlusion", ClippingPlane, Mapper::OutputOcclusionOnly,
+      vtkVarianceOcclusionParameters::ShadowNone },
+    { "clipped, hard shadows", ClippingPlane, Mapper::OutputShadowOnly,
+      vtkVarianceOcclusionParameters::ShadowHard },
+    { "clipped, soft shadows", ClippingPlane, Mapper::OutputShadowOnly,
+      vtkVarianceOcclusionParameters::ShadowSoft },
+    { "cropped, occlusion", CroppingRegion, Mapper::OutputOcclusionOnly,
+      vtkVarianceOcclusionParameters::ShadowNone },
+    { "cropped, hard shadows", CroppingRegion, Mapper::OutputShadowOnly,
+      vtkVarianceOcclusionParameters::ShadowHard },
   };
   bool ok = true;
   for (const Case& c : cases)

@@ -53,10 +53,12 @@ std::vector<unsigned char> Render(vtkRenderWindow* window, const Scene& scene,
   renderer->SetBackground(0.1, 0.1, 0.15);
   window->AddRenderer(renderer);
   std::vector<vtkSmartPointer<vtkGPUVolumeRayCastMapper>> made;
-  scene.Build(renderer, [&]() {
-    made.push_back(make());
-    return made.back();
-  });
+  scene.Build(renderer,
+    [&]()
+    {
+      made.push_back(make());
+      return made.back();
+    });
   if (sampleDistance > 0.0)
   {
     for (auto& mapper : made)
@@ -74,7 +76,8 @@ std::vector<unsigned char> Render(vtkRenderWindow* window, const Scene& scene,
 
 MapperFactory Ours(int refinement, bool occlusion, vtkCommand* warnings = nullptr)
 {
-  return [=]() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper> {
+  return [=]() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper>
+  {
     auto mapper = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
     mapper->SetNumberOfRefinementSteps(refinement);
     mapper->SetAmbientOcclusion(occlusion);
@@ -90,15 +93,16 @@ MapperFactory Ours(int refinement, bool occlusion, vtkCommand* warnings = nullpt
 
 MapperFactory Stock()
 {
-  return []() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper> {
-    return vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
-  };
+  return []() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper>
+  { return vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New(); };
 }
 
 bool SevenLights(vtkRenderWindow* window)
 {
-  auto build = [](int lights) {
-    return [lights](vtkRenderer* renderer, const MapperFactory& make) {
+  auto build = [](int lights)
+  {
+    return [lights](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       vtkVarianceOcclusionDropIn::AddVolume(renderer, mapper, vtkVarianceOcclusionDropIn::Wavelet(),
         vtkVarianceOcclusionDropIn::IsoProperty({ 150.0 }, { 1.0 }));
@@ -113,10 +117,11 @@ bool SevenLights(vtkRenderWindow* window)
   };
   const auto reference = Render(window, Scene{ "six lights", true, build(6) }, Stock());
   vtkNew<vtkTest::ErrorObserver> warnings;
-  const auto picture = Render(window, Scene{ "seven lights", true, build(7) }, Ours(0, false, warnings));
+  const auto picture =
+    Render(window, Scene{ "seven lights", true, build(7) }, Ours(0, false, warnings));
   const Difference d = ComparePictures(reference, picture);
-  const bool warned = warnings->GetWarning() &&
-    warnings->GetWarningMessage().find("at most 6") != std::string::npos;
+  const bool warned =
+    warnings->GetWarning() && warnings->GetWarningMessage().find("at most 6") != std::string::npos;
   const bool ok = warned && d.Mean <= 1.0 && d.Off <= 0.005;
   std::printf("%-52s %8.3f %8.3f%%  %s%s\n", "seven lights (against stock with six)", d.Mean,
     100.0 * d.Off, ok ? "ok" : "FAILED", warned ? "" : " (no warning)");
@@ -132,8 +137,8 @@ int TestVarianceOcclusionMapperDropIn(int, char*[])
   window->SetAlphaBitPlanes(1);
 
   bool ok = true;
-  std::printf("%-52s %8s %9s %8s %8s %8s\n", "scene", "mean", "off>10", "coarse", "refined",
-    "occluded");
+  std::printf(
+    "%-52s %8s %9s %8s %8s %8s\n", "scene", "mean", "off>10", "coarse", "refined", "occluded");
   for (const Scene& scene : vtkVarianceOcclusionDropIn::AllScenes())
   {
     const auto reference = Render(window, scene, Stock());

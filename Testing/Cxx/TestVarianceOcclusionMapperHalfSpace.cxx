@@ -14,8 +14,8 @@
 // A correct picture is a uniform grey, 1 - Phi(-0.5) ~ 0.69, with the
 // isovalue threshold a darker uniform grey.
 
-#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestOracle.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
@@ -31,7 +31,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 
 int TestVarianceOcclusionMapperHalfSpace(int, char*[])
 {
@@ -84,13 +83,17 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
     int Bound;
   };
   using Mapper = vtkVarianceOcclusionVolumeMapper;
-  const Case cases[] = {
-    { "half voxel below", vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow, 1.0f, vtkVarianceOcclusionParameters::EstimatorChebyshev },
-    { "fixed value 200", vtkVarianceOcclusionParameters::ThresholdFixedValue, 1.0f, vtkVarianceOcclusionParameters::EstimatorChebyshev },
-    { "isovalue 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f, vtkVarianceOcclusionParameters::EstimatorChebyshev },
-    { "4 moments, 200", vtkVarianceOcclusionParameters::ThresholdFixedValue, 1.0f, vtkVarianceOcclusionParameters::EstimatorFourMomentUpper },
-    { "4 moments, 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f, vtkVarianceOcclusionParameters::EstimatorFourMomentUpper }
-  };
+  const Case cases[] = { { "half voxel below",
+                           vtkVarianceOcclusionParameters::ThresholdHalfVoxelBelow, 1.0f,
+                           vtkVarianceOcclusionParameters::EstimatorChebyshev },
+    { "fixed value 200", vtkVarianceOcclusionParameters::ThresholdFixedValue, 1.0f,
+      vtkVarianceOcclusionParameters::EstimatorChebyshev },
+    { "isovalue 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f,
+      vtkVarianceOcclusionParameters::EstimatorChebyshev },
+    { "4 moments, 200", vtkVarianceOcclusionParameters::ThresholdFixedValue, 1.0f,
+      vtkVarianceOcclusionParameters::EstimatorFourMomentUpper },
+    { "4 moments, 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f,
+      vtkVarianceOcclusionParameters::EstimatorFourMomentUpper } };
   mapper->SetOcclusionThresholdValue(200.0);
   double exactCentre = -1.0;
   for (const Case& c : cases)
@@ -143,7 +146,8 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
     {
       exactCentre = centre;
     }
-    if (c.Bound == vtkVarianceOcclusionParameters::EstimatorFourMomentUpper && c.Mode == vtkVarianceOcclusionParameters::ThresholdIsovalue)
+    if (c.Bound == vtkVarianceOcclusionParameters::EstimatorFourMomentUpper &&
+      c.Mode == vtkVarianceOcclusionParameters::ThresholdIsovalue)
     {
       // Two materials: the four-moment bound is exact for any threshold
       // between them, so the isovalue gives the filled fraction as well.

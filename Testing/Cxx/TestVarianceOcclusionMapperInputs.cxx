@@ -14,8 +14,8 @@
 // And the occlusion must be there at all: over the surface (every pixel but
 // the blue background) the mean grey lies between 5/255 and 250/255.
 
-#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
@@ -94,8 +94,7 @@ std::vector<unsigned char> OcclusionPicture(vtkRenderWindow* window,
 
 void Camera(vtkRenderer* renderer, const double rotation[9])
 {
-  double position[3] = { 2.6, -3.4, 2.4 }, focal[3] = { 0.0, 0.0, -0.2 },
-         up[3] = { 0.0, 0.0, 1.0 };
+  double position[3] = { 2.6, -3.4, 2.4 }, focal[3] = { 0.0, 0.0, -0.2 }, up[3] = { 0.0, 0.0, 1.0 };
   for (double* v : { position, focal, up })
   {
     double turned[3];
@@ -110,7 +109,8 @@ void Camera(vtkRenderer* renderer, const double rotation[9])
   renderer->ResetCameraClippingRange();
 }
 
-bool Agree(const char* what, const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+bool Agree(
+  const char* what, const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
   const auto difference = vtkVarianceOcclusionTest::ComparePictures(a, b);
   const double mean = difference.Mean, off = difference.Off;
@@ -147,23 +147,27 @@ int TestVarianceOcclusionMapperInputs(int, char*[])
   const double k = (1.0 - c) / 3.0, q = s / std::sqrt(3.0);
   const double rotation[9] = { c + k, k - q, k + q, k + q, c + k, k - q, k - q, k + q, c + k };
 
-  auto plain = [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper) {
+  auto plain = [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper)
+  {
     AddVolume(renderer, mapper, SceneImage(), White());
     Camera(renderer, identity);
   };
   const auto reference = OcclusionPicture(window, plain);
 
   bool ok = Agree("direction matrix", reference,
-    OcclusionPicture(window, [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper) {
-      auto image = SceneImage();
-      image->SetDirectionMatrix(rotation);
-      AddVolume(renderer, mapper, image, White());
-      Camera(renderer, rotation);
-    }));
+    OcclusionPicture(window,
+      [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper)
+      {
+        auto image = SceneImage();
+        image->SetDirectionMatrix(rotation);
+        AddVolume(renderer, mapper, image, White());
+        Camera(renderer, rotation);
+      }));
 
   ok = Agree("selected array", reference,
          OcclusionPicture(window,
-           [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper) {
+           [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper)
+           {
              // The active scalars are the mirror: the mapper is told to
              // draw "field".
              auto image = SceneImage();
@@ -185,7 +189,8 @@ int TestVarianceOcclusionMapperInputs(int, char*[])
 
   ok = Agree("crossing component of independent components", reference,
          OcclusionPicture(window,
-           [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper) {
+           [&](vtkRenderer* renderer, vtkVarianceOcclusionVolumeMapper* mapper)
+           {
              auto image = SceneImage();
              image->GetPointData()->SetActiveScalars("pair");
              auto property = White(1);

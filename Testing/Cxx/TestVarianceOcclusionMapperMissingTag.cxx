@@ -67,7 +67,8 @@ int TestVarianceOcclusionMapperMissingTag(int, char*[])
   const double first = MeanDifference(reference, failing);
   const double second = MeanDifference(reference, after);
   const bool ok = named && ours->GetOcclusionInjectionFailed() && first <= 0.5 && second <= 0.5;
-  std::printf("error names the tag: %s; failing frame %.3f/255, next frame %.3f/255 from stock: %s\n",
+  std::printf(
+    "error names the tag: %s; failing frame %.3f/255, next frame %.3f/255 from stock: %s\n",
     named ? "yes" : "no", first, second, ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
 }

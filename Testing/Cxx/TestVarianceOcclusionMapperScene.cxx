@@ -80,7 +80,8 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
     mappers[1]->SetOcclusionStrength(0.5 + 0.1 * frame);
     window->Render();
   }
-  std::printf("shader builds for 5 strengths: %d\n", mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds);
+  std::printf(
+    "shader builds for 5 strengths: %d\n", mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds);
   ok &= mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds <= 1;
   mappers[1]->SetOcclusionStrength(1.0);
   for (int v : { 0, 2, 3 })
@@ -102,8 +103,8 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
       const unsigned char* phong = &pixels[3 * (j * size[0] + i)];
       const unsigned char* ao = &pixels[3 * (j * size[0] + i + half)];
       const unsigned char* occlusion = &pixels[3 * ((j - size[1] / 2) * size[0] + i)];
-      const bool background = phong[0] == ao[0] && phong[1] == ao[1] && phong[2] == ao[2] &&
-        occlusion[0] != occlusion[2];
+      const bool background =
+        phong[0] == ao[0] && phong[1] == ao[1] && phong[2] == ao[2] && occlusion[0] != occlusion[2];
       if (background)
       {
         continue;

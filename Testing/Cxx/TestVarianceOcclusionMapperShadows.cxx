@@ -12,8 +12,8 @@
 // A correct picture: a white floor with a dark square shadow shifted from
 // the (white) slab, hard-edged for hard shadows, blurred for soft ones.
 
-#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestOracle.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
@@ -39,9 +39,8 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   volume->SetOrigin(-1.0, -1.0, -1.0);
   volume->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
   unsigned char* values = static_cast<unsigned char*>(volume->GetScalarPointer());
-  auto inSlab = [](int i, int j, int k) {
-    return i >= 22 && i <= 41 && j >= 22 && j <= 41 && k >= 30 && k <= 33;
-  };
+  auto inSlab = [](int i, int j, int k)
+  { return i >= 22 && i <= 41 && j >= 22 && j <= 41 && k >= 30 && k <= 33; };
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
@@ -150,8 +149,8 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
       const double t = map->NormalizeValue(
         vtkVarianceOcclusionTest::Scalar(volume, pixel.Point - normal * halfVoxel));
       const double expected = 1.0 -
-        vtkVarianceOcclusionTest::SoftShadow(volume, map, origin, toLight, step,
-          static_cast<float>(lightSize), static_cast<float>(t));
+        vtkVarianceOcclusionTest::SoftShadow(
+          volume, map, origin, toLight, step, static_cast<float>(lightSize), static_cast<float>(t));
       const double error = std::abs(pixels[3 * pixel.Index] / 255.0 - expected);
       worst = vtkVarianceOcclusionTest::Worse(worst, error);
       off += error > 3.0 / 255.0 ? 1 : 0;

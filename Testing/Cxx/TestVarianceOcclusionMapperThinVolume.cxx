@@ -72,7 +72,7 @@ int TestVarianceOcclusionMapperThinVolume(int, char*[])
   }
   const double grey = count > 0 ? sum / (255.0 * count) : std::nan("");
   const bool ok = background == 0 && grey >= 0.9;
-  std::printf("thin volume, the coin's face: grey %.3f over %d pixels (%d background): %s\n",
-    grey, count, background, ok ? "ok" : "FAILED");
+  std::printf("thin volume, the coin's face: grey %.3f over %d pixels (%d background): %s\n", grey,
+    count, background, ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
 }

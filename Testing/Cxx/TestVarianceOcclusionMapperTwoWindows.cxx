@@ -63,8 +63,8 @@ int TestVarianceOcclusionMapperTwoWindows(int, char*[])
     }
     const double mean = vtkVarianceOcclusionTest::ComparePictures(first, picture).Mean;
     const bool passed = mean <= 0.5;
-    std::printf("turn %d, window %d: mean |difference| from the first picture %.3f/255: %s\n",
-      turn, w, mean, passed ? "ok" : "FAILED");
+    std::printf("turn %d, window %d: mean |difference| from the first picture %.3f/255: %s\n", turn,
+      w, mean, passed ? "ok" : "FAILED");
     ok = ok && passed;
   }
   // Occlusion was drawn: the picture is not the unoccluded one.

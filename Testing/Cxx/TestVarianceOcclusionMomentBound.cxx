@@ -141,12 +141,15 @@ int TestVarianceOcclusionMomentBound(int, char*[])
     const vtkIdType centre =
       (vtkIdType(levelDims[2] / 2) * levelDims[1] + levelDims[1] / 2) * levelDims[0] +
       levelDims[0] / 2;
-    const glm::vec2 m(glm::unpackHalf1x16(static_cast<glm::uint16>(moments->GetComponent(centre, 0))),
+    const glm::vec2 m(
+      glm::unpackHalf1x16(static_cast<glm::uint16>(moments->GetComponent(centre, 0))),
       glm::unpackHalf1x16(static_cast<glm::uint16>(moments->GetComponent(centre, 1))));
     const float t = (1.05f * value - float(map->GetScalarShift())) * float(map->GetScalarScale());
     const float halfNoise = 3.0f * 0.00048828125f;
-    uniformOcclusion = float(Worse(uniformOcclusion, vtkVarianceOcclusionTest::Chebyshev(m, t, halfNoise)));
-    withoutAllowance = float(Worse(withoutAllowance, vtkVarianceOcclusionTest::Chebyshev(m, t, 0.0f)));
+    uniformOcclusion =
+      float(Worse(uniformOcclusion, vtkVarianceOcclusionTest::Chebyshev(m, t, halfNoise)));
+    withoutAllowance =
+      float(Worse(withoutAllowance, vtkVarianceOcclusionTest::Chebyshev(m, t, 0.0f)));
   }
   std::printf("float16 uniform regions: worst occlusion %.4f (%.4f without the noise allowance)\n",
     uniformOcclusion, withoutAllowance);

@@ -72,8 +72,8 @@ bool AllFinite(vtkImageData* image)
     vtkDataArray* array = image->GetPointData()->GetArray(a);
     for (vtkIdType v = 0; v < array->GetNumberOfValues(); ++v)
     {
-      const double value = array->GetComponent(v / array->GetNumberOfComponents(),
-        static_cast<int>(v % array->GetNumberOfComponents()));
+      const double value = array->GetComponent(
+        v / array->GetNumberOfComponents(), static_cast<int>(v % array->GetNumberOfComponents()));
       if (!std::isfinite(value))
       {
         return false;
@@ -120,8 +120,8 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
   {
     rising = rising && Progress[i] >= Progress[i - 1];
   }
-  std::printf("progress: %zu events, last %g\n", Progress.size(),
-    Progress.empty() ? -1.0 : Progress.back());
+  std::printf(
+    "progress: %zu events, last %g\n", Progress.size(), Progress.empty() ? -1.0 : Progress.back());
   ok &= Report("progress events fire, rise, and end at 1",
     Progress.size() >= 10 && rising && Progress.back() == 1.0);
 
@@ -129,8 +129,8 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
   vtkImageData* image = renderer->GetOutput();
   int dims[3];
   image->GetDimensions(dims);
-  const char* names[] = { "HitMask", "HitPosition", "Normal", "MapOcclusion",
-    "RayTracedOcclusion", "NeighbourhoodOcclusion", "ShadowVisibility" };
+  const char* names[] = { "HitMask", "HitPosition", "Normal", "MapOcclusion", "RayTracedOcclusion",
+    "NeighbourhoodOcclusion", "ShadowVisibility" };
   bool arrays = dims[0] == 40 && dims[1] == 32 && dims[2] == 1;
   for (const char* name : names)
   {
@@ -214,8 +214,8 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
   rotated->DeepCopy(scene->GetOutput());
   rotated->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
   renderer->SetInputData(rotated);
-  ok &= Report("error: a direction matrix other than the identity",
-    ExpectError(renderer, "direction matrix"));
+  ok &= Report(
+    "error: a direction matrix other than the identity", ExpectError(renderer, "direction matrix"));
   vtkNew<vtkVarianceOcclusionReferenceRenderer> unconnected;
   unconnected->SetCamera(SceneCamera());
   ok &= Report("error: no input", ExpectError(unconnected, "0 connections"));

@@ -7,9 +7,9 @@
 // on the occlusions and shadows must not (B still counts: a largest
 // difference of at least 0.1 in each).
 
-#include "vtkVarianceOcclusionTestReferenceUtilities.h"
-#include "vtkVarianceOcclusionTestCutScene.h"
 #include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionTestCutScene.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkNew.h"
 #include "vtkPlane.h"
@@ -69,7 +69,8 @@ double Largest(vtkImageData* a, vtkImageData* b, const char* name)
   double largest = 0.0;
   for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
   {
-    largest = vtkVarianceOcclusionTest::Worse(largest, std::abs(Value(a, name, p) - Value(b, name, p)));
+    largest =
+      vtkVarianceOcclusionTest::Worse(largest, std::abs(Value(a, name, p) - Value(b, name, p)));
   }
   return largest;
 }

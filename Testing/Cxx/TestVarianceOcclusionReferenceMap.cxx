@@ -46,7 +46,8 @@ double LargestDifference(vtkImageData* image, const char* a, const char* b, int&
     if (Value(image, "HitMask", p) > 0.5)
     {
       ++hits;
-      largest = vtkVarianceOcclusionTest::Worse(largest, std::abs(Value(image, a, p) - Value(image, b, p)));
+      largest =
+        vtkVarianceOcclusionTest::Worse(largest, std::abs(Value(image, a, p) - Value(image, b, p)));
     }
   }
   return largest;
@@ -85,8 +86,9 @@ double SampleM1(vtkImageData* level, const dvec3& q)
     }
     if (inside)
     {
-      sum += w * moments->GetComponent(
-                   (static_cast<vtkIdType>(index[2]) * dims[1] + index[1]) * dims[0] + index[0], 0);
+      sum += w *
+        moments->GetComponent(
+          (static_cast<vtkIdType>(index[2]) * dims[1] + index[1]) * dims[0] + index[0], 0);
     }
   }
   return sum;
@@ -121,8 +123,7 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   };
   for (const Case& c : { Case{ "maximum", vtkVarianceOcclusionParameters::CombineMaximum, false },
          Case{ "average", vtkVarianceOcclusionParameters::CombineAverage, false },
-         Case{ "maximum, view-dependent", vtkVarianceOcclusionParameters::CombineMaximum,
-           true } })
+         Case{ "maximum, view-dependent", vtkVarianceOcclusionParameters::CombineMaximum, true } })
   {
     renderer->SetOcclusionCombineMode(c.Combine);
     renderer->SetViewDependentOcclusion(c.ViewDependent);
@@ -239,10 +240,12 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
       for (int level = 0; level < renderer->GetLastNumberOfOcclusionLevels(); ++level)
       {
         const dvec3 q = x + n * (renderer->GetOcclusionOffsetScale() * map->GetLevelSigma(level));
-        expected = vtkVarianceOcclusionTest::Worse(expected, SampleM1(indicatorMap->GetLevel(level), q));
+        expected =
+          vtkVarianceOcclusionTest::Worse(expected, SampleM1(indicatorMap->GetLevel(level), q));
       }
       // HitPosition and Normal are stored as float: allow for their rounding.
-      largest = vtkVarianceOcclusionTest::Worse(largest, std::abs(expected - Value(image, "NeighbourhoodOcclusion", p)));
+      largest = vtkVarianceOcclusionTest::Worse(
+        largest, std::abs(expected - Value(image, "NeighbourhoodOcclusion", p)));
     }
     const bool pass = hits > 1500 && largest < 1e-5;
     std::printf("smooth, constant threshold: %d hits, largest |exact - indicator map M1| %.2e "

@@ -138,10 +138,12 @@ bool TestWell()
   // (20, 20): from its bottom the opening subtends half an angle of
   // atan(2.5 / 40), so rays of length D = 40 miss the walls only when
   // sin(theta) < 2.5 / 40: occlusion 1 - (2.5 / 40)^2 = 0.9961 at the axis.
-  auto volume = MakeVolume(40, 40, 64, [](const dvec3& x) {
-    const double rho = std::hypot(x.x - 20.0, x.y - 20.0);
-    return std::max(10.0 - x.z, std::min(50.0 - x.z, rho - 2.5));
-  });
+  auto volume = MakeVolume(40, 40, 64,
+    [](const dvec3& x)
+    {
+      const double rho = std::hypot(x.x - 20.0, x.y - 20.0);
+      return std::max(10.0 - x.z, std::min(50.0 - x.z, rho - 2.5));
+    });
   auto camera = TopCamera(20.0, 20.0, 100.0, 1.0);
   vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
   renderer->SetInputData(volume);
@@ -163,9 +165,9 @@ bool TestWell()
   const double centre = Value(image, "RayTracedOcclusion", 4 + 9 * 4);
   const double expected = 1.0 - std::pow(2.5 / 40.0, 2.0);
   const double error = 3.0 * std::sqrt(expected * (1.0 - expected) / 1024.0) + 1.0 / 1024.0;
-  const bool ok = smallest > 0.95 && std::abs(centre - expected) <= error &&
-    bottom < 0.01;
-  std::printf("well bottom: smallest occlusion %.4f (> 0.95), axis %.4f (expected %.4f +- %.4f) %s\n",
+  const bool ok = smallest > 0.95 && std::abs(centre - expected) <= error && bottom < 0.01;
+  std::printf(
+    "well bottom: smallest occlusion %.4f (> 0.95), axis %.4f (expected %.4f +- %.4f) %s\n",
     smallest, centre, expected, error, ok ? "ok" : "FAILED");
   return ok;
 }
@@ -173,9 +175,10 @@ bool TestWell()
 bool TestCorner()
 {
   const double h = 10.3, wallX = 40.3, wallY = 40.3, D = 20.0;
-  auto volume = MakeVolume(64, 64, 64, [&](const dvec3& x) {
-    return std::max({ h - x.z, x.x - wallX, x.y - wallY });
-  });
+  auto volume = MakeVolume(64, 64, 64,
+    [&](const dvec3& x) {
+      return std::max({ h - x.z, x.x - wallX, x.y - wallY });
+    });
   // The view covers x, y in [21, 39]: every point within D of both walls.
   auto camera = TopCamera(30.0, 30.0, 100.0, 9.0);
   vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
@@ -221,7 +224,8 @@ bool TestCorner()
       sumError += error;
       sumVariance += variance / N;
       largestError = vtkVarianceOcclusionTest::Worse(largestError, std::abs(error));
-      largestZ = vtkVarianceOcclusionTest::Worse(largestZ, std::abs(error) / std::sqrt(std::max(variance / N, 1e-12)));
+      largestZ = vtkVarianceOcclusionTest::Worse(
+        largestZ, std::abs(error) / std::sqrt(std::max(variance / N, 1e-12)));
       ++pixels;
     }
     // The mean error over the pixels, in standard errors of that mean.
@@ -229,8 +233,8 @@ bool TestCorner()
     const bool pass = pixels > 500 && std::abs(z) < 3.0 && largestZ < 4.5;
     std::printf("corner, %s: %d pixels, mean error %.5f = %.2f standard errors (< 3), largest "
                 "pixel error %.4f = %.2f standard errors (< 4.5) %s\n",
-      model == 0 ? "all-or-nothing" : "linear fall-off", pixels, sumError / pixels, z,
-      largestError, largestZ, pass ? "ok" : "FAILED");
+      model == 0 ? "all-or-nothing" : "linear fall-off", pixels, sumError / pixels, z, largestError,
+      largestZ, pass ? "ok" : "FAILED");
     ok &= pass;
   }
   return ok;
@@ -241,10 +245,12 @@ int TestVarianceOcclusionReferenceRays(int, char*[])
 {
   bool ok = true;
   ok &= TestFloor("level floor", [](const dvec3& x) { return 12.3 - x.z; });
-  ok &= TestFloor("tilted floor", [](const dvec3& x) {
-    const dvec3 n = glm::normalize(dvec3(0.3, -0.2, 1.0));
-    return 12.3 - glm::dot(n, x - dvec3(24.0, 24.0, 0.0));
-  });
+  ok &= TestFloor("tilted floor",
+    [](const dvec3& x)
+    {
+      const dvec3 n = glm::normalize(dvec3(0.3, -0.2, 1.0));
+      return 12.3 - glm::dot(n, x - dvec3(24.0, 24.0, 0.0));
+    });
   ok &= TestWell();
   ok &= TestCorner();
   return ok ? 0 : 1;

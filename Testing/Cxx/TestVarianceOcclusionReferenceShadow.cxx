@@ -104,11 +104,13 @@ bool Check(vtkVarianceOcclusionReferenceRenderer* renderer, const char* what, bo
 
 int TestVarianceOcclusionReferenceShadow(int, char*[])
 {
-  auto volume = MakeVolume(64, 64, 64, [](const dvec3& x) {
-    const double box = std::min({ x.x - BoxLower.x, BoxUpper.x - x.x, x.y - BoxLower.y,
-      BoxUpper.y - x.y, x.z - BoxLower.z, BoxUpper.z - x.z });
-    return std::max(Floor - x.z, box);
-  });
+  auto volume = MakeVolume(64, 64, 64,
+    [](const dvec3& x)
+    {
+      const double box = std::min({ x.x - BoxLower.x, BoxUpper.x - x.x, x.y - BoxLower.y,
+        BoxUpper.y - x.y, x.z - BoxLower.z, BoxUpper.z - x.z });
+      return std::max(Floor - x.z, box);
+    });
   vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
   renderer->SetInputData(volume);
   renderer->SetCamera(TopCamera(32.0, 32.0, 120.0, 30.0));
@@ -127,10 +129,11 @@ int TestVarianceOcclusionReferenceShadow(int, char*[])
   double visible = 0.0;
   for (vtkIdType p = 0; p < renderer->GetOutput()->GetNumberOfPoints(); ++p)
   {
-    visible = vtkVarianceOcclusionTest::Worse(visible, Value(renderer->GetOutput(), "ShadowVisibility", p));
+    visible =
+      vtkVarianceOcclusionTest::Worse(visible, Value(renderer->GetOutput(), "ShadowVisibility", p));
   }
-  std::printf("light from below: largest visibility %g (0) %s\n", visible,
-    visible == 0.0 ? "ok" : "FAILED");
+  std::printf(
+    "light from below: largest visibility %g (0) %s\n", visible, visible == 0.0 ? "ok" : "FAILED");
   ok &= visible == 0.0;
   return ok ? 0 : 1;
 }

@@ -17,8 +17,9 @@ namespace vtkVarianceOcclusionTest
 /// The larger of worst and value, NaN winning over any number.
 inline double Worse(double worst, double value)
 {
-  return (std::isnan(worst) || std::isnan(value) || value > worst) ? (std::isnan(worst) ? worst : value)
-                                                                   : worst;
+  return (std::isnan(worst) || std::isnan(value) || value > worst)
+    ? (std::isnan(worst) ? worst : value)
+    : worst;
 }
 } // namespace vtkVarianceOcclusionTest
 

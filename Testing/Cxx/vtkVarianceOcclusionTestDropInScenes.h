@@ -182,8 +182,8 @@ inline void Headlight(vtkRenderer* renderer)
   renderer->AddLight(light);
 }
 
-inline void SceneLight(vtkRenderer* renderer, const double position[3], double r = 1.0,
-  double g = 1.0, double b = 1.0)
+inline void SceneLight(
+  vtkRenderer* renderer, const double position[3], double r = 1.0, double g = 1.0, double b = 1.0)
 {
   vtkNew<vtkLight> light;
   light->SetLightTypeToSceneLight();
@@ -197,16 +197,19 @@ inline void SceneLight(vtkRenderer* renderer, const double position[3], double r
 inline std::vector<Scene> AllScenes()
 {
   std::vector<Scene> scenes;
-  auto blend = [](const char* name, int mode) {
-    return Scene{ name, false, [mode](vtkRenderer* renderer, const MapperFactory& make) {
-                   auto mapper = make();
-                   auto image = Wavelet();
-                   AddVolume(renderer, mapper, image, CompositeProperty());
-                   mapper->SetBlendMode(mode);
-                   vtkNew<vtkLightKit> kit;
-                   kit->AddLightsToRenderer(renderer);
-                   ThreeQuarterCamera(renderer);
-                 } };
+  auto blend = [](const char* name, int mode)
+  {
+    return Scene{ name, false,
+      [mode](vtkRenderer* renderer, const MapperFactory& make)
+      {
+        auto mapper = make();
+        auto image = Wavelet();
+        AddVolume(renderer, mapper, image, CompositeProperty());
+        mapper->SetBlendMode(mode);
+        vtkNew<vtkLightKit> kit;
+        kit->AddLightsToRenderer(renderer);
+        ThreeQuarterCamera(renderer);
+      } };
   };
   scenes.push_back(blend("composite, light kit", vtkVolumeMapper::COMPOSITE_BLEND));
   scenes.push_back(blend("maximum intensity", vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND));
@@ -214,7 +217,8 @@ inline std::vector<Scene> AllScenes()
   scenes.push_back(blend("average intensity", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND));
   scenes.push_back(blend("additive", vtkVolumeMapper::ADDITIVE_BLEND));
   scenes.push_back({ "composite, 4 dependent components", false,
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       auto property = CompositeProperty();
       property->IndependentComponentsOff();
@@ -227,7 +231,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     } });
   scenes.push_back({ "composite, vtkMultiVolume", false,
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       // Two inputs on ports 0 and 2, as VTK's own multi-volume tests do.
       auto first = Wavelet();
@@ -254,7 +259,8 @@ inline std::vector<Scene> AllScenes()
     return Scene{ name, true, build };
   };
   scenes.push_back(iso("isosurface, headlight",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -262,7 +268,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, translucent and opaque",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(
         renderer, mapper, Wavelet(), IsoProperty({ 110.0, 150.0, 190.0 }, { 0.25, 0.5, 1.0 }));
@@ -271,7 +278,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, light kit",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -280,7 +288,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, red spot light, one-sided",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -299,7 +308,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, cropping",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -310,7 +320,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, clipping planes",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -322,7 +333,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, image sample distance 2",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -331,7 +343,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, parallel camera",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();
@@ -341,7 +354,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, direction matrix",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       auto image = Wavelet();
       const double c = std::cos(0.5), s = std::sin(0.5);
@@ -353,7 +367,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, independent components",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       auto property = IsoProperty({ 150.0 }, { 1.0 }, 1);
       property->IndependentComponentsOn();
@@ -366,7 +381,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, selected array",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       // The active scalars are "pair"; the mapper is told to draw "wavelet".
       AddVolume(renderer, mapper, WaveletPair(), IsoProperty({ 170.0 }, { 1.0 }));
@@ -377,7 +393,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, two volumes",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto first = make();
       auto second = make();
       auto image = Wavelet();
@@ -391,7 +408,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, 2 dependent components",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       auto image = WaveletPair();
       auto property = IsoProperty({ 150.0 }, { 1.0 });
@@ -402,7 +420,8 @@ inline std::vector<Scene> AllScenes()
       ThreeQuarterCamera(renderer);
     }));
   scenes.push_back(iso("isosurface, depth peeling with a translucent sphere",
-    [](vtkRenderer* renderer, const MapperFactory& make) {
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
       auto mapper = make();
       AddVolume(renderer, mapper, Wavelet(), IsoProperty({ 150.0 }, { 1.0 }));
       mapper->SetBlendModeToIsoSurface();

@@ -10,11 +10,11 @@
 #ifndef vtkVarianceOcclusionTestMapReference_h
 #define vtkVarianceOcclusionTestMapReference_h
 
-#include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionTestCompare.h"
 
 #include <glm/gtc/packing.hpp>
 
@@ -32,9 +32,9 @@ struct Volume
 
   double& At(int i, int j, int k, int c)
   {
-    return this->Data[((static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i) *
-        this->Channels +
-      c];
+    return this
+      ->Data[((static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i) * this->Channels +
+        c];
   }
 };
 
@@ -53,7 +53,8 @@ inline Volume Convolve(Volume& in, const std::vector<double> kernels[3], int str
     out.Dims[a] = stride == 1 ? in.Dims[a] : (in.Dims[a] - 1) / stride + 1;
   }
   out.Data.assign(static_cast<size_t>(out.Dims[0]) * out.Dims[1] * out.Dims[2] * out.Channels, 0.0);
-  const int rx = static_cast<int>(kernels[0].size() / 2), ry = static_cast<int>(kernels[1].size() / 2),
+  const int rx = static_cast<int>(kernels[0].size() / 2),
+            ry = static_cast<int>(kernels[1].size() / 2),
             rz = static_cast<int>(kernels[2].size() / 2);
   for (int k = 0; k < out.Dims[2]; ++k)
     for (int j = 0; j < out.Dims[1]; ++j)
@@ -142,8 +143,7 @@ inline double LevelValue(vtkImageData* level, vtkIdType voxel, int c)
   vtkDataArray* moments = level->GetPointData()->GetArray("Moments");
   if (moments->GetDataType() == VTK_UNSIGNED_SHORT)
   {
-    return glm::unpackHalf1x16(
-      static_cast<glm::uint16>(moments->GetComponent(voxel, c)));
+    return glm::unpackHalf1x16(static_cast<glm::uint16>(moments->GetComponent(voxel, c)));
   }
   return moments->GetComponent(voxel, c);
 }
@@ -167,7 +167,8 @@ inline double MaximumError(vtkImageData* image, vtkVarianceOcclusionMap* map)
     {
       for (int c = 0; c < ref.Channels; ++c)
       {
-        worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(LevelValue(built, v, c) - ref.Data[v * ref.Channels + c]));
+        worst = vtkVarianceOcclusionTest::Worse(
+          worst, std::abs(LevelValue(built, v, c) - ref.Data[v * ref.Channels + c]));
       }
     }
   }

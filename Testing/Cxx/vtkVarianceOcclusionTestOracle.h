@@ -46,8 +46,9 @@ inline glm::dvec4 Trilinear4(
   {
     const glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
     const glm::ivec3 unclamped = low + offset;
-    if (border && (glm::any(glm::lessThan(unclamped, glm::ivec3(0))) ||
-                    glm::any(glm::greaterThan(unclamped, glm::ivec3(last)))))
+    if (border &&
+      (glm::any(glm::lessThan(unclamped, glm::ivec3(0))) ||
+        glm::any(glm::greaterThan(unclamped, glm::ivec3(last)))))
     {
       continue;
     }
@@ -118,8 +119,8 @@ inline bool InsideBounds(vtkImageData* volume, const glm::dvec3& q)
 
 /// vo_hardShadow: 1 when the ray from origin toward the light crosses the
 /// isovalue before leaving the volume.
-inline double HardShadow(
-  vtkImageData* volume, const glm::dvec3& origin, const glm::dvec3& toLight, double step, double iso)
+inline double HardShadow(vtkImageData* volume, const glm::dvec3& origin, const glm::dvec3& toLight,
+  double step, double iso)
 {
   const double side = Scalar(volume, origin) - iso;
   for (double d = step; d < 1e30; d += step)
@@ -138,7 +139,8 @@ inline double HardShadow(
 }
 
 /// vo_pyramidOcclusion: the bound at a continuous level.
-inline float PyramidOcclusion(vtkVarianceOcclusionMap* map, const glm::dvec3& q, float level, float t)
+inline float PyramidOcclusion(
+  vtkVarianceOcclusionMap* map, const glm::dvec3& q, float level, float t)
 {
   const int levels = map->GetNumberOfBuiltLevels();
   level = glm::clamp(level, 0.0f, float(levels - 1));

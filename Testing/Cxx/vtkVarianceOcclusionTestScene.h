@@ -11,6 +11,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -18,13 +19,12 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionVolumeMapper.h"
-#include "vtkLight.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -125,14 +125,16 @@ inline std::vector<unsigned char> ReadPixels(vtkRenderWindow* window, int size[2
   image->GetDimensions(dims);
   size[0] = dims[0];
   size[1] = dims[1];
-  vtkUnsignedCharArray* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
-  return std::vector<unsigned char>(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * dims[0] * dims[1]);
+  vtkUnsignedCharArray* pixels =
+    vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + 3 * dims[0] * dims[1]);
 }
 /// Compares the left and right halves of a side-by-side picture: the mean
 /// absolute channel difference (0..1) and the fraction of pixels where some
 /// channel differs by more than `visible` levels.
-inline void CompareHalves(const std::vector<unsigned char>& pixels, const int size[2],
-  int visible, double& mean, double& visibleFraction)
+inline void CompareHalves(const std::vector<unsigned char>& pixels, const int size[2], int visible,
+  double& mean, double& visibleFraction)
 {
   const int half = size[0] / 2;
   double sum = 0.0;
@@ -144,8 +146,8 @@ inline void CompareHalves(const std::vector<unsigned char>& pixels, const int si
       int worst = 0;
       for (int c = 0; c < 3; ++c)
       {
-        const int d = std::abs(int(pixels[3 * (j * size[0] + i) + c]) -
-          int(pixels[3 * (j * size[0] + i + half) + c]));
+        const int d = std::abs(
+          int(pixels[3 * (j * size[0] + i) + c]) - int(pixels[3 * (j * size[0] + i + half) + c]));
         worst = std::max(worst, d);
         sum += d;
       }
