@@ -33,9 +33,15 @@ vtk_add_test_cxx(vtkVarianceOcclusionReferenceCxxTests reference_tests
   TestVarianceOcclusionReferenceShadow.cxx
   TestVarianceOcclusionReferenceCut.cxx
   TestVarianceOcclusionEstimators.cxx
+  TestVarianceOcclusionFidelityRegression.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionReferenceCxxTests reference_tests)
 target_link_libraries(vtkVarianceOcclusionReferenceCxxTests PRIVATE glm::glm)
+# The fidelity guard reads a shared scan; it skips where the folder is missing.
+target_compile_definitions(vtkVarianceOcclusionReferenceCxxTests PRIVATE
+  "VARIANCE_OCCLUSION_DATA_DIRECTORY=\"${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data\"")
+set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionFidelityRegression
+  PROPERTIES SKIP_RETURN_CODE 125)
 
 # The mapper's estimators, the shipped GLSL (Module/glsl/*Bounds.glsl)
 # compiled as C++ by vtkVarianceOcclusionTestOracle.h: arithmetic only, no
