@@ -26,4 +26,15 @@ for wanted in libvtk9.1 python3-vtk9; do
     missing=1
   fi
 done
-[ "$missing" -eq 0 ] && echo "package ok: $(basename "$deb"), Depends: $depends"
+# What "apt install ./the.deb" would do on this machine, simulated (no root
+# needed, nothing installed): apt must resolve every dependency from the
+# Debian archive and install the package.
+if command -v apt-get > /dev/null; then
+  simulation="$(apt-get -s install --no-install-recommends "$deb" 2>&1)" || {
+    echo "apt cannot install the package:"; echo "$simulation"; missing=1; }
+  if ! grep -q "^Inst variance-occlusion" <<< "$simulation"; then
+    echo "apt's simulated install does not install the package:"; echo "$simulation"
+    missing=1
+  fi
+fi
+[ "$missing" -eq 0 ] && echo "package ok: $(basename "$deb"), Depends: $depends; apt resolves it"

@@ -166,5 +166,24 @@ for name in ("OcclusionStrength: 0.5", "ShadowMode: Soft", "ViewDependentOcclusi
     if name not in text:
         failures.append("PrintSelf lacks " + name)
 
+# The parameters object, shared with the reference renderer, as Python sees
+# it: the enums, their names both ways, the clamps.
+Parameters = vo.vtkVarianceOcclusionParameters
+reference = vo.vtkVarianceOcclusionReferenceRenderer()
+reference.SetOcclusionParameters(mapper.GetOcclusionParameters())
+mapper.SetOcclusionEstimatorToFourMomentMidpoint()
+mapper.SetNumberOfOcclusionCones(99)
+checks = (
+    (reference.GetOcclusionEstimator(), Parameters.EstimatorFourMomentMidpoint),
+    (reference.GetOcclusionParameters().GetOcclusionEstimatorAsString(), "FourMomentMidpoint"),
+    (Parameters.EstimatorFromString("fourmomentlower"), Parameters.EstimatorFourMomentLower),
+    (Parameters.SamplingModeToString(Parameters.SamplingCones), "Cones"),
+    (Parameters.ShadowModeFromString("bogus"), -1),
+    (mapper.GetNumberOfOcclusionCones(), 16),  # clamped to the most cones
+)
+for got, wanted in checks:
+    if got != wanted:
+        failures.append("parameters: got %r, wanted %r" % (got, wanted))
+
 print("\n".join(failures) if failures else "all checks passed")
 sys.exit(1 if failures else 0)
