@@ -18,10 +18,13 @@
  *    around it (0 keeps VTK's hit, the sample after the crossing, and with
  *    occlusion and shadows off then draws what VTK draws);
  *  - ambient occlusion o from the vtkVarianceOcclusionMap of the input: for
- *    the first NumberOfOcclusionLevels levels, at the hit moved along the
- *    normal by OcclusionOffsetScale times the level's sigma, an estimate of
- *    the fraction above a threshold (by default the value half a voxel under
- *    the surface), combined by the maximum or the average;
+ *    the first NumberOfOcclusionLevels levels, an estimate of the fraction
+ *    of the level's neighbourhood above a threshold (by default the value
+ *    half a voxel under the surface), sampled along cones that tile the
+ *    hemisphere around the normal (by default) or, as in the paper, at the
+ *    hit moved along the normal by OcclusionOffsetScale times the level's
+ *    sigma and combined by the maximum or the average
+ *    (vtkVarianceOcclusionParameters documents each choice);
  *  - hard or soft shadows: a visibility V per light.
  * With A = 1 - OcclusionStrength * o, VTK's lighting is split into its
  * ambient, diffuse and specular terms and recombined as
