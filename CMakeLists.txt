@@ -9,15 +9,26 @@ if (DEFINED _vtk_build_module)
   set(_variance_occlusion_classes
     VariancePass/vtkVarianceOcclusionMap
     )
-  # The map's loops, compiled once per instruction set inside the .cxx.
+  # The map's loops, compiled once per instruction set inside the .cxx; the
+  # GPU builder of the map is not wrapped (its API takes GL objects).
+  set(_variance_occlusion_sources
+    VariancePass/vtkVarianceOcclusionGPUMapBuilder.cxx
+    )
   set(_variance_occlusion_private_headers
     VariancePass/vtkVarianceOcclusionMapKernels.inl
+    VariancePass/vtkVarianceOcclusionGPUMapBuilder.h
     )
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_LIST_DIR}/VariancePass/glsl/vtkVarianceOcclusionMapPassFS.glsl"
+    HEADER_OUTPUT _map_pass_header
+    SOURCE_OUTPUT _map_pass_source)
+  list(APPEND _variance_occlusion_sources ${_map_pass_source})
+  list(APPEND _variance_occlusion_private_headers ${_map_pass_header})
   # Module/ lists its classes and its GLSL (turned into C strings).
   include("${CMAKE_CURRENT_LIST_DIR}/Module/Module.cmake")
   vtk_module_add_module(VTK::RenderingVarianceOcclusion
     CLASSES ${_variance_occlusion_classes} ${_variance_occlusion_module_classes}
-    SOURCES ${_variance_occlusion_module_sources}
+    SOURCES ${_variance_occlusion_sources} ${_variance_occlusion_module_sources}
     PRIVATE_HEADERS ${_variance_occlusion_private_headers} ${_variance_occlusion_module_private_headers})
   vtk_module_include(VTK::RenderingVarianceOcclusion
     PUBLIC

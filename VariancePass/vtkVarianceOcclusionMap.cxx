@@ -525,6 +525,208 @@ void vtkVarianceOcclusionMap::ReleaseWorkingMemory()
 }
 
 //------------------------------------------------------------------------------
+bool vtkVarianceOcclusionMap::SetNormalization(const double range[2], vtkIdType nonFinite)
+{
+  if (!(range[0] <= range[1]))
+  {
+    vtkErrorMacro("The scalars have no finite value to build the map from.");
+    return false;
+  }
+  this->ScalarShift = range[0];
+  this->ScalarScale = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 1.0;
+  this->NumberOfNonFiniteValues = nonFinite;
+  if (nonFinite > 0)
+  {
+    vtkWarningMacro(<< nonFinite
+                    << " non-finite voxel(s): NaN and -Inf are treated as the lowest finite "
+                       "value, +Inf as the highest.");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkVarianceOcclusionMap::PlanBuild(vtkImageData* input)
+{
+  vtkInternals& internals = *this->Internals;
+  internals.BuiltLevels = 0;
+  internals.Plans.clear();
+  if (!input)
+  {
+    vtkErrorMacro("No input image: give a vtkImageData to plan the map of.");
+    return nullptr;
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, input, association);
+  if (!this->CheckAndPlan(input, scalars, association))
+  {
+    internals.Plans.clear();
+    return nullptr;
+  }
+  const vtkIdType voxels = input->GetNumberOfPoints();
+  if (scalars->GetNumberOfTuples() != voxels)
+  {
+    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples()
+                                      << " tuples but the image has " << voxels << " points.");
+    internals.Plans.clear();
+    return nullptr;
+  }
+  // The same range loops as a build, over the raw values or, for any other
+  // memory layout, over a copy of the component.
+  const KernelSet& kernels = SelectKernels();
+  const void* data = nullptr;
+  int dataType = scalars->GetDataType();
+  int stride = scalars->GetNumberOfComponents(), component = this->InputComponent;
+  std::vector<double> copy;
+  if (scalars->HasStandardMemoryLayout())
+  {
+    data = scalars->GetVoidPointer(0);
+  }
+  else
+  {
+    copy.resize(static_cast<size_t>(voxels));
+    for (vtkIdType t = 0; t < voxels; ++t)
+    {
+      copy[t] = scalars->GetComponent(t, this->InputComponent);
+    }
+    data = copy.data();
+    dataType = VTK_DOUBLE;
+    stride = 1;
+    component = 0;
+  }
+  const RangeFunction rangeOf = kernels.Range(dataType);
+  if (!rangeOf)
+  {
+    vtkErrorMacro("Scalars of type " << scalars->GetDataTypeAsString() << " are not supported.");
+    internals.Plans.clear();
+    return nullptr;
+  }
+  struct Partial
+  {
+    double Range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    vtkIdType NonFinite = 0;
+  };
+  vtkSMPThreadLocal<Partial> partials;
+  const char* first = static_cast<const char*>(data) +
+    static_cast<size_t>(component) * vtkDataArray::GetDataTypeSize(dataType);
+  vtkSMPTools::For(0, voxels, std::max<vtkIdType>(65536, voxels / 64),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      Partial& partial = partials.Local();
+      rangeOf(first, stride, begin, end, partial.Range, partial.NonFinite);
+    });
+  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  vtkIdType nonFinite = 0;
+  for (const Partial& partial : partials)
+  {
+    range[0] = std::min(range[0], partial.Range[0]);
+    range[1] = std::max(range[1], partial.Range[1]);
+    nonFinite += partial.NonFinite;
+  }
+  if (!this->SetNormalization(range, nonFinite))
+  {
+    internals.Plans.clear();
+    return nullptr;
+  }
+  return scalars;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionMap::GetNumberOfPlannedLevels()
+{
+  return static_cast<int>(this->Internals->Plans.size());
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionMap::GetLevelDimensions(int level, int dims[3])
+{
+  if (level < 0 || level >= static_cast<int>(this->Internals->Plans.size()))
+  {
+    return false;
+  }
+  std::copy_n(this->Internals->Plans[level].Dims, 3, dims);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionMap::GetLevelSpacing(int level, double spacing[3])
+{
+  if (level < 0 || level >= static_cast<int>(this->Internals->Plans.size()))
+  {
+    return false;
+  }
+  std::copy_n(this->Internals->Plans[level].Spacing, 3, spacing);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionMap::CheckAndPlan(
+  vtkImageData* input, vtkDataArray* scalars, int association)
+{
+  int dims[3];
+  input->GetDimensions(dims);
+  const vtkIdType voxels = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0 || voxels <= 0)
+  {
+    vtkErrorMacro("The input image is empty (dimensions " << dims[0] << " x " << dims[1] << " x "
+                                                          << dims[2] << ").");
+    return false;
+  }
+  if (!scalars)
+  {
+    vtkErrorMacro("The input image has no point scalars to build the map from (or not the "
+                  "array SetInputArrayToProcess selects).");
+    return false;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The selected array \"" << (scalars->GetName() ? scalars->GetName() : "")
+                                          << "\" is not point data; the map needs point data.");
+    return false;
+  }
+  const int components = scalars->GetNumberOfComponents();
+  if (this->InputComponent >= components)
+  {
+    vtkErrorMacro("InputComponent " << this->InputComponent << " is out of range: the scalars \""
+                                    << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
+                                    << components << " component(s).");
+    return false;
+  }
+  double spacing[3];
+  input->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    // Squares of the spacing, and of sigmas up to 2^10 of it, must stay
+    // normal doubles: 1e-100 to 1e100 keeps them so.
+    if (!(std::isfinite(spacing[a]) && spacing[a] >= 1e-100 && spacing[a] <= 1e100))
+    {
+      vtkErrorMacro("The input spacing must be positive, finite and between 1e-100 and 1e100; "
+                    "axis "
+        << a << " is " << spacing[a] << ".");
+      return false;
+    }
+  }
+
+  // Plan first: the memory check must come before any allocation, and before
+  // the scalars are looked at (an image may declare more points than exist).
+  this->Internals->Plans = PlanLevels(dims, spacing, this->StartLevel, this->NumberOfLevels);
+  for (int level = 0; level < this->NumberOfLevels; ++level)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Internals->Plans[level].Limited[a])
+      {
+        vtkWarningMacro("The spacing is very anisotropic ("
+          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << "): level " << level
+          << "'s footprint along axis " << a << " is limited to the volume's extent.");
+        level = this->NumberOfLevels;
+        break;
+      }
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkVarianceOcclusionMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -539,69 +741,16 @@ int vtkVarianceOcclusionMap::RequestData(
     vtkErrorMacro("No input image: connect a vtkImageData to build the map from.");
     return 0;
   }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  if (!this->CheckAndPlan(input, scalars, association))
+  {
+    return 0;
+  }
   int dims[3];
   input->GetDimensions(dims);
   const vtkIdType voxels = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
-  if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0 || voxels <= 0)
-  {
-    vtkErrorMacro("The input image is empty (dimensions " << dims[0] << " x " << dims[1] << " x "
-                                                          << dims[2] << ").");
-    return 0;
-  }
-  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
-  if (!scalars)
-  {
-    vtkErrorMacro("The input image has no point scalars to build the map from (or not the "
-                  "array SetInputArrayToProcess selects).");
-    return 0;
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The selected array \"" << (scalars->GetName() ? scalars->GetName() : "")
-                                          << "\" is not point data; the map needs point data.");
-    return 0;
-  }
   const int components = scalars->GetNumberOfComponents();
-  if (this->InputComponent >= components)
-  {
-    vtkErrorMacro("InputComponent " << this->InputComponent << " is out of range: the scalars \""
-                                    << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
-                                    << components << " component(s).");
-    return 0;
-  }
-  double spacing[3];
-  input->GetSpacing(spacing);
-  for (int a = 0; a < 3; ++a)
-  {
-    // Squares of the spacing, and of sigmas up to 2^10 of it, must stay
-    // normal doubles: 1e-100 to 1e100 keeps them so.
-    if (!(std::isfinite(spacing[a]) && spacing[a] >= 1e-100 && spacing[a] <= 1e100))
-    {
-      vtkErrorMacro("The input spacing must be positive, finite and between 1e-100 and 1e100; "
-                    "axis "
-        << a << " is " << spacing[a] << ".");
-      return 0;
-    }
-  }
-
-  // Plan first: the memory check must come before any allocation, and before
-  // the scalars are looked at (an image may declare more points than exist).
-  internals.Plans = PlanLevels(dims, spacing, this->StartLevel, this->NumberOfLevels);
-  for (int level = 0; level < this->NumberOfLevels; ++level)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      if (internals.Plans[level].Limited[a])
-      {
-        vtkWarningMacro("The spacing is very anisotropic ("
-          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << "): level " << level
-          << "'s footprint along axis " << a << " is limited to the volume's extent.");
-        level = this->NumberOfLevels;
-        break;
-      }
-    }
-  }
   const int C = this->NumberOfMoments;
   const bool half = this->StorageType == Float16;
   auto voxelsOf = [](const int d[3]) { return static_cast<double>(d[0]) * d[1] * d[2]; };
@@ -748,19 +897,9 @@ int vtkVarianceOcclusionMap::RequestData(
       range[1] = std::max(range[1], partial.Range[1]);
       nonFinite += partial.NonFinite;
     }
-    if (!(range[0] <= range[1]))
+    if (!this->SetNormalization(range, nonFinite))
     {
-      vtkErrorMacro("The scalars have no finite value to build the map from.");
       return 0;
-    }
-    this->ScalarShift = range[0];
-    this->ScalarScale = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 1.0;
-    this->NumberOfNonFiniteValues = nonFinite;
-    if (nonFinite > 0)
-    {
-      vtkWarningMacro(<< nonFinite
-                      << " non-finite voxel(s): NaN and -Inf are treated as the lowest finite "
-                         "value, +Inf as the highest.");
     }
     passWeight = 0.1 * voxelsOf(internals.Plans[0].Dims) / total;
     if (!endPass())

@@ -176,6 +176,34 @@ public:
   ///@}
 
   /**
+   * Prepares the map of @a input for a builder elsewhere, such as
+   * vtkVarianceOcclusionGPUMapBuilder, so that the normalisation, the level
+   * sizes and the kernels are computed once, here: checks the input as a
+   * build does, computes the normalisation (with the same non-finite rules)
+   * and plans the levels, but builds nothing and does not count as a build.
+   * Afterwards GetScalarShift, GetScalarScale, GetNumberOfPlannedLevels,
+   * GetLevelDimensions, GetLevelSpacing, GetLevelSigma and GetLevelKernel
+   * describe the map a build of @a input would make, and this object holds
+   * no levels (GetNumberOfBuiltLevels is 0). Returns the selected scalars
+   * (read component GetInputComponent()), or nullptr after an error.
+   */
+  vtkDataArray* PlanBuild(vtkImageData* input);
+
+  /**
+   * Levels of the last build or PlanBuild.
+   */
+  int GetNumberOfPlannedLevels();
+
+  ///@{
+  /**
+   * Dimensions and spacing of level @a level of the last build or PlanBuild;
+   * false when there is no such level.
+   */
+  bool GetLevelDimensions(int level, int dims[3]);
+  bool GetLevelSpacing(int level, double spacing[3]);
+  ///@}
+
+  /**
    * World-space standard deviation of the Gaussian footprint of a level:
    * 2^(StartLevel + level) times the largest input spacing.
    */
@@ -234,6 +262,11 @@ protected:
   int NumberOfBuilds = 0;
 
 private:
+  /// The checks and the plan that a build and PlanBuild share.
+  bool CheckAndPlan(vtkImageData* input, vtkDataArray* scalars, int association);
+  /// The normalisation from a finite range and a count of non-finite values.
+  bool SetNormalization(const double range[2], vtkIdType nonFinite);
+
   vtkVarianceOcclusionMap(const vtkVarianceOcclusionMap&) = delete;
   void operator=(const vtkVarianceOcclusionMap&) = delete;
 

@@ -12,6 +12,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperThinVolume.cxx
   TestVarianceOcclusionMapperCutAway.cxx
   TestVarianceOcclusionMapperEstimators.cxx
+  TestVarianceOcclusionGPUMapBuilder.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
