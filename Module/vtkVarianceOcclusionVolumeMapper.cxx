@@ -2,6 +2,7 @@
 
 #include "vtkVarianceOcclusionCutRule.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
+#include "vtkVarianceOcclusionGPUMapBuilder.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionPass.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
@@ -111,6 +112,18 @@ public:
   bool FourMomentsUploaded = false;
   bool HalfFloatsUploaded = false;
   vtkVarianceOcclusionMap* UploadedMap = nullptr;
+  // The GPU build of the own map: its builder, whether the level textures
+  // are its own, and what its levels were built from (the map's input, the
+  // larger of its and the map's MTimes, the window) and placed at.
+  vtkSmartPointer<vtkVarianceOcclusionGPUMapBuilder> GPUBuilder;
+  bool MapOnGPU = false;
+  vtkDataObject* GPUBuildInput = nullptr;
+  vtkMTimeType GPUBuildTime = 0;
+  vtkOpenGLRenderWindow* GPUBuildWindow = nullptr;
+  double GPULevelOrigin[3] = { 0.0, 0.0, 0.0 };
+  bool GPUBroken = false; // a GPU build failed: the CPU until the mode changes
+  bool WarnedGPULimits = false;
+  bool WarnedGPUIneligible = false;
   vtkSmartPointer<vtkTextureObject> ColorTable;
   vtkMTimeType ColorTableTime = 0;
   double ColorTableRange[2] = { 0.0, 1.0 };
@@ -251,6 +264,34 @@ void vtkVarianceOcclusionVolumeMapper::SetOutputMode(int mode)
 }
 
 //------------------------------------------------------------------------------
+// No Modified() either: the mode decides where the map is built, which the
+// shader does not depend on.
+void vtkVarianceOcclusionVolumeMapper::SetMapBuildMode(int mode)
+{
+  const int clamped = std::min<int>(MapBuildGPU, std::max<int>(MapBuildAutomatic, mode));
+  if (clamped != this->MapBuildMode)
+  {
+    this->MapBuildMode = clamped;
+    this->Internals->GPUBroken = false;
+    this->Internals->WarnedGPULimits = false;
+    this->Internals->WarnedGPUIneligible = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkVarianceOcclusionVolumeMapper::GetMapBuildModeAsString()
+{
+  const char* names[] = { "Automatic", "CPU", "GPU" };
+  return names[this->MapBuildMode];
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::GetMapBuiltOnGPU()
+{
+  return this->Internals->MapOnGPU;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkVarianceOcclusionVolumeMapper::GetOutputModeAsString()
 {
   const char* names[] = { "Shaded", "OcclusionOnly", "ShadowOnly" };
@@ -288,7 +329,8 @@ vtkVarianceOcclusionMap* vtkVarianceOcclusionVolumeMapper::GetOcclusionMap()
 //------------------------------------------------------------------------------
 int vtkVarianceOcclusionVolumeMapper::GetNumberOfMapBuilds()
 {
-  return this->Internals->Map->GetNumberOfBuilds();
+  const vtkInternals& in = *this->Internals;
+  return in.Map->GetNumberOfBuilds() + (in.GPUBuilder ? in.GPUBuilder->GetNumberOfBuilds() : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -312,6 +354,12 @@ void vtkVarianceOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* windo
   }
   this->Internals->LevelTextures.clear();
   this->Internals->UploadedBuild = -1;
+  if (this->Internals->GPUBuilder)
+  {
+    this->Internals->GPUBuilder->ReleaseGraphicsResources(window);
+  }
+  this->Internals->MapOnGPU = false;
+  this->Internals->GPUBuildWindow = nullptr;
   if (this->Internals->ColorTable)
   {
     this->Internals->ColorTable->ReleaseGraphicsResources(window);
@@ -645,6 +693,31 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
       in.WarnedMoments = true;
     }
   }
+  // The GPU only builds the mapper's own map from the input it was given
+  // here: a map set by SetOcclusionMap, or fed by its own pipeline, has
+  // users who read its levels, which a GPU build leaves empty.
+  const bool gpuAllowed = this->MapBuildMode != MapBuildCPU && !in.GPUBroken;
+  if (gpuAllowed && map == in.OwnMap && ownInput)
+  {
+    const int built = this->BuildMapOnGPU(map);
+    if (built != 0)
+    {
+      return built > 0;
+    }
+  }
+  else if (this->MapBuildMode == MapBuildGPU && !in.GPUBroken && !in.WarnedGPUIneligible)
+  {
+    vtkWarningMacro("MapBuildGPU: the occlusion map "
+      << (map == in.OwnMap ? "is fed by its own pipeline" : "was given by SetOcclusionMap")
+      << "; it is built on the CPU, so that its levels stay readable.");
+    in.WarnedGPUIneligible = true;
+  }
+  if (in.MapOnGPU)
+  {
+    // The level textures are the builder's: make our own for the upload.
+    in.LevelTextures.clear();
+    in.MapOnGPU = false;
+  }
   map->Update();
   if (map->GetNumberOfBuiltLevels() == 0)
   {
@@ -652,6 +725,82 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeMapper::BuildMapOnGPU(vtkVarianceOcclusionMap* map)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLRenderWindow* window = in.LastWindow;
+  vtkImageData* input = vtkImageData::SafeDownCast(map->GetInputDataObject(0, 0));
+  if (!window || !input)
+  {
+    return 0;
+  }
+  if (!in.GPUBuilder)
+  {
+    in.GPUBuilder = vtkSmartPointer<vtkVarianceOcclusionGPUMapBuilder>::New();
+  }
+  vtkVarianceOcclusionGPUMapBuilder* builder = in.GPUBuilder;
+  // What a CPU build would run again for: a change of the input's data or
+  // structure (its MTime covers its arrays) or of the map's properties. The
+  // builder's levels stay valid while the CPU path is taken (it uploads
+  // into textures of its own), so switching back builds nothing.
+  const vtkMTimeType stamp = std::max(map->GetMTime(), input->GetMTime());
+  const bool current = builder->GetNumberOfLevels() > 0 && in.GPUBuildInput == input &&
+    in.GPUBuildTime >= stamp && in.GPUBuildWindow == window;
+  if (!current)
+  {
+    in.MapOnGPU = false;
+    if (!builder->Build(window, map, input))
+    {
+      switch (builder->GetFailure())
+      {
+        case vtkVarianceOcclusionGPUMapBuilder::PlanFailure:
+          vtkErrorMacro("The variance occlusion map could not be built; see its error above.");
+          return -1;
+        case vtkVarianceOcclusionGPUMapBuilder::LimitFailure:
+          // Automatic mode falls back silently: that is its rule.
+          if (this->MapBuildMode == MapBuildGPU && !in.WarnedGPULimits)
+          {
+            vtkWarningMacro("MapBuildGPU: the occlusion map does not fit this GPU ("
+              << builder->GetFailureReason() << "); it is built on the CPU.");
+            in.WarnedGPULimits = true;
+          }
+          return 0;
+        default:
+          vtkWarningMacro("Building the occlusion map on the GPU failed ("
+            << builder->GetFailureReason()
+            << "); it is built on the CPU from now on, until the MapBuildMode changes.");
+          in.GPUBroken = true;
+          return 0;
+      }
+    }
+    in.GPUBuildInput = input;
+    // After the build: PlanBuild marks the map modified (its CPU levels
+    // are gone).
+    in.GPUBuildTime = std::max(map->GetMTime(), input->GetMTime());
+    in.GPUBuildWindow = window;
+    // Where the CPU map places its levels: at the input's first voxel.
+    int extent[6];
+    input->GetExtent(extent);
+    const double first[3] = { static_cast<double>(extent[0]), static_cast<double>(extent[2]),
+      static_cast<double>(extent[4]) };
+    input->TransformContinuousIndexToPhysicalPoint(first, in.GPULevelOrigin);
+  }
+  const int levels = std::min(builder->GetNumberOfLevels(), Frame::MaximumLevels);
+  in.LevelTextures.resize(levels);
+  for (int level = 0; level < levels; ++level)
+  {
+    in.LevelTextures[level] = builder->GetLevelTexture(level);
+  }
+  in.FourMomentsUploaded = builder->GetFourMoments();
+  in.HalfFloatsUploaded = builder->GetHalfFloats();
+  // Nothing of the CPU map is on the GPU any more.
+  in.UploadedBuild = -1;
+  in.UploadedMap = nullptr;
+  in.MapOnGPU = true;
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -739,6 +888,10 @@ void vtkVarianceOcclusionVolumeMapper::ReplaceNonFiniteScalars()
 bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* window)
 {
   vtkInternals& in = *this->Internals;
+  if (in.MapOnGPU)
+  {
+    return true; // the levels were built where they are read
+  }
   vtkVarianceOcclusionMap* map = in.Map;
   const int levels = std::min(map->GetNumberOfBuiltLevels(), Frame::MaximumLevels);
   bool current = in.UploadedBuild == map->GetNumberOfBuilds() && in.UploadedMap == map &&
@@ -833,12 +986,21 @@ void vtkVarianceOcclusionVolumeMapper::UpdateLevelGeometry(vtkImageData* input)
   vtkMatrix3x3* direction = input->GetDirectionMatrix();
   for (int level = 0; level < u.NumberOfLevels; ++level)
   {
-    vtkImageData* image = map->GetLevel(level);
     double origin[3], spacing[3];
     int dims[3];
-    image->GetOrigin(origin);
-    image->GetSpacing(spacing);
-    image->GetDimensions(dims);
+    if (in.MapOnGPU)
+    {
+      std::copy_n(in.GPULevelOrigin, 3, origin);
+      map->GetLevelSpacing(level, spacing);
+      map->GetLevelDimensions(level, dims);
+    }
+    else
+    {
+      vtkImageData* image = map->GetLevel(level);
+      image->GetOrigin(origin);
+      image->GetSpacing(spacing);
+      image->GetDimensions(dims);
+    }
     // texture = ((R^T (p - o_in) + o_in - o_level) / s + 0.5) / dims
     float* m = u.LevelMatrix[level];
     for (int row = 0; row < 3; ++row)
@@ -1231,6 +1393,8 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OcclusionParameters:\n";
   this->Parameters->PrintSelf(os, indent.GetNextIndent());
   os << indent << "OutputMode: " << this->GetOutputModeAsString() << "\n";
+  os << indent << "MapBuildMode: " << this->GetMapBuildModeAsString() << "\n";
+  os << indent << "MapBuiltOnGPU: " << (this->Internals->MapOnGPU ? "On" : "Off") << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";

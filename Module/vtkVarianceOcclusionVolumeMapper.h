@@ -210,6 +210,43 @@ public:
   const char* GetOutputModeAsString();
   ///@}
 
+  enum MapBuildModes
+  {
+    MapBuildAutomatic = 0,
+    MapBuildCPU = 1,
+    MapBuildGPU = 2
+  };
+
+  ///@{
+  /**
+   * Where the mapper builds its own occlusion map. MapBuildGPU renders the
+   * levels straight into the textures the ray caster samples
+   * (vtkVarianceOcclusionGPUMapBuilder): no CPU build and no upload, and
+   * GetOcclusionMap() then holds the plan (normalisation, sigmas, kernels)
+   * but no levels. MapBuildCPU builds the vtkVarianceOcclusionMap and
+   * uploads its levels. MapBuildAutomatic takes the GPU where the levels fit
+   * its 3-D texture limits (and its free memory, where the driver reports
+   * it), else the CPU. A map given by SetOcclusionMap, or fed by a pipeline
+   * of its own, is always built on the CPU: whoever gave it reads its levels,
+   * and its pipeline, not the mapper, decides when it runs. A GPU build that
+   * fails (GL error, incomplete framebuffer) warns once and falls back to the
+   * CPU until the mode changes. Changing the mode rebuilds neither the
+   * shader nor, on the path already taken, the map.
+   * Default is MapBuildAutomatic.
+   */
+  void SetMapBuildMode(int mode);
+  vtkGetMacro(MapBuildMode, int);
+  void SetMapBuildModeToAutomatic() { this->SetMapBuildMode(MapBuildAutomatic); }
+  void SetMapBuildModeToCPU() { this->SetMapBuildMode(MapBuildCPU); }
+  void SetMapBuildModeToGPU() { this->SetMapBuildMode(MapBuildGPU); }
+  const char* GetMapBuildModeAsString();
+  ///@}
+
+  /**
+   * Whether the map of the last frame was built (or kept) on the GPU.
+   */
+  bool GetMapBuiltOnGPU();
+
   ///@{
   /**
    * The map the occlusion is read from. By default the mapper builds its own
@@ -223,7 +260,7 @@ public:
   ///@}
 
   /**
-   * Map builds and shader builds since creation.
+   * Map builds (on the CPU and on the GPU) and shader builds since creation.
    */
   int GetNumberOfMapBuilds();
   int GetNumberOfShaderBuilds();
@@ -243,6 +280,7 @@ protected:
 
   vtkSmartPointer<vtkVarianceOcclusionParameters> Parameters;
   int OutputMode = OutputShaded;
+  int MapBuildMode = MapBuildAutomatic;
 
   ///@{
   /**
@@ -260,6 +298,10 @@ protected:
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}
 
+  /// UpdateOcclusionMap's GPU build of the mapper's own map, or the reuse of
+  /// the last one: 1 built, 0 to build on the CPU instead, -1 failed (bad
+  /// input, already reported).
+  int BuildMapOnGPU(vtkVarianceOcclusionMap* map);
   /// The map's input when cuts apply: one component, what is cut away at
   /// its lowest value; remade only when the cuts or the data change.
   vtkImageData* GetVisibleInput(vtkImageData* input, vtkDataArray* scalars, int component);

@@ -115,10 +115,11 @@ public:
   /// source), allocated on first use.
   vtkTextureObject* Acquire(vtkOpenGLRenderWindow* window, const int dims[3], int components,
     const vtkTextureObject* avoid);
-  /// One pass into every z-slice of @a target (and @a copy, when given).
+  /// One pass into every z-slice of @a target (and @a copy, when given),
+  /// @a target rounded to float16 values when @a roundToHalf.
   bool RunPass(vtkOpenGLRenderWindow* window, vtkTextureObject* source, bool sourceIsScalars,
     float shift, float scale, bool halving, int axis, const std::vector<float>& kernel,
-    vtkTextureObject* target, vtkTextureObject* copy, std::string& error);
+    vtkTextureObject* target, vtkTextureObject* copy, bool roundToHalf, std::string& error);
   void Release(vtkWindow* window);
 };
 
@@ -154,7 +155,7 @@ vtkTextureObject* vtkVarianceOcclusionGPUMapBuilder::vtkInternals::Acquire(
 bool vtkVarianceOcclusionGPUMapBuilder::vtkInternals::RunPass(vtkOpenGLRenderWindow* window,
   vtkTextureObject* source, bool sourceIsScalars, float shift, float scale, bool halving, int axis,
   const std::vector<float>& kernel, vtkTextureObject* target, vtkTextureObject* copy,
-  std::string& error)
+  bool roundToHalf, std::string& error)
 {
   if (!this->Quad)
   {
@@ -178,6 +179,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::vtkInternals::RunPass(vtkOpenGLRenderWin
   program->SetUniformi("axis", axis);
   program->SetUniformi("taps", static_cast<int>(kernel.size()));
   program->SetUniform1fv("weights", static_cast<int>(kernel.size()), kernel.data());
+  program->SetUniformi("roundToHalf", roundToHalf ? 1 : 0);
 
   vtkOpenGLFramebufferObject* framebuffer = this->Framebuffer;
   vtkOpenGLState* state = window->GetState();
@@ -511,7 +513,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
       vtkTextureObject* target = in.Acquire(window, halved, C, source);
       ok = target &&
         in.RunPass(window, source, fromScalars, shaderShift, shaderScale, true, 0, none, target,
-          nullptr, error);
+          nullptr, false, error);
       source = target;
       fromScalars = false;
       std::copy_n(halved, 3, sourceDims);
@@ -574,7 +576,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
       }
       ok = ok && target &&
         in.RunPass(window, source, fromScalars, shaderShift, shaderScale, false, axis, kernel,
-          target, copy, error);
+          target, copy, half && axis == 2, error);
       source = copy ? copy : target;
       fromScalars = false;
     }

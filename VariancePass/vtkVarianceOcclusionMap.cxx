@@ -627,6 +627,8 @@ vtkDataArray* vtkVarianceOcclusionMap::PlanBuild(vtkImageData* input)
     internals.Plans.clear();
     return nullptr;
   }
+  // The levels are gone: the next Update must build them again.
+  this->Modified();
   return scalars;
 }
 

@@ -184,7 +184,8 @@ public:
    * Afterwards GetScalarShift, GetScalarScale, GetNumberOfPlannedLevels,
    * GetLevelDimensions, GetLevelSpacing, GetLevelSigma and GetLevelKernel
    * describe the map a build of @a input would make, and this object holds
-   * no levels (GetNumberOfBuiltLevels is 0). Returns the selected scalars
+   * no levels (GetNumberOfBuiltLevels is 0; it is marked modified, so that
+   * the next Update builds them again). Returns the selected scalars
    * (read component GetInputComponent()), or nullptr after an error.
    */
   vtkDataArray* PlanBuild(vtkImageData* input);

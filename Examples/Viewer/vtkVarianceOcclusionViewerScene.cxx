@@ -41,6 +41,9 @@ vtkVarianceOcclusionViewerScene::~vtkVarianceOcclusionViewerScene() = default;
 bool vtkVarianceOcclusionViewerScene::BuildMap(vtkImageData* image, std::string& failure)
 {
   // Built here, with progress, so that the first frame only renders.
+  // The map is built here, on the CPU, with progress and its build time;
+  // the mapper then uploads it rather than building it again on the GPU.
+  this->Mapper->SetMapBuildModeToCPU();
   vtkVarianceOcclusionMap* map = this->Mapper->GetOcclusionMap();
   vtkNew<vtkVarianceOcclusionCliProgress> mapProgress;
   this->Errors->Watch(map);

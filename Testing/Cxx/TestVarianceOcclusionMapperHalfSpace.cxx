@@ -56,6 +56,8 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
   mapper->SetSampleDistance(0.25 * h);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOutputModeToOcclusionOnly();
+  // The oracle reads the levels of the mapper's own map: build it on the CPU.
+  mapper->SetMapBuildModeToCPU();
   // The oracle is the paper's sampling along the normal.
   mapper->SetOcclusionSamplingToNormal();
   mapper->SetOcclusionOffsetScale(offsetScale);

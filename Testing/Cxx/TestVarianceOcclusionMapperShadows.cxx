@@ -59,6 +59,8 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   mapper->AutoAdjustSampleDistancesOff();
   mapper->AmbientOcclusionOff();
   mapper->SetOutputModeToShadowOnly();
+  // The oracle reads the levels of the mapper's own map: build it on the CPU.
+  mapper->SetMapBuildModeToCPU();
   // The oracle marches the paper's soft shadow, Chebyshev's bound.
   mapper->SetOcclusionEstimatorToChebyshev();
   auto property = vtkVarianceOcclusionTest::MakeProperty(iso, 0.0, 255.0);

@@ -13,6 +13,8 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperCutAway.cxx
   TestVarianceOcclusionMapperEstimators.cxx
   TestVarianceOcclusionGPUMapBuilder.cxx
+  TestVarianceOcclusionMapperGPUBuild.cxx
+  TestVarianceOcclusionMapperTimeSeries.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx

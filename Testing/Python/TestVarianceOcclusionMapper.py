@@ -38,6 +38,8 @@ mapper.SetInputData(image)
 mapper.SetSampleDistance(0.25 * h)
 mapper.AutoAdjustSampleDistancesOff()
 mapper.SetOutputModeToOcclusionOnly()
+# The numpy oracle reads the levels of the mapper's own map: build it on the CPU.
+mapper.SetMapBuildModeToCPU()
 # The numpy oracle is the paper's: Chebyshev's bound along the normal.
 mapper.SetOcclusionSamplingToNormal()
 mapper.SetOcclusionEstimatorToChebyshev()

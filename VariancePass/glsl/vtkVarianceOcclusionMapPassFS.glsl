@@ -23,6 +23,34 @@ uniform int halving;
 uniform int axis;
 uniform int taps;
 uniform float weights[VO_MAXIMUM_TAPS];
+uniform int roundToHalf;
+
+// v rounded to the nearest float16 value, ties to even, as the CPU map's
+// glm::packHalf1x16: GL leaves the rounding of its own conversion to the
+// implementation, and a conversion that truncates biases every moment by
+// half an ulp, which the variance (m2 - m1^2) turns into visible occlusion.
+// The result is exact in float16, so GL's conversion keeps it unchanged.
+float nearestHalf(float v)
+{
+  float a = abs(v);
+  if (a == 0.0)
+  {
+    return v;
+  }
+  int e = int(floor(log2(a)));
+  // log2 may be off by an ulp next to powers of two: settle e exactly.
+  if (exp2(float(e)) > a)
+  {
+    e -= 1;
+  }
+  else if (exp2(float(e + 1)) <= a)
+  {
+    e += 1;
+  }
+  // Subnormal halves keep the spacing of the smallest normal's exponent.
+  float ulp = exp2(float(max(e, -14) - 10));
+  return sign(v) * roundEven(a / ulp) * ulp;
+}
 
 vec4 fetchMoments(ivec3 p)
 {
@@ -76,6 +104,8 @@ void main()
   }
   // Attachment 1, bound for half-float levels only, keeps the float values
   // that the next level halves.
-  gl_FragData[0] = sum;
+  gl_FragData[0] = roundToHalf != 0
+    ? vec4(nearestHalf(sum.x), nearestHalf(sum.y), nearestHalf(sum.z), nearestHalf(sum.w))
+    : sum;
   gl_FragData[1] = sum;
 }
