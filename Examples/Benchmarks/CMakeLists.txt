@@ -3,9 +3,10 @@
 add_executable(vtkVarianceOcclusionMapBenchmark vtkVarianceOcclusionMapBenchmark.cxx)
 target_link_libraries(vtkVarianceOcclusionMapBenchmark PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
-  VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::IOImage vtkVarianceOcclusionCli)
+  VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::IOImage VTK::RenderingOpenGL2
+  VTK::opengl vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
-  MODULES VTK::RenderingVarianceOcclusion VTK::IOImage)
+  MODULES VTK::RenderingVarianceOcclusion VTK::IOImage VTK::RenderingOpenGL2)
 
 # Frame times of the mapper against the stock ray caster.
 add_executable(vtkVarianceOcclusionMapperBenchmark vtkVarianceOcclusionMapperBenchmark.cxx)

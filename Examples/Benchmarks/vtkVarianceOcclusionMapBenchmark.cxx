@@ -4,11 +4,16 @@
 //      map's size once, with memcpy, on as many threads as the build uses;
 //  (b) the same pyramid built from stock VTK imaging filters, the way a user
 //      would write it today.
+// Beside each CPU row, a GPU row: the same map built by
+// vtkVarianceOcclusionGPUMapBuilder in an offscreen render window (timed to
+// glFinish), the upload of the CPU levels that it avoids, its GPU memory,
+// and its largest difference from the CPU levels.
 // Prints a table, or JSON with --json. Nothing here is a pass/fail test.
 //
-// Usage: vtkVarianceOcclusionMapBenchmark [--json] [--quick] [--map-only] [--runs N]
-//          [--data DIR] [--sizes 128,256,512]
+// Usage: vtkVarianceOcclusionMapBenchmark [--json] [--quick] [--map-only] [--no-gpu]
+//          [--runs N] [--data DIR] [--sizes 128,256,512]
 
+#include "vtkVarianceOcclusionGPUMapBuilder.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 
@@ -25,10 +30,14 @@
 #include "vtkImageShrink3D.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
+#include "vtk_glew.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -215,6 +224,84 @@ struct StockPipeline
   }
 };
 
+/// The GPU row of a volume: the builder's first build and median rebuild
+/// (each to glFinish), the upload of the CPU map's levels that it avoids (as
+/// the mapper's UploadLevels makes them), its GPU memory, and the largest
+/// difference of its levels from the CPU map's.
+struct GPURow
+{
+  bool Measured = false;
+  double FirstMs = 0, MedianMs = 0, UploadMs = 0, TextureMiB = 0, MaxDifference = 0;
+};
+
+GPURow MeasureGPU(
+  vtkOpenGLRenderWindow* window, vtkImageData* volume, vtkVarianceOcclusionMap* cpu, int runs)
+{
+  GPURow row;
+  vtkNew<vtkVarianceOcclusionMap> plan;
+  vtkNew<vtkVarianceOcclusionGPUMapBuilder> builder;
+  window->MakeCurrent();
+  double start = vtkTimerLog::GetUniversalTime();
+  if (!builder->Build(window, plan, volume))
+  {
+    std::fprintf(stderr, "GPU build failed: %s\n", builder->GetFailureReason().c_str());
+    return row;
+  }
+  glFinish();
+  row.FirstMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+  vtkDataArray* input = volume->GetPointData()->GetScalars();
+  row.MedianMs = MedianMs(runs,
+    [&]()
+    {
+      input->Modified();
+      builder->Build(window, plan, volume);
+      glFinish();
+    });
+  row.TextureMiB = builder->GetTextureMemorySize() / (1024.0 * 1024.0);
+  for (int level = 0; level < cpu->GetNumberOfBuiltLevels(); ++level)
+  {
+    vtkDataArray* moments = cpu->GetLevel(level)->GetPointData()->GetArray("Moments");
+    vtkSmartPointer<vtkDataArray> downloaded = builder->DownloadLevel(level);
+    const auto* a = static_cast<const float*>(moments->GetVoidPointer(0));
+    const auto* b = static_cast<const float*>(downloaded->GetVoidPointer(0));
+    for (vtkIdType v = 0; v < moments->GetNumberOfValues(); ++v)
+    {
+      const double difference = std::abs(double(a[v]) - double(b[v]));
+      row.MaxDifference =
+        difference > row.MaxDifference || std::isnan(difference) ? difference : row.MaxDifference;
+    }
+  }
+  // The upload a GPU build avoids: the CPU levels into RGBA32F textures.
+  std::vector<vtkSmartPointer<vtkTextureObject>> textures(cpu->GetNumberOfBuiltLevels());
+  row.UploadMs = MedianMs(runs,
+    [&]()
+    {
+      for (int level = 0; level < cpu->GetNumberOfBuiltLevels(); ++level)
+      {
+        vtkImageData* image = cpu->GetLevel(level);
+        vtkDataArray* moments = image->GetPointData()->GetArray("Moments");
+        int dims[3];
+        image->GetDimensions(dims);
+        auto& texture = textures[level];
+        texture = vtkSmartPointer<vtkTextureObject>::New();
+        texture->SetContext(window);
+        texture->SetInternalFormat(GL_RGBA32F);
+        texture->SetFormat(GL_RGBA);
+        texture->SetDataType(GL_FLOAT);
+        texture->Create3DFromRaw(
+          dims[0], dims[1], dims[2], 4, VTK_FLOAT, moments->GetVoidPointer(0));
+      }
+      glFinish();
+    });
+  for (auto& texture : textures)
+  {
+    texture->ReleaseGraphicsResources(window);
+  }
+  builder->ReleaseGraphicsResources(window);
+  row.Measured = true;
+  return row;
+}
+
 struct Row
 {
   std::string Name;
@@ -223,9 +310,11 @@ struct Row
   double FirstMs = 0, MedianMs = 0, CpuMs = 0, FloorMs = 0, StockMs = 0;
   int Runs = 0, StockRuns = 0;
   double MapMiB = 0, WorkMiB = 0, ResidentGrowthMiB = 0;
+  GPURow GPU;
 };
 
-Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRuns)
+Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRuns,
+  vtkOpenGLRenderWindow* window)
 {
   Row row;
   row.Name = name;
@@ -260,6 +349,11 @@ Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRu
     row.FloorMs = floor.Run(scalars->GetVoidPointer(0),
       static_cast<size_t>(scalars->GetDataSize()) * scalars->GetDataTypeSize(),
       map->GetMapMemorySize());
+
+    if (window)
+    {
+      row.GPU = MeasureGPU(window, volume, map, std::min(runs, 3));
+    }
 
     if (stockRuns > 0)
     {
@@ -300,6 +394,7 @@ int Run(int argc, char* argv[])
   bool json = false;
   bool quick = false;
   bool mapOnly = false;
+  bool noGPU = false;
   int runs = 7;
   std::string dataDir;
   std::vector<int> sizes = { 128, 256, 512 };
@@ -309,6 +404,7 @@ int Run(int argc, char* argv[])
   args.AddFlag("--json", &json, "Print JSON instead of a table.");
   args.AddFlag("--quick", &quick, "Stock filters once per volume, none at 512^3.");
   args.AddFlag("--map-only", &mapOnly, "Leave the stock filters out.");
+  args.AddFlag("--no-gpu", &noGPU, "Leave the GPU builds out (no render window).");
   args.AddInteger("--runs", &runs, 1, 1000, "Map rebuilds per volume (median printed). Default 7.");
   args.AddDataDirectory(&dataDir);
   args.AddIntegers(
@@ -317,6 +413,18 @@ int Run(int argc, char* argv[])
   if (status >= 0)
   {
     return status;
+  }
+
+  // One offscreen window for the GPU builds: its context is all they need.
+  vtkSmartPointer<vtkRenderWindow> renderWindow;
+  vtkOpenGLRenderWindow* window = nullptr;
+  if (!noGPU)
+  {
+    renderWindow = vtkSmartPointer<vtkRenderWindow>::New();
+    renderWindow->SetOffScreenRendering(1);
+    renderWindow->SetSize(8, 8);
+    renderWindow->Render(); // makes the context
+    window = vtkOpenGLRenderWindow::SafeDownCast(renderWindow);
   }
 
   const double loadBefore = LoadAverage();
@@ -329,7 +437,7 @@ int Run(int argc, char* argv[])
       auto volume = Synthetic(n, type);
       // The stock pipeline takes seconds and GiBs at 512^3: fewer runs there.
       const int stockRuns = mapOnly ? 0 : quick ? (n >= 512 ? 0 : 1) : (n >= 512 ? 1 : 5);
-      rows.push_back(Measure("scene " + std::to_string(n), volume, runs, stockRuns));
+      rows.push_back(Measure("scene " + std::to_string(n), volume, runs, stockRuns, window));
     }
   }
   for (const char* scan : { "engine.mha", "bunny.mha", "foot.mha", "headsq.mha" })
@@ -343,7 +451,7 @@ int Run(int argc, char* argv[])
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
-    rows.push_back(Measure(scan, reader->GetOutput(), runs, mapOnly ? 0 : quick ? 1 : 5));
+    rows.push_back(Measure(scan, reader->GetOutput(), runs, mapOnly ? 0 : quick ? 1 : 5, window));
   }
   notes.push_back("threads: " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " (" +
     vtkSMPTools::GetBackend() + ")");
@@ -355,6 +463,15 @@ int Run(int argc, char* argv[])
   notes.push_back(std::string("stock (b): vtkImageShiftScale, vtkImageMathematics square, ") +
     "vtkImageAppendComponents, vtkImageShrink3D, vtkImageGaussianSmooth per level; median of " +
     (quick ? "1 run (none at 512^3)" : "5 runs (1 at 512^3)") + ", after one untimed run");
+  if (window)
+  {
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    notes.push_back(std::string("gpu: vtkVarianceOcclusionGPUMapBuilder on ") +
+      (renderer ? renderer : "an unknown GL") + ", float32, 4 moments; build: median of " +
+      std::to_string(std::min(runs, 3)) + " rebuilds to glFinish, textures reused; upload: " +
+      "the CPU levels into RGBA32F textures, what the GPU build avoids; max diff: largest " +
+      "|GPU - CPU| over every level's moments");
+  }
   char load[160];
   std::snprintf(load, sizeof(load),
     "load average (1 min) at start %.2f, at end %.2f, on %u cores: other processes skew the times",
@@ -371,10 +488,18 @@ int Run(int argc, char* argv[])
                   "\"first_ms\": %.3f, \"median_ms\": %.3f, \"cpu_ms\": %.3f, \"runs\": %d, "
                   "\"floor_ms\": %.3f, "
                   "\"stock_ms\": %.3f, \"stock_runs\": %d, \"map_mib\": %.3f, "
-                  "\"working_mib\": %.3f, \"rss_growth_mib\": %.3f}%s\n",
+                  "\"working_mib\": %.3f, \"rss_growth_mib\": %.3f",
         row.Name.c_str(), row.Type.c_str(), row.Dims[0], row.Dims[1], row.Dims[2], row.FirstMs,
         row.MedianMs, row.CpuMs, row.Runs, row.FloorMs, row.StockMs, row.StockRuns, row.MapMiB,
-        row.WorkMiB, row.ResidentGrowthMiB, r + 1 < rows.size() ? "," : "");
+        row.WorkMiB, row.ResidentGrowthMiB);
+      if (row.GPU.Measured)
+      {
+        std::printf(", \"gpu\": {\"first_ms\": %.3f, \"median_ms\": %.3f, \"upload_ms\": %.3f, "
+                    "\"texture_mib\": %.3f, \"max_difference\": %.3g}",
+          row.GPU.FirstMs, row.GPU.MedianMs, row.GPU.UploadMs, row.GPU.TextureMiB,
+          row.GPU.MaxDifference);
+      }
+      std::printf("}%s\n", r + 1 < rows.size() ? "," : "");
     }
     std::printf("  ],\n  \"notes\": [\n");
     for (size_t i = 0; i < notes.size(); ++i)
@@ -401,6 +526,23 @@ int Run(int argc, char* argv[])
     std::printf("%-14s %-14s %-13s %9.2f %9.2f %8.2f %9.2f %6.2f %10s %7s %8.2f %8.2f %8.1f\n",
       row.Name.c_str(), row.Type.c_str(), dims, row.FirstMs, row.MedianMs, row.CpuMs, row.FloorMs,
       row.MedianMs / row.FloorMs, stock, speedup, row.MapMiB, row.WorkMiB, row.ResidentGrowthMiB);
+  }
+  if (window)
+  {
+    std::printf("\n%-14s %-14s %-13s %12s %12s %10s %13s %12s %9s\n", "volume", "type", "dims",
+      "gpu first ms", "gpu build ms", "upload ms", "cpu+upload ms", "texture MiB", "max diff");
+    for (const Row& row : rows)
+    {
+      if (!row.GPU.Measured)
+      {
+        continue;
+      }
+      char dims[32];
+      std::snprintf(dims, sizeof(dims), "%dx%dx%d", row.Dims[0], row.Dims[1], row.Dims[2]);
+      std::printf("%-14s %-14s %-13s %12.2f %12.2f %10.2f %13.2f %12.2f %9.2g\n", row.Name.c_str(),
+        row.Type.c_str(), dims, row.GPU.FirstMs, row.GPU.MedianMs, row.GPU.UploadMs,
+        row.MedianMs + row.GPU.UploadMs, row.GPU.TextureMiB, row.GPU.MaxDifference);
+    }
   }
   for (const std::string& note : notes)
   {
