@@ -122,6 +122,10 @@ public:
   vtkOpenGLRenderWindow* GPUBuildWindow = nullptr;
   double GPULevelOrigin[3] = { 0.0, 0.0, 0.0 };
   bool GPUBroken = false; // a GPU build failed: the CPU until the mode changes
+  // The input and time of the last plan that did not fit the GPU: not tried
+  // again (each try plans, which marks the map modified) until they change.
+  vtkDataObject* GPUUnfitInput = nullptr;
+  vtkMTimeType GPUUnfitTime = 0;
   bool WarnedGPULimits = false;
   bool WarnedGPUIneligible = false;
   vtkSmartPointer<vtkTextureObject> ColorTable;
@@ -275,6 +279,7 @@ void vtkVarianceOcclusionVolumeMapper::SetMapBuildMode(int mode)
     this->Internals->GPUBroken = false;
     this->Internals->WarnedGPULimits = false;
     this->Internals->WarnedGPUIneligible = false;
+    this->Internals->GPUUnfitInput = nullptr;
   }
 }
 
@@ -749,6 +754,10 @@ int vtkVarianceOcclusionVolumeMapper::BuildMapOnGPU(vtkVarianceOcclusionMap* map
   const vtkMTimeType stamp = std::max(map->GetMTime(), input->GetMTime());
   const bool current = builder->GetNumberOfLevels() > 0 && in.GPUBuildInput == input &&
     in.GPUBuildTime >= stamp && in.GPUBuildWindow == window;
+  if (!current && in.GPUUnfitInput == input && in.GPUUnfitTime >= stamp)
+  {
+    return 0; // still does not fit: the CPU map is current
+  }
   if (!current)
   {
     in.MapOnGPU = false;
@@ -760,6 +769,8 @@ int vtkVarianceOcclusionVolumeMapper::BuildMapOnGPU(vtkVarianceOcclusionMap* map
           vtkErrorMacro("The variance occlusion map could not be built; see its error above.");
           return -1;
         case vtkVarianceOcclusionGPUMapBuilder::LimitFailure:
+          in.GPUUnfitInput = input;
+          in.GPUUnfitTime = std::max(map->GetMTime(), input->GetMTime());
           // Automatic mode falls back silently: that is its rule.
           if (this->MapBuildMode == MapBuildGPU && !in.WarnedGPULimits)
           {

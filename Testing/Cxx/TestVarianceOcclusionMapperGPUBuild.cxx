@@ -8,7 +8,8 @@
 // this GL; mode changes build no shader and, on a path already built, no
 // map; a map given by SetOcclusionMap keeps the CPU path even in
 // MapBuildGPU, with a warning; the count of builds covers both paths;
-// PrintSelf names the mode.
+// PrintSelf names the mode; a map whose kernels do not fit a GPU pass falls
+// back to the CPU, with one warning in MapBuildGPU and none in automatic mode.
 
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionTestCompare.h"
@@ -175,6 +176,54 @@ int TestVarianceOcclusionMapperGPUBuild(int, char*[])
     std::printf(
       "FAIL: a shared map was built on the GPU, or not built, or warned %d times\n", warned);
     ok = false;
+  }
+  window->RemoveRenderer(renderer);
+
+  // Very anisotropic data: blur kernels longer than a pass takes. MapBuildGPU
+  // warns once and builds on the CPU; MapBuildAutomatic does so silently.
+  vtkNew<vtkImageData> thin;
+  thin->SetDimensions(128, 6, 6);
+  thin->SetSpacing(1.0, 1.0, 60.0);
+  thin->SetOrigin(-64.0, -3.0, -100.0);
+  thin->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (vtkIdType v = 0; v < thin->GetNumberOfPoints(); ++v)
+  {
+    thin->GetPointData()->GetScalars()->SetComponent(v, 0, (v % 128) < 64 ? 255 : 0);
+  }
+  for (int mode : { vtkVarianceOcclusionVolumeMapper::MapBuildGPU,
+         vtkVarianceOcclusionVolumeMapper::MapBuildAutomatic })
+  {
+    vtkNew<vtkVarianceOcclusionVolumeMapper> limited;
+    limited->SetBlendModeToIsoSurface();
+    limited->SetInputData(thin);
+    limited->SetMapBuildMode(mode);
+    vtkNew<vtkTest::ErrorObserver> limitWarnings;
+    limited->AddObserver(vtkCommand::WarningEvent, limitWarnings);
+    vtkSmartPointer<vtkRenderer> view =
+      vtkVarianceOcclusionTest::AddView(window, limited, property, full);
+    view->ResetCamera();
+    window->Render();
+    window->Render();
+    const std::string text = limitWarnings->GetWarningMessage();
+    int count = 0;
+    for (size_t at = text.find("does not fit this GPU"); at != std::string::npos;
+         at = text.find("does not fit this GPU", at + 1))
+    {
+      ++count;
+    }
+    const int expected = mode == vtkVarianceOcclusionVolumeMapper::MapBuildGPU ? 1 : 0;
+    std::printf("%s, 128 x 6 x 6 at spacing (1, 1, 60): on the GPU %d, %d warning(s), CPU "
+                "levels %d, map builds %d\n",
+      limited->GetMapBuildModeAsString(), limited->GetMapBuiltOnGPU(), count,
+      limited->GetOcclusionMap()->GetNumberOfBuiltLevels(), limited->GetNumberOfMapBuilds());
+    if (limited->GetMapBuiltOnGPU() || count != expected ||
+      limited->GetOcclusionMap()->GetNumberOfBuiltLevels() == 0 ||
+      limited->GetNumberOfMapBuilds() != 1)
+    {
+      std::printf("FAIL: the map that does not fit the GPU did not fall back to the CPU once\n");
+      ok = false;
+    }
+    window->RemoveRenderer(view);
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
