@@ -15,102 +15,11 @@
 // 0.01 passes the map and fails a wrong width; the test asserts that
 // sigma * 1.1 and sigma / 1.1 both fail.
 
-#include "vtkVarianceOcclusionMap.h"
-#include "vtkVarianceOcclusionTestCompare.h"
-#include "vtkVarianceOcclusionTestMapReference.h"
-
-#include "vtkImageData.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkSmartPointer.h"
-
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-
-namespace
-{
-double Phi(double x)
-{
-  return 0.5 * std::erfc(-x / std::sqrt(2.0));
-}
-
-/// The largest |M1 - Phi(-d / (sigma * factor))| over all levels and voxels.
-double MaximumError(vtkVarianceOcclusionMap* map, int axis, double surface, double factor)
-{
-  double worst = map->GetNumberOfBuiltLevels() ? 0.0 : 1e30;
-  for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
-  {
-    vtkImageData* built = map->GetLevel(level);
-    const double sigma = map->GetLevelSigma(level) * factor;
-    for (vtkIdType v = 0; v < built->GetNumberOfPoints(); ++v)
-    {
-      double point[3];
-      built->GetPoint(v, point);
-      const double d = point[axis] - surface;
-      worst = vtkVarianceOcclusionTest::Worse(
-        worst, std::abs(vtkVarianceOcclusionTest::LevelValue(built, v, 0) - Phi(-d / sigma)));
-    }
-  }
-  return worst;
-}
-
-bool Check(int axis, const double spacing[3], int start)
-{
-  // Long along the normal, thin across it; inside (1) up to index `last`,
-  // 3.5 coarsest sigmas from either end: the cascade repeats the edges of
-  // blurred levels, which differ from the data's edge values within reach of
-  // a wide kernel.
-  const double coarsest = std::ldexp(std::max({ spacing[0], spacing[1], spacing[2] }), start + 3);
-  const int half = static_cast<int>(std::ceil(3.5 * coarsest / spacing[axis]));
-  int dims[3] = { 6, 5, 7 };
-  dims[axis] = 2 * half + 1;
-  const int last = half - 3; // off every level's grid
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(dims);
-  image->SetSpacing(spacing);
-  image->SetOrigin(-3.0, 1.5, 2.0);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  for (vtkIdType t = 0; t < image->GetNumberOfPoints(); ++t)
-  {
-    int ijk[3];
-    ijk[0] = static_cast<int>(t % dims[0]);
-    ijk[1] = static_cast<int>((t / dims[0]) % dims[1]);
-    ijk[2] = static_cast<int>(t / (static_cast<vtkIdType>(dims[0]) * dims[1]));
-    scalars->SetComponent(t, 0, ijk[axis] <= last ? 255 : 0);
-  }
-  vtkNew<vtkVarianceOcclusionMap> map;
-  map->SetStartLevel(start);
-  map->SetNumberOfLevels(4);
-  map->SetInputData(image);
-  map->Update();
-
-  const double surface = image->GetOrigin()[axis] + (last + 0.5) * spacing[axis];
-  const double error = MaximumError(map, axis, surface, 1.0);
-  const double wider = MaximumError(map, axis, surface, 1.1);
-  const double narrower = MaximumError(map, axis, surface, 1.0 / 1.1);
-  const double tolerance = 0.01;
-  const bool ok = error <= tolerance && wider > tolerance && narrower > tolerance;
-  std::printf("normal %c, spacing %g %g %g, %s start: |M1 - Phi| %.3g (tolerance %g); "
-              "sigma*1.1: %.3g, sigma/1.1: %.3g %s\n",
-    "xyz"[axis], spacing[0], spacing[1], spacing[2], start ? "half" : "full", error, tolerance,
-    wider, narrower, ok ? "ok" : "FAILED");
-  return ok;
-}
-} // namespace
+#include "vtkVarianceOcclusionTestHalfSpace.h"
 
 int TestVarianceOcclusionMapHalfSpace(int, char*[])
 {
-  bool ok = true;
-  const double isotropic[3] = { 1.0, 1.0, 1.0 };
-  const double anisotropic[3] = { 1.0, 1.0, 2.5 };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    ok &= Check(axis, isotropic, vtkVarianceOcclusionMap::HalfResolution);
-    ok &= Check(axis, anisotropic, vtkVarianceOcclusionMap::HalfResolution);
-  }
-  ok &= Check(0, isotropic, vtkVarianceOcclusionMap::FullResolution);
-  ok &= Check(2, anisotropic, vtkVarianceOcclusionMap::FullResolution);
-  return ok ? 0 : 1;
+  return vtkVarianceOcclusionTest::HalfSpace::RunCases(vtkVarianceOcclusionTest::BuildLevelsOnCPU)
+    ? 0
+    : 1;
 }

@@ -13,6 +13,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperCutAway.cxx
   TestVarianceOcclusionMapperEstimators.cxx
   TestVarianceOcclusionGPUMapBuilder.cxx
+  TestVarianceOcclusionGPUMapAnalytic.cxx
   TestVarianceOcclusionMapperGPUBuild.cxx
   TestVarianceOcclusionMapperTimeSeries.cxx
   )

@@ -119,7 +119,7 @@ inline std::vector<Volume> ReferenceLevels(vtkImageData* image, vtkVarianceOcclu
     volume = Halve(volume);
   }
   std::vector<Volume> levels;
-  for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
+  for (int level = 0; level < map->GetNumberOfPlannedLevels(); ++level)
   {
     if (level > 0)
     {
@@ -196,8 +196,9 @@ inline bool HasNonFinite(vtkVarianceOcclusionMap* map)
 }
 
 /// Blurred levels of an arbitrary double volume (for example an indicator),
-/// with the kernels and halvings of `map`, which must have been updated on
-/// an image of the same dimensions. No normalisation: channel 0 only.
+/// with the kernels and halvings of `map`, which must have been updated (or
+/// planned, PlanBuild) on an image of the same dimensions. No
+/// normalisation: channel 0 only.
 inline std::vector<Volume> BlurLikeMap(const Volume& input, vtkVarianceOcclusionMap* map)
 {
   Volume volume = input;
@@ -206,7 +207,7 @@ inline std::vector<Volume> BlurLikeMap(const Volume& input, vtkVarianceOcclusion
     volume = Halve(volume);
   }
   std::vector<Volume> levels;
-  for (int level = 0; level < map->GetNumberOfBuiltLevels(); ++level)
+  for (int level = 0; level < map->GetNumberOfPlannedLevels(); ++level)
   {
     if (level > 0)
     {
