@@ -760,7 +760,13 @@ int vtkVarianceOcclusionVolumeMapper::BuildMapOnGPU(vtkVarianceOcclusionMap* map
   }
   if (!current)
   {
-    in.MapOnGPU = false;
+    if (in.MapOnGPU)
+    {
+      // Hand the builder's textures back before it rebuilds them: a CPU
+      // fallback must upload into textures of its own.
+      in.LevelTextures.clear();
+      in.MapOnGPU = false;
+    }
     if (!builder->Build(window, map, input))
     {
       switch (builder->GetFailure())
