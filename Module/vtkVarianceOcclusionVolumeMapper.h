@@ -28,12 +28,13 @@
  *   A ambient + V (A diffuse + specular),
  * with V the lights' visibilities weighted by what each contributes.
  *
- * The map is rebuilt only when the input data changes, from the array and
- * component VTK renders (SelectScalarArray, SetArrayAccessMode; the crossing
- * component of independent components). The image's direction matrix is
- * honoured by the gradient and the map's placement. Everything a uniform can
- * carry (occlusion and shadow parameters, isovalues, lights, camera, output
- * mode) changes without rebuilding the shader: those setters do not call
+ * The map is rebuilt only when the input data changes (on the GPU by
+ * default, see MapBuildMode), from the array and component VTK renders
+ * (SelectScalarArray, SetArrayAccessMode; the crossing component of
+ * independent components). The image's direction matrix is honoured by the
+ * gradient and the map's placement. Everything a uniform can carry
+ * (occlusion and shadow parameters, isovalues, lights, camera, output mode)
+ * changes without rebuilding the shader: those setters do not call
  * Modified(), and VTK's ray caster, which rebuilds its shader whenever the
  * volume property's MTime moves, renders a stand-in volume whose property
  * follows the user's except for the isovalue values. A change of the number
@@ -47,7 +48,8 @@
  * superclass. More than six lights, which overflow VTK's arrays, are cut to
  * the first six with a warning.
  *
- * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionPass vtkOpenGLGPUVolumeRayCastMapper
+ * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionGPUMapBuilder vtkVarianceOcclusionPass
+ * vtkOpenGLGPUVolumeRayCastMapper
  */
 
 #ifndef vtkVarianceOcclusionVolumeMapper_h
