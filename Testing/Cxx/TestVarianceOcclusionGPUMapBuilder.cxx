@@ -2,7 +2,8 @@
 // same data: every scalar type the ray caster uploads (uint8, int8, uint16,
 // int16, int32, uint32, float, double; the floats with NaN and infinities),
 // an odd size (37 x 23 x 19) with anisotropic spacing, two and four
-// moments, float32 and float16 storage, and the three start levels.
+// moments, float32 and float16 storage, the three start levels, a component
+// of three-component scalars and a struct-of-arrays array.
 //
 // Tolerances: float32 levels hold the same sums in another order (the GPU
 // halves the three axes in one pass, and its compiler may fuse multiply-adds):
@@ -24,6 +25,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSOADataArrayTemplate.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -50,15 +52,33 @@ double Field(int i, int j, int k, double phase)
   return std::min(1.0, std::max(0.0, smooth + 0.1 * noise));
 }
 
+/// How the scalars are stored: one component, the field in component 1 of
+/// three, or a float array of struct-of-arrays layout.
+enum Layouts
+{
+  OneComponent = 0,
+  ThreeComponents = 1,
+  StructOfArrays = 2
+};
+
 /// An image of @a type spanning most of the type's range.
-vtkSmartPointer<vtkImageData> MakeImage(int type, const int dims[3], double phase)
+vtkSmartPointer<vtkImageData> MakeImage(int type, const int dims[3], double phase, int layout)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims[0], dims[1], dims[2]);
   image->SetSpacing(1.0, 1.3, 0.8);
   image->SetOrigin(-3.0, 2.0, 0.5);
-  image->AllocateScalars(type, 1);
+  image->AllocateScalars(type, layout == ThreeComponents ? 3 : 1);
+  if (layout == StructOfArrays)
+  {
+    vtkNew<vtkSOADataArrayTemplate<float>> soa;
+    soa->SetNumberOfComponents(1);
+    soa->SetNumberOfTuples(image->GetNumberOfPoints());
+    soa->SetName("SOA");
+    image->GetPointData()->SetScalars(soa);
+  }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const int component = layout == ThreeComponents ? 1 : 0;
   double low = scalars->GetDataTypeMin(), high = scalars->GetDataTypeMax();
   if (type == VTK_FLOAT || type == VTK_DOUBLE)
   {
@@ -72,15 +92,22 @@ vtkSmartPointer<vtkImageData> MakeImage(int type, const int dims[3], double phas
     {
       for (int i = 0; i < dims[0]; ++i, ++id)
       {
-        scalars->SetComponent(id, 0, std::floor(low + (high - low) * Field(i, j, k, phase)));
+        scalars->SetComponent(
+          id, component, std::floor(low + (high - low) * Field(i, j, k, phase)));
+        if (layout == ThreeComponents)
+        {
+          // Other components that must not leak into the map.
+          scalars->SetComponent(id, 0, high);
+          scalars->SetComponent(id, 2, low + (high - low) * Field(j, k, i, 0.7));
+        }
       }
     }
   }
   if (type == VTK_FLOAT || type == VTK_DOUBLE)
   {
-    scalars->SetComponent(17, 0, std::numeric_limits<double>::quiet_NaN());
-    scalars->SetComponent(400, 0, std::numeric_limits<double>::infinity());
-    scalars->SetComponent(999, 0, -std::numeric_limits<double>::infinity());
+    scalars->SetComponent(17, component, std::numeric_limits<double>::quiet_NaN());
+    scalars->SetComponent(400, component, std::numeric_limits<double>::infinity());
+    scalars->SetComponent(999, component, -std::numeric_limits<double>::infinity());
   }
   return image;
 }
@@ -130,20 +157,24 @@ struct Case
   int Moments;
   int Storage;
   int Start;
+  int Layout = OneComponent;
 };
 
 bool RunCase(vtkOpenGLRenderWindow* window, const Case& c, const int dims[3])
 {
-  vtkSmartPointer<vtkImageData> image = MakeImage(c.Type, dims, 0.0);
+  vtkSmartPointer<vtkImageData> image = MakeImage(c.Type, dims, 0.0, c.Layout);
+  const int component = c.Layout == ThreeComponents ? 1 : 0;
   vtkNew<vtkVarianceOcclusionMap> cpu;
   cpu->SetNumberOfMoments(c.Moments);
   cpu->SetStorageType(c.Storage);
   cpu->SetStartLevel(c.Start);
+  cpu->SetInputComponent(component);
   cpu->SetInputData(image);
   vtkNew<vtkVarianceOcclusionMap> plan;
   plan->SetNumberOfMoments(c.Moments);
   plan->SetStorageType(c.Storage);
   plan->SetStartLevel(c.Start);
+  plan->SetInputComponent(component);
   vtkNew<vtkVarianceOcclusionGPUMapBuilder> builder;
 
   bool ok = true;
@@ -153,7 +184,7 @@ bool RunCase(vtkOpenGLRenderWindow* window, const Case& c, const int dims[3])
     if (step == 1)
     {
       // New data of the same size: the time-step case.
-      image->ShallowCopy(MakeImage(c.Type, dims, 1.3));
+      image->ShallowCopy(MakeImage(c.Type, dims, 1.3, c.Layout));
       image->Modified();
     }
     cpu->Update();
@@ -209,10 +240,12 @@ bool RunCase(vtkOpenGLRenderWindow* window, const Case& c, const int dims[3])
         ok = false;
       }
     }
-    std::printf("%-15s moments %d %s start %d step %d: max |GPU - CPU| %.3g (over tolerance "
-                "by %.3g), GPU build %.1f ms, %.2f MiB on the GPU\n",
+    const char* layouts[] = { "", ", component 1 of 3", ", SOA" };
+    std::printf("%-15s moments %d %s start %d%s step %d: max |GPU - CPU| %.3g (over "
+                "tolerance by %.3g), GPU build %.1f ms, %.2f MiB on the GPU\n",
       vtkImageScalarTypeNameMacro(c.Type), c.Moments, c.Storage ? "float16" : "float32", c.Start,
-      step, worst, excess, 1e3 * seconds, builder->GetTextureMemorySize() / (1024.0 * 1024.0));
+      layouts[c.Layout], step, worst, excess, 1e3 * seconds,
+      builder->GetTextureMemorySize() / (1024.0 * 1024.0));
     if (!(excess <= 0.0))
     {
       std::printf("FAIL: the GPU levels differ from the CPU map's\n");
@@ -266,6 +299,21 @@ int TestVarianceOcclusionGPUMapBuilder(int, char*[])
     ok = RunCase(window, { VTK_SHORT, 4, vtkVarianceOcclusionMap::Float32, start }, dims) && ok;
     ok = RunCase(window, { VTK_FLOAT, 2, vtkVarianceOcclusionMap::Float16, start }, dims) && ok;
   }
+  // The map's component of multi-component scalars (8-bit: raw upload;
+  // int32: normalised on the CPU), and an array of another memory layout.
+  for (int type : { VTK_UNSIGNED_CHAR, VTK_INT })
+  {
+    ok = RunCase(window,
+           { type, 4, vtkVarianceOcclusionMap::Float32, vtkVarianceOcclusionMap::HalfResolution,
+             ThreeComponents },
+           dims) &&
+      ok;
+  }
+  ok = RunCase(window,
+         { VTK_FLOAT, 2, vtkVarianceOcclusionMap::Float16, vtkVarianceOcclusionMap::HalfResolution,
+           StructOfArrays },
+         dims) &&
+    ok;
   // Even sizes fold the last sample into its neighbour.
   const int even[3] = { 16, 10, 8 };
   ok = RunCase(window,
