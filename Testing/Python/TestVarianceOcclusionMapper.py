@@ -130,6 +130,20 @@ for iso in (90.0, 100.0, 120.0):
 if mapper.GetNumberOfMapBuilds() != 1:
     failures.append("map rebuilt for an isovalue change: %d builds" % mapper.GetNumberOfMapBuilds())
 
+# The same map built on the GPU: one more build, the same occlusion.
+cpu_centre = pixels()[32, 32, 0] / 255.0
+mapper.SetMapBuildModeToGPU()
+window.Render()
+if (mapper.GetMapBuildModeAsString() != "GPU" or not mapper.GetMapBuiltOnGPU()
+        or mapper.GetNumberOfMapBuilds() != 2):
+    failures.append("MapBuildModeToGPU: mode %s, on the GPU %s, %d builds" % (
+        mapper.GetMapBuildModeAsString(), mapper.GetMapBuiltOnGPU(), mapper.GetNumberOfMapBuilds()))
+gpu_centre = pixels()[32, 32, 0] / 255.0
+print("centre grey, map built on the CPU %.4f, on the GPU %.4f" % (cpu_centre, gpu_centre))
+if abs(gpu_centre - cpu_centre) > 1.0 / 255:
+    failures.append("the GPU-built map changes the occlusion-only pixel")
+mapper.SetMapBuildModeToCPU()
+
 mapper.SetOutputModeToShaded()
 mapper.AmbientOcclusionOff()
 window.Render()
