@@ -310,14 +310,14 @@ size_t vtkVarianceOcclusionGPUMapBuilder::GetTextureMemorySize()
 }
 
 //------------------------------------------------------------------------------
-bool vtkVarianceOcclusionGPUMapBuilder::CanBuild(
-  vtkOpenGLRenderWindow* window, vtkVarianceOcclusionMap* map, std::string& reason)
+bool vtkVarianceOcclusionGPUMapBuilder::CanBuild(vtkOpenGLRenderWindow* window,
+  vtkVarianceOcclusionMap* map, vtkImageData* input, std::string& reason)
 {
   std::ostringstream why;
   const int levels = map ? map->GetNumberOfPlannedLevels() : 0;
-  if (!window || levels == 0)
+  if (!window || levels == 0 || !input)
   {
-    reason = "no render window or no planned map";
+    reason = "no render window, no input or no planned map";
     return false;
   }
   const int maximumSize = vtkTextureObject::GetMaximumTextureSize3D(window);
@@ -325,19 +325,48 @@ bool vtkVarianceOcclusionGPUMapBuilder::CanBuild(
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
   const int components = map->GetNumberOfMoments();
   const bool half = map->GetStorageType() == vtkVarianceOcclusionMap::Float16;
-  double needed = 0.0;
-  for (int level = 0; level < levels; ++level)
+  // The scalars' texture, at the input's size, is the largest; the first
+  // halving of a quarter-resolution map adds a working texture of half that.
+  int inputDims[3];
+  input->GetDimensions(inputDims);
+  const int halvedDims[3] = { HalvedSize(inputDims[0]), HalvedSize(inputDims[1]),
+    HalvedSize(inputDims[2]) };
+  double needed = VoxelsOf(inputDims) * sizeof(float);
+  if (map->GetStartLevel() == vtkVarianceOcclusionMap::QuarterResolution)
+  {
+    needed += VoxelsOf(halvedDims) * components * sizeof(float);
+  }
+  for (int level = -1; level < levels; ++level)
   {
     int d[3];
-    map->GetLevelDimensions(level, d);
+    if (level < 0)
+    {
+      std::copy_n(inputDims, 3, d);
+    }
+    else
+    {
+      map->GetLevelDimensions(level, d);
+    }
     const int largest = std::max({ d[0], d[1], d[2] });
     if ((maximumSize > 0 && largest > maximumSize) || d[0] > viewport[0] || d[1] > viewport[1])
     {
-      why << "level " << level << " is " << d[0] << " x " << d[1] << " x " << d[2]
+      if (level < 0)
+      {
+        why << "the input";
+      }
+      else
+      {
+        why << "level " << level;
+      }
+      why << " is " << d[0] << " x " << d[1] << " x " << d[2]
           << ", beyond this GL's 3-D texture limit of " << maximumSize << " or its viewport of "
           << viewport[0] << " x " << viewport[1];
       reason = why.str();
       return false;
+    }
+    if (level < 0)
+    {
+      continue; // the scalars: one channel, counted above, and no kernels
     }
     for (int axis = 0; axis < 3; ++axis)
     {
@@ -404,7 +433,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
   {
     return false; // PlanBuild said why
   }
-  if (!this->CanBuild(window, map, this->FailureReason))
+  if (!this->CanBuild(window, map, input, this->FailureReason))
   {
     this->Failure = LimitFailure;
     return false;

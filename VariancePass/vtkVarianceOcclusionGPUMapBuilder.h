@@ -64,12 +64,15 @@ public:
   static constexpr int MaximumTaps = 255;
 
   /**
-   * Whether the plan that @a map holds (after PlanBuild) can be built in
-   * @a window: 3-D texture and framebuffer limits, kernel lengths, and the
-   * GPU memory where the driver reports it (NVX_gpu_memory_info,
-   * ATI_meminfo). On failure @a reason says why.
+   * Whether the plan that @a map holds of @a input (after PlanBuild) can be
+   * built in @a window: 3-D texture and viewport limits (the input's
+   * scalars texture and every level), kernel lengths, and the GPU memory
+   * where the driver reports it (NVX_gpu_memory_info, ATI_meminfo; without
+   * either, an allocation that fails is a GL error of Build). On failure
+   * @a reason says why.
    */
-  bool CanBuild(vtkOpenGLRenderWindow* window, vtkVarianceOcclusionMap* map, std::string& reason);
+  bool CanBuild(vtkOpenGLRenderWindow* window, vtkVarianceOcclusionMap* map, vtkImageData* input,
+    std::string& reason);
 
   /**
    * Plans the map of @a input with @a map (PlanBuild: @a map's properties,
