@@ -31,12 +31,13 @@
  *   A ambient + V (A diffuse + specular),
  * with V the lights' visibilities weighted by what each contributes.
  *
- * The map is rebuilt only when the input data changes, from the array and
- * component VTK renders (SelectScalarArray, SetArrayAccessMode; the crossing
- * component of independent components). The image's direction matrix is
- * honoured by the gradient and the map's placement. Everything a uniform can
- * carry (occlusion and shadow parameters, isovalues, lights, camera, output
- * mode) changes without rebuilding the shader: those setters do not call
+ * The map is rebuilt only when the input data changes (on the GPU by
+ * default, see MapBuildMode), from the array and component VTK renders
+ * (SelectScalarArray, SetArrayAccessMode; the crossing component of
+ * independent components). The image's direction matrix is honoured by the
+ * gradient and the map's placement. Everything a uniform can carry
+ * (occlusion and shadow parameters, isovalues, lights, camera, output mode)
+ * changes without rebuilding the shader: those setters do not call
  * Modified(), and VTK's ray caster, which rebuilds its shader whenever the
  * volume property's MTime moves, renders a stand-in volume whose property
  * follows the user's except for the isovalue values. A change of the number
@@ -50,7 +51,8 @@
  * superclass. More than six lights, which overflow VTK's arrays, are cut to
  * the first six with a warning.
  *
- * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionPass vtkOpenGLGPUVolumeRayCastMapper
+ * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionGPUMapBuilder vtkVarianceOcclusionPass
+ * vtkOpenGLGPUVolumeRayCastMapper
  */
 
 #ifndef vtkVarianceOcclusionVolumeMapper_h
@@ -213,6 +215,44 @@ public:
   const char* GetOutputModeAsString();
   ///@}
 
+  enum MapBuildModes
+  {
+    MapBuildAutomatic = 0,
+    MapBuildCPU = 1,
+    MapBuildGPU = 2
+  };
+
+  ///@{
+  /**
+   * Where the mapper builds its own occlusion map. MapBuildGPU renders the
+   * levels straight into the textures the ray caster samples
+   * (vtkVarianceOcclusionGPUMapBuilder): no CPU build and no upload, and
+   * GetOcclusionMap() then holds the plan (normalisation, sigmas, kernels)
+   * but no levels. MapBuildCPU builds the vtkVarianceOcclusionMap and
+   * uploads its levels. MapBuildAutomatic takes the GPU where the levels fit
+   * its 3-D texture limits (and its free memory, where the driver reports
+   * it) and the OpenGL is not a software rasteriser (llvmpipe, where the CPU
+   * builder is some 60 times faster), else the CPU. A map given by SetOcclusionMap, or fed by a pipeline
+   * of its own, is always built on the CPU: whoever gave it reads its levels,
+   * and its pipeline, not the mapper, decides when it runs. A GPU build that
+   * fails (GL error, incomplete framebuffer) warns once and falls back to the
+   * CPU until the mode changes. Changing the mode rebuilds neither the
+   * shader nor, on the path already taken, the map.
+   * Default is MapBuildAutomatic.
+   */
+  void SetMapBuildMode(int mode);
+  vtkGetMacro(MapBuildMode, int);
+  void SetMapBuildModeToAutomatic() { this->SetMapBuildMode(MapBuildAutomatic); }
+  void SetMapBuildModeToCPU() { this->SetMapBuildMode(MapBuildCPU); }
+  void SetMapBuildModeToGPU() { this->SetMapBuildMode(MapBuildGPU); }
+  const char* GetMapBuildModeAsString();
+  ///@}
+
+  /**
+   * Whether the map of the last frame was built (or kept) on the GPU.
+   */
+  bool GetMapBuiltOnGPU();
+
   ///@{
   /**
    * The map the occlusion is read from. By default the mapper builds its own
@@ -226,7 +266,7 @@ public:
   ///@}
 
   /**
-   * Map builds and shader builds since creation.
+   * Map builds (on the CPU and on the GPU) and shader builds since creation.
    */
   int GetNumberOfMapBuilds();
   int GetNumberOfShaderBuilds();
@@ -246,6 +286,7 @@ protected:
 
   vtkSmartPointer<vtkVarianceOcclusionParameters> Parameters;
   int OutputMode = OutputShaded;
+  int MapBuildMode = MapBuildAutomatic;
 
   ///@{
   /**
@@ -263,6 +304,10 @@ protected:
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}
 
+  /// UpdateOcclusionMap's GPU build of the mapper's own map, or the reuse of
+  /// the last one: 1 built, 0 to build on the CPU instead, -1 failed (bad
+  /// input, already reported).
+  int BuildMapOnGPU(vtkVarianceOcclusionMap* map);
   /// The map's input when cuts apply: one component, what is cut away at
   /// its lowest value; remade only when the cuts or the data change.
   vtkImageData* GetVisibleInput(vtkImageData* input, vtkDataArray* scalars, int component);

@@ -12,6 +12,10 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperThinVolume.cxx
   TestVarianceOcclusionMapperCutAway.cxx
   TestVarianceOcclusionMapperEstimators.cxx
+  TestVarianceOcclusionGPUMapBuilder.cxx
+  TestVarianceOcclusionGPUMapAnalytic.cxx
+  TestVarianceOcclusionMapperGPUBuild.cxx
+  TestVarianceOcclusionMapperTimeSeries.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
