@@ -232,13 +232,13 @@ public:
    * uploads its levels. MapBuildAutomatic takes the GPU where the levels fit
    * its 3-D texture limits (and its free memory, where the driver reports
    * it) and the OpenGL is not a software rasteriser (llvmpipe, where the CPU
-   * builder is some 60 times faster), else the CPU. A map given by SetOcclusionMap, or fed by a pipeline
-   * of its own, is always built on the CPU: whoever gave it reads its levels,
-   * and its pipeline, not the mapper, decides when it runs. A GPU build that
-   * fails (GL error, incomplete framebuffer) warns once and falls back to the
-   * CPU until the mode changes. Changing the mode rebuilds neither the
-   * shader nor, on the path already taken, the map.
-   * Default is MapBuildAutomatic.
+   * builder is some 60 times faster), else the CPU. A map given by
+   * SetOcclusionMap, or fed by a pipeline of its own, is always built on the
+   * CPU: whoever gave it reads its levels, and its pipeline, not the mapper,
+   * decides when it runs. A GPU build that fails (GL error, incomplete
+   * framebuffer) warns once and falls back to the CPU until the mode
+   * changes. Changing the mode rebuilds neither the shader nor, on the path
+   * already taken, the map. Default is MapBuildAutomatic.
    */
   void SetMapBuildMode(int mode);
   vtkGetMacro(MapBuildMode, int);
