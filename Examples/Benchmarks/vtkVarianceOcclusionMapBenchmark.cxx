@@ -239,6 +239,7 @@ GPURow MeasureGPU(
 {
   GPURow row;
   vtkNew<vtkVarianceOcclusionMap> plan;
+  plan->SetNumberOfMoments(cpu->GetNumberOfMoments());
   vtkNew<vtkVarianceOcclusionGPUMapBuilder> builder;
   window->MakeCurrent();
   double start = vtkTimerLog::GetUniversalTime();
@@ -313,7 +314,7 @@ struct Row
   GPURow GPU;
 };
 
-Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRuns,
+Row Measure(const std::string& name, vtkImageData* volume, int moments, int runs, int stockRuns,
   vtkOpenGLRenderWindow* window)
 {
   Row row;
@@ -326,6 +327,7 @@ Row Measure(const std::string& name, vtkImageData* volume, int runs, int stockRu
   {
     vtkNew<vtkVarianceOcclusionMap> map;
     map->SetInputData(volume);
+    map->SetNumberOfMoments(moments);
     const double before = ResidentMiB();
     const double start = vtkTimerLog::GetUniversalTime();
     map->Update();
@@ -396,6 +398,8 @@ int Run(int argc, char* argv[])
   bool mapOnly = false;
   bool noGPU = false;
   int runs = 7;
+  // Two moments by default: what the stock pipeline (b) and the paper build.
+  int moments = 2;
   std::string dataDir;
   std::vector<int> sizes = { 128, 256, 512 };
   vtkVarianceOcclusionCliArguments args(argc, argv);
@@ -406,6 +410,9 @@ int Run(int argc, char* argv[])
   args.AddFlag("--map-only", &mapOnly, "Leave the stock filters out.");
   args.AddFlag("--no-gpu", &noGPU, "Leave the GPU builds out (no render window).");
   args.AddInteger("--runs", &runs, 1, 1000, "Map rebuilds per volume (median printed). Default 7.");
+  args.AddInteger("--moments", &moments, 2, 4,
+    "Moments per voxel: 2 (default, as the stock pipeline and the paper) or 4 (the map's "
+    "default, for the four-moment estimators).");
   args.AddDataDirectory(&dataDir);
   args.AddIntegers(
     "--sizes", &sizes, 8, 1024, "n,n,...: the synthetic scene's resolutions. Default 128,256,512.");
@@ -437,7 +444,8 @@ int Run(int argc, char* argv[])
       auto volume = Synthetic(n, type);
       // The stock pipeline takes seconds and GiBs at 512^3: fewer runs there.
       const int stockRuns = mapOnly ? 0 : quick ? (n >= 512 ? 0 : 1) : (n >= 512 ? 1 : 5);
-      rows.push_back(Measure("scene " + std::to_string(n), volume, runs, stockRuns, window));
+      rows.push_back(
+        Measure("scene " + std::to_string(n), volume, moments, runs, stockRuns, window));
     }
   }
   for (const char* scan : { "engine.mha", "bunny.mha", "foot.mha", "headsq.mha" })
@@ -451,8 +459,13 @@ int Run(int argc, char* argv[])
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
-    rows.push_back(Measure(scan, reader->GetOutput(), runs, mapOnly ? 0 : quick ? 1 : 5, window));
+    rows.push_back(Measure(scan, reader->GetOutput(), moments, runs,
+      mapOnly   ? 0
+        : quick ? 1
+                : 5,
+      window));
   }
+  notes.push_back("moments: " + std::to_string(moments) + " per voxel (--moments)");
   notes.push_back("threads: " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " (" +
     vtkSMPTools::GetBackend() + ")");
   notes.push_back("build: median of " + std::to_string(runs) +
@@ -467,8 +480,9 @@ int Run(int argc, char* argv[])
   {
     const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     notes.push_back(std::string("gpu: vtkVarianceOcclusionGPUMapBuilder on ") +
-      (renderer ? renderer : "an unknown GL") + ", float32, 4 moments; build: median of " +
-      std::to_string(std::min(runs, 3)) + " rebuilds to glFinish, textures reused; upload: " +
+      (renderer ? renderer : "an unknown GL") + ", float32, " + std::to_string(moments) +
+      " moments; build: median of " + std::to_string(std::min(runs, 3)) +
+      " rebuilds to glFinish, textures reused; upload: " +
       "the CPU levels into RGBA32F textures, what the GPU build avoids; max diff: largest " +
       "|GPU - CPU| over every level's moments");
   }
