@@ -320,6 +320,37 @@ const KernelSet& SelectKernels()
   return selected;
 }
 
+/// The finite range of one component of `voxels` values of `dataType` at
+/// `data`, `stride` values apart, and how many of them are not finite: the
+/// range loop of this CPU in parallel, its partial results merged.
+void ScanRange(RangeFunction rangeOf, const void* data, int dataType, int stride, int component,
+  vtkIdType voxels, double range[2], vtkIdType& nonFinite)
+{
+  struct Partial
+  {
+    double Range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    vtkIdType NonFinite = 0;
+  };
+  vtkSMPThreadLocal<Partial> partials;
+  const char* first = static_cast<const char*>(data) +
+    static_cast<size_t>(component) * vtkDataArray::GetDataTypeSize(dataType);
+  vtkSMPTools::For(0, voxels, std::max<vtkIdType>(65536, voxels / 64),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      Partial& partial = partials.Local();
+      rangeOf(first, stride, begin, end, partial.Range, partial.NonFinite);
+    });
+  range[0] = VTK_DOUBLE_MAX;
+  range[1] = -VTK_DOUBLE_MAX;
+  nonFinite = 0;
+  for (const Partial& partial : partials)
+  {
+    range[0] = std::min(range[0], partial.Range[0]);
+    range[1] = std::max(range[1], partial.Range[1]);
+    nonFinite += partial.NonFinite;
+  }
+}
+
 /// Large buffers are aligned to 2 MiB and marked for transparent huge pages
 /// where Linux offers them: first-touch page faults, one per 4 KiB page
 /// otherwise, cost more than building the map on some (virtual) machines.
@@ -600,28 +631,9 @@ vtkDataArray* vtkVarianceOcclusionMap::PlanBuild(vtkImageData* input)
     internals.Plans.clear();
     return nullptr;
   }
-  struct Partial
-  {
-    double Range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    vtkIdType NonFinite = 0;
-  };
-  vtkSMPThreadLocal<Partial> partials;
-  const char* first = static_cast<const char*>(data) +
-    static_cast<size_t>(component) * vtkDataArray::GetDataTypeSize(dataType);
-  vtkSMPTools::For(0, voxels, std::max<vtkIdType>(65536, voxels / 64),
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      Partial& partial = partials.Local();
-      rangeOf(first, stride, begin, end, partial.Range, partial.NonFinite);
-    });
-  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  vtkIdType nonFinite = 0;
-  for (const Partial& partial : partials)
-  {
-    range[0] = std::min(range[0], partial.Range[0]);
-    range[1] = std::max(range[1], partial.Range[1]);
-    nonFinite += partial.NonFinite;
-  }
+  double range[2];
+  vtkIdType nonFinite;
+  ScanRange(rangeOf, data, dataType, stride, component, voxels, range, nonFinite);
   if (!this->SetNormalization(range, nonFinite))
   {
     internals.Plans.clear();
@@ -877,28 +889,9 @@ int vtkVarianceOcclusionMap::RequestData(
       vtkErrorMacro("Scalars of type " << scalars->GetDataTypeAsString() << " are not supported.");
       return 0;
     }
-    struct Partial
-    {
-      double Range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-      vtkIdType NonFinite = 0;
-    };
-    vtkSMPThreadLocal<Partial> partials;
-    const char* first = static_cast<const char*>(data) +
-      static_cast<size_t>(component) * vtkDataArray::GetDataTypeSize(dataType);
-    vtkSMPTools::For(0, voxels, std::max<vtkIdType>(65536, voxels / 64),
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        Partial& partial = partials.Local();
-        rangeOf(first, stride, begin, end, partial.Range, partial.NonFinite);
-      });
-    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    vtkIdType nonFinite = 0;
-    for (const Partial& partial : partials)
-    {
-      range[0] = std::min(range[0], partial.Range[0]);
-      range[1] = std::max(range[1], partial.Range[1]);
-      nonFinite += partial.NonFinite;
-    }
+    double range[2];
+    vtkIdType nonFinite;
+    ScanRange(rangeOf, data, dataType, stride, component, voxels, range, nonFinite);
     if (!this->SetNormalization(range, nonFinite))
     {
       return 0;

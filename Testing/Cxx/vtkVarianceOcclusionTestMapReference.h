@@ -83,6 +83,36 @@ inline Volume Halve(Volume& in)
   return Convolve(in, prefilter, 2);
 }
 
+/// Blurred levels of an arbitrary double volume (for example an indicator),
+/// with the kernels and halvings of `map`, which must have been updated (or
+/// planned, PlanBuild) on an image of the same dimensions. Every channel is
+/// blurred alike; nothing is normalised.
+inline std::vector<Volume> BlurLikeMap(const Volume& input, vtkVarianceOcclusionMap* map)
+{
+  Volume volume = input;
+  for (int s = 0; s < map->GetStartLevel(); ++s)
+  {
+    volume = Halve(volume);
+  }
+  std::vector<Volume> levels;
+  for (int level = 0; level < map->GetNumberOfPlannedLevels(); ++level)
+  {
+    if (level > 0)
+    {
+      volume = Halve(levels.back());
+    }
+    std::vector<double> kernels[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      double weights[256];
+      const int n = map->GetLevelKernel(level, a, weights, 256);
+      kernels[a].assign(weights, weights + std::min(n, 256));
+    }
+    levels.push_back(Convolve(volume, kernels, 1));
+  }
+  return levels;
+}
+
 /// The reference levels of `map` (which must have been updated) for `image`.
 inline std::vector<Volume> ReferenceLevels(vtkImageData* image, vtkVarianceOcclusionMap* map)
 {
@@ -114,27 +144,7 @@ inline std::vector<Volume> ReferenceLevels(vtkImageData* image, vtkVarianceOcclu
       volume.Data[t * moments + c] = std::pow(x, c + 1);
     }
   }
-  for (int s = 0; s < map->GetStartLevel(); ++s)
-  {
-    volume = Halve(volume);
-  }
-  std::vector<Volume> levels;
-  for (int level = 0; level < map->GetNumberOfPlannedLevels(); ++level)
-  {
-    if (level > 0)
-    {
-      volume = Halve(levels.back());
-    }
-    std::vector<double> kernels[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      double weights[64];
-      const int n = map->GetLevelKernel(level, a, weights, 64);
-      kernels[a].assign(weights, weights + n);
-    }
-    levels.push_back(Convolve(volume, kernels, 1));
-  }
-  return levels;
+  return BlurLikeMap(volume, map);
 }
 
 /// Moment c of voxel v of a built level, decoding float16 storage.
@@ -195,35 +205,6 @@ inline bool HasNonFinite(vtkVarianceOcclusionMap* map)
   return false;
 }
 
-/// Blurred levels of an arbitrary double volume (for example an indicator),
-/// with the kernels and halvings of `map`, which must have been updated (or
-/// planned, PlanBuild) on an image of the same dimensions. No
-/// normalisation: channel 0 only.
-inline std::vector<Volume> BlurLikeMap(const Volume& input, vtkVarianceOcclusionMap* map)
-{
-  Volume volume = input;
-  for (int s = 0; s < map->GetStartLevel(); ++s)
-  {
-    volume = Halve(volume);
-  }
-  std::vector<Volume> levels;
-  for (int level = 0; level < map->GetNumberOfPlannedLevels(); ++level)
-  {
-    if (level > 0)
-    {
-      volume = Halve(levels.back());
-    }
-    std::vector<double> kernels[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      double weights[256];
-      const int n = map->GetLevelKernel(level, a, weights, 256);
-      kernels[a].assign(weights, weights + std::min(n, 256));
-    }
-    levels.push_back(Convolve(volume, kernels, 1));
-  }
-  return levels;
-}
 } // namespace vtkVarianceOcclusionTest
 
 #endif
