@@ -26,6 +26,7 @@ set(_variance_occlusion_shaders
   glsl/vtkVarianceOcclusionShadows
   glsl/vtkVarianceOcclusionShading
   glsl/vtkVarianceOcclusionRayLoop
+  glsl/vtkVarianceOcclusionComposite
   glsl/vtkVarianceOcclusionImpl
   )
 foreach (_shader IN LISTS _variance_occlusion_shaders)

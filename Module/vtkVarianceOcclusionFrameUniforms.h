@@ -98,6 +98,12 @@ struct vtkVarianceOcclusionFrameUniforms
   float ShadowMaximumDistance = 0.0f;
   float ShadowStart = 0.0f;
   int ShadowMaximumSteps = 0;
+
+  // The composite blend mode.
+  int OpacityMap = 0; // the levels are an opacity map's
+  int CompositeThresholdMode = 0;
+  float CompositeThreshold = 0.0f; // data units; 1e30 where nothing occludes
+  int OpacityWeightedShadows = 1;
 };
 
 #endif

@@ -1,10 +1,13 @@
 #include "vtkVarianceOcclusionParameters.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <limits>
+#include <vector>
 
 vtkStandardNewMacro(vtkVarianceOcclusionParameters);
 
@@ -17,6 +20,8 @@ const char* const EstimatorNames[] = { "Chebyshev", "FourMomentUpper", "FourMome
   "FourMomentMidpoint", "FourMomentBlend" };
 const char* const SamplingModeNames[] = { "Normal", "Cones" };
 const char* const ShadowModeNames[] = { "None", "Hard", "Soft" };
+const char* const CompositeOcclusionModelNames[] = { "ScalarMoments", "OpacityMap" };
+const char* const CompositeThresholdModeNames[] = { "OpacityLevel", "SampleValue" };
 
 template <int Count>
 const char* NameOf(const char* const (&names)[Count], int value)
@@ -78,6 +83,12 @@ vtkVarianceOcclusionClampedSetter(ShadowLightSize, double, 0.0, MaximumShadowLig
 vtkVarianceOcclusionClampedSetter(ShadowStepLength, double, 0.0, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionClampedSetter(ShadowMaximumDistance, double, 0.0, VTK_DOUBLE_MAX);
 vtkVarianceOcclusionClampedSetter(CutAwayMaterialOccludes, bool, false, true);
+vtkVarianceOcclusionClampedSetter(
+  CompositeOcclusionModel, int, CompositeScalarMoments, CompositeOpacityMap);
+vtkVarianceOcclusionClampedSetter(
+  CompositeThresholdMode, int, CompositeThresholdOpacityLevel, CompositeThresholdSampleValue);
+vtkVarianceOcclusionClampedSetter(CompositeOpacityLevel, double, 0.0, 1.0);
+vtkVarianceOcclusionClampedSetter(OpacityWeightedShadows, bool, false, true);
 #undef vtkVarianceOcclusionClampedSetter
 
 //------------------------------------------------------------------------------
@@ -101,6 +112,14 @@ const char* vtkVarianceOcclusionParameters::ShadowModeToString(int mode)
 {
   return NameOf(ShadowModeNames, mode);
 }
+const char* vtkVarianceOcclusionParameters::CompositeOcclusionModelToString(int model)
+{
+  return NameOf(CompositeOcclusionModelNames, model);
+}
+const char* vtkVarianceOcclusionParameters::CompositeThresholdModeToString(int mode)
+{
+  return NameOf(CompositeThresholdModeNames, mode);
+}
 
 //------------------------------------------------------------------------------
 int vtkVarianceOcclusionParameters::CombineModeFromString(const char* name)
@@ -123,6 +142,14 @@ int vtkVarianceOcclusionParameters::ShadowModeFromString(const char* name)
 {
   return ValueOf(ShadowModeNames, name);
 }
+int vtkVarianceOcclusionParameters::CompositeOcclusionModelFromString(const char* name)
+{
+  return ValueOf(CompositeOcclusionModelNames, name);
+}
+int vtkVarianceOcclusionParameters::CompositeThresholdModeFromString(const char* name)
+{
+  return ValueOf(CompositeThresholdModeNames, name);
+}
 
 //------------------------------------------------------------------------------
 const char* vtkVarianceOcclusionParameters::GetOcclusionCombineModeAsString()
@@ -144,6 +171,14 @@ const char* vtkVarianceOcclusionParameters::GetOcclusionSamplingAsString()
 const char* vtkVarianceOcclusionParameters::GetShadowModeAsString()
 {
   return ShadowModeToString(this->ShadowMode);
+}
+const char* vtkVarianceOcclusionParameters::GetCompositeOcclusionModelAsString()
+{
+  return CompositeOcclusionModelToString(this->CompositeOcclusionModel);
+}
+const char* vtkVarianceOcclusionParameters::GetCompositeThresholdModeAsString()
+{
+  return CompositeThresholdModeToString(this->CompositeThresholdMode);
 }
 
 //------------------------------------------------------------------------------
@@ -175,6 +210,38 @@ double vtkVarianceOcclusionParameters::GetOcclusionUpperBoundWeight()
 }
 
 //------------------------------------------------------------------------------
+double vtkVarianceOcclusionParameters::FindOpacityThreshold(
+  vtkPiecewiseFunction* opacity, double low, double high, double level)
+{
+  constexpr int size = 4096;
+  const double none = std::numeric_limits<double>::infinity();
+  if (!opacity || !(low <= high))
+  {
+    return none;
+  }
+  if (low == high)
+  {
+    return opacity->GetValue(low) > level ? low : none;
+  }
+  std::vector<double> table(size);
+  opacity->GetTable(low, high, size, table.data());
+  if (table[0] > level)
+  {
+    return low;
+  }
+  const double step = (high - low) / (size - 1);
+  for (int i = 1; i < size; ++i)
+  {
+    if (table[i] > level)
+    {
+      const double t = (level - table[i - 1]) / (table[i] - table[i - 1]);
+      return low + step * (i - 1 + std::min(1.0, std::max(0.0, t)));
+    }
+  }
+  return none;
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionParameters::DeepCopy(vtkVarianceOcclusionParameters* other)
 {
   if (!other || other == this)
@@ -201,6 +268,10 @@ void vtkVarianceOcclusionParameters::DeepCopy(vtkVarianceOcclusionParameters* ot
   this->SetShadowStepLength(other->ShadowStepLength);
   this->SetShadowMaximumDistance(other->ShadowMaximumDistance);
   this->SetCutAwayMaterialOccludes(other->CutAwayMaterialOccludes);
+  this->SetCompositeOcclusionModel(other->CompositeOcclusionModel);
+  this->SetCompositeThresholdMode(other->CompositeThresholdMode);
+  this->SetCompositeOpacityLevel(other->CompositeOpacityLevel);
+  this->SetOpacityWeightedShadows(other->OpacityWeightedShadows);
 }
 
 //------------------------------------------------------------------------------
@@ -228,4 +299,9 @@ void vtkVarianceOcclusionParameters::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadowStepLength: " << this->ShadowStepLength << "\n";
   os << indent << "ShadowMaximumDistance: " << this->ShadowMaximumDistance << "\n";
   os << indent << "CutAwayMaterialOccludes: " << onOff(this->CutAwayMaterialOccludes) << "\n";
+  os << indent << "CompositeOcclusionModel: " << this->GetCompositeOcclusionModelAsString()
+     << "\n";
+  os << indent << "CompositeThresholdMode: " << this->GetCompositeThresholdModeAsString() << "\n";
+  os << indent << "CompositeOpacityLevel: " << this->CompositeOpacityLevel << "\n";
+  os << indent << "OpacityWeightedShadows: " << onOff(this->OpacityWeightedShadows) << "\n";
 }

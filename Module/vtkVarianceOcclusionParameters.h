@@ -25,6 +25,23 @@
  * OcclusionEstimator chooses the estimate of the fraction from a level's
  * moments.
  *
+ * Direct volume rendering (the composite blend mode, the paper's Figure
+ * 11). Each sample is a point p with the outward normal of the scalar field
+ * and the same occlusion and shadows, of one of two models
+ * (CompositeOcclusionModel):
+ *  - CompositeScalarMoments, the paper's: the map of the scalars' moments
+ *    with a threshold tied to the opacity transfer function
+ *    (CompositeThresholdMode): what lies above it occludes as if opaque. A
+ *    transfer-function change needs no map rebuild.
+ *  - CompositeOpacityMap: the same pyramid built from the scalar opacity
+ *    transfer function applied to the scalars; a level's mean is the
+ *    expected occluding opacity around p, and the surface's own half space
+ *    is taken as filled with the sample's opacity. It follows translucent
+ *    material, and is rebuilt when the opacity function changes.
+ * OpacityWeightedShadows scales a sample's shadow by its own opacity, as
+ * the paper found useful: translucent material, shown for context, is not
+ * darkened as much as what it surrounds.
+ *
  * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionReferenceRenderer
  * vtkVarianceOcclusionMap
  */
@@ -34,6 +51,8 @@
 
 #include "vtkObject.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+
+class vtkPiecewiseFunction;
 
 class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionParameters : public vtkObject
 {
@@ -68,6 +87,18 @@ public:
   {
     SamplingNormal = 0,
     SamplingCones = 1
+  };
+
+  enum CompositeOcclusionModels
+  {
+    CompositeScalarMoments = 0,
+    CompositeOpacityMap = 1
+  };
+
+  enum CompositeThresholdModes
+  {
+    CompositeThresholdOpacityLevel = 0,
+    CompositeThresholdSampleValue = 1
   };
 
   enum ShadowModes
@@ -334,6 +365,71 @@ public:
 
   ///@{
   /**
+   * Composite blend mode: where the occlusion comes from,
+   * CompositeScalarMoments (the paper's: the map of the scalars, with the
+   * threshold of CompositeThresholdMode; no rebuild when the transfer
+   * function changes) or CompositeOpacityMap (a map of the scalar opacity
+   * transfer function applied to the scalars, rebuilt when it changes).
+   * Default is CompositeScalarMoments.
+   */
+  void SetCompositeOcclusionModel(int model);
+  vtkGetMacro(CompositeOcclusionModel, int);
+  void SetCompositeOcclusionModelToScalarMoments()
+  {
+    this->SetCompositeOcclusionModel(CompositeScalarMoments);
+  }
+  void SetCompositeOcclusionModelToOpacityMap()
+  {
+    this->SetCompositeOcclusionModel(CompositeOpacityMap);
+  }
+  const char* GetCompositeOcclusionModelAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Composite blend mode with CompositeScalarMoments: the value above which
+   * material occludes. CompositeThresholdOpacityLevel: the lowest scalar
+   * whose scalar opacity exceeds CompositeOpacityLevel (found on the CPU
+   * when the transfer function changes; where none does, nothing
+   * occludes). CompositeThresholdSampleValue: the sample's own value, so
+   * that only denser material occludes it. Default is
+   * CompositeThresholdOpacityLevel.
+   */
+  void SetCompositeThresholdMode(int mode);
+  vtkGetMacro(CompositeThresholdMode, int);
+  void SetCompositeThresholdModeToOpacityLevel()
+  {
+    this->SetCompositeThresholdMode(CompositeThresholdOpacityLevel);
+  }
+  void SetCompositeThresholdModeToSampleValue()
+  {
+    this->SetCompositeThresholdMode(CompositeThresholdSampleValue);
+  }
+  const char* GetCompositeThresholdModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The scalar opacity, 0 to 1, that CompositeThresholdOpacityLevel looks
+   * for in the transfer function. Default is 0.05.
+   */
+  void SetCompositeOpacityLevel(double level);
+  vtkGetMacro(CompositeOpacityLevel, double);
+  ///@}
+
+  ///@{
+  /**
+   * Composite blend mode: whether a sample's shadow is scaled by its own
+   * scalar opacity (the transfer function's value, 0 to 1, before VTK's
+   * correction for the sample distance). Default is on.
+   */
+  void SetOpacityWeightedShadows(bool weighted);
+  vtkGetMacro(OpacityWeightedShadows, bool);
+  vtkBooleanMacro(OpacityWeightedShadows, bool);
+  ///@}
+
+  ///@{
+  /**
    * The names of the enums' values, without their prefix ("Maximum",
    * "HalfVoxelBelow", "FourMomentMidpoint", "Cones", "Soft"), and the value
    * of a name (case-insensitive; -1 when no value has it). The programs'
@@ -344,12 +440,26 @@ public:
   static const char* EstimatorToString(int estimator);
   static const char* SamplingModeToString(int sampling);
   static const char* ShadowModeToString(int mode);
+  static const char* CompositeOcclusionModelToString(int model);
+  static const char* CompositeThresholdModeToString(int mode);
   static int CombineModeFromString(const char* name);
   static int ThresholdModeFromString(const char* name);
   static int EstimatorFromString(const char* name);
   static int SamplingModeFromString(const char* name);
   static int ShadowModeFromString(const char* name);
+  static int CompositeOcclusionModelFromString(const char* name);
+  static int CompositeThresholdModeFromString(const char* name);
   ///@}
+
+  /**
+   * CompositeThresholdOpacityLevel's threshold: the lowest scalar in [low,
+   * high] at which the opacity function exceeds level, found on a table of
+   * 4096 samples and placed between the two around it linearly; +inf where
+   * none does (nothing occludes). The mapper and the reference renderer
+   * both use it.
+   */
+  static double FindOpacityThreshold(
+    vtkPiecewiseFunction* opacity, double low, double high, double level);
 
   /// Copies every parameter of another.
   void DeepCopy(vtkVarianceOcclusionParameters* other);
@@ -378,6 +488,10 @@ protected:
   double ShadowStepLength = 0.0;
   double ShadowMaximumDistance = 0.0;
   bool CutAwayMaterialOccludes = false;
+  int CompositeOcclusionModel = CompositeScalarMoments;
+  int CompositeThresholdMode = CompositeThresholdOpacityLevel;
+  double CompositeOpacityLevel = 0.05;
+  bool OpacityWeightedShadows = true;
 
 private:
   vtkVarianceOcclusionParameters(const vtkVarianceOcclusionParameters&) = delete;

@@ -2,6 +2,7 @@
 
 #include "vtkVarianceOcclusionAmbient.h"
 #include "vtkVarianceOcclusionBounds.h"
+#include "vtkVarianceOcclusionComposite.h"
 #include "vtkVarianceOcclusionCones.h"
 #include "vtkVarianceOcclusionCuts.h"
 #include "vtkVarianceOcclusionFields.h"
@@ -32,6 +33,9 @@ constexpr const char* InitializationTag = "//VTK::Shading::Init";
 constexpr const char* SampleTag = "//VTK::Shading::Impl";
 constexpr const char* ExitTag = "//VTK::Shading::Exit";
 constexpr const char* LightModelTag = "//VO::LightModel";
+// Around VTK's composite sample, whose computeColor calls are renamed.
+constexpr const char* CompositeBegin = "//VO::CompositeSampleBegin";
+constexpr const char* CompositeEnd = "//VO::CompositeSampleEnd";
 // Identifiers of VTK's shader the injected code reads.
 constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalarsRange",
   "in_cellStep", "ip_inverseTextureDataAdjusted", "computeLighting", "computeColor",
@@ -56,7 +60,9 @@ std::string vtkVarianceOcclusionFrameUniforms::GetShaderDefinitions()
     << "#define VO_SAMPLING_CONES " << Parameters::SamplingCones << "\n"
     << "#define VO_SHADOW_NONE " << Parameters::ShadowNone << "\n"
     << "#define VO_SHADOW_HARD " << Parameters::ShadowHard << "\n"
-    << "#define VO_SHADOW_SOFT " << Parameters::ShadowSoft << "\n";
+    << "#define VO_SHADOW_SOFT " << Parameters::ShadowSoft << "\n"
+    << "#define VO_COMPOSITE_THRESHOLD_SAMPLE_VALUE " << Parameters::CompositeThresholdSampleValue
+    << "\n";
   return s.str();
 }
 
@@ -68,7 +74,8 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->GradientOpacity != other.GradientOpacity ||
     this->CrossingComponent != other.CrossingComponent ||
     this->MapComponent != other.MapComponent ||
-    this->TranslucentCrossings != other.TranslucentCrossings;
+    this->TranslucentCrossings != other.TranslucentCrossings ||
+    this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars;
 }
 
 //------------------------------------------------------------------------------
@@ -115,6 +122,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "#define VO_MAP_COMPONENT " << this->Shader.MapComponent << "\n"
                << "#define VO_TRANSLUCENT_CROSSINGS " << (this->Shader.TranslucentCrossings ? 1 : 0)
                << "\n"
+               << "#define VO_COLOR_FROM_SCALARS " << (this->Shader.ColorFromScalars ? 1 : 0) << "\n"
                << LightModelTag << "\n"
                << "#define VO_SHARED\n"
                << vtkVarianceOcclusionBounds << "\n"
@@ -125,6 +133,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << vtkVarianceOcclusionShadows << "\n"
                << vtkVarianceOcclusionShading << "\n"
                << vtkVarianceOcclusionRayLoop << "\n"
+               << (this->Shader.Composite ? vtkVarianceOcclusionComposite : "") << "\n"
                << DeclarationTag << "\n";
   std::string source = fragmentShader;
   vtkShaderProgram::Substitute(source, DeclarationTag, declarations.str(), false);
@@ -142,8 +151,18 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
   vtkShaderProgram::Substitute(
     source, InitializationTag, std::string(InitializationTag) + "\n  vo_initialize();\n", false);
-  // Replaces VTK's isosurface sample: the crossing and its shading are ours.
-  vtkShaderProgram::Substitute(source, SampleTag, vtkVarianceOcclusionImpl, false);
+  if (this->Shader.Composite)
+  {
+    // VTK writes its composite sample here; PostReplaceShaderValues renames
+    // its computeColor calls.
+    vtkShaderProgram::Substitute(source, SampleTag,
+      std::string(CompositeBegin) + "\n" + SampleTag + "\n" + CompositeEnd + "\n", false);
+  }
+  else
+  {
+    // Replaces VTK's isosurface sample: the crossing and its shading are ours.
+    vtkShaderProgram::Substitute(source, SampleTag, vtkVarianceOcclusionImpl, false);
+  }
   vtkShaderProgram::Substitute(source, ExitTag, std::string(ExitTag) + "\n  vo_finish();\n", false);
   fragmentShader = source;
   this->ShaderInjected = true;
@@ -189,6 +208,26 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
   // lights' ambient colors (its "light complexity" 2 and 3), which declare
   // in_numberOfLights; a headlight's ambient takes the material's color.
   const bool fromLights = fragmentShader.find("uniform int in_numberOfLights") != std::string::npos;
+  if (this->Shader.Composite)
+  {
+    const size_t begin = fragmentShader.find(CompositeBegin);
+    const size_t end = fragmentShader.find(CompositeEnd);
+    std::string sample =
+      begin != std::string::npos && end != std::string::npos && end > begin
+      ? fragmentShader.substr(begin, end - begin)
+      : std::string();
+    if (sample.find("computeColor(") == std::string::npos)
+    {
+      vtkErrorWithObjectMacro(this->Mapper,
+        "The ray caster's composite sample calls no computeColor: the composite blend mode "
+        "renders without occlusion.");
+    }
+    vtkShaderProgram::Substitute(sample, "computeColor(", "vo_compositeColor(", true);
+    if (!sample.empty())
+    {
+      fragmentShader.replace(begin, end - begin, sample);
+    }
+  }
   vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
     std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0"), false);
   return true;
@@ -268,6 +307,10 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformi("vo_croppingFlags", u->CroppingFlags);
   program->SetUniformi("vo_numberOfClipPlanes", u->NumberOfClipPlanes);
   program->SetUniform4fv("vo_clipPlanes", Frame::MaximumClipPlanes, u->ClipPlanes);
+  program->SetUniformi("vo_opacityMap", u->OpacityMap);
+  program->SetUniformi("vo_compositeThresholdMode", u->CompositeThresholdMode);
+  program->SetUniformf("vo_compositeThreshold", u->CompositeThreshold);
+  program->SetUniformi("vo_opacityWeightedShadows", u->OpacityWeightedShadows);
   return true;
 }
 
@@ -281,6 +324,8 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CrossingComponent: " << this->Shader.CrossingComponent << "\n";
   os << indent << "MapComponent: " << this->Shader.MapComponent << "\n";
   os << indent << "TranslucentCrossings: " << this->Shader.TranslucentCrossings << "\n";
+  os << indent << "Composite: " << this->Shader.Composite << "\n";
+  os << indent << "ColorFromScalars: " << this->Shader.ColorFromScalars << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";

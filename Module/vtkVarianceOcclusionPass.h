@@ -61,6 +61,10 @@ public:
     int MapComponent = 0;
     /// Some crossing may not saturate the ray: compile in-loop shading.
     bool TranslucentCrossings = false;
+    // Composite blend mode: VTK's composite sample, its color ours.
+    bool Composite = false;
+    // Dependent components of three or four: the scalars are the color.
+    bool ColorFromScalars = false;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLight.h"
@@ -130,6 +131,19 @@ class vtkVarianceOcclusionVolumeMapper::vtkInternals
 public:
   vtkSmartPointer<vtkVarianceOcclusionMap> Map;
   vtkSmartPointer<vtkVarianceOcclusionMap> OwnMap; // kept, so that its address stays its own
+  // The composite blend mode's opacity map, its input (the scalar opacity
+  // of each voxel), what that was made from, and the map the levels of
+  // this frame come from (Map or OpacityMap).
+  vtkNew<vtkVarianceOcclusionMap> OpacityMap;
+  vtkNew<vtkImageData> OpacityImage;
+  vtkDataArray* OpacitySource = nullptr;
+  vtkMTimeType OpacitySourceTime = 0;
+  vtkPiecewiseFunction* OpacityFunction = nullptr;
+  vtkMTimeType OpacityFunctionTime = 0;
+  int OpacityComponent = -1;
+  std::vector<double> OpacitySignature; // of the cuts it was made with
+  vtkVarianceOcclusionMap* ActiveMap = nullptr;
+  double ScalarRange[2] = { 0.0, 1.0 }; // of the map's component, finite
   vtkSmartPointer<vtkVarianceOcclusionPass> Pass;
   std::vector<vtkSmartPointer<vtkTextureObject>> LevelTextures;
   int UploadedBuild = -1;
@@ -157,6 +171,8 @@ public:
   vtkMTimeType ColorTableTime = 0;
   double ColorTableRange[2] = { 0.0, 1.0 };
   int ColorTableComponent = -1;
+  vtkObject* ColorTableTransfer = nullptr;
+  vtkPiecewiseFunction* ColorTableOpacity = nullptr;
   Frame Uniforms;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
 
@@ -273,6 +289,10 @@ vtkVarianceOcclusionVolumeMapper::vtkVarianceOcclusionVolumeMapper()
 {
   this->Internals->Map = vtkSmartPointer<vtkVarianceOcclusionMap>::New();
   this->Internals->OwnMap = this->Internals->Map;
+  this->Internals->ActiveMap = this->Internals->Map;
+  // Opacities lie in [0, 1]; zero, outside the volume too, occludes nothing.
+  this->Internals->OpacityMap->SetNormalizationRange(0.0, 1.0);
+  this->Internals->OpacityMap->SetNumberOfMoments(2);
   this->Internals->Pass = vtkSmartPointer<vtkVarianceOcclusionPass>::New();
   this->Internals->Pass->Mapper = this;
   this->Internals->Pass->Uniforms = &this->Internals->Uniforms;
@@ -346,6 +366,7 @@ void vtkVarianceOcclusionVolumeMapper::SetOcclusionMap(vtkVarianceOcclusionMap* 
     return;
   }
   this->Internals->Map = map;
+  this->Internals->ActiveMap = map;
   this->Internals->UploadedBuild = -1;
   this->Internals->WarnedMoments = false;
 }
@@ -354,6 +375,18 @@ void vtkVarianceOcclusionVolumeMapper::SetOcclusionMap(vtkVarianceOcclusionMap* 
 vtkVarianceOcclusionMap* vtkVarianceOcclusionVolumeMapper::GetOcclusionMap()
 {
   return this->Internals->Map;
+}
+
+//------------------------------------------------------------------------------
+vtkVarianceOcclusionMap* vtkVarianceOcclusionVolumeMapper::GetOpacityMap()
+{
+  return this->Internals->OpacityMap;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeMapper::GetNumberOfOpacityMapBuilds()
+{
+  return this->Internals->OpacityMap->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -412,11 +445,12 @@ vtkDataArray* vtkVarianceOcclusionVolumeMapper::GetRenderedScalars(int& cellFlag
 //------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
 {
-  if (this->GetBlendMode() != vtkVolumeMapper::ISOSURFACE_BLEND)
+  const bool composite = this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND;
+  if (this->GetBlendMode() != vtkVolumeMapper::ISOSURFACE_BLEND && !composite)
   {
     return false;
   }
-  if (volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  if (!composite && volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {
     // VTK draws nothing, silently.
     if (!this->Internals->WarnedNoIsovalue)
@@ -462,8 +496,9 @@ bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
   }
   if (!this->Internals->WarnedStock)
   {
-    vtkWarningMacro(
-      "Isosurface rendered without variance occlusion, as VTK renders it: " << reason << ".");
+    vtkWarningMacro(<< (composite ? "Composite" : "Isosurface")
+                    << " blend mode rendered without variance occlusion, as VTK renders it: "
+                    << reason << ".");
     this->Internals->WarnedStock = true;
   }
   return false;
@@ -631,6 +666,132 @@ vtkImageData* vtkVarianceOcclusionVolumeMapper::GetVisibleInput(
   return visible;
 }
 
+namespace
+{
+/// The scalar opacity of each voxel (one component of the scalars) from a
+/// table of the opacity function over [low, high], interpolated linearly;
+/// what the cuts remove, and NaN, is 0.
+template <typename T>
+void FillOpacity(const T* source, int components, int component, const std::vector<float>& table,
+  double low, double high, bool cut, vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u,
+  float* target)
+{
+  int dims[3], extent[6];
+  image->GetDimensions(dims);
+  image->GetExtent(extent);
+  const double last = static_cast<double>(table.size() - 1);
+  const double scale = high > low ? last / (high - low) : 0.0;
+  vtkSMPTools::For(0, dims[2],
+    [&](vtkIdType kBegin, vtkIdType kEnd)
+    {
+      double p[3];
+      for (vtkIdType k = kBegin; k < kEnd; ++k)
+      {
+        for (int j = 0; j < dims[1]; ++j)
+        {
+          const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
+          for (int i = 0; i < dims[0]; ++i)
+          {
+            const double value = static_cast<double>(source[(row + i) * components + component]);
+            float opacity = 0.0f;
+            if (value == value)
+            {
+              const double x = std::min(last, std::max(0.0, (value - low) * scale));
+              const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
+              const float t = static_cast<float>(x - static_cast<double>(index));
+              opacity = table[index] + t * (table[index + 1] - table[index]);
+            }
+            if (cut)
+            {
+              image->TransformIndexToPhysicalPoint(
+                extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
+              opacity = VisibleAt(u, p) ? opacity : 0.0f;
+            }
+            target[row + i] = opacity;
+          }
+        }
+      }
+    });
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
+  vtkVolume* volume, vtkImageData* input, vtkDataArray* scalars, int component)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = in.Uniforms;
+  const bool cut = u.RespectCuts && (u.Cropping || u.NumberOfClipPlanes > 0);
+  vtkPiecewiseFunction* opacity = volume->GetProperty()->GetScalarOpacity(component);
+  std::vector<double> signature(u.CroppingPlanes, u.CroppingPlanes + 6);
+  signature.push_back(cut ? 1.0 : 0.0);
+  signature.push_back(u.CroppingFlags);
+  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
+  {
+    signature.insert(signature.end(), u.ClipPlanes[i], u.ClipPlanes[i] + 4);
+  }
+  const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
+  vtkVarianceOcclusionMap* own = in.Map;
+  vtkVarianceOcclusionMap* map = in.OpacityMap;
+  map->SetStartLevel(own->GetStartLevel());
+  map->SetNumberOfLevels(own->GetNumberOfLevels());
+  map->SetStorageType(own->GetStorageType());
+  map->SetMaximumMemorySize(own->GetMaximumMemorySize());
+  if (in.OpacitySource != scalars || in.OpacitySourceTime < sourceTime ||
+    in.OpacityFunction != opacity || in.OpacityFunctionTime < opacity->GetMTime() ||
+    in.OpacityComponent != component || signature != in.OpacitySignature ||
+    map->GetNumberOfBuiltLevels() == 0)
+  {
+    constexpr int tableSize = 4096;
+    std::vector<double> samples(tableSize);
+    opacity->GetTable(in.ScalarRange[0], in.ScalarRange[1], tableSize, samples.data());
+    std::vector<float> table(samples.begin(), samples.end());
+    for (float& value : table)
+    {
+      value = std::min(1.0f, std::max(0.0f, value));
+    }
+    vtkImageData* image = in.OpacityImage;
+    image->CopyStructure(input);
+    vtkNew<vtkFloatArray> opacities;
+    opacities->SetName("Opacity");
+    opacities->SetNumberOfTuples(input->GetNumberOfPoints());
+    bool filled = false;
+    if (scalars->HasStandardMemoryLayout() &&
+      scalars->GetNumberOfTuples() == input->GetNumberOfPoints())
+    {
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(FillOpacity(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+          scalars->GetNumberOfComponents(), component, table, in.ScalarRange[0],
+          in.ScalarRange[1], cut, input, u, opacities->GetPointer(0));
+          filled = true);
+      }
+    }
+    if (!filled)
+    {
+      vtkErrorMacro("The scalars of type " << scalars->GetDataTypeAsString()
+                                           << " cannot make an opacity map.");
+      return false;
+    }
+    image->GetPointData()->SetScalars(opacities);
+    map->SetInputData(image);
+    map->Modified();
+    in.OpacitySource = scalars;
+    in.OpacitySourceTime = sourceTime;
+    in.OpacityFunction = opacity;
+    in.OpacityFunctionTime = opacity->GetMTime();
+    in.OpacityComponent = component;
+    in.OpacitySignature = signature;
+  }
+  map->Update();
+  if (map->GetNumberOfBuiltLevels() == 0)
+  {
+    vtkErrorMacro("The opacity map could not be built; see its error above.");
+    return false;
+  }
+  return true;
+}
+
 //------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
 {
@@ -654,6 +815,23 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
     ? this->GetCrossingComponent(volume->GetProperty(), scalars->GetNumberOfComponents())
     : map->GetInputComponent();
   in.Uniforms.MapComponent = component;
+  scalars->GetFiniteRange(in.ScalarRange, component);
+  if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
+  {
+    in.ScalarRange[0] = 0.0;
+    in.ScalarRange[1] = 1.0;
+  }
+  if (this->UsesOpacityMap())
+  {
+    if (in.MapOnGPU)
+    {
+      in.LevelTextures.clear();
+      in.MapOnGPU = false;
+    }
+    in.ActiveMap = in.OpacityMap;
+    return this->UpdateOpacityMap(volume, input, scalars, component);
+  }
+  in.ActiveMap = map;
   if (ownInput && cut)
   {
     // The visible part, one component: the map reads its only array.
@@ -938,7 +1116,7 @@ bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* windo
   {
     return true; // the levels were built where they are read
   }
-  vtkVarianceOcclusionMap* map = in.Map;
+  vtkVarianceOcclusionMap* map = in.ActiveMap;
   const int levels = std::min(map->GetNumberOfBuiltLevels(), Frame::MaximumLevels);
   bool current = in.UploadedBuild == map->GetNumberOfBuilds() && in.UploadedMap == map &&
     static_cast<int>(in.LevelTextures.size()) == levels;
@@ -1023,7 +1201,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateLevelGeometry(vtkImageData* input)
 {
   vtkInternals& in = *this->Internals;
   Frame& u = in.Uniforms;
-  vtkVarianceOcclusionMap* map = in.Map;
+  vtkVarianceOcclusionMap* map = in.ActiveMap;
   u.NumberOfLevels = static_cast<int>(in.LevelTextures.size());
   // Dataset (physical) coordinates to the input's unrotated frame: the
   // levels lie along the index axes, placed by origin and spacing.
@@ -1087,19 +1265,24 @@ void vtkVarianceOcclusionVolumeMapper::UpdateLevelGeometry(vtkImageData* input)
 void vtkVarianceOcclusionVolumeMapper::UpdateColorTable(
   vtkOpenGLRenderWindow* window, vtkVolumeProperty* property)
 {
-  // The color at an isovalue, for the ambient term VTK takes from it under
-  // a lone headlight.
+  // The color at an isovalue or a composite sample, for the ambient term
+  // VTK takes from it under a lone headlight, and the scalar opacity before
+  // VTK's correction for the sample distance, which the composite mode
+  // weights shadows by.
   vtkInternals& in = *this->Internals;
   const int component = in.Uniforms.CrossingComponent;
-  const double low = in.Map->GetScalarShift(), high = low + 1.0 / in.Map->GetScalarScale();
+  const double low = in.ScalarRange[0], high = in.ScalarRange[1];
   vtkObject* transfer = property->GetColorChannels(component) == 1
     ? static_cast<vtkObject*>(property->GetGrayTransferFunction(component))
     : static_cast<vtkObject*>(property->GetRGBTransferFunction(component));
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(component);
+  const vtkMTimeType functionsTime = std::max(transfer->GetMTime(), opacity->GetMTime());
   if (!in.ColorTable || in.ColorTable->GetContext() != window || in.ColorTable->GetHandle() == 0 ||
-    transfer->GetMTime() > in.ColorTableTime || in.ColorTableRange[0] != low ||
-    in.ColorTableRange[1] != high || in.ColorTableComponent != component)
+    functionsTime > in.ColorTableTime || in.ColorTableRange[0] != low ||
+    in.ColorTableRange[1] != high || in.ColorTableComponent != component ||
+    in.ColorTableTransfer != transfer || in.ColorTableOpacity != opacity)
   {
-    std::vector<float> table(3 * ColorTableSize);
+    std::vector<float> rgb(3 * ColorTableSize);
     if (property->GetColorChannels(component) == 1)
     {
       std::vector<float> gray(ColorTableSize);
@@ -1107,13 +1290,20 @@ void vtkVarianceOcclusionVolumeMapper::UpdateColorTable(
         low, high, ColorTableSize, gray.data());
       for (int i = 0; i < ColorTableSize; ++i)
       {
-        std::fill_n(&table[3 * i], 3, gray[i]);
+        std::fill_n(&rgb[3 * i], 3, gray[i]);
       }
     }
     else
     {
-      property->GetRGBTransferFunction(component)->GetTable(
-        low, high, ColorTableSize, table.data());
+      property->GetRGBTransferFunction(component)->GetTable(low, high, ColorTableSize, rgb.data());
+    }
+    std::vector<float> alpha(ColorTableSize);
+    opacity->GetTable(low, high, ColorTableSize, alpha.data());
+    std::vector<float> table(4 * ColorTableSize);
+    for (int i = 0; i < ColorTableSize; ++i)
+    {
+      std::copy_n(&rgb[3 * i], 3, &table[4 * i]);
+      table[4 * i + 3] = std::min(1.0f, std::max(0.0f, alpha[i]));
     }
     if (!in.ColorTable)
     {
@@ -1124,11 +1314,13 @@ void vtkVarianceOcclusionVolumeMapper::UpdateColorTable(
     in.ColorTable->SetWrapT(vtkTextureObject::ClampToEdge);
     in.ColorTable->SetMinificationFilter(vtkTextureObject::Linear);
     in.ColorTable->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.ColorTable->Create2DFromRaw(ColorTableSize, 1, 3, VTK_FLOAT, table.data());
-    in.ColorTableTime = transfer->GetMTime();
+    in.ColorTable->Create2DFromRaw(ColorTableSize, 1, 4, VTK_FLOAT, table.data());
+    in.ColorTableTime = functionsTime;
     in.ColorTableRange[0] = low;
     in.ColorTableRange[1] = high;
     in.ColorTableComponent = component;
+    in.ColorTableTransfer = transfer;
+    in.ColorTableOpacity = opacity;
   }
   in.Uniforms.ColorRange[0] = static_cast<float>(low);
   in.Uniforms.ColorRange[1] = static_cast<float>(high);
@@ -1301,6 +1493,23 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   // it, at most 16 steps per voxel along the diagonal.
   u.ShadowMaximumSteps =
     static_cast<int>(std::min(1e7, std::ceil(input->GetLength() / step) + 8.0));
+
+  // The composite blend mode.
+  u.OpacityMap = this->UsesOpacityMap() ? 1 : 0;
+  u.CompositeThresholdMode = p->GetCompositeThresholdMode();
+  const double threshold = vtkVarianceOcclusionParameters::FindOpacityThreshold(
+    property->GetScalarOpacity(u.MapComponent), in.ScalarRange[0], in.ScalarRange[1],
+    p->GetCompositeOpacityLevel());
+  u.CompositeThreshold = std::isfinite(threshold) ? static_cast<float>(threshold) : 1e30f;
+  u.OpacityWeightedShadows = p->GetOpacityWeightedShadows() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::UsesOpacityMap()
+{
+  return this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->Parameters->GetCompositeOcclusionModel() ==
+    vtkVarianceOcclusionParameters::CompositeOpacityMap;
 }
 
 //------------------------------------------------------------------------------
@@ -1318,6 +1527,8 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
   structure.MapComponent = u.MapComponent;
   structure.TranslucentCrossings =
     structure.GradientOpacity || this->HasTranslucentIsovalue(property, u.CrossingComponent);
+  structure.Composite = this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND;
+  structure.ColorFromScalars = components >= 3 && !property->GetIndependentComponents();
   this->Internals->Pass->SetShaderStructure(structure);
 }
 

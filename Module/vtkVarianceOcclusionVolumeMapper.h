@@ -266,6 +266,17 @@ public:
   ///@}
 
   /**
+   * The composite blend mode's opacity map (CompositeOpacityMap): the
+   * pyramid of the scalar opacity of each voxel, built by the mapper on the
+   * CPU from the scalars and the volume's scalar opacity function, with the
+   * start level, levels, storage and memory limit of GetOcclusionMap(),
+   * two moments, and the normalisation range [0, 1]. Rebuilt when the data,
+   * the opacity function or the cuts change.
+   */
+  vtkVarianceOcclusionMap* GetOpacityMap();
+  int GetNumberOfOpacityMapBuilds();
+
+  /**
    * Map builds (on the CPU and on the GPU) and shader builds since creation.
    */
   int GetNumberOfMapBuilds();
@@ -295,6 +306,8 @@ protected:
   bool CanInjectOcclusion(vtkVolume* volume);
   void UpdateCuts(vtkVolume* volume);
   bool UpdateOcclusionMap(vtkVolume* volume);
+  bool UpdateOpacityMap(
+    vtkVolume* volume, vtkImageData* input, vtkDataArray* scalars, int component);
   void ReplaceNonFiniteScalars();
   bool UploadLevels(vtkOpenGLRenderWindow* window);
   void UpdateLevelGeometry(vtkImageData* input);
@@ -311,6 +324,8 @@ protected:
   /// The map's input when cuts apply: one component, what is cut away at
   /// its lowest value; remade only when the cuts or the data change.
   vtkImageData* GetVisibleInput(vtkImageData* input, vtkDataArray* scalars, int component);
+  /// Whether this frame's levels are the opacity map's.
+  bool UsesOpacityMap();
   /// The scalars VTK renders: the selected array.
   vtkDataArray* GetRenderedScalars(int& cellFlag);
   /// Whether some isovalue's opacity is above 0 but cannot saturate a ray.

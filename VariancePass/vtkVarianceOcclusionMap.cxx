@@ -563,8 +563,10 @@ bool vtkVarianceOcclusionMap::SetNormalization(const double range[2], vtkIdType 
     vtkErrorMacro("The scalars have no finite value to build the map from.");
     return false;
   }
-  this->ScalarShift = range[0];
-  this->ScalarScale = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 1.0;
+  const bool fixed = this->NormalizationRange[0] < this->NormalizationRange[1];
+  const double* over = fixed ? this->NormalizationRange : range;
+  this->ScalarShift = over[0];
+  this->ScalarScale = over[1] > over[0] ? 1.0 / (over[1] - over[0]) : 1.0;
   this->NumberOfNonFiniteValues = nonFinite;
   if (nonFinite > 0)
   {
@@ -1086,6 +1088,8 @@ void vtkVarianceOcclusionMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfMoments: " << this->NumberOfMoments << "\n";
   os << indent << "StorageType: " << (this->StorageType == Float16 ? "Float16" : "Float32") << "\n";
   os << indent << "MaximumMemorySize: " << this->MaximumMemorySize << "\n";
+  os << indent << "NormalizationRange: " << this->NormalizationRange[0] << " "
+     << this->NormalizationRange[1] << "\n";
   os << indent << "ScalarShift: " << this->ScalarShift << "\n";
   os << indent << "ScalarScale: " << this->ScalarScale << "\n";
   os << indent << "NumberOfNonFiniteValues: " << this->NumberOfNonFiniteValues << "\n";

@@ -130,6 +130,18 @@ public:
 
   ///@{
   /**
+   * The range the scalars are normalised over, instead of their finite
+   * range, when its first value is below its second: e.g. [0, 1] for a map
+   * of opacities, whose zero must stay zero so that the space outside the
+   * volume (zero moments) occludes nothing. Values outside it are not
+   * clamped. Default is (0, -1): the scalars' finite range.
+   */
+  vtkSetVector2Macro(NormalizationRange, double);
+  vtkGetVector2Macro(NormalizationRange, double);
+  ///@}
+
+  ///@{
+  /**
    * Storage of the levels: Float32 or Float16 (half the memory, about 3
    * decimal digits). Default is Float32.
    */
@@ -256,6 +268,7 @@ protected:
   int NumberOfMoments = 4;
   int StorageType = Float32;
   double MaximumMemorySize = 0.0;
+  double NormalizationRange[2] = { 0.0, -1.0 };
 
   double ScalarShift = 0.0;
   double ScalarScale = 1.0;

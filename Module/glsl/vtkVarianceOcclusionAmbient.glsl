@@ -7,6 +7,10 @@
 // reference renderer.
 float vo_estimate(vec4 m, float t)
 {
+  if (vo_opacityMap == 1)
+  {
+    return vo_opacityMapFraction(m.x, vo_mapNormalization.x, vo_mapNormalization.y);
+  }
   return vo_estimator == VO_ESTIMATOR_CHEBYSHEV
     ? vo_chebyshevBound(m.xy, t, vo_minimumVariance, vo_varianceNoise)
     : vo_fourMomentEstimate(m, t, vo_momentBias, vo_estimatorBlend);
@@ -45,7 +49,7 @@ float vo_normalOcclusion(vec3 p, vec3 n, float t)
   {                                                                                                \
     float s = vo_coneDistance(vo_numberOfCones, vo_levelSigma[i]);                                 \
     float f = vo_estimate(vo_levelMoments(vo_levels[i], i, p + axis * s), t);                      \
-    f = vo_beyondTangentPlane(f, s * dot(axis, n) + planeOffset, vo_levelSigma[i]);                \
+    f = vo_beyondFilledTangentPlane(f, s * dot(axis, n) + planeOffset, vo_levelSigma[i], vo_planeFill);       \
     cone += (1.0 - cone) * f;                                                                      \
   }
 float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)

@@ -100,3 +100,12 @@ VO_SHARED float vo_hamburgerBound(vec4 m, float t, float bias)
 {
   return vo_fourMomentEstimate(m, t, bias, 1.0f);
 }
+
+// The opacity map's estimate (composite blend mode): a level holds the
+// moments of the normalised opacity (a - shift) scale, so its first moment
+// gives the mean occluding opacity of the neighbourhood exactly, with no
+// threshold. Outside the volume the moments are zero: the lowest opacity.
+VO_SHARED float vo_opacityMapFraction(float firstMoment, float shift, float scale)
+{
+  return clamp(firstMoment / max(scale, 1e-30f) + shift, 0.0f, 1.0f);
+}

@@ -66,14 +66,21 @@ VO_SHARED float vo_coneWeight(int k, int count)
 }
 
 // A sample's fraction, less what the surface's own tangent plane would put
-// there: the occluding half-space under a plane height h below the sample
-// fills Phi(-h / s) of a Gaussian neighbourhood of deviation s. A level's
-// lookup is its Gaussian (sigma, one level voxel) and the trilinear
-// interpolation's tent, whose variance along an axis is f (1 - f) voxels^2,
-// 1/6 on average: s = sigma sqrt(7/6). Rescaled to what is left, so that a
-// flat surface is unoccluded and a full neighbourhood still occludes fully.
-VO_SHARED float vo_beyondTangentPlane(float fraction, float height, float sigma)
+// there: the half-space under a plane height h below the sample fills
+// Phi(-h / s) of a Gaussian neighbourhood of deviation s, with material of
+// occluding fraction fill (1 for an isosurface's solid; the sample's own
+// opacity for an opacity map). A level's lookup is its Gaussian (sigma, one
+// level voxel) and the trilinear interpolation's tent, whose variance along
+// an axis is f (1 - f) voxels^2, 1/6 on average: s = sigma sqrt(7/6).
+// Rescaled to the rest of the neighbourhood, so that a flat surface is
+// unoccluded and a full neighbourhood still occludes fully.
+VO_SHARED float vo_beyondFilledTangentPlane(float fraction, float height, float sigma, float fill)
 {
   float plane = vo_normalDistribution(-height / max(1.0801234f * sigma, 1e-30f));
-  return clamp((fraction - plane) / max(1.0f - plane, 1e-3f), 0.0f, 1.0f);
+  return clamp((fraction - fill * plane) / max(1.0f - plane, 1e-3f), 0.0f, 1.0f);
+}
+
+VO_SHARED float vo_beyondTangentPlane(float fraction, float height, float sigma)
+{
+  return vo_beyondFilledTangentPlane(fraction, height, sigma, 1.0f);
 }

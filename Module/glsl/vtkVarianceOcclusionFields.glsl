@@ -65,6 +65,11 @@ uniform float vo_croppingPlanes[6];
 uniform int vo_croppingFlags;
 uniform int vo_numberOfClipPlanes;
 uniform vec4 vo_clipPlanes[VO_MAXIMUM_CLIP_PLANES]; // kept where dot(xyz, p) + w >= 0
+// Composite blend mode (vtkVarianceOcclusionComposite.glsl).
+uniform int vo_opacityMap; // the levels are an opacity map's
+uniform int vo_compositeThresholdMode;
+uniform float vo_compositeThreshold; // the opacity level's scalar, data units
+uniform int vo_opacityWeightedShadows;
 
 mat4 vo_textureToDataset;
 int vo_interval;
@@ -75,6 +80,12 @@ vec3 vo_hitPosition;
 vec3 vo_hitPrevious;
 bool vo_hitBracketed;
 int vo_hitIsovalue;
+// What the composite sample changes in the shared steps: the opacity that
+// fills the tangent plane's half-space, the weight of the shadows, and the
+// side of the threshold the hard-shadow march starts on (0: the origin's).
+float vo_planeFill = 1.0;
+float vo_shadowWeight = 1.0;
+float vo_hardShadowSide = 0.0;
 
 // VTK's opacity and color functions take a component for independent
 // components and none otherwise.

@@ -128,7 +128,7 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
     {
       shadow = vo_softShadow(origin, toLight, reach, threshold);
     }
-    float visibility = 1.0 - vo_shadowStrength * shadow;
+    float visibility = 1.0 - vo_shadowStrength * vo_shadowWeight * shadow;
     float weight = vo_lightWeight(light, p, facing, toLight);
     weighted += weight * visibility;
     weights += weight;
@@ -138,10 +138,41 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
   return weights > 0.0 ? weighted / weights : meanVisibility;
 }
 
-// Step 7: VTK's own lighting of the hit, split into the ambient, diffuse and
-// specular terms that occlusion and shadows attenuate. computeLighting is
-// affine in the color: with the color zeroed only the light-colored ambient
-// (VTK's model for more than a headlight) and the specular remain.
+// Step 7: VTK's own lighting of a sample, lit (its computeColor for color
+// at the given opacity), split into the ambient, diffuse and specular
+// terms that occlusion and shadows attenuate. computeLighting is affine in
+// the color: with the color zeroed only the light-colored ambient (VTK's
+// model for more than a headlight) and the specular remain.
+vec3 vo_splitLighting(vec4 lit, vec3 color, float opacity, int component, float ambientLight,
+  float visibility)
+{
+  vec3 withoutColor =
+    clamp(computeLighting(vec4(vec3(0.0), opacity), component, 0.0).rgb, 0.0, 1.0);
+#if VO_LIGHT_AMBIENT_FROM_LIGHTS
+  vec3 lightAmbient = vec3(0.0);
+  for (int light = 0; light < in_numberOfLights; ++light)
+  {
+    lightAmbient += in_lightAmbientColor[light];
+  }
+  vec3 ambient = min(in_ambient[component] * lightAmbient, withoutColor);
+  vec3 diffuse = lit.rgb - withoutColor;
+#else
+  vec3 ambient = min(in_ambient[component] * color, lit.rgb - withoutColor);
+  vec3 diffuse = lit.rgb - withoutColor - ambient;
+#endif
+  vec3 specular = withoutColor - (VO_LIGHT_AMBIENT_FROM_LIGHTS == 1 ? ambient : vec3(0.0));
+  return clamp(ambientLight * ambient + visibility * (ambientLight * diffuse + specular), 0.0, 1.0);
+}
+
+// The color of the transfer function at a value in data units, from the
+// mapper's table; its alpha is the scalar opacity before VTK's correction
+// for the sample distance.
+vec4 vo_transferFunction(float value)
+{
+  float u = (value - vo_colorRange.x) / max(vo_colorRange.y - vo_colorRange.x, 1e-30);
+  return texture(vo_colorTable, vec2(clamp(u, 0.0, 1.0), 0.5));
+}
+
 vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float visibility)
 {
   vec4 lit = VO_COMPUTE_COLOR(scalar, opacity);
@@ -149,26 +180,9 @@ vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float
   {
     return vec4(ambientLight * lit.rgb, lit.a);
   }
-  vec3 withoutColor =
-    clamp(computeLighting(vec4(vec3(0.0), opacity), VO_LIGHTING_COMPONENT, 0.0).rgb, 0.0, 1.0);
-#if VO_LIGHT_AMBIENT_FROM_LIGHTS
-  vec3 lightAmbient = vec3(0.0);
-  for (int light = 0; light < in_numberOfLights; ++light)
-  {
-    lightAmbient += in_lightAmbientColor[light];
-  }
-  vec3 ambient = min(in_ambient[VO_LIGHTING_COMPONENT] * lightAmbient, withoutColor);
-  vec3 diffuse = lit.rgb - withoutColor;
-#else
-  float u = (vo_isovalues[vo_hitIsovalue] - vo_colorRange.x) /
-    max(vo_colorRange.y - vo_colorRange.x, 1e-30);
-  vec3 color = texture(vo_colorTable, vec2(clamp(u, 0.0, 1.0), 0.5)).rgb;
-  vec3 ambient = min(in_ambient[VO_LIGHTING_COMPONENT] * color, lit.rgb - withoutColor);
-  vec3 diffuse = lit.rgb - withoutColor - ambient;
-#endif
-  vec3 specular = withoutColor - (VO_LIGHT_AMBIENT_FROM_LIGHTS == 1 ? ambient : vec3(0.0));
-  vec3 result = ambientLight * ambient + visibility * (ambientLight * diffuse + specular);
-  return vec4(clamp(result, 0.0, 1.0), lit.a);
+  vec3 color = vo_transferFunction(vo_isovalues[vo_hitIsovalue]).rgb;
+  return vec4(
+    vo_splitLighting(lit, color, opacity, VO_LIGHTING_COMPONENT, ambientLight, visibility), lit.a);
 }
 
 // The shaded crossing of isovalue index iso between texture positions

@@ -7,7 +7,8 @@
 // other side of the isovalue than the origin occludes.
 float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
 {
-  float side = vo_crossingValue(vo_texturePosition(origin)) - iso;
+  float side =
+    vo_hardShadowSide != 0.0 ? vo_hardShadowSide : vo_crossingValue(vo_texturePosition(origin)) - iso;
   float d = vo_shadowStep;
   for (int s = 0; s < vo_shadowMaximumSteps && d < distance; ++s, d += vo_shadowStep)
   {

@@ -1,0 +1,90 @@
+//VTK::VarianceOcclusion::Composite
+// Direct volume rendering with occlusion and shadows (the composite blend
+// mode, the paper's Figure 11). VTK's own composite sample stays as it is
+// (opacity, compositing, components, early termination); only its calls of
+// computeColor are renamed vo_compositeColor, which lights the sample with
+// VTK's own lighting and attenuates the ambient and diffuse terms by the
+// occlusion around the sample and the direct light by its shadows.
+
+// The threshold a neighbourhood value must exceed to occlude the sample of
+// the given value, in data units: its own value, or the lowest value the
+// opacity function makes more opaque than CompositeOpacityLevel.
+float vo_compositeOcclusionThreshold(float value)
+{
+  return vo_compositeThresholdMode == VO_COMPOSITE_THRESHOLD_SAMPLE_VALUE ? value
+                                                                           : vo_compositeThreshold;
+}
+
+// VTK's lit color of the sample, with occlusion and shadows; the sample is
+// at VTK's g_dataPos. The color for the ambient term under a lone headlight
+// is the transfer function's, or the scalars' own with dependent RGB(A)
+// components.
+vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
+{
+  if (vo_ambientOcclusion == 0 && vo_shadowMode == VO_SHADOW_NONE && vo_outputMode == 0)
+  {
+    return lit;
+  }
+  vec3 p = vo_datasetPosition(g_dataPos);
+  vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
+  vec3 n = vo_outwardNormal(g_dataPos, toEye);
+  vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
+  float value = vo_scalar(g_dataPos);
+  vec4 transfer = vo_transferFunction(value);
+  float thresholdValue = vo_compositeOcclusionThreshold(value);
+  float threshold = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
+
+  // The opacity map's tangent half-space holds the sample's own material.
+  vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
+  float occlusion = 0.0;
+  if (vo_ambientOcclusion == 1)
+  {
+    occlusion = vo_occlusion(p, n, toEye, threshold);
+  }
+  float meanVisibility = 1.0;
+  float visibility = 1.0;
+  if (vo_shadowMode != VO_SHADOW_NONE && vo_shade == 1)
+  {
+    vo_shadowWeight = vo_opacityWeightedShadows == 1 ? transfer.a : 1.0;
+    // A hard shadow is cast by whatever lies at or above the threshold.
+    vo_hardShadowSide = -1.0;
+    vec2 range = in_scalarsRange[VO_CROSSING_COMPONENT];
+    float iso = (thresholdValue - range.x) / max(range.y - range.x, 1e-30);
+    visibility = vo_visibility(p, n, facing, iso, threshold, meanVisibility);
+    vo_shadowWeight = 1.0;
+    vo_hardShadowSide = 0.0;
+  }
+  vo_planeFill = 1.0;
+
+  if (vo_outputMode == VO_OUTPUT_OCCLUSION_ONLY)
+  {
+    return vec4(vec3(1.0 - occlusion), lit.a);
+  }
+  if (vo_outputMode == VO_OUTPUT_SHADOW_ONLY)
+  {
+    return vec4(vec3(meanVisibility), lit.a);
+  }
+  float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
+  if (vo_shade == 0)
+  {
+    return vec4(ambientLight * lit.rgb, lit.a);
+  }
+#if VO_COLOR_FROM_SCALARS
+  vec3 color = scalar.rgb;
+#else
+  vec3 color = transfer.rgb;
+#endif
+  return vec4(vo_splitLighting(lit, color, opacity, component, ambientLight, visibility), lit.a);
+}
+
+vec4 vo_compositeColor(vec4 scalar, float opacity)
+{
+  return vo_compositeShade(computeColor(scalar, opacity), scalar, opacity, 0);
+}
+
+#if VO_INDEPENDENT_COMPONENTS
+vec4 vo_compositeColor(vec4 scalar, float opacity, int component)
+{
+  return vo_compositeShade(computeColor(scalar, opacity, component), scalar, opacity, component);
+}
+#endif
