@@ -299,8 +299,7 @@ void vtkVarianceOcclusionParameters::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadowStepLength: " << this->ShadowStepLength << "\n";
   os << indent << "ShadowMaximumDistance: " << this->ShadowMaximumDistance << "\n";
   os << indent << "CutAwayMaterialOccludes: " << onOff(this->CutAwayMaterialOccludes) << "\n";
-  os << indent << "CompositeOcclusionModel: " << this->GetCompositeOcclusionModelAsString()
-     << "\n";
+  os << indent << "CompositeOcclusionModel: " << this->GetCompositeOcclusionModelAsString() << "\n";
   os << indent << "CompositeThresholdMode: " << this->GetCompositeThresholdModeAsString() << "\n";
   os << indent << "CompositeOpacityLevel: " << this->CompositeOpacityLevel << "\n";
   os << indent << "OpacityWeightedShadows: " << onOff(this->OpacityWeightedShadows) << "\n";

@@ -75,7 +75,10 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CrossingComponent != other.CrossingComponent ||
     this->MapComponent != other.MapComponent ||
     this->TranslucentCrossings != other.TranslucentCrossings ||
-    this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars;
+    this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars ||
+    this->CompositeOcclusion != other.CompositeOcclusion ||
+    this->CompositeSampling != other.CompositeSampling ||
+    this->CompositeShadows != other.CompositeShadows;
 }
 
 //------------------------------------------------------------------------------
@@ -122,7 +125,12 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "#define VO_MAP_COMPONENT " << this->Shader.MapComponent << "\n"
                << "#define VO_TRANSLUCENT_CROSSINGS " << (this->Shader.TranslucentCrossings ? 1 : 0)
                << "\n"
-               << "#define VO_COLOR_FROM_SCALARS " << (this->Shader.ColorFromScalars ? 1 : 0) << "\n"
+               << "#define VO_COLOR_FROM_SCALARS " << (this->Shader.ColorFromScalars ? 1 : 0)
+               << "\n"
+               << "#define VO_COMPOSITE_OCCLUSION " << (this->Shader.CompositeOcclusion ? 1 : 0)
+               << "\n"
+               << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
+               << "#define VO_COMPOSITE_SHADOWS " << (this->Shader.CompositeShadows ? 1 : 0) << "\n"
                << LightModelTag << "\n"
                << "#define VO_SHARED\n"
                << vtkVarianceOcclusionBounds << "\n"
@@ -212,8 +220,7 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
   {
     const size_t begin = fragmentShader.find(CompositeBegin);
     const size_t end = fragmentShader.find(CompositeEnd);
-    std::string sample =
-      begin != std::string::npos && end != std::string::npos && end > begin
+    std::string sample = begin != std::string::npos && end != std::string::npos && end > begin
       ? fragmentShader.substr(begin, end - begin)
       : std::string();
     if (sample.find("computeColor(") == std::string::npos)
@@ -326,6 +333,9 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TranslucentCrossings: " << this->Shader.TranslucentCrossings << "\n";
   os << indent << "Composite: " << this->Shader.Composite << "\n";
   os << indent << "ColorFromScalars: " << this->Shader.ColorFromScalars << "\n";
+  os << indent << "CompositeOcclusion: " << this->Shader.CompositeOcclusion << "\n";
+  os << indent << "CompositeSampling: " << this->Shader.CompositeSampling << "\n";
+  os << indent << "CompositeShadows: " << this->Shader.CompositeShadows << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";

@@ -65,6 +65,11 @@ public:
     bool Composite = false;
     // Dependent components of three or four: the scalars are the color.
     bool ColorFromScalars = false;
+    // What the composite sample computes, compiled in or out: a software
+    // GL runs every branch of every sample, taken or not.
+    bool CompositeOcclusion = false;
+    int CompositeSampling = 0;
+    bool CompositeShadows = false;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

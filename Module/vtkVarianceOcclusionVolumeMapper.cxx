@@ -450,6 +450,12 @@ bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
   {
     return false;
   }
+  if (composite && !this->Parameters->GetAmbientOcclusion() &&
+    this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowNone &&
+    this->OutputMode == OutputShaded)
+  {
+    return false; // nothing to add: VTK's own composite
+  }
   if (!composite && volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {
     // VTK draws nothing, silently.
@@ -673,8 +679,8 @@ namespace
 /// what the cuts remove, and NaN, is 0.
 template <typename T>
 void FillOpacity(const T* source, int components, int component, const std::vector<float>& table,
-  double low, double high, bool cut, vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u,
-  float* target)
+  double low, double high, bool cut, vtkImageData* image,
+  const vtkVarianceOcclusionFrameUniforms& u, float* target)
 {
   int dims[3], extent[6];
   image->GetDimensions(dims);
@@ -762,15 +768,15 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
       switch (scalars->GetDataType())
       {
         vtkTemplateMacro(FillOpacity(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-          scalars->GetNumberOfComponents(), component, table, in.ScalarRange[0],
-          in.ScalarRange[1], cut, input, u, opacities->GetPointer(0));
-          filled = true);
+          scalars->GetNumberOfComponents(), component, table, in.ScalarRange[0], in.ScalarRange[1],
+          cut, input, u, opacities->GetPointer(0));
+                         filled = true);
       }
     }
     if (!filled)
     {
-      vtkErrorMacro("The scalars of type " << scalars->GetDataTypeAsString()
-                                           << " cannot make an opacity map.");
+      vtkErrorMacro(
+        "The scalars of type " << scalars->GetDataTypeAsString() << " cannot make an opacity map.");
       return false;
     }
     image->GetPointData()->SetScalars(opacities);
@@ -1497,9 +1503,9 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   // The composite blend mode.
   u.OpacityMap = this->UsesOpacityMap() ? 1 : 0;
   u.CompositeThresholdMode = p->GetCompositeThresholdMode();
-  const double threshold = vtkVarianceOcclusionParameters::FindOpacityThreshold(
-    property->GetScalarOpacity(u.MapComponent), in.ScalarRange[0], in.ScalarRange[1],
-    p->GetCompositeOpacityLevel());
+  const double threshold =
+    vtkVarianceOcclusionParameters::FindOpacityThreshold(property->GetScalarOpacity(u.MapComponent),
+      in.ScalarRange[0], in.ScalarRange[1], p->GetCompositeOpacityLevel());
   u.CompositeThreshold = std::isfinite(threshold) ? static_cast<float>(threshold) : 1e30f;
   u.OpacityWeightedShadows = p->GetOpacityWeightedShadows() ? 1 : 0;
 }
@@ -1529,6 +1535,14 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.GradientOpacity || this->HasTranslucentIsovalue(property, u.CrossingComponent);
   structure.Composite = this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND;
   structure.ColorFromScalars = components >= 3 && !property->GetIndependentComponents();
+  if (structure.Composite)
+  {
+    structure.CompositeOcclusion =
+      this->Parameters->GetAmbientOcclusion() || this->OutputMode == OutputOcclusionOnly;
+    structure.CompositeSampling = this->Parameters->GetOcclusionSampling();
+    structure.CompositeShadows =
+      this->Parameters->GetShadowMode() != vtkVarianceOcclusionParameters::ShadowNone;
+  }
   this->Internals->Pass->SetShaderStructure(structure);
 }
 

@@ -21,10 +21,6 @@ float vo_compositeOcclusionThreshold(float value)
 // components.
 vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
 {
-  if (vo_ambientOcclusion == 0 && vo_shadowMode == VO_SHADOW_NONE && vo_outputMode == 0)
-  {
-    return lit;
-  }
   vec3 p = vo_datasetPosition(g_dataPos);
   vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
   vec3 n = vo_outwardNormal(g_dataPos, toEye);
@@ -34,16 +30,23 @@ vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
   float thresholdValue = vo_compositeOcclusionThreshold(value);
   float threshold = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
 
+  // The shader is built for the occlusion, sampling and shadows in use:
+  // software GL runs every branch of a sample, taken or not.
+  float occlusion = 0.0;
+#if VO_COMPOSITE_OCCLUSION
   // The opacity map's tangent half-space holds the sample's own material.
   vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
-  float occlusion = 0.0;
-  if (vo_ambientOcclusion == 1)
-  {
-    occlusion = vo_occlusion(p, n, toEye, threshold);
-  }
+#if VO_COMPOSITE_SAMPLING == VO_SAMPLING_CONES
+  occlusion = vo_coneOcclusion(p, n, threshold, 0.0);
+#else
+  occlusion = vo_normalOcclusion(p, vo_viewDependent == 1 ? normalize(n + toEye) : n, threshold);
+#endif
+  vo_planeFill = 1.0;
+#endif
   float meanVisibility = 1.0;
   float visibility = 1.0;
-  if (vo_shadowMode != VO_SHADOW_NONE && vo_shade == 1)
+#if VO_COMPOSITE_SHADOWS
+  if (vo_shade == 1)
   {
     vo_shadowWeight = vo_opacityWeightedShadows == 1 ? transfer.a : 1.0;
     // A hard shadow is cast by whatever lies at or above the threshold.
@@ -54,7 +57,7 @@ vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
     vo_shadowWeight = 1.0;
     vo_hardShadowSide = 0.0;
   }
-  vo_planeFill = 1.0;
+#endif
 
   if (vo_outputMode == VO_OUTPUT_OCCLUSION_ONLY)
   {

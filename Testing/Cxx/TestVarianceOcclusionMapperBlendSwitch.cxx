@@ -3,8 +3,9 @@
 // volume's keys (VTK 9.1 then sizes its framebuffer from a pass that is not
 // there and crashes), and each frame must equal the stock mapper's frame in
 // that mode. A correct run prints one line per frame, each "ok"; the
-// isosurface frames differ from stock only by occlusion, so they are only
-// checked to darken.
+// isosurface and composite frames differ from stock only by occlusion, so
+// they are only checked to darken (TestVarianceOcclusionMapperComposite
+// checks the composite occlusion against the CPU reference).
 
 #include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
@@ -66,7 +67,7 @@ int TestVarianceOcclusionMapperBlendSwitch(int, char*[])
     const auto difference = vtkVarianceOcclusionTest::ComparePictures(reference, picture);
     const double mean = difference.Mean;
     bool passed = clean;
-    if (mode == vtkVolumeMapper::ISOSURFACE_BLEND)
+    if (mode == vtkVolumeMapper::ISOSURFACE_BLEND || mode == vtkVolumeMapper::COMPOSITE_BLEND)
     {
       passed = passed && mean > 1.0 && difference.Signed < 0.0;
     }

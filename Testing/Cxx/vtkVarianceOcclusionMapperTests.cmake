@@ -23,6 +23,8 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperSceneShadows.cxx
   TestVarianceOcclusionMapperEngine.cxx
   TestVarianceOcclusionMapperCropClip.cxx
+  TestVarianceOcclusionMapperComposite.cxx
+  TestVarianceOcclusionMapperCompositeFoot.cxx
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionMapperCxxTests mapper_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
@@ -31,6 +33,8 @@ target_link_libraries(vtkVarianceOcclusionMapperCxxTests PRIVATE glm::glm)
 target_compile_definitions(vtkVarianceOcclusionMapperCxxTests PRIVATE
   "VARIANCE_OCCLUSION_DATA_DIRECTORY=\"${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data\"")
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperEngine
+  VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperComposite
+  VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperCompositeFoot
   PROPERTIES SKIP_RETURN_CODE 125)
 # The oracle compiles the shipped estimators (Module/glsl/*Bounds.glsl).
 target_include_directories(vtkVarianceOcclusionMapperCxxTests PRIVATE
