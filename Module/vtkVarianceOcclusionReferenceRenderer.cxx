@@ -17,11 +17,14 @@
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVolumeProperty.h"
+#include "vtkColorTransferFunction.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
@@ -37,6 +40,8 @@ vtkStandardNewMacro(vtkVarianceOcclusionReferenceRenderer);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, OcclusionMap, vtkVarianceOcclusionMap);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, ClippingPlanes, vtkPlaneCollection);
+vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, VolumeProperty, vtkVolumeProperty);
+vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, OpacityMap, vtkVarianceOcclusionMap);
 
 namespace
 {
@@ -353,6 +358,93 @@ struct Random
   double Uniform() { return static_cast<double>(this->Next() >> 11) * (1.0 / 9007199254740992.0); }
 };
 
+/// A vtkPiecewiseFunction's nodes, evaluated as it evaluates them (linear
+/// between nodes, with midpoint and sharpness), read-only for the threads.
+struct OpacityCurve
+{
+  struct Node
+  {
+    double X, Y, Midpoint, Sharpness;
+  };
+  std::vector<Node> Nodes;
+  bool Clamping = true;
+
+  void Copy(vtkPiecewiseFunction* function)
+  {
+    this->Nodes.clear();
+    this->Clamping = function->GetClamping() != 0;
+    for (int i = 0; i < function->GetSize(); ++i)
+    {
+      double node[4];
+      function->GetNodeValue(i, node);
+      this->Nodes.push_back({ node[0], node[1], node[2], node[3] });
+    }
+    std::sort(this->Nodes.begin(), this->Nodes.end(),
+      [](const Node& a, const Node& b) { return a.X < b.X; });
+  }
+
+  double Evaluate(double x) const
+  {
+    if (this->Nodes.empty() || !(x == x))
+    {
+      return 0.0;
+    }
+    double value;
+    if (x <= this->Nodes.front().X)
+    {
+      value = this->Clamping || x == this->Nodes.front().X ? this->Nodes.front().Y : 0.0;
+    }
+    else if (x >= this->Nodes.back().X)
+    {
+      value = this->Clamping || x == this->Nodes.back().X ? this->Nodes.back().Y : 0.0;
+    }
+    else
+    {
+      size_t i = 1;
+      while (this->Nodes[i].X < x)
+      {
+        ++i;
+      }
+      const Node& a = this->Nodes[i - 1];
+      const Node& b = this->Nodes[i];
+      const double width = b.X - a.X;
+      double u = width > 0.0 ? (x - a.X) / width : 1.0;
+      // vtkPiecewiseFunction::GetTable's curve between two nodes.
+      const double midpoint = std::min(0.99999, std::max(0.00001, a.Midpoint));
+      u = u < midpoint ? 0.5 * u / midpoint : 0.5 + 0.5 * (u - midpoint) / (1.0 - midpoint);
+      if (a.Sharpness > 0.99)
+      {
+        value = u < 0.5 ? a.Y : b.Y;
+      }
+      else if (a.Sharpness < 0.01)
+      {
+        value = (1.0 - u) * a.Y + u * b.Y;
+      }
+      else
+      {
+        if (u < 0.5)
+        {
+          u = 0.5 * std::pow(u * 2.0, 1.0 + 10.0 * a.Sharpness);
+        }
+        else if (u > 0.5)
+        {
+          u = 1.0 - 0.5 * std::pow((1.0 - u) * 2.0, 1.0 + 10.0 * a.Sharpness);
+        }
+        const double ss = u * u, sss = ss * u;
+        const double h1 = 2.0 * sss - 3.0 * ss + 1.0;
+        const double h2 = -2.0 * sss + 3.0 * ss;
+        const double h3 = sss - 2.0 * ss + u;
+        const double h4 = sss - ss;
+        const double slope = b.Y - a.Y;
+        const double t = (1.0 - a.Sharpness) * slope;
+        value = h1 * a.Y + h2 * b.Y + h3 * t + h4 * t;
+        value = std::min(std::max(a.Y, b.Y), std::max(std::min(a.Y, b.Y), value));
+      }
+    }
+    return std::min(1.0, std::max(0.0, value));
+  }
+};
+
 /// Everything RequestData computes per pixel, shared by the threads.
 struct Renderer
 {
@@ -439,6 +531,29 @@ struct Renderer
   float* RayTraced = nullptr;
   float* Neighbourhood = nullptr;
   float* Shadow = nullptr;
+
+  // The composite blend mode.
+  bool Composite = false;
+  OpacityCurve Opacity;
+  /// The mapper's 1024-entry tables over [TableLow, TableHigh]: its
+  /// unweighted opacity (the shader's transfer.a) and the color.
+  std::vector<float> TableAlpha;
+  std::vector<float> TableColor;
+  double TableLow = 0.0, TableHigh = 1.0;
+  double UnitDistance = 1.0;
+  int CompositeThresholdMode = 0;
+  double CompositeThreshold = 0.0; // data units, +inf: nothing occludes
+  bool OpacityModel = false;
+  bool Shade = false;
+  double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0;
+  double OcclusionStrength = 1.0, ShadowStrength = 1.0;
+  bool OpacityWeightedShadows = true;
+  float* Alpha = nullptr;
+  float* MapOnly = nullptr;
+  float* RaysOnly = nullptr;
+  float* ShadowOnly = nullptr;
+  float* Color = nullptr;
+  float* ColorUnoccluded = nullptr;
 
   mutable vtkSMPThreadLocal<NeighbourhoodScratch> Scratch;
 
@@ -671,6 +786,280 @@ struct Renderer
     return this->FirstEntry(p + this->Lift * n, toLight, distance) >= 0.0 ? 0.0 : 1.0;
   }
 
+  /// The mapper's table at value s, read as a linear-filtered texture.
+  double TableLookup(const std::vector<float>& table, int components, int c, double s) const
+  {
+    const int size = static_cast<int>(table.size()) / components;
+    const double u = glm::clamp(
+      (s - this->TableLow) / std::max(this->TableHigh - this->TableLow, 1e-30), 0.0, 1.0);
+    const double x = glm::clamp(u * size - 0.5, 0.0, static_cast<double>(size - 1));
+    const int i = std::min(static_cast<int>(x), size - 2);
+    const double f = x - i;
+    return (1.0 - f) * table[components * i + c] + f * table[components * (i + 1) + c];
+  }
+
+  /// VTK's opacity of a step of the given length at value s.
+  double CorrectedOpacity(double s, double length) const
+  {
+    const double a = this->Opacity.Evaluate(s);
+    return a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / this->UnitDistance);
+  }
+
+  /// The estimate of level's occluding fraction at q, as vo_estimate.
+  double CompositeFraction(int level, const dvec3& q, double t) const
+  {
+    const glm::vec4 m(this->Levels[level].Sample(q));
+    if (this->OpacityModel)
+    {
+      return vtkVarianceOcclusionGLSL::vo_opacityMapFraction(
+        m.x, static_cast<float>(this->Shift), static_cast<float>(this->Scale));
+    }
+    const bool half = this->Levels[level].Float16 != nullptr;
+    return this->Estimator == vtkVarianceOcclusionParameters::EstimatorChebyshev
+      ? vtkVarianceOcclusionGLSL::vo_chebyshevBound(glm::vec2(m), static_cast<float>(t),
+          static_cast<float>(this->MinimumVariance),
+          half ? VO_VARIANCE_NOISE_FLOAT16 : VO_VARIANCE_NOISE_FLOAT32)
+      : vtkVarianceOcclusionGLSL::vo_fourMomentEstimate(m, static_cast<float>(t),
+          half ? VO_MOMENT_BIAS_FLOAT16 : VO_MOMENT_BIAS_FLOAT32,
+          static_cast<float>(this->UpperWeight));
+  }
+
+  /// The shader's vo_occlusion(p, n, toEye, t) of a composite sample, the
+  /// cones' tangent plane filled with fill.
+  double CompositeMapOcclusion(
+    const dvec3& p, const dvec3& n, const dvec3& toEye, double t, double fill) const
+  {
+    const int levels = static_cast<int>(this->Levels.size());
+    if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
+    {
+      const double planeOffset =
+        this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdIsovalue
+        ? -this->HalfVoxelAlong(n)
+        : 0.0;
+      double occlusion = 0.0;
+      for (int k = 0; k < this->Cones; ++k)
+      {
+        const dvec3 axis(vtkVarianceOcclusionGLSL::vo_coneAxis(glm::vec3(n), k, this->Cones));
+        double cone = 0.0;
+        for (int level = 0; level < levels; ++level)
+        {
+          const float sigma = static_cast<float>(this->Levels[level].Sigma);
+          const double s = vtkVarianceOcclusionGLSL::vo_coneDistance(this->Cones, sigma);
+          const float height = static_cast<float>(s * glm::dot(axis, n) + planeOffset);
+          const double f = vtkVarianceOcclusionGLSL::vo_beyondFilledTangentPlane(
+            static_cast<float>(this->CompositeFraction(level, p + axis * s, t)), height, sigma,
+            static_cast<float>(fill));
+          cone += (1.0 - cone) * f;
+        }
+        occlusion += vtkVarianceOcclusionGLSL::vo_coneWeight(k, this->Cones) * cone;
+      }
+      return occlusion;
+    }
+    const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
+    double combined = 0.0;
+    for (int level = 0; level < levels; ++level)
+    {
+      const double o = this->CompositeFraction(
+        level, p + direction * (this->OffsetScale * this->Levels[level].Sigma), t);
+      combined = this->Combine == vtkVarianceOcclusionParameters::CombineMaximum
+        ? glm::max(combined, o)
+        : combined + o / levels;
+    }
+    return combined;
+  }
+
+  /// The opacity accumulated along p + s d, s in [0, reach], through the
+  /// opacity field: K segments sampled at their midpoints, each weighted by
+  /// the falloff model.
+  double AccumulatedOpacity(const dvec3& p, const dvec3& d, double reach, bool falloff) const
+  {
+    const Field& field = *this->Occluder;
+    const int segments = std::max(1, static_cast<int>(std::lround(reach / this->Step)));
+    const double length = reach / segments;
+    double transmittance = 1.0, accumulated = 0.0;
+    for (int k = 0; k < segments && transmittance >= 1e-4; ++k)
+    {
+      const double s = (k + 0.5) * length;
+      const dvec3 q = p + s * d;
+      if (!field.Inside(q))
+      {
+        break; // outside is empty, and the volume is convex
+      }
+      const double alpha = this->CorrectedOpacity(field.Sample(q), length);
+      accumulated += transmittance * alpha * (falloff ? glm::clamp(1.0 - s / reach, 0.0, 1.0) : 1.0);
+      transmittance *= 1.0 - alpha;
+    }
+    return accumulated;
+  }
+
+  double CompositeRayTraced(const dvec3& p, const dvec3& n, std::uint64_t stream) const
+  {
+    Random random(this->Seed * 0x100000001b3ULL + stream * 0x9e3779b97f4a7c15ULL + 7);
+    random.Next();
+    dvec3 tangent, bitangent;
+    Basis(n, tangent, bitangent);
+    const bool falloff = this->Model == vtkVarianceOcclusionReferenceRenderer::LinearFalloff;
+    double occluded = 0.0;
+    for (int r = 0; r < this->Rays; ++r)
+    {
+      // Cosine-weighted, stratified in u1 = sin^2 of the polar angle.
+      const double u1 = (r + random.Uniform()) / this->Rays, u2 = random.Uniform();
+      const double radius = std::sqrt(u1), phi = 2.0 * glm::pi<double>() * u2;
+      const double z = std::sqrt(std::max(0.0, 1.0 - u1));
+      const dvec3 d = glm::normalize(
+        radius * std::cos(phi) * tangent + radius * std::sin(phi) * bitangent + z * n);
+      occluded += this->AccumulatedOpacity(p, d, this->MaximumDistance, falloff);
+    }
+    return occluded / this->Rays;
+  }
+
+  /// The transmittance toward the light from origin, stepped by Step.
+  double CompositeTransmittance(const dvec3& origin) const
+  {
+    dvec3 toLight = this->LightDirection;
+    double t0 = 0.0, t1 = 1e300;
+    if (this->Positional)
+    {
+      toLight = this->LightPosition - origin;
+      t1 = glm::length(toLight);
+      if (!(t1 > 0.0))
+      {
+        return 1.0;
+      }
+      toLight /= t1;
+    }
+    const Field& field = *this->Occluder;
+    if (!field.Inside(origin) || !field.Clip(origin, toLight, t0, t1))
+    {
+      return 1.0;
+    }
+    double transmittance = 1.0;
+    for (int k = 1; k * this->Step <= t1 && transmittance >= 1e-4; ++k)
+    {
+      transmittance *= 1.0 - this->CorrectedOpacity(field.Sample(origin + k * this->Step * toLight),
+                               this->Step);
+    }
+    return transmittance;
+  }
+
+  void CompositePixel(int i, int j)
+  {
+    const vtkIdType pixel = static_cast<vtkIdType>(j) * this->Width + i;
+    this->HitMask[pixel] = this->Alpha[pixel] = this->MapOnly[pixel] = this->RaysOnly[pixel] =
+      this->ShadowOnly[pixel] = 0.0f;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Color[3 * pixel + c] = this->ColorUnoccluded[3 * pixel + c] = 0.0f;
+    }
+    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
+    const dvec3 nearPoint = this->Unproject(x, y, -1.0);
+    const dvec3 farPoint = this->Unproject(x, y, 1.0);
+    dvec3 d = farPoint - nearPoint;
+    const double length = glm::length(d);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      return;
+    }
+    d /= length;
+    double t0 = 0.0, t1 = length;
+    if (!this->Volume->Clip(nearPoint, d, t0, t1) || !this->ClipToPlanes(nearPoint, d, t0, t1))
+    {
+      return;
+    }
+    const dvec3 entry = nearPoint + t0 * d;
+    double alpha = 0.0, mapOnly = 0.0, raysOnly = 0.0, shadowOnly = 0.0;
+    dvec3 color(0.0), unoccluded(0.0);
+    const double threshold = 1.0 - 1.0 / 255.0;
+    for (int k = 0; t0 + k * this->Step <= t1 && alpha <= threshold; ++k)
+    {
+      const dvec3 p = entry + (k * this->Step) * d;
+      if (this->Cropped(p))
+      {
+        continue;
+      }
+      const double s = this->Volume->Sample(p);
+      const double a = this->Opacity.Evaluate(s);
+      if (!(a > 0.0))
+      {
+        continue;
+      }
+      const double sampleAlpha =
+        a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, this->Step / this->UnitDistance);
+      const double weight = (1.0 - alpha) * sampleAlpha;
+      const dvec3 toEye =
+        this->Parallel ? -this->ViewDirection : glm::normalize(this->CameraPosition - p);
+      const dvec3 gradient = this->Volume->Gradient(p);
+      const dvec3 n = glm::length(gradient) > 1e-12 ? -glm::normalize(gradient) : toEye;
+      const double tableAlpha = this->TableLookup(this->TableAlpha, 1, 0, s);
+
+      // The map's occlusion, as the shader's vo_compositeShade.
+      const double thresholdValue =
+        this->CompositeThresholdMode == vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
+        ? s
+        : this->CompositeThreshold;
+      double o = 0.0;
+      if (this->OpacityModel || std::isfinite(thresholdValue))
+      {
+        o = glm::clamp(this->CompositeMapOcclusion(p, n, toEye,
+                         (thresholdValue - this->Shift) * this->Scale,
+                         this->OpacityModel ? tableAlpha : 1.0),
+          0.0, 1.0);
+      }
+      if (!std::isfinite(o))
+      {
+        o = 0.0;
+      }
+      mapOnly += weight * (1.0 - o);
+      const std::uint64_t stream = static_cast<std::uint64_t>(pixel) * 0x10000ULL + k;
+      if (this->DoRays)
+      {
+        raysOnly += weight * (1.0 - glm::clamp(this->CompositeRayTraced(p, n, stream), 0.0, 1.0));
+      }
+      if (this->DoShadow)
+      {
+        const double tau = this->CompositeTransmittance(p + n * (2.0 * this->HalfVoxelAlong(n)));
+        const double w = this->OpacityWeightedShadows ? tableAlpha : 1.0;
+        shadowOnly += weight * glm::clamp(1.0 - this->ShadowStrength * w * (1.0 - tau), 0.0, 1.0);
+      }
+
+      // VTK's lighting, split (a headlight: toward the eye).
+      const dvec3 c(this->TableLookup(this->TableColor, 3, 0, s),
+        this->TableLookup(this->TableColor, 3, 1, s), this->TableLookup(this->TableColor, 3, 2, s));
+      const double ambientLight = 1.0 - this->OcclusionStrength * o;
+      dvec3 lit, litUnoccluded;
+      if (this->Shade)
+      {
+        const double nDotL = std::abs(glm::dot(n, toEye));
+        const dvec3 ambient = this->Ambient * c;
+        const dvec3 diffuse = this->Diffuse * nDotL * c;
+        const dvec3 specular(this->Specular * std::pow(nDotL, this->SpecularPower));
+        lit = glm::clamp(ambientLight * (ambient + diffuse) + specular, 0.0, 1.0);
+        litUnoccluded = glm::clamp(ambient + diffuse + specular, 0.0, 1.0);
+      }
+      else
+      {
+        lit = ambientLight * c;
+        litUnoccluded = c;
+      }
+      color += weight * lit;
+      unoccluded += weight * litUnoccluded;
+      alpha += weight;
+    }
+    auto finite = [](double value)
+    { return std::isfinite(value) ? static_cast<float>(value) : 0.0f; };
+    this->HitMask[pixel] = alpha > 0.0 ? 1.0f : 0.0f;
+    this->Alpha[pixel] = finite(alpha);
+    this->MapOnly[pixel] = finite(mapOnly);
+    this->RaysOnly[pixel] = finite(raysOnly);
+    this->ShadowOnly[pixel] = finite(shadowOnly);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Color[3 * pixel + c] = finite(color[c]);
+      this->ColorUnoccluded[3 * pixel + c] = finite(unoccluded[c]);
+    }
+  }
+
   void Pixel(int i, int j)
   {
     const vtkIdType pixel = static_cast<vtkIdType>(j) * this->Width + i;
@@ -892,6 +1281,27 @@ vtkVarianceOcclusionReferenceRenderer::~vtkVarianceOcclusionReferenceRenderer()
   this->SetCamera(nullptr);
   this->SetOcclusionMap(nullptr);
   this->SetClippingPlanes(nullptr);
+  this->SetVolumeProperty(nullptr);
+  this->SetOpacityMap(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkVarianceOcclusionReferenceRenderer::GetBlendModeAsString()
+{
+  return this->BlendMode == CompositeBlend ? "Composite" : "Isosurface";
+}
+
+//------------------------------------------------------------------------------
+double vtkVarianceOcclusionReferenceRenderer::EvaluateOpacity(
+  vtkPiecewiseFunction* function, double s)
+{
+  if (!function)
+  {
+    return 0.0;
+  }
+  OpacityCurve curve;
+  curve.Copy(function);
+  return curve.Evaluate(s);
 }
 
 //------------------------------------------------------------------------------
@@ -913,6 +1323,16 @@ vtkMTimeType vtkVarianceOcclusionReferenceRenderer::GetMTime()
     time = std::max(time, this->OcclusionMap->GetMTime());
   }
   time = std::max(time, this->Parameters->GetMTime());
+  if (this->OpacityMap)
+  {
+    time = std::max(time, this->OpacityMap->GetMTime());
+  }
+  if (this->VolumeProperty && this->BlendMode == CompositeBlend)
+  {
+    time = std::max(time, this->VolumeProperty->GetMTime());
+    time = std::max(time, this->VolumeProperty->GetScalarOpacity(0)->GetMTime());
+    time = std::max(time, this->VolumeProperty->GetRGBTransferFunction(0)->GetMTime());
+  }
   if (this->ClippingPlanes)
   {
     time = std::max(time, this->ClippingPlanes->GetMTime());
@@ -984,6 +1404,22 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   if (!this->Camera)
   {
     vtkErrorMacro("No camera: call SetCamera() before updating.");
+    return 0;
+  }
+  const bool composite = this->BlendMode == CompositeBlend;
+  const bool opacityModel = composite &&
+    this->Parameters->GetCompositeOcclusionModel() ==
+      vtkVarianceOcclusionParameters::CompositeOpacityMap;
+  if (composite && !this->VolumeProperty)
+  {
+    vtkErrorMacro("The composite blend mode needs a volume property: call SetVolumeProperty() "
+                  "with the scalar opacity and color functions.");
+    return 0;
+  }
+  if (composite && !(this->VolumeProperty->GetScalarOpacityUnitDistance(0) > 0.0))
+  {
+    vtkErrorMacro("The volume property's scalar opacity unit distance must be positive, got "
+      << this->VolumeProperty->GetScalarOpacityUnitDistance(0) << ".");
     return 0;
   }
   if (this->ImageSize[0] <= 0 || this->ImageSize[1] <= 0)
@@ -1122,8 +1558,88 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     visibleImage->GetPointData()->SetScalars(values);
   }
 
-  // The map: the user's, or one built from the input (its visible part).
-  vtkVarianceOcclusionMap* map = this->OcclusionMap;
+  // The map: the user's, or one built from the input (its visible part);
+  // for the composite blend mode's opacity model, the opacity map.
+  vtkVarianceOcclusionMap* map = opacityModel ? this->OpacityMap : this->OcclusionMap;
+  vtkPiecewiseFunction* opacityFunction =
+    composite ? this->VolumeProperty->GetScalarOpacity(0) : nullptr;
+  if (opacityModel && map && !(map->GetScalarShift() == 0.0 && map->GetScalarScale() == 1.0))
+  {
+    double normalization[2];
+    map->GetNormalizationRange(normalization);
+    if (!(normalization[0] == 0.0 && normalization[1] == 1.0))
+    {
+      vtkErrorMacro("CompositeOpacityMap needs a map of opacities normalised over [0, 1] (e.g. "
+                    "the mapper's GetOpacityMap()); the OpacityMap given is normalised over ["
+        << normalization[0] << ", " << normalization[1] << "].");
+      return 0;
+    }
+  }
+  if (opacityModel && !map)
+  {
+    // As vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap: a table of the
+    // opacity function over the finite range, per voxel, cut-away space 0.
+    if (!this->InternalOpacityMap)
+    {
+      this->InternalOpacityMap = vtkSmartPointer<vtkVarianceOcclusionMap>::New();
+      this->InternalOpacityMap->SetNormalizationRange(0.0, 1.0);
+      this->InternalOpacityMap->SetNumberOfMoments(2);
+      this->InternalOpacityMapTime = 0;
+    }
+    const vtkMTimeType sourceTime = std::max({ input->GetMTime(), scalars->GetMTime(),
+      opacityFunction->GetMTime(), this->Parameters->GetMTime() });
+    if (cut || sourceTime > this->InternalOpacityMapTime ||
+      this->InternalOpacityMap->GetNumberOfBuiltLevels() == 0)
+    {
+      constexpr int tableSize = 4096;
+      std::vector<double> table(tableSize);
+      opacityFunction->GetTable(range[0], range[1], tableSize, table.data());
+      for (double& value : table)
+      {
+        value = static_cast<float>(std::min(1.0, std::max(0.0, value)));
+      }
+      const double last = tableSize - 1;
+      const double tableScale = range[1] > range[0] ? last / (range[1] - range[0]) : 0.0;
+      vtkNew<vtkFloatArray> opacities;
+      opacities->SetName("Opacity");
+      opacities->SetNumberOfTuples(voxels);
+      float* target = opacities->GetPointer(0);
+      vtkSMPTools::For(0, dims[2],
+        [&](vtkIdType kBegin, vtkIdType kEnd)
+        {
+          for (vtkIdType k = kBegin; k < kEnd; ++k)
+          {
+            for (int j = 0; j < dims[1]; ++j)
+            {
+              for (int i = 0; i < dims[0]; ++i)
+              {
+                const size_t v = (static_cast<size_t>(k) * dims[1] + j) * dims[0] + i;
+                const double x =
+                  std::min(last, std::max(0.0, (field.Values[v] - range[0]) * tableScale));
+                const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
+                const float f = static_cast<float>(x - static_cast<double>(index));
+                float opacity = static_cast<float>(table[index]) +
+                  f * static_cast<float>(table[index + 1] - table[index]);
+                if (cut)
+                {
+                  const dvec3 p = field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
+                  opacity = renderer.Visible(p) ? opacity : 0.0f;
+                }
+                target[v] = opacity;
+              }
+            }
+          }
+        });
+      vtkNew<vtkImageData> opacityImage;
+      opacityImage->CopyStructure(input);
+      opacityImage->GetPointData()->SetScalars(opacities);
+      this->InternalOpacityMap->SetInputData(opacityImage);
+      this->InternalOpacityMap->Modified();
+      this->InternalOpacityMapTime = sourceTime;
+    }
+    this->InternalOpacityMap->SetNumberOfLevels(this->Parameters->GetNumberOfOcclusionLevels());
+    map = this->InternalOpacityMap;
+  }
   if (!map)
   {
     if (!this->InternalMap)
@@ -1207,7 +1723,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.Scale = map->GetScalarScale();
   // As the mapper: a map of two moments gets Chebyshev's bound.
   int estimator = this->Parameters->GetOcclusionEstimator();
-  if (vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(estimator) &&
+  if (!opacityModel && vtkVarianceOcclusionParameters::EstimatorNeedsFourMoments(estimator) &&
     renderer.Levels[0].Components < 4)
   {
     vtkErrorMacro("The estimator " << this->Parameters->GetOcclusionEstimatorAsString()
@@ -1218,7 +1734,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
 
   // The map's filter as 1-D operators, for the exact neighbourhood sums.
-  if (this->ComputeNeighbourhoodOcclusion)
+  if (this->ComputeNeighbourhoodOcclusion && !composite)
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -1288,7 +1804,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.Lift = 0.01 * minSpacing;
   renderer.Seed = this->RandomSeed;
   renderer.DoRays = this->ComputeRayTracedOcclusion;
-  renderer.DoNeighbourhood = this->ComputeNeighbourhoodOcclusion;
+  renderer.DoNeighbourhood = this->ComputeNeighbourhoodOcclusion && !composite;
   renderer.DoShadow = this->ComputeShadowVisibility;
 
   // The output image and its arrays.
@@ -1304,6 +1820,62 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     pointData->AddArray(array);
     return array->GetPointer(0);
   };
+  if (composite)
+  {
+    vtkVolumeProperty* property = this->VolumeProperty;
+    renderer.Composite = true;
+    renderer.Opacity.Copy(opacityFunction);
+    renderer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+    renderer.OpacityModel = opacityModel;
+    renderer.CompositeThresholdMode = this->Parameters->GetCompositeThresholdMode();
+    renderer.CompositeThreshold = vtkVarianceOcclusionParameters::FindOpacityThreshold(
+      opacityFunction, range[0], range[1], this->Parameters->GetCompositeOpacityLevel());
+    renderer.Shade = property->GetShade(0) != 0;
+    renderer.Ambient = property->GetAmbient(0);
+    renderer.Diffuse = property->GetDiffuse(0);
+    renderer.Specular = property->GetSpecular(0);
+    renderer.SpecularPower = property->GetSpecularPower(0);
+    renderer.OcclusionStrength =
+      this->Parameters->GetAmbientOcclusion() ? this->Parameters->GetOcclusionStrength() : 0.0;
+    renderer.ShadowStrength = this->Parameters->GetShadowStrength();
+    renderer.OpacityWeightedShadows = this->Parameters->GetOpacityWeightedShadows();
+    // The mapper's tables (its ColorTableSize) over the finite range.
+    constexpr int tableSize = 1024;
+    renderer.TableLow = range[0];
+    renderer.TableHigh = range[1];
+    std::vector<double> alphas(tableSize), colors(3 * tableSize);
+    opacityFunction->GetTable(range[0], range[1], tableSize, alphas.data());
+    renderer.TableAlpha.resize(tableSize);
+    for (int i = 0; i < tableSize; ++i)
+    {
+      renderer.TableAlpha[i] = static_cast<float>(std::min(1.0, std::max(0.0, alphas[i])));
+    }
+    if (property->GetColorChannels(0) == 1)
+    {
+      property->GetGrayTransferFunction(0)->GetTable(
+        range[0], range[1], tableSize, alphas.data());
+      for (int i = 0; i < tableSize; ++i)
+      {
+        std::fill_n(&colors[3 * i], 3, alphas[i]);
+      }
+    }
+    else
+    {
+      property->GetRGBTransferFunction(0)->GetTable(range[0], range[1], tableSize, colors.data());
+    }
+    renderer.TableColor.assign(colors.begin(), colors.end());
+
+    renderer.HitMask = add("HitMask", 1);
+    renderer.Alpha = add("CompositeAlpha", 1);
+    renderer.MapOnly = add("CompositeMapOcclusionOnly", 1);
+    renderer.RaysOnly = add("CompositeRayTracedOcclusionOnly", 1);
+    renderer.ShadowOnly = add("CompositeShadowOnly", 1);
+    renderer.Color = add("CompositeColor", 3);
+    renderer.ColorUnoccluded = add("CompositeColorUnoccluded", 3);
+    pointData->SetActiveScalars("CompositeMapOcclusionOnly");
+  }
+  else
+  {
   renderer.HitMask = add("HitMask", 1);
   renderer.HitPosition = add("HitPosition", 3);
   renderer.Normal = add("Normal", 3);
@@ -1312,6 +1884,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.Neighbourhood = add("NeighbourhoodOcclusion", 1);
   renderer.Shadow = add("ShadowVisibility", 1);
   pointData->SetActiveScalars("MapOcclusion");
+  }
 
   // Row blocks in parallel, progress in between.
   const int batches = std::min(height, 20);
@@ -1324,7 +1897,15 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
       {
         for (vtkIdType pixel = first; pixel < last; ++pixel)
         {
-          renderer.Pixel(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+          if (composite)
+          {
+            renderer.CompositePixel(
+              static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+          }
+          else
+          {
+            renderer.Pixel(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+          }
         }
       });
     this->UpdateProgress(0.05 + 0.95 * (b + 1) / batches);
@@ -1371,6 +1952,9 @@ void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent ind
      << "\n";
   os << indent << "ComputeShadowVisibility: " << (this->ComputeShadowVisibility ? "On" : "Off")
      << "\n";
+  os << indent << "BlendMode: " << this->GetBlendModeAsString() << "\n";
+  os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
+  os << indent << "OpacityMap: " << this->OpacityMap << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "LastMaximumDistance: " << this->LastMaximumDistance << "\n";
   os << indent << "LastNumberOfOcclusionLevels: " << this->LastNumberOfOcclusionLevels << "\n";

@@ -113,6 +113,63 @@
  * otherwise. A surface facing away from the light (n . L <= 0) shadows
  * itself: visibility 0.
  *
+ * @par Composite blend mode (direct volume rendering)
+ * With SetBlendModeToComposite() and a vtkVolumeProperty (SetVolumeProperty:
+ * its scalar opacity, color, shading and ScalarOpacityUnitDistance of
+ * component 0) each view ray (the same rays, clipped to the bounds and the
+ * clipping planes) is marched front to back from its entry e through the
+ * trilinear field f: samples e + k * SampleDistance * d, k = 0, 1, ...
+ * inside the bounds (cropped samples skipped). At a sample p of value s:
+ * a = the opacity function at s (exact, not tabulated; clamped to [0, 1]),
+ * VTK's corrected opacity alpha_c = 1 - (1 - a)^(SampleDistance /
+ * unit distance), composited front to back, C += (1 - alpha) alpha_c c and
+ * alpha += (1 - alpha) alpha_c, stopping once alpha > 1 - 1/255 as VTK does.
+ * Samples of a = 0 add nothing and are not shaded. Per sample:
+ * - n = -normalize(grad f(p)) as above, toward the eye where
+ *   |grad f| <= 1e-12; a_t, the opacity the mapper's shader reads for the
+ *   sample (its 1024-entry table over the scalars' finite range, read with
+ *   linear filtering).
+ * - The map's occlusion o, the shader's vo_occlusion with the shared GLSL
+ *   functions: the threshold T = vtkVarianceOcclusionParameters::
+ *   FindOpacityThreshold(opacity, finite range, CompositeOpacityLevel)
+ *   (CompositeThresholdOpacityLevel; +inf: o = 0) or T = s
+ *   (CompositeThresholdSampleValue), t = (T - shift) * scale of the map.
+ *   CompositeScalarMoments estimates each level with the estimator on
+ *   OcclusionMap; CompositeOpacityMap takes vo_opacityMapFraction(M1) of
+ *   OpacityMap (by default one built from the input as the mapper builds
+ *   its GetOpacityMap()), and the cones' tangent plane is filled with a_t
+ *   (vo_beyondFilledTangentPlane; fill 1 for the scalar model).
+ * - The ray-traced occlusion o_rt (ComputeRayTracedOcclusion): NumberOfRays
+ *   cosine-weighted directions around n, stratified in cos^2 of the polar
+ *   angle, seeded per pixel and sample (deterministic). Each ray is cut into
+ *   K = max(1, round(R / SampleDistance)) segments of length R / K (R =
+ *   MaximumDistance, automatic as above) and sampled at their midpoints
+ *   from p, through the opacity field a(f(x)) with the same correction per
+ *   segment length; space outside the bounds is empty. A ray's occlusion
+ *   is its accumulated opacity (AllOrNothing) or the same sum with each
+ *   segment's contribution weighted by 1 - distance / R (LinearFalloff); a
+ *   ray stops once its transmittance is below 1e-4. o_rt is their mean.
+ * - The shadow visibility V (ComputeShadowVisibility): the transmittance
+ *   tau toward the light through the opacity field from p + n * (one voxel
+ *   along n), as the shader's shadow origin, stepped by SampleDistance to
+ *   the bounds (or to the positional light); V = 1 - ShadowStrength * w *
+ *   (1 - tau), w = a_t with OpacityWeightedShadows, else 1.
+ * - Lighting, VTK's split: with the color c of the color function at s,
+ *   ambient = Ambient c, diffuse = Diffuse c |n . l|, specular = Specular
+ *   max(n . h, 0)^SpecularPower for a headlight (l = h = toward the eye),
+ *   and rgb = A ambient + A diffuse + specular, A = 1 - OcclusionStrength o
+ *   (no shadows in it); without shading rgb = A c.
+ * The output then holds, composited as above ("occlusion only" as the
+ * mapper's OutputOcclusionOnly: grey 1 - o per sample, composited over a
+ * black background):
+ * - "HitMask": 1 where the composited alpha is above 0.
+ * - "CompositeAlpha": the composited alpha.
+ * - "CompositeMapOcclusionOnly": sum of (1 - alpha) alpha_c (1 - o).
+ * - "CompositeRayTracedOcclusionOnly": the same with o_rt.
+ * - "CompositeShadowOnly": the same with V (the shadow-only grey).
+ * - "CompositeColor" (3): the shaded color with the map's occlusion, and
+ *   "CompositeColorUnoccluded" (3): the same with A = 1.
+ *
  * The work runs in parallel with vtkSMPTools, row block by row block, firing
  * ProgressEvent in between (AbortExecute stops it). RayTracedOcclusion,
  * NeighbourhoodOcclusion and ShadowVisibility can be switched off to save
@@ -133,6 +190,8 @@
 class vtkCamera;
 class vtkPlaneCollection;
 class vtkVarianceOcclusionMap;
+class vtkPiecewiseFunction;
+class vtkVolumeProperty;
 
 class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionReferenceRenderer
   : public vtkImageAlgorithm
@@ -147,6 +206,51 @@ public:
     AllOrNothing = 0,
     LinearFalloff = 1
   };
+
+  enum BlendModes
+  {
+    IsosurfaceBlend = 0,
+    CompositeBlend = 1
+  };
+
+  ///@{
+  /**
+   * What the view rays render: the isosurface of Isovalue
+   * (IsosurfaceBlend) or the composite of the volume with VolumeProperty
+   * (CompositeBlend, direct volume rendering; see the class documentation).
+   * Default is IsosurfaceBlend.
+   */
+  vtkSetClampMacro(BlendMode, int, IsosurfaceBlend, CompositeBlend);
+  vtkGetMacro(BlendMode, int);
+  void SetBlendModeToIsosurface() { this->SetBlendMode(IsosurfaceBlend); }
+  void SetBlendModeToComposite() { this->SetBlendMode(CompositeBlend); }
+  const char* GetBlendModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The transfer functions of the composite blend mode: the scalar opacity,
+   * color, shading (Shade, Ambient, Diffuse, Specular, SpecularPower) and
+   * ScalarOpacityUnitDistance of component 0. Required for CompositeBlend,
+   * unused otherwise. Default is nullptr.
+   */
+  void SetVolumeProperty(vtkVolumeProperty* property);
+  vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  ///@{
+  /**
+   * The composite blend mode's opacity map (CompositeOpacityMap): a
+   * vtkVarianceOcclusionMap of the scalar opacity of each voxel, normalised
+   * over [0, 1], e.g. vtkVarianceOcclusionVolumeMapper::GetOpacityMap().
+   * When none is given, one is built from the input and VolumeProperty as
+   * the mapper builds its own (a 4096-entry table of the opacity function
+   * over the scalars' finite range, two moments, NumberOfOcclusionLevels
+   * levels), and kept until they change. Default is nullptr.
+   */
+  void SetOpacityMap(vtkVarianceOcclusionMap* map);
+  vtkGetObjectMacro(OpacityMap, vtkVarianceOcclusionMap);
+  ///@}
 
   ///@{
   /**
@@ -417,6 +521,13 @@ public:
    */
   vtkMTimeType GetMTime() override;
 
+  /**
+   * The opacity function's value at s as the reference reads it: the
+   * vtkPiecewiseFunction's own piecewise curve (midpoints and sharpness
+   * included, clamping as set), clamped to [0, 1]. For tests.
+   */
+  static double EvaluateOpacity(vtkPiecewiseFunction* function, double s);
+
 protected:
   vtkVarianceOcclusionReferenceRenderer();
   ~vtkVarianceOcclusionReferenceRenderer() override;
@@ -447,6 +558,10 @@ protected:
   double CroppingRegionPlanes[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
   int CroppingRegionFlags = 0x2000; // VTK_CROP_SUBVOLUME
 
+  int BlendMode = IsosurfaceBlend;
+  vtkVolumeProperty* VolumeProperty = nullptr;
+  vtkVarianceOcclusionMap* OpacityMap = nullptr;
+
   double LastSampleDistance = 0.0;
   double LastMaximumDistance = 0.0;
   int LastNumberOfOcclusionLevels = 0;
@@ -457,6 +572,8 @@ private:
 
   vtkSmartPointer<vtkVarianceOcclusionMap> InternalMap;
   vtkSmartPointer<vtkVarianceOcclusionMap> LastMap;
+  vtkSmartPointer<vtkVarianceOcclusionMap> InternalOpacityMap;
+  vtkMTimeType InternalOpacityMapTime = 0;
 };
 
 #endif
