@@ -32,6 +32,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionReferenceCxxTests reference_tests
   TestVarianceOcclusionReferenceRays.cxx
   TestVarianceOcclusionReferenceShadow.cxx
   TestVarianceOcclusionReferenceCut.cxx
+  TestVarianceOcclusionReferenceComposite.cxx
   TestVarianceOcclusionEstimators.cxx
   TestVarianceOcclusionFidelityRegression.cxx
   )

@@ -1,0 +1,416 @@
+// The composite blend mode (direct volume rendering) of
+// vtkVarianceOcclusionReferenceRenderer, against analytic oracles:
+//
+// (i) A floor under a wide translucent slab. The scalars are ordered so that
+//     no material's band of the transfer function lies between two others
+//     that touch (slab 0 < empty 100 < floor 200): the slab (opacity a) and
+//     the floor (opacity 1) each border empty space only, with their
+//     boundaries where the trilinear field crosses 50 and 149, halfway
+//     between voxels. A camera under the slab (its near plane in the gap)
+//     sees one opaque floor sample per pixel, exactly on the floor's
+//     surface, so its composited occlusion-only grey is 1 - o of that
+//     sample. The ray-traced occlusion there is the hemisphere integral
+//     int_0^1 2 c (1 - (1 - a)^(L(c) / u)) dc, L(c) the length within reach
+//     R of the slab along a ray of polar cosine c, computed here from the
+//     geometry alone. A second volume without the floor checks the
+//     composited alpha of a vertical ray, 1 - (1 - a)^(d / u).
+// (ii) Bimodal exactness: values 0 and 1 only and a step opacity function
+//     (0 below, 1 at 1) make every voxel's opacity its indicator, so the
+//     opacity map's first moment is the scalar map's fraction p; with the
+//     threshold at the upper value Chebyshev's bound on the scalar map is
+//     exactly p (the paper's section 3.4), and both models' formula must
+//     agree per sample, hence per composited pixel.
+// (iii) Occlusion only darkens: on the synthetic scene with a translucent
+//     transfer function, both models, both samplings, every composited
+//     occlusion-only grey lies in [0, alpha] and the shaded composite with
+//     occlusion is nowhere brighter than the same composite without it.
+// Every comparison fails on NaN (vtkVarianceOcclusionTest::Worse and
+// explicit std::isfinite checks).
+
+#include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionTestReferenceUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace vtkVarianceOcclusionReferenceTest;
+using vtkVarianceOcclusionTest::Worse;
+
+namespace
+{
+// Slab over floor: voxel z = k; floor k <= 3 (200), gap 4..7 (100), slab
+// 8..11 (0), gap above (100). Boundaries halfway between voxels.
+const double FloorTop = 3.5, SlabBottom = 7.5, SlabTop = 11.5;
+const double SlabOpacity = 0.3;
+const double Step = 0.25;  // SampleDistance, world units (spacing 1)
+const double Reach = 12.0; // MaximumDistance
+
+vtkSmartPointer<vtkVolumeProperty> SlabProperty()
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, SlabOpacity);
+  opacity->AddPoint(50.0, SlabOpacity);
+  opacity->AddPoint(50.001, 0.0);
+  opacity->AddPoint(148.9, 0.0);
+  opacity->AddPoint(149.0, 1.0);
+  opacity->AddPoint(200.0, 1.0);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  color->AddRGBPoint(200.0, 1.0, 1.0, 1.0);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetScalarOpacityUnitDistance(1.0);
+  property->ShadeOff();
+  return property;
+}
+
+vtkSmartPointer<vtkImageData> SlabVolume(bool withFloor)
+{
+  return MakeVolume(48, 48, 24,
+    [withFloor](const dvec3& x)
+    {
+      const int k = static_cast<int>(x.z);
+      if (k <= 3)
+      {
+        return withFloor ? 200.0 : 100.0;
+      }
+      return k >= 8 && k <= 11 ? 0.0 : 100.0;
+    });
+}
+
+/// The cosine-weighted hemisphere integral of the slab's accumulated
+/// opacity seen from the floor (unit distance 1), by the midpoint rule in c.
+double SlabOracle()
+{
+  const double g = SlabBottom - FloorTop, d = SlabTop - SlabBottom;
+  const int n = 200000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const double c = (i + 0.5) / n;
+    const double enter = g / c, leave = std::min(Reach, (g + d) / c);
+    const double length = std::max(0.0, leave - enter);
+    sum += 2.0 * c * (1.0 - std::pow(1.0 - SlabOpacity, length)) / n;
+  }
+  return sum;
+}
+
+vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewComposite(
+  vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera, int size)
+{
+  auto renderer = vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer>::New();
+  renderer->SetInputData(volume);
+  renderer->SetBlendModeToComposite();
+  renderer->SetVolumeProperty(property);
+  renderer->SetCamera(camera);
+  renderer->SetImageSize(size, size);
+  return renderer;
+}
+
+bool TestSlab()
+{
+  bool ok = true;
+  auto property = SlabProperty();
+  // (i a) The floor under the slab, seen from under it: 16 x 16 pixels over
+  // the middle ([19.5, 27.5]^2; the rays reach 12 sideways at most, the
+  // slab spans [0, 47]: no ray leaves it sideways).
+  auto volume = SlabVolume(true);
+  auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
+  camera->SetClippingRange(40.0 - 5.75, 45.0); // near plane at z = 5.75, in the gap
+  const int size = 16, rays = 256;
+  auto renderer = NewComposite(volume, property, camera, size);
+  renderer->SetSampleDistance(Step);
+  renderer->SetMaximumDistance(Reach);
+  renderer->SetNumberOfRays(rays);
+  renderer->ComputeShadowVisibilityOff();
+  renderer->Update();
+  vtkImageData* image = renderer->GetOutput();
+  double mean = 0.0, worstAlpha = 0.0;
+  for (vtkIdType p = 0; p < size * size; ++p)
+  {
+    const double grey = Value(image, "CompositeRayTracedOcclusionOnly", p);
+    const double alpha = Value(image, "CompositeAlpha", p);
+    const double map = Value(image, "CompositeMapOcclusionOnly", p);
+    if (!std::isfinite(grey) || !std::isfinite(alpha) || !std::isfinite(map) || map < 0.0 ||
+      map > 1.0)
+    {
+      std::printf("slab: pixel %lld not finite or out of [0, 1]: grey %g alpha %g map %g\n",
+        static_cast<long long>(p), grey, alpha, map);
+      ok = false;
+    }
+    // One sample of opacity 1: alpha is 1 exactly (up to float storage).
+    worstAlpha = Worse(worstAlpha, std::abs(alpha - 1.0));
+    mean += (1.0 - grey) / (size * size);
+  }
+  const double oracle = SlabOracle();
+  // Tolerance, from theory: the mean of 256 pixels x 256 rays of values in
+  // [0, 1] has a standard error of at most 0.5 / 256 = 0.00195 (the
+  // stratification only lowers it): 5 sigma = 0.0098. The midpoint
+  // sampling of each ray (segments of 0.25) counts the slab's samples to
+  // within one, a Jensen gap of at most (1 - sqrt(q))^2 / 2 = 0.001 with q
+  // = 0.7^0.25. Rays with c < 0.08 have their first sample still in the
+  // floor (s >= 149 up to 0.01 above it) and count fully occluded: a
+  // cosine-weighted share of c^2 = 0.0064. Sum 0.0172.
+  const double tolerance = 0.0098 + 0.001 + 0.0064;
+  const double error = std::abs(mean - oracle);
+  std::printf("slab: ray-traced occlusion on the floor %.5f, hemisphere integral %.5f, |error| "
+              "%.5f (tolerance %.4f); worst |alpha - 1| %.2e\n",
+    mean, oracle, error, tolerance, worstAlpha);
+  if (!(error <= tolerance) || !(worstAlpha <= 1e-6))
+  {
+    ok = false;
+  }
+
+  // (i b) The slab alone, a vertical ray from above: alpha = 1 - (1 - a)^d.
+  auto noFloor = SlabVolume(false);
+  auto above = TopCamera(23.5, 23.5, 40.0, 4.0);
+  auto alphaRenderer = NewComposite(noFloor, property, above, 4);
+  alphaRenderer->SetSampleDistance(Step);
+  alphaRenderer->ComputeRayTracedOcclusionOff();
+  alphaRenderer->ComputeShadowVisibilityOff();
+  alphaRenderer->Update();
+  const double d = SlabTop - SlabBottom;
+  const double expected = 1.0 - std::pow(1.0 - SlabOpacity, d);
+  // Tolerance: the samples in the slab are d / Step, one more or less
+  // where a sample lands on a boundary; one sample changes alpha by at most
+  // (1 - a)^(d - Step) (1 - (1 - a)^Step) = 0.0224.
+  const double alphaTolerance =
+    std::pow(1.0 - SlabOpacity, d - Step) * (1.0 - std::pow(1.0 - SlabOpacity, Step));
+  double worst = 0.0;
+  for (vtkIdType p = 0; p < 16; ++p)
+  {
+    worst = Worse(worst,
+      std::abs(Value(alphaRenderer->GetOutput(), "CompositeAlpha", p) - expected));
+  }
+  std::printf("slab: composited alpha of a vertical ray, worst |alpha - %.4f| %.5f (tolerance "
+              "%.4f)\n",
+    expected, worst, alphaTolerance);
+  return ok && worst <= alphaTolerance;
+}
+
+bool TestBimodal()
+{
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(40);
+  scene->SmoothEdgesOff();
+  scene->SetInsideValue(1);
+  scene->SetOutsideValue(0);
+  scene->Update();
+  vtkImageData* volume = scene->GetOutput();
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  // A step at the upper value: FindOpacityThreshold's table (4096 entries
+  // over [0, 1]) puts the threshold at 1 - 2.4e-10, 1 in float.
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(4094.0 / 4095.0, 0.0);
+  opacity->AddPoint(1.0, 1.0);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->ShadeOff();
+  vtkNew<vtkCamera> camera;
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(1.2, -4.0, 2.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  camera->SetClippingRange(1.0, 10.0);
+
+  bool ok = true;
+  for (int sampling : { vtkVarianceOcclusionParameters::SamplingNormal,
+         vtkVarianceOcclusionParameters::SamplingCones })
+  {
+    std::vector<float> images[2];
+    std::vector<float> alpha;
+    int levels = 0;
+    for (int model : { vtkVarianceOcclusionParameters::CompositeScalarMoments,
+           vtkVarianceOcclusionParameters::CompositeOpacityMap })
+    {
+      auto renderer = NewComposite(volume, property, camera, 48);
+      renderer->SetOcclusionSampling(sampling);
+      renderer->SetOcclusionEstimatorToChebyshev();
+      renderer->GetOcclusionParameters()->SetCompositeOcclusionModel(model);
+      renderer->GetOcclusionParameters()->SetCompositeOpacityLevel(0.999999);
+      renderer->ComputeRayTracedOcclusionOff();
+      renderer->ComputeShadowVisibilityOff();
+      renderer->Update();
+      levels = renderer->GetLastNumberOfOcclusionLevels();
+      vtkImageData* image = renderer->GetOutput();
+      for (vtkIdType p = 0; p < 48 * 48; ++p)
+      {
+        images[model].push_back(static_cast<float>(Value(image, "CompositeMapOcclusionOnly", p)));
+        if (model == 0)
+        {
+          alpha.push_back(static_cast<float>(Value(image, "CompositeAlpha", p)));
+        }
+      }
+    }
+    // Tolerance: the existing bimodal test's bound on Chebyshev's error per
+    // level estimate, 1e-4 (float evaluation). Along the normal the levels
+    // combine by their maximum: the same bound. Along cones each level's
+    // share beyond the tangent plane divides by 1 - plane >= 1/2 (every
+    // axis leans into the hemisphere, so the plane holds less than half),
+    // and the front-to-back sum over the levels adds the errors: 2 L 1e-4
+    // per cone, and the cones' weights sum to 1. Compositing weighs by
+    // alpha <= 1; float storage adds 1e-6.
+    const double tolerance =
+      (sampling == vtkVarianceOcclusionParameters::SamplingCones ? 2.0 * levels : 1.0) * 1e-4 +
+      1e-6;
+    double worst = 0.0;
+    int covered = 0;
+    for (size_t p = 0; p < alpha.size(); ++p)
+    {
+      worst = Worse(worst, std::abs(static_cast<double>(images[0][p]) - images[1][p]));
+      covered += alpha[p] > 0.5f ? 1 : 0;
+    }
+    std::printf("bimodal, %s: worst |scalar model - opacity model| %.2e over %d covered pixels "
+                "(tolerance %.1e)\n",
+      vtkVarianceOcclusionParameters::SamplingModeToString(sampling), worst, covered, tolerance);
+    ok = ok && worst <= tolerance && covered > 100;
+  }
+  return ok;
+}
+
+bool TestDarkens()
+{
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(48);
+  scene->Update();
+  vtkImageData* volume = scene->GetOutput();
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(60.0, 0.0);
+  opacity->AddPoint(100.0, 0.1);
+  opacity->AddPoint(150.0, 0.1);
+  opacity->AddPoint(180.0, 0.9);
+  opacity->AddPoint(255.0, 0.9);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(100.0, 0.9, 0.5, 0.4);
+  color->AddRGBPoint(200.0, 1.0, 1.0, 0.9);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->ShadeOn();
+  property->SetAmbient(0.3);
+  property->SetDiffuse(0.6);
+  property->SetSpecular(0.3);
+  property->SetScalarOpacityUnitDistance(0.05);
+  vtkNew<vtkCamera> camera;
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(1.5, -4.0, 2.5);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  camera->SetClippingRange(1.0, 10.0);
+
+  bool ok = true;
+  const double eps = 1e-6; // float storage of sums of at most 1
+  for (int model : { vtkVarianceOcclusionParameters::CompositeScalarMoments,
+         vtkVarianceOcclusionParameters::CompositeOpacityMap })
+  {
+    for (int sampling : { vtkVarianceOcclusionParameters::SamplingNormal,
+           vtkVarianceOcclusionParameters::SamplingCones })
+    {
+      auto renderer = NewComposite(volume, property, camera, 32);
+      renderer->SetOcclusionSampling(sampling);
+      renderer->GetOcclusionParameters()->SetCompositeOcclusionModel(model);
+      renderer->SetNumberOfRays(8);
+      renderer->SetLightDirection(0.3, -0.2, 1.0);
+      renderer->Update();
+      vtkImageData* image = renderer->GetOutput();
+      double worstGrey = 0.0, worstColor = 0.0;
+      int darkened = 0, bad = 0;
+      for (vtkIdType p = 0; p < 32 * 32; ++p)
+      {
+        const double alpha = Value(image, "CompositeAlpha", p);
+        bad += std::isfinite(alpha) && alpha >= 0.0 && alpha <= 1.0 + eps ? 0 : 1;
+        for (const char* name : { "CompositeMapOcclusionOnly", "CompositeRayTracedOcclusionOnly",
+               "CompositeShadowOnly" })
+        {
+          const double grey = Value(image, name, p);
+          bad += std::isfinite(grey) && grey >= 0.0 ? 0 : 1;
+          worstGrey = Worse(worstGrey, grey - alpha);
+        }
+        darkened += Value(image, "CompositeMapOcclusionOnly", p) < alpha - 0.01 ? 1 : 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double shaded = Value(image, "CompositeColor", p, c);
+          const double plain = Value(image, "CompositeColorUnoccluded", p, c);
+          bad += std::isfinite(shaded) && std::isfinite(plain) && shaded >= 0.0 ? 0 : 1;
+          worstColor = Worse(worstColor, shaded - plain);
+        }
+      }
+      std::printf("darkens, %s, %s: worst grey - alpha %.2e, worst occluded - unoccluded %.2e "
+                  "(tolerance %.0e), %d pixels darkened, %d invalid values\n",
+        vtkVarianceOcclusionParameters::CompositeOcclusionModelToString(model),
+        vtkVarianceOcclusionParameters::SamplingModeToString(sampling), worstGrey, worstColor, eps,
+        darkened, bad);
+      ok = ok && worstGrey <= eps && worstColor <= eps && bad == 0 && darkened > 10;
+    }
+  }
+  return ok;
+}
+
+/// Runs the renderer expecting an error whose message contains text.
+bool ExpectError(vtkVarianceOcclusionReferenceRenderer* renderer, const char* text)
+{
+  vtkNew<vtkTest::ErrorObserver> errors;
+  vtkNew<vtkTest::ErrorObserver> executiveErrors;
+  const unsigned long a = renderer->AddObserver(vtkCommand::ErrorEvent, errors);
+  const unsigned long b =
+    renderer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
+  renderer->Modified();
+  renderer->Update();
+  renderer->RemoveObserver(a);
+  renderer->GetExecutive()->RemoveObserver(b);
+  const std::string message = errors->GetErrorMessage() + executiveErrors->GetErrorMessage();
+  const bool pass = message.find(text) != std::string::npos;
+  std::printf("bad input: expected an error with \"%s\": %s\n", text, pass ? "got it" : "missing");
+  return pass;
+}
+
+bool TestBadInput()
+{
+  auto volume = SlabVolume(true);
+  auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
+  auto renderer = vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer>::New();
+  renderer->SetInputData(volume);
+  renderer->SetCamera(camera);
+  renderer->SetImageSize(4, 4);
+  renderer->SetBlendModeToComposite();
+  bool ok = ExpectError(renderer, "needs a volume property");
+  // An opacity map that is not one: the scalars' own map.
+  auto property = SlabProperty();
+  renderer->SetVolumeProperty(property);
+  renderer->GetOcclusionParameters()->SetCompositeOcclusionModelToOpacityMap();
+  vtkNew<vtkVarianceOcclusionMap> scalarMap;
+  scalarMap->SetInputData(volume);
+  scalarMap->Update();
+  renderer->SetOpacityMap(scalarMap);
+  ok = ExpectError(renderer, "normalised over [0, 1]") && ok;
+  return ok;
+}
+} // namespace
+
+int TestVarianceOcclusionReferenceComposite(int, char*[])
+{
+  bool ok = TestSlab();
+  ok = TestBimodal() && ok;
+  ok = TestDarkens() && ok;
+  ok = TestBadInput() && ok;
+  return ok ? 0 : 1;
+}
