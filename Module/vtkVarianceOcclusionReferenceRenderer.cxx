@@ -445,6 +445,37 @@ struct OpacityCurve
   }
 };
 
+/// VTK's corrected opacity of a step of one length as a function of the
+/// value, tabulated finely (the truth rays' inner loop): linear between
+/// entries, exact except within one entry of a node of the function.
+struct AlphaTable
+{
+  std::vector<double> Values;
+  double Low = 0.0, Scale = 0.0;
+
+  void Build(const OpacityCurve& curve, double low, double high, double exponent)
+  {
+    constexpr int size = 16384;
+    this->Values.resize(size);
+    this->Low = low;
+    this->Scale = high > low ? (size - 1) / (high - low) : 0.0;
+    for (int i = 0; i < size; ++i)
+    {
+      const double a = curve.Evaluate(low + (high - low) * i / (size - 1.0));
+      this->Values[i] = a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, exponent);
+    }
+  }
+
+  double operator()(double s) const
+  {
+    const double x = std::min(
+      static_cast<double>(this->Values.size() - 1), std::max(0.0, (s - this->Low) * this->Scale));
+    const size_t i = std::min(static_cast<size_t>(x), this->Values.size() - 2);
+    const double f = x - static_cast<double>(i);
+    return this->Values[i] + f * (this->Values[i + 1] - this->Values[i]);
+  }
+};
+
 /// Everything RequestData computes per pixel, shared by the threads.
 struct Renderer
 {
@@ -541,6 +572,8 @@ struct Renderer
   std::vector<float> TableColor;
   double TableLow = 0.0, TableHigh = 1.0;
   double UnitDistance = 1.0;
+  AlphaTable RayAlpha;    // per segment of the occlusion rays
+  AlphaTable ShadowAlpha; // per step of the shadow rays
   int CompositeThresholdMode = 0;
   double CompositeThreshold = 0.0; // data units, +inf: nothing occludes
   bool OpacityModel = false;
@@ -798,13 +831,6 @@ struct Renderer
     return (1.0 - f) * table[components * i + c] + f * table[components * (i + 1) + c];
   }
 
-  /// VTK's opacity of a step of the given length at value s.
-  double CorrectedOpacity(double s, double length) const
-  {
-    const double a = this->Opacity.Evaluate(s);
-    return a >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - a, length / this->UnitDistance);
-  }
-
   /// The estimate of level's occluding fraction at q, as vo_estimate.
   double CompositeFraction(int level, const dvec3& q, double t) const
   {
@@ -885,7 +911,7 @@ struct Renderer
       {
         break; // outside is empty, and the volume is convex
       }
-      const double alpha = this->CorrectedOpacity(field.Sample(q), length);
+      const double alpha = this->RayAlpha(field.Sample(q));
       accumulated += transmittance * alpha * (falloff ? glm::clamp(1.0 - s / reach, 0.0, 1.0) : 1.0);
       transmittance *= 1.0 - alpha;
     }
@@ -936,8 +962,7 @@ struct Renderer
     double transmittance = 1.0;
     for (int k = 1; k * this->Step <= t1 && transmittance >= 1e-4; ++k)
     {
-      transmittance *= 1.0 - this->CorrectedOpacity(field.Sample(origin + k * this->Step * toLight),
-                               this->Step);
+      transmittance *= 1.0 - this->ShadowAlpha(field.Sample(origin + k * this->Step * toLight));
     }
     return transmittance;
   }
@@ -1826,6 +1851,13 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     renderer.Composite = true;
     renderer.Opacity.Copy(opacityFunction);
     renderer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+    {
+      const double step = this->LastSampleDistance;
+      const int segments = std::max(1, static_cast<int>(std::lround(this->LastMaximumDistance / step)));
+      renderer.RayAlpha.Build(renderer.Opacity, range[0], range[1],
+        this->LastMaximumDistance / segments / renderer.UnitDistance);
+      renderer.ShadowAlpha.Build(renderer.Opacity, range[0], range[1], step / renderer.UnitDistance);
+    }
     renderer.OpacityModel = opacityModel;
     renderer.CompositeThresholdMode = this->Parameters->GetCompositeThresholdMode();
     renderer.CompositeThreshold = vtkVarianceOcclusionParameters::FindOpacityThreshold(

@@ -145,7 +145,9 @@
  *   K = max(1, round(R / SampleDistance)) segments of length R / K (R =
  *   MaximumDistance, automatic as above) and sampled at their midpoints
  *   from p, through the opacity field a(f(x)) with the same correction per
- *   segment length; space outside the bounds is empty. A ray's occlusion
+ *   segment length (tabulated, 16384 entries over the scalars' finite
+ *   range, linear between them: exact except within one entry of a node of
+ *   the opacity function); space outside the bounds is empty. A ray's occlusion
  *   is its accumulated opacity (AllOrNothing) or the same sum with each
  *   segment's contribution weighted by 1 - distance / R (LinearFalloff); a
  *   ray stops once its transmittance is below 1e-4. o_rt is their mean.

@@ -39,6 +39,16 @@
 // (outside the scanner's field of view) are set to 0, air, before anything
 // else.
 
+// Then, unless --no-dvr (or --json), the DVR table (the composite blend
+// mode): for scene, engine and foot with a bone-and-tissue transfer
+// function, both composite models, the reference's map formula against its
+// ray-traced truth (MAE, bias and Pearson's r of the composited
+// occlusion-only greys over the pixels of alpha above 0.01), and, with a
+// display, the mapper's occlusion-only picture against the formula (MAE,
+// largest difference), then the medians. --dvr-only skips the isosurface
+// table; --dvr-size and --dvr-rays size it (64 and 32 by default: the truth
+// traces rays from every composited sample).
+
 #include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
@@ -95,6 +105,10 @@ struct Options
     vtkSmartPointer<vtkVarianceOcclusionParameters>::New();
   bool CpuOnly = false;
   bool Json = false;
+  bool NoDvr = false;   // --no-dvr
+  bool DvrOnly = false; // --dvr-only
+  int DvrRays = 32;
+  int DvrSize = 64;
   std::vector<std::pair<std::string, double>> Cases;
 };
 
@@ -338,7 +352,13 @@ int ParseOptions(int argc, char* argv[], Options& options)
     "four-moment-midpoint, four-moment-lower, four-moment-blend or chebyshev.");
   args.AddSampling(&sampling, &cones);
   args.AddFlag("--cpu-only", &options.CpuOnly, "Leave the mapper out (no display needed).");
-  args.AddFlag("--json", &options.Json, "Print JSON instead of tables.");
+  args.AddFlag("--json", &options.Json, "Print JSON instead of tables (no DVR table).");
+  args.AddFlag("--no-dvr", &options.NoDvr, "Leave the DVR (composite) table out.");
+  args.AddFlag("--dvr-only", &options.DvrOnly, "Only the DVR (composite) table.");
+  args.AddInteger("--dvr-rays", &options.DvrRays, 1, 1 << 20,
+    "DVR table: ray-traced occlusion rays per sample. Default 32.");
+  args.AddInteger("--dvr-size", &options.DvrSize, 8, 4096,
+    "DVR table: image size, square. Default 64 (the truth costs rays per sample).");
   const int status = args.Parse();
   if (status >= 0)
   {
@@ -434,6 +454,194 @@ double Median(std::vector<double> values)
   const size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
+
+/// A bone-and-tissue transfer function: tissue, translucent, from
+/// tissueStart to boneStart; bone, nearly opaque, from bonePeak.
+vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(
+  double tissueStart, double tissuePeak, double boneStart, double bonePeak, double high, double unit)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(std::min(0.0, tissueStart - 1.0), 0.0);
+  opacity->AddPoint(tissueStart, 0.0);
+  opacity->AddPoint(tissuePeak, 0.08);
+  opacity->AddPoint(boneStart, 0.08);
+  opacity->AddPoint(bonePeak, 0.8);
+  opacity->AddPoint(std::max(high, bonePeak + 1.0), 0.8);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(tissueStart, 0.8, 0.4, 0.3);
+  color->AddRGBPoint(bonePeak, 1.0, 1.0, 0.9);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetScalarOpacityUnitDistance(unit);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+  return property;
+}
+
+/// The mapper's composite occlusion-only picture (grey over black): the
+/// grey per pixel.
+bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera,
+  int size, vtkVarianceOcclusionParameters* parameters, double sampleDistance,
+  std::vector<float>& grey)
+{
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetBlendModeToComposite();
+  mapper->SetInputData(volume);
+  mapper->SetSampleDistance(sampleDistance);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetOutputModeToOcclusionOnly();
+  mapper->SetOcclusionParameters(parameters);
+  vtkNew<vtkVolume> actor;
+  actor->SetMapper(mapper);
+  actor->SetProperty(property);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(size, size);
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  renderer->AddVolume(actor);
+  renderer->GetActiveCamera()->DeepCopy(camera);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grabber;
+  grabber->SetInput(window);
+  grabber->SetInputBufferTypeToRGB();
+  grabber->ReadFrontBufferOff();
+  grabber->Update();
+  vtkUnsignedCharArray* rgb =
+    vtkUnsignedCharArray::SafeDownCast(grabber->GetOutput()->GetPointData()->GetScalars());
+  const vtkIdType pixels = static_cast<vtkIdType>(size) * size;
+  if (!rgb || rgb->GetNumberOfTuples() != pixels)
+  {
+    return false;
+  }
+  grey.assign(pixels, 0.0f);
+  for (vtkIdType p = 0; p < pixels; ++p)
+  {
+    grey[p] = rgb->GetValue(3 * p) / 255.0f;
+  }
+  return true;
+}
+
+/// The DVR (composite blend mode) table: per case and model, the
+/// reference's map formula against its ray-traced truth (composited
+/// occlusion-only greys, over the pixels of alpha above 0.01), and the
+/// mapper's picture against the formula. Returns the cases that failed.
+int RunDvrTable(const Options& options, bool gpu)
+{
+  struct DvrCase
+  {
+    std::string Name;
+    double Tissue, TissuePeak, Bone, BonePeak;
+  };
+  const std::vector<DvrCase> cases = { { "scene", 40.0, 70.0, 120.0, 170.0 },
+    { "engine", 50.0, 70.0, 140.0, 170.0 }, { "foot", 25.0, 40.0, 80.0, 110.0 } };
+  using Parameters = vtkVarianceOcclusionParameters;
+  const int models[2] = { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap };
+  std::vector<double> mae[2], bias[2], pearson[2], mapperMae[2], mapperMax[2];
+  int failures = 0;
+  const int size = options.DvrSize;
+  std::printf("\nDVR (composite blend mode), %d x %d, %d rays per sample: composited "
+              "occlusion-only greys, formula against ray-traced truth%s\n",
+    size, size, options.DvrRays, gpu ? ", and the mapper against the formula" : "");
+  std::printf("  %-8s %-14s %7s %9s %9s %8s %11s %11s %8s\n", "case", "model", "pixels",
+    "MAE rays", "bias rays", "r rays", "MAE mapper", "max mapper", "seconds");
+  for (const DvrCase& entry : cases)
+  {
+    vtkSmartPointer<vtkImageData> volume = LoadCase(entry.Name, options);
+    if (!volume)
+    {
+      std::printf("  %-8s skipped: no data\n", entry.Name.c_str());
+      continue;
+    }
+    double range[2], spacing[3];
+    volume->GetPointData()->GetScalars()->GetRange(range);
+    volume->GetSpacing(spacing);
+    const double unit = std::max({ spacing[0], spacing[1], spacing[2] });
+    auto property = BoneAndTissue(entry.Tissue, entry.TissuePeak, entry.Bone, entry.BonePeak,
+      range[1], unit);
+    vtkNew<vtkCamera> camera;
+    FrameVolume(camera, volume);
+    std::vector<float> rays;
+    for (int m = 0; m < 2; ++m)
+    {
+      vtkNew<Parameters> parameters;
+      parameters->DeepCopy(options.Defaults);
+      parameters->SetCompositeOcclusionModel(models[m]);
+      vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
+      reference->SetInputData(volume);
+      reference->SetBlendModeToComposite();
+      reference->SetVolumeProperty(property);
+      reference->SetOcclusionParameters(parameters);
+      reference->SetCamera(camera);
+      reference->SetImageSize(size, size);
+      reference->SetNumberOfRays(options.DvrRays);
+      reference->ComputeShadowVisibilityOff();
+      reference->SetComputeRayTracedOcclusion(rays.empty()); // the truth once per case
+      vtkNew<vtkTimerLog> timer;
+      timer->StartTimer();
+      reference->Update();
+      timer->StopTimer();
+      vtkImageData* image = reference->GetOutput();
+      if (!image->GetPointData()->GetArray("CompositeAlpha"))
+      {
+        ++failures;
+        continue;
+      }
+      if (rays.empty())
+      {
+        rays = ArrayValues(image, "CompositeRayTracedOcclusionOnly");
+      }
+      const std::vector<float> formula = ArrayValues(image, "CompositeMapOcclusionOnly");
+      const std::vector<float> alpha = ArrayValues(image, "CompositeAlpha");
+      std::vector<bool> mask(alpha.size());
+      int pixels = 0;
+      for (size_t p = 0; p < mask.size(); ++p)
+      {
+        mask[p] = alpha[p] > 0.01f;
+        pixels += mask[p] ? 1 : 0;
+      }
+      const Metrics againstRays = Compare("formula-rays", formula, rays, mask);
+      mae[m].push_back(againstRays.MAE);
+      bias[m].push_back(againstRays.MeanSigned);
+      pearson[m].push_back(againstRays.Pearson);
+      std::string mapperColumns = "          -           -";
+      std::vector<float> mapper;
+      if (gpu &&
+        RenderCompositeMapper(volume, property, camera, size, parameters,
+          reference->GetLastSampleDistance(), mapper))
+      {
+        std::vector<bool> all(mapper.size(), true);
+        const Metrics againstFormula = Compare("mapper-formula", mapper, formula, all);
+        mapperMae[m].push_back(againstFormula.MAE);
+        mapperMax[m].push_back(againstFormula.Largest);
+        char text[64];
+        std::snprintf(text, sizeof(text), "%11.4f %11.4f", againstFormula.MAE,
+          againstFormula.Largest);
+        mapperColumns = text;
+      }
+      std::printf("  %-8s %-14s %7d %9.4f %+9.4f %8.3f %s %8.1f\n", entry.Name.c_str(),
+        Parameters::CompositeOcclusionModelToString(models[m]), pixels, againstRays.MAE,
+        againstRays.MeanSigned, againstRays.Pearson, mapperColumns.c_str(),
+        timer->GetElapsedTime());
+    }
+  }
+  std::printf("  medians:\n");
+  for (int m = 0; m < 2; ++m)
+  {
+    std::printf("  %-8s %-14s %7s %9.4f %+9.4f %8.3f", "", 
+      Parameters::CompositeOcclusionModelToString(models[m]), "", Median(mae[m]), Median(bias[m]),
+      Median(pearson[m]));
+    if (!mapperMae[m].empty())
+    {
+      std::printf(" %11.4f %11.4f", Median(mapperMae[m]), Median(mapperMax[m]));
+    }
+    std::printf("\n");
+  }
+  return failures;
+}
 } // namespace
 
 int Run(int argc, char* argv[])
@@ -494,7 +702,8 @@ int Run(int argc, char* argv[])
        << "\", \"cones\": " << defaults->GetNumberOfOcclusionCones()
        << ",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
   int failures = 0, reported = 0;
-  for (const auto& caseEntry : options.Cases)
+  const std::vector<std::pair<std::string, double>> noCases;
+  for (const auto& caseEntry : options.DvrOnly ? noCases : options.Cases)
   {
     const std::string& name = caseEntry.first;
     const double isovalue = caseEntry.second;
@@ -772,6 +981,10 @@ int Run(int argc, char* argv[])
     {
       json << "]";
     }
+  }
+  if (!options.Json && !options.NoDvr)
+  {
+    failures += RunDvrTable(options, gpu);
   }
   if (options.Json)
   {
