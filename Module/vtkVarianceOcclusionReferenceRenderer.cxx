@@ -5,6 +5,7 @@
 
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
@@ -15,16 +16,15 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVolumeProperty.h"
-#include "vtkColorTransferFunction.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
@@ -912,7 +912,8 @@ struct Renderer
         break; // outside is empty, and the volume is convex
       }
       const double alpha = this->RayAlpha(field.Sample(q));
-      accumulated += transmittance * alpha * (falloff ? glm::clamp(1.0 - s / reach, 0.0, 1.0) : 1.0);
+      accumulated +=
+        transmittance * alpha * (falloff ? glm::clamp(1.0 - s / reach, 0.0, 1.0) : 1.0);
       transmittance *= 1.0 - alpha;
     }
     return accumulated;
@@ -1019,16 +1020,16 @@ struct Renderer
       const double tableAlpha = this->TableLookup(this->TableAlpha, 1, 0, s);
 
       // The map's occlusion, as the shader's vo_compositeShade.
-      const double thresholdValue =
-        this->CompositeThresholdMode == vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
+      const double thresholdValue = this->CompositeThresholdMode ==
+          vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
         ? s
         : this->CompositeThreshold;
       double o = 0.0;
       if (this->OpacityModel || std::isfinite(thresholdValue))
       {
-        o = glm::clamp(this->CompositeMapOcclusion(p, n, toEye,
-                         (thresholdValue - this->Shift) * this->Scale,
-                         this->OpacityModel ? tableAlpha : 1.0),
+        o = glm::clamp(
+          this->CompositeMapOcclusion(p, n, toEye, (thresholdValue - this->Shift) * this->Scale,
+            this->OpacityModel ? tableAlpha : 1.0),
           0.0, 1.0);
       }
       if (!std::isfinite(o))
@@ -1647,7 +1648,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
                   f * static_cast<float>(table[index + 1] - table[index]);
                 if (cut)
                 {
-                  const dvec3 p = field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
+                  const dvec3 p =
+                    field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
                   opacity = renderer.Visible(p) ? opacity : 0.0f;
                 }
                 target[v] = opacity;
@@ -1853,10 +1855,12 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     renderer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
     {
       const double step = this->LastSampleDistance;
-      const int segments = std::max(1, static_cast<int>(std::lround(this->LastMaximumDistance / step)));
+      const int segments =
+        std::max(1, static_cast<int>(std::lround(this->LastMaximumDistance / step)));
       renderer.RayAlpha.Build(renderer.Opacity, range[0], range[1],
         this->LastMaximumDistance / segments / renderer.UnitDistance);
-      renderer.ShadowAlpha.Build(renderer.Opacity, range[0], range[1], step / renderer.UnitDistance);
+      renderer.ShadowAlpha.Build(
+        renderer.Opacity, range[0], range[1], step / renderer.UnitDistance);
     }
     renderer.OpacityModel = opacityModel;
     renderer.CompositeThresholdMode = this->Parameters->GetCompositeThresholdMode();
@@ -1884,8 +1888,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     }
     if (property->GetColorChannels(0) == 1)
     {
-      property->GetGrayTransferFunction(0)->GetTable(
-        range[0], range[1], tableSize, alphas.data());
+      property->GetGrayTransferFunction(0)->GetTable(range[0], range[1], tableSize, alphas.data());
       for (int i = 0; i < tableSize; ++i)
       {
         std::fill_n(&colors[3 * i], 3, alphas[i]);
@@ -1908,14 +1911,14 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
   else
   {
-  renderer.HitMask = add("HitMask", 1);
-  renderer.HitPosition = add("HitPosition", 3);
-  renderer.Normal = add("Normal", 3);
-  renderer.MapOcclusion = add("MapOcclusion", 1);
-  renderer.RayTraced = add("RayTracedOcclusion", 1);
-  renderer.Neighbourhood = add("NeighbourhoodOcclusion", 1);
-  renderer.Shadow = add("ShadowVisibility", 1);
-  pointData->SetActiveScalars("MapOcclusion");
+    renderer.HitMask = add("HitMask", 1);
+    renderer.HitPosition = add("HitPosition", 3);
+    renderer.Normal = add("Normal", 3);
+    renderer.MapOcclusion = add("MapOcclusion", 1);
+    renderer.RayTraced = add("RayTracedOcclusion", 1);
+    renderer.Neighbourhood = add("NeighbourhoodOcclusion", 1);
+    renderer.Shadow = add("ShadowVisibility", 1);
+    pointData->SetActiveScalars("MapOcclusion");
   }
 
   // Row blocks in parallel, progress in between.

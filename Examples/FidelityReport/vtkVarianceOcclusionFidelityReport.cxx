@@ -457,8 +457,8 @@ double Median(std::vector<double> values)
 
 /// A bone-and-tissue transfer function: tissue, translucent, from
 /// tissueStart to boneStart; bone, nearly opaque, from bonePeak.
-vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(
-  double tissueStart, double tissuePeak, double boneStart, double bonePeak, double high, double unit)
+vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(double tissueStart, double tissuePeak,
+  double boneStart, double bonePeak, double high, double unit)
 {
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkPiecewiseFunction> opacity;
@@ -546,8 +546,8 @@ int RunDvrTable(const Options& options, bool gpu)
   std::printf("\nDVR (composite blend mode), %d x %d, %d rays per sample: composited "
               "occlusion-only greys, formula against ray-traced truth%s\n",
     size, size, options.DvrRays, gpu ? ", and the mapper against the formula" : "");
-  std::printf("  %-8s %-14s %7s %9s %9s %8s %11s %11s %8s\n", "case", "model", "pixels",
-    "MAE rays", "bias rays", "r rays", "MAE mapper", "max mapper", "seconds");
+  std::printf("  %-8s %-14s %7s %9s %9s %8s %11s %11s %8s\n", "case", "model", "pixels", "MAE rays",
+    "bias rays", "r rays", "MAE mapper", "max mapper", "seconds");
   for (const DvrCase& entry : cases)
   {
     vtkSmartPointer<vtkImageData> volume = LoadCase(entry.Name, options);
@@ -560,8 +560,8 @@ int RunDvrTable(const Options& options, bool gpu)
     volume->GetPointData()->GetScalars()->GetRange(range);
     volume->GetSpacing(spacing);
     const double unit = std::max({ spacing[0], spacing[1], spacing[2] });
-    auto property = BoneAndTissue(entry.Tissue, entry.TissuePeak, entry.Bone, entry.BonePeak,
-      range[1], unit);
+    auto property =
+      BoneAndTissue(entry.Tissue, entry.TissuePeak, entry.Bone, entry.BonePeak, range[1], unit);
     vtkNew<vtkCamera> camera;
     FrameVolume(camera, volume);
     std::vector<float> rays;
@@ -610,16 +610,16 @@ int RunDvrTable(const Options& options, bool gpu)
       std::string mapperColumns = "          -           -";
       std::vector<float> mapper;
       if (gpu &&
-        RenderCompositeMapper(volume, property, camera, size, parameters,
-          reference->GetLastSampleDistance(), mapper))
+        RenderCompositeMapper(
+          volume, property, camera, size, parameters, reference->GetLastSampleDistance(), mapper))
       {
         std::vector<bool> all(mapper.size(), true);
         const Metrics againstFormula = Compare("mapper-formula", mapper, formula, all);
         mapperMae[m].push_back(againstFormula.MAE);
         mapperMax[m].push_back(againstFormula.Largest);
         char text[64];
-        std::snprintf(text, sizeof(text), "%11.4f %11.4f", againstFormula.MAE,
-          againstFormula.Largest);
+        std::snprintf(
+          text, sizeof(text), "%11.4f %11.4f", againstFormula.MAE, againstFormula.Largest);
         mapperColumns = text;
       }
       std::printf("  %-8s %-14s %7d %9.4f %+9.4f %8.3f %s %8.1f\n", entry.Name.c_str(),
@@ -631,7 +631,7 @@ int RunDvrTable(const Options& options, bool gpu)
   std::printf("  medians:\n");
   for (int m = 0; m < 2; ++m)
   {
-    std::printf("  %-8s %-14s %7s %9.4f %+9.4f %8.3f", "", 
+    std::printf("  %-8s %-14s %7s %9.4f %+9.4f %8.3f", "",
       Parameters::CompositeOcclusionModelToString(models[m]), "", Median(mae[m]), Median(bias[m]),
       Median(pearson[m]));
     if (!mapperMae[m].empty())

@@ -34,9 +34,9 @@
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkVarianceOcclusionMap.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVolumeProperty.h"
 
@@ -192,8 +192,8 @@ bool TestSlab()
   double worst = 0.0;
   for (vtkIdType p = 0; p < 16; ++p)
   {
-    worst = Worse(worst,
-      std::abs(Value(alphaRenderer->GetOutput(), "CompositeAlpha", p) - expected));
+    worst =
+      Worse(worst, std::abs(Value(alphaRenderer->GetOutput(), "CompositeAlpha", p) - expected));
   }
   std::printf("slab: composited alpha of a vertical ray, worst |alpha - %.4f| %.5f (tolerance "
               "%.4f)\n",
@@ -338,8 +338,8 @@ bool TestDarkens()
       {
         const double alpha = Value(image, "CompositeAlpha", p);
         bad += std::isfinite(alpha) && alpha >= 0.0 && alpha <= 1.0 + eps ? 0 : 1;
-        for (const char* name : { "CompositeMapOcclusionOnly", "CompositeRayTracedOcclusionOnly",
-               "CompositeShadowOnly" })
+        for (const char* name :
+          { "CompositeMapOcclusionOnly", "CompositeRayTracedOcclusionOnly", "CompositeShadowOnly" })
         {
           const double grey = Value(image, name, p);
           bad += std::isfinite(grey) && grey >= 0.0 ? 0 : 1;
