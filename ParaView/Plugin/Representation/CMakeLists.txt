@@ -1,0 +1,4 @@
+vtk_module_add_module(VarianceOcclusion::RemotingVarianceOcclusion
+  CLASSES vtkVarianceOcclusionVolumeRepresentation)
+paraview_add_server_manager_xmls(
+  XMLS VarianceOcclusionRepresentation.xml)

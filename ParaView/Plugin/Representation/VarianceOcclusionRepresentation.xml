@@ -1,0 +1,332 @@
+<!--
+  The "Variance Occlusion Volume" representation of image data. Every
+  property is one parameter of vtkVarianceOcclusionVolumeMapper (see
+  Module/vtkVarianceOcclusionParameters.h): its name is "VarianceOcclusion"
+  and the mapper's name, so that none collides with ParaView's own (it has
+  an OcclusionStrength); its default, range and documentation are the C++
+  ones. The array, component, transfer functions, isovalues, blend mode and
+  lights are ParaView's, shared with the stock volume representation.
+-->
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="VarianceOcclusionVolumeRepresentation"
+        class="vtkVarianceOcclusionVolumeRepresentation"
+        processes="client|renderserver|dataserver"
+        base_proxygroup="representations"
+        base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation>
+        ParaView's volume representation of image data drawn with
+        vtkVarianceOcclusionVolumeMapper: in the isosurface blend mode,
+        ambient occlusion and soft shadows from a variance occlusion map
+        (Penner and Mitchell 2008); the other blend modes render as VTK's
+        GPU ray caster.
+      </Documentation>
+        <IntVectorProperty name="VarianceOcclusionAmbientOcclusion"
+            label="Ambient Occlusion"
+            command="SetVarianceOcclusionAmbientOcclusion"
+            number_of_elements="1"
+            default_values="1">
+          <BooleanDomain name="bool" />
+          <Documentation>Darken isosurfaces by ambient occlusion from the variance occlusion map (isosurface blend mode). Default: 1.</Documentation>
+        </IntVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionOcclusionStrength"
+            label="Occlusion Strength"
+            command="SetVarianceOcclusionOcclusionStrength"
+            number_of_elements="1"
+            default_values="1">
+          <DoubleRangeDomain name="range" min="0" max="1" />
+          <Documentation>How much of the ambient and diffuse light full occlusion removes: A = 1 - strength x occlusion multiplies them; specular is left alone. 0 to 1. Default: 1.</Documentation>
+        </DoubleVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionNumberOfOcclusionLevels"
+            label="Occlusion Levels"
+            command="SetVarianceOcclusionNumberOfOcclusionLevels"
+            number_of_elements="1"
+            default_values="4">
+          <IntRangeDomain name="range" min="1" max="8" />
+          <Documentation>Map levels sampled, from the finest (level L has a Gaussian footprint of sigma = 2^(L+1) voxels). 1 to 8. Default: 4.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionOcclusionSampling"
+            label="Occlusion Sampling"
+            command="SetVarianceOcclusionOcclusionSampling"
+            number_of_elements="1"
+            default_values="1">
+          <EnumerationDomain name="enum">
+            <Entry text="Normal" value="0" />
+            <Entry text="Cones" value="1" />
+          </EnumerationDomain>
+          <Documentation>Where the levels are sampled: Cones tile the hemisphere around the normal (correlates best with ray-traced occlusion), Normal is the paper's one sample per level along the normal. Default: Cones.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionNumberOfOcclusionCones"
+            label="Occlusion Cones"
+            command="SetVarianceOcclusionNumberOfOcclusionCones"
+            number_of_elements="1"
+            default_values="6">
+          <IntRangeDomain name="range" min="1" max="16" />
+          <Documentation>Cones sampling: one cone around the normal and the others in a ring, equal solid angles. 1 to 16; more cones over-occlude concave corners less. Default: 6.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionOcclusionSampling" value="1" />
+          </Hints>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionOcclusionEstimator"
+            label="Occlusion Estimator"
+            command="SetVarianceOcclusionOcclusionEstimator"
+            number_of_elements="1"
+            default_values="1">
+          <EnumerationDomain name="enum">
+            <Entry text="Chebyshev" value="0" />
+            <Entry text="Four-Moment Upper" value="1" />
+            <Entry text="Four-Moment Lower" value="2" />
+            <Entry text="Four-Moment Midpoint" value="3" />
+            <Entry text="Four-Moment Blend" value="4" />
+          </EnumerationDomain>
+          <Documentation>How a level's moments estimate the fraction of its neighbourhood above the threshold: Chebyshev (the paper's upper bound on two moments), the sharp four-moment upper or lower bound, their midpoint, or a blend of the two. Default: Four-Moment Upper.</Documentation>
+        </IntVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionOcclusionEstimatorBlend"
+            label="Estimator Blend"
+            command="SetVarianceOcclusionOcclusionEstimatorBlend"
+            number_of_elements="1"
+            default_values="0.5" panel_visibility="advanced">
+          <DoubleRangeDomain name="range" min="0" max="1" />
+          <Documentation>Four-Moment Blend: the weight of the upper bound, from 0 (the lower bound) to 1 (the upper bound). Default: 0.5.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionOcclusionEstimator" value="4" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionOcclusionOffsetScale"
+            label="Occlusion Offset Scale"
+            command="SetVarianceOcclusionOcclusionOffsetScale"
+            number_of_elements="1"
+            default_values="2" panel_visibility="advanced">
+          <DoubleRangeDomain name="range" min="0" max="16" />
+          <Documentation>Normal sampling: distance of each level's sample from the surface along the normal, in units of the level's sigma. 0 to 16. Default: 2.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionOcclusionSampling" value="0" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionOcclusionCombineMode"
+            label="Occlusion Combine Mode"
+            command="SetVarianceOcclusionOcclusionCombineMode"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <EnumerationDomain name="enum">
+            <Entry text="Maximum" value="0" />
+            <Entry text="Average" value="1" />
+          </EnumerationDomain>
+          <Documentation>Normal sampling: how the levels' occlusions combine, the maximum (the paper's) or the average. Default: Maximum.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionOcclusionSampling" value="0" />
+          </Hints>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionOcclusionThresholdMode"
+            label="Occlusion Threshold"
+            command="SetVarianceOcclusionOcclusionThresholdMode"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <EnumerationDomain name="enum">
+            <Entry text="Half Voxel Below" value="0" />
+            <Entry text="Isovalue" value="1" />
+            <Entry text="Fixed Value" value="2" />
+          </EnumerationDomain>
+          <Documentation>The value a voxel must exceed to occlude: the value half a voxel under the surface along the normal (the paper's), the isovalue, or the fixed Occlusion Threshold Value. Default: Half Voxel Below.</Documentation>
+        </IntVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionOcclusionThresholdValue"
+            label="Occlusion Threshold Value"
+            command="SetVarianceOcclusionOcclusionThresholdValue"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <Documentation>Fixed Value threshold: the occluding value, in data units. Default: 0.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionOcclusionThresholdMode" value="2" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionViewDependentOcclusion"
+            label="View-Dependent Occlusion"
+            command="SetVarianceOcclusionViewDependentOcclusion"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <BooleanDomain name="bool" />
+          <Documentation>Normal sampling: sample along the normal averaged with the view vector (the paper's view-dependent occlusion). Default: 0.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionOcclusionSampling" value="0" />
+          </Hints>
+        </IntVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionMinimumVariance"
+            label="Minimum Variance"
+            command="SetVarianceOcclusionMinimumVariance"
+            number_of_elements="1"
+            default_values="1e-06" panel_visibility="advanced">
+          <DoubleRangeDomain name="range" min="0" />
+          <Documentation>The smallest variance Chebyshev's bound uses, in normalised map units squared. Default: 1e-06.</Documentation>
+        </DoubleVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionNumberOfRefinementSteps"
+            label="Refinement Steps"
+            command="SetVarianceOcclusionNumberOfRefinementSteps"
+            number_of_elements="1"
+            default_values="8" panel_visibility="advanced">
+          <IntRangeDomain name="range" min="0" max="32" />
+          <Documentation>Bisection steps that refine each isosurface hit between the samples around the crossing; 0 keeps VTK's own hit. 0 to 32. Default: 8.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionShadowMode"
+            label="Shadows"
+            command="SetVarianceOcclusionShadowMode"
+            number_of_elements="1"
+            default_values="0">
+          <EnumerationDomain name="enum">
+            <Entry text="None" value="0" />
+            <Entry text="Hard" value="1" />
+            <Entry text="Soft" value="2" />
+          </EnumerationDomain>
+          <Documentation>Shadows toward each light of the view: none, hard (a ray any isosurface crossing blocks) or soft (the map's estimate along one ray, at a level rising with the distance, as an area light's penumbra grows). Default: None.</Documentation>
+        </IntVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionShadowStrength"
+            label="Shadow Strength"
+            command="SetVarianceOcclusionShadowStrength"
+            number_of_elements="1"
+            default_values="1">
+          <DoubleRangeDomain name="range" min="0" max="1" />
+          <Documentation>How much light a full shadow removes. 0 to 1. Default: 1.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionShadowMode" value="0" inverse="1" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionShadowLightSize"
+            label="Shadow Light Size"
+            command="SetVarianceOcclusionShadowLightSize"
+            number_of_elements="1"
+            default_values="0.1">
+          <DoubleRangeDomain name="range" min="0" max="100" />
+          <Documentation>Soft shadows: the size of the light, the ratio of the penumbra's width to the distance from the occluder. 0 to 100. Default: 0.1.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionShadowMode" value="2" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionShadowStepLength"
+            label="Shadow Step Length"
+            command="SetVarianceOcclusionShadowStepLength"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <DoubleRangeDomain name="range" min="0" />
+          <Documentation>Step of the shadow rays in world units; 0 picks half the smallest spacing for hard shadows and the finest level's sigma for soft ones. Default: 0.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionShadowMode" value="0" inverse="1" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionShadowMaximumDistance"
+            label="Shadow Maximum Distance"
+            command="SetVarianceOcclusionShadowMaximumDistance"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <DoubleRangeDomain name="range" min="0" />
+          <Documentation>Longest shadow ray in world units; 0 marches until the ray leaves the volume or reaches a positional light. Default: 0.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionShadowMode" value="0" inverse="1" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionCutAwayMaterialOccludes"
+            label="Cut-Away Material Occludes"
+            command="SetVarianceOcclusionCutAwayMaterialOccludes"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <BooleanDomain name="bool" />
+          <Documentation>Whether material that cropping or clipping removes still occludes and casts shadows. Default: 0.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionOutputMode"
+            label="Output"
+            command="SetVarianceOcclusionOutputMode"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <EnumerationDomain name="enum">
+            <Entry text="Shaded" value="0" />
+            <Entry text="Occlusion Only" value="1" />
+            <Entry text="Shadow Only" value="2" />
+          </EnumerationDomain>
+          <Documentation>What is drawn: the shaded surface, or for tuning and tests the occlusion only (grey = 1 - occlusion) or the shadows only (grey = the lights' mean visibility). Default: Shaded.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionMapBuildMode"
+            label="Map Build"
+            command="SetVarianceOcclusionMapBuildMode"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <EnumerationDomain name="enum">
+            <Entry text="Automatic" value="0" />
+            <Entry text="CPU" value="1" />
+            <Entry text="GPU" value="2" />
+          </EnumerationDomain>
+          <Documentation>Where the occlusion map is built: Automatic (the GPU where the levels fit, except on software OpenGL such as llvmpipe), the CPU or the GPU. Default: Automatic.</Documentation>
+        </IntVectorProperty>
+
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <Documentation>
+        Adds "Variance Occlusion Volume" to the representations of image
+        data. Its properties shared with the stock volume representation
+        (array, transfer functions, blend mode, isovalues, shading,
+        cropping) are linked to it, as ParaView's NVIDIA IndeX plugin does.
+      </Documentation>
+      <RepresentationType subproxy="VarianceOcclusionVolumeRepresentation"
+          text="Variance Occlusion Volume" />
+      <SubProxy>
+        <Proxy name="VarianceOcclusionVolumeRepresentation"
+            proxygroup="representations"
+            proxyname="VarianceOcclusionVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Variance Occlusion: Ambient Occlusion">
+            <Property name="VarianceOcclusionAmbientOcclusion" />
+            <Property name="VarianceOcclusionOcclusionStrength" />
+            <Property name="VarianceOcclusionNumberOfOcclusionLevels" />
+            <Property name="VarianceOcclusionOcclusionSampling" />
+            <Property name="VarianceOcclusionNumberOfOcclusionCones" />
+            <Property name="VarianceOcclusionOcclusionEstimator" />
+            <Property name="VarianceOcclusionOcclusionEstimatorBlend" />
+            <Property name="VarianceOcclusionOcclusionOffsetScale" />
+            <Property name="VarianceOcclusionOcclusionCombineMode" />
+            <Property name="VarianceOcclusionOcclusionThresholdMode" />
+            <Property name="VarianceOcclusionOcclusionThresholdValue" />
+            <Property name="VarianceOcclusionViewDependentOcclusion" />
+            <Property name="VarianceOcclusionMinimumVariance" />
+            <Property name="VarianceOcclusionNumberOfRefinementSteps" />
+          </PropertyGroup>
+          <PropertyGroup label="Variance Occlusion: Shadows">
+            <Property name="VarianceOcclusionShadowMode" />
+            <Property name="VarianceOcclusionShadowStrength" />
+            <Property name="VarianceOcclusionShadowLightSize" />
+            <Property name="VarianceOcclusionShadowStepLength" />
+            <Property name="VarianceOcclusionShadowMaximumDistance" />
+            <Property name="VarianceOcclusionCutAwayMaterialOccludes" />
+          </PropertyGroup>
+          <PropertyGroup label="Variance Occlusion: Output">
+            <Property name="VarianceOcclusionOutputMode" />
+            <Property name="VarianceOcclusionMapBuildMode" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>
