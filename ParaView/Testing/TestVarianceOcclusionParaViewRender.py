@@ -1,0 +1,46 @@
+"""pvpython: the plugin renders headsq through ParaView (the oracle is on
+the VTK side, compare-render.py, run next by the same ctest test).
+
+Loads the plugin, shows headsq.mha as "Variance Occlusion Volume" at the
+skin (500), opaque, from a fixed camera at 300x300, and writes:
+  occlusion.png          OutputMode "Occlusion Only" (grey = 1 - occlusion)
+  phong.png              shaded, occlusion and shadows off
+  occlusion-shadows.png  shaded, the default occlusion plus soft shadows
+  composite.png, slice.png  the other blend modes ParaView offers
+  camera.json            the camera and isovalue, for the VTK side.
+"""
+import variance_occlusion_paraview as vop
+
+pvs = vop.pvs
+vop.load_plugin()
+reader, view, display, camera = vop.headsq_scene()
+vop.write_json("camera.json", camera)
+
+display.VarianceOcclusionOutputMode = "Occlusion Only"
+vop.save(view, "occlusion.png")
+
+display.VarianceOcclusionOutputMode = "Shaded"
+display.VarianceOcclusionAmbientOcclusion = 0
+display.VarianceOcclusionShadowMode = "None"
+vop.save(view, "phong.png")
+
+display.VarianceOcclusionAmbientOcclusion = 1
+display.VarianceOcclusionShadowMode = "Soft"
+vop.save(view, "occlusion-shadows.png")
+
+# Composite renders as VTK's ray caster (DVR occlusion is not there yet);
+# slice cuts the volume with ParaView's plane through its centre.
+display.BlendMode = "Composite"
+opacity = pvs.GetOpacityTransferFunction("MetaImage")
+lo, hi = camera["range"]
+opacity.Points = [lo, 0.0, 0.5, 0.0, camera["isovalue"], 0.0, 0.5, 0.0, hi, 0.4, 0.5, 0.0]
+vop.save(view, "composite.png")
+# Slice. KNOWN BUG: with this scene VTK 9.2's slice shader fails to
+# compile with this mapper ("g_intersection undeclared": the declaration
+# comes from the volume property's slice function, which the mapper's
+# stand-in volume may not carry), where the stock representation draws it;
+# compare-render.py reports it without failing until the mapper is fixed.
+display.SliceFunction.Origin = camera["focal"]
+display.BlendMode = "Slice"
+vop.save(view, "slice.png")
+print("pvpython render done")

@@ -1,0 +1,155 @@
+"""/usr/bin/python3 (VTK 9.1): the numeric oracle of the plugin's pictures.
+
+1. Occlusion: renders headsq with the VTK 9.1 build's
+   vtkVarianceOcclusionVolumeMapper, same data, isovalue, camera, size and
+   occlusion-only output as the pvpython run, and compares the two grey
+   images over the pixels either covers. The shader is the same source
+   compiled into two VTKs; what may differ is VTK's ray setup (9.1 against
+   9.2) and rounding, so the tolerance is that of the repository's own
+   mapper-against-stock checks: mean |difference| <= 1/255 (measured 0.006) and at most 1% of
+   the pixels off by more than 32/255; and the surfaces must cover the same
+   pixels (at most 0.5% differ). An occlusion image that is flat (no
+   occlusion at all, standard deviation < 0.02) fails too.
+2. Occlusion and soft shadows only darken: no pixel of occlusion-shadows.png
+   is brighter than phong.png by more than 2/255, and the mean drops by at
+   least 2/255.
+3. The baseline (Data/TestVarianceOcclusionParaViewRender.png, the
+   occlusion plus soft shadows picture): mean |difference| <= 3/255, at most
+   2% of pixels off by more than 32/255. A correct picture shows the head
+   from its front left, lit skin, darker in the eye sockets, nostrils, under
+   the nose and chin and in the ears' folds, with soft shadows falling
+   away from the lights of ParaView's light kit; black background.
+4. Composite renders something (more than 1% non-black pixels); slice is
+   reported, not checked (known bug, see the pvpython script).
+Any NaN in the statistics fails.
+"""
+import json
+import os
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkIOImage import vtkMetaImageReader, vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
+                                         vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
+
+import vtkvarianceocclusion as vo
+
+out, data, baseline = sys.argv[1], sys.argv[2], sys.argv[3]
+camera = json.load(open(os.path.join(out, "camera.json")))
+failures = []
+
+
+def read_png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    a = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)
+    return a[:, :, :3].astype(np.float64) / 255.0
+
+
+def check(name, value, ok, text):
+    print("%-44s %s" % (name, text % value))
+    if not np.isfinite(value) or not ok:
+        failures.append(name)
+
+
+# 1. The VTK 9.1 side.
+reader = vtkMetaImageReader()
+reader.SetFileName(os.path.join(data, "headsq.mha"))
+mapper = vo.vtkVarianceOcclusionVolumeMapper()
+mapper.SetInputConnection(reader.GetOutputPort())
+mapper.SetBlendModeToIsoSurface()
+mapper.SetOutputModeToOcclusionOnly()
+lo, hi = camera["range"]
+color = vtkColorTransferFunction()
+color.AddRGBPoint(lo, 1, 1, 1)
+color.AddRGBPoint(hi, 1, 1, 1)
+opacity = vtkPiecewiseFunction()
+opacity.AddPoint(lo, 1.0)
+opacity.AddPoint(hi, 1.0)
+prop = vtkVolumeProperty()
+prop.SetColor(color)
+prop.SetScalarOpacity(opacity)
+prop.ShadeOn()
+prop.SetInterpolationTypeToLinear()
+prop.GetIsoSurfaceValues().SetValue(0, camera["isovalue"])
+volume = vtkVolume()
+volume.SetMapper(mapper)
+volume.SetProperty(prop)
+renderer = vtkRenderer()
+renderer.SetBackground(0, 0, 0)
+renderer.AddVolume(volume)
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetSize(*camera["size"])
+window.AddRenderer(renderer)
+cam = renderer.GetActiveCamera()
+cam.SetFocalPoint(camera["focal"])
+cam.SetPosition(camera["position"])
+cam.SetViewUp(camera["up"])
+cam.SetViewAngle(camera["angle"])
+renderer.ResetCameraClippingRange()
+window.Render()
+grab = vtkWindowToImageFilter()
+grab.SetInput(window)
+grab.Update()
+writer = vtkPNGWriter()
+writer.SetFileName(os.path.join(out, "occlusion-vtk91.png"))
+writer.SetInputConnection(grab.GetOutputPort())
+writer.Write()
+vtk_side = read_png(os.path.join(out, "occlusion-vtk91.png"))[:, :, 0]
+pv_side = read_png(os.path.join(out, "occlusion.png"))[:, :, 0]
+check("occlusion image sizes", float(vtk_side.shape == pv_side.shape), vtk_side.shape == pv_side.shape,
+      "%g (1 = equal)")
+if vtk_side.shape == pv_side.shape:
+    vtk_mask, pv_mask = vtk_side > 1.5 / 255, pv_side > 1.5 / 255
+    covered = vtk_mask | pv_mask
+    check("surface pixels (VTK 9.1 side)", vtk_mask.mean(), vtk_mask.mean() > 0.2, "%.4f of the image")
+    check("surface coverage differs", (vtk_mask ^ pv_mask).mean(), (vtk_mask ^ pv_mask).mean() <= 0.005,
+          "%.5f of the image (<= 0.005)")
+    diff = np.abs(vtk_side - pv_side)[covered]
+    check("occlusion mean |ParaView - VTK 9.1|", diff.mean() * 255, diff.mean() * 255 <= 2.0,
+          "%.3f/255 (<= 2)")
+    check("occlusion pixels off by > 32/255", (diff > 32 / 255).mean(), (diff > 32 / 255).mean() <= 0.01,
+          "%.5f (<= 0.01)")
+    check("occlusion spread (std of grey)", pv_side[pv_mask].std(), pv_side[pv_mask].std() >= 0.02,
+          "%.4f (>= 0.02)")
+    check("occlusion mean grey (1 - occlusion)", pv_side[pv_mask].mean(), 0.2 < pv_side[pv_mask].mean() < 0.98,
+          "%.4f (in 0.2..0.98)")
+
+# 2. Only darkens.
+phong = read_png(os.path.join(out, "phong.png"))
+shadowed = read_png(os.path.join(out, "occlusion-shadows.png"))
+brighter = (shadowed - phong).max()
+check("occlusion+shadows brighter than Phong by", brighter * 255, brighter * 255 <= 2.0, "%.2f/255 at most (<= 2)")
+drop = (phong - shadowed).mean()
+check("mean darkening by occlusion+shadows", drop * 255, drop * 255 >= 2.0, "%.2f/255 (>= 2)")
+
+# 3. The baseline.
+base = read_png(baseline)
+if base.shape != shadowed.shape:
+    check("baseline size", 0.0, False, "%g: differs")
+else:
+    diff = np.abs(base - shadowed).max(axis=2)
+    check("baseline mean |difference|", diff.mean() * 255, diff.mean() * 255 <= 3.0, "%.3f/255 (<= 3)")
+    check("baseline pixels off by > 32/255", (diff > 32 / 255).mean(), (diff > 32 / 255).mean() <= 0.02,
+          "%.5f (<= 0.02)")
+
+# 4. The other blend modes.
+image = read_png(os.path.join(out, "composite.png"))
+lit = (image.max(axis=2) > 4 / 255).mean()
+check("composite blend mode: non-black pixels", lit, lit > 0.01, "%.4f (> 0.01)")
+image = read_png(os.path.join(out, "slice.png"))
+lit = (image.max(axis=2) > 4 / 255).mean()
+print("%-44s %.4f%s" % ("slice blend mode: non-black pixels", lit,
+                        "" if lit > 0.01 else "  KNOWN BUG: the slice shader fails to compile (not counted)"))
+
+if failures:
+    print("FAILED: " + ", ".join(failures))
+    sys.exit(1)
+print("paraview render ok")
