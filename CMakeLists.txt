@@ -124,6 +124,10 @@ if (VARIANCE_OCCLUSION_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
+# The ParaView 5.11 plugin: a separate configure of ParaView/ into
+# build/paraview, when paraview-dev is installed (CMake/ParaViewPlugin.cmake).
+include("${CMAKE_SOURCE_DIR}/CMake/ParaViewPlugin.cmake")
+
 # LICENSE is installed here, not named in vtk.module: Debian's VTK 9.1 vtk_module_scan has no LICENSE_FILES key.
 # The package holds it as /usr/share/doc/variance-occlusion/copyright, where Debian keeps licenses.
 install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/variance-occlusion"

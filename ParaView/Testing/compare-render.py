@@ -15,10 +15,11 @@
    least 2/255.
 3. The baseline (Data/TestVarianceOcclusionParaViewRender.png, the
    occlusion plus soft shadows picture): mean |difference| <= 3/255, at most
-   2% of pixels off by more than 32/255. A correct picture shows the head
-   from its front left, lit skin, darker in the eye sockets, nostrils, under
-   the nose and chin and in the ears' folds, with soft shadows falling
-   away from the lights of ParaView's light kit; black background.
+   2% of pixels off by more than 32/255. A correct picture shows the
+   blue skin of the head from the front and above (the face on the left,
+   the right ear on the right), the open top of the scan dark inside (the
+   rim occludes it), darker under the nose, around the mouth and chin and
+   in the ear's folds, black background.
 4. Composite renders something (more than 1% non-black pixels); slice is
    reported, not checked (known bug, see the pvpython script).
 Any NaN in the statistics fails.
@@ -113,8 +114,8 @@ if vtk_side.shape == pv_side.shape:
     check("surface coverage differs", (vtk_mask ^ pv_mask).mean(), (vtk_mask ^ pv_mask).mean() <= 0.005,
           "%.5f of the image (<= 0.005)")
     diff = np.abs(vtk_side - pv_side)[covered]
-    check("occlusion mean |ParaView - VTK 9.1|", diff.mean() * 255, diff.mean() * 255 <= 2.0,
-          "%.3f/255 (<= 2)")
+    check("occlusion mean |ParaView - VTK 9.1|", diff.mean() * 255, diff.mean() * 255 <= 1.0,
+          "%.3f/255 (<= 1)")
     check("occlusion pixels off by > 32/255", (diff > 32 / 255).mean(), (diff > 32 / 255).mean() <= 0.01,
           "%.5f (<= 0.01)")
     check("occlusion spread (std of grey)", pv_side[pv_mask].std(), pv_side[pv_mask].std() >= 0.02,
