@@ -28,8 +28,7 @@ display.VarianceOcclusionAmbientOcclusion = 1
 display.VarianceOcclusionShadowMode = "Soft"
 vop.save(view, "occlusion-shadows.png")
 
-# Composite renders as VTK's ray caster (DVR occlusion is not there yet);
-# slice cuts the volume with ParaView's plane through its centre.
+# Composite: the mapper's direct volume rendering occlusion and shadows.
 display.BlendMode = "Composite"
 opacity = pvs.GetOpacityTransferFunction("MetaImage")
 lo, hi = camera["range"]

@@ -47,6 +47,10 @@ NON_DEFAULTS = {
     "VarianceOcclusionShadowStepLength": 1.25,
     "VarianceOcclusionShadowMaximumDistance": 80.0,
     "VarianceOcclusionCutAwayMaterialOccludes": 1,
+    "VarianceOcclusionCompositeOcclusionModel": 1,
+    "VarianceOcclusionCompositeThresholdMode": 1,
+    "VarianceOcclusionCompositeOpacityLevel": 0.2,
+    "VarianceOcclusionOpacityWeightedShadows": 0,
     "VarianceOcclusionOutputMode": 1,
     "VarianceOcclusionMapBuildMode": 1,
 }

@@ -276,6 +276,54 @@
           <Documentation>Where the occlusion map is built: Automatic (the GPU where the levels fit, except on software OpenGL such as llvmpipe), the CPU or the GPU. Default: Automatic.</Documentation>
         </IntVectorProperty>
 
+        <IntVectorProperty name="VarianceOcclusionCompositeOcclusionModel"
+            label="Composite Occlusion Model"
+            command="SetVarianceOcclusionCompositeOcclusionModel"
+            number_of_elements="1"
+            default_values="0">
+          <EnumerationDomain name="enum">
+            <Entry text="Scalar Moments" value="0" />
+            <Entry text="Opacity Map" value="1" />
+          </EnumerationDomain>
+          <Documentation>Composite blend mode: where the occlusion of each sample comes from: Scalar Moments (the paper's: the map of the scalars, material above a threshold occludes as if opaque; no map rebuild when the transfer function changes) or Opacity Map (a map of the scalar opacity transfer function applied to the scalars: follows translucent material, rebuilt when the opacity function changes). Default: Scalar Moments.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionCompositeThresholdMode"
+            label="Composite Threshold"
+            command="SetVarianceOcclusionCompositeThresholdMode"
+            number_of_elements="1"
+            default_values="0" panel_visibility="advanced">
+          <EnumerationDomain name="enum">
+            <Entry text="Opacity Level" value="0" />
+            <Entry text="Sample Value" value="1" />
+          </EnumerationDomain>
+          <Documentation>Composite blend mode, Scalar Moments: the value above which material occludes: Opacity Level (the lowest scalar whose scalar opacity exceeds Composite Opacity Level; where none does nothing occludes) or Sample Value (the sample's own value: only denser material occludes it). Default: Opacity Level.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionCompositeOcclusionModel" value="0" />
+          </Hints>
+        </IntVectorProperty>
+
+        <DoubleVectorProperty name="VarianceOcclusionCompositeOpacityLevel"
+            label="Composite Opacity Level"
+            command="SetVarianceOcclusionCompositeOpacityLevel"
+            number_of_elements="1"
+            default_values="0.05" panel_visibility="advanced">
+          <DoubleRangeDomain name="range" min="0" max="1" />
+          <Documentation>Composite blend mode, Opacity Level threshold: the scalar opacity, 0 to 1, looked for in the transfer function. Default: 0.05.</Documentation>
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionCompositeThresholdMode" value="0" />
+          </Hints>
+        </DoubleVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionOpacityWeightedShadows"
+            label="Opacity-Weighted Shadows"
+            command="SetVarianceOcclusionOpacityWeightedShadows"
+            number_of_elements="1"
+            default_values="1" panel_visibility="advanced">
+          <BooleanDomain name="bool" />
+          <Documentation>Composite blend mode: scale a sample's shadow by its own scalar opacity (before VTK's correction for the sample distance), as the paper found useful: translucent context is darkened less than what it surrounds. Default: 1.</Documentation>
+        </IntVectorProperty>
+
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -320,6 +368,12 @@
             <Property name="VarianceOcclusionShadowStepLength" />
             <Property name="VarianceOcclusionShadowMaximumDistance" />
             <Property name="VarianceOcclusionCutAwayMaterialOccludes" />
+          </PropertyGroup>
+          <PropertyGroup label="Variance Occlusion: Composite Blend Mode">
+            <Property name="VarianceOcclusionCompositeOcclusionModel" />
+            <Property name="VarianceOcclusionCompositeThresholdMode" />
+            <Property name="VarianceOcclusionCompositeOpacityLevel" />
+            <Property name="VarianceOcclusionOpacityWeightedShadows" />
           </PropertyGroup>
           <PropertyGroup label="Variance Occlusion: Output">
             <Property name="VarianceOcclusionOutputMode" />

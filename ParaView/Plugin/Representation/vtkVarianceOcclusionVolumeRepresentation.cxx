@@ -35,7 +35,8 @@ vtkVarianceOcclusionVolumeRepresentation::vtkVarianceOcclusionVolumeRepresentati
 vtkVarianceOcclusionVolumeRepresentation::~vtkVarianceOcclusionVolumeRepresentation() = default;
 
 //------------------------------------------------------------------------------
-vtkVarianceOcclusionVolumeMapper* vtkVarianceOcclusionVolumeRepresentation::GetVarianceOcclusionMapper()
+vtkVarianceOcclusionVolumeMapper*
+vtkVarianceOcclusionVolumeRepresentation::GetVarianceOcclusionMapper()
 {
   return vtkVarianceOcclusionVolumeMapper::SafeDownCast(this->VolumeMapper);
 }
@@ -74,6 +75,10 @@ vtkVarianceOcclusionForward(ShadowLightSize, double);
 vtkVarianceOcclusionForward(ShadowStepLength, double);
 vtkVarianceOcclusionForward(ShadowMaximumDistance, double);
 vtkVarianceOcclusionForward(CutAwayMaterialOccludes, bool);
+vtkVarianceOcclusionForward(CompositeOcclusionModel, int);
+vtkVarianceOcclusionForward(CompositeThresholdMode, int);
+vtkVarianceOcclusionForward(CompositeOpacityLevel, double);
+vtkVarianceOcclusionForward(OpacityWeightedShadows, bool);
 #undef vtkVarianceOcclusionForward
 
 //------------------------------------------------------------------------------
@@ -141,7 +146,8 @@ void vtkVarianceOcclusionVolumeRepresentation::UpdateMapperParameters()
   }
   vtkColorTransferFunction* ctf = this->Property->GetRGBTransferFunction(0);
   const char* name = mapper->GetArrayName();
-  vtkDataArray* array = (input && name && mapper->GetScalarMode() != VTK_SCALAR_MODE_USE_CELL_FIELD_DATA)
+  vtkDataArray* array =
+    (input && name && mapper->GetScalarMode() != VTK_SCALAR_MODE_USE_CELL_FIELD_DATA)
     ? input->GetPointData()->GetArray(name)
     : nullptr;
   const int components = array ? array->GetNumberOfComponents() : 1;

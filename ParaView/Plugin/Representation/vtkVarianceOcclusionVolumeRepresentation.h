@@ -10,8 +10,8 @@
  * and component chosen in the toolbar (SelectScalarArray, the scalar mode),
  * the color and opacity transfer functions of the color map editor and the
  * shading parameters (through the vtkVolumeProperty), the isovalues,
- * cropping, the blend modes (composite, isosurface, slice; the occlusion
- * applies in isosurface mode, the others render as VTK's ray caster), the
+ * cropping, the blend modes (the occlusion and shadows apply in the
+ * isosurface and composite modes, slice renders as VTK's ray caster), the
  * lights of the view (the renderer's). What this class adds is done where
  * vtkSmartVolumeMapper did it for the stock representation: a component of
  * a multi-component array (the transfer functions moved to that component,
@@ -86,6 +86,10 @@ public:
   void SetVarianceOcclusionShadowStepLength(double value);
   void SetVarianceOcclusionShadowMaximumDistance(double value);
   void SetVarianceOcclusionCutAwayMaterialOccludes(bool value);
+  void SetVarianceOcclusionCompositeOcclusionModel(int value);
+  void SetVarianceOcclusionCompositeThresholdMode(int value);
+  void SetVarianceOcclusionCompositeOpacityLevel(double value);
+  void SetVarianceOcclusionOpacityWeightedShadows(bool value);
   ///@}
 
   ///@{
