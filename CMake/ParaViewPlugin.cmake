@@ -70,6 +70,9 @@ if (BUILD_TESTING)
     set_tests_properties("TestVarianceOcclusionParaView${_vo_test}" PROPERTIES
       ENVIRONMENT "${_vo_paraview_env};VO_OUT=${CMAKE_BINARY_DIR}/Testing/Temporary/ParaView${_vo_test}"
       SKIP_RETURN_CODE 125
+      # Two pvpython processes on one Xvfb lost their X connection ("bad X
+      # server connection") under -j2: one at a time.
+      RESOURCE_LOCK VarianceOcclusionPvpython
       TIMEOUT 600)
   endforeach ()
   set_tests_properties(TestVarianceOcclusionParaViewRender PROPERTIES
