@@ -1,7 +1,9 @@
 // The foot CT through TestVarianceOcclusionMapperComposite's code: skin
 // (30-60) translucent around bone (90-150). A correct picture: the four
-// views of that test, the bones seen through a faint skin, darkened between
-// the metatarsals and toes and where the skin folds at the ankle.
+// views of that test, the foot from above with the toes at the left, its
+// skin drawn as a dense translucent shell; with occlusion the gaps between
+// the toes and the folds of the skin darken, and the occlusion-only view is
+// white on the open skin and grey between the toes.
 
 #include <string>
 
