@@ -5,8 +5,13 @@
  * A drop-in replacement of vtkOpenGLGPUVolumeRayCastMapper that adds, in the
  * isosurface blend mode, the ambient occlusion and soft shadows of Penner
  * and Mitchell, "Isosurface Ambient Occlusion and Soft Shadows with
- * Filterable Occlusion Maps" (2008). Its blend mode defaults to composite,
- * as VTK's does; every other blend mode renders exactly as the superclass.
+ * Filterable Occlusion Maps" (2008), and in the composite blend mode (its
+ * default, as VTK's) the same occlusion and shadows for direct volume
+ * rendering (the paper's Figure 11): VTK's composite sample is kept and
+ * its color attenuated, from the map of the scalars or from an opacity map
+ * (vtkVarianceOcclusionParameters::CompositeOcclusionModel); with
+ * occlusion and shadows off it renders through VTK's own shader. Every
+ * other blend mode renders exactly as the superclass.
  *
  * In isosurface mode it follows VTK: the crossing of each isovalue of the
  * vtkVolumeProperty is found by VTK's own rule, given the scalar opacity at
