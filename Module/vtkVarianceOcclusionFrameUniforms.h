@@ -104,6 +104,7 @@ struct vtkVarianceOcclusionFrameUniforms
   int CompositeThresholdMode = 0;
   float CompositeThreshold = 0.0f; // data units; 1e30 where nothing occludes
   int OpacityWeightedShadows = 1;
+  float OpacityUnitDistance = 1.0f; // dataset units
 };
 
 #endif

@@ -318,6 +318,7 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformi("vo_compositeThresholdMode", u->CompositeThresholdMode);
   program->SetUniformf("vo_compositeThreshold", u->CompositeThreshold);
   program->SetUniformi("vo_opacityWeightedShadows", u->OpacityWeightedShadows);
+  program->SetUniformf("vo_opacityUnitDistance", u->OpacityUnitDistance);
   return true;
 }
 

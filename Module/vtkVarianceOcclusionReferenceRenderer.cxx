@@ -831,10 +831,16 @@ struct Renderer
     return (1.0 - f) * table[components * i + c] + f * table[components * (i + 1) + c];
   }
 
-  /// The estimate of level's occluding fraction at q, as vo_estimate.
-  double CompositeFraction(int level, const dvec3& q, double t) const
+  /// The estimate of level's occluding fraction at q, as vo_estimate; with
+  /// the opacity model, meanSquare gets E[a^2] there.
+  double CompositeFraction(int level, const dvec3& q, double t, double* meanSquare = nullptr) const
   {
     const glm::vec4 m(this->Levels[level].Sample(q));
+    if (meanSquare)
+    {
+      *meanSquare = vtkVarianceOcclusionGLSL::vo_opacityMapMeanSquare(
+        glm::vec2(m), static_cast<float>(this->Shift), static_cast<float>(this->Scale));
+    }
     if (this->OpacityModel)
     {
       return vtkVarianceOcclusionGLSL::vo_opacityMapFraction(
@@ -858,10 +864,8 @@ struct Renderer
     const int levels = static_cast<int>(this->Levels.size());
     if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
     {
-      const double planeOffset =
-        this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdIsovalue
-        ? -this->HalfVoxelAlong(n)
-        : 0.0;
+      // The composite sample's tangent plane passes through it, whatever
+      // the isosurface threshold mode (the shader's planeOffset 0).
       double occlusion = 0.0;
       for (int k = 0; k < this->Cones; ++k)
       {
@@ -871,10 +875,17 @@ struct Renderer
         {
           const float sigma = static_cast<float>(this->Levels[level].Sigma);
           const double s = vtkVarianceOcclusionGLSL::vo_coneDistance(this->Cones, sigma);
-          const float height = static_cast<float>(s * glm::dot(axis, n) + planeOffset);
-          const double f = vtkVarianceOcclusionGLSL::vo_beyondFilledTangentPlane(
-            static_cast<float>(this->CompositeFraction(level, p + axis * s, t)), height, sigma,
-            static_cast<float>(fill));
+          const float height = static_cast<float>(s * glm::dot(axis, n));
+          double meanSquare = 0.0;
+          double f = vtkVarianceOcclusionGLSL::vo_beyondFilledTangentPlane(
+            static_cast<float>(this->CompositeFraction(level, p + axis * s, t, &meanSquare)),
+            height, sigma, static_cast<float>(fill));
+          if (this->OpacityModel)
+          {
+            f = vtkVarianceOcclusionGLSL::vo_opacityPathOcclusion(static_cast<float>(f),
+              static_cast<float>(meanSquare), static_cast<float>(level == 0 ? s : 0.5 * s),
+              static_cast<float>(this->UnitDistance));
+          }
           cone += (1.0 - cone) * f;
         }
         occlusion += vtkVarianceOcclusionGLSL::vo_coneWeight(k, this->Cones) * cone;
@@ -885,8 +896,15 @@ struct Renderer
     double combined = 0.0;
     for (int level = 0; level < levels; ++level)
     {
-      const double o = this->CompositeFraction(
-        level, p + direction * (this->OffsetScale * this->Levels[level].Sigma), t);
+      const double offset = this->OffsetScale * this->Levels[level].Sigma;
+      double meanSquare = 0.0;
+      double o = this->CompositeFraction(level, p + direction * offset, t, &meanSquare);
+      if (this->OpacityModel)
+      {
+        o = vtkVarianceOcclusionGLSL::vo_opacityPathOcclusion(static_cast<float>(o),
+          static_cast<float>(meanSquare), static_cast<float>(offset),
+          static_cast<float>(this->UnitDistance));
+      }
       combined = this->Combine == vtkVarianceOcclusionParameters::CombineMaximum
         ? glm::max(combined, o)
         : combined + o / levels;

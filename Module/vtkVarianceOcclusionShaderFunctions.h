@@ -24,6 +24,7 @@ using glm::isnan;
 using glm::max;
 using glm::mix;
 using glm::normalize;
+using glm::pow;
 using glm::sin;
 using glm::sqrt;
 using glm::vec2;

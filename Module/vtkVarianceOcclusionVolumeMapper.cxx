@@ -1508,6 +1508,8 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
       in.ScalarRange[0], in.ScalarRange[1], p->GetCompositeOpacityLevel());
   u.CompositeThreshold = std::isfinite(threshold) ? static_cast<float>(threshold) : 1e30f;
   u.OpacityWeightedShadows = p->GetOpacityWeightedShadows() ? 1 : 0;
+  u.OpacityUnitDistance = static_cast<float>(
+    std::max(property->GetScalarOpacityUnitDistance(u.MapComponent), 1e-30));
 }
 
 //------------------------------------------------------------------------------

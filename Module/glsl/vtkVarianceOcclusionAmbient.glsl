@@ -28,7 +28,13 @@ vec4 vo_levelMoments(sampler3D levelTexture, int level, vec3 p)
   if (i < vo_occlusionLevels)                                                                      \
   {                                                                                                \
     vec3 q = p + n * (vo_offsetScale * vo_levelSigma[i]);                                          \
-    float o = vo_estimate(vo_levelMoments(vo_levels[i], i, q), t);                                 \
+    vec4 m = vo_levelMoments(vo_levels[i], i, q);                                                  \
+    float o = vo_estimate(m, t);                                                                   \
+    if (vo_opacityMap == 1)                                                                        \
+    {                                                                                              \
+      o = vo_opacityPathOcclusion(o, vo_opacityMapMeanSquare(m.xy, vo_mapNormalization.x,         \
+        vo_mapNormalization.y), vo_offsetScale * vo_levelSigma[i], vo_opacityUnitDistance);        \
+    }                                                                                              \
     combined = vo_combineMode == VO_COMBINE_MAXIMUM ? max(combined, o) : combined + o;             \
     ++used;                                                                                        \
   }
@@ -44,12 +50,22 @@ float vo_normalOcclusion(vec3 p, vec3 n, float t)
 // level i where the cone is as wide as its sigma, less the share of the
 // tangent plane (planeOffset under p: where the field reaches t), composited
 // front to back; the cones weighted by the cosine.
+// With an opacity map, each level's opacities are taken over the stretch of
+// the cone it stands for: from the apex to its sample for the first level,
+// from the previous level's sample (half as far) to its own after.
 #define VO_CONE_LEVEL(i)                                                                           \
   if (i < vo_occlusionLevels)                                                                      \
   {                                                                                                \
     float s = vo_coneDistance(vo_numberOfCones, vo_levelSigma[i]);                                 \
-    float f = vo_estimate(vo_levelMoments(vo_levels[i], i, p + axis * s), t);                      \
-    f = vo_beyondFilledTangentPlane(f, s * dot(axis, n) + planeOffset, vo_levelSigma[i], vo_planeFill);       \
+    vec4 m = vo_levelMoments(vo_levels[i], i, p + axis * s);                                       \
+    float f = vo_estimate(m, t);                                                                   \
+    f = vo_beyondFilledTangentPlane(                                                               \
+      f, s * dot(axis, n) + planeOffset, vo_levelSigma[i], vo_planeFill);                          \
+    if (vo_opacityMap == 1)                                                                        \
+    {                                                                                              \
+      f = vo_opacityPathOcclusion(f, vo_opacityMapMeanSquare(m.xy, vo_mapNormalization.x,         \
+        vo_mapNormalization.y), i == 0 ? s : 0.5 * s, vo_opacityUnitDistance);                     \
+    }                                                                                              \
     cone += (1.0 - cone) * f;                                                                      \
   }
 float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)

@@ -109,3 +109,34 @@ VO_SHARED float vo_opacityMapFraction(float firstMoment, float shift, float scal
 {
   return clamp(firstMoment / max(scale, 1e-30f) + shift, 0.0f, 1.0f);
 }
+
+// The opacity map's second moment, E[a^2], from a level's normalised moments.
+VO_SHARED float vo_opacityMapMeanSquare(vec2 m, float shift, float scale)
+{
+  float s = max(scale, 1e-30f);
+  float mean = m.x / s + shift;
+  return max(m.y / (s * s) + 2.0f * shift * mean - shift * shift, 0.0f);
+}
+
+// The occlusion an opacity map level gives a path of the given length
+// through its neighbourhood, in units of the transfer function's
+// ScalarOpacityUnitDistance. The level's opacities, of mean E[a] (here
+// after the tangent plane's share) and second moment E[a^2], are read as
+// two atoms: empty space, and material of opacity E[a^2] / E[a] that fills
+// E[a]^2 / E[a^2] of the neighbourhood. The path is blocked where it meets
+// that material, as much as the material blocks over the path's length. A
+// uniform medium of opacity a then composites over the levels to
+// 1 - (1 - a)^(reach / unit), as rays accumulate it, and opaque material
+// (a = 1) to its fraction, as the scalar model estimates it.
+VO_SHARED float vo_opacityPathOcclusion(float mean, float meanSquare, float length, float unit)
+{
+  if (!(mean > 1e-7f))
+  {
+    return 0.0f;
+  }
+  float material = clamp(meanSquare / mean, mean, 1.0f);
+  float share = mean / material;
+  float blocked = 1.0f - pow(max(1.0f - material, 0.0f), length / max(unit, 1e-30f));
+  return clamp(share * blocked, 0.0f, 1.0f);
+}
+

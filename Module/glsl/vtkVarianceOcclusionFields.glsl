@@ -70,6 +70,7 @@ uniform int vo_opacityMap; // the levels are an opacity map's
 uniform int vo_compositeThresholdMode;
 uniform float vo_compositeThreshold; // the opacity level's scalar, data units
 uniform int vo_opacityWeightedShadows;
+uniform float vo_opacityUnitDistance; // the scalar opacity's unit distance, dataset units
 
 mat4 vo_textureToDataset;
 int vo_interval;
