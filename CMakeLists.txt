@@ -67,7 +67,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingFreeType InteractionStyle IOImage IOXML IOLegacy
   ImagingCore ImagingGeneral ImagingMath ImagingSources ImagingStatistics
   FiltersSources CommonColor TestingCore TestingRendering
-  OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  OPTIONAL_COMPONENTS Python WrappingPythonCore jsoncpp)
 
 if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${CMAKE_SOURCE_DIR}/CMake/PythonDestination.cmake")

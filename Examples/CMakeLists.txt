@@ -17,12 +17,19 @@ add_executable(vtkVarianceOcclusionViewer
   Viewer/vtkVarianceOcclusionViewerLoading.cxx
   Viewer/vtkVarianceOcclusionViewerOptions.cxx
   Viewer/vtkVarianceOcclusionViewerScene.cxx
+  Viewer/vtkVarianceOcclusionViewerTransfer.cxx
   Viewer/vtkVarianceOcclusionViewerWindow.cxx)
 target_link_libraries(vtkVarianceOcclusionViewer PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::ImagingStatistics VTK::InteractionStyle
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::vtksys
   vtkVarianceOcclusionCli vtkVarianceOcclusionVolumeCheck)
+# --colormap reads ParaView's color map JSON through VTK's jsoncpp (Debian's
+# VTK uses the system's); without it the option says so.
+if (TARGET VTK::jsoncpp)
+  target_link_libraries(vtkVarianceOcclusionViewer PRIVATE VTK::jsoncpp)
+  target_compile_definitions(vtkVarianceOcclusionViewer PRIVATE VARIANCE_OCCLUSION_VIEWER_JSON=1)
+endif ()
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionViewer MODULES
   VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingFreeType
   VTK::RenderingOpenGL2)

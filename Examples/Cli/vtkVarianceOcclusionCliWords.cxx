@@ -59,6 +59,24 @@ const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Shadows()
 }
 
 //------------------------------------------------------------------------------
+const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::CompositeModel()
+{
+  static const vtkVarianceOcclusionCliWordTable table = vtkVarianceOcclusionCliWordTable::FromNames(
+    Parameters::CompositeOcclusionModelToString, Parameters::CompositeOpacityMap + 1);
+  return table;
+}
+
+//------------------------------------------------------------------------------
+const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::Blend()
+{
+  using Mapper = vtkVarianceOcclusionVolumeMapper;
+  static const vtkVarianceOcclusionCliWordTable table{ { "isosurface", Mapper::ISOSURFACE_BLEND },
+    { "composite", Mapper::COMPOSITE_BLEND }, { "iso", Mapper::ISOSURFACE_BLEND, true },
+    { "dvr", Mapper::COMPOSITE_BLEND, true } };
+  return table;
+}
+
+//------------------------------------------------------------------------------
 const vtkVarianceOcclusionCliWordTable& vtkVarianceOcclusionCliWords::View()
 {
   using Mapper = vtkVarianceOcclusionVolumeMapper;

@@ -40,6 +40,13 @@ public:
   /// --shadows: none, hard, soft.
   static const vtkVarianceOcclusionCliWordTable& Shadows();
 
+  /// --composite-model: scalar-moments, opacity-map.
+  static const vtkVarianceOcclusionCliWordTable& CompositeModel();
+
+  /// --blend: isosurface, composite (the mapper's blend modes the
+  /// occlusion supports).
+  static const vtkVarianceOcclusionCliWordTable& Blend();
+
   /// --view: shaded, occlusion, shadow (the mapper's output modes).
   static const vtkVarianceOcclusionCliWordTable& View();
 

@@ -1,6 +1,7 @@
-// vtkVarianceOcclusionViewer: renders the isosurface of a volume with
-// variance occlusion map ambient occlusion (Penner and Mitchell 2008), to a
-// PNG or in a window. With no input file it renders the built-in synthetic
+// vtkVarianceOcclusionViewer: renders the isosurface of a volume, or the
+// volume itself with --blend composite, with variance occlusion map ambient
+// occlusion (Penner and Mitchell 2008) and soft shadows, to a PNG or in a
+// window. With no input file it renders the built-in synthetic
 // scene. Run with --help for the options.
 //
 // Errors end the program with one line on stderr and a non-zero exit:
@@ -31,13 +32,14 @@ int Run(int argc, char* argv[])
   double isovalue = 0.0;
   std::string failure;
   vtkVarianceOcclusionViewerScene scene;
+  // Composite blending draws no isosurface: no isovalue to choose.
+  const bool composite = options.Blend == vtkVolumeMapper::COMPOSITE_BLEND;
   if (!vtkVarianceOcclusionLoadViewerVolume(options, volume, failure) ||
-    !vtkVarianceOcclusionChooseViewerIsovalue(options, volume, isovalue, failure) ||
-    !scene.BuildMap(volume.Image, failure))
+    (!composite && !vtkVarianceOcclusionChooseViewerIsovalue(options, volume, isovalue, failure)) ||
+    !scene.BuildMap(volume.Image, failure) || !scene.SetUp(options, volume, isovalue, failure))
   {
     return vtkVarianceOcclusionCliProgram::Fail(failure);
   }
-  scene.SetUp(options, volume, isovalue);
   if (!scene.Render(options, volume.Seconds, failure))
   {
     return vtkVarianceOcclusionCliProgram::Fail(failure);

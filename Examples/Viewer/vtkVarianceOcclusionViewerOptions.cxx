@@ -1,4 +1,5 @@
 #include "vtkVarianceOcclusionViewerOptions.h"
+#include "vtkVarianceOcclusionViewerTransfer.h"
 
 #include "vtkVarianceOcclusionCliArguments.h"
 #include "vtkVarianceOcclusionCliProgram.h"
@@ -14,7 +15,8 @@ int vtkVarianceOcclusionParseViewerOptions(
   vtkVarianceOcclusionCliArguments args(argc, argv);
   args.AcceptPositionalArguments(true);
   args.SetUsage("Usage: vtkVarianceOcclusionViewer [options] [volume]\n"
-                "Renders an isosurface with variance occlusion map ambient occlusion.\n"
+                "Renders an isosurface (or, with --blend composite, the volume) with\n"
+                "variance occlusion map ambient occlusion and soft shadows.\n"
                 "volume: .mha/.mhd, .vti, .nrrd/.nhdr, a DICOM series folder, or raw with\n"
                 "--raw-dims. Without one: a synthetic scene of concavities and overhangs.\n");
   args.AddNumber("--memory-limit", &options.MemoryLimit,
@@ -38,8 +40,24 @@ int vtkVarianceOcclusionParseViewerOptions(
     "Isovalue in data units. Default: from the histogram (Otsu, 3 classes, lower cut).");
   args.AddNumber("--sample-distance", &options.SampleDistance, 0.0, VTK_DOUBLE_MAX,
     "Ray step in world units. Default: the smallest spacing.");
+  args.AddWord("--blend", Words::Blend(), &options.Blend,
+    "isosurface (default) or composite (direct volume rendering).");
+  args.AddWord("--preset", vtkVarianceOcclusionViewerPresetWords(), &options.Preset,
+    vtkVarianceOcclusionViewerPresetHelp());
+  args.AddString("--colormap", &options.ColorMap,
+    "With --blend composite: a ParaView color map JSON file (Export color map): "
+    "RGBPoints in data units, and the opacity from its Points if it has them, else from "
+    "--preset.");
   // The parameters' own defaults are where the options start.
   vtkVarianceOcclusionParameters* p = options.Parameters;
+  int compositeModel = p->GetCompositeOcclusionModel();
+  double opacityLevel = p->GetCompositeOpacityLevel();
+  args.AddWord("--composite-model", Words::CompositeModel(), &compositeModel,
+    "With --blend composite: what occludes, scalar-moments (default: the scalars' map "
+    "above the --opacity-level threshold) or opacity-map (a map of the scalar opacity).");
+  args.AddNumber("--opacity-level", &opacityLevel, 0.0, 1.0,
+    "With --blend composite and scalar-moments: the scalar opacity, 0 to 1, above which "
+    "material occludes. Default 0.05.");
   bool noOcclusion = false, viewDependent = false;
   double strength = p->GetOcclusionStrength(), offsetScale = p->GetOcclusionOffsetScale();
   double thresholdValue = p->GetOcclusionThresholdValue(), lightSize = p->GetShadowLightSize();
@@ -105,6 +123,8 @@ int vtkVarianceOcclusionParseViewerOptions(
   p->SetShadowMode(shadowMode);
   p->SetShadowLightSize(lightSize);
   p->SetShadowStrength(shadowStrength);
+  p->SetCompositeOcclusionModel(compositeModel);
+  p->SetCompositeOpacityLevel(opacityLevel);
   if (status >= 0)
   {
     return status;
@@ -120,6 +140,11 @@ int vtkVarianceOcclusionParseViewerOptions(
   if (!(options.Zoom > 0))
   {
     return vtkVarianceOcclusionCliProgram::Fail("--zoom expects a number > 0");
+  }
+  if (options.Blend != vtkVolumeMapper::COMPOSITE_BLEND &&
+    (!options.ColorMap.empty() || options.Preset >= 0))
+  {
+    return vtkVarianceOcclusionCliProgram::Fail("--preset and --colormap need --blend composite");
   }
   // Debian's VTK draws only through X and aborts without a display.
   if (!vtkVarianceOcclusionCliProgram::HasDisplay())

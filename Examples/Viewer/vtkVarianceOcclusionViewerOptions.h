@@ -30,6 +30,11 @@ struct vtkVarianceOcclusionViewerOptions
   double MaskAbove = std::nan("");
 
   double Isovalue = std::nan("");
+  // --blend: isosurface (default) or composite; composite's transfer
+  // function is --colormap's, or the preset's (bone by default).
+  int Blend = vtkVolumeMapper::ISOSURFACE_BLEND;
+  int Preset = -1; // not given: bone
+  std::string ColorMap;
   double SampleDistance = 0.0;
 
   // The occlusion and shadow parameters: vtkVarianceOcclusionParameters'

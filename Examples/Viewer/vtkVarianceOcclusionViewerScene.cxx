@@ -2,6 +2,7 @@
 
 #include "vtkVarianceOcclusionViewerLoading.h"
 #include "vtkVarianceOcclusionViewerOptions.h"
+#include "vtkVarianceOcclusionViewerTransfer.h"
 
 #include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionMap.h"
@@ -12,9 +13,11 @@
 #include "vtkVarianceOcclusionCliProgress.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
@@ -65,8 +68,8 @@ bool vtkVarianceOcclusionViewerScene::BuildMap(vtkImageData* image, std::string&
 }
 
 //------------------------------------------------------------------------------
-void vtkVarianceOcclusionViewerScene::SetUp(const vtkVarianceOcclusionViewerOptions& options,
-  const vtkVarianceOcclusionViewerVolume& volume, double isovalue)
+bool vtkVarianceOcclusionViewerScene::SetUp(const vtkVarianceOcclusionViewerOptions& options,
+  const vtkVarianceOcclusionViewerVolume& volume, double isovalue, std::string& failure)
 {
   vtkImageData* image = volume.Image;
   this->Range[0] = volume.Range[0];
@@ -90,7 +93,44 @@ void vtkVarianceOcclusionViewerScene::SetUp(const vtkVarianceOcclusionViewerOpti
   this->Errors->Watch(mapper);
 
   const double sand[3] = { 0.95, 0.85, 0.65 };
-  this->Property = vtkVarianceOcclusionOpaqueIsosurface(this->Range, isovalue, sand);
+  if (options.Blend == vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    // Composite: the color map file's colors (and its opacity when it has
+    // Points), or the preset's.
+    mapper->SetBlendModeToComposite();
+    vtkNew<vtkColorTransferFunction> color;
+    vtkNew<vtkPiecewiseFunction> opacity;
+    const int preset = options.Preset >= 0 ? options.Preset : vtkVarianceOcclusionViewerPresetBone;
+    const std::string scaling =
+      vtkVarianceOcclusionViewerApplyPreset(preset, this->Range, color, opacity);
+    std::string what = std::string("preset ") +
+      vtkVarianceOcclusionViewerPresetWords().GetWord(preset) + " in " + scaling;
+    if (!options.ColorMap.empty())
+    {
+      bool hasOpacity = false;
+      std::string name;
+      if (!vtkVarianceOcclusionReadViewerColorMap(
+            options.ColorMap, color, opacity, hasOpacity, name, failure))
+      {
+        return false;
+      }
+      what = "color map '" + (name.empty() ? options.ColorMap : name) + "'" +
+        (hasOpacity ? std::string(" with its opacity") : ", opacity of the " + what);
+    }
+    std::printf("composite: %s\n", what.c_str());
+    this->Property = vtkSmartPointer<vtkVolumeProperty>::New();
+    this->Property->SetColor(color);
+    this->Property->SetScalarOpacity(opacity);
+    this->Property->SetInterpolationTypeToLinear();
+    // Opacities per voxel, not per world unit (VTK's default unit of 1):
+    // a preset looks alike whatever the spacing.
+    this->Property->SetScalarOpacityUnitDistance(
+      std::min(spacing[0], std::min(spacing[1], spacing[2])));
+  }
+  else
+  {
+    this->Property = vtkVarianceOcclusionOpaqueIsosurface(this->Range, isovalue, sand);
+  }
   this->Property->ShadeOn();
   this->Property->SetAmbient(0.35);
   this->Property->SetDiffuse(0.65);
@@ -136,6 +176,7 @@ void vtkVarianceOcclusionViewerScene::SetUp(const vtkVarianceOcclusionViewerOpti
   window->SetWindowName(("vtkVarianceOcclusionViewer: " + volume.Name).c_str());
   window->AddRenderer(renderer);
   this->Errors->Watch(window);
+  return true;
 }
 
 //------------------------------------------------------------------------------

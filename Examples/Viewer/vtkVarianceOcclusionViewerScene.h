@@ -39,9 +39,11 @@ public:
   /// Builds the map of the image. Returns false with the reason in failure.
   bool BuildMap(vtkImageData* image, std::string& failure);
 
-  /// The mapper, the property, the light, the camera and the window.
-  void SetUp(const vtkVarianceOcclusionViewerOptions& options,
-    const vtkVarianceOcclusionViewerVolume& volume, double isovalue);
+  /// The mapper, the property, the light, the camera and the window. With
+  /// --blend composite, the transfer function of --colormap or --preset.
+  /// Returns false with the reason in failure (a bad color map file).
+  bool SetUp(const vtkVarianceOcclusionViewerOptions& options,
+    const vtkVarianceOcclusionViewerVolume& volume, double isovalue, std::string& failure);
 
   /// The first frame, then options.Frames timed ones; prints the times
   /// beside loadSeconds. Returns false with the reason in failure.

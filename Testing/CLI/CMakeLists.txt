@@ -170,6 +170,31 @@ vo_cli_bad(ConstantVolume "constant" "${_cli_volumes}/constant.mha")
 vo_cli_bad(MissingEvents "cannot read the events" --play "${_cli_volumes}/absent.log")
 vo_cli_bad(UnwritableOutput "cannot write" --scene-resolution 16
   --output "${_cli_out}/no/such/folder/out.png")
+# Composite blending (--blend composite): the transfer function of a preset
+# or of a ParaView color map file (Testing/Data/ColorMaps), with occlusion
+# and soft shadows. No baseline: they check that the scene renders and says
+# which transfer function it used.
+set(_cli_colormaps "${CMAKE_SOURCE_DIR}/Testing/Data/ColorMaps")
+vo_cli_test(TestVarianceOcclusionRenderComposite
+  --stdout "occlusion map: [0-9]+ levels.*composite: preset skin-and-bone in fractions of the range.*wrote "
+  -- "${_viewer}" --blend composite --preset skin-and-bone --shadows soft --scene-resolution 48
+     --size 96,96 --frames 0 --output "${_cli_out}/composite.png")
+vo_cli_test(TestVarianceOcclusionRenderCompositeColorMap
+  --stdout "composite: color map 'Bone \\(scene\\)' with its opacity.*wrote "
+  -- "${_viewer}" --blend composite --colormap "${_cli_colormaps}/bone.json"
+     --composite-model opacity-map --opacity-level 0.1 --scene-resolution 48 --size 96,96
+     --frames 0 --output "${_cli_out}/composite-colormap.png")
+vo_cli_bad(BadColorMap "cannot read the color map .*bad.json.: not valid JSON: Line [0-9]+, Column [0-9]+: "
+  --blend composite --colormap "${_cli_colormaps}/bad.json" --scene-resolution 16)
+vo_cli_bad(MissingColorMap "cannot read the color map .*absent.json.: no such file"
+  --blend composite --colormap "${_cli_colormaps}/absent.json" --scene-resolution 16)
+vo_cli_bad(UnknownPreset "--preset expects bone or skin-and-bone, got 'skull'"
+  --blend composite --preset skull)
+vo_cli_bad(PresetNeedsComposite "--preset and --colormap need --blend composite" --preset bone)
+vo_cli_bad(BadCompositeModel "--composite-model expects scalar-moments or opacity-map"
+  --blend composite --composite-model moments)
+vo_cli_bad(BadBlend "--blend expects isosurface or composite, got 'mip'" --blend mip)
+
 # Debian's VTK would abort with no X display; the viewer says so first.
 vo_cli_bad(NoDisplay "no X display")
 set_tests_properties(TestVarianceOcclusionRenderBad-NoDisplay PROPERTIES ENVIRONMENT "DISPLAY=")
