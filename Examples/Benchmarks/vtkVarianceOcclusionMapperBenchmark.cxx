@@ -1,7 +1,10 @@
 // Frame times of the variance occlusion mapper against VTK's stock ray
 // caster, measured in one process and one window: the stock mapper in
 // isosurface mode with shading, then this mapper with Phong only, ambient
-// occlusion, hard shadows, soft shadows, and occlusion plus soft shadows.
+// occlusion, hard shadows, soft shadows, and occlusion plus soft shadows;
+// then composite blending (DVR) with a key light: the stock mapper with
+// shading, then this mapper with Phong only (through VTK's own shader),
+// occlusion, soft shadows, and both.
 // The modes take turns frame by frame (the camera turning a little between
 // rounds) and each row is the median of its frames. Not a test: it prints
 // figures.
@@ -44,6 +47,7 @@ namespace
 struct Row
 {
   std::string Data;
+  std::string Blend; // "iso" or "composite": ratios are within one blend
   std::string Mode;
   double Milliseconds;
 };
@@ -155,7 +159,108 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   }
   for (Mode& mode : modes)
   {
-    rows.push_back({ name, mode.Name, vtkVarianceOcclusionCliMedian(mode.Times) });
+    rows.push_back({ name, "iso", mode.Name, vtkVarianceOcclusionCliMedian(mode.Times) });
+  }
+  for (vtkGPUVolumeRayCastMapper* m : both)
+  {
+    m->ReleaseGraphicsResources(window);
+  }
+  window->RemoveRenderer(renderer);
+}
+
+// Composite blending with a key light: translucent material from low,
+// 0.15 at mid, 0.8 from high up. The same rounds as Measure's.
+void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
+  double low, double mid, double high, double sampleDistance, int frames, std::vector<Row>& rows)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(low, 0.75, 0.45, 0.35);
+  color->AddRGBPoint(mid, 0.9, 0.7, 0.55);
+  color->AddRGBPoint(high, 1.0, 0.97, 0.9);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(low, 0.0);
+  opacity->AddPoint(mid, 0.15);
+  opacity->AddPoint(high, 0.8);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+  property->SetAmbient(0.3);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.2);
+
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetPosition(-0.5, 0.8, 1.0);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(light);
+  vtkNew<vtkVolume> stockVolume, volume;
+  for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume) })
+  {
+    v->SetProperty(property);
+    renderer->AddVolume(v);
+  }
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  vtkGPUVolumeRayCastMapper* both[2] = { stock, mapper };
+  for (vtkGPUVolumeRayCastMapper* m : both)
+  {
+    m->SetInputData(image);
+    m->SetBlendModeToComposite();
+    m->SetSampleDistance(sampleDistance);
+    m->AutoAdjustSampleDistancesOff();
+  }
+  stockVolume->SetMapper(stock);
+  volume->SetMapper(mapper);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(30.0);
+  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->ResetCameraClippingRange();
+
+  struct Mode
+  {
+    const char* Name;
+    bool Stock;
+    bool Occlusion;
+    int Shadow;
+    std::vector<double> Times;
+  };
+  const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
+  Mode modes[] = { { "stock composite, shaded", true, false, 0, {} },
+    { "Phong only (VTK shader)", false, false, 0, {} }, { "occlusion", false, true, 0, {} },
+    { "soft shadows", false, false, soft, {} },
+    { "occlusion + soft shadows", false, true, soft, {} } };
+  auto select = [&](const Mode& mode)
+  {
+    stockVolume->SetVisibility(mode.Stock);
+    volume->SetVisibility(!mode.Stock);
+    mapper->SetAmbientOcclusion(mode.Occlusion);
+    mapper->SetShadowMode(mode.Shadow);
+  };
+  for (const Mode& mode : modes)
+  {
+    select(mode);
+    window->Render();
+  }
+  vtkNew<vtkTimerLog> timer;
+  for (int f = 0; f < frames; ++f)
+  {
+    renderer->GetActiveCamera()->Azimuth(2.0);
+    for (Mode& mode : modes)
+    {
+      select(mode);
+      timer->StartTimer();
+      window->Render();
+      timer->StopTimer();
+      mode.Times.push_back(1000.0 * timer->GetElapsedTime());
+    }
+  }
+  for (Mode& mode : modes)
+  {
+    rows.push_back({ name, "composite", mode.Name, vtkVarianceOcclusionCliMedian(mode.Times) });
   }
   for (vtkGPUVolumeRayCastMapper* m : both)
   {
@@ -202,6 +307,8 @@ int Run(int argc, char* argv[])
     Measure(window, headlight ? "scene 128^3, headlight" : "scene 128^3, key light",
       scene->GetOutput(), 110.0, 0.5 * 2.0 / 127, headlight, frames, rows);
   }
+  MeasureComposite(window, "scene 128^3, key light", scene->GetOutput(), 80.0, 110.0, 160.0,
+    0.5 * 2.0 / 127, frames, rows);
   if (vtksys::SystemTools::FileExists(data + "/engine.mha"))
   {
     vtkNew<vtkMetaImageReader> reader;
@@ -212,6 +319,8 @@ int Run(int argc, char* argv[])
       Measure(window, headlight ? "engine, headlight" : "engine, key light", reader->GetOutput(),
         80.0, 0.5, headlight, frames, rows);
     }
+    MeasureComposite(
+      window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);
   }
 
   if (json)
@@ -219,32 +328,40 @@ int Run(int argc, char* argv[])
     std::printf("{\"size\": [%d, %d], \"frames\": %d, \"rows\": [\n", size[0], size[1], frames);
     for (size_t r = 0; r < rows.size(); ++r)
     {
-      std::printf("  {\"data\": \"%s\", \"mode\": \"%s\", \"ms\": %.1f}%s\n", rows[r].Data.c_str(),
-        rows[r].Mode.c_str(), rows[r].Milliseconds, r + 1 < rows.size() ? "," : "");
+      std::printf("  {\"data\": \"%s\", \"blend\": \"%s\", \"mode\": \"%s\", \"ms\": %.1f}%s\n",
+        rows[r].Data.c_str(), rows[r].Blend.c_str(), rows[r].Mode.c_str(), rows[r].Milliseconds,
+        r + 1 < rows.size() ? "," : "");
     }
     std::printf("]}\n");
     return 0;
   }
   std::printf(
     "%dx%d window, median of %d frames, sample distance half a voxel\n", size[0], size[1], frames);
-  std::printf("%-24s %-26s %10s %9s %9s\n", "data", "mode", "ms/frame", "x stock", "x Phong");
+  std::printf(
+    "%-24s %-9s %-26s %10s %9s %9s\n", "data", "blend", "mode", "ms/frame", "x stock", "x Phong");
   for (const Row& row : rows)
   {
-    // Ratios against the same data set's stock and Phong-only rows.
+    // Ratios against the same data set's and blend's stock and Phong-only
+    // rows.
     double stockTime = row.Milliseconds, phongTime = row.Milliseconds;
     for (const Row& other : rows)
     {
-      if (other.Data == row.Data && other.Mode.rfind("stock", 0) == 0)
+      if (other.Data != row.Data || other.Blend != row.Blend)
+      {
+        continue;
+      }
+      if (other.Mode.rfind("stock", 0) == 0)
       {
         stockTime = other.Milliseconds;
       }
-      if (other.Data == row.Data && other.Mode == "Phong only")
+      if (other.Mode.rfind("Phong only", 0) == 0)
       {
         phongTime = other.Milliseconds;
       }
     }
-    std::printf("%-24s %-26s %10.1f %9.2f %9.2f\n", row.Data.c_str(), row.Mode.c_str(),
-      row.Milliseconds, row.Milliseconds / stockTime, row.Milliseconds / phongTime);
+    std::printf("%-24s %-9s %-26s %10.1f %9.2f %9.2f\n", row.Data.c_str(), row.Blend.c_str(),
+      row.Mode.c_str(), row.Milliseconds, row.Milliseconds / stockTime,
+      row.Milliseconds / phongTime);
   }
   return 0;
 }
