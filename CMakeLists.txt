@@ -62,12 +62,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem ParallelCore
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   RenderingFreeType InteractionStyle IOImage IOXML IOLegacy
   ImagingCore ImagingGeneral ImagingMath ImagingSources ImagingStatistics
   FiltersSources CommonColor TestingCore TestingRendering
-  OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  OPTIONAL_COMPONENTS Python WrappingPythonCore ParallelMPI)
 
 if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${CMAKE_SOURCE_DIR}/CMake/PythonDestination.cmake")

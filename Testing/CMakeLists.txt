@@ -1,4 +1,5 @@
 add_subdirectory(Cxx)
+add_subdirectory(Parallel)
 # The Python package is wrapped after vtk_module_build has processed these
 # tests, so test for what will create it rather than for its target.
 if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)

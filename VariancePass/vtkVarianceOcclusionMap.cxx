@@ -1,5 +1,7 @@
 #include "vtkVarianceOcclusionMap.h"
 
+#include "vtkCellData.h"
+#include "vtkCommunicator.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -10,12 +12,15 @@
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
 #include <vtksys/SystemInformation.hxx>
@@ -424,6 +429,312 @@ vtkSmartPointer<ArrayT> NewLargeArray(int components, vtkIdType tuples)
   array->SetArray(memory, static_cast<vtkIdType>(count), 0, ArrayT::VTK_DATA_ARRAY_FREE);
   return array;
 }
+
+/// The pyramid from the input to one level along one axis, as a matrix: a
+/// level is linear in the moments and separable, so level G of a volume is
+/// sum over voxels of T_x[i][x] T_y[j][y] T_z[k][z] m(x, y, z). Column x
+/// (input sample x) holds Count[x] weights from output First[x].
+struct AxisOperator
+{
+  int Outputs = 0;
+  std::vector<int> First;
+  std::vector<int> Count;
+  std::vector<size_t> Offset;
+  std::vector<double> Weights;
+};
+
+/// The same 1-D chain as the passes: StartLevel halvings and level 0's blur,
+/// then a halving and a blur per level up to `last`; clamped borders.
+AxisOperator MakeAxisOperator(
+  int n, const std::vector<LevelPlan>& plans, int startLevel, int last, int axis)
+{
+  AxisOperator op;
+  op.First.resize(n);
+  op.Count.resize(n);
+  op.Offset.resize(n);
+  std::vector<double> v, o;
+  for (int x = 0; x < n; ++x)
+  {
+    v.assign(n, 0.0);
+    v[x] = 1.0;
+    int length = n;
+    auto halve = [&]()
+    {
+      const int m = HalvedSize(length);
+      o.assign(m, 0.0);
+      for (int i = 0; i < m; ++i)
+      {
+        Weighted taps[3];
+        const int count = HalvingTaps(i, length, taps);
+        for (int t = 0; t < count; ++t)
+        {
+          o[i] += taps[t].Weight * v[taps[t].Index];
+        }
+      }
+      v.swap(o);
+      length = m;
+    };
+    auto blur = [&](const std::vector<float>& k)
+    {
+      const int r = static_cast<int>(k.size() - 1) / 2;
+      o.assign(length, 0.0);
+      for (int i = 0; i < length; ++i)
+      {
+        for (int t = 0; t < static_cast<int>(k.size()); ++t)
+        {
+          o[i] += k[t] * v[std::min(length - 1, std::max(0, i + t - r))];
+        }
+      }
+      v.swap(o);
+    };
+    for (int s = 0; s < startLevel; ++s)
+    {
+      halve();
+    }
+    blur(plans[0].Kernels[axis]);
+    for (int level = 1; level <= last; ++level)
+    {
+      halve();
+      blur(plans[level].Kernels[axis]);
+    }
+    op.Outputs = length;
+    int first = 0, end = length;
+    while (first < length && v[first] == 0.0)
+    {
+      ++first;
+    }
+    while (end > first && v[end - 1] == 0.0)
+    {
+      --end;
+    }
+    op.First[x] = first;
+    op.Count[x] = end - first;
+    op.Offset[x] = op.Weights.size();
+    op.Weights.insert(op.Weights.end(), v.begin() + first, v.begin() + end);
+  }
+  return op;
+}
+
+/// One voxel's value normalised as the passes do (Normaliser for small
+/// integers, WideNormaliser otherwise).
+template <typename T>
+using NormaliserOf = typename std::conditional<std::is_integral<T>::value && sizeof(T) <= 2,
+  baseline::Normaliser<T>, baseline::WideNormaliser<T>>::type;
+
+/// A process's share of a global level: the sum over its owned voxels of
+/// the operators' weights times their moments, over the whole level grid
+/// (`out`, [k][j][i][c] doubles, zeroed by the caller). `owned` is the
+/// owned box in input indices, `mask` tells per row (y, z) which x are
+/// owned, nullptr for all.
+template <typename T>
+void AccumulateGlobalLevel(const T* data, int stride, const int inDims[3], const int owned[6],
+  const int wholeOffset[3], const AxisOperator* ops, int C, double shift, double scale,
+  const std::function<const unsigned char*(int, int, std::vector<unsigned char>&)>& mask,
+  double* out)
+{
+  const NormaliserOf<T> normalise(shift, scale);
+  const int by = owned[3] - owned[2] + 1, bz = owned[5] - owned[4] + 1;
+  const int nx = ops[0].Outputs, ny = ops[1].Outputs, nz = ops[2].Outputs;
+  // x first: P1[z][y][i][c].
+  std::vector<double> p1(static_cast<size_t>(bz) * by * nx * C, 0.0);
+  vtkSMPTools::For(0, bz,
+    [&](vtkIdType zBegin, vtkIdType zEnd)
+    {
+      std::vector<unsigned char> rowMask;
+      for (vtkIdType zz = zBegin; zz < zEnd; ++zz)
+      {
+        const int z = owned[4] + static_cast<int>(zz);
+        for (int yy = 0; yy < by; ++yy)
+        {
+          const int y = owned[2] + yy;
+          const unsigned char* keep = mask(y, z, rowMask);
+          double* row = p1.data() + ((static_cast<size_t>(zz) * by + yy) * nx) * C;
+          const T* values = data + (static_cast<vtkIdType>(z) * inDims[1] + y) * inDims[0] * stride;
+          for (int x = owned[0]; x <= owned[1]; ++x)
+          {
+            if (keep && !keep[x - owned[0]])
+            {
+              continue;
+            }
+            const double a = normalise(values[static_cast<vtkIdType>(x) * stride]);
+            const float af = static_cast<float>(a);
+            const double m[4] = { af, af * af, af * af * af, af * af * (af * af) };
+            const int gx = x + wholeOffset[0];
+            const double* w = ops[0].Weights.data() + ops[0].Offset[gx];
+            double* target = row + static_cast<size_t>(ops[0].First[gx]) * C;
+            for (int t = 0; t < ops[0].Count[gx]; ++t)
+            {
+              for (int c = 0; c < C; ++c)
+              {
+                target[t * C + c] += w[t] * m[c];
+              }
+            }
+          }
+        }
+      }
+    });
+  // y next: P2[z][j][i][c].
+  const size_t line = static_cast<size_t>(nx) * C;
+  std::vector<double> p2(static_cast<size_t>(bz) * ny * line, 0.0);
+  vtkSMPTools::For(0, bz,
+    [&](vtkIdType zBegin, vtkIdType zEnd)
+    {
+      for (vtkIdType zz = zBegin; zz < zEnd; ++zz)
+      {
+        for (int yy = 0; yy < by; ++yy)
+        {
+          const int gy = owned[2] + yy + wholeOffset[1];
+          const double* source = p1.data() + (static_cast<size_t>(zz) * by + yy) * line;
+          const double* w = ops[1].Weights.data() + ops[1].Offset[gy];
+          for (int t = 0; t < ops[1].Count[gy]; ++t)
+          {
+            double* target =
+              p2.data() + (static_cast<size_t>(zz) * ny + ops[1].First[gy] + t) * line;
+            for (size_t e = 0; e < line; ++e)
+            {
+              target[e] += w[t] * source[e];
+            }
+          }
+        }
+      }
+    });
+  // z last, into the whole level: parallel over its slices k.
+  const size_t slice = static_cast<size_t>(ny) * line;
+  vtkSMPTools::For(0, nz,
+    [&](vtkIdType kBegin, vtkIdType kEnd)
+    {
+      for (int zz = 0; zz < bz; ++zz)
+      {
+        const int gz = owned[4] + zz + wholeOffset[2];
+        const double* w = ops[2].Weights.data() + ops[2].Offset[gz];
+        for (int t = 0; t < ops[2].Count[gz]; ++t)
+        {
+          const int k = ops[2].First[gz] + t;
+          if (k < kBegin || k >= kEnd)
+          {
+            continue;
+          }
+          const double* source = p2.data() + static_cast<size_t>(zz) * slice;
+          double* target = out + static_cast<size_t>(k) * slice;
+          for (size_t e = 0; e < slice; ++e)
+          {
+            target[e] += w[t] * source[e];
+          }
+        }
+      }
+    });
+}
+} // namespace
+
+namespace
+{
+/// The collectives of a distributed build, entered by every process even
+/// when its own part failed: whatever stage a process skips by returning
+/// early is entered with a failure flag from the destructor, so that no
+/// process waits forever.
+struct DistributedStages
+{
+  vtkMultiProcessController* Controller = nullptr;
+  // Reduced by minimum: ok, range min, -range max, ghost width, non-empty,
+  // the whole extent and its negation (equal everywhere when consistent).
+  double Values[17];
+  int Piece[6] = { 0, -1, 0, -1, 0, -1 };
+  std::vector<int> Pieces;
+  bool FirstDone = false;
+  bool SecondPending = false;
+  size_t SecondSize = 0;
+  double Bytes = 0.0;
+
+  DistributedStages()
+  {
+    std::fill_n(this->Values, 17, VTK_DOUBLE_MAX);
+    this->Values[0] = 0.0;
+  }
+  void First(bool ok)
+  {
+    this->FirstDone = true;
+    this->Values[0] = ok ? 1.0 : 0.0;
+    double reduced[17];
+    this->Controller->AllReduce(this->Values, reduced, 17, vtkCommunicator::MIN_OP);
+    std::copy_n(reduced, 17, this->Values);
+    this->Pieces.resize(6 * static_cast<size_t>(this->Controller->GetNumberOfProcesses()));
+    this->Controller->AllGather(this->Piece, this->Pieces.data(), 6);
+    this->Bytes += 17 * sizeof(double) + 6 * sizeof(int);
+  }
+  /// Sums `sum` (whose last element is the failure count) over processes.
+  bool Second(std::vector<double>& sum, bool ok)
+  {
+    this->SecondPending = false;
+    sum.back() = ok ? 0.0 : 1.0;
+    std::vector<double> reduced(sum.size());
+    this->Controller->AllReduce(
+      sum.data(), reduced.data(), static_cast<vtkIdType>(sum.size()), vtkCommunicator::SUM_OP);
+    sum.swap(reduced);
+    this->Bytes += static_cast<double>(sum.size()) * sizeof(double);
+    return sum.back() == 0.0;
+  }
+  ~DistributedStages()
+  {
+    if (!this->Controller)
+    {
+      return;
+    }
+    if (!this->FirstDone)
+    {
+      this->First(false);
+    }
+    else if (this->SecondPending)
+    {
+      std::vector<double> sum(this->SecondSize + 1, 0.0);
+      this->Second(sum, false);
+    }
+  }
+};
+
+/// Points of `piece` (of process `rank`) not in a lower rank's piece.
+vtkIdType OwnedCount(const std::vector<int>& pieces, int rank)
+{
+  const int* p = &pieces[6 * static_cast<size_t>(rank)];
+  if (p[0] > p[1] || p[2] > p[3] || p[4] > p[5])
+  {
+    return 0;
+  }
+  vtkIdType count = 0;
+  std::vector<std::pair<int, int>> cut;
+  for (int z = p[4]; z <= p[5]; ++z)
+  {
+    for (int y = p[2]; y <= p[3]; ++y)
+    {
+      cut.clear();
+      for (int q = 0; q < rank; ++q)
+      {
+        const int* o = &pieces[6 * static_cast<size_t>(q)];
+        if (y >= o[2] && y <= o[3] && z >= o[4] && z <= o[5] && o[0] <= o[1])
+        {
+          const int a = std::max(o[0], p[0]), b = std::min(o[1], p[1]);
+          if (a <= b)
+          {
+            cut.emplace_back(a, b);
+          }
+        }
+      }
+      std::sort(cut.begin(), cut.end());
+      vtkIdType removed = 0;
+      int reach = p[0] - 1;
+      for (const auto& interval : cut)
+      {
+        const int a = std::max(interval.first, reach + 1);
+        if (interval.second >= a)
+        {
+          removed += interval.second - a + 1;
+          reach = interval.second;
+        }
+      }
+      count += (p[1] - p[0] + 1) - removed;
+    }
+  }
+  return count;
+}
 } // namespace
 
 class vtkVarianceOcclusionMap::vtkInternals
@@ -451,7 +762,90 @@ vtkVarianceOcclusionMap::vtkVarianceOcclusionMap()
 }
 
 //------------------------------------------------------------------------------
-vtkVarianceOcclusionMap::~vtkVarianceOcclusionMap() = default;
+vtkVarianceOcclusionMap::~vtkVarianceOcclusionMap()
+{
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkVarianceOcclusionMap, Controller, vtkMultiProcessController);
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionMap::GetGhostWidthForLocalLevels(int startLevel, int localLevels)
+{
+  if (localLevels <= 0)
+  {
+    return 0;
+  }
+  return 5 * (1 << std::max(0, std::min(16, startLevel + localLevels - 1)));
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionMap::FindPieceExtent(vtkImageData* input, int piece[6])
+{
+  int extent[6];
+  input->GetExtent(extent);
+  if (this->PieceExtent[0] <= this->PieceExtent[1] &&
+    this->PieceExtent[2] <= this->PieceExtent[3] && this->PieceExtent[4] <= this->PieceExtent[5])
+  {
+    std::copy_n(this->PieceExtent, 6, piece);
+    return;
+  }
+  std::copy_n(extent, 6, piece);
+  // The bounding box of what the ghost arrays do not mark as duplicate.
+  int dims[3];
+  input->GetDimensions(dims);
+  const bool points =
+    input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()) != nullptr;
+  vtkDataSetAttributes* attributes = points
+    ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
+    : static_cast<vtkDataSetAttributes*>(input->GetCellData());
+  vtkUnsignedCharArray* ghosts = vtkArrayDownCast<vtkUnsignedCharArray>(
+    attributes->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  if (!ghosts)
+  {
+    return;
+  }
+  const int n[3] = { points ? dims[0] : std::max(1, dims[0] - 1),
+    points ? dims[1] : std::max(1, dims[1] - 1), points ? dims[2] : std::max(1, dims[2] - 1) };
+  const unsigned char flag = points
+    ? static_cast<unsigned char>(vtkDataSetAttributes::DUPLICATEPOINT)
+    : static_cast<unsigned char>(vtkDataSetAttributes::DUPLICATECELL);
+  if (ghosts->GetNumberOfTuples() != static_cast<vtkIdType>(n[0]) * n[1] * n[2])
+  {
+    return;
+  }
+  int low[3] = { VTK_INT_MAX, VTK_INT_MAX, VTK_INT_MAX }, high[3] = { -1, -1, -1 };
+  const unsigned char* g = ghosts->GetPointer(0);
+  for (int k = 0; k < n[2]; ++k)
+  {
+    for (int j = 0; j < n[1]; ++j)
+    {
+      for (int i = 0; i < n[0]; ++i)
+      {
+        if (!(*g++ & flag))
+        {
+          const int at[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            low[a] = std::min(low[a], at[a]);
+            high[a] = std::max(high[a], at[a]);
+          }
+        }
+      }
+    }
+  }
+  if (high[0] < 0)
+  {
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    piece[2 * a] = extent[2 * a] + low[a];
+    // Owned cells own the points at both their ends.
+    piece[2 * a + 1] = std::min(extent[2 * a + 1], extent[2 * a] + high[a] + (points ? 0 : 1));
+  }
+}
 
 //------------------------------------------------------------------------------
 int vtkVarianceOcclusionMap::FillInputPortInformation(int, vtkInformation* info)
@@ -750,6 +1144,35 @@ int vtkVarianceOcclusionMap::RequestData(
   output->Initialize();
 
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  this->BuiltFirstGlobalLevel = this->NumberOfLevels;
+  this->BuiltGhostWidth = 0;
+  this->CommunicationSize = 0.0;
+  // A distributed build: its collectives are entered by every process,
+  // whatever happens to its own part (DistributedStages).
+  DistributedStages stages;
+  int whole[6] = { 0, -1, 0, -1, 0, -1 };
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    stages.Controller = this->Controller;
+    stages.Values[4] = input && input->GetNumberOfPoints() > 0 ? 1.0 : 0.0;
+    std::copy_n(this->WholeExtent, 6, whole);
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    if (!(whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5]) && inInfo &&
+      inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    }
+    if (!(whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5]) && input)
+    {
+      input->GetExtent(whole);
+    }
+    for (int i = 0; i < 6; ++i)
+    {
+      stages.Values[5 + i] = whole[i];
+      stages.Values[11 + i] = -whole[i];
+    }
+  }
+  const bool distributed = stages.Controller != nullptr;
   if (!input)
   {
     vtkErrorMacro("No input image: connect a vtkImageData to build the map from.");
@@ -757,12 +1180,56 @@ int vtkVarianceOcclusionMap::RequestData(
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  if (distributed && stages.Values[4] == 0.0)
+  {
+    // No data here: take part in the collectives, which report it.
+    return 0;
+  }
   if (!this->CheckAndPlan(input, scalars, association))
   {
     return 0;
   }
   int dims[3];
   input->GetDimensions(dims);
+  int inputExtent[6];
+  input->GetExtent(inputExtent);
+  int piece[6] = { 0, -1, 0, -1, 0, -1 };
+  std::vector<LevelPlan> wholePlans;
+  if (distributed)
+  {
+    this->FindPieceExtent(input, piece);
+    int ghost = VTK_INT_MAX;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (piece[2 * a] < inputExtent[2 * a] || piece[2 * a + 1] > inputExtent[2 * a + 1] ||
+        piece[2 * a] > piece[2 * a + 1] || piece[2 * a] < whole[2 * a] ||
+        piece[2 * a + 1] > whole[2 * a + 1] || inputExtent[2 * a] < whole[2 * a] ||
+        inputExtent[2 * a + 1] > whole[2 * a + 1])
+      {
+        vtkErrorMacro("The piece extent (" << piece[0] << ", " << piece[1] << ", " << piece[2]
+                                           << ", " << piece[3] << ", " << piece[4] << ", "
+                                           << piece[5]
+                                           << ") must be non-empty and lie inside the input's "
+                                              "extent, which must lie inside the whole extent.");
+        return 0;
+      }
+      if (piece[2 * a] > whole[2 * a])
+      {
+        ghost = std::min(ghost, piece[2 * a] - inputExtent[2 * a]);
+      }
+      if (piece[2 * a + 1] < whole[2 * a + 1])
+      {
+        ghost = std::min(ghost, inputExtent[2 * a + 1] - piece[2 * a + 1]);
+      }
+    }
+    std::copy_n(piece, 6, stages.Piece);
+    stages.Values[3] = ghost;
+    const int wholeDims[3] = { whole[1] - whole[0] + 1, whole[3] - whole[2] + 1,
+      whole[5] - whole[4] + 1 };
+    double spacing[3];
+    input->GetSpacing(spacing);
+    wholePlans = PlanLevels(wholeDims, spacing, this->StartLevel, this->NumberOfLevels);
+  }
   const vtkIdType voxels = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
   const int components = scalars->GetNumberOfComponents();
   const int C = this->NumberOfMoments;
@@ -857,6 +1324,7 @@ int vtkVarianceOcclusionMap::RequestData(
     return !aborted;
   };
 
+  int firstGlobal = this->NumberOfLevels;
   try
   {
     // The normalisation: the finite range of the component (and the count
@@ -892,6 +1360,86 @@ int vtkVarianceOcclusionMap::RequestData(
     double range[2];
     vtkIdType nonFinite;
     ScanRange(rangeOf, data, dataType, stride, component, voxels, range, nonFinite);
+    if (distributed)
+    {
+      // One normalisation for every piece, and the layout of the pieces.
+      stages.Values[1] = range[0];
+      stages.Values[2] = -range[1];
+      stages.First(true);
+      const double* v = stages.Values;
+      if (v[0] == 0.0)
+      {
+        if (v[4] == 0.0)
+        {
+          vtkErrorMacro("The distributed volume is held by some processes only (a reader such as "
+                        "vtkMetaImageReader, or ParaView's .mha reader, puts it all on process "
+                        "0): distribute it first, e.g. with ParaView's ResampleToImage or "
+                        "RedistributeDataSet filter, or save it as .vti/.pvti, which readers "
+                        "split among the processes.");
+        }
+        else
+        {
+          vtkErrorMacro("The distributed map was not built: another process failed.");
+        }
+        return 0;
+      }
+      for (int i = 0; i < 6; ++i)
+      {
+        if (v[5 + i] != whole[i] || -v[11 + i] != whole[i])
+        {
+          vtkErrorMacro("The processes disagree on the whole extent; set the same WholeExtent "
+                        "everywhere.");
+          return 0; // every process sees the disagreement: none enters a second stage
+        }
+      }
+      vtkIdType covered = 0;
+      for (int r = 0; r < this->Controller->GetNumberOfProcesses(); ++r)
+      {
+        covered += OwnedCount(stages.Pieces, r);
+      }
+      const vtkIdType wholeVoxels = static_cast<vtkIdType>(whole[1] - whole[0] + 1) *
+        (whole[3] - whole[2] + 1) * (whole[5] - whole[4] + 1);
+      if (covered != wholeVoxels)
+      {
+        vtkErrorMacro("The pieces cover " << covered << " of the whole extent's " << wholeVoxels
+                                          << " points; every point must be in some piece.");
+        return 0;
+      }
+      range[0] = v[1];
+      range[1] = -v[2];
+      // The reach rule: level L stays local while 5 sigma_L fits in the
+      // narrowest ghost width along every axis.
+      const int ghost = static_cast<int>(std::min<double>(VTK_INT_MAX, v[3]));
+      this->BuiltGhostWidth = ghost;
+      double spacing[3];
+      input->GetSpacing(spacing);
+      firstGlobal = 0;
+      while (firstGlobal < this->NumberOfLevels)
+      {
+        const double sigma = wholePlans[firstGlobal].Sigma;
+        const double reach = 5.0 * sigma / std::min({ spacing[0], spacing[1], spacing[2] });
+        if (!(reach <= ghost))
+        {
+          break;
+        }
+        ++firstGlobal;
+      }
+      if (this->FirstGlobalLevel >= 0)
+      {
+        firstGlobal = std::min(firstGlobal, this->FirstGlobalLevel);
+      }
+      firstGlobal = std::min(firstGlobal, this->NumberOfLevels);
+      for (int level = firstGlobal; level < this->NumberOfLevels; ++level)
+      {
+        internals.Plans[level] = wholePlans[level];
+      }
+      if (firstGlobal < this->NumberOfLevels)
+      {
+        const int* d = wholePlans[firstGlobal].Dims;
+        stages.SecondSize = static_cast<size_t>(d[0]) * d[1] * d[2] * C;
+        stages.SecondPending = true;
+      }
+    }
     if (!this->SetNormalization(range, nonFinite))
     {
       return 0;
@@ -997,50 +1545,141 @@ int vtkVarianceOcclusionMap::RequestData(
         moments = created;
       }
 
-      PassContext ctx;
-      std::copy(plan.Dims, plan.Dims + 3, ctx.OutDims);
-      for (int a = 0; a < 3; ++a)
+      if (distributed && level == firstGlobal)
       {
-        ctx.Kernels[a] = plan.Kernels[a].data();
-        ctx.Taps[a] = static_cast<int>(plan.Kernels[a].size());
-      }
-      if (previous)
-      {
-        ctx.Level = previous;
-        std::copy(previousDims, previousDims + 3, ctx.InDims);
-        ctx.Halve = true;
-      }
-      else
-      {
-        fromScalars(ctx);
-        std::copy(dims, dims + 3, ctx.InDims);
-        ctx.Halve = this->StartLevel == HalfResolution;
-      }
-      if (half)
-      {
-        ctx.OutHalf = static_cast<unsigned short*>(moments->GetVoidPointer(0));
-        if (level + 1 < this->NumberOfLevels)
+        // The first global level: this process's owned voxels' share over
+        // the whole grid, summed over processes.
+        const int wholeDims[3] = { whole[1] - whole[0] + 1, whole[3] - whole[2] + 1,
+          whole[5] - whole[4] + 1 };
+        AxisOperator ops[3];
+        for (int a = 0; a < 3; ++a)
         {
-          // The next level halves the float values, not their rounding.
-          ctx.OutFloat = internals.FloatLevels[level % 2].Resize(static_cast<size_t>(count) * C);
+          ops[a] = MakeAxisOperator(wholeDims[a], wholePlans, this->StartLevel, level, a);
         }
+        std::vector<double> sum(stages.SecondSize + 1, 0.0);
+        const int owned[6] = { piece[0] - inputExtent[0], piece[1] - inputExtent[0],
+          piece[2] - inputExtent[2], piece[3] - inputExtent[2], piece[4] - inputExtent[4],
+          piece[5] - inputExtent[4] };
+        const int wholeOffset[3] = { inputExtent[0] - whole[0], inputExtent[2] - whole[2],
+          inputExtent[4] - whole[4] };
+        const int rank = this->Controller->GetLocalProcessId();
+        const std::vector<int>& pieces = stages.Pieces;
+        // The points of a lower rank's piece are that rank's.
+        const std::function<const unsigned char*(int, int, std::vector<unsigned char>&)> mask =
+          [&](int y, int z, std::vector<unsigned char>& row) -> const unsigned char*
+        {
+          const int gy = y + inputExtent[2], gz = z + inputExtent[4];
+          bool any = false;
+          for (int q = 0; q < rank; ++q)
+          {
+            const int* o = &pieces[6 * static_cast<size_t>(q)];
+            if (gy < o[2] || gy > o[3] || gz < o[4] || gz > o[5] || o[1] < piece[0] ||
+              o[0] > piece[1])
+            {
+              continue;
+            }
+            if (!any)
+            {
+              row.assign(static_cast<size_t>(piece[1] - piece[0] + 1), 1);
+              any = true;
+            }
+            for (int x = std::max(o[0], piece[0]); x <= std::min(o[1], piece[1]); ++x)
+            {
+              row[x - piece[0]] = 0;
+            }
+          }
+          return any ? row.data() : nullptr;
+        };
+        switch (dataType)
+        {
+          vtkTemplateMacro(
+            AccumulateGlobalLevel(static_cast<const VTK_TT*>(data) + component, stride, dims, owned,
+              wholeOffset, ops, C, this->ScalarShift, this->ScalarScale, mask, sum.data()));
+        }
+        if (!stages.Second(sum, true))
+        {
+          vtkErrorMacro("The distributed map was not built: another process failed.");
+          output->Initialize();
+          return 0;
+        }
+        float* values = half
+          ? internals.FloatLevels[level % 2].Resize(static_cast<size_t>(count) * C)
+          : static_cast<float*>(moments->GetVoidPointer(0));
+        for (size_t e = 0; e < stages.SecondSize; ++e)
+        {
+          values[e] = static_cast<float>(sum[e]);
+        }
+        if (half)
+        {
+          unsigned short* bits = static_cast<unsigned short*>(moments->GetVoidPointer(0));
+          for (size_t e = 0; e < stages.SecondSize; ++e)
+          {
+            bits[e] = glm::packHalf1x16(values[e]);
+          }
+        }
+        previous = values;
+        previousDims = plan.Dims;
+        moments->Modified();
       }
       else
       {
-        ctx.OutFloat = static_cast<float*>(moments->GetVoidPointer(0));
+        PassContext ctx;
+        std::copy(plan.Dims, plan.Dims + 3, ctx.OutDims);
+        for (int a = 0; a < 3; ++a)
+        {
+          ctx.Kernels[a] = plan.Kernels[a].data();
+          ctx.Taps[a] = static_cast<int>(plan.Kernels[a].size());
+        }
+        if (previous)
+        {
+          ctx.Level = previous;
+          std::copy(previousDims, previousDims + 3, ctx.InDims);
+          ctx.Halve = true;
+        }
+        else
+        {
+          fromScalars(ctx);
+          std::copy(dims, dims + 3, ctx.InDims);
+          ctx.Halve = this->StartLevel == HalfResolution;
+        }
+        if (half)
+        {
+          ctx.OutHalf = static_cast<unsigned short*>(moments->GetVoidPointer(0));
+          if (level + 1 < this->NumberOfLevels)
+          {
+            // The next level halves the float values, not their rounding.
+            ctx.OutFloat = internals.FloatLevels[level % 2].Resize(static_cast<size_t>(count) * C);
+          }
+        }
+        else
+        {
+          ctx.OutFloat = static_cast<float*>(moments->GetVoidPointer(0));
+        }
+        if (!runPass(ctx))
+        {
+          output->Initialize();
+          return 1;
+        }
+        previous = ctx.OutFloat;
+        previousDims = plan.Dims;
+        moments->Modified();
       }
-      if (!runPass(ctx))
-      {
-        output->Initialize();
-        return 1;
-      }
-      previous = ctx.OutFloat;
-      previousDims = plan.Dims;
-      moments->Modified();
 
       image->SetDimensions(plan.Dims);
       image->SetSpacing(plan.Spacing);
-      image->SetOrigin(worldOrigin);
+      if (distributed && level >= firstGlobal)
+      {
+        // A global level overlays the whole extent.
+        const double wholeOrigin[3] = { static_cast<double>(whole[0]),
+          static_cast<double>(whole[2]), static_cast<double>(whole[4]) };
+        double origin[3];
+        input->TransformContinuousIndexToPhysicalPoint(wholeOrigin, origin);
+        image->SetOrigin(origin);
+      }
+      else
+      {
+        image->SetOrigin(worldOrigin);
+      }
       image->SetDirectionMatrix(input->GetDirectionMatrix());
       vtkFieldData* fields = image->GetFieldData();
       fields->Initialize();
@@ -1068,6 +1707,8 @@ int vtkVarianceOcclusionMap::RequestData(
     return 0;
   }
   internals.BuiltLevels = this->NumberOfLevels;
+  this->BuiltFirstGlobalLevel = firstGlobal;
+  this->CommunicationSize = stages.Bytes;
   ++this->NumberOfBuilds;
   return 1;
 }
@@ -1089,6 +1730,17 @@ void vtkVarianceOcclusionMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScalarShift: " << this->ScalarShift << "\n";
   os << indent << "ScalarScale: " << this->ScalarScale << "\n";
   os << indent << "NumberOfNonFiniteValues: " << this->NumberOfNonFiniteValues << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
+     << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "
+     << this->WholeExtent[5] << "\n";
+  os << indent << "PieceExtent: " << this->PieceExtent[0] << " " << this->PieceExtent[1] << " "
+     << this->PieceExtent[2] << " " << this->PieceExtent[3] << " " << this->PieceExtent[4] << " "
+     << this->PieceExtent[5] << "\n";
+  os << indent << "FirstGlobalLevel: " << this->FirstGlobalLevel << "\n";
+  os << indent << "BuiltFirstGlobalLevel: " << this->BuiltFirstGlobalLevel << "\n";
+  os << indent << "BuiltGhostWidth: " << this->BuiltGhostWidth << "\n";
+  os << indent << "CommunicationSize: " << this->CommunicationSize << "\n";
   os << indent << "NumberOfBuilds: " << this->NumberOfBuilds << "\n";
   os << indent << "NumberOfBuiltLevels: " << this->Internals->BuiltLevels << "\n";
   os << indent << "Loops: " << SelectKernels().Name << "\n";

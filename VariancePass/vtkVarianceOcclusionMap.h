@@ -52,7 +52,23 @@
  * leaves the output empty and does not count as a build. The next update
  * after a change of the input or a property builds again.
  *
- * @sa vtkVarianceOcclusionVolumeMapper
+ * Distributed volumes (SetController with more than one process): each
+ * process holds a piece of the whole extent, with ghost layers around it.
+ * The scalar range is all-reduced, so that every piece is normalised alike.
+ * Level L is local (built over the piece and its ghost layers) when its
+ * reach, 5 sigma_L (a 2 sigma sampling offset plus a 3 sigma kernel), fits
+ * in the narrowest ghost width g of any process along every axis; the first
+ * level that does not fit and every coarser one are global: each process
+ * adds its owned voxels' contributions to that level over the whole extent's
+ * grid (the pyramid is linear in the moments, and separable), one
+ * all-reduce sums them, and the coarser levels follow from it as in a serial
+ * build. Every process then holds the same global levels as a serial build
+ * of the whole volume, up to float rounding (GetFirstGlobalLevel). A point
+ * on a face that two pieces share is counted by the lower rank. Every
+ * process must hold a non-empty piece; a volume read on one process only
+ * (vtkMetaImageReader) is an error that says how to distribute it.
+ *
+ * @sa vtkVarianceOcclusionVolumeMapper vtkMultiProcessController
  */
 
 #ifndef vtkVarianceOcclusionMap_h
@@ -64,6 +80,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkImageData;
+class vtkMultiProcessController;
 
 class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionMap
   : public vtkMultiBlockDataSetAlgorithm
@@ -149,6 +166,82 @@ public:
   vtkSetClampMacro(MaximumMemorySize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumMemorySize, double);
   ///@}
+
+  ///@{
+  /**
+   * The processes among which the volume is distributed. With more than one
+   * process every process must update the map together (the build is
+   * collective) and the map is one across them (see the class
+   * documentation). nullptr, or one process, builds serially. The global
+   * controller is never taken implicitly. Default is nullptr.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /**
+   * The point extent of the whole distributed volume. An empty extent (a
+   * minimum above its maximum) takes the input pipeline's WHOLE_EXTENT, or
+   * the input's extent when the input has no pipeline. Used only with a
+   * controller of more than one process. Default is (0, -1, 0, -1, 0, -1).
+   */
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  ///@}
+
+  ///@{
+  /**
+   * The point extent this process owns, inside its input's extent: what is
+   * outside is ghost layers. An empty extent takes the bounding box of the
+   * points that the input's point ghost array ("vtkGhostType") does not mark
+   * as duplicate, else of the cells its cell ghost array does not mark,
+   * else the input's whole extent (no ghost layers: then every level is
+   * global). Used only with a controller of more than one process. Default
+   * is (0, -1, 0, -1, 0, -1).
+   */
+  vtkSetVector6Macro(PieceExtent, int);
+  vtkGetVector6Macro(PieceExtent, int);
+  ///@}
+
+  ///@{
+  /**
+   * The first level built over the whole extent in a distributed build; -1
+   * chooses it by the reach rule of the class documentation, from the ghost
+   * width. A level at or above 0 makes that level and the coarser ones
+   * global, but never fewer than the rule does; 0 makes every level global
+   * (exact everywhere, the most memory and communication). Default is -1.
+   */
+  vtkSetClampMacro(FirstGlobalLevel, int, -1, 8);
+  vtkGetMacro(FirstGlobalLevel, int);
+  ///@}
+
+  /**
+   * The first global level of the last build: GetNumberOfBuiltLevels() for a
+   * serial build.
+   */
+  int GetBuiltFirstGlobalLevel() { return this->BuiltFirstGlobalLevel; }
+
+  /**
+   * The narrowest ghost width, in input voxels, that the last distributed
+   * build found on any process (VTK_INT_MAX when no piece has an interior
+   * face, 0 for a serial build).
+   */
+  int GetBuiltGhostWidth() { return this->BuiltGhostWidth; }
+
+  /**
+   * Bytes this process sent in the collectives of the last build (what it
+   * receives is the same): the range, the piece extents and the global
+   * level's all-reduce, (levelVoxels x moments) doubles.
+   */
+  double GetCommunicationSize() { return this->CommunicationSize; }
+
+  /**
+   * The ghost width, in voxels of the finest spacing, that keeps the first
+   * @a localLevels levels of a map of @a startLevel local on isotropic data:
+   * 5 sigma of the last of them, 5 x 2^(startLevel + localLevels - 1).
+   */
+  static int GetGhostWidthForLocalLevels(int startLevel, int localLevels);
 
   /**
    * The levels of the last successful build (0 when it failed or none ran).
@@ -256,6 +349,13 @@ protected:
   int NumberOfMoments = 4;
   int StorageType = Float32;
   double MaximumMemorySize = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int FirstGlobalLevel = -1;
+  int BuiltFirstGlobalLevel = 0;
+  int BuiltGhostWidth = 0;
+  double CommunicationSize = 0.0;
 
   double ScalarShift = 0.0;
   double ScalarScale = 1.0;
@@ -267,6 +367,9 @@ private:
   bool CheckAndPlan(vtkImageData* input, vtkDataArray* scalars, int association);
   /// The normalisation from a finite range and a count of non-finite values.
   bool SetNormalization(const double range[2], vtkIdType nonFinite);
+  /// The owned point extent of a distributed build's input (PieceExtent's
+  /// default rules).
+  void FindPieceExtent(vtkImageData* input, int piece[6]);
 
   vtkVarianceOcclusionMap(const vtkVarianceOcclusionMap&) = delete;
   void operator=(const vtkVarianceOcclusionMap&) = delete;

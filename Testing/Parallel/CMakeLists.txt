@@ -1,0 +1,19 @@
+# Tests of the distributed map and mapper, run under mpirun. They need
+# VTK::ParallelMPI and an mpirun; where either is missing they are not added.
+find_program(VARIANCE_OCCLUSION_MPIEXEC NAMES mpirun mpiexec)
+if (NOT TARGET VTK::ParallelMPI OR NOT VARIANCE_OCCLUSION_MPIEXEC)
+  message(STATUS "VarianceOcclusion: no VTK::ParallelMPI or mpirun, the MPI tests are skipped")
+  return ()
+endif ()
+# OpenMPI refuses root without these, and this machine has fewer cores than ranks.
+set(_variance_occlusion_mpi_flags --allow-run-as-root --oversubscribe)
+
+add_executable(TestVarianceOcclusionMapDistributed TestVarianceOcclusionMapDistributed.cxx)
+target_link_libraries(TestVarianceOcclusionMapDistributed PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::ParallelMPI VTK::ImagingCore VTK::ImagingSources)
+add_test(NAME VarianceOcclusion-MapDistributed
+  COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
+    $<TARGET_FILE:TestVarianceOcclusionMapDistributed>)
+set_tests_properties(VarianceOcclusion-MapDistributed PROPERTIES
+  PASS_REGULAR_EXPRESSION "distributed map ok" FAIL_REGULAR_EXPRESSION "FAILED" TIMEOUT 300
+  PROCESSORS 2)
