@@ -21,6 +21,7 @@ set(_variance_occlusion_shaders
   glsl/vtkVarianceOcclusionBounds
   glsl/vtkVarianceOcclusionCones
   glsl/vtkVarianceOcclusionFields
+  glsl/vtkVarianceOcclusionDistributed
   glsl/vtkVarianceOcclusionAmbient
   glsl/vtkVarianceOcclusionCuts
   glsl/vtkVarianceOcclusionShadows

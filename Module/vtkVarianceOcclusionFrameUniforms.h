@@ -98,6 +98,15 @@ struct vtkVarianceOcclusionFrameUniforms
   float ShadowMaximumDistance = 0.0f;
   float ShadowStart = 0.0f;
   int ShadowMaximumSteps = 0;
+
+  // A brick of a distributed volume (the mapper's Controller): corners of
+  // point extents in dataset coordinates; levels from FirstGlobalLevel on
+  // cover the whole volume, the finer ones are exact in their valid boxes.
+  int Distributed = 0;
+  float OwnedCorners[2][3] = {};
+  float WholeCorners[2][3] = {};
+  int FirstGlobalLevel = MaximumLevels;
+  float LevelValidCorners[2 * MaximumLevels][3] = {};
 };
 
 #endif

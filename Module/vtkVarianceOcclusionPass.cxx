@@ -4,6 +4,7 @@
 #include "vtkVarianceOcclusionBounds.h"
 #include "vtkVarianceOcclusionCones.h"
 #include "vtkVarianceOcclusionCuts.h"
+#include "vtkVarianceOcclusionDistributed.h"
 #include "vtkVarianceOcclusionFields.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionImpl.h"
@@ -120,6 +121,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << vtkVarianceOcclusionBounds << "\n"
                << vtkVarianceOcclusionCones << "\n"
                << vtkVarianceOcclusionFields << "\n"
+               << vtkVarianceOcclusionDistributed << "\n"
                << vtkVarianceOcclusionAmbient << "\n"
                << vtkVarianceOcclusionCuts << "\n"
                << vtkVarianceOcclusionShadows << "\n"
@@ -140,8 +142,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   vtkShaderProgram::Substitute(source, "//VO::Levels", levels.str(), false);
   vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
   vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
-  vtkShaderProgram::Substitute(
-    source, InitializationTag, std::string(InitializationTag) + "\n  vo_initialize();\n", false);
+  vtkShaderProgram::Substitute(source, InitializationTag,
+    std::string(InitializationTag) + "\n  vo_initialize();\n  vo_distributedRayStart();\n", false);
   // Replaces VTK's isosurface sample: the crossing and its shading are ours.
   vtkShaderProgram::Substitute(source, SampleTag, vtkVarianceOcclusionImpl, false);
   vtkShaderProgram::Substitute(source, ExitTag, std::string(ExitTag) + "\n  vo_finish();\n", false);
@@ -262,6 +264,12 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformf("vo_shadowMaximumDistance", u->ShadowMaximumDistance);
   program->SetUniformf("vo_shadowStart", u->ShadowStart);
   program->SetUniformi("vo_shadowMaximumSteps", u->ShadowMaximumSteps);
+  // A brick of a distributed volume.
+  program->SetUniformi("vo_distributed", u->Distributed);
+  program->SetUniform3fv("vo_ownedCorners", 2, u->OwnedCorners);
+  program->SetUniform3fv("vo_wholeCorners", 2, u->WholeCorners);
+  program->SetUniformi("vo_firstGlobalLevel", u->FirstGlobalLevel);
+  program->SetUniform3fv("vo_levelValidCorners", 2 * u->NumberOfLevels, u->LevelValidCorners);
   program->SetUniformi("vo_respectCuts", u->RespectCuts);
   program->SetUniformi("vo_cropping", u->Cropping);
   program->SetUniform1fv("vo_croppingPlanes", 6, u->CroppingPlanes);

@@ -20,6 +20,7 @@
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderPass.h"
@@ -348,6 +349,30 @@ void vtkVarianceOcclusionVolumeMapper::SetOcclusionMap(vtkVarianceOcclusionMap* 
   this->Internals->Map = map;
   this->Internals->UploadedBuild = -1;
   this->Internals->WarnedMoments = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::SetController(vtkMultiProcessController* controller)
+{
+  this->Internals->OwnMap->SetController(controller);
+}
+
+//------------------------------------------------------------------------------
+vtkMultiProcessController* vtkVarianceOcclusionVolumeMapper::GetController()
+{
+  return this->Internals->OwnMap->GetController();
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::SetWholeExtent(int extent[6])
+{
+  this->Internals->OwnMap->SetWholeExtent(extent);
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::SetPieceExtent(int extent[6])
+{
+  this->Internals->OwnMap->SetPieceExtent(extent);
 }
 
 //------------------------------------------------------------------------------
@@ -729,7 +754,8 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
   // Automatic leaves a software GL (llvmpipe and its kind) to the CPU
   // builder: there the "GPU" is the same cores, and its passes took about 60
   // times as long as the CPU build in the map benchmark.
-  const bool gpuAllowed = this->MapBuildMode != MapBuildCPU && !in.GPUBroken &&
+  const bool distributed = map->GetController() && map->GetController()->GetNumberOfProcesses() > 1;
+  const bool gpuAllowed = !distributed && this->MapBuildMode != MapBuildCPU && !in.GPUBroken &&
     (this->MapBuildMode == MapBuildGPU || !IsSoftwareRenderer(in.LastWindow));
   if (gpuAllowed && map == in.OwnMap && ownInput)
   {
@@ -1394,6 +1420,58 @@ void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// The brick's boxes for the shader (vtkVarianceOcclusionDistributed.glsl),
+/// from the extents the map's last distributed build resolved.
+void FillDistributedUniforms(vtkVarianceOcclusionMap* map, vtkImageData* input, Frame& u)
+{
+  int whole[6], piece[6], extent[6];
+  map->GetBuiltWholeExtent(whole);
+  map->GetBuiltPieceExtent(piece);
+  input->GetExtent(extent);
+  u.Distributed = whole[0] <= whole[1] && piece[0] <= piece[1] ? 1 : 0;
+  u.FirstGlobalLevel = u.Distributed ? map->GetBuiltFirstGlobalLevel() : Frame::MaximumLevels;
+  if (!u.Distributed)
+  {
+    return;
+  }
+  auto corner = [input](const int e[6], int side, float out[3])
+  {
+    double index[3] = { double(e[side]), double(e[2 + side]), double(e[4 + side]) };
+    double p[3];
+    input->TransformContinuousIndexToPhysicalPoint(index, p);
+    std::copy_n(p, 3, out);
+  };
+  corner(piece, 0, u.OwnedCorners[0]);
+  corner(piece, 1, u.OwnedCorners[1]);
+  corner(whole, 0, u.WholeCorners[0]);
+  corner(whole, 1, u.WholeCorners[1]);
+  double spacing[3];
+  input->GetSpacing(spacing);
+  const double finest = std::min({ spacing[0], spacing[1], spacing[2] });
+  for (int level = 0; level < u.NumberOfLevels; ++level)
+  {
+    // A local level is exact where its kernel (3 sigma) stays in the data.
+    int valid[6];
+    const int margin = level < u.FirstGlobalLevel
+      ? std::max(0,
+          map->GetBuiltGhostWidth() -
+            static_cast<int>(std::ceil(3.0 * map->GetLevelSigma(level) / finest)))
+      : VTK_INT_MAX / 2;
+    const int* bound = level < u.FirstGlobalLevel ? extent : whole;
+    for (int a = 0; a < 3; ++a)
+    {
+      valid[2 * a] = std::max(bound[2 * a], piece[2 * a] - margin);
+      valid[2 * a + 1] = std::min(bound[2 * a + 1], piece[2 * a + 1] + margin);
+    }
+    corner(valid, 0, u.LevelValidCorners[2 * level]);
+    corner(valid, 1, u.LevelValidCorners[2 * level + 1]);
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* volume)
 {
   vtkInternals& in = *this->Internals;
@@ -1422,6 +1500,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   }
   this->ReplaceNonFiniteScalars();
   this->UpdateLevelGeometry(input);
+  FillDistributedUniforms(in.Map, input, in.Uniforms);
   vtkVolumeProperty* property = volume->GetProperty();
   int cellFlag = 0;
   const int components = this->GetRenderedScalars(cellFlag)->GetNumberOfComponents();
@@ -1444,4 +1523,5 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";
+  os << indent << "Controller: " << this->GetController() << "\n";
 }

@@ -67,6 +67,7 @@
 
 class vtkDataArray;
 class vtkImageData;
+class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
 class vtkVarianceOcclusionMap;
 class vtkVolumeProperty;
@@ -263,6 +264,31 @@ public:
    */
   void SetOcclusionMap(vtkVarianceOcclusionMap* map);
   vtkVarianceOcclusionMap* GetOcclusionMap();
+  ///@}
+
+  ///@{
+  /**
+   * Distributed rendering, one brick per process (pvbatch, pvserver): the
+   * controller, the whole volume's point extent and this process's owned
+   * piece, forwarded to the mapper's own vtkVarianceOcclusionMap, which
+   * documents them. The input holds the piece and its ghost layers (20 or
+   * more make levels 0 and 1 local, see
+   * vtkVarianceOcclusionMap::GetGhostWidthForLocalLevels; at least 1 is
+   * needed to find crossings at interior brick faces). Rays then sample only
+   * the owned piece, on the whole volume's lattice of steps (jittering off),
+   * and take their first sample's predecessor from the ghost layers; soft
+   * shadows continue through the global levels past the brick; hard shadows
+   * are exact for occluders in the brick and its ghost layers, and past them
+   * a point is shadowed where the first global level's estimate of the
+   * fraction above the isovalue reaches 1/2. Each process composites its
+   * own brick (ParaView's ordered compositing). The map build is collective:
+   * every process must render. Distributed maps are built on the CPU.
+   * Default is nullptr and empty extents: serial.
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkMultiProcessController* GetController();
+  void SetWholeExtent(int extent[6]);
+  void SetPieceExtent(int extent[6]);
   ///@}
 
   /**

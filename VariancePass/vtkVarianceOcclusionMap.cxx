@@ -1147,6 +1147,10 @@ int vtkVarianceOcclusionMap::RequestData(
   this->BuiltFirstGlobalLevel = this->NumberOfLevels;
   this->BuiltGhostWidth = 0;
   this->CommunicationSize = 0.0;
+  for (int i = 0; i < 6; ++i)
+  {
+    this->BuiltWholeExtent[i] = this->BuiltPieceExtent[i] = i % 2 ? -1 : 0;
+  }
   // A distributed build: its collectives are entered by every process,
   // whatever happens to its own part (DistributedStages).
   DistributedStages stages;
@@ -1709,6 +1713,11 @@ int vtkVarianceOcclusionMap::RequestData(
   internals.BuiltLevels = this->NumberOfLevels;
   this->BuiltFirstGlobalLevel = firstGlobal;
   this->CommunicationSize = stages.Bytes;
+  if (distributed)
+  {
+    std::copy_n(whole, 6, this->BuiltWholeExtent);
+    std::copy_n(piece, 6, this->BuiltPieceExtent);
+  }
   ++this->NumberOfBuilds;
   return 1;
 }

@@ -229,6 +229,15 @@ public:
    */
   int GetBuiltGhostWidth() { return this->BuiltGhostWidth; }
 
+  ///@{
+  /**
+   * The whole and piece extents of the last distributed build (what the
+   * defaults resolved to); empty for a serial build.
+   */
+  vtkGetVector6Macro(BuiltWholeExtent, int);
+  vtkGetVector6Macro(BuiltPieceExtent, int);
+  ///@}
+
   /**
    * Bytes this process sent in the collectives of the last build (what it
    * receives is the same): the range, the piece extents and the global
@@ -355,6 +364,8 @@ protected:
   int FirstGlobalLevel = -1;
   int BuiltFirstGlobalLevel = 0;
   int BuiltGhostWidth = 0;
+  int BuiltWholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int BuiltPieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double CommunicationSize = 0.0;
 
   double ScalarShift = 0.0;

@@ -75,7 +75,7 @@ float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)
   }
 float vo_pyramidOcclusion(vec3 q, float level, float t)
 {
-  level = clamp(level, 0.0, float(VO_NUMBER_OF_LEVELS - 1));
+  level = clamp(vo_validLevel(q, level), 0.0, float(VO_NUMBER_OF_LEVELS - 1));
   int lower = min(int(floor(level)), VO_NUMBER_OF_LEVELS - 1);
   float blend = level - float(lower);
   float result = 0.0;

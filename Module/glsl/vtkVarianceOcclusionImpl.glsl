@@ -6,7 +6,7 @@
     if (!g_skip)
     {
       float vo_value = vo_crossingValue(g_dataPos);
-      if (g_currentT == 0)
+      if (g_currentT == 0 && !vo_previousSampled)
       {
         vo_interval = vo_findInterval(vo_value);
       }

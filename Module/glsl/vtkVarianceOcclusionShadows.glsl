@@ -15,7 +15,8 @@ float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
     vec3 t = vo_texturePosition(q);
     if (!vo_insideTexture(t))
     {
-      break;
+      // Past a brick and its ghost layers: the global level decides.
+      return vo_distributed != 0 ? vo_hardShadowBeyondBrick(q, toLight, distance - d, iso) : 0.0;
     }
     if ((vo_crossingValue(t) - iso) * side <= 0.0 && vo_visible(q))
     {
@@ -42,7 +43,7 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
     {
       float dk = d + float(k) * vo_shadowStep;
       vec3 q = p + toLight * dk;
-      if (dk < distance && vo_insideTexture(vo_texturePosition(q)))
+      if (dk < distance && vo_insideVolume(q))
       {
         // The penumbra of a light of size s at distance d is ~ s d wide.
         float level = log2(max(vo_lightSize * dk / sigma0, 1.0));
@@ -50,7 +51,7 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
       }
     }
     strongest = max(strongest, max(max(o.x, o.y), max(o.z, o.w)));
-    if (strongest >= 0.999 || !vo_insideTexture(vo_texturePosition(p + toLight * d)))
+    if (strongest >= 0.999 || !vo_insideVolume(p + toLight * d))
     {
       break;
     }

@@ -17,3 +17,20 @@ add_test(NAME VarianceOcclusion-MapDistributed
 set_tests_properties(VarianceOcclusion-MapDistributed PROPERTIES
   PASS_REGULAR_EXPRESSION "distributed map ok" FAIL_REGULAR_EXPRESSION "FAILED" TIMEOUT 300
   PROCESSORS 2)
+
+add_executable(TestVarianceOcclusionMapperDistributed TestVarianceOcclusionMapperDistributed.cxx)
+target_link_libraries(TestVarianceOcclusionMapperDistributed PRIVATE
+  VTK::RenderingVarianceOcclusion VTK::ParallelMPI VTK::ImagingCore VTK::IOImage
+  VTK::RenderingOpenGL2 VTK::CommonSystem VTK::vtksys)
+vtk_module_autoinit(TARGETS TestVarianceOcclusionMapperDistributed
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+# The issue's goals, np=2 against np=1 on the same camera, one test per mode.
+foreach (_mode IN ITEMS occlusion soft both hard)
+  add_test(NAME VarianceOcclusion-MapperDistributed-${_mode}
+    COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
+      $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> ${_mode}
+      --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-${_mode}")
+  set_tests_properties(VarianceOcclusion-MapperDistributed-${_mode} PROPERTIES
+    PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
+    TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)
+endforeach ()
