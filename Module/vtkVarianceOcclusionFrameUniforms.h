@@ -107,6 +107,15 @@ struct vtkVarianceOcclusionFrameUniforms
   float WholeCorners[2][3] = {};
   int FirstGlobalLevel = MaximumLevels;
   float LevelValidCorners[2 * MaximumLevels][3] = {};
+  // VTK 9.1's in_textureToEye is texture-to-dataset times volume times
+  // world-to-eye, its factors in reverse order: the normal goes to eye space
+  // and is then scaled per axis by the texture's lengths, which is harmless
+  // for a cube and tilts the normals of any other shape. A brick is shaped
+  // unlike the whole volume, so its lighting would differ; this diagonal
+  // (whole length over brick length per axis, identity when serial),
+  // applied after in_textureToEye, makes a brick light as the whole
+  // volume's texture does.
+  float LightingAxes[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
 };
 
 #endif

@@ -193,6 +193,25 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
   const bool fromLights = fragmentShader.find("uniform int in_numberOfLights") != std::string::npos;
   vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
     std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0"), false);
+  // VTK's lighting of more than a headlight depends on the texture's shape
+  // and place, which differ between a brick of a distributed volume and the
+  // whole volume: it takes normals to eye space by in_textureToEye (the
+  // inverse transpose of texture to eye, whose texture scale is the
+  // brick's), and its view direction from the point at -g_dataPos in
+  // texture coordinates (the mirror of the sample through the texture's
+  // origin). A brick corrects both to what the whole volume's texture gives
+  // (vo_lightingAxes, vo_lightingDataPosition in
+  // vtkVarianceOcclusionDistributed.glsl); serial, they leave VTK's as is.
+  if (fragmentShader.find("in_textureToEye[0] * vec4(") != std::string::npos)
+  {
+    vtkShaderProgram::Substitute(fragmentShader, "vec4 computeLighting(",
+      "uniform mat4 vo_lightingAxes;\nvec3 vo_lightingDataPosition();\nvec4 computeLighting(",
+      false);
+    vtkShaderProgram::Substitute(fragmentShader, "in_textureToEye[0] * vec4(",
+      "vo_lightingAxes * in_textureToEye[0] * vec4(", true);
+    vtkShaderProgram::Substitute(
+      fragmentShader, "vec4(-g_dataPos, 1.0)", "vec4(vo_lightingDataPosition(), 1.0)", true);
+  }
   return true;
 }
 
@@ -269,6 +288,10 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniform3fv("vo_ownedCorners", 2, u->OwnedCorners);
   program->SetUniform3fv("vo_wholeCorners", 2, u->WholeCorners);
   program->SetUniformi("vo_firstGlobalLevel", u->FirstGlobalLevel);
+  if (program->IsUniformUsed("vo_lightingAxes"))
+  {
+    program->SetUniformMatrix4x4("vo_lightingAxes", const_cast<float*>(u->LightingAxes));
+  }
   program->SetUniform3fv("vo_levelValidCorners", 2 * u->NumberOfLevels, u->LevelValidCorners);
   program->SetUniformi("vo_respectCuts", u->RespectCuts);
   program->SetUniformi("vo_cropping", u->Cropping);

@@ -1432,6 +1432,16 @@ void FillDistributedUniforms(vtkVarianceOcclusionMap* map, vtkImageData* input, 
   input->GetExtent(extent);
   u.Distributed = whole[0] <= whole[1] && piece[0] <= piece[1] ? 1 : 0;
   u.FirstGlobalLevel = u.Distributed ? map->GetBuiltFirstGlobalLevel() : Frame::MaximumLevels;
+  for (int a = 0; a < 3; ++a)
+  {
+    // VTK's texture-to-dataset matrix spans the points' bounds, n - 1
+    // spacings for n points; in_textureToEye applies its scale after the
+    // rotation to eye space (its factors come in reverse order), so the
+    // correction multiplies on the left, per eye axis.
+    u.LightingAxes[5 * a] = u.Distributed
+      ? float(whole[2 * a + 1] - whole[2 * a]) / float(std::max(1, extent[2 * a + 1] - extent[2 * a]))
+      : 1.0f;
+  }
   if (!u.Distributed)
   {
     return;

@@ -64,6 +64,20 @@ float vo_validLevel(vec3 q, float level)
   return level;
 }
 
+// The point whose direction from the eye VTK's lighting takes as the view
+// direction (vtkVarianceOcclusionPass substitutes this for VTK's
+// -g_dataPos): the mirror of the sample through the texture's origin. A
+// brick mirrors through the whole volume's origin, as the serial texture
+// does.
+vec3 vo_lightingDataPosition()
+{
+  if (vo_distributed == 0)
+  {
+    return -g_dataPos;
+  }
+  return vo_texturePosition(2.0 * vo_wholeCorners[0] - vo_datasetPosition(g_dataPos));
+}
+
 // The ray parameters [enter, exit] of o + s d in a box (texture space).
 vec2 vo_slab(vec3 o, vec3 d, vec3 low, vec3 high)
 {

@@ -67,6 +67,7 @@ struct Options
   int Frames = 0;
   std::string Png;
   bool Check = true;
+  bool Headlight = false;
 };
 
 struct View
@@ -98,7 +99,11 @@ void Configure(View& v, const Options& o, vtkImageData* data, const double bound
   v.Mapper->SetInputData(data);
   v.Mapper->SetBlendModeToIsoSurface();
   v.Mapper->SetAutoAdjustSampleDistances(0);
-  v.Mapper->SetSampleDistance(0.5);
+  // Half a voxel, in world units: the scene spans [-1, 1] with 127 voxels
+  // per axis, so 0.5 would be 32 voxels a step, which misses thin parts of
+  // every shape and cuts the picture into bands.
+  const double* spacing = data->GetSpacing();
+  v.Mapper->SetSampleDistance(0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
   v.Mapper->SetMapBuildModeToCPU();
   v.Mapper->SetAmbientOcclusion(o.Mode == "occlusion" || o.Mode == "both");
   if (o.Mode == "soft" || o.Mode == "both")
@@ -134,6 +139,10 @@ void Configure(View& v, const Options& o, vtkImageData* data, const double bound
   }
   light->SetFocalPoint(c);
   light->SetAmbientColor(1.0, 1.0, 1.0);
+  if (o.Headlight)
+  {
+    light->SetLightTypeToHeadlight();
+  }
   v.Renderer->AddLight(light);
   v.Window->SetOffScreenRendering(1);
   v.Window->SetAlphaBitPlanes(1);
@@ -201,6 +210,8 @@ int main(int argc, char* argv[])
       o.Frames = std::atoi(next().c_str());
     else if (a == "--png")
       o.Png = next();
+    else if (a == "--headlight")
+      o.Headlight = true;
     else if (a == "--no-check")
       o.Check = false;
     else
