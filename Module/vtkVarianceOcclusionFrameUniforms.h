@@ -105,6 +105,7 @@ struct vtkVarianceOcclusionFrameUniforms
   int Distributed = 0;
   float OwnedCorners[2][3] = {};
   float WholeCorners[2][3] = {};
+  float WholeTextureCorners[2][3] = {}; // half a voxel out from WholeCorners
   int FirstGlobalLevel = MaximumLevels;
   float LevelValidCorners[2 * MaximumLevels][3] = {};
   // VTK 9.1's in_textureToEye is texture-to-dataset times volume times

@@ -287,6 +287,7 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformi("vo_distributed", u->Distributed);
   program->SetUniform3fv("vo_ownedCorners", 2, u->OwnedCorners);
   program->SetUniform3fv("vo_wholeCorners", 2, u->WholeCorners);
+  program->SetUniform3fv("vo_wholeTextureCorners", 2, u->WholeTextureCorners);
   program->SetUniformi("vo_firstGlobalLevel", u->FirstGlobalLevel);
   if (program->IsUniformUsed("vo_lightingAxes"))
   {

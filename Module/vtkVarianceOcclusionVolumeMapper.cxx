@@ -1324,9 +1324,22 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   // Soft rays start clear of the receiving surface's own footprint.
   u.ShadowStart = static_cast<float>(2.0 * sigma0);
   // No march is longer than the volume's diagonal: the loops are bounded by
-  // it, at most 16 steps per voxel along the diagonal.
-  u.ShadowMaximumSteps =
-    static_cast<int>(std::min(1e7, std::ceil(input->GetLength() / step) + 8.0));
+  // it, at most 16 steps per voxel along the diagonal. A brick of a
+  // distributed volume marches through the whole volume: its diagonal.
+  double length = input->GetLength();
+  int whole[6];
+  in.Map->GetBuiltWholeExtent(whole);
+  if (whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5])
+  {
+    length = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double side = (whole[2 * a + 1] - whole[2 * a]) * spacing[a];
+      length += side * side;
+    }
+    length = std::sqrt(length);
+  }
+  u.ShadowMaximumSteps = static_cast<int>(std::min(1e7, std::ceil(length / step) + 8.0));
 }
 
 //------------------------------------------------------------------------------
@@ -1457,6 +1470,14 @@ void FillDistributedUniforms(vtkVarianceOcclusionMap* map, vtkImageData* input, 
   corner(piece, 1, u.OwnedCorners[1]);
   corner(whole, 0, u.WholeCorners[0]);
   corner(whole, 1, u.WholeCorners[1]);
+  for (int side = 0; side < 2; ++side)
+  {
+    const double out = side == 0 ? -0.5 : 0.5;
+    double index[3] = { whole[side] + out, whole[2 + side] + out, whole[4 + side] + out };
+    double p[3];
+    input->TransformContinuousIndexToPhysicalPoint(index, p);
+    std::copy_n(p, 3, u.WholeTextureCorners[side]);
+  }
   double spacing[3];
   input->GetSpacing(spacing);
   const double finest = std::min({ spacing[0], spacing[1], spacing[2] });

@@ -14,11 +14,15 @@
 uniform int vo_distributed;
 uniform vec3 vo_ownedCorners[2]; // dataset coordinates of the owned extent's corners
 uniform vec3 vo_wholeCorners[2];
+uniform vec3 vo_wholeTextureCorners[2]; // the whole volume's texture: half a voxel wider
 uniform int vo_firstGlobalLevel;
 uniform vec3 vo_levelValidCorners[2 * VO_NUMBER_OF_LEVELS];
 
-// The boxes in the brick's texture coordinates.
+// The boxes in the brick's texture coordinates: the whole volume's points
+// (where its rays start and end) and its texture (where serial sampling
+// stops, vo_insideTexture of the whole volume's texture).
 vec3 vo_wholeBox[2];
+vec3 vo_wholeTextureBox[2];
 vec3 vo_levelValidBox[2 * VO_NUMBER_OF_LEVELS];
 
 float vo_pyramidOcclusion(vec3 q, float level, float t);
@@ -40,7 +44,7 @@ bool vo_insideBox(vec3 t, vec3 low, vec3 high)
 bool vo_insideVolume(vec3 datasetPosition)
 {
   vec3 t = vo_texturePosition(datasetPosition);
-  return vo_distributed != 0 ? vo_insideBox(t, vo_wholeBox[0], vo_wholeBox[1])
+  return vo_distributed != 0 ? vo_insideBox(t, vo_wholeTextureBox[0], vo_wholeTextureBox[1])
                              : vo_insideTexture(t);
 }
 
@@ -130,6 +134,8 @@ void vo_distributedRayStart()
     return;
   }
   vo_textureBox(vo_wholeCorners[0], vo_wholeCorners[1], vo_wholeBox[0], vo_wholeBox[1]);
+  vo_textureBox(vo_wholeTextureCorners[0], vo_wholeTextureCorners[1], vo_wholeTextureBox[0],
+    vo_wholeTextureBox[1]);
   for (int i = 0; i < VO_NUMBER_OF_LEVELS; ++i)
   {
     vo_textureBox(vo_levelValidCorners[2 * i], vo_levelValidCorners[2 * i + 1],

@@ -68,6 +68,7 @@ struct Options
   std::string Png;
   bool Check = true;
   bool Headlight = false;
+  int FirstGlobal = -1;
 };
 
 struct View
@@ -210,6 +211,8 @@ int main(int argc, char* argv[])
       o.Frames = std::atoi(next().c_str());
     else if (a == "--png")
       o.Png = next();
+    else if (a == "--first-global")
+      o.FirstGlobal = std::atoi(next().c_str());
     else if (a == "--headlight")
       o.Headlight = true;
     else if (a == "--no-check")
@@ -273,6 +276,7 @@ int main(int argc, char* argv[])
     v.Mapper->SetController(controller);
     v.Mapper->SetWholeExtent(whole);
     v.Mapper->SetPieceExtent(piece);
+    v.Mapper->GetOcclusionMap()->SetFirstGlobalLevel(o.FirstGlobal);
     controller->Barrier();
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
