@@ -7,7 +7,9 @@
 // occlusion), both, hard (hard shadows). Options: --data FILE.mha (else the
 // built-in scene, 128^3), --iso VALUE, --size N (300), --ghost G (20),
 // --frames F (timed frames after the first), --png PREFIX (write the
-// pictures), --no-check (benchmark only).
+// pictures), --no-check (benchmark only), --first-global L (the map's
+// FirstGlobalLevel, -1 automatic), --headlight (a headlight instead of the
+// scene light: isolates VTK's scene-light path).
 // What a correct picture shows: the scene's shapes (ball in a bowl, torus,
 // boxes, a slab over a floor) shaded, darker in the concavities and, with
 // shadows, under the slab; the composite is the serial picture: no seam or
