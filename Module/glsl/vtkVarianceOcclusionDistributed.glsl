@@ -147,8 +147,15 @@ void vo_distributedRayStart()
   vec2 whole = vo_slab(o, g_dirStep, vo_wholeBox[0], vo_wholeBox[1]);
   vec2 owned = vo_slab(o, g_dirStep, ownedLow, ownedHigh);
   const float tie = 1e-3; // a sample on an interior face belongs to the far brick
-  float k = max(0.0, ceil(owned.x - whole.x - tie));
-  float start = whole.x + k;
+  // VTK's first sample lies past the entry into its box by an offset (one
+  // step without jittering, the pixel's jitter with it): the serial ray's
+  // samples are whole.x + offset + j. A ray that starts inside the box (the
+  // camera in the volume: the near plane) has the same origin in every
+  // brick and keeps it.
+  float offset = -vo_slab(o, g_dirStep, in_texMin[0], in_texMax[0]).x;
+  float first = offset <= 1.0 + tie ? whole.x + offset : 0.0;
+  float k = max(0.0, ceil(owned.x - first - tie));
+  float start = first + k;
   float span = owned.y - start - tie;
   if (owned.x > owned.y || span < 0.0)
   {
