@@ -117,6 +117,12 @@ struct vtkVarianceOcclusionFrameUniforms
   // applied after in_textureToEye, makes a brick light as the whole
   // volume's texture does.
   float LightingAxes[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+  // The composite blend mode.
+  int OpacityMap = 0; // the levels are an opacity map's
+  int CompositeThresholdMode = 0;
+  float CompositeThreshold = 0.0f; // data units; 1e30 where nothing occludes
+  int OpacityWeightedShadows = 1;
 };
 
 #endif

@@ -61,6 +61,15 @@ public:
     int MapComponent = 0;
     /// Some crossing may not saturate the ray: compile in-loop shading.
     bool TranslucentCrossings = false;
+    // Composite blend mode: VTK's composite sample, its color ours.
+    bool Composite = false;
+    // Dependent components of three or four: the scalars are the color.
+    bool ColorFromScalars = false;
+    // What the composite sample computes, compiled in or out: a software
+    // GL runs every branch of every sample, taken or not.
+    bool CompositeOcclusion = false;
+    int CompositeSampling = 0;
+    bool CompositeShadows = false;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

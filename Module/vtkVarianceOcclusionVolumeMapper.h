@@ -5,8 +5,13 @@
  * A drop-in replacement of vtkOpenGLGPUVolumeRayCastMapper that adds, in the
  * isosurface blend mode, the ambient occlusion and soft shadows of Penner
  * and Mitchell, "Isosurface Ambient Occlusion and Soft Shadows with
- * Filterable Occlusion Maps" (2008). Its blend mode defaults to composite,
- * as VTK's does; every other blend mode renders exactly as the superclass.
+ * Filterable Occlusion Maps" (2008), and in the composite blend mode (its
+ * default, as VTK's) the same occlusion and shadows for direct volume
+ * rendering (the paper's Figure 11): VTK's composite sample is kept and
+ * its color attenuated, from the map of the scalars or from an opacity map
+ * (vtkVarianceOcclusionParameters::CompositeOcclusionModel); with
+ * occlusion and shadows off it renders through VTK's own shader. Every
+ * other blend mode renders exactly as the superclass.
  *
  * In isosurface mode it follows VTK: the crossing of each isovalue of the
  * vtkVolumeProperty is found by VTK's own rule, given the scalar opacity at
@@ -292,6 +297,17 @@ public:
   ///@}
 
   /**
+   * The composite blend mode's opacity map (CompositeOpacityMap): the
+   * pyramid of the scalar opacity of each voxel, built by the mapper on the
+   * CPU from the scalars and the volume's scalar opacity function, with the
+   * start level, levels, storage and memory limit of GetOcclusionMap(),
+   * two moments, and the normalisation range [0, 1]. Rebuilt when the data,
+   * the opacity function or the cuts change.
+   */
+  vtkVarianceOcclusionMap* GetOpacityMap();
+  int GetNumberOfOpacityMapBuilds();
+
+  /**
    * Map builds (on the CPU and on the GPU) and shader builds since creation.
    */
   int GetNumberOfMapBuilds();
@@ -321,6 +337,8 @@ protected:
   bool CanInjectOcclusion(vtkVolume* volume);
   void UpdateCuts(vtkVolume* volume);
   bool UpdateOcclusionMap(vtkVolume* volume);
+  bool UpdateOpacityMap(
+    vtkVolume* volume, vtkImageData* input, vtkDataArray* scalars, int component);
   void ReplaceNonFiniteScalars();
   bool UploadLevels(vtkOpenGLRenderWindow* window);
   void UpdateLevelGeometry(vtkImageData* input);
@@ -337,6 +355,8 @@ protected:
   /// The map's input when cuts apply: one component, what is cut away at
   /// its lowest value; remade only when the cuts or the data change.
   vtkImageData* GetVisibleInput(vtkImageData* input, vtkDataArray* scalars, int component);
+  /// Whether this frame's levels are the opacity map's.
+  bool UsesOpacityMap();
   /// The scalars VTK renders: the selected array.
   vtkDataArray* GetRenderedScalars(int& cellFlag);
   /// Whether some isovalue's opacity is above 0 but cannot saturate a ray.
