@@ -1676,9 +1676,9 @@ void FillDistributedUniforms(vtkVarianceOcclusionMap* map, vtkImageData* input, 
     // spacings for n points; in_textureToEye applies its scale after the
     // rotation to eye space (its factors come in reverse order), so the
     // correction multiplies on the left, per eye axis.
-    u.LightingAxes[5 * a] = u.Distributed
-      ? float(whole[2 * a + 1] - whole[2 * a]) / float(std::max(1, extent[2 * a + 1] - extent[2 * a]))
-      : 1.0f;
+    u.LightingAxes[5 * a] = u.Distributed ? float(whole[2 * a + 1] - whole[2 * a]) /
+        float(std::max(1, extent[2 * a + 1] - extent[2 * a]))
+                                          : 1.0f;
   }
   if (!u.Distributed)
   {
