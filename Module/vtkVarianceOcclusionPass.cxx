@@ -5,6 +5,7 @@
 #include "vtkVarianceOcclusionComposite.h"
 #include "vtkVarianceOcclusionCones.h"
 #include "vtkVarianceOcclusionCuts.h"
+#include "vtkVarianceOcclusionDistributed.h"
 #include "vtkVarianceOcclusionFields.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionImpl.h"
@@ -136,6 +137,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << vtkVarianceOcclusionBounds << "\n"
                << vtkVarianceOcclusionCones << "\n"
                << vtkVarianceOcclusionFields << "\n"
+               << vtkVarianceOcclusionDistributed << "\n"
                << vtkVarianceOcclusionAmbient << "\n"
                << vtkVarianceOcclusionCuts << "\n"
                << vtkVarianceOcclusionShadows << "\n"
@@ -157,8 +159,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   vtkShaderProgram::Substitute(source, "//VO::Levels", levels.str(), false);
   vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
   vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
-  vtkShaderProgram::Substitute(
-    source, InitializationTag, std::string(InitializationTag) + "\n  vo_initialize();\n", false);
+  vtkShaderProgram::Substitute(source, InitializationTag,
+    std::string(InitializationTag) + "\n  vo_initialize();\n  vo_distributedRayStart();\n", false);
   if (this->Shader.Composite)
   {
     // VTK writes its composite sample here; PostReplaceShaderValues renames
@@ -237,6 +239,25 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
   }
   vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
     std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0"), false);
+  // VTK's lighting of more than a headlight depends on the texture's shape
+  // and place, which differ between a brick of a distributed volume and the
+  // whole volume: it takes normals to eye space by in_textureToEye (the
+  // inverse transpose of texture to eye, whose texture scale is the
+  // brick's), and its view direction from the point at -g_dataPos in
+  // texture coordinates (the mirror of the sample through the texture's
+  // origin). A brick corrects both to what the whole volume's texture gives
+  // (vo_lightingAxes, vo_lightingDataPosition in
+  // vtkVarianceOcclusionDistributed.glsl); serial, they leave VTK's as is.
+  if (fragmentShader.find("in_textureToEye[0] * vec4(") != std::string::npos)
+  {
+    vtkShaderProgram::Substitute(fragmentShader, "vec4 computeLighting(",
+      "uniform mat4 vo_lightingAxes;\nvec3 vo_lightingDataPosition();\nvec4 computeLighting(",
+      false);
+    vtkShaderProgram::Substitute(fragmentShader, "in_textureToEye[0] * vec4(",
+      "vo_lightingAxes * in_textureToEye[0] * vec4(", true);
+    vtkShaderProgram::Substitute(
+      fragmentShader, "vec4(-g_dataPos, 1.0)", "vec4(vo_lightingDataPosition(), 1.0)", true);
+  }
   return true;
 }
 
@@ -308,6 +329,17 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformf("vo_shadowMaximumDistance", u->ShadowMaximumDistance);
   program->SetUniformf("vo_shadowStart", u->ShadowStart);
   program->SetUniformi("vo_shadowMaximumSteps", u->ShadowMaximumSteps);
+  // A brick of a distributed volume.
+  program->SetUniformi("vo_distributed", u->Distributed);
+  program->SetUniform3fv("vo_ownedCorners", 2, u->OwnedCorners);
+  program->SetUniform3fv("vo_wholeCorners", 2, u->WholeCorners);
+  program->SetUniform3fv("vo_wholeTextureCorners", 2, u->WholeTextureCorners);
+  program->SetUniformi("vo_firstGlobalLevel", u->FirstGlobalLevel);
+  if (program->IsUniformUsed("vo_lightingAxes"))
+  {
+    program->SetUniformMatrix4x4("vo_lightingAxes", const_cast<float*>(u->LightingAxes));
+  }
+  program->SetUniform3fv("vo_levelValidCorners", 2 * u->NumberOfLevels, u->LevelValidCorners);
   program->SetUniformi("vo_respectCuts", u->RespectCuts);
   program->SetUniformi("vo_cropping", u->Cropping);
   program->SetUniform1fv("vo_croppingPlanes", 6, u->CroppingPlanes);
