@@ -34,10 +34,13 @@
  *    (CompositeThresholdMode): what lies above it occludes as if opaque. A
  *    transfer-function change needs no map rebuild.
  *  - CompositeOpacityMap: the same pyramid built from the scalar opacity
- *    transfer function applied to the scalars; a level's mean is the
- *    expected occluding opacity around p, and the surface's own half space
- *    is taken as filled with the sample's opacity. It follows translucent
- *    material, and is rebuilt when the opacity function changes.
+ *    transfer function applied to the scalars. A level's two moments of
+ *    the opacity are read as empty space and material of opacity
+ *    E[a^2]/E[a], which blocks the stretch of the cone the level stands for
+ *    as that material does over its length (in the transfer function's
+ *    unit distance); the surface's own half space is taken as filled with
+ *    the sample's opacity. It follows translucent material, and is rebuilt
+ *    when the opacity function changes.
  * OpacityWeightedShadows scales a sample's shadow by its own opacity, as
  * the paper found useful: translucent material, shown for context, is not
  * darkened as much as what it surrounds.
