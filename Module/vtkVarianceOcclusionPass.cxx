@@ -79,7 +79,8 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars ||
     this->CompositeOcclusion != other.CompositeOcclusion ||
     this->CompositeSampling != other.CompositeSampling ||
-    this->CompositeShadows != other.CompositeShadows;
+    this->CompositeShadows != other.CompositeShadows ||
+    this->CompositeIsosurfaces != other.CompositeIsosurfaces;
 }
 
 //------------------------------------------------------------------------------
@@ -164,9 +165,16 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   if (this->Shader.Composite)
   {
     // VTK writes its composite sample here; PostReplaceShaderValues renames
-    // its computeColor calls.
+    // its computeColor calls. With isosurfaces, a crossing between the last
+    // sample and this one is composited first, and one that ends the ray
+    // hides the sample behind it.
+    const std::string crossings = this->Shader.CompositeIsosurfaces
+      ? std::string(vtkVarianceOcclusionImpl) +
+        "\n    if (vo_hitFound)\n    {\n      g_skip = true;\n    }\n"
+      : std::string();
     vtkShaderProgram::Substitute(source, SampleTag,
-      std::string(CompositeBegin) + "\n" + SampleTag + "\n" + CompositeEnd + "\n", false);
+      std::string(CompositeBegin) + "\n" + crossings + SampleTag + "\n" + CompositeEnd + "\n",
+      false);
   }
   else
   {
@@ -369,6 +377,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeOcclusion: " << this->Shader.CompositeOcclusion << "\n";
   os << indent << "CompositeSampling: " << this->Shader.CompositeSampling << "\n";
   os << indent << "CompositeShadows: " << this->Shader.CompositeShadows << "\n";
+  os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";

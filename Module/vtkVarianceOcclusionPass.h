@@ -70,6 +70,9 @@ public:
     bool CompositeOcclusion = false;
     int CompositeSampling = 0;
     bool CompositeShadows = false;
+    // Composite blend mode: the property's isovalues drawn as shaded
+    // surfaces among the composited samples.
+    bool CompositeIsosurfaces = false;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

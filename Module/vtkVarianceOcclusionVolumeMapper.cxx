@@ -255,6 +255,7 @@ vtkVolumeProperty* vtkVarianceOcclusionVolumeMapper::vtkInternals::UpdateStandIn
   stand->SetInterpolationType(user->GetInterpolationType());
   stand->SetUseClippedVoxelIntensity(user->GetUseClippedVoxelIntensity());
   stand->SetClippedVoxelIntensity(user->GetClippedVoxelIntensity());
+  stand->SetSliceFunction(user->GetSliceFunction());
   for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
   {
     if (user->GetColorChannels(c) == 1)
@@ -311,6 +312,13 @@ vtkVarianceOcclusionVolumeMapper::~vtkVarianceOcclusionVolumeMapper()
 void vtkVarianceOcclusionVolumeMapper::SetOutputMode(int mode)
 {
   this->OutputMode = std::min<int>(OutputShadowOnly, std::max<int>(OutputShaded, mode));
+}
+
+//------------------------------------------------------------------------------
+// No Modified(): the shader structure follows it (vtkVarianceOcclusionPass).
+void vtkVarianceOcclusionVolumeMapper::SetCompositeIsosurfaces(bool enabled)
+{
+  this->CompositeIsosurfaces = enabled;
 }
 
 //------------------------------------------------------------------------------
@@ -475,7 +483,9 @@ bool vtkVarianceOcclusionVolumeMapper::CanInjectOcclusion(vtkVolume* volume)
   {
     return false;
   }
-  if (composite && !this->Parameters->GetAmbientOcclusion() &&
+  const bool isosurfaces = composite && this->CompositeIsosurfaces &&
+    volume->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() > 0;
+  if (composite && !isosurfaces && !this->Parameters->GetAmbientOcclusion() &&
     this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowNone &&
     this->OutputMode == OutputShaded)
   {
@@ -1547,8 +1557,8 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
       in.ScalarRange[0], in.ScalarRange[1], p->GetCompositeOpacityLevel());
   u.CompositeThreshold = std::isfinite(threshold) ? static_cast<float>(threshold) : 1e30f;
   u.OpacityWeightedShadows = p->GetOpacityWeightedShadows() ? 1 : 0;
-  u.OpacityUnitDistance = static_cast<float>(
-    std::max(property->GetScalarOpacityUnitDistance(u.MapComponent), 1e-30));
+  u.OpacityUnitDistance =
+    static_cast<float>(std::max(property->GetScalarOpacityUnitDistance(u.MapComponent), 1e-30));
 }
 
 //------------------------------------------------------------------------------
@@ -1583,6 +1593,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeSampling = this->Parameters->GetOcclusionSampling();
     structure.CompositeShadows =
       this->Parameters->GetShadowMode() != vtkVarianceOcclusionParameters::ShadowNone;
+    structure.CompositeIsosurfaces = this->CompositeIsosurfaces && u.NumberOfIsovalues > 0;
   }
   this->Internals->Pass->SetShaderStructure(structure);
 }
@@ -1777,6 +1788,7 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Parameters->PrintSelf(os, indent.GetNextIndent());
   os << indent << "OutputMode: " << this->GetOutputModeAsString() << "\n";
   os << indent << "MapBuildMode: " << this->GetMapBuildModeAsString() << "\n";
+  os << indent << "CompositeIsosurfaces: " << (this->CompositeIsosurfaces ? "On" : "Off") << "\n";
   os << indent << "MapBuiltOnGPU: " << (this->Internals->MapOnGPU ? "On" : "Off") << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";

@@ -221,6 +221,22 @@ public:
   const char* GetOutputModeAsString();
   ///@}
 
+  ///@{
+  /**
+   * Composite blend mode: also draw the volume property's isovalues as
+   * shaded, occluded isosurfaces among the composited samples (e.g. bone
+   * as a surface inside translucent tissue). VTK's ray caster draws either
+   * kind per volume; here a crossing between two samples is shaded as in
+   * the isosurface mode, with the scalar opacity at its isovalue, and
+   * composited before the sample after it; one that saturates the ray ends
+   * it. A change rebuilds the shader. Default is off.
+   */
+  void SetCompositeIsosurfaces(bool enabled);
+  vtkGetMacro(CompositeIsosurfaces, bool);
+  void CompositeIsosurfacesOn() { this->SetCompositeIsosurfaces(true); }
+  void CompositeIsosurfacesOff() { this->SetCompositeIsosurfaces(false); }
+  ///@}
+
   enum MapBuildModes
   {
     MapBuildAutomatic = 0,
@@ -329,6 +345,7 @@ protected:
   vtkSmartPointer<vtkVarianceOcclusionParameters> Parameters;
   int OutputMode = OutputShaded;
   int MapBuildMode = MapBuildAutomatic;
+  bool CompositeIsosurfaces = false;
 
   ///@{
   /**

@@ -16,6 +16,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionGPUMapAnalytic.cxx
   TestVarianceOcclusionMapperGPUBuild.cxx
   TestVarianceOcclusionMapperTimeSeries.cxx
+  TestVarianceOcclusionMapperCompositeIsosurfaces.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
