@@ -5,13 +5,15 @@
 # for the tests that draw nothing; rendering tests turn it off, since Mesa's
 # driver keeps allocations until exit. The Python tests are left out: the
 # interpreter is not instrumented, and so are the install and package tests, whose
-# downstream program is not.
+# downstream program is not, and the ParaView plugin (not built here), which
+# loads into ParaView's uninstrumented pvpython.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${SANITIZE_BUILD_DIR:-build-sanitize}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON \
-  -DVARIANCE_OCCLUSION_WRAP_PYTHON=OFF -DPython3_EXECUTABLE=/usr/bin/python3 \
+  -DVARIANCE_OCCLUSION_WRAP_PYTHON=OFF -DVARIANCE_OCCLUSION_PARAVIEW_PLUGIN=OFF \
+  -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
