@@ -939,6 +939,14 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOcclusionMap(vtkVolume* volume)
   // builder: there the "GPU" is the same cores, and its passes took about 60
   // times as long as the CPU build in the map benchmark.
   const bool distributed = map->GetController() && map->GetController()->GetNumberOfProcesses() > 1;
+  // Soft shadows march past the brick and its ghost layers, where a local
+  // level can only be replaced by the first global one (a blurrier
+  // estimate): with every level global they match the serial picture. A
+  // FirstGlobalLevel the user set (0 or more) wins over this.
+  map->SetAutomaticFirstGlobalLevel(
+    distributed && this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft
+      ? 0
+      : -1);
   const bool gpuAllowed = !distributed && this->MapBuildMode != MapBuildCPU && !in.GPUBroken &&
     (this->MapBuildMode == MapBuildGPU || !IsSoftwareRenderer(in.LastWindow));
   if (gpuAllowed && map == in.OwnMap && ownInput)

@@ -288,7 +288,14 @@ public:
    * fraction above the isovalue reaches 1/2. Each process composites its
    * own brick (ParaView's ordered compositing). The map build is collective:
    * every process must render. Distributed maps are built on the CPU.
-   * Default is nullptr and empty extents: serial.
+   * With soft shadows on (ShadowSoft) and a controller of more than one
+   * process, the mapper makes every level of its map global
+   * (vtkVarianceOcclusionMap::SetAutomaticFirstGlobalLevel(0)) unless the
+   * map's FirstGlobalLevel was set to 0 or more (8 keeps the reach rule):
+   * soft shadows then match the serial picture, for an all-reduce of level
+   * 0 (about 8 MB per build at 128^3). Default is nullptr and empty
+   * extents: serial; the first global level is the map's reach rule for
+   * occlusion and hard shadows, 0 for soft shadows.
    */
   void SetController(vtkMultiProcessController* controller);
   vtkMultiProcessController* GetController();

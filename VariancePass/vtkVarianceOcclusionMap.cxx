@@ -1430,9 +1430,11 @@ int vtkVarianceOcclusionMap::RequestData(
         }
         ++firstGlobal;
       }
-      if (this->FirstGlobalLevel >= 0)
+      const int asked =
+        this->FirstGlobalLevel >= 0 ? this->FirstGlobalLevel : this->AutomaticFirstGlobalLevel;
+      if (asked >= 0)
       {
-        firstGlobal = std::min(firstGlobal, this->FirstGlobalLevel);
+        firstGlobal = std::min(firstGlobal, asked);
       }
       firstGlobal = std::min(firstGlobal, this->NumberOfLevels);
       for (int level = firstGlobal; level < this->NumberOfLevels; ++level)
@@ -1751,6 +1753,7 @@ void vtkVarianceOcclusionMap::PrintSelf(ostream& os, vtkIndent indent)
      << this->PieceExtent[2] << " " << this->PieceExtent[3] << " " << this->PieceExtent[4] << " "
      << this->PieceExtent[5] << "\n";
   os << indent << "FirstGlobalLevel: " << this->FirstGlobalLevel << "\n";
+  os << indent << "AutomaticFirstGlobalLevel: " << this->AutomaticFirstGlobalLevel << "\n";
   os << indent << "BuiltFirstGlobalLevel: " << this->BuiltFirstGlobalLevel << "\n";
   os << indent << "BuiltGhostWidth: " << this->BuiltGhostWidth << "\n";
   os << indent << "CommunicationSize: " << this->CommunicationSize << "\n";

@@ -219,13 +219,30 @@ public:
   ///@{
   /**
    * The first level built over the whole extent in a distributed build; -1
-   * chooses it by the reach rule of the class documentation, from the ghost
-   * width. A level at or above 0 makes that level and the coarser ones
+   * (automatic) takes AutomaticFirstGlobalLevel where that is 0 or more,
+   * else chooses it by the reach rule of the class documentation, from the
+   * ghost width. A level at or above 0 makes that level and the coarser ones
    * global, but never fewer than the rule does; 0 makes every level global
-   * (exact everywhere, the most memory and communication). Default is -1.
+   * (exact everywhere, the most memory and communication); 8 (or any level
+   * past the last) is the reach rule alone, whatever
+   * AutomaticFirstGlobalLevel says. Default is -1.
    */
   vtkSetClampMacro(FirstGlobalLevel, int, -1, 8);
   vtkGetMacro(FirstGlobalLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * What FirstGlobalLevel -1 (automatic) stands for: -1 the reach rule
+   * alone, a level at or above 0 that level (never fewer global levels than
+   * the rule). Ignored when FirstGlobalLevel is set to 0 or more.
+   * vtkVarianceOcclusionVolumeMapper sets it to 0 on its map while soft
+   * shadows are on and the volume is distributed (soft shadows march past
+   * the brick and its ghost layers, where only global levels hold the
+   * serial map), and back to -1 otherwise. Default is -1.
+   */
+  vtkSetClampMacro(AutomaticFirstGlobalLevel, int, -1, 8);
+  vtkGetMacro(AutomaticFirstGlobalLevel, int);
   ///@}
 
   /**
@@ -374,6 +391,7 @@ protected:
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int FirstGlobalLevel = -1;
+  int AutomaticFirstGlobalLevel = -1;
   int BuiltFirstGlobalLevel = 0;
   int BuiltGhostWidth = 0;
   int BuiltWholeExtent[6] = { 0, -1, 0, -1, 0, -1 };

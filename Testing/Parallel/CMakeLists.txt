@@ -24,19 +24,16 @@ target_link_libraries(TestVarianceOcclusionMapperDistributed PRIVATE
   VTK::RenderingOpenGL2 VTK::CommonSystem VTK::vtksys)
 vtk_module_autoinit(TARGETS TestVarianceOcclusionMapperDistributed
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-# The issue's goals, np=2 against np=1 on the same camera, one test per mode.
-# Soft shadows march past the brick and its ghost layers, where a local level
-# can only be replaced by the first global one (a blurrier estimate): they
-# match the serial picture with every level global (--first-global 0, about
-# 8 MB all-reduced per map build at 128^3); the default keeps levels 0 and 1
-# local and is measured by hand (see Examples/Benchmarks/README.md).
-set(_variance_occlusion_args_soft --first-global 0)
-set(_variance_occlusion_args_both --first-global 0)
+# The issue's goals, np=2 against np=1 on the same camera, one test per mode,
+# with the mapper's defaults: soft shadows march past the brick and its ghost
+# layers, so the mapper makes every level of its map global for them (about
+# 8 MB all-reduced per map build at 128^3); occlusion and hard shadows keep
+# levels 0 and 1 local (the reach rule). --first-global 8 keeps the reach
+# rule for soft shadows, measured by hand (see Examples/Benchmarks/README.md).
 foreach (_mode IN ITEMS occlusion soft both hard)
   add_test(NAME VarianceOcclusion-MapperDistributed-${_mode}
     COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
       $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> ${_mode}
-      ${_variance_occlusion_args_${_mode}}
       --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-${_mode}")
   set_tests_properties(VarianceOcclusion-MapperDistributed-${_mode} PROPERTIES
     PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"

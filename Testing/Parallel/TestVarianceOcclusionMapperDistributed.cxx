@@ -8,7 +8,8 @@
 // built-in scene, 128^3), --iso VALUE, --size N (300), --ghost G (20),
 // --frames F (timed frames after the first), --png PREFIX (write the
 // pictures), --no-check (benchmark only), --first-global L (the map's
-// FirstGlobalLevel, -1 automatic), --headlight (a headlight instead of the
+// FirstGlobalLevel, -1 automatic: the reach rule, every level global with
+// soft shadows; 8 the reach rule alone), --headlight (a headlight instead of the
 // scene light: isolates VTK's scene-light path).
 // What a correct picture shows: the scene's shapes (ball in a bowl, torus,
 // boxes, a slab over a floor) shaded, darker in the concavities and, with
@@ -24,6 +25,7 @@
 // that the rule predicts equality; NaN pixels fail.
 
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
@@ -327,6 +329,17 @@ int main(int argc, char* argv[])
     {
       std::printf("first global level %d, ghost width %d, %g bytes sent per map build\n",
         map->GetBuiltFirstGlobalLevel(), map->GetBuiltGhostWidth(), map->GetCommunicationSize());
+    }
+    // The mapper's default: every level global for soft shadows.
+    if (o.Check && o.FirstGlobal < 0 && size > 1 &&
+      v.Mapper->GetOcclusionParameters()->GetShadowMode() ==
+        vtkVarianceOcclusionParameters::ShadowSoft &&
+      map->GetBuiltFirstGlobalLevel() != 0)
+    {
+      std::printf("FAILED: soft shadows on a distributed volume built first global level %d, "
+                  "expected 0 by default\n",
+        map->GetBuiltFirstGlobalLevel());
+      ++failures;
     }
     if (!o.Check)
     {
