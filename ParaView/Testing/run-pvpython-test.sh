@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Runs one of the plugin's tests: TEST.py under the extracted pvpython, then,
 # for the render test, its oracle under Debian's python3 and VTK 9.1.
-#   run-pvpython-test.sh Render|State
+#   run-pvpython-test.sh Render|State|Distributed
 # Environment (set by the main build's ctest): VO_PARAVIEW_ENV (the plugin
 # build's variance-occlusion-paraview.env), VO_DATA, VO_OUT, VO_BASELINE,
 # VO_VTK91_PYTHONPATH, VO_VTK91_LIBDIR. Exits 125 (ctest's skip) where the
-# plugin, pvpython or the data are missing.
+# plugin, pvpython or the data are missing (Distributed: pvbatch, mpirun or
+# xvfb-run).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-test="${1:?usage: run-pvpython-test.sh Render|State}"
+test="${1:?usage: run-pvpython-test.sh Render|State|Distributed}"
 skip() { echo "SKIP: $*"; exit 125; }
 [ -f "${VO_PARAVIEW_ENV:-}" ] || skip "the ParaView plugin is not built (no ParaView 5.11 development package?)"
 plugin="$(sed -n 's/^plugin=//p' "$VO_PARAVIEW_ENV")"
@@ -16,7 +17,7 @@ root="$(sed -n 's/^python3_paraview=//p' "$VO_PARAVIEW_ENV")"
 pvpython="$(ls "$root"/usr/bin/pvpython3* 2>/dev/null | head -n 1)"
 [ -f "$plugin" ] || skip "no plugin at $plugin"
 [ -x "$pvpython" ] || skip "no extracted pvpython under $root"
-[ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
+[ "$test" = Distributed ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
 rm -rf "$VO_OUT" && mkdir -p "$VO_OUT"
 export VO_PLUGIN="$plugin" VO_PYTHON3_PARAVIEW="$root" VO_OUT VO_DATA
 run_pvpython() {
@@ -34,6 +35,28 @@ case "$test" in
     # fresh one.
     run_pvpython "$here/TestVarianceOcclusionParaViewState.py" save || exit 1
     run_pvpython "$here/TestVarianceOcclusionParaViewState.py" load
+    ;;
+  Distributed)
+    # mpirun -np 2 pvbatch against -np 1 on the same camera (the Wavelet,
+    # split among the ranks). Each run gets an Xvfb of its own (a display
+    # two runs raced for hung ordered compositing) and
+    # --disable-xdisplay-test; OpenMPI as root needs the two flags.
+    pvbatch="$(command -v pvbatch)" || skip "no pvbatch"
+    mpirun="$(command -v mpirun)" || skip "no mpirun"
+    command -v xvfb-run > /dev/null || skip "no xvfb-run"
+    script="$here/TestVarianceOcclusionParaViewDistributed.py"
+    display=$((200 + $$ % 500))
+    for np in 1 2; do
+      PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
+        xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
+        "$mpirun" --allow-run-as-root --oversubscribe -np "$np" \
+        "$pvbatch" --disable-xdisplay-test "$script" render "np$np" 2>&1 | tee "$VO_OUT/np$np.log"
+      [ "${PIPESTATUS[0]}" -eq 0 ] && [ -f "$VO_OUT/np$np.png" ] || { echo "FAILED: np=$np"; exit 1; }
+      grep -q "ERROR" "$VO_OUT/np$np.log" && { echo "FAILED: errors at np=$np"; exit 1; }
+      display=$((display + 1))
+    done
+    PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
+      /usr/bin/python3 "$script" compare "$VO_OUT/np1.png" "$VO_OUT/np2.png"
     ;;
   *) echo "unknown test $test"; exit 2 ;;
 esac

@@ -2,22 +2,26 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageMagnitude.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 
 vtkStandardNewMacro(vtkVarianceOcclusionVolumeRepresentation);
 
@@ -131,6 +135,155 @@ int vtkVarianceOcclusionVolumeRepresentation::RequestUpdateExtent(
     }
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeRepresentation::IsDistributed()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeRepresentation::GetRequestedGhostLevels()
+{
+  if (!IsDistributed())
+  {
+    return 0;
+  }
+  // The width for levels 0 and 1, plus what RequestData may crop to align
+  // the brick's start with the whole volume's lattice of those levels.
+  return vtkVarianceOcclusionMap::GetGhostWidthForLocalLevels(this->GetMapStartLevel(), 2) +
+    this->GetLocalLevelAlignment() - 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeRepresentation::GetMapStartLevel()
+{
+  vtkVarianceOcclusionMap* map = this->GetVarianceOcclusionMapper()->GetOcclusionMap();
+  return map ? map->GetStartLevel() : 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeRepresentation::GetLocalLevelAlignment()
+{
+  // Level L halves the input StartLevel + L times from the brick's first
+  // point: levels 0 and 1 fall on the serial map's voxels where that point
+  // is a multiple of 2^(StartLevel + 1) from the whole extent's first one.
+  return 1 << (this->GetMapStartLevel() + 1);
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->PieceExtent[0] = this->PieceExtent[2] = this->PieceExtent[4] = 0;
+  this->PieceExtent[1] = this->PieceExtent[3] = this->PieceExtent[5] = -1;
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  this->SomeRankEmpty = false;
+  if (!IsDistributed())
+  {
+    return 1;
+  }
+  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  vtkImageData* cropped = vtkImageData::SafeDownCast(this->Cache);
+  // Every rank updates its representation together: find out whether every
+  // rank holds a piece. The map's collective build needs all of them to
+  // render, and a rank without data draws nothing (it would never join):
+  // with a volume on some ranks only, each rank renders alone.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  int mine = input && input->GetNumberOfPoints() > 0 ? 1 : 0, all = 0;
+  controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  if (all == 0)
+  {
+    this->SomeRankEmpty = true;
+    if (controller->GetLocalProcessId() == 0)
+    {
+      vtkWarningMacro("The volume is held by some ranks only (a reader such as ParaView's "
+                      ".mha reader puts it all on rank 0): the occlusion is computed on each "
+                      "rank alone. Distribute it first, e.g. with the ResampleToImage or "
+                      "RedistributeDataSet filter, or save it as .vti/.pvti, which readers "
+                      "split among the ranks.");
+    }
+    return 1;
+  }
+  if (!input || !cropped || !input->HasAnyGhostCells())
+  {
+    // No ghost layers: the superclass's cache is the piece (the map finds
+    // it has no interior ghost width and makes every level global).
+    return 1;
+  }
+  // The superclass cropped the ghost cells away (vtkGetNonGhostExtent):
+  // that extent is the owned piece, and its bounds, which the view's
+  // ordered compositing sorts the ranks by, stay the superclass's. The
+  // mapper gets the ghost layers too: its rays sample only the piece.
+  cropped->GetExtent(this->PieceExtent);
+  vtkNew<vtkImageData> cache;
+  cache->ShallowCopy(input);
+  // The map's local levels are built from the brick's first point: crop
+  // the ghost layers below the piece to the whole volume's lattice of those
+  // levels (the request asked for the layers this costs). Without it a
+  // brick that starts off that lattice reads local levels shifted by a
+  // voxel or more against the serial map's (4/255 mean on the Wavelet).
+  const int alignment = this->GetLocalLevelAlignment();
+  int extent[6];
+  cache->GetExtent(extent);
+  bool crop = false;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int whole = this->WholeExtent[2 * axis];
+    const int offset = extent[2 * axis] - whole;
+    if (extent[2 * axis] < this->PieceExtent[2 * axis] && offset % alignment != 0)
+    {
+      const int aligned = whole + (offset + alignment - 1) / alignment * alignment;
+      extent[2 * axis] = std::min(aligned, this->PieceExtent[2 * axis]);
+      crop = true;
+    }
+  }
+  if (crop)
+  {
+    cache->Crop(extent);
+  }
+  this->VolumeMapper->SetInputData(cache);
+  this->Cache = cache.GetPointer();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeRepresentation::ConfigureMapperForRanks(
+  vtkVarianceOcclusionVolumeMapper* mapper)
+{
+  if (!IsDistributed() || this->SomeRankEmpty)
+  {
+    if (mapper->GetController())
+    {
+      mapper->SetController(nullptr);
+    }
+    return;
+  }
+  mapper->SetController(vtkMultiProcessController::GetGlobalController());
+  mapper->SetWholeExtent(this->WholeExtent);
+  mapper->SetPieceExtent(this->PieceExtent);
+  // The bricks sample one lattice of steps: every rank must step alike.
+  // VTK's automatic sample distance divides the finest spacing by a
+  // reduction factor that each rank draws from its own frame times; fix
+  // it at that spacing (the automatic value at full quality).
+  if (vtkImageData* in = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0)))
+  {
+    const double* spacing = in->GetSpacing();
+    const double step =
+      std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+    mapper->SetAutoAdjustSampleDistances(0);
+    if (step > 0.0 && mapper->GetSampleDistance() != static_cast<float>(step))
+    {
+      mapper->SetSampleDistance(static_cast<float>(step));
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -22,12 +22,20 @@
  * (SetVarianceOcclusion + the mapper's parameter name), so they collide with
  * no property of ParaView's (which has its own OcclusionStrength).
  *
- * Distributed rendering: each rank renders its piece, as ParaView's volume
- * representation does. Subclasses (or a later version of this class) raise
- * the ghost levels in RequestUpdateExtent through GetRequestedGhostLevels()
- * and configure the mapper for several ranks in
- * ConfigureMapperForRanks(), called by UpdateMapperParameters() on every
- * render.
+ * Distributed rendering (pvbatch, pvserver with more than one rank, as
+ * vtkMultiProcessController::GetGlobalController() says): each rank renders
+ * its piece, as ParaView's volume representation does, and the occlusion
+ * and shadows are those of the whole volume. The representation asks its
+ * input for GetRequestedGhostLevels() ghost levels, keeps them for the
+ * mapper (the superclass crops them away: its bounds, which the view's
+ * ordered compositing sorts the ranks by, stay the owned piece's) and hands
+ * the mapper the global controller, the whole extent of the pipeline, the
+ * owned piece extent and a fixed sample distance (ConfigureMapperForRanks,
+ * on every render). Every rank must hold a piece: RequestData all-reduces
+ * that, and for a volume read on some ranks only (.mha, legacy .vtk) warns
+ * once, naming ResampleToImage, RedistributeDataSet and .vti, and renders
+ * each rank serially (a rank without data never renders, so it could not
+ * join the map's collective build).
  *
  * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionParameters
  * vtkImageVolumeRepresentation
@@ -129,16 +137,48 @@ protected:
     vtkInformationVector* outputVector) override;
 
   /**
-   * Ghost levels to ask the input for. Default is 0, as ParaView's volume
-   * representation (whose RequestData crops them away).
+   * The superclass's (which crops the ghost cells away and takes the
+   * whole extent), then, with more than one rank and an input with ghost
+   * cells, the uncropped input for the mapper and the cropped extent as
+   * the piece extent. The superclass's bounds stay the owned piece's.
    */
-  virtual int GetRequestedGhostLevels() { return 0; }
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
   /**
-   * Called on every render after the mapper's parameters are set: where a
-   * distributed version hands the mapper its controller. Does nothing here.
+   * Ghost levels to ask the input for. With one rank 0, as ParaView's volume
+   * representation. With more than one, the ghost width that keeps levels 0
+   * and 1 of the mapper's map local on isotropic data
+   * (vtkVarianceOcclusionMap::GetGhostWidthForLocalLevels(StartLevel, 2),
+   * 20 for the default start level) plus GetLocalLevelAlignment() - 1, the
+   * most that RequestData crops to align the brick (23 in all); the coarser
+   * levels are global.
    */
-  virtual void ConfigureMapperForRanks(vtkVarianceOcclusionVolumeMapper* vtkNotUsed(mapper)) {}
+  virtual int GetRequestedGhostLevels();
+
+  /**
+   * Called on every render after the mapper's parameters are set. With more
+   * than one rank: the global controller, the whole extent and the piece
+   * extent of the last RequestData; with one, no controller (serial).
+   */
+  virtual void ConfigureMapperForRanks(vtkVarianceOcclusionVolumeMapper* mapper);
+
+  /// The map's StartLevel, and 2^(StartLevel + 1): the lattice (from the
+  /// whole extent's first point) that a brick's first point is cropped to,
+  /// so that its local levels 0 and 1 fall on the serial map's voxels.
+  int GetMapStartLevel();
+  int GetLocalLevelAlignment();
+
+  /// Whether the global controller has more than one process.
+  static bool IsDistributed();
+
+  /// The owned point extent of this rank's input (without ghost layers),
+  /// empty when RequestData kept no ghost layers.
+  int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
+
+  /// Some rank held no data at the last RequestData (all-reduced): each
+  /// rank then renders serially.
+  bool SomeRankEmpty = false;
 
   vtkVarianceOcclusionParameters* GetParameters();
 
