@@ -14,9 +14,12 @@ cmake -S "$source_dir" -B "$work/downstream" -DCMAKE_PREFIX_PATH="$work/prefix" 
   -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/downstream" > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 "$work/downstream/downstream"
-# The installed programs run from the prefix with no environment set.
-"$work/prefix/bin/vtkVarianceOcclusionViewer" --help | grep -q "Usage: " && echo "viewer runs"
-"$work/prefix/bin/vtkVarianceOcclusionFidelityReport" --help | grep -q "Usage: " \
+# The installed programs run from the prefix with no environment set. grep
+# reads all the help (no -q): one that stops at the first match can leave a
+# long help writing into a closed pipe, which pipefail counts as a failure.
+"$work/prefix/bin/vtkVarianceOcclusionViewer" --help | grep "Usage: " > /dev/null \
+  && echo "viewer runs"
+"$work/prefix/bin/vtkVarianceOcclusionFidelityReport" --help | grep "Usage: " > /dev/null \
   && echo "fidelity report runs"
 package="$(find "$work/prefix" -name __init__.py -path "*vtkvarianceocclusion*" | head -n 1)"
 if [ -n "$package" ]; then
