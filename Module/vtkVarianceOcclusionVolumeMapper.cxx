@@ -614,10 +614,26 @@ bool VisibleAt(const vtkVarianceOcclusionFrameUniforms& u, const double p[3])
     !(u.Cropping && vtkVarianceOcclusionIsCropped(u.CroppingPlanes, u.CroppingFlags, p));
 }
 
-/// One component of the scalars, with what is not visible set to `lowest`.
-template <typename T>
-void CopyVisible(const T* source, int components, int component, T* target, T lowest,
-  vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u)
+/// What the cuts are, for the caches of what was made from them.
+std::vector<double> CutSignature(const vtkVarianceOcclusionFrameUniforms& u)
+{
+  const bool cut = u.RespectCuts && (u.Cropping || u.NumberOfClipPlanes > 0);
+  std::vector<double> signature(u.CroppingPlanes, u.CroppingPlanes + 6);
+  signature.push_back(cut ? 1.0 : 0.0);
+  signature.push_back(u.Cropping);
+  signature.push_back(u.CroppingFlags);
+  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
+  {
+    signature.insert(signature.end(), u.ClipPlanes[i], u.ClipPlanes[i] + 4);
+  }
+  return signature;
+}
+
+/// Calls visit(t, p) for every point t of the image, in parallel over its
+/// slices; p is the point's dataset position where positions is set (else
+/// unset: the transform costs more than most visits).
+template <typename Visit>
+void ForEachVoxel(vtkImageData* image, bool positions, const Visit& visit)
 {
   int dims[3], extent[6];
   image->GetDimensions(dims);
@@ -625,7 +641,7 @@ void CopyVisible(const T* source, int components, int component, T* target, T lo
   vtkSMPTools::For(0, dims[2],
     [&](vtkIdType kBegin, vtkIdType kEnd)
     {
-      double p[3];
+      double p[3] = { 0.0, 0.0, 0.0 };
       for (vtkIdType k = kBegin; k < kEnd; ++k)
       {
         for (int j = 0; j < dims[1]; ++j)
@@ -633,14 +649,26 @@ void CopyVisible(const T* source, int components, int component, T* target, T lo
           const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
           for (int i = 0; i < dims[0]; ++i)
           {
-            image->TransformIndexToPhysicalPoint(
-              extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
-            const T value = source[(row + i) * components + component];
-            target[row + i] = VisibleAt(u, p) ? value : lowest;
+            if (positions)
+            {
+              image->TransformIndexToPhysicalPoint(
+                extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
+            }
+            visit(row + i, p);
           }
         }
       }
     });
+}
+
+/// One component of the scalars, with what is not visible set to `lowest`.
+template <typename T>
+void CopyVisible(const T* source, int components, int component, T* target, T lowest,
+  vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u)
+{
+  ForEachVoxel(image, true,
+    [&](vtkIdType t, const double* p)
+    { target[t] = VisibleAt(u, p) ? source[t * components + component] : lowest; });
 }
 }
 
@@ -650,13 +678,7 @@ vtkImageData* vtkVarianceOcclusionVolumeMapper::GetVisibleInput(
 {
   vtkInternals& in = *this->Internals;
   const Frame& u = in.Uniforms;
-  std::vector<double> signature(u.CroppingPlanes, u.CroppingPlanes + 6);
-  signature.push_back(u.Cropping);
-  signature.push_back(u.CroppingFlags);
-  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
-  {
-    signature.insert(signature.end(), u.ClipPlanes[i], u.ClipPlanes[i] + 4);
-  }
+  const std::vector<double> signature = CutSignature(u);
   if (signature == in.VisibleSignature && scalars == in.VisibleSource &&
     scalars->GetMTime() <= in.VisibleSourceTime && input->GetMTime() <= in.VisibleSourceTime &&
     component == in.VisibleComponent)
@@ -717,41 +739,21 @@ void FillOpacity(const T* source, int components, int component, const std::vect
   double low, double high, bool cut, vtkImageData* image,
   const vtkVarianceOcclusionFrameUniforms& u, float* target)
 {
-  int dims[3], extent[6];
-  image->GetDimensions(dims);
-  image->GetExtent(extent);
   const double last = static_cast<double>(table.size() - 1);
   const double scale = high > low ? last / (high - low) : 0.0;
-  vtkSMPTools::For(0, dims[2],
-    [&](vtkIdType kBegin, vtkIdType kEnd)
+  ForEachVoxel(image, cut,
+    [&](vtkIdType t, const double* p)
     {
-      double p[3];
-      for (vtkIdType k = kBegin; k < kEnd; ++k)
+      const double value = static_cast<double>(source[t * components + component]);
+      float opacity = 0.0f;
+      if (value == value)
       {
-        for (int j = 0; j < dims[1]; ++j)
-        {
-          const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
-          for (int i = 0; i < dims[0]; ++i)
-          {
-            const double value = static_cast<double>(source[(row + i) * components + component]);
-            float opacity = 0.0f;
-            if (value == value)
-            {
-              const double x = std::min(last, std::max(0.0, (value - low) * scale));
-              const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
-              const float t = static_cast<float>(x - static_cast<double>(index));
-              opacity = table[index] + t * (table[index + 1] - table[index]);
-            }
-            if (cut)
-            {
-              image->TransformIndexToPhysicalPoint(
-                extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
-              opacity = VisibleAt(u, p) ? opacity : 0.0f;
-            }
-            target[row + i] = opacity;
-          }
-        }
+        const double x = std::min(last, std::max(0.0, (value - low) * scale));
+        const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
+        const float f = static_cast<float>(x - static_cast<double>(index));
+        opacity = table[index] + f * (table[index + 1] - table[index]);
       }
+      target[t] = cut && !VisibleAt(u, p) ? 0.0f : opacity;
     });
 }
 }
@@ -764,13 +766,7 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
   const Frame& u = in.Uniforms;
   const bool cut = u.RespectCuts && (u.Cropping || u.NumberOfClipPlanes > 0);
   vtkPiecewiseFunction* opacity = volume->GetProperty()->GetScalarOpacity(component);
-  std::vector<double> signature(u.CroppingPlanes, u.CroppingPlanes + 6);
-  signature.push_back(cut ? 1.0 : 0.0);
-  signature.push_back(u.CroppingFlags);
-  for (int i = 0; i < u.NumberOfClipPlanes; ++i)
-  {
-    signature.insert(signature.end(), u.ClipPlanes[i], u.ClipPlanes[i] + 4);
-  }
+  const std::vector<double> signature = CutSignature(u);
   const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
   vtkVarianceOcclusionMap* own = in.Map;
   vtkVarianceOcclusionMap* map = in.OpacityMap;
