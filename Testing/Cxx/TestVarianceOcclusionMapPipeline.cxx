@@ -123,16 +123,41 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   std::printf("\n");
   ok &= Report("ProgressEvent rises to 1", rising);
 
-  // Abort from the observer once the build is under way.
+  // Abort from the observer once the build is under way. Only the calling
+  // thread fires events, and it stops at its next check: the event that asked
+  // for the abort is the last one, whichever thread did how much of the work.
   log.Values.clear();
   log.AbortAt = 0.1;
   source->SetMaximum(260.0);
   map->Update();
-  const double last = log.Values.empty() ? 0.0 : log.Values.back();
-  ok &= Report("AbortExecute stops the build",
-    map->GetNumberOfBuilds() == 4 && map->GetNumberOfBuiltLevels() == 0 &&
-      map->GetOutput()->GetNumberOfBlocks() == 0 && last < 0.5 && last >= 0.1);
-  std::printf("  aborted at progress %.3f after %zu events\n", last, log.Values.size());
+  // GetNumberOfBuilds counts finished builds: an aborted one leaves it.
+  auto honoured = [&](int builds)
+  {
+    int asked = 0;
+    for (double v : log.Values)
+    {
+      asked += v >= log.AbortAt ? 1 : 0;
+    }
+    const double last = log.Values.empty() ? 0.0 : log.Values.back();
+    std::printf("  aborted at progress %.3f after %zu events, build %d, %d levels\n", last,
+      log.Values.size(), map->GetNumberOfBuilds(), map->GetNumberOfBuiltLevels());
+    return map->GetNumberOfBuilds() == builds && map->GetNumberOfBuiltLevels() == 0 &&
+      map->GetOutput()->GetNumberOfBlocks() == 0 && asked == 1 && last >= log.AbortAt && last < 1.0;
+  };
+  ok &= Report("AbortExecute stops the build at the next check", honoured(4));
+
+  // With one thread the calling thread does every slice, so how soon the
+  // build stops is deterministic: progress is reported every 0.02, so the
+  // abort lands before 0.1 + 0.02 + one slice's share. No slice of this
+  // 81^3 input's passes weighs more than 0.02 (level 0 has 41 slices and
+  // about 70% of the work).
+  log.Values.clear();
+  vtkSMPTools::Initialize(1);
+  source->SetMaximum(265.0);
+  map->Update();
+  vtkSMPTools::Initialize(0);
+  const double stoppedAt = log.Values.empty() ? 1.0 : log.Values.back();
+  ok &= Report("with one thread it stops before 0.14", honoured(4) && stoppedAt < 0.14);
 
   // The next change builds again, completely.
   log.Values.clear();
