@@ -64,12 +64,9 @@ if (BUILD_TESTING)
     "VO_BASELINE=${_vo_paraview_tests}/Data/TestVarianceOcclusionParaViewRender.png"
     "VO_VTK91_PYTHONPATH=${VARIANCE_OCCLUSION_PYTHONPATH}"
     "VO_VTK91_LIBDIR=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-  # TestVarianceOcclusionParaViewDistributed.py (mpirun -np 2 pvbatch
-  # against -np 1) is not registered: under ParaView's VTK 9.2 the bricks'
-  # ray samples do not yet line up with the serial ones (1.98/255 mean,
-  # 4.9% of pixels off; the goal is 0.5/255 and 0.1%). Run it by hand with
-  # ParaView/Testing/run-pvpython-test.sh Distributed.
-  foreach (_vo_test IN ITEMS Render State)
+  # Distributed: mpirun -np 2 pvbatch against -np 1 (pvbatch, mpirun and
+  # xvfb-run; skipped where one is missing).
+  foreach (_vo_test IN ITEMS Render State Distributed)
     add_test(NAME "TestVarianceOcclusionParaView${_vo_test}"
       COMMAND "${_vo_paraview_tests}/run-pvpython-test.sh" "${_vo_test}")
     set_tests_properties("TestVarianceOcclusionParaView${_vo_test}" PROPERTIES
@@ -84,6 +81,9 @@ if (BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "paraview render ok")
   set_tests_properties(TestVarianceOcclusionParaViewState PROPERTIES
     PASS_REGULAR_EXPRESSION "paraview state ok.*paraview state ok")
+  set_tests_properties(TestVarianceOcclusionParaViewDistributed PROPERTIES
+    PASS_REGULAR_EXPRESSION "paraview distributed ok" FAIL_REGULAR_EXPRESSION "FAILED"
+    PROCESSORS 2)
   # The XML against the C++ mapper: VTK 9.1's Python, no ParaView needed.
   if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
     add_test(NAME TestVarianceOcclusionParaViewXML

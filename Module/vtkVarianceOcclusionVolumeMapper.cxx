@@ -8,6 +8,7 @@
 #include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -193,6 +194,7 @@ public:
   vtkMTimeType CheckedTime = 0;
   bool WarnedMoments = false;
   bool WarnedLights = false;
+  bool WarnedGhostArrays = false;
   bool WarnedIsovalues = false;
   bool WarnedStock = false;
   bool WarnedNoIsovalue = false;
@@ -1074,6 +1076,33 @@ int vtkVarianceOcclusionVolumeMapper::BuildMapOnGPU(vtkVarianceOcclusionMap* map
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::WarnOfGhostArraysInBrick(vtkImageData* input)
+{
+  // VTK's ray caster blanks the samples next to ghost cells or points (its
+  // in_blanking texture), which loses the crossings within a cell of a
+  // brick's faces: a seam where the bricks meet. Dropping them from the
+  // superclass's copy of the input made VTK 9.1's ray caster draw nothing
+  // (measured), so the caller drops them (ParaView's representation does).
+  vtkMultiProcessController* controller = this->GetController();
+  if (this->Internals->WarnedGhostArrays || !input || !controller ||
+    controller->GetNumberOfProcesses() < 2)
+  {
+    return;
+  }
+  if (input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()) ||
+    input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
+  {
+    this->Internals->WarnedGhostArrays = true;
+    vtkWarningMacro("The brick has ghost arrays (" << vtkDataSetAttributes::GhostArrayName()
+                                                   << "): VTK's ray caster then skips the "
+                                                      "samples next to ghost cells, a seam where "
+                                                      "the bricks meet. Remove them from the "
+                                                      "mapper's input: SetPieceExtent tells the "
+                                                      "mapper which part is the brick's own.");
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::ReplaceNonFiniteScalars()
 {
   // VTK interpolates NaN into every sample near a NaN voxel, where no
@@ -1772,6 +1801,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     return;
   }
   this->ReplaceNonFiniteScalars();
+  this->WarnOfGhostArraysInBrick(input);
   this->UpdateLevelGeometry(input);
   FillDistributedUniforms(in.Map, input, in.Uniforms);
   vtkVolumeProperty* property = volume->GetProperty();

@@ -303,7 +303,10 @@ public:
    * a point is shadowed where the first global level's estimate of the
    * fraction above the isovalue reaches 1/2. Each process composites its
    * own brick (ParaView's ordered compositing). The map build is collective:
-   * every process must render. Distributed maps are built on the CPU.
+   * every process must render. Distributed maps are built on the CPU. Give
+   * the bricks without ghost arrays (vtkGhostType): with them VTK's ray
+   * caster skips the samples next to ghost cells, a seam where the bricks
+   * meet (the mapper warns once).
    * With soft shadows on (ShadowSoft) and a controller of more than one
    * process, the mapper makes every level of its map global
    * (vtkVarianceOcclusionMap::SetAutomaticFirstGlobalLevel(0)) unless the
@@ -364,6 +367,7 @@ protected:
   bool UpdateOpacityMap(
     vtkVolume* volume, vtkImageData* input, vtkDataArray* scalars, int component);
   void ReplaceNonFiniteScalars();
+  void WarnOfGhostArraysInBrick(vtkImageData* input);
   bool UploadLevels(vtkOpenGLRenderWindow* window);
   void UpdateLevelGeometry(vtkImageData* input);
   void UpdateColorTable(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);

@@ -1,22 +1,38 @@
-"""pvbatch (np ranks): the plugin on a distributed volume, one picture.
+"""pvbatch (np ranks): the plugin on a distributed volume, four pictures.
 
 Run by run-pvpython-test.sh Distributed under
   mpirun --allow-run-as-root --oversubscribe -np N pvbatch --disable-xdisplay-test
       TestVarianceOcclusionParaViewDistributed.py render NAME
-(np 1 and np 2), which writes $VO_OUT/NAME.png and NAME.json (the number of
-ranks), and then
-  /usr/bin/python3 TestVarianceOcclusionParaViewDistributed.py compare A.png B.png
-(Debian's VTK 9.1 and numpy: no ParaView module is imported there).
+(np 1 and np 2), which writes $VO_OUT/NAME-MODE.png for each mode and
+NAME.json (the number of ranks), and then
+  /usr/bin/python3 TestVarianceOcclusionParaViewDistributed.py compare A B
+(Debian's VTK 9.1 and numpy: no ParaView module is imported there), which
+compares A-MODE.png with B-MODE.png.
 
 The scene: ParaView's Wavelet source, 96^3 points, which pvbatch splits
-among the ranks (and which makes the ghost layers the representation asks
-for), as "Variance Occlusion Volume" at an isovalue of 130, opaque, shaded,
-occlusion-only output (grey = 1 - occlusion), black background, a fixed
-camera at 300x300. A correct picture shows the wavelet's grey blobby
-isosurface, darker in its folds; np=2 against np=1: no seam where the
-pieces meet. Goals: mean |difference| <= 0.5/255 over the RGB channels and
-at most 0.1% of the pixels off by more than 10/255; the surface covers at
-least 5% of the picture; NaN fails.
+among the ranks (two z slabs at np 2, with the ghost layers the
+representation asks for), as "Variance Occlusion Volume" at an isovalue of
+130, opaque, shaded, black background, a fixed camera at 300x300. Modes:
+- occlusion: ambient occlusion, occlusion-only output (grey = 1 - occlusion);
+- soft: soft shadows toward ParaView's light kit, no occlusion, shaded;
+- both: occlusion and soft shadows, shaded;
+- hard: hard shadows, shaded, toward one directional scene light along +x
+  (the light kit off): the shadow rays stay in their receiver's z slab and
+  its ghost layers, where the stated rule (exact within the brick and its
+  ghost layers, the first global level at 1/2 past them) predicts the serial
+  picture.
+A correct picture shows the wavelet's blobby isosurface, darker in its
+folds (occlusion) or with shadows cast across it; np=2 against np=1: no
+seam where the slabs meet, no shadow that stops there. Goals (issue 11),
+per mode: mean |difference| <= 0.5/255 over the RGB channels and at most
+0.1% of the pixels off by more than 10/255; the surface covers at least 5%
+of the picture; the pictures are not flat; NaN fails.
+
+ParaView's FXAA is switched off: it is on by default in this ParaView, and
+at np >= 2 it smooths the composited volume while at np 1 it leaves the
+volume alone, for ParaView's own volume representation too (silhouette
+pixels: median 72/255 at np 2 against 182 at np 1 with FXAA, 176 and 177
+without), so that it would measure ParaView's compositing, not the bricks.
 """
 import json
 import math
@@ -27,6 +43,7 @@ OUT = os.environ.get("VO_OUT", ".")
 SIZE = [300, 300]
 ISOVALUE = 130.0
 HALF = 48  # whole extent -48..47: 96 points along each axis
+MODES = ("occlusion", "soft", "both", "hard")
 
 
 def render(name):
@@ -58,17 +75,33 @@ def render(name):
     display.Shade = 1
     display.BlendMode = "Isosurface"
     display.IsosurfaceValues = [ISOVALUE]
-    display.VarianceOcclusionOutputMode = "Occlusion Only"
-    pvs.Render(view)
+    view.UseFXAA = 0
+    pvs.Render(view)  # the first render resets the camera: set it after
     d = 2.4 * HALF * math.sqrt(3.0)
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraPosition = [0.6 * d, 0.5 * d, 0.62 * d]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraViewAngle = 30.0
     view.CameraParallelProjection = 0
-    pvs.Render(view)
-    pvs.SaveScreenshot(os.path.join(OUT, name + ".png"), view, ImageResolution=SIZE,
-                       TransparentBackground=0)
+    for mode in MODES:
+        occlusion, shadows, output = {
+            "occlusion": (1, "None", "Occlusion Only"),
+            "soft": (0, "Soft", "Shaded"),
+            "both": (1, "Soft", "Shaded"),
+            "hard": (0, "Hard", "Shaded")}[mode]
+        display.VarianceOcclusionAmbientOcclusion = occlusion
+        display.VarianceOcclusionShadowMode = shadows
+        display.VarianceOcclusionOutputMode = output
+        if mode == "hard":
+            view.UseLight = 0
+            light = pvs.AddLight(view=view)
+            light.Coords = "Scene"
+            light.Type = "Directional"
+            light.Position = [1000.0, 0.0, 0.0]
+            light.FocalPoint = [0.0, 0.0, 0.0]
+        pvs.Render(view)
+        pvs.SaveScreenshot(os.path.join(OUT, "%s-%s.png" % (name, mode)), view,
+                           ImageResolution=SIZE, TransparentBackground=0)
     # The representation class is not wrapped for Python: its map's facts
     # are not reachable from here; the ranks are.
     facts = {"ranks": ranks}
@@ -89,36 +122,42 @@ def read_png(path):
     return values.reshape(dims[1], dims[0], -1)[:, :, :3].astype(float)
 
 
-def compare(serial_path, distributed_path):
+def compare_mode(mode, serial_path, distributed_path):
     import numpy
     serial = read_png(serial_path)
     distributed = read_png(distributed_path)
     if serial.shape != distributed.shape:
-        print("FAILED: picture sizes differ: %s, %s" % (serial.shape, distributed.shape))
-        return 1
+        print("FAILED: %s: picture sizes differ: %s, %s" % (mode, serial.shape, distributed.shape))
+        return False
     difference = numpy.abs(serial - distributed)
     mean = float(difference.mean())
     worst = difference.max(axis=2)
     off = int((worst > 10).sum())
     pixels = worst.size
     covered = int((serial.max(axis=2) > 0).sum())
-    print("paraview distributed: np=2 vs np=1 occlusion only: mean difference %.3f/255 "
-          "(goal <= 0.5), %d of %d pixels (%.3f%%, goal <= 0.1%%) off by more than 10/255; "
-          "%d pixels show the volume" % (mean, off, pixels, 100.0 * off / pixels, covered))
-    failed = False
+    print("paraview distributed %-9s np=2 vs np=1: mean difference %.3f/255 (goal <= 0.5), "
+          "%d of %d pixels (%.3f%%, goal <= 0.1%%) off by more than 10/255; "
+          "%d pixels show the volume" % (mode, mean, off, pixels, 100.0 * off / pixels, covered))
+    ok = True
     if not all(math.isfinite(v) for v in (mean, float(serial.mean()), float(distributed.mean()))):
-        print("FAILED: NaN in the pictures' statistics")
-        failed = True
+        print("FAILED: %s: NaN in the pictures' statistics" % mode)
+        ok = False
     if not (mean <= 0.5) or not (off <= 0.001 * pixels):
-        print("FAILED: np=2 against np=1 outside the goals")
-        failed = True
+        print("FAILED: %s: np=2 against np=1 outside the goals" % mode)
+        ok = False
     if covered < pixels // 20:
-        print("FAILED: the surface covers %d pixels only" % covered)
-        failed = True
+        print("FAILED: %s: the surface covers %d pixels only" % (mode, covered))
+        ok = False
     if float(serial[serial.max(axis=2) > 0].std()) < 5.0:
-        print("FAILED: a flat occlusion picture (no occlusion at all)")
-        failed = True
-    if failed:
+        print("FAILED: %s: a flat picture (no occlusion or shading at all)" % mode)
+        ok = False
+    return ok
+
+
+def compare(serial, distributed):
+    results = [compare_mode(mode, "%s-%s.png" % (serial, mode), "%s-%s.png" % (distributed, mode))
+               for mode in MODES]
+    if not all(results):
         return 1
     print("paraview distributed ok")
     return 0
@@ -130,4 +169,4 @@ if __name__ == "__main__":
     elif sys.argv[1] == "compare":
         sys.exit(compare(sys.argv[2], sys.argv[3]))
     else:
-        sys.exit("usage: render NAME | compare SERIAL.png DISTRIBUTED.png")
+        sys.exit("usage: render NAME | compare SERIAL DISTRIBUTED (path prefixes)")

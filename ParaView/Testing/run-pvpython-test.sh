@@ -51,12 +51,12 @@ case "$test" in
         xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
         "$mpirun" --allow-run-as-root --oversubscribe -np "$np" \
         "$pvbatch" --disable-xdisplay-test "$script" render "np$np" 2>&1 | tee "$VO_OUT/np$np.log"
-      [ "${PIPESTATUS[0]}" -eq 0 ] && [ -f "$VO_OUT/np$np.png" ] || { echo "FAILED: np=$np"; exit 1; }
+      [ "${PIPESTATUS[0]}" -eq 0 ] && [ -f "$VO_OUT/np$np-hard.png" ] || { echo "FAILED: np=$np"; exit 1; }
       grep -q "ERROR" "$VO_OUT/np$np.log" && { echo "FAILED: errors at np=$np"; exit 1; }
       display=$((display + 1))
     done
     PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
-      /usr/bin/python3 "$script" compare "$VO_OUT/np1.png" "$VO_OUT/np2.png"
+      /usr/bin/python3 "$script" compare "$VO_OUT/np1" "$VO_OUT/np2"
     ;;
   *) echo "unknown test $test"; exit 2 ;;
 esac

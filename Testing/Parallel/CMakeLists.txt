@@ -39,3 +39,17 @@ foreach (_mode IN ITEMS occlusion soft both hard)
     PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
     TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)
 endforeach ()
+# ParaView's layout of its 96^3 Wavelet at np 2 (slabs meeting at z = -1,
+# the 23 ghost layers its representation asks for), seen from above and
+# aside, where the slabs' shared face meets the volume's outer faces: the
+# case that showed ParaView's seam (ghost arrays, see the mapper's
+# SetPieceExtent) and that the scene's camera above does not reach.
+add_test(NAME VarianceOcclusion-MapperDistributed-wavelet
+  COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
+    $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> occlusion --occlusion-only
+    --wavelet 96 --iso 130 --sample-distance 1 --ghost 23 --split-at -1
+    --camera 1.26,1.05,1.302
+    --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-wavelet")
+set_tests_properties(VarianceOcclusion-MapperDistributed-wavelet PROPERTIES
+  PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
+  TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)

@@ -10,7 +10,11 @@
 // pictures), --no-check (benchmark only), --first-global L (the map's
 // FirstGlobalLevel, -1 automatic: the reach rule, every level global with
 // soft shadows; 8 the reach rule alone), --headlight (a headlight instead of the
-// scene light: isolates VTK's scene-light path).
+// scene light: isolates VTK's scene-light path), --wavelet N (VTK's
+// vtkRTAnalyticSource, N^3 points, instead of the scene), --sample-distance
+// S (in voxels, 0.5), --camera X,Y,Z (the eye from the center, in volume
+// widths; 1.1,-1.6,0.9), --split-at Z (np 2: the z index where the slabs
+// meet), --occlusion-only (the mapper's OutputOcclusionOnly).
 // What a correct picture shows: the scene's shapes (ball in a bowl, torus,
 // boxes, a slab over a floor) shaded, darker in the concavities and, with
 // shadows, under the slab; the composite is the serial picture: no seam or
@@ -41,6 +45,7 @@
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
@@ -73,6 +78,11 @@ struct Options
   bool Check = true;
   bool Headlight = false;
   int FirstGlobal = -1;
+  double SampleDistance = 0.5;           // in voxels
+  double Camera[3] = { 1.1, -1.6, 0.9 }; // from the center, in volume widths
+  int SplitAt = VTK_INT_MIN;             // the z index where two bricks meet
+  bool OcclusionOnly = false;
+  int Wavelet = 0;
 };
 
 struct View
@@ -108,8 +118,12 @@ void Configure(View& v, const Options& o, vtkImageData* data, const double bound
   // per axis, so 0.5 would be 32 voxels a step, which misses thin parts of
   // every shape and cuts the picture into bands.
   const double* spacing = data->GetSpacing();
-  v.Mapper->SetSampleDistance(0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
+  v.Mapper->SetSampleDistance(o.SampleDistance * std::min({ spacing[0], spacing[1], spacing[2] }));
   v.Mapper->SetMapBuildModeToCPU();
+  if (o.OcclusionOnly)
+  {
+    v.Mapper->SetOutputModeToOcclusionOnly();
+  }
   v.Mapper->SetAmbientOcclusion(o.Mode == "occlusion" || o.Mode == "both");
   if (o.Mode == "soft" || o.Mode == "both")
   {
@@ -156,7 +170,7 @@ void Configure(View& v, const Options& o, vtkImageData* data, const double bound
   v.Window->AddRenderer(v.Renderer);
   vtkCamera* camera = v.Renderer->GetActiveCamera();
   camera->SetFocalPoint(c);
-  camera->SetPosition(c[0] + 1.1 * d, c[1] - 1.6 * d, c[2] + 0.9 * d);
+  camera->SetPosition(c[0] + o.Camera[0] * d, c[1] + o.Camera[1] * d, c[2] + o.Camera[2] * d);
   camera->SetViewUp(0.0, 0.0, 1.0);
   camera->SetViewAngle(30.0);
   v.Renderer->ResetCameraClippingRange(const_cast<double*>(bounds));
@@ -217,6 +231,16 @@ int main(int argc, char* argv[])
       o.Png = next();
     else if (a == "--first-global")
       o.FirstGlobal = std::atoi(next().c_str());
+    else if (a == "--camera")
+      std::sscanf(next().c_str(), "%lf,%lf,%lf", o.Camera, o.Camera + 1, o.Camera + 2);
+    else if (a == "--wavelet")
+      o.Wavelet = std::atoi(next().c_str());
+    else if (a == "--occlusion-only")
+      o.OcclusionOnly = true;
+    else if (a == "--split-at")
+      o.SplitAt = std::atoi(next().c_str());
+    else if (a == "--sample-distance")
+      o.SampleDistance = std::atof(next().c_str());
     else if (a == "--headlight")
       o.Headlight = true;
     else if (a == "--no-check")
@@ -244,6 +268,15 @@ int main(int argc, char* argv[])
     reader->Update();
     volume = reader->GetOutput();
   }
+  else if (o.Wavelet > 1)
+  {
+    const int half = o.Wavelet / 2;
+    vtkNew<vtkRTAnalyticSource> wavelet;
+    wavelet->SetWholeExtent(
+      -half, o.Wavelet - half - 1, -half, o.Wavelet - half - 1, -half, o.Wavelet - half - 1);
+    wavelet->Update();
+    volume = wavelet->GetOutput();
+  }
   else
   {
     vtkNew<vtkVarianceOcclusionSceneSource> scene;
@@ -258,6 +291,11 @@ int main(int argc, char* argv[])
   const int slab = (whole[5] - whole[4] + 1) / size / 16 * 16;
   int piece[6] = { whole[0], whole[1], whole[2], whole[3], whole[4] + rank * slab,
     rank == size - 1 ? whole[5] : whole[4] + (rank + 1) * slab };
+  if (o.SplitAt != VTK_INT_MIN && size == 2)
+  {
+    piece[4] = rank == 0 ? whole[4] : o.SplitAt;
+    piece[5] = rank == 0 ? o.SplitAt : whole[5];
+  }
   int extent[6];
   std::copy_n(piece, 6, extent);
   extent[4] = std::max(whole[4], piece[4] - o.Ghost);

@@ -1,9 +1,11 @@
 #include "vtkVarianceOcclusionVolumeRepresentation.h"
 
 #include "vtkAlgorithmOutput.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkImageMagnitude.h"
 #include "vtkInformation.h"
@@ -249,6 +251,11 @@ int vtkVarianceOcclusionVolumeRepresentation::RequestData(
   {
     cache->Crop(extent);
   }
+  // VTK's ray caster blanks the samples next to ghost cells (its in_blanking
+  // texture), a seam where the bricks meet; the mapper's rays sample only
+  // the piece, which SetPieceExtent tells it.
+  cache->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  cache->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
   this->VolumeMapper->SetInputData(cache);
   this->Cache = cache.GetPointer();
   return 1;
