@@ -64,9 +64,10 @@ if (BUILD_TESTING)
     "VO_BASELINE=${_vo_paraview_tests}/Data/TestVarianceOcclusionParaViewRender.png"
     "VO_VTK91_PYTHONPATH=${VARIANCE_OCCLUSION_PYTHONPATH}"
     "VO_VTK91_LIBDIR=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-  # Distributed: mpirun -np 2 pvbatch against -np 1 (pvbatch, mpirun and
-  # xvfb-run; skipped where one is missing).
-  foreach (_vo_test IN ITEMS Render State Distributed)
+  # Distributed: mpirun -np 2 pvbatch against -np 1; Server: mpirun -np 2
+  # pvserver with a pvpython client against pvbatch -np 1 (pvbatch,
+  # pvserver, mpirun and xvfb-run; skipped where one is missing).
+  foreach (_vo_test IN ITEMS Render State Distributed Server)
     add_test(NAME "TestVarianceOcclusionParaView${_vo_test}"
       COMMAND "${_vo_paraview_tests}/run-pvpython-test.sh" "${_vo_test}")
     set_tests_properties("TestVarianceOcclusionParaView${_vo_test}" PROPERTIES
@@ -84,6 +85,9 @@ if (BUILD_TESTING)
   set_tests_properties(TestVarianceOcclusionParaViewDistributed PROPERTIES
     PASS_REGULAR_EXPRESSION "paraview distributed ok" FAIL_REGULAR_EXPRESSION "FAILED"
     PROCESSORS 2)
+  set_tests_properties(TestVarianceOcclusionParaViewServer PROPERTIES
+    PASS_REGULAR_EXPRESSION "Client connected.*paraview distributed ok"
+    FAIL_REGULAR_EXPRESSION "FAILED" PROCESSORS 2)
   # The XML against the C++ mapper: VTK 9.1's Python, no ParaView needed.
   if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
     add_test(NAME TestVarianceOcclusionParaViewXML

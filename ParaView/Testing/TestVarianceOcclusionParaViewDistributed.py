@@ -46,7 +46,7 @@ HALF = 48  # whole extent -48..47: 96 points along each axis
 MODES = ("occlusion", "soft", "both", "hard")
 
 
-def render(name):
+def render(name, server=None):
     # pvbatch prepends //lib/python3/dist-packages, Debian's VTK 9.1 modules:
     # they crash ParaView's VTK 9.2 process. The extracted ParaView first.
     modules = os.path.join(os.environ["VO_PYTHON3_PARAVIEW"], "usr/lib/python3/dist-packages")
@@ -56,12 +56,24 @@ def render(name):
     from paraview import servermanager
     from paraview.modules.vtkRemotingCore import vtkProcessModule
 
-    # Loaded where the representation is made: on every rank.
-    pvs.LoadPlugin(os.environ["VO_PLUGIN"], remote=True, ns=globals())
-    ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    if server:
+        # A pvpython client of `mpirun -np N pvserver`: the plugin on both
+        # sides (the client needs its proxies), the pictures rendered on the
+        # server's ranks and composited there (remote rendering forced).
+        host, port = server
+        pvs.Connect(host, int(port))
+        pvs.LoadPlugin(os.environ["VO_PLUGIN"], remote=False, ns=globals())
+        pvs.LoadPlugin(os.environ["VO_PLUGIN"], remote=True, ns=globals())
+        ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    else:
+        # Loaded where the representation is made: on every rank.
+        pvs.LoadPlugin(os.environ["VO_PLUGIN"], remote=True, ns=globals())
+        ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
     source = pvs.Wavelet()
     source.WholeExtent = [-HALF, HALF - 1, -HALF, HALF - 1, -HALF, HALF - 1]
     view = pvs.CreateView("RenderView")
+    if server:
+        view.RemoteRenderThreshold = 0.0
     view.ViewSize = SIZE
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
@@ -166,7 +178,10 @@ def compare(serial, distributed):
 if __name__ == "__main__":
     if sys.argv[1] == "render":
         render(sys.argv[2])
+    elif sys.argv[1] == "client":
+        render(sys.argv[4], server=(sys.argv[2], sys.argv[3]))
     elif sys.argv[1] == "compare":
         sys.exit(compare(sys.argv[2], sys.argv[3]))
     else:
-        sys.exit("usage: render NAME | compare SERIAL DISTRIBUTED (path prefixes)")
+        sys.exit("usage: render NAME | client HOST PORT NAME | "
+                 "compare SERIAL DISTRIBUTED (path prefixes)")

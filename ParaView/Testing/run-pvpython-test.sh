@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Runs one of the plugin's tests: TEST.py under the extracted pvpython, then,
 # for the render test, its oracle under Debian's python3 and VTK 9.1.
-#   run-pvpython-test.sh Render|State|Distributed
+#   run-pvpython-test.sh Render|State|Distributed|Server
 # Environment (set by the main build's ctest): VO_PARAVIEW_ENV (the plugin
 # build's variance-occlusion-paraview.env), VO_DATA, VO_OUT, VO_BASELINE,
 # VO_VTK91_PYTHONPATH, VO_VTK91_LIBDIR. Exits 125 (ctest's skip) where the
-# plugin, pvpython or the data are missing (Distributed: pvbatch, mpirun or
-# xvfb-run).
+# plugin, pvpython or the data are missing (Distributed and Server: pvbatch,
+# pvserver, mpirun or xvfb-run).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-test="${1:?usage: run-pvpython-test.sh Render|State|Distributed}"
+test="${1:?usage: run-pvpython-test.sh Render|State|Distributed|Server}"
 skip() { echo "SKIP: $*"; exit 125; }
 [ -f "${VO_PARAVIEW_ENV:-}" ] || skip "the ParaView plugin is not built (no ParaView 5.11 development package?)"
 plugin="$(sed -n 's/^plugin=//p' "$VO_PARAVIEW_ENV")"
@@ -17,7 +17,7 @@ root="$(sed -n 's/^python3_paraview=//p' "$VO_PARAVIEW_ENV")"
 pvpython="$(ls "$root"/usr/bin/pvpython3* 2>/dev/null | head -n 1)"
 [ -f "$plugin" ] || skip "no plugin at $plugin"
 [ -x "$pvpython" ] || skip "no extracted pvpython under $root"
-[ "$test" = Distributed ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
+[ "$test" = Distributed ] || [ "$test" = Server ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
 rm -rf "$VO_OUT" && mkdir -p "$VO_OUT"
 export VO_PLUGIN="$plugin" VO_PYTHON3_PARAVIEW="$root" VO_OUT VO_DATA
 run_pvpython() {
@@ -57,6 +57,47 @@ case "$test" in
     done
     PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
       /usr/bin/python3 "$script" compare "$VO_OUT/np1" "$VO_OUT/np2"
+    ;;
+  Server)
+    # mpirun -np 2 pvserver with a pvpython client against pvbatch -np 1,
+    # the same scene and camera as Distributed. The server gets an Xvfb of
+    # its own and a port from this process's id; it ends when its client
+    # disconnects (and at the latest by timeout).
+    pvbatch="$(command -v pvbatch)" || skip "no pvbatch"
+    pvserver="$(command -v pvserver)" || skip "no pvserver"
+    mpirun="$(command -v mpirun)" || skip "no mpirun"
+    command -v xvfb-run > /dev/null || skip "no xvfb-run"
+    script="$here/TestVarianceOcclusionParaViewDistributed.py"
+    display=$((700 + $$ % 200))
+    PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
+      xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
+      "$mpirun" --allow-run-as-root --oversubscribe -np 1 \
+      "$pvbatch" --disable-xdisplay-test "$script" render np1 > "$VO_OUT/np1.log" 2>&1
+    [ -f "$VO_OUT/np1-hard.png" ] || { cat "$VO_OUT/np1.log"; echo "FAILED: pvbatch np=1"; exit 1; }
+    port=$((20000 + $$ % 20000))
+    timeout 400 xvfb-run -a -n "$((display + 1))" -s "-screen 0 1280x1024x24" \
+      "$mpirun" --allow-run-as-root --oversubscribe -np 2 \
+      "$pvserver" --disable-xdisplay-test --force-offscreen-rendering --server-port="$port" \
+      > "$VO_OUT/server.log" 2>&1 &
+    server=$!
+    for _ in $(seq 120); do
+      grep -q "Accepting connection" "$VO_OUT/server.log" && break
+      kill -0 "$server" 2> /dev/null || break
+      sleep 0.5
+    done
+    grep -q "Accepting connection" "$VO_OUT/server.log" ||
+      { kill "$server" 2> /dev/null; cat "$VO_OUT/server.log"; echo "FAILED: no pvserver"; exit 1; }
+    PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" timeout 400 \
+      xvfb-run -a -n "$((display + 2))" -s "-screen 0 1280x1024x24" \
+      "$pvpython" --force-offscreen-rendering "$script" client localhost "$port" server \
+      2>&1 | tee "$VO_OUT/client.log"
+    client=${PIPESTATUS[0]}
+    wait "$server"
+    cat "$VO_OUT/server.log"
+    [ "$client" -eq 0 ] && [ -f "$VO_OUT/server-hard.png" ] || { echo "FAILED: client"; exit 1; }
+    grep -q '"ranks": 2' "$VO_OUT/server.json" || { echo "FAILED: the server has not 2 ranks"; exit 1; }
+    PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
+      /usr/bin/python3 "$script" compare "$VO_OUT/np1" "$VO_OUT/server"
     ;;
   *) echo "unknown test $test"; exit 2 ;;
 esac

@@ -341,11 +341,18 @@ int main(int argc, char* argv[])
       frame = timer->GetElapsedTime() / o.Frames;
       // The map build alone, collective: a modified input rebuilds it.
       brick->Modified();
+      const int builds = map->GetNumberOfBuilds();
       controller->Barrier();
       timer->StartTimer();
       map->Update();
       timer->StopTimer();
       const double build = timer->GetElapsedTime();
+      if (map->GetNumberOfBuilds() != builds + 1)
+      {
+        std::printf("FAILED: rank %d: the timed map build did not build (%d builds before, %d "
+                    "after)\n",
+          rank, builds, map->GetNumberOfBuilds());
+      }
       double mine[4] = { build, frame, first, 0.0 }, worst[4];
       mine[3] = (brick->GetActualMemorySize() * 1024.0 + map->GetMapMemorySize() +
                   map->GetWorkingMemorySize()) /
