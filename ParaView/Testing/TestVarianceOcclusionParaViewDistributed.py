@@ -122,6 +122,29 @@ def render(name, server=None):
     print("rendered %s: %s" % (name, json.dumps(facts)))
 
 
+def render_one_rank(data):
+    """A .mha, which ParaView's reader puts on rank 0 only: the representation
+    must say how to distribute it, and the run must end (no collective build
+    waiting for a rank without data)."""
+    modules = os.path.join(os.environ["VO_PYTHON3_PARAVIEW"], "usr/lib/python3/dist-packages")
+    sys.path[:] = [modules] + [p for p in sys.path if p != modules and
+                               os.path.normpath(p) != "/lib/python3/dist-packages"]
+    import paraview.simple as pvs
+    pvs.LoadPlugin(os.environ["VO_PLUGIN"], remote=True, ns=globals())
+    reader = pvs.OpenDataFile(data)
+    view = pvs.CreateView("RenderView")
+    view.ViewSize = SIZE
+    display = pvs.Show(reader, view)
+    display.SetRepresentationType("Variance Occlusion Volume")
+    pvs.ColorBy(display, ("POINTS", "MetaImage"))
+    display.BlendMode = "Isosurface"
+    display.IsosurfaceValues = [500.0]
+    display.Shade = 1
+    pvs.Render(view)
+    pvs.SaveScreenshot(os.path.join(OUT, "one-rank.png"), view, ImageResolution=SIZE)
+    print("rendered one-rank")
+
+
 def read_png(path):
     from vtkmodules.vtkIOImage import vtkPNGReader
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -178,10 +201,12 @@ def compare(serial, distributed):
 if __name__ == "__main__":
     if sys.argv[1] == "render":
         render(sys.argv[2])
+    elif sys.argv[1] == "one-rank":
+        render_one_rank(sys.argv[2])
     elif sys.argv[1] == "client":
         render(sys.argv[4], server=(sys.argv[2], sys.argv[3]))
     elif sys.argv[1] == "compare":
         sys.exit(compare(sys.argv[2], sys.argv[3]))
     else:
-        sys.exit("usage: render NAME | client HOST PORT NAME | "
+        sys.exit("usage: render NAME | client HOST PORT NAME | one-rank FILE.mha | "
                  "compare SERIAL DISTRIBUTED (path prefixes)")

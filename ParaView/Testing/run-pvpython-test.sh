@@ -55,6 +55,19 @@ case "$test" in
       grep -q "ERROR" "$VO_OUT/np$np.log" && { echo "FAILED: errors at np=$np"; exit 1; }
       display=$((display + 1))
     done
+    # A .mha is read on rank 0 only: a clear message, and the run ends.
+    if [ -f "$VO_DATA/headsq.mha" ]; then
+      PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
+        xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
+        "$mpirun" --allow-run-as-root --oversubscribe -np 2 \
+        "$pvbatch" --disable-xdisplay-test "$script" one-rank "$VO_DATA/headsq.mha" \
+        > "$VO_OUT/one-rank.log" 2>&1
+      [ "$?" -eq 0 ] && [ -f "$VO_OUT/one-rank.png" ] ||
+        { cat "$VO_OUT/one-rank.log"; echo "FAILED: a .mha on one rank at np=2"; exit 1; }
+      grep -q "held by some ranks only" "$VO_OUT/one-rank.log" ||
+        { cat "$VO_OUT/one-rank.log"; echo "FAILED: no message for data on one rank"; exit 1; }
+      echo "a .mha on rank 0 only: the run ended, with the message"
+    fi
     PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
       /usr/bin/python3 "$script" compare "$VO_OUT/np1" "$VO_OUT/np2"
     ;;
