@@ -4,7 +4,9 @@
 // occlusion, hard shadows, soft shadows, and occlusion plus soft shadows;
 // then composite blending (DVR) with a key light: the stock mapper with
 // shading, then this mapper with Phong only (through VTK's own shader),
-// occlusion, soft shadows, and both.
+// occlusion, soft shadows, both, occlusion from the opacity map, and the
+// opacity map with an opacity point moved before every frame (the map
+// rebuilt in each: dragging a transfer-function point).
 // The modes take turns frame by frame (the camera turning a little between
 // rounds) and each row is the median of its frames. Not a test: it prints
 // figures.
@@ -197,16 +199,26 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   light->SetPosition(-0.5, 0.8, 1.0);
   light->SetFocalPoint(0.0, 0.0, 0.0);
   renderer->AddLight(light);
-  vtkNew<vtkVolume> stockVolume, volume;
+  vtkNew<vtkVolume> stockVolume, volume, dragVolume;
   for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume) })
   {
     v->SetProperty(property);
     renderer->AddVolume(v);
   }
+  // The dragged transfer function: a property of its own, whose opacity
+  // point at `mid` moves before every frame, so that its mapper rebuilds
+  // its opacity map in each (what dragging a point in an editor costs).
+  vtkNew<vtkPiecewiseFunction> dragOpacity;
+  dragOpacity->DeepCopy(opacity);
+  auto dragProperty = vtkSmartPointer<vtkVolumeProperty>::New();
+  dragProperty->DeepCopy(property);
+  dragProperty->SetScalarOpacity(dragOpacity);
+  dragVolume->SetProperty(dragProperty);
+  renderer->AddVolume(dragVolume);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
-  vtkGPUVolumeRayCastMapper* both[2] = { stock, mapper };
-  for (vtkGPUVolumeRayCastMapper* m : both)
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, dragMapper;
+  vtkGPUVolumeRayCastMapper* all[3] = { stock, mapper, dragMapper };
+  for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->SetInputData(image);
     m->SetBlendModeToComposite();
@@ -215,6 +227,10 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   }
   stockVolume->SetMapper(stock);
   volume->SetMapper(mapper);
+  dragVolume->SetMapper(dragMapper);
+  dragMapper->SetAmbientOcclusion(true);
+  dragMapper->GetOcclusionParameters()->SetCompositeOcclusionModel(
+    vtkVarianceOcclusionParameters::CompositeOpacityMap);
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);
@@ -226,25 +242,36 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool Stock;
     bool Occlusion;
     int Shadow;
+    int Model; // 2: the dragged mapper
     std::vector<double> Times;
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
-  Mode modes[] = { { "stock composite, shaded", true, false, 0, {} },
-    { "Phong only (VTK shader)", false, false, 0, {} }, { "occlusion", false, true, 0, {} },
-    { "soft shadows", false, false, soft, {} },
-    { "occlusion + soft shadows", false, true, soft, {} } };
+  const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
+  const int opacityMap = vtkVarianceOcclusionParameters::CompositeOpacityMap;
+  Mode modes[] = { { "stock composite, shaded", true, false, 0, scalar, {} },
+    { "Phong only (VTK shader)", false, false, 0, scalar, {} },
+    { "occlusion", false, true, 0, scalar, {} }, { "soft shadows", false, false, soft, scalar, {} },
+    { "occlusion + soft shadows", false, true, soft, scalar, {} },
+    { "occlusion, opacity map", false, true, 0, opacityMap, {} },
+    { "opacity map, TF dragged", false, true, 0, 2, {} } };
   auto select = [&](const Mode& mode)
   {
     stockVolume->SetVisibility(mode.Stock);
-    volume->SetVisibility(!mode.Stock);
-    mapper->SetAmbientOcclusion(mode.Occlusion);
-    mapper->SetShadowMode(mode.Shadow);
+    volume->SetVisibility(!mode.Stock && mode.Model != 2);
+    dragVolume->SetVisibility(mode.Model == 2);
+    if (mode.Model != 2)
+    {
+      mapper->SetAmbientOcclusion(mode.Occlusion);
+      mapper->SetShadowMode(mode.Shadow);
+      mapper->GetOcclusionParameters()->SetCompositeOcclusionModel(mode.Model);
+    }
   };
   for (const Mode& mode : modes)
   {
     select(mode);
     window->Render();
   }
+  const int buildsBefore = dragMapper->GetNumberOfOpacityMapBuilds();
   vtkNew<vtkTimerLog> timer;
   for (int f = 0; f < frames; ++f)
   {
@@ -252,17 +279,27 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     for (Mode& mode : modes)
     {
       select(mode);
+      if (mode.Model == 2)
+      {
+        dragOpacity->AddPoint(mid, f % 2 ? 0.15 : 0.17);
+      }
       timer->StartTimer();
       window->Render();
       timer->StopTimer();
       mode.Times.push_back(1000.0 * timer->GetElapsedTime());
     }
   }
+  if (dragMapper->GetNumberOfOpacityMapBuilds() - buildsBefore != frames)
+  {
+    std::printf("warning: %s: the dragged transfer function rebuilt the opacity map %d times "
+                "in %d frames\n",
+      name.c_str(), dragMapper->GetNumberOfOpacityMapBuilds() - buildsBefore, frames);
+  }
   for (Mode& mode : modes)
   {
     rows.push_back({ name, "composite", mode.Name, vtkVarianceOcclusionCliMedian(mode.Times) });
   }
-  for (vtkGPUVolumeRayCastMapper* m : both)
+  for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->ReleaseGraphicsResources(window);
   }
@@ -321,6 +358,16 @@ int Run(int argc, char* argv[])
     }
     MeasureComposite(
       window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);
+  }
+  if (vtksys::SystemTools::FileExists(data + "/foot.mha"))
+  {
+    // 256^3: the size at which the issue asks for a transfer-function drag
+    // to stay interactive with the opacity map.
+    vtkNew<vtkMetaImageReader> reader;
+    reader->SetFileName((data + "/foot.mha").c_str());
+    reader->Update();
+    MeasureComposite(
+      window, "foot 256^3, key light", reader->GetOutput(), 30.0, 60.0, 120.0, 0.5, frames, rows);
   }
 
   if (json)
