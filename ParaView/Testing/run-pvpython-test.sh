@@ -105,6 +105,13 @@ case "$test" in
       "$pvpython" --force-offscreen-rendering "$script" client localhost "$port" server \
       2>&1 | tee "$VO_OUT/client.log"
     client=${PIPESTATUS[0]}
+    # The server ends when its client disconnects; one whose client failed
+    # to connect would wait for another: give it a minute.
+    for _ in $(seq 120); do
+      kill -0 "$server" 2> /dev/null || break
+      sleep 0.5
+    done
+    kill "$server" 2> /dev/null
     wait "$server"
     cat "$VO_OUT/server.log"
     [ "$client" -eq 0 ] && [ -f "$VO_OUT/server-hard.png" ] || { echo "FAILED: client"; exit 1; }
