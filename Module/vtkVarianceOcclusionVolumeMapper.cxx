@@ -42,7 +42,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace
@@ -743,20 +745,46 @@ void FillOpacity(const T* source, int components, int component, const std::vect
 {
   const double last = static_cast<double>(table.size() - 1);
   const double scale = high > low ? last / (high - low) : 0.0;
-  ForEachVoxel(image, cut,
-    [&](vtkIdType t, const double* p)
+  auto opacityOf = [&](double value)
+  {
+    float opacity = 0.0f;
+    if (value == value)
     {
-      const double value = static_cast<double>(source[t * components + component]);
-      float opacity = 0.0f;
-      if (value == value)
+      const double x = std::min(last, std::max(0.0, (value - low) * scale));
+      const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
+      const float f = static_cast<float>(x - static_cast<double>(index));
+      opacity = table[index] + f * (table[index + 1] - table[index]);
+    }
+    return opacity;
+  };
+  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
+  {
+    // Every value the type holds, through the same interpolation: one
+    // lookup a voxel instead of the arithmetic (what a drag of an opacity
+    // point pays for on every step).
+    const long long lowest = std::numeric_limits<T>::min();
+    std::vector<float> byValue(static_cast<size_t>(std::numeric_limits<T>::max() - lowest + 1));
+    for (size_t v = 0; v < byValue.size(); ++v)
+    {
+      byValue[v] = opacityOf(static_cast<double>(lowest + static_cast<long long>(v)));
+    }
+    ForEachVoxel(image, cut,
+      [&](vtkIdType t, const double* p)
       {
-        const double x = std::min(last, std::max(0.0, (value - low) * scale));
-        const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
-        const float f = static_cast<float>(x - static_cast<double>(index));
-        opacity = table[index] + f * (table[index + 1] - table[index]);
-      }
-      target[t] = cut && !VisibleAt(u, p) ? 0.0f : opacity;
-    });
+        const float opacity = byValue[static_cast<size_t>(
+          static_cast<long long>(source[t * components + component]) - lowest)];
+        target[t] = cut && !VisibleAt(u, p) ? 0.0f : opacity;
+      });
+  }
+  else
+  {
+    ForEachVoxel(image, cut,
+      [&](vtkIdType t, const double* p)
+      {
+        const float opacity = opacityOf(static_cast<double>(source[t * components + component]));
+        target[t] = cut && !VisibleAt(u, p) ? 0.0f : opacity;
+      });
+  }
 }
 }
 
@@ -790,10 +818,18 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
       value = std::min(1.0f, std::max(0.0f, value));
     }
     vtkImageData* image = in.OpacityImage;
+    // The last build's array when it fits: a new one of a 256^3 volume's
+    // size page-faults its 64 MiB on every rebuild.
+    vtkSmartPointer<vtkFloatArray> opacities =
+      vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+    if (!opacities || opacities->GetNumberOfTuples() != input->GetNumberOfPoints() ||
+      opacities->GetReferenceCount() > 2)
+    {
+      opacities = vtkSmartPointer<vtkFloatArray>::New();
+      opacities->SetName("Opacity");
+      opacities->SetNumberOfTuples(input->GetNumberOfPoints());
+    }
     image->CopyStructure(input);
-    vtkNew<vtkFloatArray> opacities;
-    opacities->SetName("Opacity");
-    opacities->SetNumberOfTuples(input->GetNumberOfPoints());
     bool filled = false;
     if (scalars->HasStandardMemoryLayout() &&
       scalars->GetNumberOfTuples() == input->GetNumberOfPoints())
@@ -812,6 +848,7 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
         "The scalars of type " << scalars->GetDataTypeAsString() << " cannot make an opacity map.");
       return false;
     }
+    opacities->Modified();
     image->GetPointData()->SetScalars(opacities);
     map->SetInputData(image);
     map->Modified();
