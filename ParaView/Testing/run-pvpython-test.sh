@@ -20,9 +20,20 @@ pvpython="$(ls "$root"/usr/bin/pvpython3* 2>/dev/null | head -n 1)"
 [ "$test" = Distributed ] || [ "$test" = Server ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
 rm -rf "$VO_OUT" && mkdir -p "$VO_OUT"
 export VO_PLUGIN="$plugin" VO_PYTHON3_PARAVIEW="$root" VO_OUT VO_DATA
+# pvpython gets an Xvfb of its own where xvfb-run is there: on the display
+# ctest's other rendering tests share, a CI run once lost its X connection
+# ("bad X server connection", DISPLAY=:99) within 2 s of starting; reruns
+# passed.
+pvpython_display=$((400 + $$ % 200))
 run_pvpython() {
-  PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
-    "$pvpython" --force-offscreen-rendering "$@"
+  if command -v xvfb-run > /dev/null; then
+    PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
+      xvfb-run -a -n "$pvpython_display" -s "-screen 0 1280x1024x24" \
+      "$pvpython" --force-offscreen-rendering "$@"
+  else
+    PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
+      "$pvpython" --force-offscreen-rendering "$@"
+  fi
 }
 case "$test" in
   Render)
