@@ -20,12 +20,14 @@ pvpython="$(ls "$root"/usr/bin/pvpython3* 2>/dev/null | head -n 1)"
 [ "$test" = Distributed ] || [ "$test" = Server ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
 rm -rf "$VO_OUT" && mkdir -p "$VO_OUT"
 export VO_PLUGIN="$plugin" VO_PYTHON3_PARAVIEW="$root" VO_OUT VO_DATA
-# pvpython gets an Xvfb of its own where xvfb-run is there: on the display
-# ctest's other rendering tests share, a CI run once lost its X connection
-# ("bad X server connection", DISPLAY=:99) within 2 s of starting; reruns
-# passed.
+# pvpython gets an Xvfb of its own where xvfb-run is there. In fresh-clone
+# CI runs it twice failed to open its X display ("bad X server connection")
+# about 2 s after starting, in the first seconds of the ctest run, on the
+# shared display and on one of its own alike, while reruns passed: that
+# failure, before any of the test's code runs, gets one retry (said in the
+# log); any other failure fails.
 pvpython_display=$((400 + $$ % 200))
-run_pvpython() {
+run_pvpython_once() {
   if command -v xvfb-run > /dev/null; then
     PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
       xvfb-run -a -n "$pvpython_display" -s "-screen 0 1280x1024x24" \
@@ -34,6 +36,18 @@ run_pvpython() {
     PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
       "$pvpython" --force-offscreen-rendering "$@"
   fi
+}
+run_pvpython() {
+  local log="$VO_OUT/pvpython-$$.log" status
+  run_pvpython_once "$@" 2>&1 | tee "$log"
+  status=${PIPESTATUS[0]}
+  if [ "$status" -ne 0 ] && grep -q "bad X server connection" "$log"; then
+    echo "pvpython could not open its X display at start-up: retrying once"
+    sleep 2
+    run_pvpython_once "$@" 2>&1 | tee "$log"
+    status=${PIPESTATUS[0]}
+  fi
+  return "$status"
 }
 case "$test" in
   Render)
