@@ -242,24 +242,26 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool Stock;
     bool Occlusion;
     int Shadow;
-    int Model; // 2: the dragged mapper
+    int Model;
+    bool Dragged; // the dragged volume, its opacity point moved before each frame
     std::vector<double> Times;
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
   const int opacityMap = vtkVarianceOcclusionParameters::CompositeOpacityMap;
-  Mode modes[] = { { "stock composite, shaded", true, false, 0, scalar, {} },
-    { "Phong only (VTK shader)", false, false, 0, scalar, {} },
-    { "occlusion", false, true, 0, scalar, {} }, { "soft shadows", false, false, soft, scalar, {} },
-    { "occlusion + soft shadows", false, true, soft, scalar, {} },
-    { "occlusion, opacity map", false, true, 0, opacityMap, {} },
-    { "opacity map, TF dragged", false, true, 0, 2, {} } };
+  Mode modes[] = { { "stock composite, shaded", true, false, 0, scalar, false, {} },
+    { "Phong only (VTK shader)", false, false, 0, scalar, false, {} },
+    { "occlusion", false, true, 0, scalar, false, {} },
+    { "soft shadows", false, false, soft, scalar, false, {} },
+    { "occlusion + soft shadows", false, true, soft, scalar, false, {} },
+    { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
+    { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
   auto select = [&](const Mode& mode)
   {
     stockVolume->SetVisibility(mode.Stock);
-    volume->SetVisibility(!mode.Stock && mode.Model != 2);
-    dragVolume->SetVisibility(mode.Model == 2);
-    if (mode.Model != 2)
+    volume->SetVisibility(!mode.Stock && !mode.Dragged);
+    dragVolume->SetVisibility(mode.Dragged);
+    if (!mode.Dragged)
     {
       mapper->SetAmbientOcclusion(mode.Occlusion);
       mapper->SetShadowMode(mode.Shadow);
@@ -279,7 +281,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     for (Mode& mode : modes)
     {
       select(mode);
-      if (mode.Model == 2)
+      if (mode.Dragged)
       {
         dragOpacity->AddPoint(mid, f % 2 ? 0.15 : 0.17);
       }

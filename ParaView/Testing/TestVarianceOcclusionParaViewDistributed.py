@@ -46,13 +46,19 @@ HALF = 48  # whole extent -48..47: 96 points along each axis
 MODES = ("occlusion", "soft", "both", "hard")
 
 
-def render(name, server=None):
-    # pvbatch prepends //lib/python3/dist-packages, Debian's VTK 9.1 modules:
-    # they crash ParaView's VTK 9.2 process. The extracted ParaView first.
+def import_paraview():
+    """paraview.simple, from the extracted ParaView: pvbatch prepends
+    //lib/python3/dist-packages, Debian's VTK 9.1 modules, which crash
+    ParaView's VTK 9.2 process."""
     modules = os.path.join(os.environ["VO_PYTHON3_PARAVIEW"], "usr/lib/python3/dist-packages")
     sys.path[:] = [modules] + [p for p in sys.path if p != modules and
                                os.path.normpath(p) != "/lib/python3/dist-packages"]
-    import paraview.simple as pvs
+    import paraview.simple
+    return paraview.simple
+
+
+def render(name, server=None):
+    pvs = import_paraview()
     from paraview import servermanager
     from paraview.modules.vtkRemotingCore import vtkProcessModule
 
@@ -126,10 +132,7 @@ def render_one_rank(data):
     """A .mha, which ParaView's reader puts on rank 0 only: the representation
     must say how to distribute it, and the run must end (no collective build
     waiting for a rank without data)."""
-    modules = os.path.join(os.environ["VO_PYTHON3_PARAVIEW"], "usr/lib/python3/dist-packages")
-    sys.path[:] = [modules] + [p for p in sys.path if p != modules and
-                               os.path.normpath(p) != "/lib/python3/dist-packages"]
-    import paraview.simple as pvs
+    pvs = import_paraview()
     pvs.LoadPlugin(os.environ["VO_PLUGIN"], remote=True, ns=globals())
     reader = pvs.OpenDataFile(data)
     view = pvs.CreateView("RenderView")

@@ -49,6 +49,18 @@ run_pvpython() {
   fi
   return "$status"
 }
+# mpirun -np NP pvbatch SCRIPT ARGS... on an Xvfb of its own (from display
+# number DISPLAY on; a display two runs raced for hung ordered compositing),
+# with --disable-xdisplay-test; OpenMPI as root needs the two flags. The
+# output goes to LOG; the exit status is pvbatch's (124: the timeout).
+run_pvbatch() {
+  local np="$1" display="$2" log="$3"
+  shift 3
+  PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
+    xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
+    "$mpirun" --allow-run-as-root --oversubscribe -np "$np" \
+    "$pvbatch" --disable-xdisplay-test "$script" "$@" > "$log" 2>&1
+}
 case "$test" in
   Render)
     run_pvpython "$here/TestVarianceOcclusionParaViewRender.py" || exit 1
@@ -63,30 +75,23 @@ case "$test" in
     ;;
   Distributed)
     # mpirun -np 2 pvbatch against -np 1 on the same camera (the Wavelet,
-    # split among the ranks). Each run gets an Xvfb of its own (a display
-    # two runs raced for hung ordered compositing) and
-    # --disable-xdisplay-test; OpenMPI as root needs the two flags.
+    # split among the ranks).
     pvbatch="$(command -v pvbatch)" || skip "no pvbatch"
     mpirun="$(command -v mpirun)" || skip "no mpirun"
     command -v xvfb-run > /dev/null || skip "no xvfb-run"
     script="$here/TestVarianceOcclusionParaViewDistributed.py"
     display=$((200 + $$ % 500))
     for np in 1 2; do
-      PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
-        xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
-        "$mpirun" --allow-run-as-root --oversubscribe -np "$np" \
-        "$pvbatch" --disable-xdisplay-test "$script" render "np$np" 2>&1 | tee "$VO_OUT/np$np.log"
-      [ "${PIPESTATUS[0]}" -eq 0 ] && [ -f "$VO_OUT/np$np-hard.png" ] || { echo "FAILED: np=$np"; exit 1; }
+      run_pvbatch "$np" "$display" "$VO_OUT/np$np.log" render "np$np"
+      status=$?
+      cat "$VO_OUT/np$np.log"
+      [ "$status" -eq 0 ] && [ -f "$VO_OUT/np$np-hard.png" ] || { echo "FAILED: np=$np"; exit 1; }
       grep -q "ERROR" "$VO_OUT/np$np.log" && { echo "FAILED: errors at np=$np"; exit 1; }
       display=$((display + 1))
     done
     # A .mha is read on rank 0 only: a clear message, and the run ends.
     if [ -f "$VO_DATA/headsq.mha" ]; then
-      PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
-        xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
-        "$mpirun" --allow-run-as-root --oversubscribe -np 2 \
-        "$pvbatch" --disable-xdisplay-test "$script" one-rank "$VO_DATA/headsq.mha" \
-        > "$VO_OUT/one-rank.log" 2>&1
+      run_pvbatch 2 "$display" "$VO_OUT/one-rank.log" one-rank "$VO_DATA/headsq.mha"
       [ "$?" -eq 0 ] && [ -f "$VO_OUT/one-rank.png" ] ||
         { cat "$VO_OUT/one-rank.log"; echo "FAILED: a .mha on one rank at np=2"; exit 1; }
       grep -q "held by some ranks only" "$VO_OUT/one-rank.log" ||
@@ -107,10 +112,7 @@ case "$test" in
     command -v xvfb-run > /dev/null || skip "no xvfb-run"
     script="$here/TestVarianceOcclusionParaViewDistributed.py"
     display=$((700 + $$ % 200))
-    PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
-      xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
-      "$mpirun" --allow-run-as-root --oversubscribe -np 1 \
-      "$pvbatch" --disable-xdisplay-test "$script" render np1 > "$VO_OUT/np1.log" 2>&1
+    run_pvbatch 1 "$display" "$VO_OUT/np1.log" render np1
     [ -f "$VO_OUT/np1-hard.png" ] || { cat "$VO_OUT/np1.log"; echo "FAILED: pvbatch np=1"; exit 1; }
     port=$((20000 + $$ % 20000))
     timeout 400 xvfb-run -a -n "$((display + 1))" -s "-screen 0 1280x1024x24" \
