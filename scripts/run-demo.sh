@@ -8,5 +8,5 @@ cd "$(dirname "$0")/.."
 build="${BUILD_DIR:-build}"
 ./scripts/setup-debian.sh
 ./scripts/build.sh > /dev/null
-xvfb-run -a -s "-screen 0 1280x1024x24" "$build/bin/vtkVarianceOcclusionViewer" \
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$build/bin/vtkVarianceOcclusionViewer" \
   --output "$build/variance-occlusion-demo.png" "$@"

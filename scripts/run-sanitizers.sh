@@ -25,5 +25,5 @@ echo "== sanitizers: tests that draw nothing, with leak checking"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -R "$quiet" -E "Python|Install|Package"
 echo "== sanitizers: rendering tests, without leak checking"
-ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" xvfb-run -a -s "-screen 0 1280x1024x24" \
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -E "$quiet|Python|Install|Package"

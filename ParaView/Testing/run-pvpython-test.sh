@@ -20,17 +20,21 @@ pvpython="$(ls "$root"/usr/bin/pvpython3* 2>/dev/null | head -n 1)"
 [ "$test" = Distributed ] || [ "$test" = Server ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
 rm -rf "$VO_OUT" && mkdir -p "$VO_OUT"
 export VO_PLUGIN="$plugin" VO_PYTHON3_PARAVIEW="$root" VO_OUT VO_DATA
-# pvpython gets an Xvfb of its own where xvfb-run is there. In fresh-clone
-# CI runs it twice failed to open its X display ("bad X server connection")
-# about 2 s after starting, in the first seconds of the ctest run, on the
-# shared display and on one of its own alike, while reruns passed: that
-# failure, before any of the test's code runs, gets one retry (said in the
-# log); any other failure fails.
+# pvpython gets an Xvfb of its own where xvfb-run is there, started with
+# -noreset: by default an X server resets when its last client
+# disconnects, and refuses connections while it resets. pvpython (ParaView's
+# OpenGL capability check) disconnects and connects again at start-up, and
+# on a loaded machine the reset lasted long enough for that connection to
+# fail: "bad X server connection" about 3 s in, twice in fresh-clone CI runs
+# and 3 times of 3 with another ctest run rendering beside it, none of 2
+# with -noreset. That failure, before any of the test's code runs, still
+# gets one retry (said in the log); any other failure fails.
 pvpython_display=$((400 + $$ % 200))
+xvfb_server="-screen 0 1280x1024x24 -noreset"
 run_pvpython_once() {
   if command -v xvfb-run > /dev/null; then
     PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
-      xvfb-run -a -n "$pvpython_display" -s "-screen 0 1280x1024x24" \
+      xvfb-run -a -n "$pvpython_display" -e "$VO_OUT/xvfb-$$.log" -s "$xvfb_server" \
       "$pvpython" --force-offscreen-rendering "$@"
   else
     PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" \
@@ -57,7 +61,7 @@ run_pvbatch() {
   local np="$1" display="$2" log="$3"
   shift 3
   PYTHONPATH="$root/usr/lib/python3/dist-packages" timeout 400 \
-    xvfb-run -a -n "$display" -s "-screen 0 1280x1024x24" \
+    xvfb-run -a -n "$display" -s "$xvfb_server" \
     "$mpirun" --allow-run-as-root --oversubscribe -np "$np" \
     "$pvbatch" --disable-xdisplay-test "$script" "$@" > "$log" 2>&1
 }
@@ -115,7 +119,7 @@ case "$test" in
     run_pvbatch 1 "$display" "$VO_OUT/np1.log" render np1
     [ -f "$VO_OUT/np1-hard.png" ] || { cat "$VO_OUT/np1.log"; echo "FAILED: pvbatch np=1"; exit 1; }
     port=$((20000 + $$ % 20000))
-    timeout 400 xvfb-run -a -n "$((display + 1))" -s "-screen 0 1280x1024x24" \
+    timeout 400 xvfb-run -a -n "$((display + 1))" -s "$xvfb_server" \
       "$mpirun" --allow-run-as-root --oversubscribe -np 2 \
       "$pvserver" --disable-xdisplay-test --force-offscreen-rendering --server-port="$port" \
       > "$VO_OUT/server.log" 2>&1 &
@@ -128,7 +132,7 @@ case "$test" in
     grep -q "Accepting connection" "$VO_OUT/server.log" ||
       { kill "$server" 2> /dev/null; cat "$VO_OUT/server.log"; echo "FAILED: no pvserver"; exit 1; }
     PYTHONPATH="$root/usr/lib/python3/dist-packages:$here" timeout 400 \
-      xvfb-run -a -n "$((display + 2))" -s "-screen 0 1280x1024x24" \
+      xvfb-run -a -n "$((display + 2))" -s "$xvfb_server" \
       "$pvpython" --force-offscreen-rendering "$script" client localhost "$port" server \
       2>&1 | tee "$VO_OUT/client.log"
     client=${PIPESTATUS[0]}
