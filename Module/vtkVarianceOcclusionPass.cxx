@@ -41,6 +41,59 @@ constexpr const char* CompositeEnd = "//VO::CompositeSampleEnd";
 constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalarsRange",
   "in_cellStep", "ip_inverseTextureDataAdjusted", "computeLighting", "computeColor",
   "computeOpacity" };
+// The material coefficients of VTK's lighting terms, each the factor of its
+// own term in every light model, and the per-sample scales that attenuate
+// them (ambient, diffuse, specular).
+constexpr const char* LightingCoefficients[3][2] = {
+  { "in_ambient[component]", "(vo_ambientScale * in_ambient[component])" },
+  { "in_diffuse[component]", "(vo_diffuseScale * in_diffuse[component])" },
+  { "in_specular[component]", "(vo_specularScale * in_specular[component])" }
+};
+
+// Scales the ambient, diffuse and specular terms inside VTK's
+// computeLighting by globals the injected code sets per sample, so that
+// occlusion and shadows attenuate VTK's own terms in its one call (the
+// clamp after the attenuation, as it should be). False, and the shader left
+// as it is, when the function or one of its coefficients is not found.
+bool ScaleLightingTerms(std::string& fragmentShader)
+{
+  const std::string signature = "vec4 computeLighting(";
+  const size_t start = fragmentShader.find(signature);
+  const size_t open = start == std::string::npos ? start : fragmentShader.find('{', start);
+  if (open == std::string::npos)
+  {
+    return false;
+  }
+  size_t close = open;
+  for (int depth = 0; close < fragmentShader.size(); ++close)
+  {
+    depth += fragmentShader[close] == '{' ? 1 : fragmentShader[close] == '}' ? -1 : 0;
+    if (depth == 0)
+    {
+      break;
+    }
+  }
+  if (close >= fragmentShader.size())
+  {
+    return false;
+  }
+  std::string body = fragmentShader.substr(open, close + 1 - open);
+  for (const auto& coefficient : LightingCoefficients)
+  {
+    if (body.find(coefficient[0]) == std::string::npos)
+    {
+      return false;
+    }
+  }
+  for (const auto& coefficient : LightingCoefficients)
+  {
+    vtkShaderProgram::Substitute(body, coefficient[0], coefficient[1], true);
+  }
+  fragmentShader.replace(open, close + 1 - open, body);
+  fragmentShader.insert(start,
+    "float vo_ambientScale = 1.0;\nfloat vo_diffuseScale = 1.0;\nfloat vo_specularScale = 1.0;\n");
+  return true;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -245,8 +298,6 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
       fragmentShader.replace(begin, end - begin, sample);
     }
   }
-  vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
-    std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0"), false);
   // VTK's lighting of more than a headlight depends on the texture's shape
   // and place, which differ between a brick of a distributed volume and the
   // whole volume: it takes normals to eye space by in_textureToEye (the
@@ -266,6 +317,11 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
     vtkShaderProgram::Substitute(
       fragmentShader, "vec4(-g_dataPos, 1.0)", "vec4(vo_lightingDataPosition(), 1.0)", true);
   }
+  this->LightingTermsScaled = ScaleLightingTerms(fragmentShader);
+  vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
+    std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0") +
+      "\n#define VO_SCALED_LIGHTING " + (this->LightingTermsScaled ? "1" : "0"),
+    false);
   return true;
 }
 
@@ -381,4 +437,5 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";
+  os << indent << "LightingTermsScaled: " << this->LightingTermsScaled << "\n";
 }

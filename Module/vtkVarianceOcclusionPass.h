@@ -83,6 +83,9 @@ public:
   bool GetInjectionFailed() const { return this->InjectionFailed; }
   /// Where the last build injected the code, true until a build fails.
   bool GetShaderInjected() const { return this->ShaderInjected; }
+  /// Whether the last build scales the terms inside VTK's computeLighting
+  /// (one lighting call a sample) rather than splitting its lit color.
+  bool GetLightingTermsScaled() const { return this->LightingTermsScaled; }
 
 protected:
   // VTK sizes the reduced-resolution target of ImageSampleDistance > 1 (and
@@ -102,6 +105,7 @@ private:
   int ShaderBuilds = 0;
   bool InjectionFailed = false;
   bool ShaderInjected = false;
+  bool LightingTermsScaled = false;
 };
 
 #endif

@@ -446,6 +446,12 @@ bool vtkVarianceOcclusionVolumeMapper::GetOcclusionInjectionFailed()
 }
 
 //------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::GetLightingTermsScaled()
+{
+  return this->Internals->Pass->GetLightingTermsScaled();
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   for (auto& texture : this->Internals->LevelTextures)

@@ -31,10 +31,11 @@
  *    sigma and combined by the maximum or the average
  *    (vtkVarianceOcclusionParameters documents each choice);
  *  - hard or soft shadows: a visibility V per light.
- * With A = 1 - OcclusionStrength * o, VTK's lighting is split into its
- * ambient, diffuse and specular terms and recombined as
- *   A ambient + V (A diffuse + specular),
- * with V the lights' visibilities weighted by what each contributes.
+ * With A = 1 - OcclusionStrength * o, VTK's own lighting terms are
+ * attenuated as
+ *   A ambient + V (A diffuse + specular)
+ * before VTK's clamp, with V the lights' visibilities weighted by what each
+ * contributes (see GetLightingTermsScaled).
  *
  * The map is rebuilt only when the input data changes (on the GPU by
  * default, see MapBuildMode), from the array and component VTK renders
@@ -344,6 +345,16 @@ public:
    * mapper then renders as its superclass.
    */
   bool GetOcclusionInjectionFailed();
+
+  /**
+   * True when the last shader build attenuates VTK's own lighting terms:
+   * occlusion and shadows scale the ambient, diffuse and specular
+   * coefficients inside VTK's computeLighting, in its one call per sample.
+   * False before a build, and when VTK's lighting code is not as expected:
+   * the mapper then splits VTK's lit color into the three terms with a
+   * second lighting call (exact unless the lit color saturates).
+   */
+  bool GetLightingTermsScaled();
 
   void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;

@@ -16,10 +16,17 @@ float vo_compositeOcclusionThreshold(float value)
 }
 
 // VTK's lit color of the sample, with occlusion and shadows; the sample is
-// at VTK's g_dataPos. The color for the ambient term under a lone headlight
-// is the transfer function's, or the scalars' own with dependent RGB(A)
-// components.
-vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
+// at VTK's g_dataPos. The occlusion and shadows come first, so that VTK's
+// own color function lights the sample with its terms attenuated
+// (VO_SCALED_LIGHTING); otherwise its lit color is split. The color for the
+// split's ambient term under a lone headlight is the transfer function's,
+// or the scalars' own with dependent RGB(A) components.
+#if VO_INDEPENDENT_COMPONENTS
+#define VO_COMPOSITE_COMPUTE_COLOR(s, a, c) computeColor(s, a, c)
+#else
+#define VO_COMPOSITE_COMPUTE_COLOR(s, a, c) computeColor(s, a)
+#endif
+vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
 {
   vec3 p = vo_datasetPosition(g_dataPos);
   vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
@@ -58,7 +65,15 @@ vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
     vo_hardShadowSide = 0.0;
   }
 #endif
+  float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
 
+#if VO_SCALED_LIGHTING
+  vo_scaleLighting(ambientLight, visibility);
+  vec4 lit = VO_COMPOSITE_COMPUTE_COLOR(scalar, opacity, component);
+  vo_scaleLighting(1.0, 1.0);
+#else
+  vec4 lit = VO_COMPOSITE_COMPUTE_COLOR(scalar, opacity, component);
+#endif
   if (vo_outputMode == VO_OUTPUT_OCCLUSION_ONLY)
   {
     return vec4(vec3(1.0 - occlusion), lit.a);
@@ -67,27 +82,30 @@ vec4 vo_compositeShade(vec4 lit, vec4 scalar, float opacity, int component)
   {
     return vec4(vec3(meanVisibility), lit.a);
   }
-  float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
   if (vo_shade == 0)
   {
     return vec4(ambientLight * lit.rgb, lit.a);
   }
+#if VO_SCALED_LIGHTING
+  return lit;
+#else
 #if VO_COLOR_FROM_SCALARS
   vec3 color = scalar.rgb;
 #else
   vec3 color = transfer.rgb;
 #endif
   return vec4(vo_splitLighting(lit, color, opacity, component, ambientLight, visibility), lit.a);
+#endif
 }
 
 vec4 vo_compositeColor(vec4 scalar, float opacity)
 {
-  return vo_compositeShade(computeColor(scalar, opacity), scalar, opacity, 0);
+  return vo_compositeShade(scalar, opacity, 0);
 }
 
 #if VO_INDEPENDENT_COMPONENTS
 vec4 vo_compositeColor(vec4 scalar, float opacity, int component)
 {
-  return vo_compositeShade(computeColor(scalar, opacity, component), scalar, opacity, component);
+  return vo_compositeShade(scalar, opacity, component);
 }
 #endif

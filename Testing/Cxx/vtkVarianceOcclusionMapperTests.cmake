@@ -17,6 +17,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperGPUBuild.cxx
   TestVarianceOcclusionMapperTimeSeries.cxx
   TestVarianceOcclusionMapperCompositeIsosurfaces.cxx
+  TestVarianceOcclusionMapperLightingTerms.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
