@@ -8,6 +8,8 @@ skin (500), opaque, from a fixed camera at 300x300, and writes:
   occlusion-shadows.png  shaded, the default occlusion plus soft shadows
   composite.png, slice.png  the other blend modes ParaView offers
   camera.json            the camera and isovalue, for the VTK side.
+  term-*.png, terms-occluded.png  VTK's lighting terms alone, and together
+                         with occlusion (material vop.TERMS), FXAA off.
 """
 import variance_occlusion_paraview as vop
 
@@ -27,6 +29,23 @@ vop.save(view, "phong.png")
 display.VarianceOcclusionAmbientOcclusion = 1
 display.VarianceOcclusionShadowMode = "Soft"
 vop.save(view, "occlusion-shadows.png")
+
+# VTK 9.2's lighting terms, each alone with occlusion and shadows off, then
+# all three with occlusion (compare-render.py predicts the last from the
+# others and occlusion.png). FXAA off: it blends edge pixels.
+material = (display.Ambient, display.Diffuse, display.Specular)
+view.UseFXAA = 0
+display.VarianceOcclusionAmbientOcclusion = 0
+display.VarianceOcclusionShadowMode = "None"
+for name, terms in (("term-ambient", (1.0, 0.0, 0.0)), ("term-diffuse", (0.0, 1.0, 0.0)),
+                    ("term-specular", (0.0, 0.0, 1.0))):
+    display.Ambient, display.Diffuse, display.Specular = terms
+    vop.save(view, name + ".png")
+display.VarianceOcclusionAmbientOcclusion = 1
+display.Ambient, display.Diffuse, display.Specular = vop.TERMS
+vop.save(view, "terms-occluded.png")
+display.Ambient, display.Diffuse, display.Specular = material
+view.UseFXAA = 1
 
 # Composite: the mapper's direct volume rendering occlusion and shadows.
 display.BlendMode = "Composite"

@@ -22,6 +22,15 @@
    in the ear's folds, black background.
 4. Composite renders something (more than 1% non-black pixels); slice is
    reported, not checked (known bug, see the pvpython script).
+5. Occlusion attenuates VTK 9.2's own lighting terms before its clamp:
+   terms-occluded.png (material ka, kd, ks = TERMS, occlusion on) must be
+   clamp(ka A ambient + kd A diffuse + ks specular), from VTK's terms each
+   alone (term-*.png, occlusion off) and A from occlusion.png, on the
+   skin's pixels. Every input is rounded to 8 bits, so a product is off by
+   up to 2/255: mean error <= 0.75/255 and at most 1% of pixels off by more
+   than 3/255 (measured 0.40/255 and none; with the attenuation after the
+   clamp, as a split of the lit color does it, 2.87/255 and 32%); at least
+   5% of the skin must saturate (43%), or the clamp is not tested.
 Any NaN in the statistics fails.
 """
 import json
@@ -149,6 +158,21 @@ image = read_png(os.path.join(out, "slice.png"))
 lit = (image.max(axis=2) > 4 / 255).mean()
 print("%-44s %.4f%s" % ("slice blend mode: non-black pixels", lit,
                         "" if lit > 0.01 else "  KNOWN BUG: the slice shader fails to compile (not counted)"))
+
+# 5. The lighting terms.
+TERMS = (0.6, 1.6, 1.0)  # variance_occlusion_paraview.TERMS (pvpython side)
+terms = [read_png(os.path.join(out, "term-%s.png" % t)) for t in ("ambient", "diffuse", "specular")]
+occluded = read_png(os.path.join(out, "terms-occluded.png"))
+grey = read_png(os.path.join(out, "occlusion.png"))[:, :, :1]
+skin = grey[:, :, 0] > 0
+unclamped = TERMS[0] * grey * terms[0] + TERMS[1] * grey * terms[1] + TERMS[2] * terms[2]
+error = np.abs(occluded - np.clip(unclamped, 0.0, 1.0)) * 255
+worst = error.max(axis=2)[skin]
+check("lighting terms: mean error", error[skin].mean(), error[skin].mean() <= 0.75, "%.3f/255 (<= 0.75)")
+check("lighting terms: pixels off by > 3/255", (worst > 3).mean(), (worst > 3).mean() <= 0.01,
+      "%.5f (<= 0.01)")
+saturated = ((TERMS[0] * terms[0] + TERMS[1] * terms[1] + TERMS[2] * terms[2]).max(axis=2) > 1.02)[skin].mean()
+check("lighting terms: skin saturated", saturated, saturated >= 0.05, "%.4f (>= 0.05)")
 
 if failures:
     print("FAILED: " + ", ".join(failures))

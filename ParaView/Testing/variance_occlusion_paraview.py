@@ -56,6 +56,11 @@ NON_DEFAULTS = {
 }
 
 
+# The material of the lighting-terms oracle (ambient, diffuse, specular):
+# terms that add up past 1 on the lit skin.
+TERMS = (0.6, 1.6, 1.0)
+
+
 def load_plugin():
     pvs.LoadPlugin(PLUGIN, remote=False, ns=globals())
 
