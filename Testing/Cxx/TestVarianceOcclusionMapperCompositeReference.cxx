@@ -1,0 +1,158 @@
+// The composite blend mode's shader against the CPU reference renderer's
+// composite path, pixel by pixel: the same rays marched front to back with
+// the same per-sample formula on the same map
+// (vtkVarianceOcclusionReferenceRenderer::SetBlendModeToComposite, its
+// "CompositeMapOcclusionOnly" array), and the mapper's occlusion-only
+// output (composited greys over black), on the synthetic scene at 64^3
+// with a tissue-and-bone transfer function (tissue at opacity 0.08 from 40
+// to 120, bone ramping to 0.8 at 170), for both occlusion models and both
+// samplings.
+//
+// Tolerances: the two march the same rays, but VTK's ray caster places its
+// samples from the box entry in texture space and rounds the map's lookups
+// in float, so a silhouette pixel may meet a sample the reference does not
+// (the fidelity report measured a median MAE of 0.003 and maxima of 0.1 to
+// 0.3 at such edge pixels on the scene and the scans). Here: mean
+// |difference| at most 0.01 and at most 2% of the pixels off by more than
+// 0.1. A formula that differs from the reference's (another estimator, no
+// tangent-plane share, the opacity model's path length) is off by more than
+// that on most of the picture. The pictures must hold occlusion (mean grey
+// below 0.97 over the drawn pixels) and the reference must draw at least
+// 15% of them. NaN fails.
+
+#include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionReferenceRenderer.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionTestScene.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+constexpr int Size = 120;
+
+vtkSmartPointer<vtkVolumeProperty> TissueAndBone(double unit)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(40.0, 0.0);
+  opacity->AddPoint(70.0, 0.08);
+  opacity->AddPoint(120.0, 0.08);
+  opacity->AddPoint(170.0, 0.8);
+  opacity->AddPoint(255.0, 0.8);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(40.0, 0.8, 0.4, 0.3);
+  color->AddRGBPoint(170.0, 1.0, 1.0, 0.9);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetScalarOpacityUnitDistance(unit);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+  return property;
+}
+}
+
+int TestVarianceOcclusionMapperCompositeReference(int, char*[])
+{
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(64);
+  scene->Update();
+  vtkImageData* volume = scene->GetOutput();
+  double spacing[3];
+  volume->GetSpacing(spacing);
+  auto property = TissueAndBone(spacing[0]);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(Size, Size);
+  window->SetMultiSamples(0);
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetInputData(volume);
+  mapper->SetBlendModeToComposite();
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetOutputModeToOcclusionOnly();
+  vtkNew<vtkVolume> actor;
+  actor->SetMapper(mapper);
+  actor->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  renderer->AddVolume(actor);
+  window->AddRenderer(renderer);
+  vtkVarianceOcclusionTest::SetSceneCamera(renderer);
+
+  using Parameters = vtkVarianceOcclusionParameters;
+  bool ok = true;
+  for (const int model : { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap })
+  {
+    for (const int sampling : { Parameters::SamplingCones, Parameters::SamplingNormal })
+    {
+      vtkNew<Parameters> parameters;
+      parameters->SetCompositeOcclusionModel(model);
+      parameters->SetOcclusionSampling(sampling);
+
+      vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
+      reference->SetInputData(volume);
+      reference->SetBlendModeToComposite();
+      reference->SetVolumeProperty(property);
+      reference->SetOcclusionParameters(parameters);
+      reference->SetCamera(renderer->GetActiveCamera());
+      reference->SetImageSize(Size, Size);
+      reference->ComputeRayTracedOcclusionOff();
+      reference->ComputeShadowVisibilityOff();
+      reference->Update();
+      vtkDataArray* formula =
+        reference->GetOutput()->GetPointData()->GetArray("CompositeMapOcclusionOnly");
+      vtkDataArray* alpha = reference->GetOutput()->GetPointData()->GetArray("CompositeAlpha");
+
+      mapper->SetOcclusionParameters(parameters);
+      mapper->SetSampleDistance(reference->GetLastSampleDistance());
+      const std::vector<unsigned char> picture = vtkVarianceOcclusionTest::RenderAndRead(window);
+
+      double sum = 0.0, drawnGrey = 0.0;
+      size_t off = 0, drawn = 0;
+      const size_t pixels = picture.size() / 3;
+      const bool sizesAgree = formula && alpha &&
+        static_cast<size_t>(formula->GetNumberOfTuples()) == pixels && pixels > 0;
+      for (size_t p = 0; sizesAgree && p < pixels; ++p)
+      {
+        const double expected = formula->GetComponent(static_cast<vtkIdType>(p), 0);
+        const double observed = picture[3 * p] / 255.0;
+        const double difference = std::abs(observed - expected);
+        sum += difference;
+        off += !(difference <= 0.1) ? 1 : 0;
+        if (alpha->GetComponent(static_cast<vtkIdType>(p), 0) > 0.01)
+        {
+          ++drawn;
+          drawnGrey += expected;
+        }
+      }
+      const double mean = sizesAgree ? sum / pixels : std::nan("");
+      const double offShare = sizesAgree ? double(off) / pixels : std::nan("");
+      const double meanGrey = drawn ? drawnGrey / drawn : std::nan("");
+      const bool caseOk = mean <= 0.01 && offShare <= 0.02 && meanGrey < 0.97 &&
+        drawn >= 0.15 * pixels;
+      std::printf("%s, %s: mean |mapper - reference| %.4f, %.2f%% of pixels off by > 0.1, "
+                  "%zu drawn pixels of mean grey %.3f: %s\n",
+        Parameters::CompositeOcclusionModelToString(model),
+        Parameters::SamplingModeToString(sampling), mean, 100.0 * offShare, drawn, meanGrey,
+        caseOk ? "ok" : "FAILED");
+      ok = ok && caseOk;
+    }
+  }
+  return ok ? 0 : 1;
+}
