@@ -144,8 +144,8 @@ int TestVarianceOcclusionMapperCompositeReference(int, char*[])
       const double mean = sizesAgree ? sum / pixels : std::nan("");
       const double offShare = sizesAgree ? double(off) / pixels : std::nan("");
       const double meanGrey = drawn ? drawnGrey / drawn : std::nan("");
-      const bool caseOk = mean <= 0.01 && offShare <= 0.02 && meanGrey < 0.97 &&
-        drawn >= 0.15 * pixels;
+      const bool caseOk =
+        mean <= 0.01 && offShare <= 0.02 && meanGrey < 0.97 && drawn >= 0.15 * pixels;
       std::printf("%s, %s: mean |mapper - reference| %.4f, %.2f%% of pixels off by > 0.1, "
                   "%zu drawn pixels of mean grey %.3f: %s\n",
         Parameters::CompositeOcclusionModelToString(model),

@@ -155,24 +155,25 @@ int TestVarianceOcclusionMapperLightingTerms(int, char*[])
     {
       surface[p] = ambient[3 * p] > 100;
       covered += surface[p] ? 1 : 0;
-      const double sum =
-        0.6 * ambient[3 * p] + 0.8 * diffuse[3 * p] + 0.5 * specular[3 * p];
+      const double sum = 0.6 * ambient[3 * p] + 0.8 * diffuse[3 * p] + 0.5 * specular[3 * p];
       saturated += surface[p] && sum > 270.0 ? 1 : 0;
     }
     auto value = [](const Picture& picture, size_t i) { return picture[i] / 255.0; };
     auto factor = [](const Picture& picture, size_t i) { return picture[i - i % 3] / 255.0; };
     const Agreement a = Compare(attenuatedAmbient, surface,
       [&](size_t i) { return factor(occlusionOnly, i) * value(ambient, i); });
-    const Agreement d = Compare(attenuatedDiffuse, surface, [&](size_t i) {
-      return factor(occlusionOnly, i) * factor(shadowOnly, i) * value(diffuse, i);
-    });
+    const Agreement d = Compare(attenuatedDiffuse, surface,
+      [&](size_t i)
+      { return factor(occlusionOnly, i) * factor(shadowOnly, i) * value(diffuse, i); });
     const Agreement s = Compare(attenuatedSpecular, surface,
       [&](size_t i) { return factor(shadowOnly, i) * value(specular, i); });
-    const Agreement all = Compare(combined, surface, [&](size_t i) {
-      const double A = factor(occlusionOnly, i), V = factor(shadowOnly, i);
-      return 0.6 * A * value(ambient, i) + 0.8 * A * V * value(diffuse, i) +
-        0.5 * V * value(specular, i);
-    });
+    const Agreement all = Compare(combined, surface,
+      [&](size_t i)
+      {
+        const double A = factor(occlusionOnly, i), V = factor(shadowOnly, i);
+        return 0.6 * A * value(ambient, i) + 0.8 * A * V * value(diffuse, i) +
+          0.5 * V * value(specular, i);
+      });
     // The factors must do something, or the oracle proves nothing.
     double meanOcclusion = 0.0, meanShadow = 0.0;
     for (size_t p = 0; p < surface.size(); ++p)
@@ -183,8 +184,8 @@ int TestVarianceOcclusionMapperLightingTerms(int, char*[])
     meanOcclusion /= std::max<size_t>(covered, 1);
     meanShadow /= std::max<size_t>(covered, 1);
 
-    bool modeOk = scaled && covered > 4000 && saturated > 100 && meanOcclusion > 0.02 &&
-      meanShadow > 0.02;
+    bool modeOk =
+      scaled && covered > 4000 && saturated > 100 && meanOcclusion > 0.02 && meanShadow > 0.02;
     for (const Agreement* agreement : { &a, &d, &s, &all })
     {
       modeOk = modeOk && agreement->Mean <= 0.75 && agreement->Off <= 0.01;
