@@ -132,7 +132,7 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars ||
     this->CompositeOcclusion != other.CompositeOcclusion ||
     this->CompositeSampling != other.CompositeSampling ||
-    this->CompositeShadows != other.CompositeShadows ||
+    this->CompositeShadowMode != other.CompositeShadowMode ||
     this->CompositeIsosurfaces != other.CompositeIsosurfaces;
 }
 
@@ -185,7 +185,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "#define VO_COMPOSITE_OCCLUSION " << (this->Shader.CompositeOcclusion ? 1 : 0)
                << "\n"
                << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
-               << "#define VO_COMPOSITE_SHADOWS " << (this->Shader.CompositeShadows ? 1 : 0) << "\n"
+               << "#define VO_COMPOSITE_SHADOWS " << this->Shader.CompositeShadowMode << "\n"
                << LightModelTag << "\n"
                << "#define VO_SHARED\n"
                << vtkVarianceOcclusionBounds << "\n"
@@ -432,7 +432,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColorFromScalars: " << this->Shader.ColorFromScalars << "\n";
   os << indent << "CompositeOcclusion: " << this->Shader.CompositeOcclusion << "\n";
   os << indent << "CompositeSampling: " << this->Shader.CompositeSampling << "\n";
-  os << indent << "CompositeShadows: " << this->Shader.CompositeShadows << "\n";
+  os << indent << "CompositeShadowMode: " << this->Shader.CompositeShadowMode << "\n";
   os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";

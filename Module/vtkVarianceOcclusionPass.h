@@ -69,7 +69,9 @@ public:
     // GL runs every branch of every sample, taken or not.
     bool CompositeOcclusion = false;
     int CompositeSampling = 0;
-    bool CompositeShadows = false;
+    // The shadow mode (vtkVarianceOcclusionParameters::ShadowModes): only its
+    // march is compiled in.
+    int CompositeShadowMode = 0;
     // Composite blend mode: the property's isovalues drawn as shaded
     // surfaces among the composited samples.
     bool CompositeIsosurfaces = false;

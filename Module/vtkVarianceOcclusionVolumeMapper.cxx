@@ -1667,8 +1667,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeOcclusion =
       this->Parameters->GetAmbientOcclusion() || this->OutputMode == OutputOcclusionOnly;
     structure.CompositeSampling = this->Parameters->GetOcclusionSampling();
-    structure.CompositeShadows =
-      this->Parameters->GetShadowMode() != vtkVarianceOcclusionParameters::ShadowNone;
+    structure.CompositeShadowMode = this->Parameters->GetShadowMode();
     structure.CompositeIsosurfaces = this->CompositeIsosurfaces && u.NumberOfIsovalues > 0;
   }
   this->Internals->Pass->SetShaderStructure(structure);

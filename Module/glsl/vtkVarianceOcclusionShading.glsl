@@ -120,6 +120,15 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
     reach = vo_shadowMaximumDistance > 0.0 ? min(reach, vo_shadowMaximumDistance) : reach;
     toLight = normalize(toLight);
     float shadow = 0.0;
+    // The composite shader carries only its mode's march (software GL runs
+    // both otherwise: a soft-shadow frame took 1.24 times as long); the
+    // isosurface shader chooses by the uniform, so that a mode switch needs
+    // no shader build.
+#if VO_COMPOSITE_SHADOWS == VO_SHADOW_HARD
+    shadow = vo_hardShadow(origin, toLight, reach, iso);
+#elif VO_COMPOSITE_SHADOWS == VO_SHADOW_SOFT
+    shadow = vo_softShadow(origin, toLight, reach, threshold);
+#else
     if (vo_shadowMode == VO_SHADOW_HARD)
     {
       shadow = vo_hardShadow(origin, toLight, reach, iso);
@@ -128,6 +137,7 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
     {
       shadow = vo_softShadow(origin, toLight, reach, threshold);
     }
+#endif
     float visibility = 1.0 - vo_shadowStrength * vo_shadowWeight * shadow;
     float weight = vo_lightWeight(light, p, facing, toLight);
     weighted += weight * visibility;
