@@ -67,13 +67,9 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
 #endif
   float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
 
-#if VO_SCALED_LIGHTING
   vo_scaleLighting(ambientLight, visibility);
   vec4 lit = VO_COMPOSITE_COMPUTE_COLOR(scalar, opacity, component);
   vo_scaleLighting(1.0, 1.0);
-#else
-  vec4 lit = VO_COMPOSITE_COMPUTE_COLOR(scalar, opacity, component);
-#endif
   if (vo_outputMode == VO_OUTPUT_OCCLUSION_ONLY)
   {
     return vec4(vec3(1.0 - occlusion), lit.a);
@@ -82,20 +78,12 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   {
     return vec4(vec3(meanVisibility), lit.a);
   }
-  if (vo_shade == 0)
-  {
-    return vec4(ambientLight * lit.rgb, lit.a);
-  }
-#if VO_SCALED_LIGHTING
-  return lit;
-#else
 #if VO_COLOR_FROM_SCALARS
   vec3 color = scalar.rgb;
 #else
   vec3 color = transfer.rgb;
 #endif
-  return vec4(vo_splitLighting(lit, color, opacity, component, ambientLight, visibility), lit.a);
-#endif
+  return vo_attenuatedColor(lit, color, opacity, component, ambientLight, visibility);
 }
 
 vec4 vo_compositeColor(vec4 scalar, float opacity)

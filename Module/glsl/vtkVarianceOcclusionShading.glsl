@@ -151,20 +151,21 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
 // Step 7: VTK's own lighting of a sample with its ambient term multiplied
 // by ambientLight (A), its diffuse by A times visibility (V) and its
 // specular by V. Where the pass could scale the terms inside VTK's
-// computeLighting (VO_SCALED_LIGHTING), one call of VTK's color function
-// does it (vo_scaleLighting). Otherwise vo_splitLighting splits lit, VTK's
+// computeLighting (VO_SCALED_LIGHTING), VTK's color function called between
+// vo_scaleLighting(A, V) and vo_scaleLighting(1, 1) does it. Otherwise
+// vo_scaleLighting does nothing and vo_splitLighting splits lit, VTK's
 // computeColor for color at the given opacity, into the three terms:
 // computeLighting is affine in the color, and with the color zeroed only
 // the light-colored ambient (VTK's model for more than a headlight) and
 // the specular remain.
-#if VO_SCALED_LIGHTING
 void vo_scaleLighting(float ambientLight, float visibility)
 {
+#if VO_SCALED_LIGHTING
   vo_ambientScale = ambientLight;
   vo_diffuseScale = ambientLight * visibility;
   vo_specularScale = visibility;
-}
 #endif
+}
 
 vec3 vo_splitLighting(vec4 lit, vec3 color, float opacity, int component, float ambientLight,
   float visibility)
@@ -187,6 +188,23 @@ vec3 vo_splitLighting(vec4 lit, vec3 color, float opacity, int component, float 
   return clamp(ambientLight * ambient + visibility * (ambientLight * diffuse + specular), 0.0, 1.0);
 }
 
+// The sample's color from lit, VTK's color computed between
+// vo_scaleLighting(A, V) and vo_scaleLighting(1, 1): as it is where the
+// terms were scaled, split otherwise; unshaded, A times it.
+vec4 vo_attenuatedColor(
+  vec4 lit, vec3 color, float opacity, int component, float ambientLight, float visibility)
+{
+  if (vo_shade == 0)
+  {
+    return vec4(ambientLight * lit.rgb, lit.a);
+  }
+#if VO_SCALED_LIGHTING
+  return lit;
+#else
+  return vec4(vo_splitLighting(lit, color, opacity, component, ambientLight, visibility), lit.a);
+#endif
+}
+
 // The color of the transfer function at a value in data units, from the
 // mapper's table; its alpha is the scalar opacity before VTK's correction
 // for the sample distance.
@@ -198,21 +216,11 @@ vec4 vo_transferFunction(float value)
 
 vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float visibility)
 {
-#if VO_SCALED_LIGHTING
   vo_scaleLighting(ambientLight, visibility);
   vec4 lit = VO_COMPUTE_COLOR(scalar, opacity);
   vo_scaleLighting(1.0, 1.0);
-  return vo_shade == 0 ? vec4(ambientLight * lit.rgb, lit.a) : lit;
-#else
-  vec4 lit = VO_COMPUTE_COLOR(scalar, opacity);
-  if (vo_shade == 0)
-  {
-    return vec4(ambientLight * lit.rgb, lit.a);
-  }
   vec3 color = vo_transferFunction(vo_isovalues[vo_hitIsovalue]).rgb;
-  return vec4(
-    vo_splitLighting(lit, color, opacity, VO_LIGHTING_COMPONENT, ambientLight, visibility), lit.a);
-#endif
+  return vo_attenuatedColor(lit, color, opacity, VO_LIGHTING_COMPONENT, ambientLight, visibility);
 }
 
 // The shaded crossing of isovalue index iso between texture positions
