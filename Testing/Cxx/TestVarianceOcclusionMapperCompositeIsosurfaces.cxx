@@ -17,13 +17,11 @@
 // alone is lit (a NaN). A correct picture: the scene's shapes as lit
 // isosurfaces seen through a faint translucent shell.
 
-#include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
-#include "vtkImageConstantPad.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
@@ -46,27 +44,15 @@ std::vector<unsigned char> Draw(
 
 int TestVarianceOcclusionMapperCompositeIsosurfaces(int, char*[])
 {
-  vtkNew<vtkVarianceOcclusionSceneSource> scene;
-  scene->SetResolution(64);
-  // Air around the scene: material cut by the volume's box is drawn by the
-  // composite mode (its first sample is inside) and not by the isosurface
-  // mode (no crossing), which the oracle is not about.
-  vtkNew<vtkImageConstantPad> pad;
-  pad->SetInputConnection(scene->GetOutputPort());
-  pad->SetOutputWholeExtent(-4, 67, -4, 67, -4, 67);
-  pad->SetConstant(0.0);
+  // Air around the scene, which the oracle is not about.
+  auto scene = vtkVarianceOcclusionTest::NewPaddedScene();
   vtkNew<vtkRenderWindow> window;
   window->SetSize(200, 200);
   window->SetMultiSamples(0);
   auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
-  vtkNew<vtkPiecewiseFunction> step;
-  step->AddPoint(0.0, 0.0);
-  step->AddPoint(109.6, 0.0);
-  step->AddPoint(109.8, 1.0);
-  step->AddPoint(255.0, 1.0);
-  property->SetScalarOpacity(step);
+  property->SetScalarOpacity(vtkVarianceOcclusionTest::NewIsovalueStep());
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
-  mapper->SetInputConnection(pad->GetOutputPort());
+  mapper->SetInputConnection(scene->GetOutputPort());
   mapper->SetSampleDistance(0.01);
   mapper->AutoAdjustSampleDistancesOff();
   const double viewport[4] = { 0.0, 0.0, 1.0, 1.0 };

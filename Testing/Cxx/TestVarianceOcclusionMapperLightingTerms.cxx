@@ -23,13 +23,10 @@
 // at most 0.75 levels. NaN fails. The mapper must also report that it
 // scaled VTK's terms (GetLightingTermsScaled) in both modes.
 
-#include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
-#include "vtkImageConstantPad.h"
 #include "vtkNew.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
@@ -91,25 +88,14 @@ Agreement Compare(const Picture& observed, const std::vector<bool>& surface, Pre
 
 int TestVarianceOcclusionMapperLightingTerms(int, char*[])
 {
-  vtkNew<vtkVarianceOcclusionSceneSource> scene;
-  scene->SetResolution(64);
-  // Air around the scene, so that both modes draw the same surface.
-  vtkNew<vtkImageConstantPad> pad;
-  pad->SetInputConnection(scene->GetOutputPort());
-  pad->SetOutputWholeExtent(-4, 67, -4, 67, -4, 67);
-  pad->SetConstant(0.0);
+  auto scene = vtkVarianceOcclusionTest::NewPaddedScene();
   vtkNew<vtkRenderWindow> window;
   window->SetSize(200, 200);
   window->SetMultiSamples(0);
   auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
-  vtkNew<vtkPiecewiseFunction> step;
-  step->AddPoint(0.0, 0.0);
-  step->AddPoint(109.6, 0.0);
-  step->AddPoint(109.8, 1.0);
-  step->AddPoint(255.0, 1.0);
-  property->SetScalarOpacity(step);
+  property->SetScalarOpacity(vtkVarianceOcclusionTest::NewIsovalueStep());
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
-  mapper->SetInputConnection(pad->GetOutputPort());
+  mapper->SetInputConnection(scene->GetOutputPort());
   mapper->SetSampleDistance(0.01);
   mapper->AutoAdjustSampleDistancesOff();
   const double viewport[4] = { 0.0, 0.0, 1.0, 1.0 };

@@ -10,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
+#include "vtkImageConstantPad.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
@@ -20,6 +21,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
@@ -57,6 +59,35 @@ inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(double isovalue, double l
   property->SetSpecularPower(20.0);
   property->GetIsoSurfaceValues()->SetValue(0, isovalue);
   return property;
+}
+
+/// The synthetic scene at 64^3 (its shapes at 110, air 0, solid 255) in
+/// four voxels of air on every side: material cut by the volume's box is
+/// drawn by the composite mode (its first sample is inside) and not by the
+/// isosurface mode (no crossing), so with the air both draw the same
+/// surfaces.
+inline vtkSmartPointer<vtkAlgorithm> NewPaddedScene()
+{
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(64);
+  auto pad = vtkSmartPointer<vtkImageConstantPad>::New();
+  pad->SetInputConnection(scene->GetOutputPort());
+  pad->SetOutputWholeExtent(-4, 67, -4, 67, -4, 67);
+  pad->SetConstant(0.0);
+  return pad;
+}
+
+/// An opacity of 0 below the scene's isovalue and 1 from just under it
+/// (109.6 to 109.8, wide enough for VTK's opacity table): the first sample
+/// in a surface saturates the ray, so a composite pixel is one sample.
+inline vtkSmartPointer<vtkPiecewiseFunction> NewIsovalueStep()
+{
+  auto step = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  step->AddPoint(0.0, 0.0);
+  step->AddPoint(109.6, 0.0);
+  step->AddPoint(109.8, 1.0);
+  step->AddPoint(255.0, 1.0);
+  return step;
 }
 
 /// A volume in its own viewport of the window, seen by a fixed camera.
