@@ -8,14 +8,16 @@ skin (500), opaque, from a fixed camera at 300x300, and writes:
   occlusion-shadows.png  shaded, the default occlusion plus soft shadows
   composite.png, slice.png  the other blend modes ParaView offers
   camera.json            the camera and isovalue, for the VTK side.
-  term-*.png, terms-occluded.png  VTK's lighting terms alone, and together
-                         with occlusion (material vop.TERMS), FXAA off.
+  term-*.png, terms-occluded.png  VTK's lighting terms alone, the
+                         occlusion-only output, and the terms together with
+                         occlusion (material vop.TERMS, in camera.json), FXAA off.
 """
 import variance_occlusion_paraview as vop
 
 pvs = vop.pvs
 vop.load_plugin()
 reader, view, display, camera = vop.headsq_scene()
+camera["terms"] = list(vop.TERMS)
 vop.write_json("camera.json", camera)
 
 display.VarianceOcclusionOutputMode = "Occlusion Only"
@@ -30,10 +32,11 @@ display.VarianceOcclusionAmbientOcclusion = 1
 display.VarianceOcclusionShadowMode = "Soft"
 vop.save(view, "occlusion-shadows.png")
 
-# VTK 9.2's lighting terms, each alone with occlusion and shadows off, then
-# all three with occlusion (compare-render.py predicts the last from the
-# others and occlusion.png). FXAA off: it blends edge pixels.
+# VTK 9.2's lighting terms, each alone with occlusion and shadows off, the
+# occlusion-only output, then all three with occlusion (compare-render.py
+# predicts the last from the others). FXAA off: it blends edge pixels.
 material = (display.Ambient, display.Diffuse, display.Specular)
+fxaa = view.UseFXAA
 view.UseFXAA = 0
 display.VarianceOcclusionAmbientOcclusion = 0
 display.VarianceOcclusionShadowMode = "None"
@@ -43,9 +46,12 @@ for name, terms in (("term-ambient", (1.0, 0.0, 0.0)), ("term-diffuse", (0.0, 1.
     vop.save(view, name + ".png")
 display.VarianceOcclusionAmbientOcclusion = 1
 display.Ambient, display.Diffuse, display.Specular = vop.TERMS
+display.VarianceOcclusionOutputMode = "Occlusion Only"
+vop.save(view, "term-occlusion.png")
+display.VarianceOcclusionOutputMode = "Shaded"
 vop.save(view, "terms-occluded.png")
 display.Ambient, display.Diffuse, display.Specular = material
-view.UseFXAA = 1
+view.UseFXAA = fxaa
 
 # Composite: the mapper's direct volume rendering occlusion and shadows.
 display.BlendMode = "Composite"

@@ -23,9 +23,9 @@
 4. Composite renders something (more than 1% non-black pixels); slice is
    reported, not checked (known bug, see the pvpython script).
 5. Occlusion attenuates VTK 9.2's own lighting terms before its clamp:
-   terms-occluded.png (material ka, kd, ks = TERMS, occlusion on) must be
-   clamp(ka A ambient + kd A diffuse + ks specular), from VTK's terms each
-   alone (term-*.png, occlusion off) and A from occlusion.png, on the
+   terms-occluded.png (material ka, kd, ks: camera.json's terms, occlusion
+   on) must be clamp(ka A ambient + kd A diffuse + ks specular), from VTK's terms each
+   alone (term-*.png, occlusion off) and A from term-occlusion.png, on the
    skin's pixels. Every input is rounded to 8 bits, so a product is off by
    up to 2/255: mean error <= 0.75/255 and at most 1% of pixels off by more
    than 3/255 (measured 0.40/255 and none; with the attenuation after the
@@ -160,10 +160,10 @@ print("%-44s %.4f%s" % ("slice blend mode: non-black pixels", lit,
                         "" if lit > 0.01 else "  KNOWN BUG: the slice shader fails to compile (not counted)"))
 
 # 5. The lighting terms.
-TERMS = (0.6, 1.6, 1.0)  # variance_occlusion_paraview.TERMS (pvpython side)
+TERMS = camera["terms"]
 terms = [read_png(os.path.join(out, "term-%s.png" % t)) for t in ("ambient", "diffuse", "specular")]
 occluded = read_png(os.path.join(out, "terms-occluded.png"))
-grey = read_png(os.path.join(out, "occlusion.png"))[:, :, :1]
+grey = read_png(os.path.join(out, "term-occlusion.png"))[:, :, :1]
 skin = grey[:, :, 0] > 0
 unclamped = TERMS[0] * grey * terms[0] + TERMS[1] * grey * terms[1] + TERMS[2] * terms[2]
 error = np.abs(occluded - np.clip(unclamped, 0.0, 1.0)) * 255
