@@ -53,6 +53,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
+# The real CT scans some tests and examples read; they skip where it is missing.
+set(VARIANCE_OCCLUSION_DATA_DIRECTORY "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the CT scans (README.md, *.mha) that some tests read")
+
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(VARIANCE_OCCLUSION_WRAP_PYTHON "Build the Python package" ON)
 option(VARIANCE_OCCLUSION_BUILD_EXAMPLES "Build the example programs and benchmarks" ON)
@@ -67,7 +71,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingFreeType InteractionStyle IOImage IOXML IOLegacy
   ImagingCore ImagingGeneral ImagingMath ImagingSources ImagingStatistics
   FiltersSources CommonColor TestingCore TestingRendering
-  OPTIONAL_COMPONENTS Python WrappingPythonCore jsoncpp ParallelMPI)
+  OPTIONAL_COMPONENTS Python WrappingPythonCore jsoncpp ParallelMPI glad glew)
+# VTK's OpenGL loader: GLEW up to 9.3, glad from 9.4 (vtkVarianceOcclusionOpenGL.h).
+if (NOT TARGET VTK::glad AND NOT TARGET VTK::glew)
+  message(FATAL_ERROR "VTK ${VTK_VERSION} exports neither VTK::glad nor VTK::glew, its OpenGL loader")
+endif ()
+message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${CMAKE_SOURCE_DIR}/CMake/PythonDestination.cmake")
@@ -110,6 +119,10 @@ include(CMakePackageConfigHelpers)
 set(_variance_occlusion_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/VarianceOcclusion")
 configure_file(CMake/VarianceOcclusionConfig.cmake.in
   "${CMAKE_BINARY_DIR}/VarianceOcclusionConfig.cmake" @ONLY)
+# The same package in the build tree, beside vtk_module_build's export of
+# it (the ParaView plugin on the system VTK links the module through it).
+configure_file(CMake/VarianceOcclusionConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${_variance_occlusion_cmake_destination}/VarianceOcclusionConfig.cmake" @ONLY)
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/VarianceOcclusionConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/VarianceOcclusionConfig.cmake"
@@ -124,7 +137,7 @@ if (VARIANCE_OCCLUSION_BUILD_EXAMPLES)
   add_subdirectory(Examples)
 endif ()
 
-# The ParaView 5.11 plugin: a separate configure of ParaView/ into
+# The ParaView plugin: a separate configure of ParaView/ into
 # build/paraview, when paraview-dev is installed (CMake/ParaViewPlugin.cmake).
 include("${CMAKE_SOURCE_DIR}/CMake/ParaViewPlugin.cmake")
 

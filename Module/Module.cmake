@@ -9,9 +9,11 @@ set(_variance_occlusion_module_classes
 # The render pass and its per-frame record are not wrapped.
 set(_variance_occlusion_module_sources
   Module/vtkVarianceOcclusionPass.cxx
+  Module/vtkVarianceOcclusionShaderDialect.cxx
   )
 set(_variance_occlusion_module_private_headers
   Module/vtkVarianceOcclusionPass.h
+  Module/vtkVarianceOcclusionShaderDialect.h
   Module/vtkVarianceOcclusionFrameUniforms.h
   Module/vtkVarianceOcclusionCutRule.h
   Module/vtkVarianceOcclusionShaderFunctions.h

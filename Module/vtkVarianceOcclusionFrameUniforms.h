@@ -20,8 +20,10 @@
 
 struct vtkVarianceOcclusionFrameUniforms
 {
-  /// VTK 9.1's ray caster declares six lights; more overflow its arrays.
-  static constexpr int MaximumLights = 6;
+  /// The lights whose shadows are marched. VTK 9.2+ draws any number; its
+  /// lights past these share their visibility. VTK 9.1 draws at most six
+  /// (vtkVarianceOcclusionVolumeMapper switches the others off).
+  static constexpr int MaximumLights = 16;
   static constexpr int MaximumIsovalues = 32;
   static constexpr int MaximumLevels = 8;
   /// VTK's ray caster takes at most six clipping planes.

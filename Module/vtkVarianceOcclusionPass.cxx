@@ -10,6 +10,7 @@
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionImpl.h"
 #include "vtkVarianceOcclusionRayLoop.h"
+#include "vtkVarianceOcclusionShaderDialect.h"
 #include "vtkVarianceOcclusionShading.h"
 #include "vtkVarianceOcclusionShadows.h"
 
@@ -25,75 +26,14 @@ vtkStandardNewMacro(vtkVarianceOcclusionPass);
 
 namespace
 {
-// The tags of VTK's ray-casting template the injection needs, and what goes
-// there. The declarations sit at Picking::Dec, after VTK's color and
-// lighting functions, and keep the tag for VTK (DepthPeeling::Dec, the
-// last one, is consumed by vtkDualDepthPeelingPass before VTK sees it).
-constexpr const char* DeclarationTag = "//VTK::Picking::Dec";
-constexpr const char* InitializationTag = "//VTK::Shading::Init";
-constexpr const char* SampleTag = "//VTK::Shading::Impl";
-constexpr const char* ExitTag = "//VTK::Shading::Exit";
+using Dialect = vtkVarianceOcclusionShaderDialect;
 constexpr const char* LightModelTag = "//VO::LightModel";
 // Around VTK's composite sample, whose computeColor calls are renamed.
 constexpr const char* CompositeBegin = "//VO::CompositeSampleBegin";
 constexpr const char* CompositeEnd = "//VO::CompositeSampleEnd";
-// Identifiers of VTK's shader the injected code reads.
-constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalarsRange",
-  "in_cellStep", "ip_inverseTextureDataAdjusted", "computeLighting", "computeColor",
-  "computeOpacity" };
-// The material coefficients of VTK's lighting terms, each the factor of its
-// own term in every light model, and the per-sample scales that attenuate
-// them (ambient, diffuse, specular).
-constexpr const char* LightingCoefficients[3][2] = {
-  { "in_ambient[component]", "(vo_ambientScale * in_ambient[component])" },
-  { "in_diffuse[component]", "(vo_diffuseScale * in_diffuse[component])" },
-  { "in_specular[component]", "(vo_specularScale * in_specular[component])" }
-};
-
-// Scales the ambient, diffuse and specular terms inside VTK's
-// computeLighting by globals the injected code sets per sample, so that
-// occlusion and shadows attenuate VTK's own terms in its one call (the
-// clamp after the attenuation, as it should be). False, and the shader left
-// as it is, when the function or one of its coefficients is not found.
-bool ScaleLightingTerms(std::string& fragmentShader)
-{
-  const std::string signature = "vec4 computeLighting(";
-  const size_t start = fragmentShader.find(signature);
-  const size_t open = start == std::string::npos ? start : fragmentShader.find('{', start);
-  if (open == std::string::npos)
-  {
-    return false;
-  }
-  size_t close = open;
-  for (int depth = 0; close < fragmentShader.size(); ++close)
-  {
-    depth += fragmentShader[close] == '{' ? 1 : fragmentShader[close] == '}' ? -1 : 0;
-    if (depth == 0)
-    {
-      break;
-    }
-  }
-  if (close >= fragmentShader.size())
-  {
-    return false;
-  }
-  std::string body = fragmentShader.substr(open, close + 1 - open);
-  for (const auto& coefficient : LightingCoefficients)
-  {
-    if (body.find(coefficient[0]) == std::string::npos)
-    {
-      return false;
-    }
-  }
-  for (const auto& coefficient : LightingCoefficients)
-  {
-    vtkShaderProgram::Substitute(body, coefficient[0], coefficient[1], true);
-  }
-  fragmentShader.replace(open, close + 1 - open, body);
-  fragmentShader.insert(start,
-    "float vo_ambientScale = 1.0;\nfloat vo_diffuseScale = 1.0;\nfloat vo_specularScale = 1.0;\n");
-  return true;
-}
+// The per-sample scales of VTK's ambient, diffuse and specular terms.
+constexpr const char* const LightingScales[3] = { "vo_ambientScale", "vo_diffuseScale",
+  "vo_specularScale" };
 }
 
 //------------------------------------------------------------------------------
@@ -155,19 +95,15 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
     return true;
   }
   this->ShaderInjected = false;
-  for (const char* tag : { DeclarationTag, InitializationTag, SampleTag, ExitTag })
+  std::string missing;
+  if (!this->Dialect.CheckTags(fragmentShader, missing))
   {
-    if (fragmentShader.find(tag) == std::string::npos)
-    {
-      vtkErrorWithObjectMacro(this->Mapper,
-        "The ray caster's fragment shader has no " << tag
-                                                   << " tag: variance occlusion is off, "
-                                                      "and the volume renders as VTK "
-                                                      "renders it.");
-      this->InjectionFailed = true;
-      this->RestoreIsovalues(prop);
-      return true;
-    }
+    vtkErrorWithObjectMacro(this->Mapper,
+      "The ray caster's fragment shader has no "
+        << missing << " tag: variance occlusion is off, and the volume renders as VTK renders it.");
+    this->InjectionFailed = true;
+    this->RestoreIsovalues(prop);
+    return true;
   }
 
   std::ostringstream declarations;
@@ -198,9 +134,9 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << vtkVarianceOcclusionShading << "\n"
                << vtkVarianceOcclusionRayLoop << "\n"
                << (this->Shader.Composite ? vtkVarianceOcclusionComposite : "") << "\n"
-               << DeclarationTag << "\n";
+               << Dialect::DeclarationTag << "\n";
   std::string source = fragmentShader;
-  vtkShaderProgram::Substitute(source, DeclarationTag, declarations.str(), false);
+  vtkShaderProgram::Substitute(source, Dialect::DeclarationTag, declarations.str(), false);
   std::ostringstream levels;
   for (int level = 0; level < this->Shader.Levels; ++level)
   {
@@ -213,8 +149,9 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   vtkShaderProgram::Substitute(source, "//VO::Levels", levels.str(), false);
   vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
   vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
-  vtkShaderProgram::Substitute(source, InitializationTag,
-    std::string(InitializationTag) + "\n  vo_initialize();\n  vo_distributedRayStart();\n", false);
+  vtkShaderProgram::Substitute(source, Dialect::InitializationTag,
+    std::string(Dialect::InitializationTag) + "\n  vo_initialize();\n  vo_distributedRayStart();\n",
+    false);
   if (this->Shader.Composite)
   {
     // VTK writes its composite sample here; PostReplaceShaderValues renames
@@ -225,16 +162,18 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
       ? std::string(vtkVarianceOcclusionImpl) +
         "\n    if (vo_hitFound)\n    {\n      g_skip = true;\n    }\n"
       : std::string();
-    vtkShaderProgram::Substitute(source, SampleTag,
-      std::string(CompositeBegin) + "\n" + crossings + SampleTag + "\n" + CompositeEnd + "\n",
+    vtkShaderProgram::Substitute(source, Dialect::SampleTag,
+      std::string(CompositeBegin) + "\n" + crossings + Dialect::SampleTag + "\n" + CompositeEnd +
+        "\n",
       false);
   }
   else
   {
     // Replaces VTK's isosurface sample: the crossing and its shading are ours.
-    vtkShaderProgram::Substitute(source, SampleTag, vtkVarianceOcclusionImpl, false);
+    vtkShaderProgram::Substitute(source, Dialect::SampleTag, vtkVarianceOcclusionImpl, false);
   }
-  vtkShaderProgram::Substitute(source, ExitTag, std::string(ExitTag) + "\n  vo_finish();\n", false);
+  vtkShaderProgram::Substitute(
+    source, Dialect::ExitTag, std::string(Dialect::ExitTag) + "\n  vo_finish();\n", false);
   fragmentShader = source;
   this->ShaderInjected = true;
   ++this->ShaderBuilds;
@@ -265,61 +204,60 @@ bool vtkVarianceOcclusionPass::PostReplaceShaderValues(
   {
     return true;
   }
-  for (const char* identifier : RequiredIdentifiers)
+  this->Dialect.Detect(fragmentShader, this->Shader.Composite, CompositeBegin, CompositeEnd);
+  if (!this->Dialect.Has(Dialect::Identifiers))
   {
-    if (fragmentShader.find(identifier) == std::string::npos)
-    {
-      vtkErrorWithObjectMacro(this->Mapper,
-        "The ray caster's fragment shader declares no "
-          << identifier << ", which variance occlusion reads: the shader will not compile.");
-      this->InjectionFailed = true;
-    }
+    vtkErrorWithObjectMacro(
+      this->Mapper, "The ray caster's fragment shader: " << this->Dialect.GetProblems().front());
+    this->InjectionFailed = true;
   }
-  // With more than a lone headlight VTK lights the ambient term with the
-  // lights' ambient colors (its "light complexity" 2 and 3), which declare
-  // in_numberOfLights; a headlight's ambient takes the material's color.
-  const bool fromLights = fragmentShader.find("uniform int in_numberOfLights") != std::string::npos;
-  if (this->Shader.Composite)
+  std::string problems;
+  for (const std::string& problem : this->Dialect.GetProblems())
+  {
+    problems += "\n  " + problem;
+  }
+  // VTK 9.2+ composes its shader again whenever a light changes (a headlight
+  // on every camera move): say each set of problems once.
+  if (!problems.empty() && problems != this->ReportedProblems &&
+    this->Dialect.Has(Dialect::Identifiers))
+  {
+    vtkWarningWithObjectMacro(this->Mapper,
+      "VTK's ray caster shader (" << this->Dialect.GetName() << ") lacks what variance occlusion "
+                                  << "reads:" << problems);
+  }
+  this->ReportedProblems = problems;
+
+  if (this->Shader.Composite && this->Dialect.Has(Dialect::CompositeColor))
   {
     const size_t begin = fragmentShader.find(CompositeBegin);
     const size_t end = fragmentShader.find(CompositeEnd);
-    std::string sample = begin != std::string::npos && end != std::string::npos && end > begin
-      ? fragmentShader.substr(begin, end - begin)
-      : std::string();
-    if (sample.find("computeColor(") == std::string::npos)
-    {
-      vtkErrorWithObjectMacro(this->Mapper,
-        "The ray caster's composite sample calls no computeColor: the composite blend mode "
-        "renders without occlusion.");
-    }
+    std::string sample = fragmentShader.substr(begin, end - begin);
     vtkShaderProgram::Substitute(sample, "computeColor(", "vo_compositeColor(", true);
-    if (!sample.empty())
-    {
-      fragmentShader.replace(begin, end - begin, sample);
-    }
+    fragmentShader.replace(begin, end - begin, sample);
   }
   // VTK's lighting of more than a headlight depends on the texture's shape
   // and place, which differ between a brick of a distributed volume and the
-  // whole volume: it takes normals to eye space by in_textureToEye (the
-  // inverse transpose of texture to eye, whose texture scale is the
-  // brick's), and its view direction from the point at -g_dataPos in
-  // texture coordinates (the mirror of the sample through the texture's
-  // origin). A brick corrects both to what the whole volume's texture gives
-  // (vo_lightingAxes, vo_lightingDataPosition in
-  // vtkVarianceOcclusionDistributed.glsl); serial, they leave VTK's as is.
-  if (fragmentShader.find("in_textureToEye[0] * vec4(") != std::string::npos)
+  // whole volume: it takes normals to eye space by in_textureToEye, whose
+  // texture scale is the brick's, and (VTK 9.1) its view direction from the
+  // mirror of the sample through the texture's origin. A brick corrects
+  // both to what the whole volume's texture gives (vo_lightingAxes,
+  // vo_lightingDataPosition in vtkVarianceOcclusionDistributed.glsl);
+  // serial, they leave VTK's as is.
+  if (this->Dialect.GetAmbientSource() == Dialect::AmbientFromLights &&
+    this->Dialect.Has(Dialect::LightingNormals))
   {
     vtkShaderProgram::Substitute(fragmentShader, "vec4 computeLighting(",
       "uniform mat4 vo_lightingAxes;\nvec3 vo_lightingDataPosition();\nvec4 computeLighting(",
       false);
-    vtkShaderProgram::Substitute(fragmentShader, "in_textureToEye[0] * vec4(",
-      "vo_lightingAxes * in_textureToEye[0] * vec4(", true);
-    vtkShaderProgram::Substitute(
-      fragmentShader, "vec4(-g_dataPos, 1.0)", "vec4(vo_lightingDataPosition(), 1.0)", true);
+    this->Dialect.SubstituteNormalTransform(fragmentShader, "vo_lightingAxes");
+    this->Dialect.SubstituteViewPosition(fragmentShader, "vo_lightingDataPosition()");
   }
-  this->LightingTermsScaled = ScaleLightingTerms(fragmentShader);
+  this->LightingTermsScaled =
+    this->Dialect.ScaleLightingCoefficients(fragmentShader, LightingScales);
+  const bool fromLights = this->Dialect.GetAmbientSource() == Dialect::AmbientFromLights;
   vtkShaderProgram::Substitute(fragmentShader, LightModelTag,
     std::string("#define VO_LIGHT_AMBIENT_FROM_LIGHTS ") + (fromLights ? "1" : "0") +
+      "\n#define VO_VTK_NUMBER_OF_LIGHTS " + this->Dialect.GetLightCountExpression() +
       "\n#define VO_SCALED_LIGHTING " + (this->LightingTermsScaled ? "1" : "0"),
     false);
   return true;
@@ -438,4 +376,5 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";
   os << indent << "LightingTermsScaled: " << this->LightingTermsScaled << "\n";
+  os << indent << "ShaderDialect: " << this->Dialect.GetName() << "\n";
 }

@@ -22,6 +22,7 @@
 #define vtkVarianceOcclusionPass_h
 
 #include "vtkOpenGLRenderPass.h"
+#include "vtkVarianceOcclusionShaderDialect.h" // For vtkVarianceOcclusionShaderDialect
 
 #include <string> // For std::string
 
@@ -88,6 +89,8 @@ public:
   /// Whether the last build scales the terms inside VTK's computeLighting
   /// (one lighting call a sample) rather than splitting its lit color.
   bool GetLightingTermsScaled() const { return this->LightingTermsScaled; }
+  /// What the last build found in VTK's generated shader.
+  const vtkVarianceOcclusionShaderDialect& GetShaderDialect() const { return this->Dialect; }
 
 protected:
   // VTK sizes the reduced-resolution target of ImageSampleDistance > 1 (and
@@ -108,6 +111,8 @@ private:
   bool InjectionFailed = false;
   bool ShaderInjected = false;
   bool LightingTermsScaled = false;
+  vtkVarianceOcclusionShaderDialect Dialect;
+  std::string ReportedProblems;
 };
 
 #endif

@@ -35,10 +35,11 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkVarianceOcclusionOpenGL.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,8 +50,7 @@
 
 namespace
 {
-/// Whether the window's OpenGL is a software rasteriser (Mesa's llvmpipe or
-/// softpipe, SwiftShader, Microsoft's basic renderer).
+/// Whether the window's OpenGL is a software rasteriser.
 bool IsSoftwareRenderer(vtkOpenGLRenderWindow* window)
 {
   if (!window)
@@ -58,17 +58,7 @@ bool IsSoftwareRenderer(vtkOpenGLRenderWindow* window)
     return false;
   }
   window->MakeCurrent();
-  const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const std::string renderer = name ? name : "";
-  for (const char* software :
-    { "llvmpipe", "softpipe", "SwiftShader", "Software Rasterizer", "Microsoft Basic Render" })
-  {
-    if (renderer.find(software) != std::string::npos)
-    {
-      return true;
-    }
-  }
-  return false;
+  return vtkVarianceOcclusionOpenGL::IsSoftwareRenderer();
 }
 }
 
@@ -87,20 +77,31 @@ constexpr int ColorTableSize = 1024;
 
 /**
  * Switches off, for one render, the lights past the sixth that is on: VTK
- * 9.1's ray caster writes every light on into arrays of six.
+ * 9.1's ray caster copies every light on into C++ and GLSL arrays of six
+ * (vtkVarianceOcclusionShaderDialect::GetFixedLightArraySize). VTK 9.2 and
+ * later size them by the number of lights, and nothing is switched.
  */
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+constexpr int VTKFixedLightArraySize = 6;
+#else
+constexpr int VTKFixedLightArraySize = 0;
+#endif
 class vtkLightLimit
 {
 public:
   vtkLightLimit(vtkRenderer* renderer, vtkObject* reporter, bool& warned)
   {
+    if (VTKFixedLightArraySize == 0)
+    {
+      return;
+    }
     int on = 0;
     vtkCollectionSimpleIterator it;
     vtkLightCollection* lights = renderer->GetLights();
     lights->InitTraversal(it);
     while (vtkLight* light = lights->GetNextLight(it))
     {
-      if (light->GetSwitch() && ++on > Frame::MaximumLights)
+      if (light->GetSwitch() && ++on > VTKFixedLightArraySize)
       {
         light->SwitchOff();
         this->SwitchedOff.push_back(light);
@@ -109,9 +110,10 @@ public:
     if (!this->SwitchedOff.empty() && !warned)
     {
       vtkWarningWithObjectMacro(reporter,
-        "The renderer has " << on << " lights on; VTK's volume ray caster takes at most "
-                            << Frame::MaximumLights << ". The volume is lit by the first "
-                            << Frame::MaximumLights << " only.");
+        "The renderer has " << on << " lights on; VTK " << VTK_MAJOR_VERSION << "."
+                            << VTK_MINOR_VERSION << "'s volume ray caster takes at most "
+                            << VTKFixedLightArraySize << ". The volume is lit by the first "
+                            << VTKFixedLightArraySize << " only.");
       warned = true;
     }
   }
@@ -449,6 +451,23 @@ bool vtkVarianceOcclusionVolumeMapper::GetOcclusionInjectionFailed()
 bool vtkVarianceOcclusionVolumeMapper::GetLightingTermsScaled()
 {
   return this->Internals->Pass->GetLightingTermsScaled();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkVarianceOcclusionVolumeMapper::GetShaderDialect()
+{
+  return this->Internals->Pass->GetShaderDialect().GetName();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkVarianceOcclusionVolumeMapper::GetShaderDialectProblems()
+{
+  std::string problems;
+  for (const std::string& problem : this->Internals->Pass->GetShaderDialect().GetProblems())
+  {
+    problems += problem + "\n";
+  }
+  return problems;
 }
 
 //------------------------------------------------------------------------------
@@ -1517,8 +1536,19 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
-    if (!light->GetSwitch() || u.NumberOfLights >= Frame::MaximumLights)
+    if (!light->GetSwitch())
     {
+      continue;
+    }
+    if (u.NumberOfLights >= Frame::MaximumLights)
+    {
+      if (!in.WarnedLights)
+      {
+        vtkWarningMacro("More than " << Frame::MaximumLights
+                                     << " lights are on: the shadows of the first "
+                                     << Frame::MaximumLights << " weigh the others too.");
+        in.WarnedLights = true;
+      }
       continue;
     }
     const int l = u.NumberOfLights++;
@@ -1868,6 +1898,7 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MapBuiltOnGPU: " << (this->Internals->MapOnGPU ? "On" : "Off") << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
+  os << indent << "ShaderDialect: " << this->GetShaderDialect() << "\n";
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";
   os << indent << "Controller: " << this->GetController() << "\n";
 }

@@ -70,6 +70,7 @@
 #include "vtkVarianceOcclusionParameters.h"      // For the forwarded parameters
 
 #include <memory> // For std::unique_ptr
+#include <string> // For std::string
 
 class vtkDataArray;
 class vtkImageData;
@@ -355,6 +356,17 @@ public:
    * second lighting call (exact unless the lit color saturates).
    */
   bool GetLightingTermsScaled();
+
+  /**
+   * What the last shader build found in the shader VTK generated
+   * (vtkVarianceOcclusionShaderDialect): a short description of its
+   * dialect, e.g. "VTK 9.4+ lighting: headlight, coefficients
+   * [lightingComponent] scaled, view position unused", and one line per
+   * piece the injection did not find, which then falls back with a
+   * warning. Empty before a build.
+   */
+  std::string GetShaderDialect();
+  std::string GetShaderDialectProblems();
 
   void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;

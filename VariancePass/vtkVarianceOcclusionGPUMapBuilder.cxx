@@ -1,6 +1,7 @@
 #include "vtkVarianceOcclusionGPUMapBuilder.h"
 
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionOpenGL.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -18,7 +19,6 @@
 #include "vtkTextureObject.h"
 #include "vtkUnsignedShortArray.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkVarianceOcclusionMapPassFS.h"
 
@@ -383,23 +383,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::CanBuild(vtkOpenGLRenderWindow* window,
     needed += VoxelsOf(d) * components * ((half ? 2.0 : 4.0) + 2.0 * 4.0);
   }
   needed -= static_cast<double>(this->GetTextureMemorySize()); // reused on a rebuild
-  double availableKiB = -1.0;
-#if defined(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX)
-  if (GLEW_NVX_gpu_memory_info)
-  {
-    GLint kib = 0;
-    glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, &kib);
-    availableKiB = kib;
-  }
-#endif
-#if defined(GL_TEXTURE_FREE_MEMORY_ATI)
-  if (availableKiB < 0.0 && GLEW_ATI_meminfo)
-  {
-    GLint info[4] = { 0, 0, 0, 0 };
-    glGetIntegerv(GL_TEXTURE_FREE_MEMORY_ATI, info);
-    availableKiB = info[0];
-  }
-#endif
+  const double availableKiB = vtkVarianceOcclusionOpenGL::FreeMemoryKiB();
   if (availableKiB >= 0.0 && needed > availableKiB * 1024.0)
   {
     why << "the map needs about " << needed / (1024.0 * 1024.0) << " MiB more GPU memory, "

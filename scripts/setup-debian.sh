@@ -1,34 +1,62 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages this project needs, only those missing.
-# Nothing else is downloaded: VTK, GLM and Mesa all come from Debian.
-# paraview and paraview-dev (the plugin's ParaView 5.11) install next to
-# libvtk9-dev only without their recommends: those pull python3-paraview,
-# which Conflicts with python3-vtk9 and so removes libvtk9-dev. pvpython is
-# extracted from python3-paraview into the build tree instead
-# (scripts/fetch-pvpython.sh), never installed.
+# Installs the Debian packages this project needs, only those missing, on
+# Debian 12, 13 or unstable. Nothing is built: VTK, ParaView, GLM and Mesa
+# all come from the suite's own packages, whatever their versions.
+#
+# pvpython is in python3-paraview. Where that package would remove others
+# (Debian 12 and 13: it Conflicts with python3-vtk9, on which libvtk9-dev
+# depends), it is not installed: its .deb is only downloaded into apt's
+# cache, and the build extracts it into the build tree
+# (scripts/fetch-pvpython.sh). Where it installs cleanly (unstable, whose
+# ParaView is built on the system VTK), it is installed.
 set -euo pipefail
-packages=(build-essential cmake libvtk9-dev vtk9 python3-vtk9 python3-numpy
+packages=(build-essential cmake file libvtk9-dev vtk9 python3-vtk9 python3-numpy
           libglm-dev xvfb xauth libgl1-mesa-dri clang-format
-          paraview paraview-dev)
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} packages present"
-  exit 0
-fi
-echo "setup: installing ${missing[*]}"
+          paraview paraview-dev openmpi-bin)
+installed() {
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
+}
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
-$sudo apt-get update -qq
-# Refuse any plan that removes a package (python3-paraview would take
-# libvtk9-dev and python3-vtk9 with it).
-if apt-get -s install --no-install-recommends "${missing[@]}" | grep -q '^Remv '; then
-  echo "setup: installing ${missing[*]} would remove packages; refusing:" >&2
-  apt-get -s install --no-install-recommends "${missing[@]}" | grep '^Remv ' >&2
-  exit 1
+updated=false
+update() {
+  if ! $updated; then
+    $sudo apt-get update -qq
+    updated=true
+  fi
+}
+# Refuses any plan that removes a package.
+install() {
+  if apt-get -s install --no-install-recommends "$@" | grep -q '^Remv '; then
+    echo "setup: installing $* would remove packages; refusing:" >&2
+    apt-get -s install --no-install-recommends "$@" | grep '^Remv ' >&2
+    exit 1
+  fi
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "$@"
+}
+
+missing=()
+for p in "${packages[@]}"; do
+  installed "$p" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  update
+  install "${missing[@]}"
 fi
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+if ! installed python3-paraview; then
+  update
+  if apt-get -s install --no-install-recommends python3-paraview | grep -q '^Remv '; then
+    version="$(dpkg-query -W -f='${Version}' paraview)"
+    file="python3-paraview_${version/*:/}_$(dpkg --print-architecture).deb"
+    if [ ! -f "/var/cache/apt/archives/$file" ]; then
+      echo "setup: python3-paraview would remove python3-vtk9; downloading it for extraction only"
+      (cd /var/cache/apt/archives && $sudo apt-get download -qq "python3-paraview=$version")
+    fi
+  else
+    echo "setup: installing python3-paraview"
+    install python3-paraview
+  fi
+fi
+echo "setup: all packages present"

@@ -4,7 +4,14 @@ add_executable(vtkVarianceOcclusionMapBenchmark vtkVarianceOcclusionMapBenchmark
 target_link_libraries(vtkVarianceOcclusionMapBenchmark PRIVATE
   VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::IOImage VTK::RenderingOpenGL2
-  VTK::opengl vtkVarianceOcclusionCli)
+  vtkVarianceOcclusionCli)
+# The OpenGL loader and library: GLEW and VTK::opengl before VTK 9.4, glad since
+# (vtkVarianceOcclusionOpenGL.h).
+foreach (_vo_loader IN ITEMS VTK::glad VTK::glew VTK::opengl)
+  if (TARGET "${_vo_loader}")
+    target_link_libraries(vtkVarianceOcclusionMapBenchmark PRIVATE "${_vo_loader}")
+  endif ()
+endforeach ()
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
   MODULES VTK::RenderingVarianceOcclusion VTK::IOImage VTK::RenderingOpenGL2)
 

@@ -37,7 +37,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
-#include "vtk_glew.h"
+#include "vtkVarianceOcclusionOpenGL.h"
 
 #include <vtksys/SystemTools.hxx>
 

@@ -174,7 +174,7 @@ vec3 vo_splitLighting(vec4 lit, vec3 color, float opacity, int component, float 
     clamp(computeLighting(vec4(vec3(0.0), opacity), component, 0.0).rgb, 0.0, 1.0);
 #if VO_LIGHT_AMBIENT_FROM_LIGHTS
   vec3 lightAmbient = vec3(0.0);
-  for (int light = 0; light < in_numberOfLights; ++light)
+  for (int light = 0; light < VO_VTK_NUMBER_OF_LIGHTS; ++light)
   {
     lightAmbient += in_lightAmbientColor[light];
   }

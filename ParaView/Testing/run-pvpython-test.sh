@@ -1,22 +1,26 @@
 #!/usr/bin/env bash
-# Runs one of the plugin's tests: TEST.py under the extracted pvpython, then,
-# for the render test, its oracle under Debian's python3 and VTK 9.1.
+# Runs one of the plugin's tests: TEST.py under pvpython (installed, or
+# extracted into the build tree where it cannot be installed), then, for
+# the render test, its oracle under Debian's python3 and the system VTK.
 #   run-pvpython-test.sh Render|State|Distributed|Server
 # Environment (set by the main build's ctest): VO_PARAVIEW_ENV (the plugin
 # build's variance-occlusion-paraview.env), VO_DATA, VO_OUT, VO_BASELINE,
-# VO_VTK91_PYTHONPATH, VO_VTK91_LIBDIR. Exits 125 (ctest's skip) where the
+# VO_VTK_PYTHONPATH, VO_VTK_LIBDIR, VO_PARAVIEW_NOT_BUILT (why the plugin
+# was not built, where it was not). Exits 125 (ctest's skip) where the
 # plugin, pvpython or the data are missing (Distributed and Server: pvbatch,
 # pvserver, mpirun or xvfb-run).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 test="${1:?usage: run-pvpython-test.sh Render|State|Distributed|Server}"
 skip() { echo "SKIP: $*"; exit 125; }
-[ -f "${VO_PARAVIEW_ENV:-}" ] || skip "the ParaView plugin is not built (no ParaView 5.11 development package?)"
+[ -f "${VO_PARAVIEW_ENV:-}" ] ||
+  skip "the ParaView plugin is not built: $(cat "${VO_PARAVIEW_NOT_BUILT:-/dev/null}" 2> /dev/null || echo "its build failed")"
 plugin="$(sed -n 's/^plugin=//p' "$VO_PARAVIEW_ENV")"
 root="$(sed -n 's/^python3_paraview=//p' "$VO_PARAVIEW_ENV")"
 pvpython="$(ls "$root"/usr/bin/pvpython3* 2>/dev/null | head -n 1)"
 [ -f "$plugin" ] || skip "no plugin at $plugin"
-[ -x "$pvpython" ] || skip "no extracted pvpython under $root"
+[ -x "$pvpython" ] || skip "no pvpython under $root (python3-paraview)"
+echo "ParaView $(sed -n 's/^paraview_version=//p' "$VO_PARAVIEW_ENV"), pvpython $pvpython"
 [ "$test" = Distributed ] || [ "$test" = Server ] || [ -f "$VO_DATA/headsq.mha" ] || skip "no $VO_DATA/headsq.mha"
 rm -rf "$VO_OUT" && mkdir -p "$VO_OUT"
 export VO_PLUGIN="$plugin" VO_PYTHON3_PARAVIEW="$root" VO_OUT VO_DATA
@@ -68,7 +72,7 @@ run_pvbatch() {
 case "$test" in
   Render)
     run_pvpython "$here/TestVarianceOcclusionParaViewRender.py" || exit 1
-    PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
+    PYTHONPATH="$VO_VTK_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK_LIBDIR" \
       /usr/bin/python3 "$here/compare-render.py" "$VO_OUT" "$VO_DATA" "$VO_BASELINE"
     ;;
   State)
@@ -102,7 +106,7 @@ case "$test" in
         { cat "$VO_OUT/one-rank.log"; echo "FAILED: no message for data on one rank"; exit 1; }
       echo "a .mha on rank 0 only: the run ended, with the message"
     fi
-    PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
+    PYTHONPATH="$VO_VTK_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK_LIBDIR" \
       /usr/bin/python3 "$script" compare "$VO_OUT/np1" "$VO_OUT/np2"
     ;;
   Server)
@@ -147,7 +151,7 @@ case "$test" in
     cat "$VO_OUT/server.log"
     [ "$client" -eq 0 ] && [ -f "$VO_OUT/server-hard.png" ] || { echo "FAILED: client"; exit 1; }
     grep -q '"ranks": 2' "$VO_OUT/server.json" || { echo "FAILED: the server has not 2 ranks"; exit 1; }
-    PYTHONPATH="$VO_VTK91_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK91_LIBDIR" \
+    PYTHONPATH="$VO_VTK_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK_LIBDIR" \
       /usr/bin/python3 "$script" compare "$VO_OUT/np1" "$VO_OUT/server"
     ;;
   *) echo "unknown test $test"; exit 2 ;;

@@ -28,7 +28,7 @@
 #include "vtkSOADataArrayTemplate.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkVarianceOcclusionOpenGL.h"
 
 #include <glm/gtc/packing.hpp>
 

@@ -18,6 +18,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperTimeSeries.cxx
   TestVarianceOcclusionMapperCompositeIsosurfaces.cxx
   TestVarianceOcclusionMapperLightingTerms.cxx
+  TestVarianceOcclusionMapperShaderDialect.cxx
   TestVarianceOcclusionMapperCompositeReference.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
