@@ -22,6 +22,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
+#include "vtkVersionMacros.h"
 
 #include <vtksys/SystemInformation.hxx>
 
@@ -46,6 +47,24 @@
 #endif
 
 vtkStandardNewMacro(vtkVarianceOcclusionMap);
+
+namespace
+{
+/**
+ * Whether the pipeline asked @a algorithm to stop. VTK 9.3 and later ask
+ * through CheckAbort, which also marks the output aborted (the pipeline
+ * then empties it and sets vtkAlgorithm::ABORTED); before 9.3, through
+ * AbortExecute alone.
+ */
+bool vtkVarianceOcclusionCheckAbort(vtkAlgorithm* algorithm)
+{
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+  return algorithm->CheckAbort();
+#else
+  return algorithm->GetAbortExecute() != 0;
+#endif
+}
+}
 
 namespace
 {
@@ -1310,7 +1329,7 @@ int vtkVarianceOcclusionMap::RequestData(
     {
       lastReported = fraction;
       this->UpdateProgress(fraction);
-      if (this->GetAbortExecute())
+      if (vtkVarianceOcclusionCheckAbort(this))
       {
         abortFlag = true;
       }

@@ -2,6 +2,7 @@
 
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -378,6 +379,79 @@ bool IsNrrdField(const std::string& key)
   return false;
 }
 
+/// A NRRD vector, "(x,y,z)": numbers between parentheses, split by commas.
+bool IsNrrdVector(const std::string& text)
+{
+  const std::string vector = Trim(text);
+  if (vector.size() < 2 || vector.front() != '(' || vector.back() != ')')
+  {
+    return false;
+  }
+  std::string inner = vector.substr(1, vector.size() - 2);
+  for (char& c : inner)
+  {
+    c = c == ',' ? ' ' : c;
+  }
+  std::istringstream stream(inner);
+  std::string word;
+  size_t count = 0;
+  while (stream >> word)
+  {
+    count += Reals(word, 1) ? 1 : 0;
+  }
+  return count > 0 && Reals(inner, count) &&
+    std::count(vector.begin(), vector.end(), ',') + 1 == static_cast<long>(count);
+}
+
+/**
+ * The NRRD fields VTK's reader parses as numbers, checked before it sees
+ * them: VTK 9.6's reader takes each parse as a success and aborts the
+ * process (an assertion in its vendored scnlib) on a word that is not a
+ * number. Empty when they all hold numbers.
+ */
+std::string CheckNrrdNumbers(const std::string& path, std::map<std::string, std::string>& fields)
+{
+  if (fields.count("spacings"))
+  {
+    std::istringstream stream(fields["spacings"]);
+    std::string word;
+    while (stream >> word)
+    {
+      if (!Reals(word, 1) && Lower(word) != "nan")
+      {
+        return "'" + path + "' has spacings '" + fields["spacings"].substr(0, 40) +
+          "': numbers or nan";
+      }
+    }
+  }
+  std::vector<double> values;
+  if (fields.count("space dimension") &&
+    (!Integers(fields["space dimension"], values) || values.size() != 1))
+  {
+    return "'" + path + "' has space dimension '" + fields["space dimension"].substr(0, 20) +
+      "': a whole number";
+  }
+  if (fields.count("space origin") && !IsNrrdVector(fields["space origin"]))
+  {
+    return "'" + path + "' has space origin '" + fields["space origin"].substr(0, 40) +
+      "': a vector such as (0,0,0)";
+  }
+  if (fields.count("space directions"))
+  {
+    std::istringstream stream(fields["space directions"]);
+    std::string word;
+    while (stream >> word)
+    {
+      if (word != "none" && !IsNrrdVector(word))
+      {
+        return "'" + path + "' has space directions '" + fields["space directions"].substr(0, 40) +
+          "': vectors such as (1,0,0), or none";
+      }
+    }
+  }
+  return std::string();
+}
+
 bool IsNrrdEnd(const std::string& line)
 {
   return line.empty();
@@ -429,6 +503,11 @@ std::string CheckNrrd(const std::string& path, double memoryBudget)
       return "'" + path + "' gives '" + key + "' before its dimension";
     }
     fields[key] = Trim(line.substr(colon + 2));
+  }
+  error = CheckNrrdNumbers(path, fields);
+  if (!error.empty())
+  {
+    return error;
   }
   std::vector<double> values;
   if (!Integers(fields["dimension"], values) || values.size() != 1 ||

@@ -5,6 +5,8 @@ Loads the plugin, shows headsq.mha as "Variance Occlusion Volume" at the
 skin (500), opaque, from a fixed camera at 300x300, and writes:
   occlusion.png          OutputMode "Occlusion Only" (grey = 1 - occlusion)
   phong.png              shaded, occlusion and shadows off
+  phong-unrefined.png    the same without refinement, as VTK finds crossings
+  stock-phong.png        ParaView's own "Volume" representation, same view
   occlusion-shadows.png  shaded, the default occlusion plus soft shadows
   composite.png, slice.png  the other blend modes ParaView offers
   camera.json            the camera and isovalue, for the VTK side.
@@ -27,6 +29,18 @@ display.VarianceOcclusionOutputMode = "Shaded"
 display.VarianceOcclusionAmbientOcclusion = 0
 display.VarianceOcclusionShadowMode = "None"
 vop.save(view, "phong.png")
+
+# The same Phong picture, unrefined as VTK's own crossings are, and
+# ParaView's stock "Volume" representation, which must draw it too: where a
+# ParaView draws another picture than the baseline's, this says whether
+# ParaView's and VTK's own lighting changed, or only the plugin's.
+refinement = display.VarianceOcclusionNumberOfRefinementSteps
+display.VarianceOcclusionNumberOfRefinementSteps = 0
+vop.save(view, "phong-unrefined.png")
+display.VarianceOcclusionNumberOfRefinementSteps = refinement
+display.SetRepresentationType("Volume")
+vop.save(view, "stock-phong.png")
+display.SetRepresentationType(vop.REPRESENTATION)
 
 display.VarianceOcclusionAmbientOcclusion = 1
 display.VarianceOcclusionShadowMode = "Soft"

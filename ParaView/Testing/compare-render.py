@@ -14,8 +14,12 @@
    is brighter than phong.png by more than 2/255, and the mean drops by at
    least 2/255.
 3. The baseline (Data/TestVarianceOcclusionParaViewRender.png, the
-   occlusion plus soft shadows picture): mean |difference| <= 3/255, at most
-   2% of pixels off by more than 32/255. A correct picture shows the
+   occlusion plus soft shadows picture, or an alternate _1, _2, ... for a
+   ParaView whose own lighting draws differently; the closest is judged):
+   mean |difference| <= 3/255, at most 2% of pixels off by more than 32/255.
+   The Phong picture without refinement must be what ParaView's stock
+   "Volume" representation draws (mean <= 1/255): that is what shows a
+   picture changed with ParaView's VTK, not with the plugin. A correct picture shows the
    blue skin of the head from the front and above (the face on the left,
    the right ear on the right), the open top of the scan dark inside (the
    rim occludes it), darker under the nose, around the mouth and chin and
@@ -140,13 +144,37 @@ check("occlusion+shadows brighter than Phong by", brighter * 255, brighter * 255
 drop = (phong - shadowed).mean()
 check("mean darkening by occlusion+shadows", drop * 255, drop * 255 >= 2.0, "%.2f/255 (>= 2)")
 
-# 3. The baseline.
-base = read_png(baseline)
-if base.shape != shadowed.shape:
+# 3. The baseline, and ParaView's own lighting. The unrefined Phong picture
+# must be the stock "Volume" representation's (the repository's drop-in
+# tolerance). A ParaView whose own lighting draws another picture has a
+# baseline of its own: TestVarianceOcclusionParaViewRender_N.png, as VTK's
+# test driver takes alternates; the closest one is judged.
+stock = read_png(os.path.join(out, "stock-phong.png"))
+unrefined = read_png(os.path.join(out, "phong-unrefined.png"))
+if stock.shape != unrefined.shape:
+    check("stock Phong size", 0.0, False, "%g: differs")
+else:
+    diff = np.abs(stock - unrefined).max(axis=2)
+    check("unrefined Phong against stock ParaView", diff.mean() * 255, diff.mean() * 255 <= 1.0,
+          "%.3f/255 (<= 1)")
+candidates = [baseline]
+stem, extension = os.path.splitext(baseline)
+while os.path.exists("%s_%d%s" % (stem, len(candidates), extension)):
+    candidates.append("%s_%d%s" % (stem, len(candidates), extension))
+best = None
+for candidate in candidates:
+    base = read_png(candidate)
+    if base.shape == shadowed.shape:
+        diff = np.abs(base - shadowed).max(axis=2)
+        mean = float(diff.mean())
+        if best is None or not mean >= best[0]:
+            best = (mean, diff, os.path.basename(candidate))
+if best is None:
     check("baseline size", 0.0, False, "%g: differs")
 else:
-    diff = np.abs(base - shadowed).max(axis=2)
-    check("baseline mean |difference|", diff.mean() * 255, diff.mean() * 255 <= 3.0, "%.3f/255 (<= 3)")
+    mean, diff, name = best
+    print("%-44s %s of %d" % ("closest baseline", name, len(candidates)))
+    check("baseline mean |difference|", mean * 255, mean * 255 <= 3.0, "%.3f/255 (<= 3)")
     check("baseline pixels off by > 32/255", (diff > 32 / 255).mean(), (diff > 32 / 255).mean() <= 0.02,
           "%.5f (<= 0.02)")
 

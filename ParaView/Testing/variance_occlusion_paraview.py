@@ -23,6 +23,7 @@ DATA = os.environ["VO_DATA"]
 OUT = os.environ["VO_OUT"]
 SIZE = [300, 300]
 HEADSQ_SKIN = 500.0
+REPRESENTATION = os.environ.get("VO_REPRESENTATION", "Variance Occlusion Volume")
 
 # Every property the plugin adds, with a value other than its default (the
 # state test writes these, the render test reads them as names).
@@ -76,7 +77,7 @@ def headsq_scene():
     view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
     display = pvs.Show(reader, view)
-    display.SetRepresentationType(os.environ.get("VO_REPRESENTATION", "Variance Occlusion Volume"))
+    display.SetRepresentationType(REPRESENTATION)
     pvs.ColorBy(display, ("POINTS", "MetaImage"))
     lo, hi = reader.PointData["MetaImage"].GetRange()
     # Opaque everywhere: the isosurface saturates the ray, as on the VTK side.

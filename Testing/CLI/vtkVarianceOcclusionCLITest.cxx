@@ -274,8 +274,27 @@ int WriteVolumes(const std::string& dir)
 // vtkTesting forgives differences below about 100 levels (summed over RGB)
 // and one-pixel shifts: a changed light or isovalue passes it. Rendering is
 // deterministic on this platform, so also require that at most 0.1% of the
-// pixels differ by more than 8 levels in any channel.
+// pixels differ by more than 8 levels in any channel, from the baseline or
+// from one of its alternates (NAME_1.png, NAME_2.png, ... as vtkTesting
+// takes them: where VTK's own lighting draws differently, each VTK has one).
+bool StrictlyEqualToOne(const std::string& imageFile, const std::string& baselineFile);
 bool StrictlyEqual(const std::string& imageFile, const std::string& baselineFile)
+{
+  const std::string stem = baselineFile.substr(0, baselineFile.size() - 4);
+  std::string candidate = baselineFile;
+  for (int alternate = 1; vtksys::SystemTools::FileExists(candidate); ++alternate)
+  {
+    std::printf("%s: ", vtksys::SystemTools::GetFilenameName(candidate).c_str());
+    if (StrictlyEqualToOne(imageFile, candidate))
+    {
+      return true;
+    }
+    candidate = stem + "_" + std::to_string(alternate) + ".png";
+  }
+  return false;
+}
+
+bool StrictlyEqualToOne(const std::string& imageFile, const std::string& baselineFile)
 {
   vtkNew<vtkPNGReader> image, baseline;
   image->SetFileName(imageFile.c_str());

@@ -13,6 +13,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkLight.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -21,6 +22,7 @@
 #include "vtkRTAnalyticSource.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkVersionMacros.h"
 
 #include <cstdio>
 #include <vector>
@@ -125,7 +127,14 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
 
   // Abort from the observer once the build is under way. Only the calling
   // thread fires events, and it stops at its next check: the event that asked
-  // for the abort is the last one, whichever thread did how much of the work.
+  // for the abort is the map's last one, whichever thread did how much of the
+  // work. What follows is VTK's contract, which changed in 9.3:
+  //  - before 9.3 the pipeline sends no more progress after an abort, and
+  //    clears AbortExecute when the next execution starts;
+  //  - from 9.3 it always ends with a ProgressEvent of 1.0, empties the
+  //    output of an algorithm whose CheckAbort said so and sets ABORTED in
+  //    its output information, and leaves AbortExecute set for the caller
+  //    to clear.
   log.Values.clear();
   log.AbortAt = 0.1;
   source->SetMaximum(260.0);
@@ -133,15 +142,29 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   // GetNumberOfBuilds counts finished builds: an aborted one leaves it.
   auto honoured = [&](int builds)
   {
+    std::vector<double> ours = log.Values;
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    const bool pipelineEnd = !ours.empty() && ours.back() == 1.0;
+    if (pipelineEnd)
+    {
+      ours.pop_back();
+    }
+    const bool contract =
+      pipelineEnd && map->GetOutputInformation(0)->Get(vtkAlgorithm::ABORTED()) == 1;
+    map->SetAbortExecute(0);
+#else
+    const bool contract = true;
+#endif
     int asked = 0;
-    for (double v : log.Values)
+    for (double v : ours)
     {
       asked += v >= log.AbortAt ? 1 : 0;
     }
-    const double last = log.Values.empty() ? 0.0 : log.Values.back();
-    std::printf("  aborted at progress %.3f after %zu events, build %d, %d levels\n", last,
-      log.Values.size(), map->GetNumberOfBuilds(), map->GetNumberOfBuiltLevels());
-    return map->GetNumberOfBuilds() == builds && map->GetNumberOfBuiltLevels() == 0 &&
+    const double last = ours.empty() ? 0.0 : ours.back();
+    std::printf("  aborted at progress %.3f after %zu events, build %d, %d levels%s\n", last,
+      ours.size(), map->GetNumberOfBuilds(), map->GetNumberOfBuiltLevels(),
+      contract ? "" : "; VTK's abort contract is not met");
+    return contract && map->GetNumberOfBuilds() == builds && map->GetNumberOfBuiltLevels() == 0 &&
       map->GetOutput()->GetNumberOfBlocks() == 0 && asked == 1 && last >= log.AbortAt && last < 1.0;
   };
   ok &= Report("AbortExecute stops the build at the next check", honoured(4));

@@ -17,9 +17,11 @@
 // VTK error) and only darken: the mean signed difference from the
 // unoccluded picture must not be positive.
 //
-// A further case: seven lights, which overflow VTK's arrays of six. The
-// mapper must warn and light the volume with the first six, so that its
-// picture equals the stock mapper's with six lights.
+// A further case: seven lights. VTK 9.1 copies the lights into arrays of
+// six, which seven overflow: the mapper must warn and light the volume with
+// the first six, so that its picture equals the stock mapper's with six
+// lights. VTK 9.2 and later draw any number: the picture must equal
+// stock's with seven, and nothing is said.
 
 #include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
@@ -31,6 +33,7 @@
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkVersionMacros.h"
 
 #include <cmath>
 #include <cstdio>
@@ -115,16 +118,28 @@ bool SevenLights(vtkRenderWindow* window)
       vtkVarianceOcclusionDropIn::ThreeQuarterCamera(renderer);
     };
   };
-  const auto reference = Render(window, Scene{ "six lights", true, build(6) }, Stock());
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+  const int stockLights = 6;
+  const bool warningExpected = true;
+#else
+  const int stockLights = 7;
+  const bool warningExpected = false;
+#endif
+  const auto reference = Render(window, Scene{ "stock lights", true, build(stockLights) }, Stock());
   vtkNew<vtkTest::ErrorObserver> warnings;
   const auto picture =
     Render(window, Scene{ "seven lights", true, build(7) }, Ours(0, false, warnings));
   const Difference d = ComparePictures(reference, picture);
   const bool warned =
     warnings->GetWarning() && warnings->GetWarningMessage().find("at most 6") != std::string::npos;
-  const bool ok = warned && d.Mean <= 1.0 && d.Off <= 0.005;
-  std::printf("%-52s %8.3f %8.3f%%  %s%s\n", "seven lights (against stock with six)", d.Mean,
-    100.0 * d.Off, ok ? "ok" : "FAILED", warned ? "" : " (no warning)");
+  const bool ok = warned == warningExpected && !(warnings->GetWarning() && !warned) &&
+    d.Mean <= 1.0 && d.Off <= 0.005;
+  const std::string what = "seven lights (against stock with " + std::to_string(stockLights) + ")";
+  std::printf("%-52s %8.3f %8.3f%%  %s%s\n", what.c_str(), d.Mean, 100.0 * d.Off,
+    ok ? "ok" : "FAILED",
+    warned == warningExpected ? ""
+      : warningExpected       ? " (no warning)"
+                              : " (a warning)");
   return ok;
 }
 }

@@ -20,7 +20,13 @@ for wanted in libvtkRenderingVarianceOcclusion.so VarianceOcclusionConfig.cmake 
     missing=1
   fi
 done
-for wanted in libvtk9.1 python3-vtk9; do
+# The Debian package of the VTK library this build linked (libvtk9.1 on
+# Debian 12, libvtk9.3t64 on 13, libvtk9.6 on unstable).
+library="$(find "$build" -name 'libvtkRenderingVarianceOcclusion.so*' -type f | head -n 1)"
+common="$(ldd "$library" | sed -n 's/.*=> \(.*libvtkCommonCore[^ ]*\) .*/\1/p' | head -n 1)"
+vtk_package="$(dpkg-query -S "$(readlink -f "$common")" 2> /dev/null | head -n 1 | cut -d: -f1)"
+[ -n "$vtk_package" ] || { echo "no Debian package holds $common, the VTK library linked"; exit 1; }
+for wanted in "$vtk_package" python3-vtk9; do
   if ! grep -q "$wanted" <<< "$depends"; then
     echo "the package does not depend on $wanted (Depends: $depends)"
     missing=1
