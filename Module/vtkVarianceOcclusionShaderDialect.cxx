@@ -5,7 +5,7 @@
 #include <bitset>
 
 // Every string below is VTK's: a form a supported VTK writes in its
-// generated fragment shader. docs/design.md tabulates them.
+// generated fragment shader. docs/vtk-dialects.md tabulates them.
 const char* const vtkVarianceOcclusionShaderDialect::DeclarationTag = "//VTK::Picking::Dec";
 const char* const vtkVarianceOcclusionShaderDialect::InitializationTag = "//VTK::Shading::Init";
 const char* const vtkVarianceOcclusionShaderDialect::SampleTag = "//VTK::Shading::Impl";

@@ -14,7 +14,7 @@
  * identifiers the injected code cannot do without are errors instead: the
  * volume then renders as VTK renders it. ForceFallback makes a piece
  * missing whatever the shader holds, as a VTK that wrote it differently
- * would; the tests use it to run every fallback. docs/design.md has the
+ * would; the tests use it to run every fallback. docs/vtk-dialects.md has the
  * table of pieces, forms and fallbacks.
  *
  * @sa vtkVarianceOcclusionPass

@@ -179,7 +179,11 @@ int TestVarianceOcclusionMapPipeline(int, char*[])
   source->SetMaximum(265.0);
   map->Update();
   vtkSMPTools::Initialize(0);
-  const double stoppedAt = log.Values.empty() ? 1.0 : log.Values.back();
+  // The map's own last event: VTK 9.3+ ends every execution with 1.0.
+  const size_t pipelineEnd =
+    VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0) && !log.Values.empty() ? 1 : 0;
+  const double stoppedAt =
+    log.Values.size() > pipelineEnd ? log.Values[log.Values.size() - 1 - pipelineEnd] : 1.0;
   ok &= Report("with one thread it stops before 0.14", honoured(4) && stoppedAt < 0.14);
 
   // The next change builds again, completely.
