@@ -15,10 +15,13 @@ namespace
 {
 std::bitset<vtkVarianceOcclusionShaderDialect::NumberOfPieces> ForcedFallbacks;
 
-// VTK's globals and functions the injected code reads (VTK 9.0 to 9.6).
+// VTK's globals, uniforms and functions the injected code reads (every one
+// in VTK 9.1 to 9.6).
 constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalarsRange",
-  "in_cellStep", "ip_inverseTextureDataAdjusted", "computeLighting", "computeColor",
-  "computeOpacity" };
+  "in_cellStep", "in_cellSpacing", "ip_inverseTextureDataAdjusted", "computeLighting",
+  "computeColor", "computeOpacity", "g_dataPos", "g_dirStep", "g_fragColor", "g_skip", "g_exit",
+  "g_currentT", "g_terminatePointMax", "in_volume", "in_volume_scale", "in_volume_bias",
+  "in_texMin", "in_texMax" };
 
 // The index of the material coefficients in computeLighting: 9.1 to 9.3
 // index them by the function's component, 9.4 and later by a local that

@@ -52,7 +52,8 @@ if ! installed python3-paraview; then
     file="python3-paraview_${version/*:/}_$(dpkg --print-architecture).deb"
     if [ ! -f "/var/cache/apt/archives/$file" ]; then
       echo "setup: python3-paraview would remove python3-vtk9; downloading it for extraction only"
-      (cd /var/cache/apt/archives && $sudo apt-get download -qq "python3-paraview=$version")
+      (cd /var/cache/apt/archives &&
+        $sudo apt-get download -qq -o APT::Sandbox::User=root "python3-paraview=$version")
     fi
   else
     echo "setup: installing python3-paraview"

@@ -6,7 +6,7 @@ Run by run-pvpython-test.sh Distributed under
 (np 1 and np 2), which writes $VO_OUT/NAME-MODE.png for each mode and
 NAME.json (the number of ranks), and then
   /usr/bin/python3 TestVarianceOcclusionParaViewDistributed.py compare A B
-(Debian's VTK 9.1 and numpy: no ParaView module is imported there), which
+(the system VTK and numpy: no ParaView module is imported there), which
 compares A-MODE.png with B-MODE.png.
 
 The scene: ParaView's Wavelet source, 96^3 points, which pvbatch splits
@@ -47,9 +47,9 @@ MODES = ("occlusion", "soft", "both", "hard")
 
 
 def import_paraview():
-    """paraview.simple, from the extracted ParaView: pvbatch prepends
-    //lib/python3/dist-packages, Debian's VTK 9.1 modules, which crash
-    ParaView's VTK 9.2 process."""
+    """paraview.simple, from python3-paraview (extracted, or installed):
+    pvbatch prepends //lib/python3/dist-packages, the system VTK's modules,
+    which crash a ParaView with a VTK of its own."""
     modules = os.path.join(os.environ["VO_PYTHON3_PARAVIEW"], "usr/lib/python3/dist-packages")
     sys.path[:] = [modules] + [p for p in sys.path if p != modules and
                                os.path.normpath(p) != "/lib/python3/dist-packages"]

@@ -1,4 +1,4 @@
-"""/usr/bin/python3 (VTK 9.1): the plugin's XML against the C++ mapper.
+"""/usr/bin/python3 (the system VTK): the plugin's XML against the C++ mapper.
 
 Needs no ParaView. For every property of
 ParaView/Plugin/Representation/VarianceOcclusionRepresentation.xml

@@ -1,10 +1,10 @@
-"""/usr/bin/python3 (VTK 9.1): the numeric oracle of the plugin's pictures.
+"""/usr/bin/python3 (the system VTK): the numeric oracle of the plugin's pictures.
 
-1. Occlusion: renders headsq with the VTK 9.1 build's
+1. Occlusion: renders headsq with the main build's
    vtkVarianceOcclusionVolumeMapper, same data, isovalue, camera, size and
    occlusion-only output as the pvpython run, and compares the two grey
    images over the pixels either covers. The shader is the same source
-   compiled into two VTKs; what may differ is VTK's ray setup (9.1 against
+   compiled into two VTKs (or one, where ParaView shares the system's); what may differ is VTK's ray setup (9.1 against
    9.2) and rounding, so the tolerance is that of the repository's own
    mapper-against-stock checks: mean |difference| <= 1/255 (measured 0.006) and at most 1% of
    the pixels off by more than 32/255; and the surfaces must cover the same
@@ -75,7 +75,7 @@ def check(name, value, ok, text):
         failures.append(name)
 
 
-# 1. The VTK 9.1 side.
+# 1. The system VTK's side.
 reader = vtkMetaImageReader()
 reader.SetFileName(os.path.join(data, "headsq.mha"))
 mapper = vo.vtkVarianceOcclusionVolumeMapper()
@@ -126,11 +126,11 @@ check("occlusion image sizes", float(vtk_side.shape == pv_side.shape), vtk_side.
 if vtk_side.shape == pv_side.shape:
     vtk_mask, pv_mask = vtk_side > 1.5 / 255, pv_side > 1.5 / 255
     covered = vtk_mask | pv_mask
-    check("surface pixels (VTK 9.1 side)", vtk_mask.mean(), vtk_mask.mean() > 0.2, "%.4f of the image")
+    check("surface pixels (system VTK side)", vtk_mask.mean(), vtk_mask.mean() > 0.2, "%.4f of the image")
     check("surface coverage differs", (vtk_mask ^ pv_mask).mean(), (vtk_mask ^ pv_mask).mean() <= 0.005,
           "%.5f of the image (<= 0.005)")
     diff = np.abs(vtk_side - pv_side)[covered]
-    check("occlusion mean |ParaView - VTK 9.1|", diff.mean() * 255, diff.mean() * 255 <= 1.0,
+    check("occlusion mean |ParaView - system VTK|", diff.mean() * 255, diff.mean() * 255 <= 1.0,
           "%.3f/255 (<= 1)")
     check("occlusion pixels off by > 32/255", (diff > 32 / 255).mean(), (diff > 32 / 255).mean() <= 0.01,
           "%.5f (<= 0.01)")

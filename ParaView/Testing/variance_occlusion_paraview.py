@@ -2,10 +2,11 @@
 
 Import this before anything of ParaView's. pvpython prepends
 //lib/python3/dist-packages (a landmark search from /lib/x86_64-linux-gnu),
-where Debian's VTK 9.1 vtkmodules live; importing those into ParaView's VTK
-9.2 process crashes it. So that entry goes, and the extracted
-python3-paraview modules ($VO_PYTHON3_PARAVIEW) come first. The test driver
-(run-pvpython-test.sh) sets the environment.
+where the system VTK's vtkmodules live; importing those into a ParaView
+with a VTK of its own (5.11, 5.13) crashes it. So that entry goes, and
+python3-paraview's modules ($VO_PYTHON3_PARAVIEW: its extracted copy, or /
+where it is installed and shares the system VTK) come first. The test
+driver (run-pvpython-test.sh) sets the environment.
 """
 import json
 import math
