@@ -6,6 +6,10 @@
 
 // Every string below is VTK's: a form a supported VTK writes in its
 // generated fragment shader. docs/vtk-dialects.md tabulates them.
+//
+// The declarations go at Picking::Dec, after VTK's color and lighting
+// functions, and keep the tag for VTK (DepthPeeling::Dec, the last one, is
+// consumed by vtkDualDepthPeelingPass before VTK sees it).
 const char* const vtkVarianceOcclusionShaderDialect::DeclarationTag = "//VTK::Picking::Dec";
 const char* const vtkVarianceOcclusionShaderDialect::InitializationTag = "//VTK::Shading::Init";
 const char* const vtkVarianceOcclusionShaderDialect::SampleTag = "//VTK::Shading::Impl";

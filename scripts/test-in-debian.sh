@@ -80,8 +80,11 @@ if [ -d "$source_dir/../shared" ]; then
 fi
 
 mkdir -p "$root/build/src"
+# By content, and stamped with the time of the copy: a file that differs
+# from the chroot's copy is newer than what was built from it, whichever
+# tree (a clone, the work tree) it came from.
 (cd "$source_dir" && git ls-files -z --cached --others --exclude-standard) |
-  rsync -a --delete --from0 --files-from=- "$source_dir/" "$root/build/src/"
+  rsync -rlpD --checksum --from0 --files-from=- "$source_dir/" "$root/build/src/"
 # rsync --files-from deletes nothing: drop what is no longer in the tree.
 (cd "$source_dir" && git ls-files --cached --others --exclude-standard | sort) > "$root/build/files.txt"
 (cd "$root/build/src" && find . -type f -printf '%P\n' | sort) |

@@ -161,6 +161,9 @@ vo_cli_bad(MemoryLimit "more than the memory budget of 0 MiB" --memory-limit 0.0
 vo_cli_bad(Channels "ElementNumberOfChannels = 1000" "${_cli_volumes}/channels.mha")
 vo_cli_bad(NrrdDimension "dimension '5'" "${_cli_volumes}/dimension5.nrrd")
 vo_cli_bad(TruncatedNrrd "the file holds 100: truncated" "${_cli_volumes}/truncated.nrrd")
+# VTK 9.6's NRRD reader aborts the process on a spacing that is no number.
+vo_cli_bad(NrrdSpacings "has spacings 'raw': numbers or nan"
+  "${CMAKE_SOURCE_DIR}/Testing/Data/Fuzz/input-corpus/nrrd-spacings-not-a-number.nrrd")
 vo_cli_bad(UnknownOption "unknown option '--bogus'" --bogus)
 vo_cli_bad(BadNumber "--strength expects a number" --strength abc)
 vo_cli_bad(BadChoice "--shadows expects none, hard or soft" --shadows blurry)

@@ -21,6 +21,8 @@
 //    view-position fallbacks change nothing serially (<= 0.5/255); a
 //    composite sample without computeColor draws no occlusion, so the
 //    picture with occlusion off.
+// 3. On VTK 9.2+, which draws any number of lights, 17 lights get a
+//    warning that the shadows of the first 16 weigh the others.
 
 #include "vtkVarianceOcclusionShaderDialect.h"
 #include "vtkVarianceOcclusionTestDropInScenes.h"
@@ -39,6 +41,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -268,5 +271,21 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
     Dialect::ClearForcedFallbacks();
     render(fallback.Composite); // nothing missing again, for the next warning
   }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+  // More lights than shadows are marched for: VTK 9.2+ draws them all, and
+  // the mapper says whose visibility weighs the others.
+  mapper = newMapper();
+  mapper->SetBlendModeToIsoSurface();
+  renderer->RemoveAllLights();
+  for (int l = 0; l < 17; ++l)
+  {
+    const double position[3] = { std::cos(0.37 * l), std::sin(0.37 * l), 0.5 };
+    SceneLight(renderer, position, 0.05, 0.05, 0.05);
+  }
+  observer->Clear();
+  window->Render();
+  ok &= Report("17 lights: a warning that the first 16 weigh the others",
+    observer->GetWarning() && Contains(observer->GetWarningMessage(), "the first 16 weigh"));
+#endif
   return ok ? 0 : 1;
 }
