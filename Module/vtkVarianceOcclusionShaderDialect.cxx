@@ -51,6 +51,9 @@ constexpr const char* ExactViewPositions[] = { "g_texToView * vec4(g_dataPos, 1.
   "in_textureDatasetMatrix[0] * vec4(g_dataPos, 1.0)" };
 
 constexpr const char* NormalTransform = "in_textureToEye[0] * vec4(";
+// VTK 9.4+ opens computeLighting with the index of its coefficients, lit or
+// not.
+constexpr const char* LightingComponentDeclaration = "int lightingComponent";
 constexpr const char* LightingSignature = "vec4 computeLighting(";
 
 /// The body of computeLighting, braces included: [open, close].
@@ -218,6 +221,17 @@ void vtkVarianceOcclusionShaderDialect::Detect(
       break;
     }
   }
+  // VTK declares its lights whether or not the volume is shaded; an
+  // unshaded computeLighting reads no coefficient at all.
+  bool lit = false;
+  for (const char* name : CoefficientNames)
+  {
+    lit = lit || Contains(body, std::string(name) + "[");
+  }
+  if (!lit && !ForcedFallbacks.test(LightingCoefficients))
+  {
+    this->Ambient = NoLights;
+  }
   if (this->Ambient != NoLights || !this->Found[LightModel])
   {
     if (this->Missing(LightingCoefficients, coefficients,
@@ -260,13 +274,15 @@ void vtkVarianceOcclusionShaderDialect::Detect(
 
   // Which VTKs write what was found: 9.4 indexes the coefficients by
   // lightingComponent, 9.2 sizes the lights by a #define, 9.1 fixes six.
-  const char* writer = this->CoefficientIndex == "lightingComponent" ? "VTK 9.4+"
-    : this->LightCount == "TOTAL_NUMBER_LIGHTS"                      ? "VTK 9.2 to 9.3"
-    : this->FixedLightArraySize == 6                                 ? "VTK 9.1"
-                                                                     : "VTK 9.1 to 9.3";
-  this->Name = std::string(writer) + " lighting: " + lights + ", coefficients " +
-    (this->CoefficientIndex.empty() ? std::string("split")
-                                    : "[" + this->CoefficientIndex + "] scaled") +
+  const bool lightingComponent = Contains(body, LightingComponentDeclaration);
+  const char* writer = lightingComponent        ? "VTK 9.4+"
+    : this->LightCount == "TOTAL_NUMBER_LIGHTS" ? "VTK 9.2 to 9.3"
+    : this->FixedLightArraySize == 6            ? "VTK 9.1"
+                                                : "VTK 9.1 to 9.3";
+  const std::string terms = this->Ambient == NoLights ? std::string("unused")
+    : this->CoefficientIndex.empty()                  ? std::string("split")
+                                                      : "[" + this->CoefficientIndex + "] scaled";
+  this->Name = std::string(writer) + " lighting: " + lights + ", coefficients " + terms +
     ", view position " +
     (this->View == ViewPositionMirrored   ? "mirrored"
         : this->View == ViewPositionExact ? "exact"

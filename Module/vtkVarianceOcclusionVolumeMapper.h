@@ -54,8 +54,9 @@
  * Where the occlusion cannot apply (several inputs or a vtkMultiVolume, cell
  * scalars, a 2-D transfer function or a mask, a VTK whose shader template
  * lacks a tag the injection needs) it warns once and renders exactly as the
- * superclass. More than six lights, which overflow VTK's arrays, are cut to
- * the first six with a warning.
+ * superclass. On VTK 9.1, more than six lights, which overflow its arrays,
+ * are cut to the first six with a warning; later VTKs draw any number.
+ * GetShaderDialect says what the injection found in VTK's shader.
  *
  * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionGPUMapBuilder vtkVarianceOcclusionPass
  * vtkOpenGLGPUVolumeRayCastMapper

@@ -21,7 +21,8 @@
 //    view-position fallbacks change nothing serially (<= 0.5/255); a
 //    composite sample without computeColor draws no occlusion, so the
 //    picture with occlusion off.
-// 3. On VTK 9.2+, which draws any number of lights, 17 lights get a
+// 3. Unshaded, there is nothing to scale and nothing may be reported.
+// 4. On VTK 9.2+, which draws any number of lights, 17 lights get a
 //    warning that the shadows of the first 16 weigh the others.
 
 #include "vtkVarianceOcclusionShaderDialect.h"
@@ -199,6 +200,32 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
           !observer->GetWarning() && !observer->GetError());
     }
   }
+
+  // Unshaded, under the light kit: VTK declares the lights but lights
+  // nothing, so there is nothing to scale and nothing is missing.
+  property->ShadeOff();
+  for (int composite = 0; composite < 2; ++composite)
+  {
+    mapper = newMapper();
+    if (composite)
+    {
+      mapper->SetBlendModeToComposite();
+    }
+    else
+    {
+      mapper->SetBlendModeToIsoSurface();
+    }
+    AddLights(renderer, LightKit);
+    observer->Clear();
+    window->Render();
+    const std::string found = mapper->GetShaderDialect();
+    std::printf("  unshaded: %s\n", found.c_str());
+    ok &= Report(std::string(composite ? "composite" : "isosurface") +
+        ", unshaded: coefficients unused, nothing missing, no warning",
+      Contains(found, "coefficients unused") && mapper->GetShaderDialectProblems().empty() &&
+        !observer->GetWarning() && !observer->GetError());
+  }
+  property->ShadeOn();
 
   // The fallbacks, on the light kit.
   mapper = newMapper();
