@@ -133,10 +133,10 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << vtkVarianceOcclusionShadows << "\n"
                << vtkVarianceOcclusionShading << "\n"
                << vtkVarianceOcclusionRayLoop << "\n"
-               << (this->Shader.Composite ? vtkVarianceOcclusionComposite : "") << "\n"
-               << Dialect::DeclarationTag << "\n";
+               << (this->Shader.Composite ? vtkVarianceOcclusionComposite : "") << "\n";
   std::string source = fragmentShader;
-  vtkShaderProgram::Substitute(source, Dialect::DeclarationTag, declarations.str(), false);
+  vtkShaderProgram::Substitute(source, Dialect::DeclarationTag,
+    Dialect::Injected(declarations.str()) + Dialect::DeclarationTag + "\n", false);
   std::ostringstream levels;
   for (int level = 0; level < this->Shader.Levels; ++level)
   {
@@ -150,7 +150,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
   vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
   vtkShaderProgram::Substitute(source, Dialect::InitializationTag,
-    std::string(Dialect::InitializationTag) + "\n  vo_initialize();\n  vo_distributedRayStart();\n",
+    std::string(Dialect::InitializationTag) + "\n" +
+      Dialect::Injected("  vo_initialize();\n  vo_distributedRayStart();\n"),
     false);
   if (this->Shader.Composite)
   {
@@ -159,8 +160,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
     // sample and this one is composited first, and one that ends the ray
     // hides the sample behind it.
     const std::string crossings = this->Shader.CompositeIsosurfaces
-      ? std::string(vtkVarianceOcclusionImpl) +
-        "\n    if (vo_hitFound)\n    {\n      g_skip = true;\n    }\n"
+      ? Dialect::Injected(std::string(vtkVarianceOcclusionImpl) +
+          "\n    if (vo_hitFound)\n    {\n      g_skip = true;\n    }\n")
       : std::string();
     vtkShaderProgram::Substitute(source, Dialect::SampleTag,
       std::string(CompositeBegin) + "\n" + crossings + Dialect::SampleTag + "\n" + CompositeEnd +
@@ -170,10 +171,11 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   else
   {
     // Replaces VTK's isosurface sample: the crossing and its shading are ours.
-    vtkShaderProgram::Substitute(source, Dialect::SampleTag, vtkVarianceOcclusionImpl, false);
+    vtkShaderProgram::Substitute(
+      source, Dialect::SampleTag, Dialect::Injected(vtkVarianceOcclusionImpl), false);
   }
-  vtkShaderProgram::Substitute(
-    source, Dialect::ExitTag, std::string(Dialect::ExitTag) + "\n  vo_finish();\n", false);
+  vtkShaderProgram::Substitute(source, Dialect::ExitTag,
+    std::string(Dialect::ExitTag) + "\n" + Dialect::Injected("  vo_finish();\n"), false);
   fragmentShader = source;
   this->ShaderInjected = true;
   ++this->ShaderBuilds;

@@ -2,6 +2,7 @@
 
 #include "vtkShaderProgram.h"
 
+#include <algorithm>
 #include <bitset>
 
 // Every string below is VTK's: a form a supported VTK writes in its
@@ -42,7 +43,26 @@ constexpr const char* FixedLightsCount = "uniform int in_numberOfLights;";
 constexpr const char* SizedLightsDeclaration =
   "uniform vec3 in_lightAmbientColor[TOTAL_NUMBER_LIGHTS];";
 constexpr const char* SizedLightsCount = "#define TOTAL_NUMBER_LIGHTS ";
-constexpr const char* AnyLightDeclaration = "in_lightAmbientColor[";
+constexpr const char* AnyLightDeclaration = "uniform vec3 in_lightAmbientColor[";
+
+// Around the code the injection adds.
+constexpr const char* InjectedBegin = "//VO::InjectedBegin\n";
+constexpr const char* InjectedEnd = "//VO::InjectedEnd\n";
+
+/// The shader without the injected code.
+std::string VTKCode(const std::string& shader)
+{
+  std::string code;
+  size_t from = 0;
+  for (size_t begin = shader.find(InjectedBegin); begin != std::string::npos;
+       begin = shader.find(InjectedBegin, from))
+  {
+    const size_t end = shader.find(InjectedEnd, begin);
+    code += shader.substr(from, begin - from);
+    from = end == std::string::npos ? shader.size() : end + std::string(InjectedEnd).size();
+  }
+  return code + shader.substr(std::min(from, shader.size()));
+}
 
 // The view position: VTK 9.1's light kit mirrors the sample; its
 // positional lights and every later VTK transform the sample itself.
@@ -132,10 +152,17 @@ bool vtkVarianceOcclusionShaderDialect::Missing(Piece piece, bool found, const s
 }
 
 //------------------------------------------------------------------------------
-void vtkVarianceOcclusionShaderDialect::Detect(
-  const std::string& shader, bool composite, const char* compositeBegin, const char* compositeEnd)
+std::string vtkVarianceOcclusionShaderDialect::Injected(const std::string& glsl)
+{
+  return InjectedBegin + glsl + (glsl.empty() || glsl.back() == '\n' ? "" : "\n") + InjectedEnd;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionShaderDialect::Detect(const std::string& generated, bool composite,
+  const char* compositeBegin, const char* compositeEnd)
 {
   *this = vtkVarianceOcclusionShaderDialect();
+  const std::string shader = VTKCode(generated);
   this->Found[Tags] = true;
 
   std::string missingIdentifiers;

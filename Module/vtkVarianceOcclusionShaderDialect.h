@@ -90,9 +90,15 @@ public:
   static const char* const ExitTag;
 
   /**
+   * @a glsl between two markers, so that Detect reads VTK's code alone
+   * (the injected code names many of VTK's identifiers itself).
+   */
+  static std::string Injected(const std::string& glsl);
+
+  /**
    * Finds which form of each piece @a fragmentShader, as VTK generated it
-   * (after its replacements), holds. @a composite: the composite sample,
-   * between the two markers, must call computeColor.
+   * (after its replacements), holds; code marked by Injected is skipped. @a composite: the
+   * composite sample, between the two markers, must call computeColor.
    */
   void Detect(const std::string& fragmentShader, bool composite, const char* compositeBegin,
     const char* compositeEnd);
