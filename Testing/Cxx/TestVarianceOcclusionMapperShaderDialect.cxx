@@ -100,6 +100,18 @@ void AddLights(vtkRenderer* renderer, Lights lights)
   renderer->AddLight(spot);
 }
 
+void SetBlendMode(vtkVarianceOcclusionVolumeMapper* mapper, bool composite)
+{
+  if (composite)
+  {
+    mapper->SetBlendModeToComposite();
+  }
+  else
+  {
+    mapper->SetBlendModeToIsoSurface();
+  }
+}
+
 /// The dialect VTK's sources say this VTK writes, for these lights.
 std::string ExpectedWriter(Lights lights)
 {
@@ -168,24 +180,22 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
   ThreeQuarterCamera(renderer);
 
   bool ok = true;
+  // One frame of a new mapper: what it found in VTK's shader.
+  auto renderCase = [&](bool composite, Lights lights)
+  {
+    mapper = newMapper();
+    SetBlendMode(mapper, composite);
+    AddLights(renderer, lights);
+    observer->Clear();
+    window->Render();
+    return mapper->GetShaderDialect();
+  };
   std::printf("VTK %s\n", VTK_VERSION);
   for (int composite = 0; composite < 2; ++composite)
   {
     for (Lights lights : { HeadlightOnly, LightKit, PositionalSpot })
     {
-      mapper = newMapper();
-      if (composite)
-      {
-        mapper->SetBlendModeToComposite();
-      }
-      else
-      {
-        mapper->SetBlendModeToIsoSurface();
-      }
-      AddLights(renderer, lights);
-      observer->Clear();
-      window->Render();
-      const std::string found = mapper->GetShaderDialect();
+      const std::string found = renderCase(composite, lights);
       const std::string what = std::string(composite ? "composite, " : "isosurface, ") +
         (lights == HeadlightOnly ? "headlight"
             : lights == LightKit ? "light kit"
@@ -206,19 +216,7 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
   property->ShadeOff();
   for (int composite = 0; composite < 2; ++composite)
   {
-    mapper = newMapper();
-    if (composite)
-    {
-      mapper->SetBlendModeToComposite();
-    }
-    else
-    {
-      mapper->SetBlendModeToIsoSurface();
-    }
-    AddLights(renderer, LightKit);
-    observer->Clear();
-    window->Render();
-    const std::string found = mapper->GetShaderDialect();
+    const std::string found = renderCase(composite, LightKit);
     std::printf("  unshaded: %s\n", found.c_str());
     ok &= Report(std::string(composite ? "composite" : "isosurface") +
         ", unshaded: coefficients unused, nothing missing, no warning",
@@ -232,14 +230,7 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
   AddLights(renderer, LightKit);
   auto render = [&](bool compositeMode)
   {
-    if (compositeMode)
-    {
-      mapper->SetBlendModeToComposite();
-    }
-    else
-    {
-      mapper->SetBlendModeToIsoSurface();
-    }
+    SetBlendMode(mapper, compositeMode);
     mapper->Modified(); // a new shader build, which detects again
     return RenderAndRead(window);
   };
@@ -302,7 +293,7 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
   // More lights than shadows are marched for: VTK 9.2+ draws them all, and
   // the mapper says whose visibility weighs the others.
   mapper = newMapper();
-  mapper->SetBlendModeToIsoSurface();
+  SetBlendMode(mapper, false);
   renderer->RemoveAllLights();
   for (int l = 0; l < 17; ++l)
   {
