@@ -7,7 +7,8 @@ add_subdirectory(Cli)
 add_library(vtkVarianceOcclusionVolumeCheck STATIC
   VolumeCheck/vtkVarianceOcclusionVolumeHeaderCheck.cxx)
 target_include_directories(vtkVarianceOcclusionVolumeCheck PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(vtkVarianceOcclusionVolumeCheck PUBLIC VTK::vtksys)
+# zlib: the check inflates compressed data to count its voxels.
+target_link_libraries(vtkVarianceOcclusionVolumeCheck PUBLIC VTK::vtksys PRIVATE VTK::zlib)
 
 # The main program: renders a volume (or the built-in scene) to a PNG or in a
 # window. scripts/run-demo.sh runs it. Options, loading, scene and window

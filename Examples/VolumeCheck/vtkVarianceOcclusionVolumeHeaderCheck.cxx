@@ -1,5 +1,7 @@
 #include "vtkVarianceOcclusionVolumeHeaderCheck.h"
 
+#include "vtk_zlib.h"
+
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
@@ -180,15 +182,64 @@ std::string CheckVoxels(const std::string& path, const std::vector<double>& size
   return std::string();
 }
 
+/**
+ * How many bytes the zlib or gzip stream of length bytes at offset in file
+ * inflates to, up to limit; -1 where it is no such stream. MetaIO reads a
+ * short stream into the voxels it allocated and reports nothing, so the
+ * check must count.
+ */
+double InflatedSize(const std::string& file, size_t offset, double length, double limit)
+{
+  std::ifstream stream(file, std::ios::binary);
+  stream.seekg(static_cast<std::streamoff>(offset));
+  z_stream inflater{};
+  if (!stream || inflateInit2(&inflater, 15 + 32) != Z_OK) // 32: zlib or gzip header
+  {
+    return -1.0;
+  }
+  std::vector<unsigned char> input(1 << 16), output(1 << 16);
+  double inflated = 0.0, remaining = length;
+  int status = Z_OK;
+  while (status != Z_STREAM_END && inflated <= limit)
+  {
+    if (inflater.avail_in == 0)
+    {
+      const std::streamsize want =
+        static_cast<std::streamsize>(std::min(remaining, static_cast<double>(input.size())));
+      stream.read(reinterpret_cast<char*>(input.data()), want);
+      const std::streamsize got = stream.gcount();
+      if (got <= 0)
+      {
+        break; // the stream ends before its end marker
+      }
+      remaining -= static_cast<double>(got);
+      inflater.next_in = input.data();
+      inflater.avail_in = static_cast<uInt>(got);
+    }
+    inflater.next_out = output.data();
+    inflater.avail_out = static_cast<uInt>(output.size());
+    status = inflate(&inflater, Z_NO_FLUSH);
+    if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR)
+    {
+      inflated = inflated > 0.0 ? inflated : -1.0;
+      break;
+    }
+    inflated += static_cast<double>(output.size() - inflater.avail_out);
+  }
+  inflateEnd(&inflater);
+  return inflated;
+}
+
 /// The data the header points at: in the file itself from offset, or in
-/// another file. Compressed data must be there and no larger than declared;
-/// raw data must be all there.
+/// another file. Compressed data must be there, no larger than declared, and
+/// inflate to all the voxels; raw data must be all there.
 std::string CheckData(const std::string& path, const std::string& dataFile, size_t offset,
   double bytes, bool compressed, double compressedSize)
 {
   std::string source = path;
   double available = 0.0;
   const double fileLength = static_cast<double>(vtksys::SystemTools::FileLength(path));
+  size_t dataOffset = offset;
   if (dataFile.empty())
   {
     available = fileLength - static_cast<double>(offset);
@@ -203,6 +254,7 @@ std::string CheckData(const std::string& path, const std::string& dataFile, size
       return "'" + path + "' names a data file '" + dataFile + "' that does not exist";
     }
     available = static_cast<double>(vtksys::SystemTools::FileLength(source));
+    dataOffset = 0;
   }
   if (compressed)
   {
@@ -214,6 +266,18 @@ std::string CheckData(const std::string& path, const std::string& dataFile, size
     {
       return "'" + path + "' declares " + Number(compressedSize) +
         " compressed bytes, the file holds " + Number(available);
+    }
+    // MetaIO reads CompressedDataSize bytes where declared, else the rest.
+    const double length = compressedSize >= 0.0 ? compressedSize : available;
+    const double inflated = InflatedSize(source, dataOffset, length, bytes);
+    if (inflated < 0.0)
+    {
+      return "'" + source + "' holds no zlib stream where its compressed data should be";
+    }
+    if (inflated < bytes)
+    {
+      return "'" + path + "' declares " + Number(bytes) + " bytes of voxels, its compressed data " +
+        "inflates to " + Number(inflated) + ": truncated";
     }
     return std::string();
   }

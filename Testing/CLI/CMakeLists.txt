@@ -159,6 +159,9 @@ vo_cli_bad(FiveGigabytes "declares 5368709120 bytes of voxels, the file holds 32
 vo_cli_bad(MemoryLimit "more than the memory budget of 0 MiB" --memory-limit 0.001
   "${_cli_volumes}/scene.mha")
 vo_cli_bad(Channels "ElementNumberOfChannels = 1000" "${_cli_volumes}/channels.mha")
+# MetaIO reads a short zlib stream into its buffer without a word.
+vo_cli_bad(TruncatedCompressed "declares 32768 bytes of voxels, its compressed data inflates to 1000: truncated"
+  "${CMAKE_SOURCE_DIR}/Testing/Data/Fuzz/input-corpus/mha-compressed-stream-truncated.mha")
 vo_cli_bad(NrrdDimension "dimension '5'" "${_cli_volumes}/dimension5.nrrd")
 vo_cli_bad(TruncatedNrrd "the file holds 100: truncated" "${_cli_volumes}/truncated.nrrd")
 # VTK 9.6's NRRD reader aborts the process on a spacing that is no number.
