@@ -2,14 +2,20 @@
 // Ambient occlusion from the map's levels (section 4.2), and the
 // estimator on the level pyramid that soft shadows read.
 
-// The estimate of the fraction at or above t from a level's moments; the
-// estimators are in vtkVarianceOcclusionBounds.glsl, shared with the C++
-// reference renderer.
+// The estimate of the occluding fraction from a level's moments: at or
+// above t, or at or below it while a shadow is marched for a surface seen
+// from inside. The estimators are in vtkVarianceOcclusionBounds.glsl,
+// shared with the C++ reference renderer.
 float vo_estimate(vec4 m, float t)
 {
   if (vo_opacityMap == 1)
   {
     return vo_opacityMapFraction(m.x, vo_mapNormalization.x, vo_mapNormalization.y);
+  }
+  if (vo_seenFromInside)
+  {
+    m = vo_mirroredMoments(m);
+    t = 1.0 - t;
   }
   return vo_estimator == VO_ESTIMATOR_CHEBYSHEV
     ? vo_chebyshevBound(m.xy, t, vo_minimumVariance, vo_varianceNoise)

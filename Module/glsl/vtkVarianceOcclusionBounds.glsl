@@ -30,6 +30,15 @@ VO_SHARED float vo_safeDivide(float a, float b)
 #define VO_VARIANCE_NOISE_FLOAT32 1.7881393e-7f
 #define VO_VARIANCE_NOISE_FLOAT16 1.4648438e-3f
 
+// The moments of y = 1 - x from those of x: the fraction of y at or above
+// 1 - t is the fraction of x at or below t. A surface seen from its
+// occluding side is occluded by the lower values.
+VO_SHARED vec4 vo_mirroredMoments(vec4 m)
+{
+  return vec4(1.0f - m.x, 1.0f - 2.0f * m.x + m.y, 1.0f - 3.0f * m.x + 3.0f * m.y - m.z,
+    1.0f - 4.0f * m.x + 6.0f * m.y - 4.0f * m.z + m.w);
+}
+
 // Chebyshev's one-sided bounds (eq. 12) on the fraction of a distribution
 // with moments m at or above t, blended: blend 1 gives the upper bound (the
 // paper's), 0 the lower one (Cantelli's, 0 above the mean). The variance
@@ -63,9 +72,7 @@ VO_SHARED float vo_fourMomentEstimate(vec4 m, float t, float bias, float blend)
   // Mirror (y = 1 - x) so that occluders lie at or below z0, and bias toward
   // the moments of the uniform distribution to keep the Hankel matrix
   // invertible when the distribution has fewer than three atoms.
-  vec4 b = vec4(1.0f - m.x, 1.0f - 2.0f * m.x + m.y, 1.0f - 3.0f * m.x + 3.0f * m.y - m.z,
-    1.0f - 4.0f * m.x + 6.0f * m.y - 4.0f * m.z + m.w);
-  b = mix(b, vec4(1.0f / 2.0f, 1.0f / 3.0f, 1.0f / 4.0f, 1.0f / 5.0f), bias);
+  vec4 b = mix(vo_mirroredMoments(m), vec4(1.0f / 2.0f, 1.0f / 3.0f, 1.0f / 4.0f, 1.0f / 5.0f), bias);
   float z0 = 1.0f - t;
   // Solve H c = (1, z0, z0^2), H = [1 b1 b2; b1 b2 b3; b2 b3 b4], by L D L^T,
   // with the pivots kept above float32 rounding.

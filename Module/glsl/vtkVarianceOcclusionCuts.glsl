@@ -31,3 +31,38 @@ bool vo_visible(vec3 p)
   return true;
 }
 
+
+// How far p lies from the cuts' boundary, at most (every cropping plane
+// counts as one): the widest footprint about p that holds no cut-away
+// space. Large where nothing is cut.
+float vo_cutDistance(vec3 p)
+{
+  float distance = 1e30;
+  if (vo_respectCuts == 0)
+  {
+    return distance;
+  }
+  for (int i = 0; i < vo_numberOfClipPlanes; ++i)
+  {
+    distance = min(distance, abs(dot(vo_clipPlanes[i].xyz, p) + vo_clipPlanes[i].w) /
+        max(length(vo_clipPlanes[i].xyz), 1e-30));
+  }
+  if (vo_cropping == 1)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      distance = min(distance, min(abs(p[axis] - vo_croppingPlanes[2 * axis]),
+                                 abs(p[axis] - vo_croppingPlanes[2 * axis + 1])));
+    }
+  }
+  return distance;
+}
+
+// Whether the map may be read at q with a footprint of sigma. Seen from
+// inside, the estimate is mirrored and the cut-away space (the map's lowest
+// value) would occlude: a footprint (about two sigmas) that reaches it is
+// not read.
+bool vo_readable(vec3 q, float sigma)
+{
+  return !vo_seenFromInside || (vo_visible(q) && vo_cutDistance(q) >= 2.0 * sigma);
+}

@@ -80,7 +80,12 @@ bool vo_hitFound;
 vec3 vo_hitPosition;
 vec3 vo_hitPrevious;
 bool vo_hitBracketed;
+bool vo_hitDownward;
 int vo_hitIsovalue;
+// Whether the crossing being shaded is seen from its occluding side: its
+// open side is then the higher values, and the estimators read the map's
+// moments mirrored (vo_mirroredMoments).
+bool vo_seenFromInside = false;
 // What the composite sample changes in the shared steps: the opacity that
 // fills the tangent plane's half-space, the weight of the shadows, and the
 // side of the threshold the hard-shadow march starts on (0: the origin's).

@@ -13,20 +13,23 @@
       else
       {
         int vo_crossed = -1;
+        bool vo_downward = false;
         vo_interval = clamp(vo_interval, 0, vo_numberOfIsovalues);
         if (vo_value < vo_isoBound(vo_interval))
         {
           vo_crossed = vo_interval - 1;
+          vo_downward = true;
           --vo_interval;
         }
         if (vo_value > vo_isoBound(vo_interval + 1))
         {
           vo_crossed = vo_interval;
+          vo_downward = false;
           ++vo_interval;
         }
         if (vo_crossed >= 0)
         {
-          vo_crossing(vo_crossed);
+          vo_crossing(vo_crossed, vo_downward);
         }
       }
       vo_previousPosition = g_dataPos;

@@ -16,7 +16,10 @@ void vo_composite(vec4 color)
 // gradient opacity may lower the alpha, are shaded and composited here only
 // in the shader built for them (VO_TRANSLUCENT_CROSSINGS, which the mapper
 // sets when some isovalue's opacity cannot saturate the ray).
-void vo_crossing(int iso)
+// A downward crossing (to lower values) is a surface seen from its
+// occluding side: the ray started inside the material, at a clipping plane
+// or the volume's boundary, and what it crossed is drawn as open space.
+void vo_crossing(int iso, bool downward)
 {
   float opacity = VO_COMPUTE_OPACITY(vec4(vo_isoBound(iso + 1)));
   if (opacity <= 0.0)
@@ -27,7 +30,8 @@ void vo_crossing(int iso)
   if (VO_GRADIENT_OPACITY == 1 ||
     g_fragColor.a + (1.0 - g_fragColor.a) * opacity <= g_opacityThreshold)
   {
-    vo_composite(vo_shadeCrossing(vo_previousPosition, g_dataPos, vo_previousSampled, iso));
+    vo_composite(
+      vo_shadeCrossing(vo_previousPosition, g_dataPos, vo_previousSampled, iso, downward));
     return;
   }
 #endif
@@ -36,6 +40,7 @@ void vo_crossing(int iso)
   vo_hitPosition = g_dataPos;
   vo_hitPrevious = vo_previousPosition;
   vo_hitBracketed = vo_previousSampled;
+  vo_hitDownward = downward;
   g_exit = true;
 }
 
@@ -44,7 +49,8 @@ void vo_finish()
 {
   if (vo_hitFound)
   {
-    vo_composite(vo_shadeCrossing(vo_hitPrevious, vo_hitPosition, vo_hitBracketed, vo_hitIsovalue));
+    vo_composite(vo_shadeCrossing(
+      vo_hitPrevious, vo_hitPosition, vo_hitBracketed, vo_hitIsovalue, vo_hitDownward));
     vo_hitFound = false;
   }
 }

@@ -51,17 +51,20 @@ float vo_halfVoxelAlong(vec3 n)
 }
 
 // Step 3: the threshold a neighbourhood value must exceed to occlude, in
-// map units.
+// map units (or stay under, seen from inside).
 float vo_occlusionThreshold(vec3 p, vec3 n, float iso)
 {
-  if (vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW)
+  if (vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW && !vo_seenFromInside)
   {
     // The paper's threshold: the value half a voxel under the surface.
     return (vo_scalar(vo_texturePosition(p - n * vo_halfVoxelAlong(n))) - vo_mapNormalization.x) *
       vo_mapNormalization.y;
   }
-  if (vo_thresholdMode == VO_THRESHOLD_ISOVALUE)
+  if (vo_thresholdMode == VO_THRESHOLD_ISOVALUE || vo_thresholdMode == VO_THRESHOLD_HALF_VOXEL_BELOW)
   {
+    // Seen from inside, half a voxel over the surface often lies past the
+    // last voxel of the material, at the range's end, where the estimators
+    // are at their weakest: the isovalue stands in.
     return (iso - vo_mapNormalization.x) * vo_mapNormalization.y;
   }
   return vo_thresholdValue;
@@ -225,7 +228,10 @@ vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float
 
 // The shaded crossing of isovalue index iso between texture positions
 // before and after, as VTK composites it (color not yet premultiplied).
-vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso)
+// A downward crossing is seen from inside: the light reaches it the way the
+// ray did, so its shadows start on the higher side and count the lower
+// values as occluders. Its occlusion stays the surface's own.
+vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso, bool downward)
 {
   float normalizedIso = vo_isoBound(iso + 1);
   vec4 scalar = vec4(normalizedIso);
@@ -252,7 +258,13 @@ vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso)
   float visibility = 1.0;
   if (vo_shadowMode != VO_SHADOW_NONE && vo_shade == 1)
   {
-    visibility = vo_visibility(p, n, facing, normalizedIso, threshold, meanVisibility);
+    // The light's side of the surface: toward the eye where the normal is
+    // the fallback (no gradient), else the side the ray came from.
+    vec3 lightSide = downward && n != toEye ? -n : n;
+    vo_seenFromInside = downward;
+    float shadowThreshold = downward ? vo_occlusionThreshold(p, lightSide, vo_isovalues[iso]) : threshold;
+    visibility = vo_visibility(p, lightSide, facing, normalizedIso, shadowThreshold, meanVisibility);
+    vo_seenFromInside = false;
   }
 
   // VTK's color and lighting functions read the global sample position.

@@ -31,7 +31,7 @@ float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
 // at each step the bound on the map, at a level whose footprint grows with
 // the distance travelled as an area light's penumbra does. The strongest
 // occlusion wins; the ray stops where it leaves the volume or is fully
-// occluded.
+// occluded. Seen from inside, it also stops where it enters cut-away space.
 float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
 {
   float strongest = 0.0;
@@ -44,15 +44,16 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
     {
       float dk = d + float(k) * vo_shadowStep;
       vec3 q = p + toLight * dk;
-      if (dk < distance && vo_insideVolume(q))
+      // The penumbra of a light of size s at distance d is ~ s d wide.
+      float level = log2(max(vo_lightSize * dk / sigma0, 1.0));
+      if (dk < distance && vo_insideVolume(q) && vo_readable(q, sigma0 * exp2(level)))
       {
-        // The penumbra of a light of size s at distance d is ~ s d wide.
-        float level = log2(max(vo_lightSize * dk / sigma0, 1.0));
         o[k] = vo_pyramidOcclusion(q, level, t);
       }
     }
     strongest = max(strongest, max(max(o.x, o.y), max(o.z, o.w)));
-    if (strongest >= 0.999 || !vo_insideVolume(p + toLight * d))
+    vec3 next = p + toLight * d;
+    if (strongest >= 0.999 || !vo_insideVolume(next) || (vo_seenFromInside && !vo_visible(next)))
     {
       break;
     }

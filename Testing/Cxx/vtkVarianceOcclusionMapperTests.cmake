@@ -11,6 +11,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperInputs.cxx
   TestVarianceOcclusionMapperThinVolume.cxx
   TestVarianceOcclusionMapperCutAway.cxx
+  TestVarianceOcclusionMapperClipHeadlight.cxx
   TestVarianceOcclusionMapperEstimators.cxx
   TestVarianceOcclusionGPUMapBuilder.cxx
   TestVarianceOcclusionGPUMapAnalytic.cxx
