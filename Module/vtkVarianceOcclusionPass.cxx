@@ -69,6 +69,7 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CrossingComponent != other.CrossingComponent ||
     this->MapComponent != other.MapComponent ||
     this->TranslucentCrossings != other.TranslucentCrossings ||
+    this->CrossingEffects != other.CrossingEffects ||
     this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars ||
     this->CompositeOcclusion != other.CompositeOcclusion ||
     this->CompositeSampling != other.CompositeSampling ||
@@ -114,6 +115,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "#define VO_GRADIENT_OPACITY " << (this->Shader.GradientOpacity ? 1 : 0) << "\n"
                << "#define VO_CROSSING_COMPONENT " << this->Shader.CrossingComponent << "\n"
                << "#define VO_MAP_COMPONENT " << this->Shader.MapComponent << "\n"
+               << "#define VO_CROSSING_EFFECTS " << (this->Shader.CrossingEffects ? 1 : 0) << "\n"
                << "#define VO_TRANSLUCENT_CROSSINGS " << (this->Shader.TranslucentCrossings ? 1 : 0)
                << "\n"
                << "#define VO_COLOR_FROM_SCALARS " << (this->Shader.ColorFromScalars ? 1 : 0)
@@ -368,6 +370,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CrossingComponent: " << this->Shader.CrossingComponent << "\n";
   os << indent << "MapComponent: " << this->Shader.MapComponent << "\n";
   os << indent << "TranslucentCrossings: " << this->Shader.TranslucentCrossings << "\n";
+  os << indent << "CrossingEffects: " << this->Shader.CrossingEffects << "\n";
   os << indent << "Composite: " << this->Shader.Composite << "\n";
   os << indent << "ColorFromScalars: " << this->Shader.ColorFromScalars << "\n";
   os << indent << "CompositeOcclusion: " << this->Shader.CompositeOcclusion << "\n";

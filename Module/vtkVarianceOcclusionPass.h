@@ -62,6 +62,10 @@ public:
     int MapComponent = 0;
     /// Some crossing may not saturate the ray: compile in-loop shading.
     bool TranslucentCrossings = false;
+    /// Occlusion or shadows are on: compile their steps into the shading
+    /// of a crossing. Off, a crossing costs what VTK's own does (a
+    /// translucent scene took 9 times stock's frame with them compiled in).
+    bool CrossingEffects = true;
     // Composite blend mode: VTK's composite sample, its color ours.
     bool Composite = false;
     // Dependent components of three or four: the scalars are the color.

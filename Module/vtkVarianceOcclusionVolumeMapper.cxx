@@ -1690,6 +1690,8 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
   structure.MapComponent = u.MapComponent;
   structure.TranslucentCrossings =
     structure.GradientOpacity || this->HasTranslucentIsovalue(property, u.CrossingComponent);
+  structure.CrossingEffects = this->Parameters->GetAmbientOcclusion() ||
+    this->Parameters->GetShadowMode() != vtkVarianceOcclusionParameters::ShadowNone;
   structure.Composite = this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND;
   structure.ColorFromScalars = components >= 3 && !property->GetIndependentComponents();
   if (structure.Composite)

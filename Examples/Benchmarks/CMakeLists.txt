@@ -18,8 +18,9 @@ vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
 # Frame times of the mapper against the stock ray caster.
 add_executable(vtkVarianceOcclusionMapperBenchmark vtkVarianceOcclusionMapperBenchmark.cxx)
 target_link_libraries(vtkVarianceOcclusionMapperBenchmark PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonSystem VTK::IOImage
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::vtksys vtkVarianceOcclusionCli)
+  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonSystem VTK::ImagingCore
+  VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::vtksys
+  vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapperBenchmark
   MODULES VTK::RenderingVarianceOcclusion VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # The example programs' shared property helper.

@@ -31,6 +31,7 @@
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
@@ -54,14 +55,42 @@ struct Row
   double Milliseconds;
 };
 
-void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image, double isovalue,
-  double sampleDistance, bool headlight, int frames, std::vector<Row>& rows)
+/// The isosurfaces of an opaque isovalue, shaded.
+vtkSmartPointer<vtkVolumeProperty> OpaqueIsovalue(vtkImageData* image, double isovalue)
 {
   double range[2];
   image->GetScalarRange(range);
   const double sand[3] = { 0.95, 0.85, 0.65 };
   auto property = vtkVarianceOcclusionOpaqueIsosurface(range, isovalue, sand);
   property->ShadeOn();
+  return property;
+}
+
+/// Translucent isosurfaces, as a user layers them: isovalues 150, 190 and
+/// 220 of opacities 0.2, 0.6 and 1, shaded, linearly interpolated.
+vtkSmartPointer<vtkVolumeProperty> TranslucentIsovalues()
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkNew<vtkColorTransferFunction> color;
+  const double layers[3][2] = { { 150.0, 0.2 }, { 190.0, 0.6 }, { 220.0, 1.0 } };
+  for (int i = 0; i < 3; ++i)
+  {
+    property->GetIsoSurfaceValues()->SetValue(i, layers[i][0]);
+    opacity->AddPoint(layers[i][0], layers[i][1]);
+    color->AddRGBPoint(layers[i][0], 0.95, 0.85 - 0.2 * i, 0.65 - 0.2 * i);
+  }
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+  return property;
+}
+
+void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
+  vtkVolumeProperty* property, double sampleDistance, bool headlight, int frames,
+  std::vector<Row>& rows)
+{
 
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
@@ -344,8 +373,15 @@ int Run(int argc, char* argv[])
   for (bool headlight : { true, false })
   {
     Measure(window, headlight ? "scene 128^3, headlight" : "scene 128^3, key light",
-      scene->GetOutput(), 110.0, 0.5 * 2.0 / 127, headlight, frames, rows);
+      scene->GetOutput(), OpaqueIsovalue(scene->GetOutput(), 110.0), 0.5 * 2.0 / 127, headlight,
+      frames, rows);
   }
+  // Translucent isosurfaces: every crossing is shaded inside the ray loop.
+  vtkNew<vtkRTAnalyticSource> wavelet;
+  wavelet->SetWholeExtent(-64, 64, -64, 64, -64, 64);
+  wavelet->Update();
+  Measure(window, "wavelet 129^3, translucent", wavelet->GetOutput(), TranslucentIsovalues(), 0.5,
+    true, frames, rows);
   MeasureComposite(window, "scene 128^3, key light", scene->GetOutput(), 80.0, 110.0, 160.0,
     0.5 * 2.0 / 127, frames, rows);
   if (vtksys::SystemTools::FileExists(data + "/engine.mha"))
@@ -356,7 +392,7 @@ int Run(int argc, char* argv[])
     for (bool headlight : { true, false })
     {
       Measure(window, headlight ? "engine, headlight" : "engine, key light", reader->GetOutput(),
-        80.0, 0.5, headlight, frames, rows);
+        OpaqueIsovalue(reader->GetOutput(), 80.0), 0.5, headlight, frames, rows);
     }
     MeasureComposite(
       window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);

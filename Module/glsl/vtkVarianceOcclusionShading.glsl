@@ -240,6 +240,12 @@ vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso, bool dow
 
   vec3 hit = vo_refineCrossing(before, after, bracketed, normalizedIso);
   vec3 p = vo_datasetPosition(hit);
+  float occlusion = 0.0;
+  float meanVisibility = 1.0;
+  float visibility = 1.0;
+  // Compiled in only while occlusion or shadows are on: a software GL runs
+  // a branch not taken, and this one runs at every crossing in the loop.
+#if VO_CROSSING_EFFECTS
   vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
   vec3 n = vo_outwardNormal(hit, toEye);
   vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
@@ -249,23 +255,23 @@ vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso, bool dow
   {
     threshold = vo_occlusionThreshold(p, n, vo_isovalues[iso]);
   }
-  float occlusion = 0.0;
   if (vo_ambientOcclusion == 1)
   {
     occlusion = vo_occlusion(p, n, toEye, threshold);
   }
-  float meanVisibility = 1.0;
-  float visibility = 1.0;
   if (vo_shadowMode != VO_SHADOW_NONE && vo_shade == 1)
   {
     // The light's side of the surface: toward the eye where the normal is
     // the fallback (no gradient), else the side the ray came from.
     vec3 lightSide = downward && n != toEye ? -n : n;
     vo_seenFromInside = downward;
-    float shadowThreshold = downward ? vo_occlusionThreshold(p, lightSide, vo_isovalues[iso]) : threshold;
-    visibility = vo_visibility(p, lightSide, facing, normalizedIso, shadowThreshold, meanVisibility);
+    float shadowThreshold =
+      downward ? vo_occlusionThreshold(p, lightSide, vo_isovalues[iso]) : threshold;
+    visibility =
+      vo_visibility(p, lightSide, facing, normalizedIso, shadowThreshold, meanVisibility);
     vo_seenFromInside = false;
   }
+#endif
 
   // VTK's color and lighting functions read the global sample position.
   vec3 samplePosition = g_dataPos;
