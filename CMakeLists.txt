@@ -154,7 +154,7 @@ set(CPACK_PACKAGE_NAME "variance-occlusion")
 set(CPACK_PACKAGE_VENDOR "VarianceOcclusion")
 set(CPACK_PACKAGE_CONTACT "VarianceOcclusion developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
-  "VTK volume mapper with isosurface ambient occlusion and soft shadows")
+  "VTK volume mapper with ambient occlusion and soft shadows for isosurfaces and DVR")
 set(CPACK_PACKAGING_INSTALL_PREFIX "${CMAKE_INSTALL_PREFIX}")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -118,7 +118,8 @@ if (BUILD_TESTING)
   # Distributed: mpirun -np 2 pvbatch against -np 1; Server: mpirun -np 2
   # pvserver with a pvpython client against pvbatch -np 1 (pvbatch,
   # pvserver, mpirun and xvfb-run; skipped where one is missing).
-  foreach (_vo_test IN ITEMS Render State Distributed Server)
+  # GUI: the paraview GUI under Xvfb, screenshots of the whole window.
+  foreach (_vo_test IN ITEMS Render State Distributed Server GUI)
     add_test(NAME "TestVarianceOcclusionParaView${_vo_test}"
       COMMAND "${_vo_paraview_tests}/run-pvpython-test.sh" "${_vo_test}")
     set_tests_properties("TestVarianceOcclusionParaView${_vo_test}" PROPERTIES
@@ -131,6 +132,8 @@ if (BUILD_TESTING)
   endforeach ()
   set_tests_properties(TestVarianceOcclusionParaViewRender PROPERTIES
     PASS_REGULAR_EXPRESSION "paraview render ok")
+  set_tests_properties(TestVarianceOcclusionParaViewGUI PROPERTIES
+    PASS_REGULAR_EXPRESSION "paraview gui ok" FAIL_REGULAR_EXPRESSION "FAILED")
   set_tests_properties(TestVarianceOcclusionParaViewState PROPERTIES
     PASS_REGULAR_EXPRESSION "paraview state ok.*paraview state ok")
   set_tests_properties(TestVarianceOcclusionParaViewDistributed PROPERTIES

@@ -116,7 +116,7 @@ public:
   static constexpr int MaximumNumberOfOcclusionCones = 16;
   static constexpr int MaximumNumberOfRefinementSteps = 32;
   static constexpr double MaximumOcclusionOffsetScale = 16.0;
-  static constexpr double MaximumShadowLightSize = 100.0;
+  static constexpr double MaximumShadowLightSize = 2.0;
 
   ///@{
   /**
@@ -330,8 +330,9 @@ public:
 
   ///@{
   /**
-   * Size of the light for soft shadows, 0 to 100: the ratio of the
-   * penumbra's width to the distance from the occluder. Default is 0.1.
+   * Size of the light for soft shadows, 0 to 2: the ratio of the
+   * penumbra's width to the distance from the occluder (2: a light as wide
+   * as twice its distance, all penumbra). Default is 0.1.
    */
   void SetShadowLightSize(double size);
   vtkGetMacro(ShadowLightSize, double);

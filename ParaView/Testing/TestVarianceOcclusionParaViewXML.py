@@ -9,6 +9,8 @@ ParaView/Plugin/Representation/VarianceOcclusionRepresentation.xml
     above max reads max);
   - an enumeration's values are all accepted and kept;
   - it has documentation and is in exactly one PropertyGroup;
+  - every group shows only while the representation is selected (a
+    visibility decorator on Representation);
 and every parameter with a setter on vtkVarianceOcclusionParameters (and
 the mapper's OutputMode and MapBuildMode) has a property, so that a new
 parameter cannot be forgotten by the plugin.
@@ -82,6 +84,13 @@ for name, e in props.items():
                 failures.append("%s: more than the enumeration has reads %s" % (name, get()))
     set_(cast(default))
     print("%-46s default %-8g ok" % (name, default))
+
+for group in tree.iter("PropertyGroup"):
+    keyed = [d for d in group.iter("PropertyWidgetDecorator")
+             if d.get("mode") == "visibility" and d.get("property") == "Representation"
+             and d.get("value") == "Variance Occlusion Volume"]
+    if len(keyed) != 1:
+        failures.append("group %s: shown under every representation" % group.get("label"))
 
 parameters = vo.vtkVarianceOcclusionParameters()
 expected = sorted({m[3:] for m in dir(parameters)

@@ -2,7 +2,7 @@
 # Runs one of the plugin's tests: TEST.py under pvpython (installed, or
 # extracted into the build tree where it cannot be installed), then, for
 # the render test, its oracle under Debian's python3 and the system VTK.
-#   run-pvpython-test.sh Render|State|Distributed|Server
+#   run-pvpython-test.sh Render|State|Distributed|Server|GUI
 # Environment (set by the main build's ctest): VO_PARAVIEW_ENV (the plugin
 # build's variance-occlusion-paraview.env), VO_DATA, VO_OUT, VO_BASELINE,
 # VO_VTK_PYTHONPATH, VO_VTK_LIBDIR, VO_PARAVIEW_NOT_BUILT (why the plugin
@@ -11,7 +11,7 @@
 # pvserver, mpirun or xvfb-run).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-test="${1:?usage: run-pvpython-test.sh Render|State|Distributed|Server}"
+test="${1:?usage: run-pvpython-test.sh Render|State|Distributed|Server|GUI}"
 skip() { echo "SKIP: $*"; exit 125; }
 [ -f "${VO_PARAVIEW_ENV:-}" ] ||
   skip "the ParaView plugin is not built: $(cat "${VO_PARAVIEW_NOT_BUILT:-/dev/null}" 2> /dev/null || echo "its build failed")"
@@ -70,6 +70,16 @@ run_pvbatch() {
     "$pvbatch" --disable-xdisplay-test "$script" "$@" > "$log" 2>&1
 }
 case "$test" in
+  GUI)
+    # The paraview GUI itself, three runs on an Xvfb of its own: the
+    # panel shows the plugin's groups for its representation only.
+    command -v paraview > /dev/null || skip "no paraview GUI"
+    command -v Xvfb > /dev/null || skip "no Xvfb"
+    version="$(sed -n 's/^paraview_version=//p' "$VO_PARAVIEW_ENV")"
+    paraview --version 2>&1 | grep -q "version $version" ||
+      skip "the paraview GUI is not ParaView $version, the plugin's"
+    /usr/bin/python3 "$here/paraview-gui-check.py" "$VO_OUT"
+    ;;
   Render)
     run_pvpython "$here/TestVarianceOcclusionParaViewRender.py" || exit 1
     PYTHONPATH="$VO_VTK_PYTHONPATH" LD_LIBRARY_PATH="$VO_VTK_LIBDIR" \

@@ -16,10 +16,10 @@
         base_proxyname="UniformGridVolumeRepresentation">
       <Documentation>
         ParaView's volume representation of image data drawn with
-        vtkVarianceOcclusionVolumeMapper: in the isosurface blend mode,
-        ambient occlusion and soft shadows from a variance occlusion map
-        (Penner and Mitchell 2008); the other blend modes render as VTK's
-        GPU ray caster.
+        vtkVarianceOcclusionVolumeMapper: ambient occlusion and hard or soft
+        shadows from a variance occlusion map (Penner and Mitchell 2008), in
+        the isosurface and the composite blend modes; the other blend modes
+        render as VTK's GPU ray caster.
       </Documentation>
         <IntVectorProperty name="VarianceOcclusionAmbientOcclusion"
             label="Ambient Occlusion"
@@ -27,7 +27,7 @@
             number_of_elements="1"
             default_values="1">
           <BooleanDomain name="bool" />
-          <Documentation>Darken isosurfaces by ambient occlusion from the variance occlusion map (isosurface blend mode). Default: 1.</Documentation>
+          <Documentation>Darken isosurfaces (isosurface blend mode) and samples (composite blend mode) by ambient occlusion from the variance occlusion map. Default: 1.</Documentation>
         </IntVectorProperty>
 
         <DoubleVectorProperty name="VarianceOcclusionOcclusionStrength"
@@ -210,8 +210,8 @@
             command="SetVarianceOcclusionShadowLightSize"
             number_of_elements="1"
             default_values="0.1">
-          <DoubleRangeDomain name="range" min="0" max="100" />
-          <Documentation>Soft shadows: the size of the light, the ratio of the penumbra's width to the distance from the occluder. 0 to 100. Default: 0.1.</Documentation>
+          <DoubleRangeDomain name="range" min="0" max="2" />
+          <Documentation>Soft shadows: the size of the light, the ratio of the penumbra's width to the distance from the occluder. 0 to 2. Default: 0.1.</Documentation>
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionShadowMode" value="2" />
           </Hints>
@@ -345,6 +345,19 @@
           <Exception name="Representation" />
         </ShareProperties>
         <ExposedProperties>
+          <!-- Each group shows only while this representation is selected.
+               ParaView shows its own volume rendering group for "Volume"
+               alone: the properties of it that this representation uses
+               (shared with the stock representation) are exposed again. -->
+          <PropertyGroup label="Variance Occlusion: Volume Rendering">
+            <Property name="Shade" exposed_name="VarianceOcclusionShade" />
+            <Property name="BlendMode" exposed_name="VarianceOcclusionBlendMode" />
+            <Property name="IsosurfaceValues" exposed_name="VarianceOcclusionIsosurfaceValues" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                  property="Representation" value="Variance Occlusion Volume" />
+            </Hints>
+          </PropertyGroup>
           <PropertyGroup label="Variance Occlusion: Ambient Occlusion">
             <Property name="VarianceOcclusionAmbientOcclusion" />
             <Property name="VarianceOcclusionOcclusionStrength" />
@@ -359,7 +372,10 @@
             <Property name="VarianceOcclusionOcclusionThresholdValue" />
             <Property name="VarianceOcclusionViewDependentOcclusion" />
             <Property name="VarianceOcclusionMinimumVariance" />
-            <Property name="VarianceOcclusionNumberOfRefinementSteps" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                  property="Representation" value="Variance Occlusion Volume" />
+            </Hints>
           </PropertyGroup>
           <PropertyGroup label="Variance Occlusion: Shadows">
             <Property name="VarianceOcclusionShadowMode" />
@@ -367,17 +383,30 @@
             <Property name="VarianceOcclusionShadowLightSize" />
             <Property name="VarianceOcclusionShadowStepLength" />
             <Property name="VarianceOcclusionShadowMaximumDistance" />
-            <Property name="VarianceOcclusionCutAwayMaterialOccludes" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                  property="Representation" value="Variance Occlusion Volume" />
+            </Hints>
           </PropertyGroup>
           <PropertyGroup label="Variance Occlusion: Composite Blend Mode">
             <Property name="VarianceOcclusionCompositeOcclusionModel" />
             <Property name="VarianceOcclusionCompositeThresholdMode" />
             <Property name="VarianceOcclusionCompositeOpacityLevel" />
             <Property name="VarianceOcclusionOpacityWeightedShadows" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                  property="Representation" value="Variance Occlusion Volume" />
+            </Hints>
           </PropertyGroup>
-          <PropertyGroup label="Variance Occlusion: Output">
+          <PropertyGroup label="Variance Occlusion: Surfaces, Cuts and Map">
+            <Property name="VarianceOcclusionNumberOfRefinementSteps" />
+            <Property name="VarianceOcclusionCutAwayMaterialOccludes" />
             <Property name="VarianceOcclusionOutputMode" />
             <Property name="VarianceOcclusionMapBuildMode" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                  property="Representation" value="Variance Occlusion Volume" />
+            </Hints>
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
