@@ -69,8 +69,8 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CrossingComponent != other.CrossingComponent ||
     this->MapComponent != other.MapComponent ||
     this->TranslucentCrossings != other.TranslucentCrossings ||
-    this->CrossingEffects != other.CrossingEffects ||
-    this->Composite != other.Composite || this->ColorFromScalars != other.ColorFromScalars ||
+    this->CrossingEffects != other.CrossingEffects || this->Composite != other.Composite ||
+    this->ColorFromScalars != other.ColorFromScalars ||
     this->CompositeOcclusion != other.CompositeOcclusion ||
     this->CompositeSampling != other.CompositeSampling ||
     this->CompositeShadowMode != other.CompositeShadowMode ||

@@ -10,9 +10,10 @@
 // least 0.97, at most 3% of pixels below 0.5) and the soft one nearly so
 // (at least 0.88: the map's estimate, not a ray, decides it), and no darker
 // than the uncut ball's (by 0.02). The same holds with the plane facing
-// the camera and with a cropping region instead. With CutAwayMaterialOccludes on, the ball's cut-away front
-// half shadows the cut face: the hard shadows must then darken it (mean
-// below 0.8), so that the test can tell the two rules apart.
+// the camera and with a cropping region instead. With
+// CutAwayMaterialOccludes on, the ball's cut-away front half shadows the
+// cut face: the hard shadows must then darken it (mean below 0.8), so that
+// the test can tell the two rules apart.
 
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
