@@ -1373,9 +1373,9 @@ vtkMTimeType vtkVarianceOcclusionReferenceRenderer::GetMTime()
   }
   if (this->VolumeProperty && this->BlendMode == CompositeBlend)
   {
+    // The property's MTime holds its transfer functions'; their getters
+    // would create defaults (an RGB function turns a grey property RGB).
     time = std::max(time, this->VolumeProperty->GetMTime());
-    time = std::max(time, this->VolumeProperty->GetScalarOpacity(0)->GetMTime());
-    time = std::max(time, this->VolumeProperty->GetRGBTransferFunction(0)->GetMTime());
   }
   if (this->ClippingPlanes)
   {

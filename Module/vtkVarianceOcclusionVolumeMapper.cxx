@@ -376,7 +376,8 @@ void vtkVarianceOcclusionVolumeMapper::SetOcclusionParameters(
 //------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::SetOcclusionMap(vtkVarianceOcclusionMap* map)
 {
-  if (map == this->Internals->Map || !map)
+  map = map ? map : this->Internals->OwnMap.GetPointer(); // nullptr: the mapper's own
+  if (map == this->Internals->Map)
   {
     return;
   }
@@ -408,6 +409,18 @@ void vtkVarianceOcclusionVolumeMapper::SetWholeExtent(int extent[6])
 void vtkVarianceOcclusionVolumeMapper::SetPieceExtent(int extent[6])
 {
   this->Internals->OwnMap->SetPieceExtent(extent);
+}
+
+//------------------------------------------------------------------------------
+int* vtkVarianceOcclusionVolumeMapper::GetWholeExtent()
+{
+  return this->Internals->OwnMap->GetWholeExtent();
+}
+
+//------------------------------------------------------------------------------
+int* vtkVarianceOcclusionVolumeMapper::GetPieceExtent()
+{
+  return this->Internals->OwnMap->GetPieceExtent();
 }
 
 //------------------------------------------------------------------------------

@@ -284,7 +284,8 @@ public:
    * from its input (start level, levels and storage of a default
    * vtkVarianceOcclusionMap); set one to choose those, or to share a map. The
    * mapper updates it before rendering and, if it has no input connection,
-   * connects it to the mapper's input.
+   * connects it to the mapper's input. nullptr returns to the mapper's own
+   * map.
    */
   void SetOcclusionMap(vtkVarianceOcclusionMap* map);
   vtkVarianceOcclusionMap* GetOcclusionMap();
@@ -323,6 +324,8 @@ public:
   vtkMultiProcessController* GetController();
   void SetWholeExtent(int extent[6]);
   void SetPieceExtent(int extent[6]);
+  int* GetWholeExtent() VTK_SIZEHINT(6);
+  int* GetPieceExtent() VTK_SIZEHINT(6);
   ///@}
 
   /**

@@ -1,15 +1,18 @@
 // The plumbing of vtkVarianceOcclusionReferenceRenderer: progress events,
 // clear errors for bad input, deterministic and NaN-free output, the
-// automatic parameters, a user-supplied map, and PrintSelf.
+// automatic parameters, a user-supplied map, a user's property left as it
+// was, and PrintSelf.
 
 #include "vtkVarianceOcclusionTestReferenceUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVolumeProperty.h"
 
 #include <cmath>
 #include <cstdio>
@@ -219,6 +222,26 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
   vtkNew<vtkVarianceOcclusionReferenceRenderer> unconnected;
   unconnected->SetCamera(SceneCamera());
   ok &= Report("error: no input", ExpectError(unconnected, "0 connections"));
+
+  // GetMTime reads the user's property and leaves it alone: a grey one
+  // stays grey (it turned RGB), and nothing is created in it.
+  vtkNew<vtkVolumeProperty> grey;
+  vtkNew<vtkPiecewiseFunction> greyRamp;
+  greyRamp->AddPoint(0.0, 0.0);
+  greyRamp->AddPoint(255.0, 1.0);
+  grey->SetColor(greyRamp);
+  grey->SetScalarOpacity(greyRamp);
+  renderer->SetVolumeProperty(grey);
+  renderer->SetBlendModeToComposite();
+  const vtkMTimeType greyTime = grey->GetMTime();
+  const vtkMTimeType rendererTime = renderer->GetMTime();
+  const bool untouched = grey->GetMTime() == greyTime && grey->GetColorChannels(0) == 1 &&
+    grey->GetGrayTransferFunction(0) == greyRamp;
+  greyRamp->AddPoint(128.0, 0.5);
+  ok &= Report("GetMTime leaves a grey property as it was, and follows it",
+    untouched && renderer->GetMTime() > rendererTime);
+  renderer->SetBlendModeToIsosurface();
+  renderer->SetVolumeProperty(nullptr);
 
   std::ostringstream printed;
   renderer->Print(printed);

@@ -5,7 +5,8 @@ camera: the occlusion-only output (grey = 1 - occlusion) at the centre pixel
 must equal Chebyshev's bound evaluated here with numpy on the mapper's own
 map at the hit moved along the normal, maximum over the levels. Also checks
 that the map is built once while the isovalue changes, that occlusion on
-darkens a shaded picture, and that every parameter is reachable.
+darkens a shaded picture, that every parameter is reachable, and that
+SetOcclusionMap(None) and the extent getters work.
 """
 import math
 import sys
@@ -200,6 +201,22 @@ checks = (
 for got, wanted in checks:
     if got != wanted:
         failures.append("parameters: got %r, wanted %r" % (got, wanted))
+
+# A map given by SetOcclusionMap, and None to return to the mapper's own;
+# the distributed extents read back.
+own = mapper.GetOcclusionMap()
+shared = vo.vtkVarianceOcclusionMap()
+mapper.SetOcclusionMap(shared)
+given = mapper.GetOcclusionMap()
+mapper.SetOcclusionMap(None)
+if given is not shared or mapper.GetOcclusionMap() is not own:
+    failures.append("SetOcclusionMap(None) does not return to the mapper's own map")
+mapper.SetWholeExtent([0, 95, 0, 47, 0, 47])
+mapper.SetPieceExtent([0, 47, 0, 47, 0, 47])
+if mapper.GetWholeExtent() != (0, 95, 0, 47, 0, 47) or \
+        mapper.GetPieceExtent() != (0, 47, 0, 47, 0, 47):
+    failures.append("extents read back %r, %r" % (mapper.GetWholeExtent(),
+                                                  mapper.GetPieceExtent()))
 
 print("\n".join(failures) if failures else "all checks passed")
 sys.exit(1 if failures else 0)
