@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin (ParaView/), built by its own CMake configure into
 # build/paraview, with whichever ParaView development package is installed
 # (ParaView 5.11 to 6.1). Two kinds of ParaView:

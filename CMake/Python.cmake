@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Python package "vtkvarianceocclusion": the wrapped module plus an
 # __init__.py that loads the vtkmodules it depends on first, so that
 # `import vtkvarianceocclusion` works on its own from /usr/bin/python3.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Where the Python package goes, relative to the prefix: where Debian's
 # python3 looks for it. /usr keeps its packages in lib/python3/dist-packages,
 # /usr/local in lib/python3.X/dist-packages (X: the interpreter's minor

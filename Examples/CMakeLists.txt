@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Example programs and benchmarks, built against the module.
 
 # What the programs share: options, errors, progress (Cli/).

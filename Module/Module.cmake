@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The rendering side of the module: classes, and GLSL kept in .glsl files
 # that vtk_encode_string turns into C strings at build time.
 set(_variance_occlusion_module_classes

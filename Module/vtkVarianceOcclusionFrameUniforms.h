@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionFrameUniforms
  * @brief   What vtkVarianceOcclusionPass hands the shader on one frame.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionReferenceRenderer
  * @brief   Ground-truth CPU renderer of isosurface occlusion, for testing the mapper.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.12...3.25)
 
 # The ParaView plugin: its own CMake project, driven by the top-level

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 add_subdirectory(Cxx)
 add_subdirectory(Parallel)
 # The Python package is wrapped after vtk_module_build has processed these

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionGPUMapBuilder
  * @brief   Builds the levels of a vtkVarianceOcclusionMap on the GPU, as 3-D textures.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The inner loops of vtkVarianceOcclusionMap: one pass of the pyramid over a
 // z-range of output slices, and the scalar range. Not a header of its own:
 // vtkVarianceOcclusionMap.cxx includes it twice, once inside namespace

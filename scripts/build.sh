@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Configures and builds into ./build (or $BUILD_DIR) against Debian's VTK.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Fails when a tracked C++ file (*.h, *.cxx, *.inl) is not formatted as
 # .clang-format (VTK 9.1's) says; clang-format names each place. Arguments
 # narrow the check to some files or folders, e.g.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Extracts Debian's python3-paraview (pvpython, ParaView's Python modules and
 # the wrapping hierarchy files of ParaView's VTK) into a folder of the build
 # tree, without installing it: python3-paraview Conflicts with python3-vtk9,

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzes the map builder and the programs' input path for as long as asked:
 #   ./scripts/fuzz.sh [ITERATIONS] [SEED]
 # (default 100000 iterations of each from seed 1) on the build in ./build (or

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what is missing, builds, and runs the viewer on its built-in
 # synthetic scene: it writes a PNG into the build folder and says where.
 # Extra arguments go to the viewer (they win over the PNG path given here),

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the project with AddressSanitizer and UndefinedBehaviorSanitizer into
 # ./build-sanitize (or $SANITIZE_BUILD_DIR) and runs the C++ test suite there
 # under a virtual X server. Any report fails the run. Leak checking stays on

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what is missing, builds, and runs every test under a virtual X
 # server (Mesa llvmpipe renders; Debian's VTK draws only through X).
 # Arguments go to ctest, e.g. -R DropIn.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian packages this project needs, only those missing, on
 # Debian 12, 13 or unstable. Nothing is built: VTK, ParaView, GLM and Mesa
 # all come from the suite's own packages, whatever their versions.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs the README's test command (scripts/run-tests.sh) in a chroot of
 # another Debian suite, so that one Debian 12 machine proves the project on
 # the VTK and ParaView of Debian 13 and unstable as well:

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Prints build times of the map against a bandwidth floor and stock VTK
 # filters. Not a test: nothing here is timed by ctest.
 add_executable(vtkVarianceOcclusionMapBenchmark vtkVarianceOcclusionMapBenchmark.cxx)

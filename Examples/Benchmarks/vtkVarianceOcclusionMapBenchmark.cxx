@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of vtkVarianceOcclusionMap: build time, memory, and two
 // yardsticks measured in the same run on the same volumes:
 //  (a) the bandwidth floor: stream the input once and write a buffer of the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Frame times of the variance occlusion mapper against VTK's stock ray
 // caster, measured in one process and one window: the stock mapper in
 // isosurface mode with shading, then this mapper with Phong only, ambient

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # What the example programs share: argument parsing, the top-level error
 # handling, the progress line and the words of the options.
 add_library(vtkVarianceOcclusionCli STATIC

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkVarianceOcclusionCliMedian.h
  * @brief   The median the programs report of their timings.

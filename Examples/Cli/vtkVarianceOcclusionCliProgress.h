@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionCliProgress
  * @brief   Prints an algorithm's progress as "label  42%" on one terminal line.

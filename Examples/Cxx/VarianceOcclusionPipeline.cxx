@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The variance occlusion mapper in an ordinary VTK pipeline: a source (or a
 // MetaImage reader), the mapper in place of vtkGPUVolumeRayCastMapper, an
 // isosurface volume property, a renderer. The mapper builds its occlusion

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The fidelity report: the mapper and the CPU references on the shared scans.
 add_executable(vtkVarianceOcclusionFidelityReport vtkVarianceOcclusionFidelityReport.cxx)
 target_link_libraries(vtkVarianceOcclusionFidelityReport PRIVATE

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fidelity report: how close is each estimator of the variance occlusion
 // map's ambient occlusion to what it estimates, and to the ground truth?
 //

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The variance occlusion mapper in an ordinary VTK pipeline, from Python.
 
 The same scene as Examples/Cxx/VarianceOcclusionPipeline.cxx: a source (or a

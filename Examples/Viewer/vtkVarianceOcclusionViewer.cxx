@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkVarianceOcclusionViewer: renders the isosurface of a volume, or the
 // volume itself with --blend composite, with variance occlusion map ambient
 // occlusion (Penner and Mitchell 2008) and soft shadows, to a PNG or in a

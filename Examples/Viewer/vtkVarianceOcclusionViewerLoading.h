@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkVarianceOcclusionViewerLoading.h
  * @brief   The viewer's input: a volume file read, or the synthetic scene, and its isovalue.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionViewerScene
  * @brief   The viewer's scene: the mapper, its map, the light, the camera and the window.

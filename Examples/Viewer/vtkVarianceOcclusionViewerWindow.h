@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkVarianceOcclusionViewerWindow.h
  * @brief   The viewer's window: keys, help, frame time, or the replay of an event log.

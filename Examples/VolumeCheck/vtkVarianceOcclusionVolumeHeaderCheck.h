@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkVarianceOcclusionVolumeHeaderCheck.h
  * @brief  Checks a volume file's header before a VTK reader allocates for it.

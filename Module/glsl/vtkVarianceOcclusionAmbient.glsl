@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Ambient
 // Ambient occlusion from the map's levels (section 4.2), and the
 // estimator on the level pyramid that soft shadows read.

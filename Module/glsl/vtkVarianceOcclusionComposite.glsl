@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Composite
 // Direct volume rendering with occlusion and shadows (the composite blend
 // mode, the paper's Figure 11). VTK's own composite sample stays as it is

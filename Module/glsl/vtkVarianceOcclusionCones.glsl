@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Cones
 // The geometry of cone-traced occlusion through the map (beyond the paper):
 // count cones tile the hemisphere around the normal n, one around n and the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Cuts
 // Cut-away space: what the clipping planes and the cropping regions remove
 // neither occludes nor shadows (unless the user keeps it occluding). The

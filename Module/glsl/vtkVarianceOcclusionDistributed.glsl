@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Distributed
 // One brick of a distributed volume (vtkVarianceOcclusionVolumeMapper's
 // Controller): the texture holds the brick's owned points and its ghost

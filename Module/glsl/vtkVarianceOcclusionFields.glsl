@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Fields
 // Declarations of the variance occlusion isosurface shading (Penner and
 // Mitchell 2008), inserted after VTK's own declarations, so that VTK's

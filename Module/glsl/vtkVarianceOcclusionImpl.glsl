@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Impl
     // Variance occlusion isosurface, with VTK's own crossing rule: the
     // interval of isovalues the first sample lies in is tracked, and a

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::VarianceOcclusion::Shadows
 // Shadows. Both marches stop after vo_shadowMaximumSteps steps, a bound the
 // mapper computes from the volume's extent and the step.

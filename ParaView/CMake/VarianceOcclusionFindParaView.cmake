@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # find_package(ParaView) for the plugin, on any ParaView from 5.11 to 6.1,
 # whatever part of ParaView's Python is installed.
 #

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 paraview_add_plugin(VarianceOcclusion
   REQUIRED_ON_CLIENT
   REQUIRED_ON_SERVER

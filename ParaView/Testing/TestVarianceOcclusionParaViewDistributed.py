@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch (np ranks): the plugin on a distributed volume, four pictures.
 
 Run by run-pvpython-test.sh Distributed under

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: the plugin renders headsq through ParaView (the oracle is on
 the VTK side, compare-render.py, run next by the same ctest test).
 

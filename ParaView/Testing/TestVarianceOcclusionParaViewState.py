@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: the representation's properties survive a state file.
 
   save: shows headsq as "Variance Occlusion Volume", checks that every

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """/usr/bin/python3 (the system VTK): the plugin's XML against the C++ mapper.
 
 Needs no ParaView. For every property of

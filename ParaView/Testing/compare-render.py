@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """/usr/bin/python3 (the system VTK): the numeric oracle of the plugin's pictures.
 
 1. Occlusion: renders headsq with the main build's

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The plugin in the paraview GUI itself, under an Xvfb of its own.
 
     paraview-gui-check.py OUT_DIR

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Run by the paraview GUI (--script) for paraview-gui-check.py: headsq's
 skin as an opaque isosurface in VO_REPRESENTATION, the plugin loaded where
 VO_PLUGIN is set; writes VO_DONE once the view has rendered."""

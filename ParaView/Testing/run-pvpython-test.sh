@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs one of the plugin's tests: TEST.py under pvpython (installed, or
 # extracted into the build tree where it cannot be installed), then, for
 # the render test, its oracle under Debian's python3 and the system VTK.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """What the plugin's pvpython tests share: the paths, the plugin, the scene.
 
 Import this before anything of ParaView's. pvpython prepends

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the viewer (Examples/Viewer), of the other programs' command lines
 # and of the pipeline examples. Every test runs a program through
 # vtkVarianceOcclusionCLITest (see its header comment): it checks the exit

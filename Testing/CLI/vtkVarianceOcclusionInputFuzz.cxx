@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzzing the programs' input path: mutated MetaImage and NRRD files (a
 // number swapped for -1, 0, huge or not a number, a line dropped or
 // doubled, a byte flipped, the file cut short, a field's word replaced, a

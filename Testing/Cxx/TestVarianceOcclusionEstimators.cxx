@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The estimators of the occluding fraction and the cone-traced occlusion,
 // where theory gives the answer. The estimators are the shipped GLSL
 // (Module/glsl/vtkVarianceOcclusionBounds.glsl) compiled as C++; the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A regression guard on the fidelity of the default occlusion: on the
 // shared headsq scan (../shared/data, skipped where it is missing) at
 // isovalues 500 (skin), 800 and 1150 (bone), the reference renderer's map

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The analytic cases of the map (vtkVarianceOcclusionTestHalfSpace.h: a
 // half-space's M1 is the Gaussian CDF of the level's sigma, which a sigma
 // 10% off fails; vtkVarianceOcclusionTestBimodal.h: Chebyshev's bound is

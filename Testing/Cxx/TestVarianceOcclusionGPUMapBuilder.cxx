@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The GPU builder of the map against the CPU map, level by level, on the
 // same data: every scalar type the ray caster uploads (uint8, int8, uint16,
 // int16, int32, uint32, float, double; the floats with NaN and infinities),

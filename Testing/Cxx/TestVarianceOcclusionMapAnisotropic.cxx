@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Anisotropic spacing: the map of a world-space sphere is isotropic. The
 // blurred profile through the centre along z (the coarse axis) equals the
 // profile along x (the fine axis) at the same world distances, on every

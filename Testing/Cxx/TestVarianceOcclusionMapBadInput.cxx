@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Every bad input gets a clear error (or, for non-finite voxels, a warning),
 // never a crash, and a map that exists is free of NaN: no input, an empty
 // extent, no scalars, a component out of range, bad spacing (zero, NaN,

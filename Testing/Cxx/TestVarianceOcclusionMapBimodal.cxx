@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Paper section 3.4: for a volume of exactly two values d1 < d2, Chebyshev's
 // one-sided bound on the map is exact. Normalised, d1 -> 0 and d2 -> 1, the
 // moments of every voxel are M1 = M2 = p, the blurred fraction of d2-voxels,

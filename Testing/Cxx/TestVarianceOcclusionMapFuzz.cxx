@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzzing the map builder: random volumes (dimensions 1 to 24 per axis,
 // every scalar type, 1 to 3 components, values with NaN, Inf and denormals,
 // wild spacings from 1e-150 to 1e150, zero, negative and NaN) built with

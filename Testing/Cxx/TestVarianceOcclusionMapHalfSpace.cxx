@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A volume split by a plane: the occluding fraction (M1 of the binary volume)
 // at signed distance d along the normal is the Gaussian CDF Phi(-d / sigma),
 // sigma = GetLevelSigma(level), at every level's voxel centres. The discrete

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The map in a pipeline: it is built once per input change and never again
 // for anything downstream (isovalues, transfer functions, lights, cameras do
 // not enter it); GetNumberOfBuilds counts builds; ProgressEvent rises to 1;

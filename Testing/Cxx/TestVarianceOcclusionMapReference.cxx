@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Every level of the fast separable map matches a brute-force 3-D convolution
 // plus decimation within float32 rounding, for every scalar type VTK has, odd
 // and tiny sizes, each start level, 2 and 4 moments, a selected component of

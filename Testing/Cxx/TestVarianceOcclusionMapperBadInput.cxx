@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to the mapper gets a clear error through VTK's error macros and
 // no crash: no input, an image without scalars, a map level larger than the
 // GL's 3-D texture limit, NaN parameters (refused, the old value kept), no

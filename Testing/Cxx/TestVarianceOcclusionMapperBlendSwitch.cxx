@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // One volume whose mapper switches blend mode between frames, isosurface
 // with occlusion first: the mapper must never leave a render pass in the
 // volume's keys (VTK 9.1 then sizes its framebuffer from a pass that is not

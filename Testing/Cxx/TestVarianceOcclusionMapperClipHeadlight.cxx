@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A clipping plane must not let cut-away material shadow what it uncovers.
 // The scene: a solid ball over a floor slab, 48^3, seen from the
 // front by the headlight alone, through a parallel projection. The oracle

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Direct volume rendering with occlusion (the paper's Figure 11) on the
 // engine and foot CTs of ../shared/data, with a bone-and-tissue transfer
 // function: translucent tissue (engine: the lighter metal 60-100; foot: skin

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The foot CT through TestVarianceOcclusionMapperComposite's code: skin
 // (30-60) translucent around bone (90-150). A correct picture: the four
 // views of that test, the foot from above with the toes at the left, its

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Isosurfaces inside direct volume rendering (CompositeIsosurfaces), on the
 // synthetic scene (its shapes at 110, air 0, solid 255).
 //

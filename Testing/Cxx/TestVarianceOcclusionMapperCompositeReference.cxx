@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The composite blend mode's shader against the CPU reference renderer's
 // composite path, pixel by pixel: the same rays marched front to back with
 // the same per-sample formula on the same map

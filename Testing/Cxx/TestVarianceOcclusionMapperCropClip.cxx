@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Cropping, clipping planes and several volumes in one renderer: the stock
 // ray caster (left) and this mapper with occlusion off (right) render the
 // same two volumes, one cropped to a sub-box and one cut by a clipping

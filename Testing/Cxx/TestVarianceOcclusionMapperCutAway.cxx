@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // What the user cuts away stops occluding and shadowing. Two volumes: a
 // floor, a box A, and a box B floating beside A, between A and a light
 // from the upper right; and the same without B. A clipping plane (then a

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The drop-in suite: every scene of vtkVarianceOcclusionTestDropInScenes.h is
 // rendered with VTK's stock vtkOpenGLGPUVolumeRayCastMapper and with
 // vtkVarianceOcclusionVolumeMapper, in one process and one window, and the

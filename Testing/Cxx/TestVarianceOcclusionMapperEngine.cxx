@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The engine CT of ../shared/data (volvis.org, General Electric; the paper's
 // "Engine" data set) at isovalue 80: Phong only (top left), ambient
 // occlusion (top right), occlusion only (bottom left) and occlusion with

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The mapper's occlusion against the CPU reference renderer, pixel by
 // pixel, for every sampling (the paper's along the normal, and cones) and
 // every estimator, on the synthetic scene: both read one map and one

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The mapper's MapBuildMode: one mapper renders the synthetic scene's
 // occlusion (OutputOcclusionOnly) with its map built on the CPU and then on
 // the GPU, for float32 levels of four moments (the default map) and float16

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Shader oracle on an analytic scene. A two-valued volume filled below a
 // plane is seen from straight above with a parallel camera, so every pixel's
 // refined hit and normal are known exactly: the plane midway between the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // What the occlusion reads must be what VTK renders. Three pairs of
 // occlusion-only pictures of the synthetic scene at 110 that must agree
 // (mean difference at most 1/255 and at most 0.5% of pixels off by more

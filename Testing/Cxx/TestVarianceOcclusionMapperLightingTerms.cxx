@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // How occlusion and soft shadows attenuate VTK's lighting, against VTK's
 // own lighting, in the composite and the isosurface blend modes, on the
 // synthetic scene (its shapes at 110, air 0, solid 255) under a key light.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A VTK whose ray-casting template lacks a tag the injection needs: here the
 // volume's shader property removes //VTK::Shading::Exit before the mapper
 // sees the shader, as a different template would. The mapper must say so,

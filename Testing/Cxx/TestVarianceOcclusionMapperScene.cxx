@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The synthetic scene (ball in a bowl, torus, nested boxes, a slab over the
 // floor) in four views that share one map: Phong only (top left), with
 // ambient occlusion (top right, the default: cones and the four-moment

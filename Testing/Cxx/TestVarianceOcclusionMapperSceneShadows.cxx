@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Shadows on the synthetic scene, lit by one scene light from the upper
 // left: Phong only (top left), hard shadows (top right), soft shadows
 // (bottom left), and ambient occlusion with soft shadows (bottom right), the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // What the injection finds in the shader VTK generated, and every fallback.
 //
 // 1. Detection. For a headlight, a light kit and a positional spot light,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Shadow oracles on a caster over a floor, seen from straight above with a
 // parallel camera, lit by one directional light from the upper right: the
 // floor's hit points and normals are then known exactly.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // With occlusion off, the mapper draws what VTK's stock ray caster draws for
 // the same isosurface scene, up to the refinement of the hit (the stock one
 // shades the sample after the crossing, the mapper the bisected crossing):

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A thin, very anisotropic volume (spacing 1e-3 x 1 x 1, 16 x 64 x 64): a
 // coin of material across the thin axis, seen face-on, occlusion only.
 // Nothing lies in front of the coin's face: the volume ends a few

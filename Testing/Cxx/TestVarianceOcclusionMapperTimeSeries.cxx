@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A time series through the GPU-built map: 20 steps of a sphere moving over
 // a floor, written into the same scalars array (Modified() each step), as a
 // reader of time steps does. The mapper must build the map once per step

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // One volume, one mapper, two render windows rendered in turn, with
 // occlusion and soft shadows: on each change of context VTK releases the
 // mapper's resources from inside its render, the occlusion map's textures

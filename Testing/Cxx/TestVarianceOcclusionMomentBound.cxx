@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The four-moment (Hamburger) bound against distributions whose answer is
 // known, in the CPU version that mirrors the GLSL (the shader itself is
 // compared with it pixel by pixel in TestVarianceOcclusionMapperHalfSpace):

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The plumbing of vtkVarianceOcclusionReferenceRenderer: progress events,
 // clear errors for bad input, deterministic and NaN-free output, the
 // automatic parameters, a user-supplied map, a user's property left as it

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The CPU reference renderer cuts as the mapper does: on the scene of
 // vtkVarianceOcclusionTestCutScene.h, cut by a clipping plane and then by a
 // cropping region that remove box B, every output (hit mask, map

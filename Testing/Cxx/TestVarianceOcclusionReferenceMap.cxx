@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The map's occlusion and the exact neighbourhood occlusion of
 // vtkVarianceOcclusionReferenceRenderer:
 //  - on a two-valued volume queried at the upper value, Chebyshev's bound is

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The ray-traced ambient occlusion of vtkVarianceOcclusionReferenceRenderer
 // against geometry whose answer is known:
 //  - a flat floor, level and tilted, is never occluded (away from the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Hard-shadow visibility of vtkVarianceOcclusionReferenceRenderer: a box
 // floating over a floor, lit by a directional and by a positional light. A
 // floor point is in the shadow exactly where the segment from it toward the

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The mapper: shader oracles, build counts, and image baselines.
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   NO_DATA NO_VALID NO_OUTPUT

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkVarianceOcclusionTestCutScene.h
  * @brief Test helper: a floor, a box A and a box B floating beside it,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkVarianceOcclusionTestDropInScenes.h
  * @brief Test helper: the kinds of GPU ray-cast scenes VTK users build,

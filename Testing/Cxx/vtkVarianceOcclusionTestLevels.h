@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkVarianceOcclusionTestLevels.h
  * @brief Test helper: the levels of a map, however they were built.

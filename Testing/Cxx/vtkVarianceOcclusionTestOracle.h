@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkVarianceOcclusionTestOracle.h
  * @brief CPU versions of the mapper's GLSL, written with glm to read like

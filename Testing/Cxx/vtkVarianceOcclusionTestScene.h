@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkVarianceOcclusionTestScene.h
  * @brief Shared set-up of the rendering tests: a volume, its property, a

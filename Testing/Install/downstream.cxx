@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A program of another project, built against the installed module.
 #include "vtkNew.h"
 #include "vtkVarianceOcclusionMap.h"

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the build tree BUILD into a temporary prefix, then builds and runs
 # a downstream C++ program with find_package(VarianceOcclusion), runs the
 # installed programs, and imports

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the Debian package of the build tree BUILD with CPack (nothing is
 # installed) and checks what it holds and what it depends on.
 set -euo pipefail

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the distributed map and mapper, run under mpirun. They need
 # VTK::ParallelMPI and an mpirun; where either is missing they are not added.
 find_program(VARIANCE_OCCLUSION_MPIEXEC NAMES mpirun mpiexec)

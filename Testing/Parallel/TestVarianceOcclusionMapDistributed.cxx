@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The distributed map under MPI (run by ctest as mpirun -np 2, and also
 // valid at np = 1 and np = 4): each process takes a z-slab of a wavelet
 // volume, with ghost layers, and builds the map with the controller. The

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
 // np processes render one z-slab brick each, with ghost layers, through the
 // distributed mapper; process 0 composites the bricks front to back (as
 // ParaView's ordered compositing does) and renders the whole volume serially

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests run the build tree's package with /usr/bin/python3 (Debian's
 # VTK exports no vtkpython target, and rtImageTest.py is not installed).
 function (variance_occlusion_add_python_test name)

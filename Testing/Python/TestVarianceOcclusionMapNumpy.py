@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkVarianceOcclusionMap from Python, checked against numpy.
 
 Builds maps from a numpy array and from vtkRTAnalyticSource and compares

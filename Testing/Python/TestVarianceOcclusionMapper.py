@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The wrapped mapper from /usr/bin/python3, in an ordinary VTK pipeline.
 
 A two-valued volume filled below a plane, seen from above by a parallel

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Makes the README's pictures with the viewer: for the synthetic scene and
 # each scan in ../shared/data, three views side by side: Phong only, with
 # ambient occlusion, and with occlusion plus soft shadows. Scans that are
