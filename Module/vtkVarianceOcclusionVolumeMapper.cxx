@@ -204,6 +204,7 @@ public:
   bool WarnedIsovalues = false;
   bool WarnedStock = false;
   bool WarnedNoIsovalue = false;
+  bool WarnedNoSlicePlane = false;
   bool WarnedShadowStep = false;
   bool WarnedNonFiniteIsovalue = false;
 
@@ -1878,6 +1879,20 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   vtkLightLimit lightLimit(renderer, this, in.WarnedLights);
   if (!this->CanInjectOcclusion(volume))
   {
+    // VTK's slice shader reads a plane that it declares only where the
+    // property has one: without it the shader fails to compile.
+    const bool slice = this->GetBlendMode() == vtkVolumeMapper::SLICE_BLEND;
+    if (slice && !vtkPlane::SafeDownCast(volume->GetProperty()->GetSliceFunction()))
+    {
+      if (!in.WarnedNoSlicePlane)
+      {
+        vtkErrorMacro("Slice blend mode, but the volume property has no vtkPlane slice "
+                      "function: nothing to draw. Set one with SetSliceFunction().");
+        in.WarnedNoSlicePlane = true;
+      }
+      return;
+    }
+    in.WarnedNoSlicePlane = false;
     this->Superclass::GPURender(renderer, volume);
     return;
   }

@@ -11,6 +11,7 @@ skin (500), opaque, from a fixed camera at 300x300, and writes:
   stock-phong.png        ParaView's own "Volume" representation, same view
   occlusion-shadows.png  shaded, the default occlusion plus soft shadows
   composite.png, slice.png  the other blend modes ParaView offers
+  stock-slice.png        the stock representation's slice at the same plane
   camera.json            the camera and isovalue, for the VTK side.
   term-*.png, terms-occluded.png  VTK's lighting terms alone, the
                          occlusion-only output, and the terms together with
@@ -75,12 +76,18 @@ opacity = pvs.GetOpacityTransferFunction("MetaImage")
 lo, hi = camera["range"]
 opacity.Points = [lo, 0.0, 0.5, 0.0, camera["isovalue"], 0.0, 0.5, 0.0, hi, 0.4, 0.5, 0.0]
 vop.save(view, "composite.png")
-# Slice. KNOWN BUG: with this scene VTK 9.2's slice shader fails to
-# compile with this mapper ("g_intersection undeclared": the declaration
-# comes from the volume property's slice function, which the mapper's
-# stand-in volume may not carry), where the stock representation draws it;
-# compare-render.py reports it without failing until the mapper is fixed.
-display.SliceFunction.Origin = camera["focal"]
+# Slice: the representation's own plane (VarianceOcclusionSliceFunction;
+# ParaView shares no proxy property between representations), then the
+# stock representation's at the same place, which must draw the same.
+# The plane faces the camera and is opaque: VTK's slice is premultiplied.
+opacity.Points = [lo, 1.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
+toward = [p - f for p, f in zip(camera["position"], camera["focal"])]
+for plane in (display.VarianceOcclusionSliceFunction, display.SliceFunction):
+    plane.Origin = camera["focal"]
+    plane.Normal = toward
 display.BlendMode = "Slice"
 vop.save(view, "slice.png")
+display.SetRepresentationType("Volume")
+vop.save(view, "stock-slice.png")
+display.SetRepresentationType(vop.REPRESENTATION)
 print("pvpython render done")

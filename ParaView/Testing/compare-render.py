@@ -29,8 +29,10 @@
    the right ear on the right), the open top of the scan dark inside (the
    rim occludes it), darker under the nose, around the mouth and chin and
    in the ear's folds, black background.
-4. Composite renders something (more than 1% non-black pixels); slice is
-   reported, not checked (known bug, see the pvpython script).
+4. Composite renders something (more than 1% non-black pixels). Slice
+   draws the plane through the head (more than 5% non-black) as the stock
+   representation does: mean |difference| <= 1/255 (both are VTK's own
+   slice shader; before the plane was exposed it failed to compile).
 5. Occlusion attenuates VTK 9.2's own lighting terms before its clamp:
    terms-occluded.png (material ka, kd, ks: camera.json's terms, occlusion
    on) must be clamp(ka A ambient + kd A diffuse + ks specular), from VTK's terms each
@@ -195,8 +197,10 @@ lit = (image.max(axis=2) > 4 / 255).mean()
 check("composite blend mode: non-black pixels", lit, lit > 0.01, "%.4f (> 0.01)")
 image = read_png(os.path.join(out, "slice.png"))
 lit = (image.max(axis=2) > 4 / 255).mean()
-print("%-44s %.4f%s" % ("slice blend mode: non-black pixels", lit,
-                        "" if lit > 0.01 else "  KNOWN BUG: the slice shader fails to compile (not counted)"))
+check("slice blend mode: non-black pixels", lit, lit > 0.05, "%.4f (> 0.05)")
+stock = read_png(os.path.join(out, "stock-slice.png"))
+mean = np.abs(image - stock).mean() * 255 if image.shape == stock.shape else float("nan")
+check("slice blend mode: mean |difference| from stock", mean, mean <= 1.0, "%.3f/255 (<= 1)")
 
 # 5. The lighting terms.
 TERMS = camera["terms"]

@@ -7,21 +7,28 @@
 // that mode. A correct run prints one line per frame, each "ok"; the
 // isosurface and composite frames differ from stock only by occlusion, so
 // they are only checked to darken (TestVarianceOcclusionMapperComposite
-// checks the composite occlusion against the CPU reference).
+// checks the composite occlusion against the CPU reference). The slice
+// mode, last, draws the property's plane as stock does; without a plane
+// the mapper reports an error and draws nothing, where stock VTK's shader
+// fails to compile.
 
 #include "vtkVarianceOcclusionTestDropInScenes.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkOpenGLRenderPass.h"
+#include "vtkPlane.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 int TestVarianceOcclusionMapperBlendSwitch(int, char*[])
 {
@@ -50,7 +57,12 @@ int TestVarianceOcclusionMapperBlendSwitch(int, char*[])
 
   const int modes[] = { vtkVolumeMapper::ISOSURFACE_BLEND, vtkVolumeMapper::COMPOSITE_BLEND,
     vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::ISOSURFACE_BLEND,
-    vtkVolumeMapper::ADDITIVE_BLEND, vtkVolumeMapper::COMPOSITE_BLEND };
+    vtkVolumeMapper::ADDITIVE_BLEND, vtkVolumeMapper::COMPOSITE_BLEND,
+    vtkVolumeMapper::SLICE_BLEND };
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(image->GetCenter());
+  plane->SetNormal(0.3, 0.4, 1.0);
+  property->SetSliceFunction(plane);
   bool ok = true;
   int size[2];
   for (int mode : modes)
@@ -77,9 +89,41 @@ int TestVarianceOcclusionMapperBlendSwitch(int, char*[])
     {
       passed = passed && mean <= 0.5;
     }
+    if (mode == vtkVolumeMapper::SLICE_BLEND)
+    {
+      // The plane must be drawn, not only match a blank stock frame.
+      passed = passed && vtkVarianceOcclusionTest::CoveredFraction(picture) > 0.05;
+    }
     std::printf("blend mode %d: mean |difference| from stock %.3f/255, keys %s: %s\n", mode, mean,
       clean ? "clean" : "hold a pass", passed ? "ok" : "FAILED");
     ok = ok && passed;
   }
+
+  // Slice mode without a plane: one clear error over two frames, an empty frame.
+  struct Errors
+  {
+    int Count = 0;
+    std::string Last;
+  } errors;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* message)
+    {
+      auto* e = static_cast<Errors*>(client);
+      ++e->Count;
+      e->Last = static_cast<const char*>(message);
+    });
+  ours->AddObserver(vtkCommand::ErrorEvent, onError);
+  property->SetSliceFunction(nullptr);
+  window->Render();
+  window->Render();
+  const auto empty = vtkVarianceOcclusionTest::ReadPixels(window, size);
+  const double covered = vtkVarianceOcclusionTest::CoveredFraction(empty);
+  const bool refused =
+    errors.Count == 1 && errors.Last.find("slice function") != std::string::npos && covered == 0.0;
+  std::printf("slice mode without a plane: %d error(s), covered %.3f: %s\n", errors.Count, covered,
+    refused ? "ok" : "FAILED");
+  ok = ok && refused;
   return ok ? 0 : 1;
 }

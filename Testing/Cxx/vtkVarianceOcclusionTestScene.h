@@ -163,6 +163,19 @@ inline std::vector<unsigned char> ReadPixels(vtkRenderWindow* window, int size[2
   return std::vector<unsigned char>(
     pixels->GetPointer(0), pixels->GetPointer(0) + 3 * dims[0] * dims[1]);
 }
+/// The share of pixels that are not black (the tests' background); NaN
+/// for an empty picture, so that every comparison fails.
+inline double CoveredFraction(const std::vector<unsigned char>& pixels)
+{
+  const size_t count = pixels.size() / 3;
+  size_t covered = 0;
+  for (size_t p = 0; p < count; ++p)
+  {
+    covered += (pixels[3 * p] | pixels[3 * p + 1] | pixels[3 * p + 2]) != 0 ? 1 : 0;
+  }
+  return count ? double(covered) / count : std::nan("");
+}
+
 /// Compares the left and right halves of a side-by-side picture: the mean
 /// absolute channel difference (0..1) and the fraction of pixels where some
 /// channel differs by more than `visible` levels.

@@ -353,6 +353,10 @@
             <Property name="Shade" exposed_name="VarianceOcclusionShade" />
             <Property name="BlendMode" exposed_name="VarianceOcclusionBlendMode" />
             <Property name="IsosurfaceValues" exposed_name="VarianceOcclusionIsosurfaceValues" />
+            <!-- The plane is this representation's own: ParaView initialises
+                 the plane of an exposed property only, and sharing copies no
+                 proxy property (without it the slice shader did not compile). -->
+            <Property name="SliceFunction" exposed_name="VarianceOcclusionSliceFunction" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />
