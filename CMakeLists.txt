@@ -2,49 +2,15 @@
 # SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.12...3.25)
 
-# This folder is one VTK module (see vtk.module). It is entered twice:
-#  - by vtk_module_build, which defines _vtk_build_module: either inside a VTK
-#    source tree (as Remote/VarianceOcclusion) or from the stand-alone project
-#    below. Then it only defines the module library.
-#  - directly by cmake, as a stand-alone project against an installed VTK.
-if (DEFINED _vtk_build_module)
-  set(_variance_occlusion_classes
-    VariancePass/vtkVarianceOcclusionMap
-    )
-  # The map's loops, compiled once per instruction set inside the .cxx; the
-  # GPU builder of the map is not wrapped (its API takes GL objects).
-  set(_variance_occlusion_sources
-    VariancePass/vtkVarianceOcclusionGPUMapBuilder.cxx
-    )
-  set(_variance_occlusion_private_headers
-    VariancePass/vtkVarianceOcclusionMapKernels.inl
-    VariancePass/vtkVarianceOcclusionGPUMapBuilder.h
-    )
-  vtk_encode_string(
-    INPUT         "${CMAKE_CURRENT_LIST_DIR}/VariancePass/glsl/vtkVarianceOcclusionMapPassFS.glsl"
-    HEADER_OUTPUT _map_pass_header
-    SOURCE_OUTPUT _map_pass_source)
-  list(APPEND _variance_occlusion_sources ${_map_pass_source})
-  list(APPEND _variance_occlusion_private_headers ${_map_pass_header})
-  # Module/ lists its classes and its GLSL (turned into C strings).
-  include("${CMAKE_CURRENT_LIST_DIR}/Module/Module.cmake")
-  vtk_module_add_module(VTK::RenderingVarianceOcclusion
-    CLASSES ${_variance_occlusion_classes} ${_variance_occlusion_module_classes}
-    SOURCES ${_variance_occlusion_sources} ${_variance_occlusion_module_sources}
-    PRIVATE_HEADERS ${_variance_occlusion_private_headers} ${_variance_occlusion_module_private_headers})
-  vtk_module_include(VTK::RenderingVarianceOcclusion
-    PUBLIC
-      "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/VariancePass>"
-      "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/Module>"
-    PRIVATE
-      "${CMAKE_CURRENT_BINARY_DIR}")
-  find_package(glm REQUIRED)
-  vtk_module_link(VTK::RenderingVarianceOcclusion PRIVATE glm::glm)
-  vtk_module_compile_options(VTK::RenderingVarianceOcclusion
-    PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-ftree-vectorize>")
-  return ()
-endif ()
-
+# Three VTK modules, each in its folder with its vtk.module:
+#  - VariancePass/: VTK::FiltersVarianceOcclusion, the map and its
+#    parameters, no OpenGL;
+#  - Module/: VTK::RenderingVarianceOcclusion, the mapper and its GLSL
+#    (the top-level vtk.module is a link to its module file);
+#  - Testing/Reference/: VTK::TestingVarianceOcclusion, the CPU reference
+#    renderer and the scene source, for the tests, the fidelity report and
+#    Python.
+# Testing/ holds the tests of all three (docs/building.md).
 project(VarianceOcclusion VERSION 0.1.0 LANGUAGES C CXX)
 
 include(GNUInstallDirs)
@@ -84,19 +50,15 @@ if (VARIANCE_OCCLUSION_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${CMAKE_SOURCE_DIR}/CMake/PythonDestination.cmake")
 endif ()
 
-# vtk_module_build adds the folder that holds vtk.module, and cannot add the
-# project's own root a second time into the same binary folder. Scan a copy
-# of vtk.module from a folder that forwards back to this one.
-set(_module_forward "${CMAKE_BINARY_DIR}/module")
-configure_file(vtk.module "${_module_forward}/vtk.module" COPYONLY)
-file(WRITE "${_module_forward}/CMakeLists.txt"
-  "add_subdirectory(\"${CMAKE_SOURCE_DIR}\" \"\${CMAKE_CURRENT_BINARY_DIR}/source\")\n")
-file(WRITE "${_module_forward}/Testing/CMakeLists.txt"
-  "add_subdirectory(\"${CMAKE_SOURCE_DIR}/Testing\" \"\${CMAKE_CURRENT_BINARY_DIR}/source\")\n")
-
 vtk_module_scan(
-  MODULE_FILES     "${_module_forward}/vtk.module"
-  REQUEST_MODULES  VTK::RenderingVarianceOcclusion
+  MODULE_FILES
+    "${CMAKE_SOURCE_DIR}/VariancePass/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Testing/Reference/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Module/vtk.module"
+  REQUEST_MODULES
+    VTK::FiltersVarianceOcclusion
+    VTK::RenderingVarianceOcclusion
+    VTK::TestingVarianceOcclusion
   PROVIDES_MODULES variance_occlusion_modules
   ENABLE_TESTS     "${BUILD_TESTING}")
 
@@ -104,9 +66,7 @@ vtk_module_scan(
 # them into the build tree and never downloads anything.
 include(ExternalData)
 set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
-vtk_module_build(
-  MODULES             ${variance_occlusion_modules}
-  INSTALL_EXPORT      VarianceOcclusion
+set(_variance_occlusion_build_arguments
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtk-${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/VarianceOcclusion"
@@ -115,6 +75,23 @@ vtk_module_build(
   TEST_DATA_TARGET    VarianceOcclusionData
   TEST_INPUT_DATA_DIRECTORY  "${CMAKE_SOURCE_DIR}/Testing"
   TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_BINARY_DIR}/Testing")
+# The filters and testing modules first, without tests of their own; then
+# the rendering module, whose tests are the top-level Testing/ folder
+# (Module/../Testing): they use all three.
+list(REMOVE_ITEM variance_occlusion_modules VTK::RenderingVarianceOcclusion)
+vtk_module_build(
+  MODULES             ${variance_occlusion_modules}
+  PACKAGE             VarianceOcclusionFilters
+  INSTALL_EXPORT      VarianceOcclusionFilters
+  TEST_DIRECTORY_NAME "NONE"
+  ${_variance_occlusion_build_arguments})
+vtk_module_build(
+  MODULES             VTK::RenderingVarianceOcclusion
+  PACKAGE             VarianceOcclusion
+  INSTALL_EXPORT      VarianceOcclusion
+  TEST_DIRECTORY_NAME "../Testing"
+  ${_variance_occlusion_build_arguments})
+list(APPEND variance_occlusion_modules VTK::RenderingVarianceOcclusion)
 
 # find_package(VarianceOcclusion) for downstream projects.
 include(CMakePackageConfigHelpers)

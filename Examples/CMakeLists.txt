@@ -23,7 +23,7 @@ add_executable(vtkVarianceOcclusionViewer
   Viewer/vtkVarianceOcclusionViewerTransfer.cxx
   Viewer/vtkVarianceOcclusionViewerWindow.cxx)
 target_link_libraries(vtkVarianceOcclusionViewer PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::ImagingStatistics VTK::InteractionStyle
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::vtksys
   vtkVarianceOcclusionCli vtkVarianceOcclusionVolumeCheck)
@@ -40,7 +40,7 @@ vtk_module_autoinit(TARGETS vtkVarianceOcclusionViewer MODULES
 # The shortest use of the mapper in a pipeline (Examples/Python has the same).
 add_executable(VarianceOcclusionPipeline Cxx/VarianceOcclusionPipeline.cxx)
 target_link_libraries(VarianceOcclusionPipeline PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::IOImage VTK::InteractionStyle VTK::RenderingCore
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS VarianceOcclusionPipeline MODULES
   VTK::RenderingVarianceOcclusion VTK::InteractionStyle VTK::RenderingOpenGL2)

@@ -16,10 +16,12 @@
 #ifndef vtkVarianceOcclusionFrameUniforms_h
 #define vtkVarianceOcclusionFrameUniforms_h
 
-#include "vtkVarianceOcclusionVolumeMapper.h" // For the mode enums
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
+#include "vtkVarianceOcclusionParameters.h"   // For the level limit
 
 #include <string> // For std::string
 
+VTK_ABI_NAMESPACE_BEGIN
 struct vtkVarianceOcclusionFrameUniforms
 {
   /// The lights whose shadows are marched. VTK 9.2+ draws any number; its
@@ -27,12 +29,13 @@ struct vtkVarianceOcclusionFrameUniforms
   /// (vtkVarianceOcclusionVolumeMapper switches the others off).
   static constexpr int MaximumLights = 16;
   static constexpr int MaximumIsovalues = 32;
-  static constexpr int MaximumLevels = 8;
+  static constexpr int MaximumLevels =
+    vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionLevels;
   /// VTK's ray caster takes at most six clipping planes.
   static constexpr int MaximumClipPlanes = 6;
 
-  /// The VO_ preprocessor definitions of these constants and of the mapper's
-  /// mode enums, for the GLSL.
+  /// The VO_ preprocessor definitions of these constants, the parameters'
+  /// enums and the mapper's output modes, for the GLSL (vtkVarianceOcclusionPass.cxx).
   static std::string GetShaderDefinitions();
 
   // The map.
@@ -130,5 +133,6 @@ struct vtkVarianceOcclusionFrameUniforms
   float OpacityUnitDistance = 1.0f; // dataset units
 };
 
+VTK_ABI_NAMESPACE_END
 #endif
 // VTK-HeaderTest-Exclude: vtkVarianceOcclusionFrameUniforms.h

@@ -15,6 +15,7 @@
 #include "vtkVarianceOcclusionShaderDialect.h"
 #include "vtkVarianceOcclusionShading.h"
 #include "vtkVarianceOcclusionShadows.h"
+#include "vtkVarianceOcclusionVolumeMapper.h" // For the output modes
 
 #include "vtkContourValues.h"
 #include "vtkObjectFactory.h"
@@ -24,6 +25,7 @@
 
 #include <sstream>
 
+VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionPass);
 
 namespace
@@ -385,3 +387,4 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LightingTermsScaled: " << this->LightingTermsScaled << "\n";
   os << indent << "ShaderDialect: " << this->Dialect.GetName() << "\n";
 }
+VTK_ABI_NAMESPACE_END

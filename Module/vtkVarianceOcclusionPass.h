@@ -24,10 +24,12 @@
 #define vtkVarianceOcclusionPass_h
 
 #include "vtkOpenGLRenderPass.h"
+#include "vtkVarianceOcclusionABINamespace.h"  // For VTK_ABI_NAMESPACE_BEGIN
 #include "vtkVarianceOcclusionShaderDialect.h" // For vtkVarianceOcclusionShaderDialect
 
 #include <string> // For std::string
 
+VTK_ABI_NAMESPACE_BEGIN
 struct vtkVarianceOcclusionFrameUniforms;
 
 class vtkVarianceOcclusionPass : public vtkOpenGLRenderPass
@@ -121,5 +123,6 @@ private:
   std::string ReportedProblems;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif
 // VTK-HeaderTest-Exclude: vtkVarianceOcclusionPass.h

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <bitset>
 
+VTK_ABI_NAMESPACE_BEGIN
 // Every string below is VTK's: a form a supported VTK writes in its
 // generated fragment shader. docs/vtk-dialects.md tabulates them.
 //
@@ -366,3 +367,4 @@ bool vtkVarianceOcclusionShaderDialect::SubstituteNormalTransform(
   return vtkShaderProgram::Substitute(
     shader, NormalTransform, matrix + " * " + std::string(NormalTransform), true);
 }
+VTK_ABI_NAMESPACE_END

@@ -26,10 +26,12 @@
 #define vtkVarianceOcclusionShaderDialect_h
 
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkVarianceOcclusionABINamespace.h"    // For VTK_ABI_NAMESPACE_BEGIN
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
+VTK_ABI_NAMESPACE_BEGIN
 class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionShaderDialect
 {
 public:
@@ -158,5 +160,6 @@ private:
   std::vector<std::string> Problems;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif
 // VTK-HeaderTest-Exclude: vtkVarianceOcclusionShaderDialect.h

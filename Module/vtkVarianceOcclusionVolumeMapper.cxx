@@ -8,6 +8,7 @@
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionPass.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
+#include "vtkVarianceOcclusionStandIn.h"
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -50,6 +51,7 @@
 #include <type_traits>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 namespace
 {
 /// Whether the window's OpenGL is a software rasteriser.
@@ -77,61 +79,6 @@ vtkPiecewiseFunction* StoredGradientOpacity(vtkVolumeProperty* property, int com
 }
 constexpr int ColorTableSize = 1024;
 
-/**
- * Switches off, for one render, the lights past the sixth that is on: VTK
- * 9.1's ray caster copies every light on into C++ and GLSL arrays of six
- * (vtkVarianceOcclusionShaderDialect::GetFixedLightArraySize). VTK 9.2 and
- * later size them by the number of lights, and nothing is switched.
- */
-#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
-constexpr int VTKFixedLightArraySize = 6;
-#else
-constexpr int VTKFixedLightArraySize = 0;
-#endif
-class vtkLightLimit
-{
-public:
-  vtkLightLimit(vtkRenderer* renderer, vtkObject* reporter, bool& warned)
-  {
-    if (VTKFixedLightArraySize == 0)
-    {
-      return;
-    }
-    int on = 0;
-    vtkCollectionSimpleIterator it;
-    vtkLightCollection* lights = renderer->GetLights();
-    lights->InitTraversal(it);
-    while (vtkLight* light = lights->GetNextLight(it))
-    {
-      if (light->GetSwitch() && ++on > VTKFixedLightArraySize)
-      {
-        light->SwitchOff();
-        this->SwitchedOff.push_back(light);
-      }
-    }
-    if (!this->SwitchedOff.empty() && !warned)
-    {
-      vtkWarningWithObjectMacro(reporter,
-        "The renderer has " << on << " lights on; VTK " << VTK_MAJOR_VERSION << "."
-                            << VTK_MINOR_VERSION << "'s volume ray caster takes at most "
-                            << VTKFixedLightArraySize << ". The volume is lit by the first "
-                            << VTKFixedLightArraySize << " only.");
-      warned = true;
-    }
-  }
-  ~vtkLightLimit()
-  {
-    for (vtkLight* light : this->SwitchedOff)
-    {
-      light->SwitchOn();
-    }
-  }
-  vtkLightLimit(const vtkLightLimit&) = delete;
-  void operator=(const vtkLightLimit&) = delete;
-
-private:
-  std::vector<vtkLight*> SwitchedOff;
-};
 }
 
 class vtkVarianceOcclusionVolumeMapper::vtkInternals
@@ -208,89 +155,12 @@ public:
   bool WarnedShadowStep = false;
   bool WarnedNonFiniteIsovalue = false;
 
-  // What the superclass renders: a stand-in of the user's volume. VTK
-  // rebuilds the shader whenever the property's MTime moves, isovalues
-  // included; the stand-in property holds as many placeholder isovalues as
-  // the user's (the values are our uniforms) and follows the rest of the
-  // user's property. The stand-in's own keys hold the pass, so that the
-  // user's volume keys are never touched.
-  vtkNew<vtkVolume> StandIn;
-  vtkNew<vtkInformation> StandInKeys;
-  vtkSmartPointer<vtkVolumeProperty> StandInProperty;
-  vtkVolumeProperty* StandInSource = nullptr;
-  vtkMTimeType StandInTime = 0;
-
-  vtkVolumeProperty* UpdateStandInProperty(vtkVolumeProperty* user);
+  // What the superclass renders instead of the user's volume.
+  vtkVarianceOcclusionStandIn StandIn;
+  bool WarnedLightCap = false;
 };
 
 //------------------------------------------------------------------------------
-vtkVolumeProperty* vtkVarianceOcclusionVolumeMapper::vtkInternals::UpdateStandInProperty(
-  vtkVolumeProperty* user)
-{
-  if (!this->StandInProperty)
-  {
-    this->StandInProperty = vtkSmartPointer<vtkVolumeProperty>::New();
-  }
-  vtkVolumeProperty* stand = this->StandInProperty;
-  vtkContourValues* placeholders = stand->GetIsoSurfaceValues();
-  const int count = user->GetIsoSurfaceValues()->GetNumberOfContours();
-  if (placeholders->GetNumberOfContours() != count)
-  {
-    placeholders->SetNumberOfContours(count);
-    for (int i = 0; i < count; ++i)
-    {
-      placeholders->SetValue(i, i);
-    }
-  }
-  // vtkObject::GetMTime: the property's own settings, not its children's
-  // (isovalues, transfer functions), which VTK reads on every frame.
-  const vtkMTimeType userTime = user->vtkObject::GetMTime();
-  bool sameFunctions = true;
-  for (int c = 0; c < VTK_MAX_VRCOMP && sameFunctions; ++c)
-  {
-    // Compared through the stored pointers: the getters create defaults.
-    sameFunctions = user->GetColorChannels(c) == stand->GetColorChannels(c) &&
-      (user->GetColorChannels(c) == 1
-          ? user->GetGrayTransferFunction(c) == stand->GetGrayTransferFunction(c)
-          : user->GetRGBTransferFunction(c) == stand->GetRGBTransferFunction(c)) &&
-      user->GetScalarOpacity(c) == stand->GetScalarOpacity(c) &&
-      StoredGradientOpacity(user, c) == StoredGradientOpacity(stand, c);
-  }
-  if (user == this->StandInSource && userTime <= this->StandInTime && sameFunctions)
-  {
-    return stand;
-  }
-  stand->SetIndependentComponents(user->GetIndependentComponents());
-  stand->SetInterpolationType(user->GetInterpolationType());
-  stand->SetUseClippedVoxelIntensity(user->GetUseClippedVoxelIntensity());
-  stand->SetClippedVoxelIntensity(user->GetClippedVoxelIntensity());
-  stand->SetSliceFunction(user->GetSliceFunction());
-  for (int c = 0; c < VTK_MAX_VRCOMP; ++c)
-  {
-    if (user->GetColorChannels(c) == 1)
-    {
-      stand->SetColor(c, user->GetGrayTransferFunction(c));
-    }
-    else
-    {
-      stand->SetColor(c, user->GetRGBTransferFunction(c));
-    }
-    stand->SetScalarOpacity(c, user->GetScalarOpacity(c));
-    stand->SetGradientOpacity(c, StoredGradientOpacity(user, c));
-    stand->SetDisableGradientOpacity(c, user->GetDisableGradientOpacity(c));
-    stand->SetScalarOpacityUnitDistance(c, user->GetScalarOpacityUnitDistance(c));
-    stand->SetComponentWeight(c, user->GetComponentWeight(c));
-    stand->SetShade(c, user->GetShade(c));
-    stand->SetAmbient(c, user->GetAmbient(c));
-    stand->SetDiffuse(c, user->GetDiffuse(c));
-    stand->SetSpecular(c, user->GetSpecular(c));
-    stand->SetSpecularPower(c, user->GetSpecularPower(c));
-  }
-  this->StandInSource = user;
-  this->StandInTime = userTime;
-  return stand;
-}
-
 vtkStandardNewMacro(vtkVarianceOcclusionVolumeMapper);
 
 //------------------------------------------------------------------------------
@@ -1746,22 +1616,6 @@ void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
   vtkRenderer* renderer, vtkVolume* volume)
 {
   vtkInternals& in = *this->Internals;
-  // The stand-in's keys: the pass first, then whatever passes the user's
-  // volume carries (vtkDualDepthPeelingPass), so that the last pass, whose
-  // draw buffers VTK sizes its framebuffer by, stays theirs.
-  vtkInformation* keys = in.StandInKeys;
-  keys->Clear();
-  keys->Append(vtkOpenGLRenderPass::RenderPasses(), in.Pass);
-  vtkInformation* userKeys = volume->GetPropertyKeys();
-  if (userKeys && userKeys->Has(vtkOpenGLRenderPass::RenderPasses()))
-  {
-    for (int i = 0; i < userKeys->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
-    {
-      keys->Append(
-        vtkOpenGLRenderPass::RenderPasses(), userKeys->Get(vtkOpenGLRenderPass::RenderPasses(), i));
-    }
-  }
-
   Frame& u = in.Uniforms;
   for (int level = 0; level < u.NumberOfLevels; ++level)
   {
@@ -1771,19 +1625,9 @@ void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
   in.ColorTable->Activate();
   u.ColorTableUnit = in.ColorTable->GetTextureUnit();
 
-  // The stand-in: the user's matrix, shader property and render time, with
-  // the stand-in property, so that isovalue changes do not rebuild VTK's
-  // shader. Swapping the user's volume's property instead would touch its
-  // MTime on every frame.
-  vtkVolume* standIn = in.StandIn;
-  standIn->SetProperty(in.UpdateStandInProperty(volume->GetProperty()));
-  standIn->SetShaderProperty(volume->GetShaderProperty());
-  standIn->SetPropertyKeys(keys);
-  if (standIn->GetUserMatrix() != volume->GetMatrix())
-  {
-    standIn->SetUserMatrix(volume->GetMatrix());
-  }
-  standIn->SetAllocatedRenderTime(volume->GetAllocatedRenderTime(), renderer);
+  int cellFlag = 0;
+  const int components = this->GetRenderedScalars(cellFlag)->GetNumberOfComponents();
+  vtkVolume* standIn = in.StandIn.Update(volume, components, in.Pass, renderer);
   this->Superclass::GPURender(renderer, standIn);
 
   in.ColorTable->Deactivate();
@@ -1876,7 +1720,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
     this->ReleaseGraphicsResources(in.LastWindow);
   }
   in.LastWindow = window;
-  vtkLightLimit lightLimit(renderer, this, in.WarnedLights);
+  vtkVarianceOcclusionStandIn::LightLimit lightLimit(renderer, this, in.WarnedLightCap);
   if (!this->CanInjectOcclusion(volume))
   {
     // VTK's slice shader reads a plane that it declares only where the
@@ -1934,3 +1778,4 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OcclusionMap: " << this->Internals->Map.Get() << "\n";
   os << indent << "Controller: " << this->GetController() << "\n";
 }
+VTK_ABI_NAMESPACE_END

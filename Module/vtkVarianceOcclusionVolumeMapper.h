@@ -70,11 +70,13 @@
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
 #include "vtkSmartPointer.h"                     // For the parameters
+#include "vtkVarianceOcclusionABINamespace.h"    // For VTK_ABI_NAMESPACE_BEGIN
 #include "vtkVarianceOcclusionParameters.h"      // For the forwarded parameters
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkDataArray;
 class vtkImageData;
 class vtkMultiProcessController;
@@ -429,4 +431,5 @@ private:
   std::unique_ptr<vtkInternals> Internals;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif

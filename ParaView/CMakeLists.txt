@@ -10,8 +10,10 @@ cmake_minimum_required(VERSION 3.12...3.25)
 #     [-DVarianceOcclusion_DIR=build/lib/cmake/VarianceOcclusion] \
 #     [-DVARIANCE_OCCLUSION_PYTHON3_PARAVIEW=build/python3-paraview/root]
 # Where ParaView has a VTK of its own (5.11, 5.13: libraries *-pvX.Y), it
-# builds the same VTK::RenderingVarianceOcclusion module against that VTK
-# (one vtk_module_build, the VTK:: namespace), then the plugin (a second
+# builds the same VTK::FiltersVarianceOcclusion and
+# VTK::RenderingVarianceOcclusion modules against that VTK (one
+# vtk_module_build, the VTK:: namespace; not the testing module), then the
+# plugin (a second
 # vtk_module_build through paraview_add_plugin, the VarianceOcclusion::
 # namespace): one build cannot mix namespaces. Both libraries land in one
 # plugin folder and find each other through RUNPATH $ORIGIN. Where
@@ -54,12 +56,12 @@ if (VarianceOcclusion_DIR)
       "${VarianceOcclusion_VTK_VERSION} the module in ${VarianceOcclusion_DIR} was built against")
   endif ()
 else ()
-  set(_module_forward "${CMAKE_BINARY_DIR}/module")
-  configure_file("${VARIANCE_OCCLUSION_SOURCE_DIR}/vtk.module" "${_module_forward}/vtk.module" COPYONLY)
-  file(WRITE "${_module_forward}/CMakeLists.txt"
-    "add_subdirectory(\"${VARIANCE_OCCLUSION_SOURCE_DIR}\" \"\${CMAKE_CURRENT_BINARY_DIR}/source\")\n")
+  # The module folders are outside this project's: VTK 9.2 and later (every
+  # ParaView this plugin supports) build them under this build's folder.
   vtk_module_scan(
-    MODULE_FILES     "${_module_forward}/vtk.module"
+    MODULE_FILES
+      "${VARIANCE_OCCLUSION_SOURCE_DIR}/VariancePass/vtk.module"
+      "${VARIANCE_OCCLUSION_SOURCE_DIR}/Module/vtk.module"
     REQUEST_MODULES  VTK::RenderingVarianceOcclusion
     PROVIDES_MODULES _variance_occlusion_modules
     ENABLE_TESTS     OFF)

@@ -48,6 +48,7 @@
 #include <sys/mman.h>
 #endif
 
+VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionMap);
 
 namespace
@@ -1789,3 +1790,4 @@ void vtkVarianceOcclusionMap::PrintSelf(ostream& os, vtkIndent indent)
        << plan.Dims[2] << ", sigma " << plan.Sigma << "\n";
   }
 }
+VTK_ABI_NAMESPACE_END

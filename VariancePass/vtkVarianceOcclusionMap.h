@@ -76,15 +76,17 @@
 #ifndef vtkVarianceOcclusionMap_h
 #define vtkVarianceOcclusionMap_h
 
+#include "vtkFiltersVarianceOcclusionModule.h" // For export macro
 #include "vtkMultiBlockDataSetAlgorithm.h"
-#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
 
 #include <memory> // For std::unique_ptr
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkImageData;
 class vtkMultiProcessController;
 
-class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionMap
+class VTKFILTERSVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionMap
   : public vtkMultiBlockDataSetAlgorithm
 {
 public:
@@ -422,4 +424,5 @@ private:
   std::unique_ptr<vtkInternals> Internals;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif

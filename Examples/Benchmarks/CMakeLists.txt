@@ -4,7 +4,7 @@
 # filters. Not a test: nothing here is timed by ctest.
 add_executable(vtkVarianceOcclusionMapBenchmark vtkVarianceOcclusionMapBenchmark.cxx)
 target_link_libraries(vtkVarianceOcclusionMapBenchmark PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::ImagingCore VTK::ImagingGeneral VTK::ImagingMath VTK::IOImage VTK::RenderingOpenGL2
   vtkVarianceOcclusionCli)
 # The OpenGL loader and library: GLEW and VTK::opengl before VTK 9.4, glad since
@@ -20,7 +20,7 @@ vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapBenchmark
 # Frame times of the mapper against the stock ray caster.
 add_executable(vtkVarianceOcclusionMapperBenchmark vtkVarianceOcclusionMapperBenchmark.cxx)
 target_link_libraries(vtkVarianceOcclusionMapperBenchmark PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonSystem VTK::ImagingCore
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::CommonCore VTK::CommonSystem VTK::ImagingCore
   VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::vtksys
   vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionMapperBenchmark

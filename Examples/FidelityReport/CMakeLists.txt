@@ -3,7 +3,7 @@
 # The fidelity report: the mapper and the CPU references on the shared scans.
 add_executable(vtkVarianceOcclusionFidelityReport vtkVarianceOcclusionFidelityReport.cxx)
 target_link_libraries(vtkVarianceOcclusionFidelityReport PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::vtksys vtkVarianceOcclusionCli)
 vtk_module_autoinit(TARGETS vtkVarianceOcclusionFidelityReport

@@ -7,7 +7,7 @@
 # Testing/Data/Baseline by vtkTesting's comparison.
 add_executable(vtkVarianceOcclusionCLITest vtkVarianceOcclusionCLITest.cxx)
 target_link_libraries(vtkVarianceOcclusionCLITest PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::IOImage VTK::IOXML VTK::TestingRendering VTK::vtksys)
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::IOImage VTK::IOXML VTK::TestingRendering VTK::vtksys)
 
 # The input path's fuzz driver: mutated MetaImage and NRRD files through the
 # header check and VTK's readers (scripts/fuzz.sh runs it longer).

@@ -46,7 +46,7 @@ target_compile_definitions(vtkVarianceOcclusionReferenceCxxTests PRIVATE
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionFidelityRegression
   PROPERTIES SKIP_RETURN_CODE 125)
 
-# The mapper's estimators, the shipped GLSL (Module/glsl/*Bounds.glsl)
+# The mapper's estimators, the shipped GLSL (VariancePass/glsl/*Bounds.glsl)
 # compiled as C++ by vtkVarianceOcclusionTestOracle.h: arithmetic only, no
 # rendering, no baselines.
 vtk_add_test_cxx(vtkVarianceOcclusionBoundCxxTests bound_tests
@@ -56,7 +56,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionBoundCxxTests bound_tests
 vtk_test_cxx_executable(vtkVarianceOcclusionBoundCxxTests bound_tests)
 target_link_libraries(vtkVarianceOcclusionBoundCxxTests PRIVATE glm::glm)
 target_include_directories(vtkVarianceOcclusionBoundCxxTests PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/glsl")
+  "${CMAKE_CURRENT_SOURCE_DIR}/../../VariancePass/glsl")
 
 # The mapper's tests are listed beside their sources.
 include(vtkVarianceOcclusionMapperTests.cmake)

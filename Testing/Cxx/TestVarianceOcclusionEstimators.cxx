@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The estimators of the occluding fraction and the cone-traced occlusion,
 // where theory gives the answer. The estimators are the shipped GLSL
-// (Module/glsl/vtkVarianceOcclusionBounds.glsl) compiled as C++; the
+// (VariancePass/glsl/vtkVarianceOcclusionBounds.glsl) compiled as C++; the
 // answers come from the distributions and the geometry, not from them.
 //  - Two materials: the four-moment upper and lower bounds, so their
 //    midpoint and every blend, equal the true fraction at any threshold.

@@ -23,6 +23,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperLightingTerms.cxx
   TestVarianceOcclusionMapperShaderDialect.cxx
   TestVarianceOcclusionMapperCompositeReference.cxx
+  TestVarianceOcclusionMapperUserObjects.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
@@ -43,6 +44,6 @@ set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMap
   VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperComposite
   VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperCompositeFoot
   PROPERTIES SKIP_RETURN_CODE 125)
-# The oracle compiles the shipped estimators (Module/glsl/*Bounds.glsl).
+# The oracle compiles the shipped estimators (VariancePass/glsl/*Bounds.glsl).
 target_include_directories(vtkVarianceOcclusionMapperCxxTests PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/glsl")
+  "${CMAKE_CURRENT_SOURCE_DIR}/../../VariancePass/glsl")

@@ -13,7 +13,9 @@ deb="$(find "$work" -maxdepth 1 -name '*.deb' | head -n 1)"
 contents="$(dpkg-deb -c "$deb")"
 depends="$(dpkg-deb -f "$deb" Depends)"
 missing=0
-for wanted in libvtkRenderingVarianceOcclusion.so VarianceOcclusionConfig.cmake \
+for wanted in libvtkRenderingVarianceOcclusion.so libvtkFiltersVarianceOcclusion.so \
+  libvtkTestingVarianceOcclusion.so VarianceOcclusionConfig.cmake \
+  VarianceOcclusionFilters-targets.cmake vtkVarianceOcclusionABINamespace.h \
   bin/vtkVarianceOcclusionViewer bin/vtkVarianceOcclusionFidelityReport \
   vtkvarianceocclusion/__init__.py vtkVarianceOcclusionVolumeMapper.h \
   doc/variance-occlusion/copyright; do

@@ -12,7 +12,7 @@ set(_variance_occlusion_mpi_flags --allow-run-as-root --oversubscribe)
 
 add_executable(TestVarianceOcclusionMapDistributed TestVarianceOcclusionMapDistributed.cxx)
 target_link_libraries(TestVarianceOcclusionMapDistributed PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::ParallelMPI VTK::ImagingCore VTK::ImagingSources)
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::ParallelMPI VTK::ImagingCore VTK::ImagingSources)
 add_test(NAME VarianceOcclusion-MapDistributed
   COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
     $<TARGET_FILE:TestVarianceOcclusionMapDistributed>)
@@ -22,7 +22,7 @@ set_tests_properties(VarianceOcclusion-MapDistributed PROPERTIES
 
 add_executable(TestVarianceOcclusionMapperDistributed TestVarianceOcclusionMapperDistributed.cxx)
 target_link_libraries(TestVarianceOcclusionMapperDistributed PRIVATE
-  VTK::RenderingVarianceOcclusion VTK::ParallelMPI VTK::ImagingCore VTK::IOImage
+  VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::ParallelMPI VTK::ImagingCore VTK::IOImage
   VTK::RenderingOpenGL2 VTK::CommonSystem VTK::vtksys)
 vtk_module_autoinit(TARGETS TestVarianceOcclusionMapperDistributed
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,7 +1,7 @@
 <!--
   The "Variance Occlusion Volume" representation of image data. Every
   property is one parameter of vtkVarianceOcclusionVolumeMapper (see
-  Module/vtkVarianceOcclusionParameters.h): its name is "VarianceOcclusion"
+  VariancePass/vtkVarianceOcclusionParameters.h): its name is "VarianceOcclusion"
   and the mapper's name, so that none collides with ParaView's own (it has
   an OcclusionStrength); its default, range and documentation are the C++
   ones. The array, component, transfer functions, isovalues, blend mode and
@@ -356,7 +356,8 @@
             <!-- The plane is this representation's own: ParaView initialises
                  the plane of an exposed property only, and sharing copies no
                  proxy property (without it the slice shader did not compile). -->
-            <Property name="SliceFunction" exposed_name="VarianceOcclusionSliceFunction" />
+            <Property name="SliceFunction" exposed_name="VarianceOcclusionSliceFunction"
+                panel_visibility="never" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />

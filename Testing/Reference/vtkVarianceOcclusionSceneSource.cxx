@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionSceneSource);
 
 namespace
@@ -139,3 +140,4 @@ void vtkVarianceOcclusionSceneSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutsideValue: " << this->OutsideValue << "\n";
   os << indent << "SmoothEdges: " << (this->SmoothEdges ? "On" : "Off") << "\n";
 }
+VTK_ABI_NAMESPACE_END

@@ -14,6 +14,9 @@
 #ifndef vtkVarianceOcclusionCutRule_h
 #define vtkVarianceOcclusionCutRule_h
 
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
+
+VTK_ABI_NAMESPACE_BEGIN
 /// Whether cropping removes p, for planes (xmin, xmax, ymin, ymax, zmin, zmax).
 template <typename Real>
 bool vtkVarianceOcclusionIsCropped(const Real planes[6], int flags, const double p[3])
@@ -38,5 +41,6 @@ bool vtkVarianceOcclusionIsClipped(const Plane* planes, int count, const double 
   return false;
 }
 
+VTK_ABI_NAMESPACE_END
 #endif
 // VTK-HeaderTest-Exclude: vtkVarianceOcclusionCutRule.h

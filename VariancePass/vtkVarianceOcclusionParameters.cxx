@@ -11,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionParameters);
 
 namespace
@@ -306,3 +307,4 @@ void vtkVarianceOcclusionParameters::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeOpacityLevel: " << this->CompositeOpacityLevel << "\n";
   os << indent << "OpacityWeightedShadows: " << onOff(this->OpacityWeightedShadows) << "\n";
 }
+VTK_ABI_NAMESPACE_END

@@ -42,10 +42,12 @@
 #include "vtkObject.h"
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
 #include "vtkSmartPointer.h"                     // For DownloadLevel
+#include "vtkVarianceOcclusionABINamespace.h"    // For VTK_ABI_NAMESPACE_BEGIN
 
 #include <memory> // For std::unique_ptr
 #include <string> // For the reason a build cannot run
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
@@ -152,4 +154,5 @@ private:
   std::unique_ptr<vtkInternals> Internals;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif

@@ -38,6 +38,7 @@
 #include <limits>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionReferenceRenderer);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, Camera, vtkCamera);
 vtkCxxSetObjectMacro(vtkVarianceOcclusionReferenceRenderer, OcclusionMap, vtkVarianceOcclusionMap);
@@ -2014,3 +2015,4 @@ void vtkVarianceOcclusionReferenceRenderer::PrintSelf(ostream& os, vtkIndent ind
   os << indent << "LastMaximumDistance: " << this->LastMaximumDistance << "\n";
   os << indent << "LastNumberOfOcclusionLevels: " << this->LastNumberOfOcclusionLevels << "\n";
 }
+VTK_ABI_NAMESPACE_END

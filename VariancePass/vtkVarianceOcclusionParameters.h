@@ -54,12 +54,14 @@
 #ifndef vtkVarianceOcclusionParameters_h
 #define vtkVarianceOcclusionParameters_h
 
+#include "vtkFiltersVarianceOcclusionModule.h" // For export macro
 #include "vtkObject.h"
-#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkPiecewiseFunction;
 
-class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionParameters : public vtkObject
+class VTKFILTERSVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionParameters : public vtkObject
 {
 public:
   static vtkVarianceOcclusionParameters* New();
@@ -504,4 +506,5 @@ private:
   void operator=(const vtkVarianceOcclusionParameters&) = delete;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif

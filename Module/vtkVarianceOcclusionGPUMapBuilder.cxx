@@ -31,6 +31,7 @@
 #include <type_traits>
 #include <vector>
 
+VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionGPUMapBuilder);
 
 namespace
@@ -664,3 +665,4 @@ void vtkVarianceOcclusionGPUMapBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfBuilds: " << this->NumberOfBuilds << "\n";
   os << indent << "TextureMemorySize: " << this->GetTextureMemorySize() << "\n";
 }
+VTK_ABI_NAMESPACE_END

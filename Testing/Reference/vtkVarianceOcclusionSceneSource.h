@@ -24,10 +24,11 @@
 #define vtkVarianceOcclusionSceneSource_h
 
 #include "vtkImageAlgorithm.h"
-#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkTestingVarianceOcclusionModule.h" // For export macro
+#include "vtkVarianceOcclusionABINamespace.h"  // For VTK_ABI_NAMESPACE_BEGIN
 
-class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionSceneSource
-  : public vtkImageAlgorithm
+VTK_ABI_NAMESPACE_BEGIN
+class VTKTESTINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionSceneSource : public vtkImageAlgorithm
 {
 public:
   static vtkVarianceOcclusionSceneSource* New();
@@ -91,4 +92,5 @@ private:
   void operator=(const vtkVarianceOcclusionSceneSource&) = delete;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif

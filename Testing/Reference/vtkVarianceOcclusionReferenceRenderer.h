@@ -187,17 +187,19 @@
 #define vtkVarianceOcclusionReferenceRenderer_h
 
 #include "vtkImageAlgorithm.h"
-#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
-#include "vtkSmartPointer.h"                     // For the internal map
-#include "vtkVarianceOcclusionParameters.h"      // For the forwarded parameters
+#include "vtkSmartPointer.h"                   // For the internal map
+#include "vtkTestingVarianceOcclusionModule.h" // For export macro
+#include "vtkVarianceOcclusionABINamespace.h"  // For VTK_ABI_NAMESPACE_BEGIN
+#include "vtkVarianceOcclusionParameters.h"    // For the forwarded parameters
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkCamera;
 class vtkPlaneCollection;
 class vtkVarianceOcclusionMap;
 class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
-class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionReferenceRenderer
+class VTKTESTINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionReferenceRenderer
   : public vtkImageAlgorithm
 {
 public:
@@ -580,4 +582,5 @@ private:
   vtkMTimeType InternalOpacityMapTime = 0;
 };
 
+VTK_ABI_NAMESPACE_END
 #endif

@@ -13,8 +13,10 @@
 #ifndef vtkVarianceOcclusionShaderFunctions_h
 #define vtkVarianceOcclusionShaderFunctions_h
 
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
 #include <glm/glm.hpp>
 
+VTK_ABI_NAMESPACE_BEGIN
 namespace vtkVarianceOcclusionGLSL
 {
 using glm::abs;
@@ -38,5 +40,6 @@ using glm::vec4;
 #undef VO_SHARED
 }
 
+VTK_ABI_NAMESPACE_END
 #endif
 // VTK-HeaderTest-Exclude: vtkVarianceOcclusionShaderFunctions.h

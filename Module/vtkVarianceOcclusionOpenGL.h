@@ -18,6 +18,7 @@
 #define vtkVarianceOcclusionOpenGL_h
 
 #if __has_include("vtk_glad.h")
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
 #include "vtk_glad.h"
 /// Whether the current context has OpenGL extension @a name (no GL_ prefix).
 #define vtkVarianceOcclusionHasExtension(name) (GLAD_GL_##name != 0)
@@ -28,6 +29,7 @@
 
 #include <string>
 
+VTK_ABI_NAMESPACE_BEGIN
 namespace vtkVarianceOcclusionOpenGL
 {
 /**
@@ -83,5 +85,6 @@ inline double FreeMemoryKiB()
 }
 }
 
+VTK_ABI_NAMESPACE_END
 #endif
 // VTK-HeaderTest-Exclude: vtkVarianceOcclusionOpenGL.h

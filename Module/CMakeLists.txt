@@ -1,0 +1,51 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+# SPDX-License-Identifier: BSD-3-Clause
+# VTK::RenderingVarianceOcclusion: the mapper, its shader injection, its
+# per-frame record, the GPU builder of the map, and the GLSL, kept in .glsl
+# files that vtk_encode_string turns into C strings at build time.
+set(classes
+  vtkVarianceOcclusionVolumeMapper)
+# The render pass, the GPU builder (its API takes GL objects) and the
+# per-frame record are not wrapped.
+set(sources
+  vtkVarianceOcclusionGPUMapBuilder.cxx
+  vtkVarianceOcclusionPass.cxx
+  vtkVarianceOcclusionShaderDialect.cxx
+  vtkVarianceOcclusionStandIn.cxx)
+set(private_headers
+  vtkVarianceOcclusionFrameUniforms.h
+  vtkVarianceOcclusionGPUMapBuilder.h
+  vtkVarianceOcclusionOpenGL.h
+  vtkVarianceOcclusionPass.h
+  vtkVarianceOcclusionShaderDialect.h
+  vtkVarianceOcclusionStandIn.h)
+
+# The estimators and cones are the filters module's, shared with C++.
+set(shaders
+  ../VariancePass/glsl/vtkVarianceOcclusionBounds
+  ../VariancePass/glsl/vtkVarianceOcclusionCones
+  glsl/vtkVarianceOcclusionFields
+  glsl/vtkVarianceOcclusionDistributed
+  glsl/vtkVarianceOcclusionAmbient
+  glsl/vtkVarianceOcclusionCuts
+  glsl/vtkVarianceOcclusionShadows
+  glsl/vtkVarianceOcclusionShading
+  glsl/vtkVarianceOcclusionRayLoop
+  glsl/vtkVarianceOcclusionComposite
+  glsl/vtkVarianceOcclusionImpl
+  glsl/vtkVarianceOcclusionMapPassFS)
+foreach (shader IN LISTS shaders)
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/${shader}.glsl"
+    HEADER_OUTPUT shader_header
+    SOURCE_OUTPUT shader_source)
+  list(APPEND sources ${shader_source})
+  list(APPEND private_headers ${shader_header})
+endforeach ()
+
+vtk_module_add_module(VTK::RenderingVarianceOcclusion
+  CLASSES ${classes}
+  SOURCES ${sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_find_package(PRIVATE CONFIG_MODE PACKAGE glm)
+vtk_module_link(VTK::RenderingVarianceOcclusion PRIVATE "$<BUILD_INTERFACE:glm::glm>")
