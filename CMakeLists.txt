@@ -90,6 +90,8 @@ vtk_module_build(
   PACKAGE             VarianceOcclusion
   INSTALL_EXPORT      VarianceOcclusion
   TEST_DIRECTORY_NAME "../Testing"
+  # Else the default, CMAKE_BINARY_DIR/TEST_DIRECTORY_NAME, leaves the tree.
+  TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary"
   ${_variance_occlusion_build_arguments})
 list(APPEND variance_occlusion_modules VTK::RenderingVarianceOcclusion)
 
@@ -143,12 +145,6 @@ include(CPack)
 
 if (BUILD_TESTING)
   ExternalData_Add_Target(VarianceOcclusionData)
-  # The Debian package holds the library, the package config, the programs
-  # and the Python package, and depends on VTK's libraries.
-  add_test(NAME TestVarianceOcclusionPackage
-    COMMAND "${CMAKE_SOURCE_DIR}/Testing/Install/run-package-test.sh" "${CMAKE_BINARY_DIR}")
-  set_tests_properties(TestVarianceOcclusionPackage PROPERTIES
-    PASS_REGULAR_EXPRESSION "package ok" TIMEOUT 600 RUN_SERIAL TRUE)
   # The install tree, used by another project and by Python.
   add_test(NAME TestVarianceOcclusionInstall
     COMMAND "${CMAKE_SOURCE_DIR}/Testing/Install/run-install-test.sh" "${CMAKE_BINARY_DIR}")

@@ -14,6 +14,10 @@
 set(VARIANCE_OCCLUSION_PARAVIEW_PLUGIN "AUTO" CACHE STRING
   "Build the ParaView plugin: AUTO (when a ParaView development package is found), ON or OFF")
 set_property(CACHE VARIANCE_OCCLUSION_PARAVIEW_PLUGIN PROPERTY STRINGS AUTO ON OFF)
+# Configure reaches no network unless asked: pvpython's .deb comes from apt's
+# cache (scripts/setup-debian.sh) or PYTHON3_PARAVIEW_DEB.
+option(VARIANCE_OCCLUSION_DOWNLOAD_PVPYTHON
+  "Let configure download python3-paraview's .deb (apt-get download) when it is not in apt's cache" OFF)
 
 set(_vo_paraview_binary "${CMAKE_BINARY_DIR}/paraview")
 set(_vo_python3_paraview "${CMAKE_BINARY_DIR}/python3-paraview")
@@ -45,8 +49,12 @@ if (NOT VARIANCE_OCCLUSION_PARAVIEW_PLUGIN STREQUAL "OFF")
     set(_vo_paraview_own_vtk TRUE)
     # pvpython and the wrapping hierarchy files, extracted from the .deb
     # that scripts/setup-debian.sh put into apt's cache; never installed.
+    set(_vo_fetch_download "")
+    if (VARIANCE_OCCLUSION_DOWNLOAD_PVPYTHON)
+      set(_vo_fetch_download "--download")
+    endif ()
     execute_process(
-      COMMAND "${CMAKE_SOURCE_DIR}/scripts/fetch-pvpython.sh" "${_vo_python3_paraview}"
+      COMMAND "${CMAKE_SOURCE_DIR}/scripts/fetch-pvpython.sh" ${_vo_fetch_download} "${_vo_python3_paraview}"
       RESULT_VARIABLE _vo_fetch_result
       OUTPUT_VARIABLE _vo_fetch_output ERROR_VARIABLE _vo_fetch_output)
     if (_vo_fetch_result EQUAL 0)

@@ -19,7 +19,7 @@ set(private_headers
   glsl/vtkVarianceOcclusionCones.glsl)
 vtk_module_add_module(VTK::FiltersVarianceOcclusion
   CLASSES ${classes}
-  HEADERS ${headers}
+  NOWRAP_HEADERS ${headers}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_find_package(PRIVATE CONFIG_MODE PACKAGE glm)
 vtk_module_link(VTK::FiltersVarianceOcclusion PRIVATE "$<BUILD_INTERFACE:glm::glm>")

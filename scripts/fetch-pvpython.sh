@@ -7,15 +7,22 @@
 # so installing it would remove libvtk9-dev and the system VTK's Python
 # (Debian 12 and 13; unstable installs it).
 #
-#   scripts/fetch-pvpython.sh DESTINATION
+#   scripts/fetch-pvpython.sh [--download] DESTINATION
 #
 # DESTINATION/root then holds usr/bin/pvpython3.* and
 # usr/lib/python3/dist-packages. The .deb is the version that matches the
 # installed paraview, from $PYTHON3_PARAVIEW_DEB, apt's cache (where
-# scripts/setup-debian.sh downloads it) or /tmp; only where none has it,
-# from `apt-get download` (no root needed). Nothing goes outside DESTINATION.
+# scripts/setup-debian.sh downloads it) or /tmp; with --download, where none
+# has it, from `apt-get download` (no root needed; CMake passes --download
+# where VARIANCE_OCCLUSION_DOWNLOAD_PVPYTHON is on). Nothing goes outside
+# DESTINATION.
 set -euo pipefail
-dest="${1:?usage: fetch-pvpython.sh DESTINATION}"
+download=0
+if [ "${1:-}" = --download ]; then
+  download=1
+  shift
+fi
+dest="${1:?usage: fetch-pvpython.sh [--download] DESTINATION}"
 mkdir -p "$dest"
 dest="$(cd "$dest" && pwd)"
 version="$(dpkg-query -W -f='${Version}' paraview 2>/dev/null || true)"
@@ -35,13 +42,15 @@ for candidate in "${PYTHON3_PARAVIEW_DEB:-}" "/var/cache/apt/archives/$file" "/t
     break
   fi
 done
-# Not in apt's cache (scripts/setup-debian.sh puts it there): download it.
-if [ -z "$deb" ] && (cd "$dest" && apt-get download -qq "python3-paraview=$version" > /dev/null 2>&1); then
+# Not in apt's cache (scripts/setup-debian.sh puts it there): download it if asked.
+if [ -z "$deb" ] && [ "$download" = 1 ] &&
+  (cd "$dest" && apt-get download -qq "python3-paraview=$version" > /dev/null 2>&1); then
   deb="$dest/$file"
 fi
 if [ -z "$deb" ] || [ ! -f "$deb" ]; then
-  echo "fetch-pvpython: cannot download python3-paraview $version (no network?);" \
-    "set PYTHON3_PARAVIEW_DEB to a copy of $file" >&2
+  echo "fetch-pvpython: no $file in apt's cache (scripts/setup-debian.sh puts it there);" \
+    "set PYTHON3_PARAVIEW_DEB to a copy, or configure with" \
+    "-DVARIANCE_OCCLUSION_DOWNLOAD_PVPYTHON=ON to download it" >&2
   exit 1
 fi
 rm -rf "$dest/root"

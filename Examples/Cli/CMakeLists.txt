@@ -14,6 +14,3 @@ target_include_directories(vtkVarianceOcclusionCli PUBLIC "${CMAKE_CURRENT_SOURC
 target_link_libraries(vtkVarianceOcclusionCli
   PUBLIC VTK::CommonCore VTK::vtksys
   PRIVATE VTK::RenderingVarianceOcclusion)
-# The scans sit beside the project, in ../shared/data (the programs' --data).
-target_compile_definitions(vtkVarianceOcclusionCli PRIVATE
-  "VARIANCE_OCCLUSION_DATA_DIR=\"${CMAKE_SOURCE_DIR}/../shared/data\"")

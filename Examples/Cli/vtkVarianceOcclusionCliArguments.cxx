@@ -316,7 +316,9 @@ void vtkVarianceOcclusionCliArguments::AddDataDirectory(std::string* directory)
 {
   *directory = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
   this->AddString(
-    "--data", directory, "The CT scans' folder. Default: ../shared/data beside the source tree.");
+    "--data", directory,
+    "The CT scans' folder. Default: $VARIANCE_OCCLUSION_DATA, else ../shared/data from the "
+    "working folder.");
   this->AddString("--data-dir", directory, "Same as --data.");
 }
 

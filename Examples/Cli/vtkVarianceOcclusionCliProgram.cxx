@@ -14,9 +14,6 @@
 #include <exception>
 #include <new>
 
-#ifndef VARIANCE_OCCLUSION_DATA_DIR
-#define VARIANCE_OCCLUSION_DATA_DIR "../shared/data"
-#endif
 
 namespace
 {
@@ -125,5 +122,7 @@ int vtkVarianceOcclusionCliProgram::FailWithoutDisplay()
 //------------------------------------------------------------------------------
 std::string vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory()
 {
-  return VARIANCE_OCCLUSION_DATA_DIR;
+  // No folder is compiled in: the programs are installed.
+  const char* fromEnvironment = std::getenv("VARIANCE_OCCLUSION_DATA");
+  return fromEnvironment && *fromEnvironment ? fromEnvironment : "../shared/data";
 }

@@ -18,7 +18,7 @@ target_link_libraries(vtkVarianceOcclusionInputFuzz PRIVATE
 set(_cli_baselines "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline")
 set(_cli_out "${CMAKE_BINARY_DIR}/Testing/Temporary/CLI")
 set(_cli_volumes "${_cli_out}/volumes")
-set(_cli_scans "${CMAKE_SOURCE_DIR}/../shared/data")
+set(_cli_scans "${VARIANCE_OCCLUSION_DATA_DIRECTORY}")
 file(MAKE_DIRECTORY "${_cli_out}")
 
 # vo_cli_test(NAME [driver options] -- program args): one ctest test.

@@ -40,9 +40,6 @@ vtk_add_test_cxx(vtkVarianceOcclusionReferenceCxxTests reference_tests
   )
 vtk_test_cxx_executable(vtkVarianceOcclusionReferenceCxxTests reference_tests)
 target_link_libraries(vtkVarianceOcclusionReferenceCxxTests PRIVATE glm::glm)
-# The fidelity guard reads a shared scan; it skips where the folder is missing.
-target_compile_definitions(vtkVarianceOcclusionReferenceCxxTests PRIVATE
-  "VARIANCE_OCCLUSION_DATA_DIRECTORY=\"${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data\"")
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionFidelityRegression
   PROPERTIES SKIP_RETURN_CODE 125)
 
@@ -60,3 +57,9 @@ target_include_directories(vtkVarianceOcclusionBoundCxxTests PRIVATE
 
 # The mapper's tests are listed beside their sources.
 include(vtkVarianceOcclusionMapperTests.cmake)
+
+# The tests that read the CT scans get their folder from CTest (none is
+# compiled in); they skip where it is missing.
+get_property(_variance_occlusion_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${_variance_occlusion_tests} APPEND PROPERTY
+  ENVIRONMENT "VARIANCE_OCCLUSION_DATA=${VARIANCE_OCCLUSION_DATA_DIRECTORY}")

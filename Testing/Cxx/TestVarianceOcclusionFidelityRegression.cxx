@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace
@@ -82,7 +84,9 @@ double Pearson(vtkImageData* image)
 int TestVarianceOcclusionFidelityRegression(int, char*[])
 {
   vtkNew<vtkMetaImageReader> reader;
-  const std::string path = VARIANCE_OCCLUSION_DATA_DIRECTORY "/headsq.mha";
+  // CTest sets the folder (the cache's VARIANCE_OCCLUSION_DATA_DIRECTORY).
+  const char* data = std::getenv("VARIANCE_OCCLUSION_DATA");
+  const std::string path = std::string(data ? data : "") + "/headsq.mha";
   if (!vtksys::SystemTools::FileExists(path) || !reader->CanReadFile(path.c_str()))
   {
     std::printf("no %s: skipped\n", path.c_str());

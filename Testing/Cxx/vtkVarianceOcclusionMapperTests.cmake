@@ -37,9 +37,6 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
 vtk_test_cxx_executable(vtkVarianceOcclusionMapperCxxTests mapper_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(vtkVarianceOcclusionMapperCxxTests PRIVATE glm::glm)
-# The CT scans sit beside the project; tests that need them skip cleanly.
-target_compile_definitions(vtkVarianceOcclusionMapperCxxTests PRIVATE
-  "VARIANCE_OCCLUSION_DATA_DIRECTORY=\"${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data\"")
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperEngine
   VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperComposite
   VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperCompositeFoot

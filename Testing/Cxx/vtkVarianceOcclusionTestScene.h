@@ -269,11 +269,15 @@ inline void AddKeyLight(vtkRenderer* renderer, double x, double y, double z)
   renderer->AddLight(light);
 }
 
-/// The directory of the shared CT scans, or "" when it is missing.
+/// The directory of the shared CT scans, or "" when it is missing. CTest
+/// sets VARIANCE_OCCLUSION_DATA (the cache's VARIANCE_OCCLUSION_DATA_DIRECTORY).
 inline std::string DataDirectory()
 {
-  const std::string directory = VARIANCE_OCCLUSION_DATA_DIRECTORY;
-  return vtksys::SystemTools::FileExists(directory + "/README.md") ? directory : std::string();
+  const char* fromEnvironment = std::getenv("VARIANCE_OCCLUSION_DATA");
+  const std::string directory = fromEnvironment ? fromEnvironment : "";
+  return !directory.empty() && vtksys::SystemTools::FileExists(directory + "/README.md")
+    ? directory
+    : std::string();
 }
 } // namespace vtkVarianceOcclusionTest
 

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
 # SPDX-License-Identifier: BSD-3-Clause
-# Builds the Debian package of the build tree BUILD with CPack (nothing is
-# installed) and checks what it holds and what it depends on.
+# Builds the Debian package of a build tree with CPack (nothing is
+# installed) and checks what it holds and what it depends on. A stage of
+# .ci/run, on each Debian suite, after the test command built the tree.
+#   scripts/check-package.sh [BUILD]     (default: $BUILD_DIR, else build)
 set -euo pipefail
-build="$1"
+build="$(cd "${1:-${BUILD_DIR:-build}}" && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 (cd "$build" && cpack -G DEB -B "$work" > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; exit 1; }
