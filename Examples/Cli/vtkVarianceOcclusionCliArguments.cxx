@@ -315,8 +315,7 @@ void vtkVarianceOcclusionCliArguments::AddSampling(int* sampling, int* cones)
 void vtkVarianceOcclusionCliArguments::AddDataDirectory(std::string* directory)
 {
   *directory = vtkVarianceOcclusionCliProgram::GetDefaultDataDirectory();
-  this->AddString(
-    "--data", directory,
+  this->AddString("--data", directory,
     "The CT scans' folder. Default: $VARIANCE_OCCLUSION_DATA, else ../shared/data from the "
     "working folder.");
   this->AddString("--data-dir", directory, "Same as --data.");

@@ -14,7 +14,6 @@
 #include <exception>
 #include <new>
 
-
 namespace
 {
 std::string ProgramName = "vtkVarianceOcclusion";
