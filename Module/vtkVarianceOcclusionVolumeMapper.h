@@ -71,7 +71,7 @@
 #include "vtkRenderingVarianceOcclusionModule.h" // For export macro
 #include "vtkSmartPointer.h"                     // For the parameters
 #include "vtkVarianceOcclusionABINamespace.h"    // For VTK_ABI_NAMESPACE_BEGIN
-#include "vtkVarianceOcclusionParameters.h"      // For the forwarded parameters
+#include "vtkVarianceOcclusionParameters.h"      // For GetOcclusionParameters
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
@@ -101,117 +101,14 @@ public:
 
   ///@{
   /**
-   * The occlusion and shadow parameters. Share one object with a
-   * vtkVarianceOcclusionReferenceRenderer to compute the CPU reference of
-   * exactly what the mapper draws. Changing them never rebuilds the shader.
-   * Default is a vtkVarianceOcclusionParameters of its own.
+   * The occlusion and shadow parameters, held as vtkVolume holds its
+   * vtkVolumeProperty: mapper->GetOcclusionParameters()->SetShadowModeToSoft().
+   * Share one object with a vtkVarianceOcclusionReferenceRenderer to compute
+   * the CPU reference of exactly what the mapper draws. Changing them never
+   * rebuilds the shader. Default is a vtkVarianceOcclusionParameters of its own.
    */
   void SetOcclusionParameters(vtkVarianceOcclusionParameters* parameters);
   vtkVarianceOcclusionParameters* GetOcclusionParameters() { return this->Parameters; }
-  ///@}
-
-  ///@{
-  /**
-   * The occlusion and shadow parameters, forwarded to
-   * GetOcclusionParameters(), where they are documented with their ranges
-   * and defaults (enums: vtkVarianceOcclusionParameters::EstimatorChebyshev
-   * and so on).
-   */
-  void SetAmbientOcclusion(bool value) { this->Parameters->SetAmbientOcclusion(value); }
-  bool GetAmbientOcclusion() { return this->Parameters->GetAmbientOcclusion(); }
-  void AmbientOcclusionOn() { this->Parameters->AmbientOcclusionOn(); }
-  void AmbientOcclusionOff() { this->Parameters->AmbientOcclusionOff(); }
-  void SetOcclusionStrength(double value) { this->Parameters->SetOcclusionStrength(value); }
-  double GetOcclusionStrength() { return this->Parameters->GetOcclusionStrength(); }
-  void SetNumberOfOcclusionLevels(int value)
-  {
-    this->Parameters->SetNumberOfOcclusionLevels(value);
-  }
-  int GetNumberOfOcclusionLevels() { return this->Parameters->GetNumberOfOcclusionLevels(); }
-  void SetOcclusionOffsetScale(double value) { this->Parameters->SetOcclusionOffsetScale(value); }
-  double GetOcclusionOffsetScale() { return this->Parameters->GetOcclusionOffsetScale(); }
-  void SetOcclusionCombineMode(int value) { this->Parameters->SetOcclusionCombineMode(value); }
-  int GetOcclusionCombineMode() { return this->Parameters->GetOcclusionCombineMode(); }
-  void SetOcclusionThresholdMode(int value) { this->Parameters->SetOcclusionThresholdMode(value); }
-  int GetOcclusionThresholdMode() { return this->Parameters->GetOcclusionThresholdMode(); }
-  void SetOcclusionThresholdValue(double value)
-  {
-    this->Parameters->SetOcclusionThresholdValue(value);
-  }
-  double GetOcclusionThresholdValue() { return this->Parameters->GetOcclusionThresholdValue(); }
-  void SetViewDependentOcclusion(bool value) { this->Parameters->SetViewDependentOcclusion(value); }
-  bool GetViewDependentOcclusion() { return this->Parameters->GetViewDependentOcclusion(); }
-  void ViewDependentOcclusionOn() { this->Parameters->ViewDependentOcclusionOn(); }
-  void ViewDependentOcclusionOff() { this->Parameters->ViewDependentOcclusionOff(); }
-  void SetOcclusionEstimator(int value) { this->Parameters->SetOcclusionEstimator(value); }
-  int GetOcclusionEstimator() { return this->Parameters->GetOcclusionEstimator(); }
-  void SetOcclusionEstimatorBlend(double value)
-  {
-    this->Parameters->SetOcclusionEstimatorBlend(value);
-  }
-  double GetOcclusionEstimatorBlend() { return this->Parameters->GetOcclusionEstimatorBlend(); }
-  void SetOcclusionSampling(int value) { this->Parameters->SetOcclusionSampling(value); }
-  int GetOcclusionSampling() { return this->Parameters->GetOcclusionSampling(); }
-  void SetNumberOfOcclusionCones(int value) { this->Parameters->SetNumberOfOcclusionCones(value); }
-  int GetNumberOfOcclusionCones() { return this->Parameters->GetNumberOfOcclusionCones(); }
-  void SetNumberOfRefinementSteps(int value)
-  {
-    this->Parameters->SetNumberOfRefinementSteps(value);
-  }
-  int GetNumberOfRefinementSteps() { return this->Parameters->GetNumberOfRefinementSteps(); }
-  void SetShadowMode(int value) { this->Parameters->SetShadowMode(value); }
-  int GetShadowMode() { return this->Parameters->GetShadowMode(); }
-  void SetShadowStrength(double value) { this->Parameters->SetShadowStrength(value); }
-  double GetShadowStrength() { return this->Parameters->GetShadowStrength(); }
-  void SetShadowLightSize(double value) { this->Parameters->SetShadowLightSize(value); }
-  double GetShadowLightSize() { return this->Parameters->GetShadowLightSize(); }
-  void SetShadowStepLength(double value) { this->Parameters->SetShadowStepLength(value); }
-  double GetShadowStepLength() { return this->Parameters->GetShadowStepLength(); }
-  void SetShadowMaximumDistance(double value) { this->Parameters->SetShadowMaximumDistance(value); }
-  double GetShadowMaximumDistance() { return this->Parameters->GetShadowMaximumDistance(); }
-  void SetCutAwayMaterialOccludes(bool value)
-  {
-    this->Parameters->SetCutAwayMaterialOccludes(value);
-  }
-  bool GetCutAwayMaterialOccludes() { return this->Parameters->GetCutAwayMaterialOccludes(); }
-  void CutAwayMaterialOccludesOn() { this->Parameters->CutAwayMaterialOccludesOn(); }
-  void CutAwayMaterialOccludesOff() { this->Parameters->CutAwayMaterialOccludesOff(); }
-  void SetOcclusionCombineModeToMaximum() { this->Parameters->SetOcclusionCombineModeToMaximum(); }
-  void SetOcclusionCombineModeToAverage() { this->Parameters->SetOcclusionCombineModeToAverage(); }
-  void SetOcclusionThresholdModeToHalfVoxelBelow()
-  {
-    this->Parameters->SetOcclusionThresholdModeToHalfVoxelBelow();
-  }
-  void SetOcclusionThresholdModeToIsovalue()
-  {
-    this->Parameters->SetOcclusionThresholdModeToIsovalue();
-  }
-  void SetOcclusionThresholdModeToFixedValue()
-  {
-    this->Parameters->SetOcclusionThresholdModeToFixedValue();
-  }
-  void SetOcclusionEstimatorToChebyshev() { this->Parameters->SetOcclusionEstimatorToChebyshev(); }
-  void SetOcclusionEstimatorToFourMomentUpper()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentUpper();
-  }
-  void SetOcclusionEstimatorToFourMomentLower()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentLower();
-  }
-  void SetOcclusionEstimatorToFourMomentMidpoint()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentMidpoint();
-  }
-  void SetOcclusionEstimatorToFourMomentBlend()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentBlend();
-  }
-  void SetOcclusionSamplingToNormal() { this->Parameters->SetOcclusionSamplingToNormal(); }
-  void SetOcclusionSamplingToCones() { this->Parameters->SetOcclusionSamplingToCones(); }
-  void SetShadowModeToNone() { this->Parameters->SetShadowModeToNone(); }
-  void SetShadowModeToHard() { this->Parameters->SetShadowModeToHard(); }
-  void SetShadowModeToSoft() { this->Parameters->SetShadowModeToSoft(); }
   ///@}
 
   ///@{

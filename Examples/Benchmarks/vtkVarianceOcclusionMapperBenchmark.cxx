@@ -164,10 +164,10 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   {
     stockVolume->SetVisibility(mode.Stock);
     volume->SetVisibility(!mode.Stock);
-    mapper->SetAmbientOcclusion(mode.Occlusion);
-    mapper->SetShadowMode(mode.Shadow);
-    mapper->SetOcclusionSampling(mode.Sampling);
-    mapper->SetOcclusionEstimator(mode.Estimator);
+    mapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
+    mapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
+    mapper->GetOcclusionParameters()->SetOcclusionSampling(mode.Sampling);
+    mapper->GetOcclusionParameters()->SetOcclusionEstimator(mode.Estimator);
   };
   // Untimed frames build both shaders and upload the textures.
   for (const Mode& mode : modes)
@@ -259,7 +259,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   stockVolume->SetMapper(stock);
   volume->SetMapper(mapper);
   dragVolume->SetMapper(dragMapper);
-  dragMapper->SetAmbientOcclusion(true);
+  dragMapper->GetOcclusionParameters()->SetAmbientOcclusion(true);
   dragMapper->GetOcclusionParameters()->SetCompositeOcclusionModel(
     vtkVarianceOcclusionParameters::CompositeOpacityMap);
   renderer->ResetCamera();
@@ -294,8 +294,8 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     dragVolume->SetVisibility(mode.Dragged);
     if (!mode.Dragged)
     {
-      mapper->SetAmbientOcclusion(mode.Occlusion);
-      mapper->SetShadowMode(mode.Shadow);
+      mapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
+      mapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
       mapper->GetOcclusionParameters()->SetCompositeOcclusionModel(mode.Model);
     }
   };

@@ -49,7 +49,7 @@ int main(int argc, char* argv[])
   {
     mapper->SetInputConnection(scene->GetOutputPort());
   }
-  mapper->SetOcclusionStrength(0.9);
+  mapper->GetOcclusionParameters()->SetOcclusionStrength(0.9);
 
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(isovalue, 0.9, 0.8, 0.7);

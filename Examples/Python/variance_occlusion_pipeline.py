@@ -50,7 +50,7 @@ def main(argv):
         scene = vtkVarianceOcclusionSceneSource()
         scene.SetResolution(96)
         mapper.SetInputConnection(scene.GetOutputPort())
-    mapper.SetOcclusionStrength(0.9)
+    mapper.GetOcclusionParameters().SetOcclusionStrength(0.9)
 
     color = vtkColorTransferFunction()
     color.AddRGBPoint(isovalue, 0.9, 0.8, 0.7)

@@ -55,8 +55,9 @@ std::string StatusText(const ViewerState& state)
 {
   char text[256];
   std::snprintf(text, sizeof(text), "isovalue %g   occlusion %s   shadows %s   view %s   %.0f ms",
-    state.Isovalue, state.Mapper->GetAmbientOcclusion() ? "on" : "off",
-    vtkVarianceOcclusionCliWords::Shadows().GetWord(state.Mapper->GetShadowMode()),
+    state.Isovalue, state.Mapper->GetOcclusionParameters()->GetAmbientOcclusion() ? "on" : "off",
+    vtkVarianceOcclusionCliWords::Shadows().GetWord(
+      state.Mapper->GetOcclusionParameters()->GetShadowMode()),
     ViewNames[state.Mapper->GetOutputMode()], 1000.0 * state.FrameSeconds);
   return text;
 }
@@ -76,14 +77,18 @@ public:
     const double step = (s.Range[1] - s.Range[0]) / 100.0;
     if (key == "o")
     {
-      s.Mapper->SetAmbientOcclusion(!s.Mapper->GetAmbientOcclusion());
-      std::printf("occlusion %s\n", s.Mapper->GetAmbientOcclusion() ? "on" : "off");
+      s.Mapper->GetOcclusionParameters()->SetAmbientOcclusion(
+        !s.Mapper->GetOcclusionParameters()->GetAmbientOcclusion());
+      std::printf(
+        "occlusion %s\n", s.Mapper->GetOcclusionParameters()->GetAmbientOcclusion() ? "on" : "off");
     }
     else if (key == "s")
     {
-      s.Mapper->SetShadowMode((s.Mapper->GetShadowMode() + 1) % 3);
-      std::printf(
-        "shadows %s\n", vtkVarianceOcclusionCliWords::Shadows().GetWord(s.Mapper->GetShadowMode()));
+      s.Mapper->GetOcclusionParameters()->SetShadowMode(
+        (s.Mapper->GetOcclusionParameters()->GetShadowMode() + 1) % 3);
+      std::printf("shadows %s\n",
+        vtkVarianceOcclusionCliWords::Shadows().GetWord(
+          s.Mapper->GetOcclusionParameters()->GetShadowMode()));
     }
     else if (key == "v")
     {

@@ -258,9 +258,9 @@ vtkSmartPointer<vtkImageData> RenderCones(vtkImageData* volume, vtkCamera* camer
   renderer->SetIsovalue(isovalue);
   renderer->SetSampleDistance(0.5);
   renderer->SetNumberOfRays(64);
-  renderer->SetOcclusionSamplingToCones();
-  renderer->SetNumberOfOcclusionCones(cones);
-  renderer->SetOcclusionEstimator(estimator);
+  renderer->GetOcclusionParameters()->SetOcclusionSamplingToCones();
+  renderer->GetOcclusionParameters()->SetNumberOfOcclusionCones(cones);
+  renderer->GetOcclusionParameters()->SetOcclusionEstimator(estimator);
   renderer->ComputeShadowVisibilityOff();
   renderer->ComputeRayTracedOcclusionOff();
   renderer->SetComputeNeighbourhoodOcclusion(neighbourhood);

@@ -86,13 +86,14 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   values->AddObserver(vtkCommand::ErrorEvent, errors);
   // The parameters object, which the setters forward to, reports them.
   values->GetOcclusionParameters()->AddObserver(vtkCommand::ErrorEvent, errors);
-  values->SetOcclusionThresholdValue(3.0);
-  values->SetOcclusionThresholdValue(std::numeric_limits<double>::quiet_NaN());
+  values->GetOcclusionParameters()->SetOcclusionThresholdValue(3.0);
+  values->GetOcclusionParameters()->SetOcclusionThresholdValue(
+    std::numeric_limits<double>::quiet_NaN());
   expect("NaN threshold value", "NaN is not a value");
-  ok &= values->GetOcclusionThresholdValue() == 3.0;
-  values->SetOcclusionStrength(std::numeric_limits<double>::quiet_NaN());
+  ok &= values->GetOcclusionParameters()->GetOcclusionThresholdValue() == 3.0;
+  values->GetOcclusionParameters()->SetOcclusionStrength(std::numeric_limits<double>::quiet_NaN());
   expect("NaN occlusion strength", "NaN is not a value");
-  ok &= values->GetOcclusionStrength() == 1.0;
+  ok &= values->GetOcclusionParameters()->GetOcclusionStrength() == 1.0;
   vtkNew<vtkImageData> cube;
   cube->SetDimensions(16, 16, 16);
   cube->AllocateScalars(VTK_FLOAT, 1);
@@ -119,8 +120,8 @@ int TestVarianceOcclusionMapperBadInput(int, char*[])
   noIsovalue->GetIsoSurfaceValues()->SetValue(0, 3.0);
   vtkNew<vtkTest::ErrorObserver> warnings;
   values->AddObserver(vtkCommand::WarningEvent, warnings);
-  values->SetShadowModeToHard();
-  values->SetShadowStepLength(1e-30);
+  values->GetOcclusionParameters()->SetShadowModeToHard();
+  values->GetOcclusionParameters()->SetShadowStepLength(1e-30);
   valuesWindow->Render();
   const bool stepWarned = warnings->GetWarning() &&
     warnings->GetWarningMessage().find("below a sixteenth") != std::string::npos;

@@ -82,8 +82,8 @@ std::vector<double> Picture(vtkRenderWindow* window, vtkImageData* input, Cut cu
   mapper->SetBlendModeToIsoSurface();
   mapper->SetInputData(input);
   mapper->SetOutputMode(output);
-  mapper->SetShadowMode(shadows);
-  mapper->SetCutAwayMaterialOccludes(cutAwayOccludes);
+  mapper->GetOcclusionParameters()->SetShadowMode(shadows);
+  mapper->GetOcclusionParameters()->SetCutAwayMaterialOccludes(cutAwayOccludes);
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(0.0, 0.0, 0.0);
   plane->SetNormal(0.0, cut == PlaneToward ? -1.0 : 1.0, 0.0);

@@ -117,9 +117,9 @@ int vtkVarianceOcclusionRunCompositeScan(const std::string& scan, int argc, char
   {
     mapper->SetBlendModeToComposite();
   }
-  mappers[0]->AmbientOcclusionOff();
+  mappers[0]->GetOcclusionParameters()->AmbientOcclusionOff();
   mappers[2]->SetOutputModeToOcclusionOnly();
-  mappers[3]->SetShadowModeToSoft();
+  mappers[3]->GetOcclusionParameters()->SetShadowModeToSoft();
   window->Render();
 
   int size[2];

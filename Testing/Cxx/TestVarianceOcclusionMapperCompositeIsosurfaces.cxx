@@ -61,10 +61,10 @@ int TestVarianceOcclusionMapperCompositeIsosurfaces(int, char*[])
   auto renderer = vtkVarianceOcclusionTest::AddView(window, mapper, property, viewport);
   vtkVarianceOcclusionTest::SetSceneCamera(renderer);
 
-  mapper->AmbientOcclusionOff();
+  mapper->GetOcclusionParameters()->AmbientOcclusionOff();
   const auto plainSurface = Draw(window, mapper, vtkVolumeMapper::ISOSURFACE_BLEND, false);
   const auto plainCombined = Draw(window, mapper, vtkVolumeMapper::COMPOSITE_BLEND, true);
-  mapper->AmbientOcclusionOn();
+  mapper->GetOcclusionParameters()->AmbientOcclusionOn();
   const auto surface = Draw(window, mapper, vtkVolumeMapper::ISOSURFACE_BLEND, false);
   const auto combined = Draw(window, mapper, vtkVolumeMapper::COMPOSITE_BLEND, true);
   const auto plain = vtkVarianceOcclusionTest::ComparePictures(plainSurface, plainCombined);

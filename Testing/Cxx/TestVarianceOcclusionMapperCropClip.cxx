@@ -54,7 +54,7 @@ int TestVarianceOcclusionMapperCropClip(int argc, char* argv[])
       else
       {
         ours[v] = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
-        ours[v]->AmbientOcclusionOff();
+        ours[v]->GetOcclusionParameters()->AmbientOcclusionOff();
         mapper = ours[v];
       }
       mapper->SetInputConnection(scene->GetOutputPort());
@@ -99,7 +99,7 @@ int TestVarianceOcclusionMapperCropClip(int argc, char* argv[])
   // With occlusion the same cut scenes only darken.
   for (auto& mapper : ours)
   {
-    mapper->AmbientOcclusionOn();
+    mapper->GetOcclusionParameters()->AmbientOcclusionOn();
   }
   window->Render();
   std::vector<unsigned char> occluded = vtkVarianceOcclusionTest::ReadPixels(window, size);

@@ -50,8 +50,8 @@ std::vector<unsigned char> Picture(
   mapper->SetSampleDistance(0.01);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOutputMode(output);
-  mapper->SetShadowMode(shadows);
-  mapper->SetCutAwayMaterialOccludes(cutAwayOccludes);
+  mapper->GetOcclusionParameters()->SetShadowMode(shadows);
+  mapper->GetOcclusionParameters()->SetCutAwayMaterialOccludes(cutAwayOccludes);
   if (cut == ClippingPlane)
   {
     vtkNew<vtkPlane> plane;

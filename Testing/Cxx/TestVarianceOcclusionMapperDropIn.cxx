@@ -84,10 +84,11 @@ MapperFactory Ours(int refinement, bool occlusion, vtkCommand* warnings = nullpt
   return [=]() -> vtkSmartPointer<vtkGPUVolumeRayCastMapper>
   {
     auto mapper = vtkSmartPointer<vtkVarianceOcclusionVolumeMapper>::New();
-    mapper->SetNumberOfRefinementSteps(refinement);
-    mapper->SetAmbientOcclusion(occlusion);
-    mapper->SetShadowMode(occlusion ? vtkVarianceOcclusionParameters::ShadowSoft
-                                    : vtkVarianceOcclusionParameters::ShadowNone);
+    mapper->GetOcclusionParameters()->SetNumberOfRefinementSteps(refinement);
+    mapper->GetOcclusionParameters()->SetAmbientOcclusion(occlusion);
+    mapper->GetOcclusionParameters()->SetShadowMode(occlusion
+        ? vtkVarianceOcclusionParameters::ShadowSoft
+        : vtkVarianceOcclusionParameters::ShadowNone);
     if (warnings)
     {
       mapper->AddObserver(vtkCommand::WarningEvent, warnings);

@@ -52,9 +52,9 @@ int TestVarianceOcclusionMapperEngine(int argc, char* argv[])
     camera->Zoom(1.25);
     vtkVarianceOcclusionTest::AddKeyLight(renderer, -0.8, -1.0, 1.6);
   }
-  mappers[0]->AmbientOcclusionOff();
+  mappers[0]->GetOcclusionParameters()->AmbientOcclusionOff();
   mappers[2]->SetOutputModeToOcclusionOnly();
-  mappers[3]->SetShadowModeToSoft();
+  mappers[3]->GetOcclusionParameters()->SetShadowModeToSoft();
   window->Render();
 
   int size[2];

@@ -82,7 +82,7 @@ int TestVarianceOcclusionMapperGPUBuild(int, char*[])
     mapper->SetSampleDistance(0.01);
     mapper->AutoAdjustSampleDistancesOff();
     mapper->SetOutputModeToOcclusionOnly();
-    mapper->SetOcclusionEstimator(setup.Estimator);
+    mapper->GetOcclusionParameters()->SetOcclusionEstimator(setup.Estimator);
     mapper->GetOcclusionMap()->SetStorageType(setup.Storage);
     mapper->GetOcclusionMap()->SetNumberOfMoments(setup.Moments);
     vtkSmartPointer<vtkRenderer> renderer =

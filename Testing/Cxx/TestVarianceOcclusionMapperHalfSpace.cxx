@@ -61,8 +61,8 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
   // The oracle reads the levels of the mapper's own map: build it on the CPU.
   mapper->SetMapBuildModeToCPU();
   // The oracle is the paper's sampling along the normal.
-  mapper->SetOcclusionSamplingToNormal();
-  mapper->SetOcclusionOffsetScale(offsetScale);
+  mapper->GetOcclusionParameters()->SetOcclusionSamplingToNormal();
+  mapper->GetOcclusionParameters()->SetOcclusionOffsetScale(offsetScale);
   auto property = vtkVarianceOcclusionTest::MakeProperty(110.0, 0.0, 255.0);
 
   vtkNew<vtkRenderWindow> window;
@@ -98,12 +98,12 @@ int TestVarianceOcclusionMapperHalfSpace(int, char*[])
       vtkVarianceOcclusionParameters::EstimatorFourMomentUpper },
     { "4 moments, 110", vtkVarianceOcclusionParameters::ThresholdIsovalue, 0.5f,
       vtkVarianceOcclusionParameters::EstimatorFourMomentUpper } };
-  mapper->SetOcclusionThresholdValue(200.0);
+  mapper->GetOcclusionParameters()->SetOcclusionThresholdValue(200.0);
   double exactCentre = -1.0;
   for (const Case& c : cases)
   {
-    mapper->SetOcclusionThresholdMode(c.Mode);
-    mapper->SetOcclusionEstimator(c.Bound);
+    mapper->GetOcclusionParameters()->SetOcclusionThresholdMode(c.Mode);
+    mapper->GetOcclusionParameters()->SetOcclusionEstimator(c.Bound);
     window->Render();
     vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
     int size[2];

@@ -113,15 +113,15 @@ int TestVarianceOcclusionMapperLightingTerms(int, char*[])
     mapper->SetBlendMode(blend);
 
     // VTK's terms, unattenuated.
-    mapper->AmbientOcclusionOff();
-    mapper->SetShadowModeToNone();
+    mapper->GetOcclusionParameters()->AmbientOcclusionOff();
+    mapper->GetOcclusionParameters()->SetShadowModeToNone();
     const Picture ambient = DrawMaterial(window, property, 1.0, 0.0, 0.0);
     const Picture diffuse = DrawMaterial(window, property, 0.0, 1.0, 0.0);
     const Picture specular = DrawMaterial(window, property, 0.0, 0.0, 1.0);
 
     // The factors.
-    mapper->AmbientOcclusionOn();
-    mapper->SetShadowModeToSoft();
+    mapper->GetOcclusionParameters()->AmbientOcclusionOn();
+    mapper->GetOcclusionParameters()->SetShadowModeToSoft();
     mapper->SetOutputModeToOcclusionOnly();
     const Picture occlusionOnly = DrawMaterial(window, property, 0.6, 0.8, 0.5);
     mapper->SetOutputModeToShadowOnly();

@@ -47,12 +47,12 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   {
     vtkVarianceOcclusionTest::SetSceneCamera(renderer);
   }
-  mappers[0]->AmbientOcclusionOff();
+  mappers[0]->GetOcclusionParameters()->AmbientOcclusionOff();
   mappers[2]->SetOutputModeToOcclusionOnly();
   mappers[3]->SetOutputModeToOcclusionOnly();
-  mappers[3]->SetOcclusionSamplingToNormal();
-  mappers[3]->SetOcclusionEstimatorToChebyshev();
-  mappers[3]->ViewDependentOcclusionOn();
+  mappers[3]->GetOcclusionParameters()->SetOcclusionSamplingToNormal();
+  mappers[3]->GetOcclusionParameters()->SetOcclusionEstimatorToChebyshev();
+  mappers[3]->GetOcclusionParameters()->ViewDependentOcclusionOn();
 
   bool ok = true;
   // The counting frames draw one view only: llvmpipe is slow.
@@ -79,13 +79,13 @@ int TestVarianceOcclusionMapperScene(int argc, char* argv[])
   const int shaderBuilds = mappers[1]->GetNumberOfShaderBuilds();
   for (int frame = 0; frame < 5; ++frame)
   {
-    mappers[1]->SetOcclusionStrength(0.5 + 0.1 * frame);
+    mappers[1]->GetOcclusionParameters()->SetOcclusionStrength(0.5 + 0.1 * frame);
     window->Render();
   }
   std::printf(
     "shader builds for 5 strengths: %d\n", mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds);
   ok &= mappers[1]->GetNumberOfShaderBuilds() - shaderBuilds <= 1;
-  mappers[1]->SetOcclusionStrength(1.0);
+  mappers[1]->GetOcclusionParameters()->SetOcclusionStrength(1.0);
   for (int v : { 0, 2, 3 })
   {
     renderers[v]->DrawOn();

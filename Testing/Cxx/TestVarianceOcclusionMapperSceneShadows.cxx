@@ -36,17 +36,17 @@ int TestVarianceOcclusionMapperSceneShadows(int argc, char* argv[])
   auto& mappers = views.Mappers;
   for (auto& mapper : mappers)
   {
-    mapper->AmbientOcclusionOff();
+    mapper->GetOcclusionParameters()->AmbientOcclusionOff();
   }
   for (auto& renderer : views.Renderers)
   {
     vtkVarianceOcclusionTest::SetSceneCamera(renderer);
     vtkVarianceOcclusionTest::AddKeyLight(renderer, -1.0, -0.6, 2.0);
   }
-  mappers[1]->SetShadowModeToHard();
-  mappers[2]->SetShadowModeToSoft();
-  mappers[3]->SetShadowModeToSoft();
-  mappers[3]->AmbientOcclusionOn();
+  mappers[1]->GetOcclusionParameters()->SetShadowModeToHard();
+  mappers[2]->GetOcclusionParameters()->SetShadowModeToSoft();
+  mappers[3]->GetOcclusionParameters()->SetShadowModeToSoft();
+  mappers[3]->GetOcclusionParameters()->AmbientOcclusionOn();
   window->Render();
 
   int size[2];

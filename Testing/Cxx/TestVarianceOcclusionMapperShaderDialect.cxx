@@ -172,8 +172,8 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
     {
       volume = AddVolume(renderer, mapper, image, property);
     }
-    mapper->SetAmbientOcclusion(true);
-    mapper->SetShadowModeToSoft();
+    mapper->GetOcclusionParameters()->SetAmbientOcclusion(true);
+    mapper->GetOcclusionParameters()->SetShadowModeToSoft();
     mapper->AddObserver(vtkCommand::WarningEvent, observer);
     mapper->AddObserver(vtkCommand::ErrorEvent, observer);
     return mapper;
@@ -238,11 +238,11 @@ int TestVarianceOcclusionMapperShaderDialect(int, char*[])
   };
   const auto isosurface = render(false);
   const auto compositePicture = render(true);
-  mapper->SetAmbientOcclusion(false);
-  mapper->SetShadowModeToNone();
+  mapper->GetOcclusionParameters()->SetAmbientOcclusion(false);
+  mapper->GetOcclusionParameters()->SetShadowModeToNone();
   const auto compositeUnoccluded = render(true);
-  mapper->SetAmbientOcclusion(true);
-  mapper->SetShadowModeToSoft();
+  mapper->GetOcclusionParameters()->SetAmbientOcclusion(true);
+  mapper->GetOcclusionParameters()->SetShadowModeToSoft();
 
   struct Fallback
   {

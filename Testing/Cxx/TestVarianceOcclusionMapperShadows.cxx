@@ -59,12 +59,12 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   mapper->SetInputData(volume);
   mapper->SetSampleDistance(0.25 * h);
   mapper->AutoAdjustSampleDistancesOff();
-  mapper->AmbientOcclusionOff();
+  mapper->GetOcclusionParameters()->AmbientOcclusionOff();
   mapper->SetOutputModeToShadowOnly();
   // The oracle reads the levels of the mapper's own map: build it on the CPU.
   mapper->SetMapBuildModeToCPU();
   // The oracle marches the paper's soft shadow, Chebyshev's bound.
-  mapper->SetOcclusionEstimatorToChebyshev();
+  mapper->GetOcclusionParameters()->SetOcclusionEstimatorToChebyshev();
   auto property = vtkVarianceOcclusionTest::MakeProperty(iso, 0.0, 255.0);
 
   vtkNew<vtkRenderWindow> window;
@@ -115,7 +115,7 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   int size[2];
 
   // 1. Hard shadows against the CPU march through the same field.
-  mapper->SetShadowModeToHard();
+  mapper->GetOcclusionParameters()->SetShadowModeToHard();
   window->Render();
   std::vector<unsigned char> pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
   int agree = 0, shadowed = 0;
@@ -134,13 +134,13 @@ int TestVarianceOcclusionMapperShadows(int, char*[])
   ok &= agreement >= 0.99 && shadowed > 200;
 
   // 2. Soft shadows against the CPU evaluation of the same march.
-  mapper->SetShadowModeToSoft();
+  mapper->GetOcclusionParameters()->SetShadowModeToSoft();
   vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
   const double lightSizes[] = { 0.05, 0.1, 0.2, 0.4 };
   double previousWidth = 0.0, previousCore = 0.0;
   for (double lightSize : lightSizes)
   {
-    mapper->SetShadowLightSize(lightSize);
+    mapper->GetOcclusionParameters()->SetShadowLightSize(lightSize);
     window->Render();
     pixels = vtkVarianceOcclusionTest::ReadPixels(window, size);
     int off = 0;

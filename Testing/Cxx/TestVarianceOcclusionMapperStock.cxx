@@ -48,7 +48,7 @@ int TestVarianceOcclusionMapperStock(int argc, char* argv[])
     auto renderer = vtkVarianceOcclusionTest::AddView(window, mappers[v], property, viewports[v]);
     vtkVarianceOcclusionTest::SetSceneCamera(renderer);
   }
-  mapper->AmbientOcclusionOff();
+  mapper->GetOcclusionParameters()->AmbientOcclusionOff();
   window->Render();
 
   int size[2];

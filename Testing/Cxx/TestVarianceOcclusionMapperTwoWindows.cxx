@@ -25,7 +25,7 @@ int TestVarianceOcclusionMapperTwoWindows(int, char*[])
   auto image = Wavelet();
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetBlendModeToIsoSurface();
-  mapper->SetShadowModeToSoft();
+  mapper->GetOcclusionParameters()->SetShadowModeToSoft();
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(IsoProperty({ 150.0 }, { 1.0 }));
@@ -70,8 +70,8 @@ int TestVarianceOcclusionMapperTwoWindows(int, char*[])
     ok = ok && passed;
   }
   // Occlusion was drawn: the picture is not the unoccluded one.
-  mapper->AmbientOcclusionOff();
-  mapper->SetShadowModeToNone();
+  mapper->GetOcclusionParameters()->AmbientOcclusionOff();
+  mapper->GetOcclusionParameters()->SetShadowModeToNone();
   windows[0]->Render();
   const auto plain = vtkVarianceOcclusionTest::ReadPixels(windows[0], size);
   const double darkening = vtkVarianceOcclusionTest::ComparePictures(first, plain).Signed;

@@ -190,7 +190,7 @@ int TestVarianceOcclusionReferenceAPI(int, char*[])
     renderer->GetEffectiveOcclusionMap() == userMap.GetPointer() &&
       renderer->GetLastNumberOfOcclusionLevels() == 3);
   renderer->SetOcclusionMap(nullptr);
-  renderer->SetNumberOfOcclusionLevels(3);
+  renderer->GetOcclusionParameters()->SetNumberOfOcclusionLevels(3);
   renderer->Update();
   ok &= Report("the internal map follows NumberOfOcclusionLevels",
     renderer->GetLastNumberOfOcclusionLevels() == 3);

@@ -243,8 +243,8 @@ bool TestBimodal()
            vtkVarianceOcclusionParameters::CompositeOpacityMap })
     {
       auto renderer = NewComposite(volume, property, camera, 48);
-      renderer->SetOcclusionSampling(sampling);
-      renderer->SetOcclusionEstimatorToChebyshev();
+      renderer->GetOcclusionParameters()->SetOcclusionSampling(sampling);
+      renderer->GetOcclusionParameters()->SetOcclusionEstimatorToChebyshev();
       renderer->GetOcclusionParameters()->SetCompositeOcclusionModel(model);
       renderer->GetOcclusionParameters()->SetCompositeOpacityLevel(0.999999);
       renderer->ComputeRayTracedOcclusionOff();
@@ -328,7 +328,7 @@ bool TestDarkens()
            vtkVarianceOcclusionParameters::SamplingCones })
     {
       auto renderer = NewComposite(volume, property, camera, 32);
-      renderer->SetOcclusionSampling(sampling);
+      renderer->GetOcclusionParameters()->SetOcclusionSampling(sampling);
       renderer->GetOcclusionParameters()->SetCompositeOcclusionModel(model);
       renderer->SetNumberOfRays(8);
       renderer->SetLightDirection(0.3, -0.2, 1.0);

@@ -59,7 +59,7 @@ vtkSmartPointer<vtkImageData> Render(bool withB, bool clip, bool occludes)
     renderer->SetCroppingRegionPlanes(-2.0, 0.1, -2.0, 2.0, -2.0, 2.0);
     renderer->SetCroppingRegionFlags(0x2000);
   }
-  renderer->SetCutAwayMaterialOccludes(occludes);
+  renderer->GetOcclusionParameters()->SetCutAwayMaterialOccludes(occludes);
   renderer->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(renderer->GetOutput());

@@ -107,14 +107,14 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   bimodal->SmoothEdgesOff();
   vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
   // These are the paper's identities: Chebyshev's bound along the normal.
-  renderer->SetOcclusionSamplingToNormal();
-  renderer->SetOcclusionEstimatorToChebyshev();
+  renderer->GetOcclusionParameters()->SetOcclusionSamplingToNormal();
+  renderer->GetOcclusionParameters()->SetOcclusionEstimatorToChebyshev();
   renderer->SetInputConnection(bimodal->GetOutputPort());
   renderer->SetCamera(SceneCamera());
   renderer->SetImageSize(64, 64);
   renderer->SetIsovalue(110.0);
-  renderer->SetOcclusionThresholdModeToFixedValue();
-  renderer->SetOcclusionThresholdValue(200.0);
+  renderer->GetOcclusionParameters()->SetOcclusionThresholdModeToFixedValue();
+  renderer->GetOcclusionParameters()->SetOcclusionThresholdValue(200.0);
   renderer->ComputeRayTracedOcclusionOff();
   renderer->ComputeShadowVisibilityOff();
   struct Case
@@ -127,8 +127,8 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
          Case{ "average", vtkVarianceOcclusionParameters::CombineAverage, false },
          Case{ "maximum, view-dependent", vtkVarianceOcclusionParameters::CombineMaximum, true } })
   {
-    renderer->SetOcclusionCombineMode(c.Combine);
-    renderer->SetViewDependentOcclusion(c.ViewDependent);
+    renderer->GetOcclusionParameters()->SetOcclusionCombineMode(c.Combine);
+    renderer->GetOcclusionParameters()->SetViewDependentOcclusion(c.ViewDependent);
     renderer->Update();
     int hits = 0;
     const double error =
@@ -160,8 +160,8 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
     bool Anisotropic;
     double Tolerance;
   };
-  renderer->SetOcclusionCombineModeToMaximum();
-  renderer->ViewDependentOcclusionOff();
+  renderer->GetOcclusionParameters()->SetOcclusionCombineModeToMaximum();
+  renderer->GetOcclusionParameters()->ViewDependentOcclusionOff();
   renderer->SetImageSize(48, 48);
   // float16 keeps 11 bits (4.9e-4 relative), and Chebyshev's bound then
   // sets aside three roundings of E[x^2] as noise, not variance: 3e-3.
@@ -218,10 +218,10 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   indicatorMap->SetInputData(indicator);
   indicatorMap->Update();
   renderer->SetInputData(volume);
-  renderer->SetOcclusionThresholdModeToIsovalue();
+  renderer->GetOcclusionParameters()->SetOcclusionThresholdModeToIsovalue();
   renderer->SetIsovalue(threshold);
-  renderer->SetOcclusionCombineModeToMaximum();
-  renderer->ViewDependentOcclusionOff();
+  renderer->GetOcclusionParameters()->SetOcclusionCombineModeToMaximum();
+  renderer->GetOcclusionParameters()->ViewDependentOcclusionOff();
   renderer->Update();
   {
     vtkImageData* image = renderer->GetOutput();
@@ -241,7 +241,10 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
       double expected = 0.0;
       for (int level = 0; level < renderer->GetLastNumberOfOcclusionLevels(); ++level)
       {
-        const dvec3 q = x + n * (renderer->GetOcclusionOffsetScale() * map->GetLevelSigma(level));
+        const dvec3 q = x +
+          n *
+            (renderer->GetOcclusionParameters()->GetOcclusionOffsetScale() *
+              map->GetLevelSigma(level));
         expected =
           vtkVarianceOcclusionTest::Worse(expected, SampleM1(indicatorMap->GetLevel(level), q));
       }
@@ -257,11 +260,11 @@ int TestVarianceOcclusionReferenceMap(int, char*[])
   }
 
   // The paper's threshold: the bound holds pixel by pixel.
-  renderer->SetOcclusionThresholdModeToHalfVoxelBelow();
+  renderer->GetOcclusionParameters()->SetOcclusionThresholdModeToHalfVoxelBelow();
   for (int combine : { vtkVarianceOcclusionParameters::CombineMaximum,
          vtkVarianceOcclusionParameters::CombineAverage })
   {
-    renderer->SetOcclusionCombineMode(combine);
+    renderer->GetOcclusionParameters()->SetOcclusionCombineMode(combine);
     renderer->Update();
     vtkImageData* image = renderer->GetOutput();
     double worst = 0.0, meanGap = 0.0;

@@ -126,14 +126,15 @@ void Configure(View& v, const Options& o, vtkImageData* data, const double bound
   {
     v.Mapper->SetOutputModeToOcclusionOnly();
   }
-  v.Mapper->SetAmbientOcclusion(o.Mode == "occlusion" || o.Mode == "both");
+  v.Mapper->GetOcclusionParameters()->SetAmbientOcclusion(
+    o.Mode == "occlusion" || o.Mode == "both");
   if (o.Mode == "soft" || o.Mode == "both")
   {
-    v.Mapper->SetShadowModeToSoft();
+    v.Mapper->GetOcclusionParameters()->SetShadowModeToSoft();
   }
   else if (o.Mode == "hard")
   {
-    v.Mapper->SetShadowModeToHard();
+    v.Mapper->GetOcclusionParameters()->SetShadowModeToHard();
   }
   v.Volume->SetMapper(v.Mapper);
   v.Volume->SetProperty(v.Property);

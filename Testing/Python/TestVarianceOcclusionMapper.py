@@ -44,11 +44,11 @@ mapper.SetOutputModeToOcclusionOnly()
 # The numpy oracle reads the levels of the mapper's own map: build it on the CPU.
 mapper.SetMapBuildModeToCPU()
 # The numpy oracle is the paper's: Chebyshev's bound along the normal.
-mapper.SetOcclusionSamplingToNormal()
-mapper.SetOcclusionEstimatorToChebyshev()
-mapper.SetOcclusionOffsetScale(0.5)
-mapper.SetOcclusionThresholdModeToFixedValue()
-mapper.SetOcclusionThresholdValue(200.0)
+mapper.GetOcclusionParameters().SetOcclusionSamplingToNormal()
+mapper.GetOcclusionParameters().SetOcclusionEstimatorToChebyshev()
+mapper.GetOcclusionParameters().SetOcclusionOffsetScale(0.5)
+mapper.GetOcclusionParameters().SetOcclusionThresholdModeToFixedValue()
+mapper.GetOcclusionParameters().SetOcclusionThresholdValue(200.0)
 
 prop = vtkVolumeProperty()
 prop.ShadeOn()
@@ -148,10 +148,10 @@ if abs(gpu_centre - cpu_centre) > 1.0 / 255:
 mapper.SetMapBuildModeToCPU()
 
 mapper.SetOutputModeToShaded()
-mapper.AmbientOcclusionOff()
+mapper.GetOcclusionParameters().AmbientOcclusionOff()
 window.Render()
 phong = pixels()
-mapper.AmbientOcclusionOn()
+mapper.GetOcclusionParameters().AmbientOcclusionOn()
 window.Render()
 shaded = pixels()
 print("mean Phong %.1f, with occlusion %.1f" % (phong.mean(), shaded.mean()))
@@ -163,7 +163,7 @@ for setter, value in (("SetOcclusionStrength", 0.5), ("SetNumberOfOcclusionLevel
                       ("SetNumberOfRefinementSteps", 4), ("SetShadowMode", 2),
                       ("SetShadowLightSize", 0.2), ("SetShadowStrength", 0.8),
                       ("SetCutAwayMaterialOccludes", True)):
-    getattr(mapper, setter)(value)
+    getattr(mapper.GetOcclusionParameters(), setter)(value)
 window.Render()
 # Reduced-resolution rendering (ImageSampleDistance > 1, also what automatic
 # sample distances do while interacting) needs a complete framebuffer.
@@ -190,15 +190,15 @@ for name in ("OcclusionStrength: 0.5", "ShadowMode: Soft", "ViewDependentOcclusi
 Parameters = vo.vtkVarianceOcclusionParameters
 reference = vo.vtkVarianceOcclusionReferenceRenderer()
 reference.SetOcclusionParameters(mapper.GetOcclusionParameters())
-mapper.SetOcclusionEstimatorToFourMomentMidpoint()
-mapper.SetNumberOfOcclusionCones(99)
+mapper.GetOcclusionParameters().SetOcclusionEstimatorToFourMomentMidpoint()
+mapper.GetOcclusionParameters().SetNumberOfOcclusionCones(99)
 checks = (
-    (reference.GetOcclusionEstimator(), Parameters.EstimatorFourMomentMidpoint),
+    (reference.GetOcclusionParameters().GetOcclusionEstimator(), Parameters.EstimatorFourMomentMidpoint),
     (reference.GetOcclusionParameters().GetOcclusionEstimatorAsString(), "FourMomentMidpoint"),
     (Parameters.EstimatorFromString("fourmomentlower"), Parameters.EstimatorFourMomentLower),
     (Parameters.SamplingModeToString(Parameters.SamplingCones), "Cones"),
     (Parameters.ShadowModeFromString("bogus"), -1),
-    (mapper.GetNumberOfOcclusionCones(), 16),  # clamped to the most cones
+    (mapper.GetOcclusionParameters().GetNumberOfOcclusionCones(), 16),  # clamped to the most cones
 )
 for got, wanted in checks:
     if got != wanted:

@@ -190,7 +190,7 @@
 #include "vtkSmartPointer.h"                   // For the internal map
 #include "vtkTestingVarianceOcclusionModule.h" // For export macro
 #include "vtkVarianceOcclusionABINamespace.h"  // For VTK_ABI_NAMESPACE_BEGIN
-#include "vtkVarianceOcclusionParameters.h"    // For the forwarded parameters
+#include "vtkVarianceOcclusionParameters.h"    // For GetOcclusionParameters
 
 VTK_ABI_NAMESPACE_BEGIN
 class vtkCamera;
@@ -377,90 +377,6 @@ public:
    */
   void SetOcclusionParameters(vtkVarianceOcclusionParameters* parameters);
   vtkVarianceOcclusionParameters* GetOcclusionParameters() { return this->Parameters; }
-  ///@}
-
-  ///@{
-  /**
-   * Forwarded to GetOcclusionParameters(), where they are documented.
-   */
-  void SetNumberOfOcclusionLevels(int value)
-  {
-    this->Parameters->SetNumberOfOcclusionLevels(value);
-  }
-  int GetNumberOfOcclusionLevels() { return this->Parameters->GetNumberOfOcclusionLevels(); }
-  void SetOcclusionOffsetScale(double value) { this->Parameters->SetOcclusionOffsetScale(value); }
-  double GetOcclusionOffsetScale() { return this->Parameters->GetOcclusionOffsetScale(); }
-  void SetOcclusionCombineMode(int value) { this->Parameters->SetOcclusionCombineMode(value); }
-  int GetOcclusionCombineMode() { return this->Parameters->GetOcclusionCombineMode(); }
-  void SetOcclusionThresholdMode(int value) { this->Parameters->SetOcclusionThresholdMode(value); }
-  int GetOcclusionThresholdMode() { return this->Parameters->GetOcclusionThresholdMode(); }
-  void SetOcclusionThresholdValue(double value)
-  {
-    this->Parameters->SetOcclusionThresholdValue(value);
-  }
-  double GetOcclusionThresholdValue() { return this->Parameters->GetOcclusionThresholdValue(); }
-  void SetViewDependentOcclusion(bool value) { this->Parameters->SetViewDependentOcclusion(value); }
-  bool GetViewDependentOcclusion() { return this->Parameters->GetViewDependentOcclusion(); }
-  void ViewDependentOcclusionOn() { this->Parameters->ViewDependentOcclusionOn(); }
-  void ViewDependentOcclusionOff() { this->Parameters->ViewDependentOcclusionOff(); }
-  void SetOcclusionEstimator(int value) { this->Parameters->SetOcclusionEstimator(value); }
-  int GetOcclusionEstimator() { return this->Parameters->GetOcclusionEstimator(); }
-  void SetOcclusionEstimatorBlend(double value)
-  {
-    this->Parameters->SetOcclusionEstimatorBlend(value);
-  }
-  double GetOcclusionEstimatorBlend() { return this->Parameters->GetOcclusionEstimatorBlend(); }
-  void SetOcclusionSampling(int value) { this->Parameters->SetOcclusionSampling(value); }
-  int GetOcclusionSampling() { return this->Parameters->GetOcclusionSampling(); }
-  void SetNumberOfOcclusionCones(int value) { this->Parameters->SetNumberOfOcclusionCones(value); }
-  int GetNumberOfOcclusionCones() { return this->Parameters->GetNumberOfOcclusionCones(); }
-  void SetMinimumVariance(double value) { this->Parameters->SetMinimumVariance(value); }
-  double GetMinimumVariance() { return this->Parameters->GetMinimumVariance(); }
-  void SetNumberOfRefinementSteps(int value)
-  {
-    this->Parameters->SetNumberOfRefinementSteps(value);
-  }
-  int GetNumberOfRefinementSteps() { return this->Parameters->GetNumberOfRefinementSteps(); }
-  void SetCutAwayMaterialOccludes(bool value)
-  {
-    this->Parameters->SetCutAwayMaterialOccludes(value);
-  }
-  bool GetCutAwayMaterialOccludes() { return this->Parameters->GetCutAwayMaterialOccludes(); }
-  void CutAwayMaterialOccludesOn() { this->Parameters->CutAwayMaterialOccludesOn(); }
-  void CutAwayMaterialOccludesOff() { this->Parameters->CutAwayMaterialOccludesOff(); }
-  void SetOcclusionCombineModeToMaximum() { this->Parameters->SetOcclusionCombineModeToMaximum(); }
-  void SetOcclusionCombineModeToAverage() { this->Parameters->SetOcclusionCombineModeToAverage(); }
-  void SetOcclusionThresholdModeToHalfVoxelBelow()
-  {
-    this->Parameters->SetOcclusionThresholdModeToHalfVoxelBelow();
-  }
-  void SetOcclusionThresholdModeToIsovalue()
-  {
-    this->Parameters->SetOcclusionThresholdModeToIsovalue();
-  }
-  void SetOcclusionThresholdModeToFixedValue()
-  {
-    this->Parameters->SetOcclusionThresholdModeToFixedValue();
-  }
-  void SetOcclusionEstimatorToChebyshev() { this->Parameters->SetOcclusionEstimatorToChebyshev(); }
-  void SetOcclusionEstimatorToFourMomentUpper()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentUpper();
-  }
-  void SetOcclusionEstimatorToFourMomentLower()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentLower();
-  }
-  void SetOcclusionEstimatorToFourMomentMidpoint()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentMidpoint();
-  }
-  void SetOcclusionEstimatorToFourMomentBlend()
-  {
-    this->Parameters->SetOcclusionEstimatorToFourMomentBlend();
-  }
-  void SetOcclusionSamplingToNormal() { this->Parameters->SetOcclusionSamplingToNormal(); }
-  void SetOcclusionSamplingToCones() { this->Parameters->SetOcclusionSamplingToCones(); }
   ///@}
 
   ///@{
