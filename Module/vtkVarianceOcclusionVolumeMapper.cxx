@@ -6,6 +6,7 @@
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionGPUMapBuilder.h"
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionMapInputs.h"
 #include "vtkVarianceOcclusionPass.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
 #include "vtkVarianceOcclusionStandIn.h"
@@ -544,47 +545,30 @@ std::vector<double> CutSignature(const vtkVarianceOcclusionFrameUniforms& u)
   return signature;
 }
 
-/// Calls visit(t, p) for every point t of the image, in parallel over its
-/// slices; p is the point's dataset position where positions is set (else
-/// unset: the transform costs more than most visits).
-template <typename Visit>
-void ForEachVoxel(vtkImageData* image, bool positions, const Visit& visit)
+/// Whether the voxel (i, j, k) from the image's extent start is visible.
+struct VoxelVisible
 {
-  int dims[3], extent[6];
-  image->GetDimensions(dims);
-  image->GetExtent(extent);
-  vtkSMPTools::For(0, dims[2],
-    [&](vtkIdType kBegin, vtkIdType kEnd)
-    {
-      double p[3] = { 0.0, 0.0, 0.0 };
-      for (vtkIdType k = kBegin; k < kEnd; ++k)
-      {
-        for (int j = 0; j < dims[1]; ++j)
-        {
-          const vtkIdType row = (k * dims[1] + j) * static_cast<vtkIdType>(dims[0]);
-          for (int i = 0; i < dims[0]; ++i)
-          {
-            if (positions)
-            {
-              image->TransformIndexToPhysicalPoint(
-                extent[0] + i, extent[2] + j, extent[4] + static_cast<int>(k), p);
-            }
-            visit(row + i, p);
-          }
-        }
-      }
-    });
-}
-
-/// One component of the scalars, with what is not visible set to `lowest`.
-template <typename T>
-void CopyVisible(const T* source, int components, int component, T* target, T lowest,
-  vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u)
-{
-  ForEachVoxel(image, true,
-    [&](vtkIdType t, const double* p)
-    { target[t] = VisibleAt(u, p) ? source[t * components + component] : lowest; });
-}
+  vtkImageData* Image;
+  const vtkVarianceOcclusionFrameUniforms& Uniforms;
+  int Start[3];
+  VoxelVisible(vtkImageData* image, const vtkVarianceOcclusionFrameUniforms& u)
+    : Image(image)
+    , Uniforms(u)
+  {
+    int extent[6];
+    image->GetExtent(extent);
+    this->Start[0] = extent[0];
+    this->Start[1] = extent[2];
+    this->Start[2] = extent[4];
+  }
+  bool operator()(int i, int j, int k) const
+  {
+    double p[3];
+    this->Image->TransformIndexToPhysicalPoint(
+      this->Start[0] + i, this->Start[1] + j, this->Start[2] + k, p);
+    return VisibleAt(this->Uniforms, p);
+  }
+};
 }
 
 //------------------------------------------------------------------------------
@@ -609,94 +593,14 @@ vtkImageData* vtkVarianceOcclusionVolumeMapper::GetVisibleInput(
   copy->SetNumberOfTuples(scalars->GetNumberOfTuples());
   double range[2];
   scalars->GetRange(range, component);
-  const int components = scalars->GetNumberOfComponents();
-  bool copied = false;
-  if (scalars->HasStandardMemoryLayout())
-  {
-    switch (scalars->GetDataType())
-    {
-      vtkTemplateMacro(
-        CopyVisible(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), components, component,
-          static_cast<VTK_TT*>(copy->GetVoidPointer(0)), static_cast<VTK_TT>(range[0]), input, u);
-        copied = true);
-    }
-  }
-  if (!copied)
-  {
-    double p[3];
-    int dims[3], extent[6];
-    input->GetDimensions(dims);
-    input->GetExtent(extent);
-    for (vtkIdType t = 0; t < scalars->GetNumberOfTuples(); ++t)
-    {
-      const int i = static_cast<int>(t % dims[0]);
-      const int j = static_cast<int>((t / dims[0]) % dims[1]);
-      const int k = static_cast<int>(t / (static_cast<vtkIdType>(dims[0]) * dims[1]));
-      input->TransformIndexToPhysicalPoint(extent[0] + i, extent[2] + j, extent[4] + k, p);
-      copy->SetComponent(t, 0, VisibleAt(u, p) ? scalars->GetComponent(t, component) : range[0]);
-    }
-  }
+  vtkVarianceOcclusionMapInputs::CopyVisibleComponent(
+    input, scalars, component, range[0], VoxelVisible(input, u), copy);
   visible->GetPointData()->SetScalars(copy);
   in.VisibleSignature = signature;
   in.VisibleSource = scalars;
   in.VisibleSourceTime = std::max(scalars->GetMTime(), input->GetMTime());
   in.VisibleComponent = component;
   return visible;
-}
-
-namespace
-{
-/// The scalar opacity of each voxel (one component of the scalars) from a
-/// table of the opacity function over [low, high], interpolated linearly;
-/// what the cuts remove, and NaN, is 0.
-template <typename T>
-void FillOpacity(const T* source, int components, int component, const std::vector<float>& table,
-  double low, double high, bool cut, vtkImageData* image,
-  const vtkVarianceOcclusionFrameUniforms& u, float* target)
-{
-  const double last = static_cast<double>(table.size() - 1);
-  const double scale = high > low ? last / (high - low) : 0.0;
-  auto opacityOf = [&](double value)
-  {
-    float opacity = 0.0f;
-    if (value == value)
-    {
-      const double x = std::min(last, std::max(0.0, (value - low) * scale));
-      const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
-      const float f = static_cast<float>(x - static_cast<double>(index));
-      opacity = table[index] + f * (table[index + 1] - table[index]);
-    }
-    return opacity;
-  };
-  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
-  {
-    // Every value the type holds, through the same interpolation: one
-    // lookup a voxel instead of the arithmetic (what a drag of an opacity
-    // point pays for on every step).
-    const long long lowest = std::numeric_limits<T>::min();
-    std::vector<float> byValue(static_cast<size_t>(std::numeric_limits<T>::max() - lowest + 1));
-    for (size_t v = 0; v < byValue.size(); ++v)
-    {
-      byValue[v] = opacityOf(static_cast<double>(lowest + static_cast<long long>(v)));
-    }
-    ForEachVoxel(image, cut,
-      [&](vtkIdType t, const double* p)
-      {
-        const float opacity = byValue[static_cast<size_t>(
-          static_cast<long long>(source[t * components + component]) - lowest)];
-        target[t] = cut && !VisibleAt(u, p) ? 0.0f : opacity;
-      });
-  }
-  else
-  {
-    ForEachVoxel(image, cut,
-      [&](vtkIdType t, const double* p)
-      {
-        const float opacity = opacityOf(static_cast<double>(source[t * components + component]));
-        target[t] = cut && !VisibleAt(u, p) ? 0.0f : opacity;
-      });
-  }
-}
 }
 
 //------------------------------------------------------------------------------
@@ -720,14 +624,8 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
     in.OpacityComponent != component || signature != in.OpacitySignature ||
     map->GetNumberOfBuiltLevels() == 0)
   {
-    constexpr int tableSize = 4096;
-    std::vector<double> samples(tableSize);
-    opacity->GetTable(in.ScalarRange[0], in.ScalarRange[1], tableSize, samples.data());
-    std::vector<float> table(samples.begin(), samples.end());
-    for (float& value : table)
-    {
-      value = std::min(1.0f, std::max(0.0f, value));
-    }
+    const std::vector<float> table =
+      vtkVarianceOcclusionMapInputs::OpacityTable(opacity, in.ScalarRange[0], in.ScalarRange[1]);
     vtkImageData* image = in.OpacityImage;
     // The last build's array when it fits: a new one of a 256^3 volume's
     // size page-faults its 64 MiB on every rebuild.
@@ -741,18 +639,10 @@ bool vtkVarianceOcclusionVolumeMapper::UpdateOpacityMap(
       opacities->SetNumberOfTuples(input->GetNumberOfPoints());
     }
     image->CopyStructure(input);
-    bool filled = false;
-    if (scalars->HasStandardMemoryLayout() &&
-      scalars->GetNumberOfTuples() == input->GetNumberOfPoints())
-    {
-      switch (scalars->GetDataType())
-      {
-        vtkTemplateMacro(FillOpacity(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-          scalars->GetNumberOfComponents(), component, table, in.ScalarRange[0], in.ScalarRange[1],
-          cut, input, u, opacities->GetPointer(0));
-                         filled = true);
-      }
-    }
+    const bool filled = scalars->GetNumberOfTuples() == input->GetNumberOfPoints() &&
+      vtkVarianceOcclusionMapInputs::FillOpacity(input, scalars, component, table,
+        in.ScalarRange[0], in.ScalarRange[1], cut, VoxelVisible(input, u),
+        opacities->GetPointer(0));
     if (!filled)
     {
       vtkErrorMacro(
@@ -1072,49 +962,12 @@ void vtkVarianceOcclusionVolumeMapper::ReplaceNonFiniteScalars()
   }
   in.CheckedScalars = scalars;
   in.CheckedTime = scalars->GetMTime();
-  if (scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE)
-  {
-    return;
-  }
-  const int components = scalars->GetNumberOfComponents();
-  const vtkIdType tuples = scalars->GetNumberOfTuples();
-  std::vector<double> low(components, VTK_DOUBLE_MAX), high(components, -VTK_DOUBLE_MAX);
   vtkIdType nonFinite = 0;
-  for (vtkIdType t = 0; t < tuples; ++t)
-  {
-    for (int c = 0; c < components; ++c)
-    {
-      const double v = scalars->GetComponent(t, c);
-      if (std::isfinite(v))
-      {
-        low[c] = std::min(low[c], v);
-        high[c] = std::max(high[c], v);
-      }
-      else
-      {
-        ++nonFinite;
-      }
-    }
-  }
-  if (nonFinite == 0)
+  vtkSmartPointer<vtkDataArray> finite =
+    vtkVarianceOcclusionMapInputs::NewFiniteCopy(scalars, nonFinite);
+  if (!finite)
   {
     return;
-  }
-  vtkSmartPointer<vtkDataArray> finite;
-  finite.TakeReference(scalars->NewInstance());
-  finite->DeepCopy(scalars);
-  finite->SetName(scalars->GetName());
-  for (vtkIdType t = 0; t < tuples; ++t)
-  {
-    for (int c = 0; c < components; ++c)
-    {
-      const double v = finite->GetComponent(t, c);
-      if (!std::isfinite(v))
-      {
-        const bool anyFinite = low[c] <= high[c];
-        finite->SetComponent(t, c, !anyFinite ? 0.0 : (v > 0.0 ? high[c] : low[c]));
-      }
-    }
   }
   vtkPointData* pointData = clone->GetPointData();
   if (scalars == pointData->GetScalars())

@@ -13,6 +13,7 @@ set(headers
 # not installed.
 set(private_headers
   vtkVarianceOcclusionCutRule.h
+  vtkVarianceOcclusionMapInputs.h
   vtkVarianceOcclusionMapKernels.inl
   vtkVarianceOcclusionShaderFunctions.h
   glsl/vtkVarianceOcclusionBounds.glsl

@@ -43,7 +43,7 @@ vec4 vo_levelMoments(sampler3D levelTexture, int level, vec3 p)
       o = vo_opacityPathOcclusion(o, vo_opacityMapMeanSquare(m.xy, vo_mapNormalization.x,         \
         vo_mapNormalization.y), vo_offsetScale * vo_levelSigma[i], vo_opacityUnitDistance);        \
     }                                                                                              \
-    combined = vo_combineMode == VO_COMBINE_MAXIMUM ? max(combined, o) : combined + o;             \
+    combined = vo_combineLevels(combined, o, vo_combineMode == VO_COMBINE_MAXIMUM);                \
     ++used;                                                                                        \
   }
 float vo_normalOcclusion(vec3 p, vec3 n, float t)
@@ -51,7 +51,7 @@ float vo_normalOcclusion(vec3 p, vec3 n, float t)
   float combined = 0.0;
   int used = 0;
   //VO::Levels
-  return vo_combineMode == VO_COMBINE_MAXIMUM ? combined : combined / float(max(used, 1));
+  return vo_combinedOcclusion(combined, used, vo_combineMode == VO_COMBINE_MAXIMUM);
 }
 
 // Cone-traced occlusion (vtkVarianceOcclusionCones.glsl): along each cone,
@@ -74,7 +74,7 @@ float vo_normalOcclusion(vec3 p, vec3 n, float t)
       f = vo_opacityPathOcclusion(f, vo_opacityMapMeanSquare(m.xy, vo_mapNormalization.x,         \
         vo_mapNormalization.y), i == 0 ? s : 0.5 * s, vo_opacityUnitDistance);                     \
     }                                                                                              \
-    cone += (1.0 - cone) * f;                                                                      \
+    cone = vo_accumulateCone(cone, f);                                                             \
   }
 float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)
 {

@@ -3,6 +3,7 @@
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 
 #include "vtkVarianceOcclusionCutRule.h"
+#include "vtkVarianceOcclusionMapInputs.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkArrayDispatch.h"
@@ -859,60 +860,75 @@ struct Renderer
           static_cast<float>(this->UpperWeight));
   }
 
-  /// The shader's vo_occlusion(p, n, toEye, t) of a composite sample, the
-  /// cones' tangent plane filled with fill.
-  double CompositeMapOcclusion(
-    const dvec3& p, const dvec3& n, const dvec3& toEye, double t, double fill) const
+  /**
+   * The shader's composition of the levels into occlusion
+   * (vtkVarianceOcclusionAmbient.glsl), by its own functions: with cones,
+   * each level's fraction(level, q, &meanSquare) where the cone is its
+   * width, less the tangent plane planeOffset under p filled with fill, over
+   * the stretch of the cone it stands for where the opacity model applies,
+   * front to back along each cone, the cones weighted; else the levels at
+   * p moved along direction, combined.
+   */
+  template <typename Fraction>
+  double ComposeOcclusion(const dvec3& p, const dvec3& n, const dvec3& direction,
+    double planeOffset, double fill, bool opacityModel, const Fraction& fraction) const
   {
     const int levels = static_cast<int>(this->Levels.size());
     if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
     {
-      // The composite sample's tangent plane passes through it, whatever
-      // the isosurface threshold mode (the shader's planeOffset 0).
       double occlusion = 0.0;
       for (int k = 0; k < this->Cones; ++k)
       {
         const dvec3 axis(vtkVarianceOcclusionGLSL::vo_coneAxis(glm::vec3(n), k, this->Cones));
-        double cone = 0.0;
+        float cone = 0.0f;
         for (int level = 0; level < levels; ++level)
         {
           const float sigma = static_cast<float>(this->Levels[level].Sigma);
           const double s = vtkVarianceOcclusionGLSL::vo_coneDistance(this->Cones, sigma);
-          const float height = static_cast<float>(s * glm::dot(axis, n));
+          const float height = static_cast<float>(s * glm::dot(axis, n) + planeOffset);
           double meanSquare = 0.0;
-          double f = vtkVarianceOcclusionGLSL::vo_beyondFilledTangentPlane(
-            static_cast<float>(this->CompositeFraction(level, p + axis * s, t, &meanSquare)),
-            height, sigma, static_cast<float>(fill));
-          if (this->OpacityModel)
+          float f = vtkVarianceOcclusionGLSL::vo_beyondFilledTangentPlane(
+            static_cast<float>(fraction(level, p + axis * s, &meanSquare)), height, sigma,
+            static_cast<float>(fill));
+          if (opacityModel)
           {
-            f = vtkVarianceOcclusionGLSL::vo_opacityPathOcclusion(static_cast<float>(f),
-              static_cast<float>(meanSquare), static_cast<float>(level == 0 ? s : 0.5 * s),
-              static_cast<float>(this->UnitDistance));
+            f = vtkVarianceOcclusionGLSL::vo_opacityPathOcclusion(f, static_cast<float>(meanSquare),
+              static_cast<float>(level == 0 ? s : 0.5 * s), static_cast<float>(this->UnitDistance));
           }
-          cone += (1.0 - cone) * f;
+          cone = vtkVarianceOcclusionGLSL::vo_accumulateCone(cone, f);
         }
         occlusion += vtkVarianceOcclusionGLSL::vo_coneWeight(k, this->Cones) * cone;
       }
       return occlusion;
     }
-    const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
-    double combined = 0.0;
+    const bool maximum = this->Combine == vtkVarianceOcclusionParameters::CombineMaximum;
+    float combined = 0.0f;
     for (int level = 0; level < levels; ++level)
     {
       const double offset = this->OffsetScale * this->Levels[level].Sigma;
       double meanSquare = 0.0;
-      double o = this->CompositeFraction(level, p + direction * offset, t, &meanSquare);
-      if (this->OpacityModel)
+      float o = static_cast<float>(fraction(level, p + direction * offset, &meanSquare));
+      if (opacityModel)
       {
-        o = vtkVarianceOcclusionGLSL::vo_opacityPathOcclusion(static_cast<float>(o),
-          static_cast<float>(meanSquare), static_cast<float>(offset),
-          static_cast<float>(this->UnitDistance));
+        o = vtkVarianceOcclusionGLSL::vo_opacityPathOcclusion(o, static_cast<float>(meanSquare),
+          static_cast<float>(offset), static_cast<float>(this->UnitDistance));
       }
-      combined = this->Combine == vtkVarianceOcclusionParameters::CombineMaximum
-        ? glm::max(combined, o)
-        : combined + o / levels;
+      combined = vtkVarianceOcclusionGLSL::vo_combineLevels(combined, o, maximum);
     }
-    return combined;
+    return vtkVarianceOcclusionGLSL::vo_combinedOcclusion(combined, levels, maximum);
+  }
+
+  /// The shader's vo_occlusion(p, n, toEye, t) of a composite sample, the
+  /// cones' tangent plane filled with fill. The composite sample's tangent
+  /// plane passes through it, whatever the isosurface threshold mode (the
+  /// shader's planeOffset 0).
+  double CompositeMapOcclusion(
+    const dvec3& p, const dvec3& n, const dvec3& toEye, double t, double fill) const
+  {
+    const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
+    return this->ComposeOcclusion(p, n, direction, 0.0, fill, this->OpacityModel,
+      [&](int level, const dvec3& q, double* meanSquare)
+      { return this->CompositeFraction(level, q, t, meanSquare); });
   }
 
   /// The opacity accumulated along p + s d, s in [0, reach], through the
@@ -989,6 +1005,33 @@ struct Renderer
     return transmittance;
   }
 
+  /// The view ray through pixel (i, j)'s centre, from the near to the far
+  /// plane, clipped to the volume and the clipping planes: its entry point,
+  /// direction and the range [t0, t1] from the near plane; false where the
+  /// ray misses.
+  bool ViewRay(int i, int j, dvec3& entry, dvec3& d, double& t0, double& t1) const
+  {
+    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
+    const dvec3 nearPoint = this->Unproject(x, y, -1.0);
+    const dvec3 farPoint = this->Unproject(x, y, 1.0);
+    d = farPoint - nearPoint;
+    const double length = glm::length(d);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      return false;
+    }
+    d /= length;
+    t0 = 0.0;
+    t1 = length;
+    if (!this->Volume->Clip(nearPoint, d, t0, t1) || !this->ClipToPlanes(nearPoint, d, t0, t1))
+    {
+      return false;
+    }
+    entry = nearPoint + t0 * d;
+    return true;
+  }
+
   void CompositePixel(int i, int j)
   {
     const vtkIdType pixel = static_cast<vtkIdType>(j) * this->Width + i;
@@ -998,23 +1041,12 @@ struct Renderer
     {
       this->Color[3 * pixel + c] = this->ColorUnoccluded[3 * pixel + c] = 0.0f;
     }
-    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
-    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
-    const dvec3 nearPoint = this->Unproject(x, y, -1.0);
-    const dvec3 farPoint = this->Unproject(x, y, 1.0);
-    dvec3 d = farPoint - nearPoint;
-    const double length = glm::length(d);
-    if (!(length > 0.0) || !std::isfinite(length))
+    dvec3 entry, d;
+    double t0, t1;
+    if (!this->ViewRay(i, j, entry, d, t0, t1))
     {
       return;
     }
-    d /= length;
-    double t0 = 0.0, t1 = length;
-    if (!this->Volume->Clip(nearPoint, d, t0, t1) || !this->ClipToPlanes(nearPoint, d, t0, t1))
-    {
-      return;
-    }
-    const dvec3 entry = nearPoint + t0 * d;
     double alpha = 0.0, mapOnly = 0.0, raysOnly = 0.0, shadowOnly = 0.0;
     dvec3 color(0.0), unoccluded(0.0);
     const double threshold = 1.0 - 1.0 / 255.0;
@@ -1119,24 +1151,12 @@ struct Renderer
     this->MapOcclusion[pixel] = this->RayTraced[pixel] = this->Neighbourhood[pixel] =
       this->Shadow[pixel] = 0.0f;
 
-    // The view ray through the pixel centre, from the near to the far plane.
-    const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
-    const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
-    const dvec3 nearPoint = this->Unproject(x, y, -1.0);
-    const dvec3 farPoint = this->Unproject(x, y, 1.0);
-    dvec3 d = farPoint - nearPoint;
-    const double length = glm::length(d);
-    if (!(length > 0.0) || !std::isfinite(length))
+    dvec3 entry, d;
+    double t0, t1;
+    if (!this->ViewRay(i, j, entry, d, t0, t1))
     {
       return;
     }
-    d /= length;
-    double t0 = 0.0, t1 = length;
-    if (!this->Volume->Clip(nearPoint, d, t0, t1) || !this->ClipToPlanes(nearPoint, d, t0, t1))
-    {
-      return;
-    }
-    const dvec3 entry = nearPoint + t0 * d;
     // VTK's rule, and the mapper's: the first crossing of the isovalue
     // between two samples, in either direction. A ray that enters the volume
     // inside the surface is shaded where it first leaves it. Cropped samples
@@ -1220,58 +1240,17 @@ struct Renderer
     };
     auto exactFraction = [&](int level, const dvec3& q)
     { return this->DoNeighbourhood ? this->NeighbourhoodLevel(level, q, tData) : 0.0; };
-    double mapCombined = 0.0, exactCombined = 0.0;
-    const int levels = static_cast<int>(this->Levels.size());
-    if (this->Sampling == vtkVarianceOcclusionParameters::SamplingCones)
-    {
-      // How far under p the occluding voxels of a flat surface end, as the
-      // shader takes it (vo_occlusion).
-      const double planeOffset =
-        this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdIsovalue
-        ? -this->HalfVoxelAlong(n)
-        : 0.0;
-      for (int k = 0; k < this->Cones; ++k)
-      {
-        const dvec3 axis(vtkVarianceOcclusionGLSL::vo_coneAxis(glm::vec3(n), k, this->Cones));
-        double mapCone = 0.0, exactCone = 0.0;
-        for (int level = 0; level < levels; ++level)
-        {
-          const float sigma = static_cast<float>(this->Levels[level].Sigma);
-          const double s = vtkVarianceOcclusionGLSL::vo_coneDistance(this->Cones, sigma);
-          const dvec3 q = p + axis * s;
-          const float height = static_cast<float>(s * glm::dot(axis, n) + planeOffset);
-          const double o = vtkVarianceOcclusionGLSL::vo_beyondTangentPlane(
-            static_cast<float>(mapFraction(level, q)), height, sigma);
-          const double e = vtkVarianceOcclusionGLSL::vo_beyondTangentPlane(
-            static_cast<float>(exactFraction(level, q)), height, sigma);
-          mapCone += (1.0 - mapCone) * o;
-          exactCone += (1.0 - exactCone) * e;
-        }
-        const double weight = vtkVarianceOcclusionGLSL::vo_coneWeight(k, this->Cones);
-        mapCombined += weight * mapCone;
-        exactCombined += weight * exactCone;
-      }
-    }
-    else
-    {
-      const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
-      for (int level = 0; level < levels; ++level)
-      {
-        const dvec3 q = p + direction * (this->OffsetScale * this->Levels[level].Sigma);
-        const double o = mapFraction(level, q);
-        const double e = exactFraction(level, q);
-        if (this->Combine == vtkVarianceOcclusionParameters::CombineMaximum)
-        {
-          mapCombined = glm::max(mapCombined, o);
-          exactCombined = glm::max(exactCombined, e);
-        }
-        else
-        {
-          mapCombined += o / levels;
-          exactCombined += e / levels;
-        }
-      }
-    }
+    // How far under p the occluding voxels of a flat surface end, as the
+    // shader takes it (vo_occlusion).
+    const double planeOffset =
+      this->ThresholdMode == vtkVarianceOcclusionParameters::ThresholdIsovalue
+      ? -this->HalfVoxelAlong(n)
+      : 0.0;
+    const dvec3 direction = this->ViewDependent ? glm::normalize(n + toEye) : n;
+    const double mapCombined = this->ComposeOcclusion(p, n, direction, planeOffset, 1.0, false,
+      [&](int level, const dvec3& q, double*) { return mapFraction(level, q); });
+    const double exactCombined = this->ComposeOcclusion(p, n, direction, planeOffset, 1.0, false,
+      [&](int level, const dvec3& q, double*) { return exactFraction(level, q); });
 
     this->HitMask[pixel] = 1.0f;
     for (int c = 0; c < 3; ++c)
@@ -1526,6 +1505,10 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   }
   const vtkIdType voxels = scalars->GetNumberOfTuples();
   field.Values.resize(static_cast<size_t>(voxels));
+  vtkIdType nonFinite = 0;
+  const vtkSmartPointer<vtkDataArray> finite =
+    vtkVarianceOcclusionMapInputs::NewFiniteCopy(scalars, nonFinite);
+  vtkDataArray* finiteScalars = finite ? finite.GetPointer() : scalars;
   auto copyField = [&](auto* array)
   {
     const auto values = vtk::DataArrayTupleRange(array);
@@ -1534,22 +1517,21 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
       {
         for (vtkIdType v = begin; v < end; ++v)
         {
-          const double value = static_cast<double>(values[v][0]);
-          field.Values[v] =
-            static_cast<float>(std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
+          field.Values[v] = static_cast<float>(values[v][0]);
         }
       });
   };
-  if (!vtkArrayDispatch::Dispatch::Execute(scalars, copyField))
+  if (!vtkArrayDispatch::Dispatch::Execute(finiteScalars, copyField))
   {
     // Any other array type, through the generic API (not thread-safe).
     for (vtkIdType v = 0; v < voxels; ++v)
     {
-      const double value = scalars->GetComponent(v, 0);
-      field.Values[v] =
-        static_cast<float>(std::isfinite(value) ? value : (value > 0.0 ? range[1] : range[0]));
+      field.Values[v] = static_cast<float>(finiteScalars->GetComponent(v, 0));
     }
   }
+  // The field as an array (not a copy), for the map's inputs.
+  vtkNew<vtkFloatArray> fieldArray;
+  fieldArray->SetArray(field.Values.data(), voxels, 1);
   this->UpdateProgress(0.02);
 
   // What is cut away, and the field that occludes: with the cut-away space
@@ -1571,37 +1553,22 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
   renderer.CropFlags = this->CroppingRegionFlags;
   const bool cut =
     !this->Parameters->GetCutAwayMaterialOccludes() && (this->Cropping || !renderer.Planes.empty());
+  const auto visibleVoxel = [&](int i, int j, int k)
+  { return renderer.Visible(field.Origin + dvec3(i, j, k) * field.Spacing); };
   Field visible;
   vtkNew<vtkImageData> visibleImage;
   if (cut)
   {
     visible = field;
-    vtkSMPTools::For(0, dims[2],
-      [&](vtkIdType kBegin, vtkIdType kEnd)
-      {
-        for (vtkIdType k = kBegin; k < kEnd; ++k)
-        {
-          for (int j = 0; j < dims[1]; ++j)
-          {
-            for (int i = 0; i < dims[0]; ++i)
-            {
-              const dvec3 p = field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
-              if (!renderer.Visible(p))
-              {
-                visible.Values[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i] =
-                  static_cast<float>(range[0]);
-              }
-            }
-          }
-        }
-      });
-    visibleImage->SetDimensions(dims);
-    visibleImage->SetOrigin(field.Origin.x, field.Origin.y, field.Origin.z);
-    visibleImage->SetSpacing(field.Spacing.x, field.Spacing.y, field.Spacing.z);
     vtkNew<vtkFloatArray> values;
     values->SetName("VisibleScalars");
     values->SetNumberOfTuples(voxels);
-    std::copy(visible.Values.begin(), visible.Values.end(), values->GetPointer(0));
+    vtkVarianceOcclusionMapInputs::CopyVisibleComponent(
+      input, fieldArray, 0, range[0], visibleVoxel, values);
+    std::copy(values->GetPointer(0), values->GetPointer(0) + voxels, visible.Values.begin());
+    visibleImage->SetDimensions(dims);
+    visibleImage->SetOrigin(field.Origin.x, field.Origin.y, field.Origin.z);
+    visibleImage->SetSpacing(field.Spacing.x, field.Spacing.y, field.Spacing.z);
     visibleImage->GetPointData()->SetScalars(values);
   }
 
@@ -1638,46 +1605,12 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     if (cut || sourceTime > this->InternalOpacityMapTime ||
       this->InternalOpacityMap->GetNumberOfBuiltLevels() == 0)
     {
-      constexpr int tableSize = 4096;
-      std::vector<double> table(tableSize);
-      opacityFunction->GetTable(range[0], range[1], tableSize, table.data());
-      for (double& value : table)
-      {
-        value = static_cast<float>(std::min(1.0, std::max(0.0, value)));
-      }
-      const double last = tableSize - 1;
-      const double tableScale = range[1] > range[0] ? last / (range[1] - range[0]) : 0.0;
       vtkNew<vtkFloatArray> opacities;
       opacities->SetName("Opacity");
       opacities->SetNumberOfTuples(voxels);
-      float* target = opacities->GetPointer(0);
-      vtkSMPTools::For(0, dims[2],
-        [&](vtkIdType kBegin, vtkIdType kEnd)
-        {
-          for (vtkIdType k = kBegin; k < kEnd; ++k)
-          {
-            for (int j = 0; j < dims[1]; ++j)
-            {
-              for (int i = 0; i < dims[0]; ++i)
-              {
-                const size_t v = (static_cast<size_t>(k) * dims[1] + j) * dims[0] + i;
-                const double x =
-                  std::min(last, std::max(0.0, (field.Values[v] - range[0]) * tableScale));
-                const size_t index = std::min(static_cast<size_t>(x), table.size() - 2);
-                const float f = static_cast<float>(x - static_cast<double>(index));
-                float opacity = static_cast<float>(table[index]) +
-                  f * static_cast<float>(table[index + 1] - table[index]);
-                if (cut)
-                {
-                  const dvec3 p =
-                    field.Origin + dvec3(i, j, static_cast<double>(k)) * field.Spacing;
-                  opacity = renderer.Visible(p) ? opacity : 0.0f;
-                }
-                target[v] = opacity;
-              }
-            }
-          }
-        });
+      vtkVarianceOcclusionMapInputs::FillOpacity(input, fieldArray, 0,
+        vtkVarianceOcclusionMapInputs::OpacityTable(opacityFunction, range[0], range[1]), range[0],
+        range[1], cut, visibleVoxel, opacities->GetPointer(0));
       vtkNew<vtkImageData> opacityImage;
       opacityImage->CopyStructure(input);
       opacityImage->GetPointData()->SetScalars(opacities);

@@ -86,3 +86,23 @@ VO_SHARED float vo_beyondTangentPlane(float fraction, float height, float sigma)
 {
   return vo_beyondFilledTangentPlane(fraction, height, sigma, 1.0f);
 }
+
+// The composition of the levels' fractions into occlusion, the shader's
+// and the reference renderer's. Along a cone, front to back: what the
+// nearer levels left unoccluded, occluded by the next one's fraction.
+VO_SHARED float vo_accumulateCone(float cone, float fraction)
+{
+  return cone + (1.0f - cone) * fraction;
+}
+
+// The paper's levels along the normal: their maximum, or their sum, which
+// vo_combinedOcclusion divides by the number of levels used.
+VO_SHARED float vo_combineLevels(float combined, float fraction, bool maximum)
+{
+  return maximum ? max(combined, fraction) : combined + fraction;
+}
+
+VO_SHARED float vo_combinedOcclusion(float combined, int used, bool maximum)
+{
+  return maximum ? combined : combined / float(max(used, 1));
+}
