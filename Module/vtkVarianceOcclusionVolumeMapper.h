@@ -4,64 +4,35 @@
  * @class   vtkVarianceOcclusionVolumeMapper
  * @brief   GPU ray caster with dynamic ambient occlusion and soft shadows.
  *
- * A drop-in replacement of vtkOpenGLGPUVolumeRayCastMapper that adds, in the
- * isosurface blend mode, the ambient occlusion and soft shadows of Penner
- * and Mitchell, "Isosurface Ambient Occlusion and Soft Shadows with
- * Filterable Occlusion Maps" (2008), and in the composite blend mode (its
- * default, as VTK's) the same occlusion and shadows for direct volume
- * rendering (the paper's Figure 11): VTK's composite sample is kept and
- * its color attenuated, from the map of the scalars or from an opacity map
- * (vtkVarianceOcclusionParameters::CompositeOcclusionModel); with
- * occlusion and shadows off it renders through VTK's own shader. Every
- * other blend mode renders exactly as the superclass.
+ * A drop-in vtkOpenGLGPUVolumeRayCastMapper that adds the ambient occlusion
+ * and soft shadows of Penner and Mitchell, "Isosurface Ambient Occlusion and
+ * Soft Shadows with Filterable Occlusion Maps" (2008): in the isosurface
+ * blend mode to each isovalue's surface (refined, shaded by VTK's own
+ * lighting, composited front to back as VTK does), and in the composite
+ * blend mode, the default as in VTK, to each sample. With occlusion and
+ * shadows off, and in every other blend mode, it renders as the superclass.
  *
- * In isosurface mode it follows VTK: the crossing of each isovalue of the
- * vtkVolumeProperty is found by VTK's own rule, given the scalar opacity at
- * its value and composited front to back (a crossing that saturates the ray
- * ends it), and shaded by VTK's own color and lighting functions, so that
- * light ambient colors, spot cones, attenuation, the renderer's two-sided
- * flag and gradient opacity act as they do in VTK. What the mapper adds:
- *  - NumberOfRefinementSteps bisections of each hit between the samples
- *    around it (0 keeps VTK's hit, the sample after the crossing, and with
- *    occlusion and shadows off then draws what VTK draws);
- *  - ambient occlusion o from the vtkVarianceOcclusionMap of the input: for
- *    the first NumberOfOcclusionLevels levels, an estimate of the fraction
- *    of the level's neighbourhood above a threshold (by default the value
- *    half a voxel under the surface), sampled along cones that tile the
- *    hemisphere around the normal (by default) or, as in the paper, at the
- *    hit moved along the normal by OcclusionOffsetScale times the level's
- *    sigma and combined by the maximum or the average
- *    (vtkVarianceOcclusionParameters documents each choice);
- *  - hard or soft shadows: a visibility V per light.
- * With A = 1 - OcclusionStrength * o, VTK's own lighting terms are
- * attenuated as
- *   A ambient + V (A diffuse + specular)
- * before VTK's clamp, with V the lights' visibilities weighted by what each
- * contributes (see GetLightingTermsScaled).
+ *   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+ *   mapper->SetBlendModeToIsoSurface();
+ *   mapper->GetOcclusionParameters()->SetShadowModeToSoft();
  *
- * The map is rebuilt only when the input data changes (on the GPU by
- * default, see MapBuildMode), from the array and component VTK renders
- * (SelectScalarArray, SetArrayAccessMode; the crossing component of
- * independent components). The image's direction matrix is honoured by the
- * gradient and the map's placement. Everything a uniform can carry
- * (occlusion and shadow parameters, isovalues, lights, camera, output mode)
- * changes without rebuilding the shader: those setters do not call
- * Modified(), and VTK's ray caster, which rebuilds its shader whenever the
- * volume property's MTime moves, renders a stand-in volume whose property
- * follows the user's except for the isovalue values. A change of the number
- * of isovalues, of the transfer functions' objects or of the shading flag
- * still rebuilds, as in VTK. GetNumberOfMapBuilds and GetNumberOfShaderBuilds
- * let tests check.
+ * The occlusion comes from a vtkVarianceOcclusionMap of the array and
+ * component VTK renders, built once per data set (on the GPU by default,
+ * see MapBuildMode). With A = 1 - OcclusionStrength * occlusion and V a
+ * light's visibility, VTK's terms become A ambient + V (A diffuse +
+ * specular), before VTK's clamp. Isovalues, transfer functions, lights,
+ * the camera and every parameter change without a new map or shader
+ * (GetNumberOfMapBuilds, GetNumberOfShaderBuilds let tests check), and a
+ * render writes nothing the user owns.
  *
- * Where the occlusion cannot apply (several inputs or a vtkMultiVolume, cell
- * scalars, a 2-D transfer function or a mask, a VTK whose shader template
- * lacks a tag the injection needs) it warns once and renders exactly as the
- * superclass. On VTK 9.1, more than six lights, which overflow its arrays,
- * are cut to the first six with a warning; later VTKs draw any number.
- * GetShaderDialect says what the injection found in VTK's shader.
+ * Where the occlusion cannot apply (a vtkMultiVolume, cell scalars, a 2-D
+ * transfer function or a mask, a VTK shader without a tag the injection
+ * needs) it warns once and renders as the superclass; GetShaderDialect says
+ * what it found in VTK's shader. docs/parameters.md lists the parameters,
+ * docs/design.md the shading rule, the cuts and distributed rendering.
  *
- * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionGPUMapBuilder vtkVarianceOcclusionPass
- * vtkOpenGLGPUVolumeRayCastMapper
+ * @sa vtkVarianceOcclusionParameters vtkVarianceOcclusionMap
+ * vtkVarianceOcclusionReferenceRenderer vtkOpenGLGPUVolumeRayCastMapper
  */
 
 #ifndef vtkVarianceOcclusionVolumeMapper_h

@@ -5,72 +5,31 @@
  * @brief   Builds the filterable variance occlusion map of a scalar volume.
  *
  * The preprocessing of Penner and Mitchell, "Isosurface Ambient Occlusion and
- * Soft Shadows with Filterable Occlusion Maps" (2008), sections 3.4 and 4.1.
- * The input scalars are normalised to [0, 1] by their finite range. Their
- * moments (x, x^2; optionally x^3, x^4) are blurred into a pyramid of levels:
- * each level halves the resolution of the previous one and doubles the width
- * of the Gaussian that the moments are averaged over. A renderer evaluates a
- * one-sided Chebyshev bound on a level to estimate the fraction of voxels
- * above an isovalue around a point, for any isovalue, without rebuilding.
+ * Soft Shadows with Filterable Occlusion Maps" (2008), sections 3.4 and 4.1:
+ * the input scalars, normalised to [0, 1] by their finite range, and their
+ * moments (x, x^2; optionally x^3, x^4) blurred into a pyramid of levels,
+ * each half the resolution of the one before and with a Gaussian footprint
+ * twice as wide: GetLevelSigma(L) = 2^(StartLevel + L) * max(spacing), the
+ * same along every axis. A renderer estimates from a level the fraction of
+ * a point's neighbourhood above any isovalue, without rebuilding.
  *
- * The output is a vtkMultiBlockDataSet with one vtkImageData per level. Each
- * level holds the point array "Moments" (float, or float16 bits in unsigned
- * short) in world coordinates: it overlays the input. Its field data holds
- * "ScalarShift", "ScalarScale" and "KernelSigma".
+ * The output is a vtkMultiBlockDataSet with one vtkImageData per level that
+ * overlays the input: the point array "Moments" (float, or float16 bits in
+ * unsigned short), and "ScalarShift", "ScalarScale" and "KernelSigma" in
+ * its field data. It is rebuilt only when the input or a property of this
+ * filter changes (GetNumberOfBuilds). NaN and -Inf count as the lowest
+ * finite value, +Inf as the highest, with a warning; bad input fails with
+ * an error and an empty output.
  *
- * Level L has a total Gaussian footprint of standard deviation
- * GetLevelSigma(L) = 2^(StartLevel + L) * max(spacing) in world units, the same
- * along every axis: the filter region is a sphere even for anisotropic data.
- * Each level's own blur is a separable kernel (5 taps for isotropic data, cut
- * at 2 sigma; 3 sigma for the wider kernels of the fine axes of anisotropic
- * data) whose exact discrete variance makes the cascade reach that width; the
- * halvings in between prefilter with [1 2 1]/4 and keep every second sample,
- * so the last sample of an odd axis is kept and an even axis's last sample is
- * folded into its neighbour: no voxel is dropped. Borders repeat the edge.
+ * Multi-threaded with vtkSMPTools (AVX2 loops where the CPU has them), with
+ * progress events and AbortExecute. With a controller of several processes,
+ * each builds over its piece and ghost layers the levels that fit in them,
+ * and all share the coarser ones, as a serial build of the whole volume
+ * would make them (GetFirstGlobalLevel). The kernels, the memory and the
+ * distributed build are in docs/design.md.
  *
- * Non-finite voxels: NaN and -Inf count as the lowest finite value (empty
- * space, never occluding), +Inf as the highest. A warning reports how many.
- * Bad input (no input, an empty extent, no scalars, a component out of range,
- * bad spacing, fewer tuples than points, no finite value, a map larger than
- * MaximumMemorySize) fails with an error and an empty output.
- *
- * The map is rebuilt only when the input data or a property of this filter
- * changes; isovalues, transfer functions, lights and cameras do not enter it.
- * GetNumberOfBuilds() counts the builds.
- *
- * Speed: each level is one multi-threaded (vtkSMPTools) pass over its output
- * slices that halves, squares and blurs in per-thread rings of rows and
- * slices small enough to stay in cache, and writes the output array once.
- * The loops are compiled for the baseline instruction set and for AVX2+FMA
- * and chosen at run time (the environment variable
- * VTK_VARIANCE_OCCLUSION_NO_SIMD=1 forces the baseline). The output arrays
- * and working buffers are kept between builds, so a rebuild makes no large
- * allocation and no page faults; large buffers are 2 MiB aligned and advised
- * for transparent huge pages where Linux offers them, which makes first
- * builds cheaper too.
- *
- * ProgressEvent is fired from the calling thread only, with increasing
- * values; AbortExecute set from an observer stops the build within a slice,
- * leaves the output empty and does not count as a build. The next update
- * after a change of the input or a property builds again.
- *
- * Distributed volumes (SetController with more than one process): each
- * process holds a piece of the whole extent, with ghost layers around it.
- * The scalar range is all-reduced, so that every piece is normalised alike.
- * Level L is local (built over the piece and its ghost layers) when its
- * reach, 5 sigma_L (a 2 sigma sampling offset plus a 3 sigma kernel), fits
- * in the narrowest ghost width g of any process along every axis; the first
- * level that does not fit and every coarser one are global: each process
- * adds its owned voxels' contributions to that level over the whole extent's
- * grid (the pyramid is linear in the moments, and separable), one
- * all-reduce sums them, and the coarser levels follow from it as in a serial
- * build. Every process then holds the same global levels as a serial build
- * of the whole volume, up to float rounding (GetFirstGlobalLevel). A point
- * on a face that two pieces share is counted by the lower rank. Every
- * process must hold a non-empty piece; a volume read on one process only
- * (vtkMetaImageReader) is an error that says how to distribute it.
- *
- * @sa vtkVarianceOcclusionVolumeMapper vtkMultiProcessController
+ * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionParameters
+ * vtkMultiProcessController
  */
 
 #ifndef vtkVarianceOcclusionMap_h

@@ -6,46 +6,23 @@
  *
  * What vtkVarianceOcclusionVolumeMapper draws and what
  * vtkVarianceOcclusionReferenceRenderer computes on the CPU are set by the
- * same parameters; both hold one of these (and can share one, so that a
- * reference is always computed with the mapper's settings). The enums, the
- * ranges the setters clamp to and the names the programs and PrintSelf use
- * are here and nowhere else. A NaN is refused with an error and the value
- * kept.
+ * same parameters; both hold one of these, as vtkVolume holds a
+ * vtkVolumeProperty, and can share one, so that a reference is always
+ * computed with the mapper's settings. The enums, the ranges the setters
+ * clamp to and the names the programs and PrintSelf use are here and
+ * nowhere else. A NaN is refused with an error and the value kept; every
+ * setter calls Modified() when the value changes.
  *
- * Occlusion. At a surface point p with outward normal n, each map level l
- * of the first NumberOfOcclusionLevels (sigma_l its Gaussian's standard
- * deviation) gives an estimate of the fraction of its neighbourhood above a
- * threshold t (OcclusionThresholdMode). OcclusionSampling chooses where:
- *  - SamplingNormal, the paper's: at p + OcclusionOffsetScale sigma_l n, the
- *    levels combined by OcclusionCombineMode;
- *  - SamplingCones, beyond the paper: NumberOfOcclusionCones cones tile
- *    the hemisphere around n; along each, level l is sampled where the
- *    cone is three sigma_l wide, and the occlusion accumulates front to back
- *    as in voxel cone tracing, minus what the surface's own tangent plane
- *    would contribute; the cones are weighted by the cosine. It estimates
- *    the visible fraction of the hemisphere, as ray-traced occlusion does.
- * OcclusionEstimator chooses the estimate of the fraction from a level's
- * moments.
- *
- * Direct volume rendering (the composite blend mode, the paper's Figure
- * 11). Each sample is a point p with the outward normal of the scalar field
- * and the same occlusion and shadows, of one of two models
- * (CompositeOcclusionModel):
- *  - CompositeScalarMoments, the paper's: the map of the scalars' moments
- *    with a threshold tied to the opacity transfer function
- *    (CompositeThresholdMode): what lies above it occludes as if opaque. A
- *    transfer-function change needs no map rebuild.
- *  - CompositeOpacityMap: the same pyramid built from the scalar opacity
- *    transfer function applied to the scalars. A level's two moments of
- *    the opacity are read as empty space and material of opacity
- *    E[a^2]/E[a], which blocks the stretch of the cone the level stands for
- *    as that material does over its length (in the transfer function's
- *    unit distance); the surface's own half space is taken as filled with
- *    the sample's opacity. It follows translucent material, and is rebuilt
- *    when the opacity function changes.
- * OpacityWeightedShadows scales a sample's shadow by its own opacity, as
- * the paper found useful: translucent material, shown for context, is not
- * darkened as much as what it surrounds.
+ * At a surface point, or a composite sample, each of the first
+ * NumberOfOcclusionLevels levels of the map gives an estimate
+ * (OcclusionEstimator) of the fraction of its neighbourhood above a
+ * threshold (OcclusionThresholdMode, or CompositeThresholdMode), sampled
+ * along cones that tile the hemisphere (SamplingCones, beyond the paper)
+ * or along the normal as in the paper (SamplingNormal,
+ * OcclusionCombineMode). In the composite blend mode the map is that of the
+ * scalars or of their opacities (CompositeOcclusionModel). Shadows are hard
+ * or soft (ShadowMode). docs/parameters.md has each parameter's meaning,
+ * range and default, and how the models were chosen.
  *
  * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionReferenceRenderer
  * vtkVarianceOcclusionMap

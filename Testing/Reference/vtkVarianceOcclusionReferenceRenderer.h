@@ -2,182 +2,31 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionReferenceRenderer
- * @brief   Ground-truth CPU renderer of isosurface occlusion, for testing the mapper.
+ * @brief   Ground-truth CPU renderer of the mapper's occlusion and shadows, for tests.
  *
- * Takes the same volume, isovalue, camera and image size as
- * vtkVarianceOcclusionVolumeMapper, finds the same refined isosurface hits in
- * the same trilinear field, and gives per pixel of a W x H x 1 vtkImageData
- * (pixel (i, j) is point i + W j; j = 0 is the bottom row, as in
- * vtkWindowToImageFilter's output) these float point arrays:
+ * Takes the same volume, camera, image size and vtkVarianceOcclusionParameters
+ * as vtkVarianceOcclusionVolumeMapper (share the mapper's with
+ * SetOcclusionParameters), finds the same refined isosurface hits, or
+ * composites the same samples in the composite blend mode, and writes per
+ * pixel of a W x H x 1 vtkImageData (pixel (i, j) is point i + W j, the
+ * bottom row first, as vtkWindowToImageFilter's output) float arrays:
  *
- * - "HitMask": 1 where the pixel's ray meets the isosurface, else 0. Every
- *   other array is 0 where it is 0 (never NaN).
- * - "HitPosition" (3), "Normal" (3): the refined hit p and the normal n.
- * - "MapOcclusion": the paper's eq. 12 on the variance occlusion map, exactly
- *   what the mapper's shader computes (written with GLM to read like GLSL).
- * - "RayTracedOcclusion": NumberOfRays cosine-weighted rays over the
- *   hemisphere of n (section 3.1, eq. 3).
- * - "NeighbourhoodOcclusion": the quantity that the map approximates (section
- *   3.2, eq. 6), computed exactly by brute force from the voxels.
- * - "ShadowVisibility": 1 where the light is visible from p, else 0.
+ * - "HitMask", "HitPosition", "Normal": where and what the ray hit;
+ * - "MapOcclusion": what the mapper's shader computes from the map, by the
+ *   shader's own estimators and composition (VariancePass/glsl, in C++);
+ * - "RayTracedOcclusion": cosine-weighted rays over the hemisphere;
+ * - "NeighbourhoodOcclusion": exactly the quantity the map approximates,
+ *   by brute force over the voxels;
+ * - "ShadowVisibility": hard-shadow visibility of the light;
+ * - in the composite blend mode, the composited alpha, occlusion-only and
+ *   shadow-only greys (map and ray-traced) and colors.
  *
- * Occlusion is in [0, 1], 1 meaning fully occluded. The mapper's shading
- * multiplies ambient and diffuse (not specular) by 1 - strength * occlusion.
- *
- * @par The contract (what the mapper must match)
- * - Field: f(p) is the trilinear interpolation of the input's scalar
- *   component 0 (data units, held as float like a 3-D texture) at world point
- *   p, from point samples at the voxel positions, clamped to the image bounds
- *   (clamp to edge). Only an identity direction matrix is supported; any
- *   other is an error. Non-finite voxels are read as the map reads them:
- *   NaN and -Inf as the lowest finite value, +Inf as the highest.
- * - Rays: pixel (i, j) of a W x H image has its ray through NDC
- *   x = 2(i+0.5)/W - 1, y = 2(j+0.5)/H - 1, from NDC z = -1 to z = +1
- *   un-projected with the inverse of
- *   camera->GetCompositeProjectionTransformMatrix(W/(double)H, -1, 1). The ray
- *   is clipped to the volume bounds and marched from its entry point e with
- *   step SampleDistance: samples e + k * SampleDistance * d, k = 0, 1, ...
- *   while inside the bounds. The hit sample is the first one on the other
- *   side of the isovalue (inside: f >= Isovalue) than the entry sample: the
- *   first crossing in either direction, as in VTK's ray caster and the
- *   mapper, so a ray that enters the volume inside the surface is shaded
- *   where it first leaves it. NumberOfRefinementSteps bisections of
- *   [previous sample, hit sample] (keeping the half whose ends lie on
- *   different sides) refine it and the hit p is the midpoint of the final
- *   bracket.
- * - Normal: n = -normalize(grad f(p)), the gradient by central differences of
- *   f with offsets +-spacing[a] along each axis a. Where |grad f| <= 1e-12
- *   (data units per world unit, as in the mapper's shader), n = -d.
- * - Map occlusion (eq. 12): voxel = largest spacing. The threshold is
- *   t_data = f(p - 0.5 * voxel * n) (OcclusionThresholdMode
- *   ThresholdHalfVoxelBelow), the Isovalue (ThresholdIsovalue) or
- *   OcclusionThresholdValue (ThresholdFixedValue); the map's
- *   normalisation gives t = (t_data - shift) * scale. With
- *   ViewDependentOcclusion, n' = normalize(n + v) where v is the unit vector
- *   from p toward the camera position (for a parallel projection: toward the
- *   camera along the direction of projection); otherwise n' = n. For each
- *   level l < NumberOfOcclusionLevels (capped by the levels the map has):
- *   q = p + n' * OcclusionOffsetScale * sigma_l with sigma_l =
- *   map->GetLevelSigma(l); (M1, M2) = trilinear interpolation of level l's
- *   "Moments" at q (that level's own origin and spacing, clamped to its
- *   bounds); mu = M1; var = max(M2 - M1 * M1, MinimumVariance);
- *   occ_l = (t <= mu) ? 1 : var / (var + (t - mu)^2). The levels combine by
- *   their maximum (OcclusionCombineMode CombineMaximum) or their average
- *   (CombineAverage).
- *
- * @par Neighbourhood occlusion
- * Each level of the map is a linear filter of the normalised voxel values:
- * halvings, separable Gaussian blurs with clamped borders, then the trilinear
- * lookup at q. Together they give, for every voxel v, a weight w_l(q, v) >= 0
- * that sums to 1, and M1 = sum_v w_l(q, v) x_v. The exact neighbourhood
- * occlusion of level l is the same filter applied to the indicator of the
- * occluding voxels: sum_v w_l(q, v) [value_v >= t_data], at the same points q
- * and thresholds as the map, combined over the levels in the same way. This
- * is what Chebyshev's bound estimates (it bounds P(x >= t)); on a two-valued
- * volume queried at the upper value it is exact, so MapOcclusion and
- * NeighbourhoodOcclusion then agree to rounding. The weights are computed
- * from the map's own kernels (vtkVarianceOcclusionMap::GetLevelKernel) as
- * separable 1-D operators per axis, and the sum runs over the voxels by brute
- * force, per pixel, because t_data differs per pixel. It is accelerated, not
- * approximated: blocks of 4^3 voxels that lie entirely on one side of t
- * contribute the product of their 1-D weight sums.
- * Comparing MapOcclusion with this isolates the error of the statistical
- * bound; comparing this with RayTracedOcclusion isolates the error of the
- * neighbourhood model itself.
- *
- * @par Ray-traced occlusion
- * NumberOfRays directions, cosine-weighted over the hemisphere around n
- * (independent random samples from a per-pixel generator seeded by
- * RandomSeed and the pixel index: deterministic, independent of threads), so
- * the plain mean of the rays' occlusion estimates eq. 2's cosine-weighted
- * integral with a standard error of at most 0.5 / sqrt(NumberOfRays). Each
- * ray starts at p + 0.01 * (smallest spacing) * n (lifted off the surface so
- * that float rounding of the field cannot make a grazing ray re-enter a flat
- * surface) and is marched with step SampleDistance up to MaximumDistance
- * from there. It is occluded where it enters the isosurface: at the
- * first sample with f >= Isovalue that follows a sample with f < Isovalue
- * (samples still inside at the start are the surface's own skin and are
- * skipped). The entry is refined by NumberOfRefinementSteps bisections to a
- * distance s. AllOrNothing counts an occluded ray as 1, LinearFalloff as
- * 1 - s / MaximumDistance (section 3.1's partial occlusion). Space outside the
- * volume's bounds is empty: a ray that leaves them is not occluded. The
- * default MaximumDistance (0: automatic) matches the footprint of the largest
- * map level used: (OcclusionOffsetScale + 2) * sigma_L, L the last level used,
- * i.e. the offset of the level's sample point plus two standard deviations
- * of its Gaussian.
- *
- * @par Shadow visibility
- * A hard shadow ray from p toward the light: along LightDirection (a
- * directional light; the direction toward the light, for a vtkLight
- * Position - FocalPoint) up to the volume's bounds, or toward LightPosition
- * (PositionalLight on) up to the light. It starts and is marched like an
- * occlusion ray; visibility is 0 if it enters the isosurface and 1
- * otherwise. A surface facing away from the light (n . L <= 0) shadows
- * itself: visibility 0.
- *
- * @par Composite blend mode (direct volume rendering)
- * With SetBlendModeToComposite() and a vtkVolumeProperty (SetVolumeProperty:
- * its scalar opacity, color, shading and ScalarOpacityUnitDistance of
- * component 0) each view ray (the same rays, clipped to the bounds and the
- * clipping planes) is marched front to back from its entry e through the
- * trilinear field f: samples e + k * SampleDistance * d, k = 0, 1, ...
- * inside the bounds (cropped samples skipped). At a sample p of value s:
- * a = the opacity function at s (exact, not tabulated; clamped to [0, 1]),
- * VTK's corrected opacity alpha_c = 1 - (1 - a)^(SampleDistance /
- * unit distance), composited front to back, C += (1 - alpha) alpha_c c and
- * alpha += (1 - alpha) alpha_c, stopping once alpha > 1 - 1/255 as VTK does.
- * Samples of a = 0 add nothing and are not shaded. Per sample:
- * - n = -normalize(grad f(p)) as above, toward the eye where
- *   |grad f| <= 1e-12; a_t, the opacity the mapper's shader reads for the
- *   sample (its 1024-entry table over the scalars' finite range, read with
- *   linear filtering).
- * - The map's occlusion o, the shader's vo_occlusion with the shared GLSL
- *   functions: the threshold T = vtkVarianceOcclusionParameters::
- *   FindOpacityThreshold(opacity, finite range, CompositeOpacityLevel)
- *   (CompositeThresholdOpacityLevel; +inf: o = 0) or T = s
- *   (CompositeThresholdSampleValue), t = (T - shift) * scale of the map.
- *   CompositeScalarMoments estimates each level with the estimator on
- *   OcclusionMap; CompositeOpacityMap takes vo_opacityMapFraction(M1) of
- *   OpacityMap (by default one built from the input as the mapper builds
- *   its GetOpacityMap()), and the cones' tangent plane is filled with a_t
- *   (vo_beyondFilledTangentPlane; fill 1 for the scalar model).
- * - The ray-traced occlusion o_rt (ComputeRayTracedOcclusion): NumberOfRays
- *   cosine-weighted directions around n, stratified in cos^2 of the polar
- *   angle, seeded per pixel and sample (deterministic). Each ray is cut into
- *   K = max(1, round(R / SampleDistance)) segments of length R / K (R =
- *   MaximumDistance, automatic as above) and sampled at their midpoints
- *   from p, through the opacity field a(f(x)) with the same correction per
- *   segment length (tabulated, 16384 entries over the scalars' finite
- *   range, linear between them: exact except within one entry of a node of
- *   the opacity function); space outside the bounds is empty. A ray's occlusion
- *   is its accumulated opacity (AllOrNothing) or the same sum with each
- *   segment's contribution weighted by 1 - distance / R (LinearFalloff); a
- *   ray stops once its transmittance is below 1e-4. o_rt is their mean.
- * - The shadow visibility V (ComputeShadowVisibility): the transmittance
- *   tau toward the light through the opacity field from p + n * (one voxel
- *   along n), as the shader's shadow origin, stepped by SampleDistance to
- *   the bounds (or to the positional light); V = 1 - ShadowStrength * w *
- *   (1 - tau), w = a_t with OpacityWeightedShadows, else 1.
- * - Lighting, VTK's split: with the color c of the color function at s,
- *   ambient = Ambient c, diffuse = Diffuse c |n . l|, specular = Specular
- *   max(n . h, 0)^SpecularPower for a headlight (l = h = toward the eye),
- *   and rgb = A ambient + A diffuse + specular, A = 1 - OcclusionStrength o
- *   (no shadows in it); without shading rgb = A c.
- * The output then holds, composited as above ("occlusion only" as the
- * mapper's OutputOcclusionOnly: grey 1 - o per sample, composited over a
- * black background):
- * - "HitMask": 1 where the composited alpha is above 0.
- * - "CompositeAlpha": the composited alpha.
- * - "CompositeMapOcclusionOnly": sum of (1 - alpha) alpha_c (1 - o).
- * - "CompositeRayTracedOcclusionOnly": the same with o_rt.
- * - "CompositeShadowOnly": the same with V (the shadow-only grey).
- * - "CompositeColor" (3): the shaded color with the map's occlusion, and
- *   "CompositeColorUnoccluded" (3): the same with A = 1.
- *
- * The work runs in parallel with vtkSMPTools, row block by row block, firing
- * ProgressEvent in between (AbortExecute stops it). RayTracedOcclusion,
- * NeighbourhoodOcclusion and ShadowVisibility can be switched off to save
- * time; their arrays are then 0.
+ * Occlusion is in [0, 1], 1 fully occluded; every array is 0 (never NaN)
+ * where HitMask is 0. The rays, field, normals, thresholds and each truth
+ * are specified in docs/reference.md. Only an identity direction matrix is
+ * supported. The work runs in parallel with vtkSMPTools, with progress
+ * events and AbortExecute; the ray-traced, neighbourhood and shadow arrays
+ * can be switched off to save time (they are then 0).
  *
  * @sa vtkVarianceOcclusionMap vtkVarianceOcclusionVolumeMapper
  * vtkVarianceOcclusionSceneSource

@@ -5,39 +5,20 @@
  * @brief   ParaView's image volume representation drawn with variance occlusion.
  *
  * The "Variance Occlusion Volume" representation of image data: ParaView's
- * vtkImageVolumeRepresentation with its volume mapper (a
- * vtkMultiBlockVolumeMapper of vtkSmartVolumeMapper) swapped for a
+ * vtkImageVolumeRepresentation with its volume mapper swapped for a
  * vtkVarianceOcclusionVolumeMapper, as ParaView's NVIDIA IndeX plugin swaps
- * in its own. Everything ParaView's representation does stays: the array
- * and component chosen in the toolbar (SelectScalarArray, the scalar mode),
- * the color and opacity transfer functions of the color map editor and the
- * shading parameters (through the vtkVolumeProperty), the isovalues,
- * cropping, the blend modes (the occlusion and shadows apply in the
- * isosurface and composite modes, slice renders as VTK's ray caster), the
- * lights of the view (the renderer's). What this class adds is done where
- * vtkSmartVolumeMapper did it for the stock representation: a component of
- * a multi-component array (the transfer functions moved to that component,
- * the others weighted 0, as vtkSmartVolumeMapper does) or its magnitude
- * (computed into an array of a shallow copy, rebuilt when the data or the
- * array change); and the occlusion and shadow parameters, forwarded to the
- * mapper under names that say they are this representation's
- * (SetVarianceOcclusion + the mapper's parameter name), so they collide with
- * no property of ParaView's (which has its own OcclusionStrength).
+ * in its own. Everything ParaView's representation does stays (the array
+ * and component, the transfer functions, shading, isovalues, cropping, the
+ * blend modes, the view's lights). It adds what vtkSmartVolumeMapper did for
+ * the stock one (a component of a multi-component array, or its magnitude)
+ * and the occlusion and shadow parameters, as SetVarianceOcclusion + the
+ * parameter's name, so that none collides with ParaView's own properties.
  *
- * Distributed rendering (pvbatch, pvserver with more than one rank, as
- * vtkMultiProcessController::GetGlobalController() says): each rank renders
- * its piece, as ParaView's volume representation does, and the occlusion
- * and shadows are those of the whole volume. The representation asks its
- * input for GetRequestedGhostLevels() ghost levels, keeps them for the
- * mapper (the superclass crops them away: its bounds, which the view's
- * ordered compositing sorts the ranks by, stay the owned piece's) and hands
- * the mapper the global controller, the whole extent of the pipeline, the
- * owned piece extent and a fixed sample distance (ConfigureMapperForRanks,
- * on every render). Every rank must hold a piece: RequestData all-reduces
- * that, and for a volume read on some ranks only (.mha, legacy .vtk) warns
- * once, naming ResampleToImage, RedistributeDataSet and .vti, and renders
- * each rank serially (a rank without data never renders, so it could not
- * join the map's collective build).
+ * Under pvbatch or pvserver with several ranks each rank renders its piece,
+ * with its ghost levels, and the occlusion and shadows are those of the
+ * whole volume; a volume read on some ranks only is rendered per rank, with
+ * a warning that names the filters that distribute it. docs/paraview.md
+ * has the details.
  *
  * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionParameters
  * vtkImageVolumeRepresentation
