@@ -34,6 +34,27 @@
 VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionGPUMapBuilder);
 
+//------------------------------------------------------------------------------
+unsigned int vtkVarianceOcclusionGPUMapBuilder::GetLevelInternalFormat(int components, bool half)
+{
+  return components == 4 ? (half ? GL_RGBA16F : GL_RGBA32F) : (half ? GL_RG16F : GL_RG32F);
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionGPUMapBuilder::SetLevelTextureLayout(
+  vtkTextureObject* texture, int components, bool half)
+{
+  texture->SetInternalFormat(GetLevelInternalFormat(components, half));
+  texture->SetFormat(components == 4 ? GL_RGBA : GL_RG);
+  texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
+  texture->SetWrapS(vtkTextureObject::ClampToBorder);
+  texture->SetWrapT(vtkTextureObject::ClampToBorder);
+  texture->SetWrapR(vtkTextureObject::ClampToBorder);
+  texture->SetBorderColor(0.0f, 0.0f, 0.0f, 0.0f);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+}
+
 namespace
 {
 /// Dimensions after one halving, as in vtkVarianceOcclusionMap.
@@ -553,8 +574,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
       else
       {
         auto& texture = in.Levels[level];
-        const unsigned int format =
-          C == 4 ? (half ? GL_RGBA16F : GL_RGBA32F) : (half ? GL_RG16F : GL_RG32F);
+        const unsigned int format = GetLevelInternalFormat(C, half);
         if (!texture || texture->GetHandle() == 0 ||
           static_cast<int>(texture->GetWidth()) != levelDims[0] ||
           static_cast<int>(texture->GetHeight()) != levelDims[1] ||
@@ -563,17 +583,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
         {
           texture = vtkSmartPointer<vtkTextureObject>::New();
           texture->SetContext(window);
-          texture->SetInternalFormat(format);
-          texture->SetFormat(C == 4 ? GL_RGBA : GL_RG);
-          texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
-          // The layout the mapper gives CPU levels: zero moments (empty
-          // space) beyond the border, filtered linearly.
-          texture->SetWrapS(vtkTextureObject::ClampToBorder);
-          texture->SetWrapT(vtkTextureObject::ClampToBorder);
-          texture->SetWrapR(vtkTextureObject::ClampToBorder);
-          texture->SetBorderColor(0.0f, 0.0f, 0.0f, 0.0f);
-          texture->SetMinificationFilter(vtkTextureObject::Linear);
-          texture->SetMagnificationFilter(vtkTextureObject::Linear);
+          SetLevelTextureLayout(texture, C, half);
           if (!texture->Create3DFromRaw(levelDims[0], levelDims[1], levelDims[2], C,
                 half ? VTK_UNSIGNED_SHORT : VTK_FLOAT, nullptr))
           {

@@ -67,6 +67,18 @@ public:
    */
   static constexpr int MaximumTaps = 255;
 
+  ///@{
+  /**
+   * The level textures' layout, the GPU build's and the mapper's upload of
+   * a CPU map alike: two moments as RG or four as RGBA, float or half
+   * float, linear filtering, and zero moments (empty space) beyond the
+   * border instead of the edge repeated. SetLevelTextureLayout sets it on
+   * a texture before it is created.
+   */
+  static unsigned int GetLevelInternalFormat(int components, bool half);
+  static void SetLevelTextureLayout(vtkTextureObject* texture, int components, bool half);
+  ///@}
+
   /**
    * Whether the plan that @a map holds of @a input (after PlanBuild) can be
    * built in @a window: 3-D texture and viewport limits (the input's

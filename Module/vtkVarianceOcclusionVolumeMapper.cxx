@@ -1045,20 +1045,9 @@ bool vtkVarianceOcclusionVolumeMapper::UploadLevels(vtkOpenGLRenderWindow* windo
       }
       data = packed.data();
     }
-    texture->SetInternalFormat(
-      components == 4 ? (half ? GL_RGBA16F : GL_RGBA32F) : (half ? GL_RG16F : GL_RG32F));
-    texture->SetFormat(components == 4 ? GL_RGBA : GL_RG);
-    texture->SetDataType(half ? GL_HALF_FLOAT : GL_FLOAT);
+    vtkVarianceOcclusionGPUMapBuilder::SetLevelTextureLayout(texture, components, half);
     in.FourMomentsUploaded = components == 4;
     in.HalfFloatsUploaded = half;
-    // Outside the volume there is nothing: zero moments (the lowest value)
-    // beyond its border, not its edge material repeated.
-    texture->SetWrapS(vtkTextureObject::ClampToBorder);
-    texture->SetWrapT(vtkTextureObject::ClampToBorder);
-    texture->SetWrapR(vtkTextureObject::ClampToBorder);
-    texture->SetBorderColor(0.0f, 0.0f, 0.0f, 0.0f);
-    texture->SetMinificationFilter(vtkTextureObject::Linear);
-    texture->SetMagnificationFilter(vtkTextureObject::Linear);
     if (!texture->Create3DFromRaw(
           dims[0], dims[1], dims[2], components, half ? VTK_UNSIGNED_SHORT : VTK_FLOAT, data))
     {
