@@ -802,19 +802,32 @@ struct Renderer
   }
 
   /// Hard shadow: 1 where the light is visible from p.
-  double ShadowVisibility(const dvec3& p, const dvec3& n) const
+  /// The unit direction from p toward the light and the light's distance
+  /// (infinite for a directional light); false where p is at the light.
+  bool TowardLight(const dvec3& p, dvec3& toLight, double& distance) const
   {
-    dvec3 toLight = this->LightDirection;
-    double distance = std::numeric_limits<double>::infinity();
+    toLight = this->LightDirection;
+    distance = std::numeric_limits<double>::infinity();
     if (this->Positional)
     {
       toLight = this->LightPosition - p;
       distance = glm::length(toLight);
       if (!(distance > 0.0))
       {
-        return 1.0;
+        return false;
       }
       toLight /= distance;
+    }
+    return true;
+  }
+
+  double ShadowVisibility(const dvec3& p, const dvec3& n) const
+  {
+    dvec3 toLight;
+    double distance;
+    if (!this->TowardLight(p, toLight, distance))
+    {
+      return 1.0;
     }
     if (glm::dot(n, toLight) <= 0.0)
     {
@@ -980,18 +993,13 @@ struct Renderer
   /// The transmittance toward the light from origin, stepped by Step.
   double CompositeTransmittance(const dvec3& origin) const
   {
-    dvec3 toLight = this->LightDirection;
-    double t0 = 0.0, t1 = 1e300;
-    if (this->Positional)
+    dvec3 toLight;
+    double t0 = 0.0, t1;
+    if (!this->TowardLight(origin, toLight, t1))
     {
-      toLight = this->LightPosition - origin;
-      t1 = glm::length(toLight);
-      if (!(t1 > 0.0))
-      {
-        return 1.0;
-      }
-      toLight /= t1;
+      return 1.0;
     }
+    t1 = std::min(t1, 1e300);
     const Field& field = *this->Occluder;
     if (!field.Inside(origin) || !field.Clip(origin, toLight, t0, t1))
     {
