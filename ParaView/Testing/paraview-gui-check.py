@@ -61,14 +61,18 @@ def grab(out, name, display, framebuffer, plugin, representation):
     gui = subprocess.Popen(["paraview", "--dr", "--script=" + os.path.join(HERE, "paraview-gui-scene.py"),
                             "-geometry", "%dx%d+0+0" % (SIZE, SIZE)],
                            env=env, stdout=log, stderr=subprocess.STDOUT)
-    screen, previous, deadline = None, None, time.time() + 300
+    # Settled: drawn (not one colour) and the same on three grabs 3 s apart.
+    # A loaded machine draws the window, then the panel, seconds late.
+    screen, previous, same, deadline = None, None, 0, time.time() + 300
     try:
         while time.time() < deadline and gui.poll() is None:
             time.sleep(3)
             if not os.path.exists(done):
                 continue
             screen = read_xwd(framebuffer)
-            if previous is not None and np.array_equal(screen, previous):
+            drawn = screen.reshape(-1, 3).std(axis=0).max() > 1.0
+            same = same + 1 if drawn and previous is not None and np.array_equal(screen, previous) else 0
+            if same >= 2:
                 break
             previous = screen
         else:
@@ -98,6 +102,11 @@ def view_column(screen):
     return SIZE // 4, background
 
 
+def dock_difference(p, q, x0):
+    """The share of the dock column's pixels (left of the render view) that differ."""
+    return float(np.any(p[:, :x0] != q[:, :x0], axis=2).mean())
+
+
 def main():
     out = sys.argv[1]
     if not shutil.which("paraview") or not shutil.which("Xvfb"):
@@ -117,6 +126,16 @@ def main():
         a = grab(out, "A", display, framebuffer, plugin, "Variance Occlusion Volume")
         b = grab(out, "B", display, framebuffer, plugin, "Volume")
         c = grab(out, "C", display, framebuffer, "", "Volume")
+        # On a loaded machine ParaView 5.11's panel can keep the groups of the
+        # representation Show made before the script changed it (measured:
+        # 0.19 of the dock, B or C, under two busy cores; 0.0000 idle). A real
+        # difference repeats: each case gets two more tries.
+        for attempt in range(2):
+            if dock_difference(b, c, view_column(a)[0]) <= 0.002:
+                break
+            print("panel: B and C differ; trying both again")
+            b = grab(out, "B", display, framebuffer, plugin, "Volume")
+            c = grab(out, "C", display, framebuffer, "", "Volume")
     finally:
         server.terminate()
         server.wait(20)
@@ -132,7 +151,7 @@ def main():
                                           "ok" if ok else "FAILED"))
 
     def column_difference(p, q):
-        return float(np.any(p[:, :x0] != q[:, :x0], axis=2).mean())
+        return dock_difference(p, q, x0)
 
     same = column_difference(b, c)
     ok = same <= 0.002

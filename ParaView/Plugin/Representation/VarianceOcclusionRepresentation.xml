@@ -356,8 +356,7 @@
             <!-- The plane is this representation's own: ParaView initialises
                  the plane of an exposed property only, and sharing copies no
                  proxy property (without it the slice shader did not compile). -->
-            <Property name="SliceFunction" exposed_name="VarianceOcclusionSliceFunction"
-                panel_visibility="never" />
+            <Property name="SliceFunction" exposed_name="VarianceOcclusionSliceFunction" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />
