@@ -63,13 +63,6 @@ vtkVarianceOcclusionStandIn::vtkVarianceOcclusionStandIn() = default;
 vtkVarianceOcclusionStandIn::~vtkVarianceOcclusionStandIn() = default;
 
 //------------------------------------------------------------------------------
-void vtkVarianceOcclusionStandIn::Reset()
-{
-  this->Source = nullptr;
-  this->SourceTime = 0;
-}
-
-//------------------------------------------------------------------------------
 vtkVolume* vtkVarianceOcclusionStandIn::Update(
   vtkVolume* user, int components, vtkOpenGLRenderPass* pass, vtkRenderer* renderer)
 {

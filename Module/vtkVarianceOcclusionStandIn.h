@@ -61,9 +61,6 @@ public:
   vtkVolume* Update(
     vtkVolume* user, int components, vtkOpenGLRenderPass* pass, vtkRenderer* renderer);
 
-  /// Forget the user's property, so that the next Update copies it again.
-  void Reset();
-
   class LightLimit
   {
   public:
