@@ -64,7 +64,8 @@ public:
     bool GradientOpacity = false;
     int CrossingComponent = 0;
     int MapComponent = 0;
-    /// Some crossing may not saturate the ray: compile in-loop shading.
+    /// Some crossing may not saturate the ray: compile the keeping of
+    /// translucent crossings for their shading after the loop.
     bool TranslucentCrossings = false;
     /// Occlusion or shadows are on: compile their steps into the shading
     /// of a crossing. Off, a crossing costs what VTK's own does (a

@@ -14,7 +14,7 @@
 // figures.
 //
 // Usage: vtkVarianceOcclusionMapperBenchmark [--size N|W,H] [--frames N] [--json]
-//        [--data DIR]
+//        [--scenes TEXT] [--data DIR]
 
 #include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionSceneSource.h"
@@ -345,12 +345,15 @@ int Run(int argc, char* argv[])
   int frames = 7;
   bool json = false;
   std::string data;
+  std::string scenes;
   vtkVarianceOcclusionCliArguments args(argc, argv);
   args.SetUsage("Usage: vtkVarianceOcclusionMapperBenchmark [options]\n"
                 "Frame times of the mapper's modes beside VTK's stock ray caster.\n");
   args.AddSize("--size", size, 16, 8192, "w,h (or n for n,n): window size. Default 512.");
   args.AddInteger("--frames", &frames, 1, 1000, "Frames per row (median printed). Default 7.");
   args.AddFlag("--json", &json, "Print JSON instead of a table.");
+  args.AddString("--scenes", &scenes,
+    "Only the scenes whose name contains this text (e.g. wavelet, engine). Default: all.");
   args.AddDataDirectory(&data);
   const int status = args.Parse();
   if (status >= 0)
@@ -369,24 +372,46 @@ int Run(int argc, char* argv[])
   window->SetSize(size[0], size[1]);
   window->SetMultiSamples(0);
   std::vector<Row> rows;
+  auto wanted = [&](const std::string& name) { return name.find(scenes) != std::string::npos; };
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
   scene->SetResolution(128);
   scene->Update();
   for (bool headlight : { true, false })
   {
-    Measure(window, headlight ? "scene 128^3, headlight" : "scene 128^3, key light",
-      scene->GetOutput(), OpaqueIsovalue(scene->GetOutput(), 110.0), 0.5 * 2.0 / 127, headlight,
-      frames, rows);
+    const char* name = headlight ? "scene 128^3, headlight" : "scene 128^3, key light";
+    if (wanted(name))
+    {
+      Measure(window, name, scene->GetOutput(), OpaqueIsovalue(scene->GetOutput(), 110.0),
+        0.5 * 2.0 / 127, headlight, frames, rows);
+    }
   }
-  // Translucent isosurfaces: every crossing is shaded inside the ray loop.
+  // Translucent isosurfaces, whose crossings are shaded after the ray loop
+  // as an opaque one is, beside the first of them made opaque: the same
+  // camera, data and light.
   vtkNew<vtkRTAnalyticSource> wavelet;
   wavelet->SetWholeExtent(-64, 64, -64, 64, -64, 64);
-  wavelet->Update();
-  Measure(window, "wavelet 129^3, translucent", wavelet->GetOutput(), TranslucentIsovalues(), 0.5,
-    true, frames, rows);
-  MeasureComposite(window, "scene 128^3, key light", scene->GetOutput(), 80.0, 110.0, 160.0,
-    0.5 * 2.0 / 127, frames, rows);
-  if (vtksys::SystemTools::FileExists(data + "/engine.mha"))
+  const bool translucent = wanted("wavelet 129^3, translucent");
+  const bool opaque = wanted("wavelet 129^3, opaque 150");
+  if (translucent || opaque)
+  {
+    wavelet->Update();
+  }
+  if (translucent)
+  {
+    Measure(window, "wavelet 129^3, translucent", wavelet->GetOutput(), TranslucentIsovalues(), 0.5,
+      true, frames, rows);
+  }
+  if (opaque)
+  {
+    Measure(window, "wavelet 129^3, opaque 150", wavelet->GetOutput(),
+      OpaqueIsovalue(wavelet->GetOutput(), 150.0), 0.5, true, frames, rows);
+  }
+  if (wanted("scene 128^3, key light"))
+  {
+    MeasureComposite(window, "scene 128^3, key light", scene->GetOutput(), 80.0, 110.0, 160.0,
+      0.5 * 2.0 / 127, frames, rows);
+  }
+  if (vtksys::SystemTools::FileExists(data + "/engine.mha") && wanted("engine"))
   {
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName((data + "/engine.mha").c_str());
@@ -399,7 +424,7 @@ int Run(int argc, char* argv[])
     MeasureComposite(
       window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);
   }
-  if (vtksys::SystemTools::FileExists(data + "/foot.mha"))
+  if (vtksys::SystemTools::FileExists(data + "/foot.mha") && wanted("foot 256^3, key light"))
   {
     // 256^3: the size at which the issue asks for a transfer-function drag
     // to stay interactive with the opacity map.

@@ -84,6 +84,7 @@ vec3 vo_hitPrevious;
 bool vo_hitBracketed;
 bool vo_hitDownward;
 int vo_hitIsovalue;
+int vo_shadedIsovalue; // the isovalue index of the crossing being shaded
 // Whether the crossing being shaded is seen from its occluding side: its
 // open side is then the higher values, and the estimators read the map's
 // moments mirrored (vo_mirroredMoments).

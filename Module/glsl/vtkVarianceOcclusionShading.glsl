@@ -224,7 +224,7 @@ vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float
   vo_scaleLighting(ambientLight, visibility);
   vec4 lit = VO_COMPUTE_COLOR(scalar, opacity);
   vo_scaleLighting(1.0, 1.0);
-  vec3 color = vo_transferFunction(vo_isovalues[vo_hitIsovalue]).rgb;
+  vec3 color = vo_transferFunction(vo_isovalues[vo_shadedIsovalue]).rgb;
   return vo_attenuatedColor(lit, color, opacity, VO_LIGHTING_COMPONENT, ambientLight, visibility);
 }
 
@@ -238,7 +238,7 @@ vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso, bool dow
   float normalizedIso = vo_isoBound(iso + 1);
   vec4 scalar = vec4(normalizedIso);
   float opacity = VO_COMPUTE_OPACITY(scalar);
-  vo_hitIsovalue = iso;
+  vo_shadedIsovalue = iso;
 
   vec3 hit = vo_refineCrossing(before, after, bracketed, normalizedIso);
   vec3 p = vo_datasetPosition(hit);

@@ -14,7 +14,12 @@
 // translucent surface or a wrong hit is several times that). The default
 // refinement must bring the picture closer to the truth: to the stock
 // mapper sampling eight times more finely, whose hit is eight times closer
-// to the crossing. With occlusion and soft shadows
+// to the crossing (unless the coarse picture is within 0.25/255 of it
+// already, as for planar layers). The scene of twenty-four translucent
+// layers has more crossings than a ray keeps for its shading after the loop
+// (16); the later ones share the last one's shading, which there is theirs,
+// so it must match too (dropping them is 2.8% of pixels off). With
+// occlusion and soft shadows
 // on, each scene must render with no error (ctest fails the test on any
 // VTK error) and only darken: the mean signed difference from the
 // unoccluded picture must not be positive.
@@ -174,7 +179,10 @@ int TestVarianceOcclusionMapperDropIn(int, char*[])
       const auto truth = Render(window, scene, Stock(), 0.5 / 8.0);
       coarse = ComparePictures(truth, exact);
       closer = ComparePictures(truth, refined);
-      passed = passed && closer.Mean < coarse.Mean;
+      // Where the shading does not depend on where along the ray a crossing
+      // lies (planar layers), the coarse picture is the fine one already
+      // and refinement has nothing to bring closer.
+      passed = passed && (closer.Mean < coarse.Mean || coarse.Mean <= 0.25);
     }
     std::printf("%-52s %8.3f %8.3f%% %8.3f %8.3f %8.3f  %s\n", scene.Name.c_str(), d.Mean,
       100.0 * d.Off, coarse.Mean, closer.Mean, o.Signed, passed ? "ok" : "FAILED");

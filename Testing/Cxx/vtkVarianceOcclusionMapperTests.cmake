@@ -24,6 +24,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperShaderDialect.cxx
   TestVarianceOcclusionMapperCompositeReference.cxx
   TestVarianceOcclusionMapperUserObjects.cxx
+  TestVarianceOcclusionMapperTranslucentCrossings.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx

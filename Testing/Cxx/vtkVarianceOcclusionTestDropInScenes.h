@@ -18,6 +18,7 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightKit.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMultiVolume.h"
 #include "vtkNew.h"
@@ -62,6 +63,26 @@ inline vtkSmartPointer<vtkImageData> Wavelet()
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(source->GetOutput());
   image->GetPointData()->GetScalars()->SetName("wavelet");
+  return image;
+}
+
+/// Twelve periods of a cosine along z on 32 x 32 x 96 points, 0 to 255:
+/// a ray down the z axis crosses 127.5 twenty-four times, each crossing
+/// with a normal along z.
+inline vtkSmartPointer<vtkImageData> Layers()
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(32, 32, 96);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("layers");
+  values->SetNumberOfTuples(32 * 32 * 96);
+  for (vtkIdType t = 0; t < values->GetNumberOfTuples(); ++t)
+  {
+    const double z = static_cast<double>(t / (32 * 32));
+    values->SetValue(
+      t, static_cast<float>(127.5 + 127.5 * std::cos(2.0 * vtkMath::Pi() * z / 8.0)));
+  }
+  image->GetPointData()->SetScalars(values);
   return image;
 }
 
@@ -278,6 +299,20 @@ inline std::vector<Scene> AllScenes()
       mapper->SetBlendModeToIsoSurface();
       Headlight(renderer);
       ThreeQuarterCamera(renderer);
+    }));
+  // More translucent crossings than a ray keeps (16): those past the last
+  // share its shading, which here is theirs (one isovalue, one normal).
+  scenes.push_back(iso("isosurface, twenty-four translucent layers",
+    [](vtkRenderer* renderer, const MapperFactory& make)
+    {
+      auto mapper = make();
+      AddVolume(renderer, mapper, Layers(), IsoProperty({ 127.5 }, { 0.1 }));
+      mapper->SetBlendModeToIsoSurface();
+      Headlight(renderer);
+      renderer->ResetCamera();
+      renderer->GetActiveCamera()->Azimuth(15.0);
+      renderer->GetActiveCamera()->Elevation(10.0);
+      renderer->ResetCameraClippingRange();
     }));
   scenes.push_back(iso("isosurface, light kit",
     [](vtkRenderer* renderer, const MapperFactory& make)
