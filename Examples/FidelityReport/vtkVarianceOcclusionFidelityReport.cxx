@@ -66,6 +66,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageThreshold.h"
 #include "vtkMetaImageReader.h"
@@ -832,6 +833,39 @@ int Run(int argc, char* argv[])
     {
       mapper.clear();
     }
+    // An integer scan again as float: VTK's integer textures are filtered
+    // to their own precision on software GL and scaled by 2^n / (2^n - 1),
+    // which the exact reference does not reproduce. The copy's figure is
+    // the method's own agreement (docs/fidelity.md).
+    Metrics floatCopyAgainstReference;
+    int floatCopyMismatch = -1;
+    vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+    if (!mapper.empty() && scalars->GetDataType() != VTK_FLOAT &&
+      scalars->GetDataType() != VTK_DOUBLE)
+    {
+      vtkNew<vtkImageData> copy;
+      copy->CopyStructure(volume);
+      vtkNew<vtkFloatArray> values;
+      values->DeepCopy(scalars);
+      values->SetName(scalars->GetName());
+      copy->GetPointData()->SetScalars(values);
+      std::vector<float> copied;
+      std::vector<bool> copiedMask;
+      double seconds = 0.0;
+      if (RenderMapper(
+            copy, camera, options, defaults, isovalue, sampleDistance, copied, copiedMask, seconds))
+      {
+        std::vector<bool> both(mask.size());
+        floatCopyMismatch = 0;
+        for (size_t p = 0; p < mask.size(); ++p)
+        {
+          both[p] = mask[p] && copiedMask[p];
+          floatCopyMismatch += mask[p] != copiedMask[p] ? 1 : 0;
+        }
+        floatCopyAgainstReference =
+          Compare("float copy-reference", copied, chosen->Occlusion, both);
+      }
+    }
 
     // The picture.
     const int size = options.Size;
@@ -886,6 +920,12 @@ int Run(int argc, char* argv[])
              << ", \"hit_mask_mismatches\": " << maskMismatch
              << ", \"mapper_against_reference\": {\"rmse\": " << mapperAgainstReference.RMSE
              << ", \"mae\": " << mapperAgainstReference.MAE << "}";
+        if (floatCopyMismatch >= 0)
+        {
+          json << ", \"float_copy_against_reference\": {\"rmse\": "
+               << floatCopyAgainstReference.RMSE << ", \"mae\": " << floatCopyAgainstReference.MAE
+               << ", \"hit_mask_mismatches\": " << floatCopyMismatch << "}";
+        }
       }
       json << ", \"png\": \"" << png << "\", \"rows\": [";
       for (size_t r = 0; r < rows.size(); ++r)
@@ -912,6 +952,11 @@ int Run(int argc, char* argv[])
         std::printf(", mapper %.3f s/frame; mapper - reference RMSE %.4f, %d pixels where only "
                     "one has a surface",
           gpuSeconds, mapperAgainstReference.RMSE, maskMismatch);
+        if (floatCopyMismatch >= 0)
+        {
+          std::printf(
+            "; as float: RMSE %.4f, %d pixels", floatCopyAgainstReference.RMSE, floatCopyMismatch);
+        }
       }
       std::printf("\n  %-28s %10s %10s %10s %10s %8s\n", "sampling, estimator", "MAE exact",
         "bias exact", "MAE rays", "bias rays", "r rays");

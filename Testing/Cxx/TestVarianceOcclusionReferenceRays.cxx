@@ -5,7 +5,9 @@
 //  - a flat floor, level and tilted, is never occluded (away from the
 //    volume's sides, where the clamped gradient bends the normal);
 //  - the bottom of a deep narrow well is nearly fully occluded;
-//  - the floor of a box's inside corner matches the analytic value.
+//  - the floor of a box's inside corner matches the analytic value;
+//  - the view ray samples as VTK's does: its first sample one step past the
+//    entry, and with no refinement its hit at the sample after a crossing.
 //
 // The corner: floor z = h, walls x = X and y = Y, the empty space is
 // x < X, y < Y, z > h. From a floor point at distances d1 = X - x and
@@ -33,6 +35,8 @@
 
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestReferenceUtilities.h"
+
+#include "vtkVarianceOcclusionParameters.h"
 
 #include "vtkNew.h"
 
@@ -243,6 +247,64 @@ bool TestCorner()
 }
 } // namespace
 
+/// VTK's sampling rule, which the mapper follows: looking straight down on
+/// f = c - z from above the volume (its top at z = 31, step 0.5), the
+/// first sample lies one step past the entry, at z = 30.5. With c = 30.8
+/// the isovalue 0 is crossed before it and the ray starts inside, where f
+/// only grows: no hit. With c = 30.3 the crossing lies between the first
+/// two samples: a hit at z = 30.3 refined, and at the sample after it
+/// (z = 30.0) with no refinement steps.
+bool TestSamplingRule()
+{
+  bool ok = true;
+  struct Case
+  {
+    double C;
+    int Refinements;
+    bool Hit;
+    double Z;
+  };
+  for (const Case& c :
+    { Case{ 30.8, 8, false, 0.0 }, Case{ 30.3, 8, true, 30.3 }, Case{ 30.3, 0, true, 30.0 } })
+  {
+    auto volume = MakeVolume(32, 32, 32, [&](const dvec3& x) { return c.C - x.z; });
+    auto camera = TopCamera(15.5, 15.5, 60.0, 8.0);
+    vtkNew<vtkVarianceOcclusionParameters> parameters;
+    parameters->SetNumberOfRefinementSteps(c.Refinements);
+    vtkNew<vtkVarianceOcclusionReferenceRenderer> renderer;
+    renderer->SetInputData(volume);
+    renderer->SetCamera(camera);
+    renderer->SetOcclusionParameters(parameters);
+    renderer->SetImageSize(8, 8);
+    renderer->SetIsovalue(0.0);
+    renderer->SetSampleDistance(0.5);
+    renderer->ComputeRayTracedOcclusionOff();
+    renderer->ComputeNeighbourhoodOcclusionOff();
+    renderer->ComputeShadowVisibilityOff();
+    renderer->Update();
+    vtkImageData* image = renderer->GetOutput();
+    int wrong = 0;
+    double worst = 0.0;
+    for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+    {
+      const bool hit = Value(image, "HitMask", p) > 0.5;
+      wrong += hit != c.Hit ? 1 : 0;
+      if (hit && c.Hit)
+      {
+        worst =
+          vtkVarianceOcclusionTest::Worse(worst, std::abs(Value(image, "HitPosition", p, 2) - c.Z));
+      }
+    }
+    // Refined: 8 bisections of a half step leave 0.001; unrefined: exact.
+    const bool pass = wrong == 0 && worst <= (c.Refinements > 0 ? 2e-3 : 1e-6);
+    std::printf("sampling rule, f = %g - z, %d refinement steps: %d pixels with the wrong hit, "
+                "largest |z - %g| %g %s\n",
+      c.C, c.Refinements, wrong, c.Z, worst, pass ? "ok" : "FAILED");
+    ok &= pass;
+  }
+  return ok;
+}
+
 int TestVarianceOcclusionReferenceRays(int, char*[])
 {
   bool ok = true;
@@ -255,5 +317,6 @@ int TestVarianceOcclusionReferenceRays(int, char*[])
     });
   ok &= TestWell();
   ok &= TestCorner();
+  ok &= TestSamplingRule();
   return ok ? 0 : 1;
 }

@@ -25,6 +25,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperCompositeReference.cxx
   TestVarianceOcclusionMapperUserObjects.cxx
   TestVarianceOcclusionMapperTranslucentCrossings.cxx
+  TestVarianceOcclusionMapperFidelityNoisy.cxx
   )
 vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperScene.cxx
@@ -39,6 +40,7 @@ vtk_test_cxx_executable(vtkVarianceOcclusionMapperCxxTests mapper_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(vtkVarianceOcclusionMapperCxxTests PRIVATE glm::glm)
 set_tests_properties(VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperEngine
+  VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperFidelityNoisy
   VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperComposite
   VTK::RenderingVarianceOcclusionCxx-TestVarianceOcclusionMapperCompositeFoot
   PROPERTIES SKIP_RETURN_CODE 125)

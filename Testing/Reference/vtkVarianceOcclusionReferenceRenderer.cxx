@@ -1058,7 +1058,8 @@ struct Renderer
     double alpha = 0.0, mapOnly = 0.0, raysOnly = 0.0, shadowOnly = 0.0;
     dvec3 color(0.0), unoccluded(0.0);
     const double threshold = 1.0 - 1.0 / 255.0;
-    for (int k = 0; t0 + k * this->Step <= t1 && alpha <= threshold; ++k)
+    // As VTK, the first sample lies one step past the entry.
+    for (int k = 1; t0 + k * this->Step <= t1 && alpha <= threshold; ++k)
     {
       const dvec3 p = entry + (k * this->Step) * d;
       if (this->Cropped(p))
@@ -1171,18 +1172,26 @@ struct Renderer
     // leave the state as it was (it starts outside if the first is cropped),
     // and a crossing just after them is not refined.
     // As VTK, a sample equal to the isovalue crosses nothing: the state
-    // turns inside above it and outside below it.
+    // turns inside above it and outside below it. As VTK, the first sample
+    // lies one step past the entry, not on it: where a noisy scan crosses
+    // the isovalue within that step, a ray sampled from the entry finds a
+    // crossing VTK's does not (5% of the foot's rays at 40).
     auto inside = [&](const dvec3& q) { return this->Volume->Sample(q) >= this->Isovalue; };
     auto crosses = [&](const dvec3& q, bool from)
     {
       const double v = this->Volume->Sample(q);
       return from ? v < this->Isovalue : v > this->Isovalue;
     };
-    bool state = !this->Cropped(entry) && inside(entry);
-    bool previousSampled = !this->Cropped(entry);
+    if (t0 + this->Step > t1)
+    {
+      return;
+    }
+    const dvec3 first = entry + this->Step * d;
+    bool state = !this->Cropped(first) && inside(first);
+    bool previousSampled = !this->Cropped(first);
     bool found = false;
     dvec3 p;
-    for (int k = 1;; ++k)
+    for (int k = 2;; ++k)
     {
       const double t = k * this->Step;
       if (t0 + t > t1)
@@ -1197,7 +1206,8 @@ struct Renderer
       }
       if (crosses(q, state))
       {
-        p = previousSampled
+        // With no refinement steps, the sample after the crossing (VTK's).
+        p = previousSampled && this->Refinements > 0
           ? entry + this->Refine(*this->Volume, entry, d, t - this->Step, t, state) * d
           : q;
         found = true;
