@@ -5,7 +5,8 @@
 // isosurface mode with shading, then this mapper with Phong only, ambient
 // occlusion, hard shadows, soft shadows, and occlusion plus soft shadows;
 // then composite blending (DVR) with a key light: the stock mapper with
-// shading, then this mapper with Phong only (through VTK's own shader),
+// shading, with VTK 9.2+ its volumetric shadows (reach 0.25, blending 1),
+// then this mapper with Phong only (through VTK's own shader),
 // occlusion, soft shadows, both, occlusion from the opacity map, and the
 // opacity map with an opacity point moved before every frame (the map
 // rebuilt in each: dragging a transfer-function point).
@@ -37,6 +38,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -246,9 +248,14 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   dragProperty->SetScalarOpacity(dragOpacity);
   dragVolume->SetProperty(dragProperty);
   renderer->AddVolume(dragVolume);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  // VTK's own volumetric shadows (9.2 and later), as the issue compares
+  // them: reach 0.25, blending 1, on a stock mapper of their own.
+  vtkNew<vtkVolume> shadowVolume;
+  shadowVolume->SetProperty(property);
+  renderer->AddVolume(shadowVolume);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock, stockShadows;
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, dragMapper;
-  vtkGPUVolumeRayCastMapper* all[3] = { stock, mapper, dragMapper };
+  vtkGPUVolumeRayCastMapper* all[4] = { stock, stockShadows, mapper, dragMapper };
   for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->SetInputData(image);
@@ -256,6 +263,14 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     m->SetSampleDistance(sampleDistance);
     m->AutoAdjustSampleDistancesOff();
   }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+  stockShadows->SetGlobalIlluminationReach(0.25f);
+  stockShadows->SetVolumetricScatteringBlending(1.0f);
+  const bool volumetricShadows = true;
+#else
+  const bool volumetricShadows = false;
+#endif
+  shadowVolume->SetMapper(stockShadows);
   stockVolume->SetMapper(stock);
   volume->SetMapper(mapper);
   dragVolume->SetMapper(dragMapper);
@@ -276,20 +291,28 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     int Model;
     bool Dragged; // the dragged volume, its opacity point moved before each frame
     std::vector<double> Times;
+    bool VolumetricShadows = false; // the stock mapper with VTK's shadows
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
   const int opacityMap = vtkVarianceOcclusionParameters::CompositeOpacityMap;
-  Mode modes[] = { { "stock composite, shaded", true, false, 0, scalar, false, {} },
+  // Not named "stock ...": the ratios' yardstick is the row that is.
+  std::vector<Mode> modes = { { "stock composite, shaded", true, false, 0, scalar, false, {} },
     { "Phong only (VTK shader)", false, false, 0, scalar, false, {} },
     { "occlusion", false, true, 0, scalar, false, {} },
     { "soft shadows", false, false, soft, scalar, false, {} },
     { "occlusion + soft shadows", false, true, soft, scalar, false, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
+  if (volumetricShadows)
+  {
+    modes.insert(
+      modes.begin() + 1, Mode{ "VTK volumetric shadows", true, false, 0, scalar, false, {}, true });
+  }
   auto select = [&](const Mode& mode)
   {
-    stockVolume->SetVisibility(mode.Stock);
+    stockVolume->SetVisibility(mode.Stock && !mode.VolumetricShadows);
+    shadowVolume->SetVisibility(mode.VolumetricShadows);
     volume->SetVisibility(!mode.Stock && !mode.Dragged);
     dragVolume->SetVisibility(mode.Dragged);
     if (!mode.Dragged)
