@@ -434,18 +434,26 @@ int Run(int argc, char* argv[])
     MeasureComposite(window, "scene 128^3, key light", scene->GetOutput(), 80.0, 110.0, 160.0,
       0.5 * 2.0 / 127, frames, rows);
   }
-  if (vtksys::SystemTools::FileExists(data + "/engine.mha") && wanted("engine"))
+  if (vtksys::SystemTools::FileExists(data + "/engine.mha") &&
+    (wanted("engine, headlight") || wanted("engine, key light")))
   {
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName((data + "/engine.mha").c_str());
     reader->Update();
     for (bool headlight : { true, false })
     {
-      Measure(window, headlight ? "engine, headlight" : "engine, key light", reader->GetOutput(),
-        OpaqueIsovalue(reader->GetOutput(), 80.0), 0.5, headlight, frames, rows);
+      const char* name = headlight ? "engine, headlight" : "engine, key light";
+      if (wanted(name))
+      {
+        Measure(window, name, reader->GetOutput(), OpaqueIsovalue(reader->GetOutput(), 80.0), 0.5,
+          headlight, frames, rows);
+      }
     }
-    MeasureComposite(
-      window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);
+    if (wanted("engine, key light"))
+    {
+      MeasureComposite(
+        window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);
+    }
   }
   if (vtksys::SystemTools::FileExists(data + "/foot.mha") && wanted("foot 256^3, key light"))
   {
