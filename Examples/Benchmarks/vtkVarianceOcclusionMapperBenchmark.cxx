@@ -4,7 +4,8 @@
 // caster, measured in one process and one window: the stock mapper in
 // isosurface mode with shading, then this mapper with Phong only, ambient
 // occlusion, hard shadows, soft shadows, and occlusion plus soft shadows;
-// then composite blending (DVR) with a key light: the stock mapper with
+// then composite blending (DVR) with a key light (the engine and the foot
+// also with the headlight and with vtkLightKit): the stock mapper with
 // shading, with VTK 9.2+ its volumetric shadows (reach 0.25, blending 1),
 // then this mapper with Phong only (through VTK's own shader),
 // occlusion, soft shadows, both, occlusion from the opacity map, and the
@@ -30,6 +31,7 @@
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkLightKit.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
@@ -47,6 +49,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -203,10 +206,21 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   window->RemoveRenderer(renderer);
 }
 
-// Composite blending with a key light: translucent material from low,
-// 0.15 at mid, 0.8 from high up. The same rounds as Measure's.
+/// The lights of a composite row: a key light from the upper left (a
+/// camera light), VTK's headlight, or vtkLightKit's four lights (ParaView's
+/// default light kit).
+enum class Lighting
+{
+  KeyLight,
+  Headlight,
+  LightKit
+};
+
+// Composite blending: translucent material from low, 0.15 at mid, 0.8 from
+// high up. The same rounds as Measure's.
 void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
-  double low, double mid, double high, double sampleDistance, int frames, std::vector<Row>& rows)
+  double low, double mid, double high, double sampleDistance, int frames, std::vector<Row>& rows,
+  Lighting lighting = Lighting::KeyLight)
 {
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkColorTransferFunction> color;
@@ -228,10 +242,25 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   vtkNew<vtkLight> light;
-  light->SetLightTypeToCameraLight();
-  light->SetPosition(-0.5, 0.8, 1.0);
-  light->SetFocalPoint(0.0, 0.0, 0.0);
-  renderer->AddLight(light);
+  vtkNew<vtkLightKit> kit;
+  if (lighting == Lighting::LightKit)
+  {
+    kit->AddLightsToRenderer(renderer);
+  }
+  else
+  {
+    if (lighting == Lighting::Headlight)
+    {
+      light->SetLightTypeToHeadlight();
+    }
+    else
+    {
+      light->SetLightTypeToCameraLight();
+      light->SetPosition(-0.5, 0.8, 1.0);
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+    }
+    renderer->AddLight(light);
+  }
   vtkNew<vtkVolume> stockVolume, volume, dragVolume;
   for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume) })
   {
@@ -435,7 +464,7 @@ int Run(int argc, char* argv[])
       0.5 * 2.0 / 127, frames, rows);
   }
   if (vtksys::SystemTools::FileExists(data + "/engine.mha") &&
-    (wanted("engine, headlight") || wanted("engine, key light")))
+    (wanted("engine, headlight") || wanted("engine, key light") || wanted("engine, light kit")))
   {
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName((data + "/engine.mha").c_str());
@@ -449,21 +478,44 @@ int Run(int argc, char* argv[])
           headlight, frames, rows);
       }
     }
-    if (wanted("engine, key light"))
+    // The composite rows under each lighting: VTK's volumetric shadows cost
+    // differently with each (a shadow per light).
+    const std::pair<const char*, Lighting> lightings[] = { { "engine, key light",
+                                                             Lighting::KeyLight },
+      { "engine, headlight", Lighting::Headlight }, { "engine, light kit", Lighting::LightKit } };
+    for (const auto& entry : lightings)
     {
-      MeasureComposite(
-        window, "engine, key light", reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames, rows);
+      if (wanted(entry.first))
+      {
+        MeasureComposite(window, entry.first, reader->GetOutput(), 60.0, 100.0, 170.0, 0.5, frames,
+          rows, entry.second);
+      }
     }
   }
-  if (vtksys::SystemTools::FileExists(data + "/foot.mha") && wanted("foot 256^3, key light"))
+  const std::pair<const char*, Lighting> footLightings[] = { { "foot 256^3, key light",
+                                                               Lighting::KeyLight },
+    { "foot 256^3, headlight", Lighting::Headlight },
+    { "foot 256^3, light kit", Lighting::LightKit } };
+  bool footWanted = false;
+  for (const auto& entry : footLightings)
+  {
+    footWanted = footWanted || wanted(entry.first);
+  }
+  if (vtksys::SystemTools::FileExists(data + "/foot.mha") && footWanted)
   {
     // 256^3: the size at which the issue asks for a transfer-function drag
     // to stay interactive with the opacity map.
     vtkNew<vtkMetaImageReader> reader;
     reader->SetFileName((data + "/foot.mha").c_str());
     reader->Update();
-    MeasureComposite(
-      window, "foot 256^3, key light", reader->GetOutput(), 30.0, 60.0, 120.0, 0.5, frames, rows);
+    for (const auto& entry : footLightings)
+    {
+      if (wanted(entry.first))
+      {
+        MeasureComposite(window, entry.first, reader->GetOutput(), 30.0, 60.0, 120.0, 0.5, frames,
+          rows, entry.second);
+      }
+    }
   }
 
   if (json)

@@ -246,7 +246,7 @@ vec4 vo_shadeCrossing(vec3 before, vec3 after, bool bracketed, int iso, bool dow
   float meanVisibility = 1.0;
   float visibility = 1.0;
   // Compiled in only while occlusion or shadows are on: a software GL runs
-  // a branch not taken, and this one runs at every crossing in the loop.
+  // a branch not taken, for every crossing it shades.
 #if VO_CROSSING_EFFECTS
   vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
   vec3 n = vo_outwardNormal(hit, toEye);
