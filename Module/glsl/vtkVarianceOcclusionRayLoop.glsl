@@ -87,6 +87,8 @@ void vo_crossing(int iso, bool downward)
 void vo_finish()
 {
 #if VO_TRANSLUCENT_CROSSINGS && !VO_GRADIENT_OPACITY
+  // A constant bound and a break: the portable form of a loop over a
+  // variable count.
   for (int i = 0; i < VO_DEFERRED_CROSSINGS; ++i)
   {
     if (i >= vo_numberOfDeferred)
@@ -95,6 +97,7 @@ void vo_finish()
     }
     vec4 crossing = vo_deferred[i];
     int code = vo_deferredCodes[i];
+    // The sample before lies one step back: the ray advances by g_dirStep.
     vec4 color = vo_shadeCrossing(
       crossing.xyz - g_dirStep, crossing.xyz, (code & 1) != 0, code >> 2, (code & 2) != 0);
     g_fragColor.rgb += crossing.w * color.rgb;
