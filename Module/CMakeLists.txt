@@ -5,14 +5,16 @@
 # files that vtk_encode_string turns into C strings at build time.
 set(classes
   vtkVarianceOcclusionVolumeMapper)
-# The render pass, the GPU builder (its API takes GL objects) and the
-# per-frame record are not wrapped.
+# The render pass, the GPU builder and the composite occlusion volume (their
+# APIs take GL objects) and the per-frame record are not wrapped.
 set(sources
+  vtkVarianceOcclusionAmbientVolume.cxx
   vtkVarianceOcclusionGPUMapBuilder.cxx
   vtkVarianceOcclusionPass.cxx
   vtkVarianceOcclusionShaderDialect.cxx
   vtkVarianceOcclusionStandIn.cxx)
 set(private_headers
+  vtkVarianceOcclusionAmbientVolume.h
   vtkVarianceOcclusionFrameUniforms.h
   vtkVarianceOcclusionGPUMapBuilder.h
   vtkVarianceOcclusionOpenGL.h

@@ -131,6 +131,7 @@ struct vtkVarianceOcclusionFrameUniforms
   float CompositeThreshold = 0.0f; // data units; 1e30 where nothing occludes
   int OpacityWeightedShadows = 1;
   float OpacityUnitDistance = 1.0f; // dataset units
+  int AmbientVolumeUnit = 0;        // the precomputed occlusion, on level 0's lattice
 };
 
 VTK_ABI_NAMESPACE_END

@@ -78,7 +78,8 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CompositeOcclusion != other.CompositeOcclusion ||
     this->CompositeSampling != other.CompositeSampling ||
     this->CompositeShadowMode != other.CompositeShadowMode ||
-    this->CompositeIsosurfaces != other.CompositeIsosurfaces;
+    this->CompositeIsosurfaces != other.CompositeIsosurfaces ||
+    this->CompositeOcclusionVolume != other.CompositeOcclusionVolume;
 }
 
 //------------------------------------------------------------------------------
@@ -126,6 +127,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "\n"
                << "#define VO_COMPOSITE_OCCLUSION " << (this->Shader.CompositeOcclusion ? 1 : 0)
                << "\n"
+               << "#define VO_COMPOSITE_OCCLUSION_VOLUME "
+               << (this->Shader.CompositeOcclusionVolume ? 1 : 0) << "\n"
                << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
                << "#define VO_COMPOSITE_SHADOWS " << this->Shader.CompositeShadowMode << "\n"
                << LightModelTag << "\n"
@@ -298,6 +301,10 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
     "vo_levelMatrix", u->NumberOfLevels, const_cast<float*>(&u->LevelMatrix[0][0]));
   program->SetUniformMatrix3x3("vo_indexToDataset", const_cast<float*>(u->IndexToDataset));
   program->SetUniformi("vo_colorTable", u->ColorTableUnit);
+  if (program->IsUniformUsed("vo_ambientVolume"))
+  {
+    program->SetUniformi("vo_ambientVolume", u->AmbientVolumeUnit);
+  }
   program->SetUniform2f("vo_colorRange", u->ColorRange);
   program->SetUniform2f("vo_mapNormalization", u->MapNormalization);
   program->SetUniformi("vo_numberOfIsovalues", u->NumberOfIsovalues);
@@ -381,6 +388,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeSampling: " << this->Shader.CompositeSampling << "\n";
   os << indent << "CompositeShadowMode: " << this->Shader.CompositeShadowMode << "\n";
   os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
+  os << indent << "CompositeOcclusionVolume: " << this->Shader.CompositeOcclusionVolume << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";

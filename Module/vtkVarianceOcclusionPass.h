@@ -85,6 +85,9 @@ public:
     // Composite blend mode: the property's isovalues drawn as shaded
     // surfaces among the composited samples.
     bool CompositeIsosurfaces = false;
+    // Composite blend mode: the occlusion read from the precomputed volume
+    // (vtkVarianceOcclusionAmbientVolume) instead of estimated per sample.
+    bool CompositeOcclusionVolume = false;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

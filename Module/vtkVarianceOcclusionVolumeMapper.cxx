@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
+#include "vtkVarianceOcclusionAmbientVolume.h"
 #include "vtkVarianceOcclusionCutRule.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionGPUMapBuilder.h"
@@ -129,6 +130,11 @@ public:
   int ColorTableComponent = -1;
   vtkObject* ColorTableTransfer = nullptr;
   vtkPiecewiseFunction* ColorTableOpacity = nullptr;
+  std::vector<float> OpacityTable; // the color table's alpha
+  // The composite blend mode's precomputed occlusion, and whether this
+  // frame reads it.
+  vtkNew<vtkVarianceOcclusionAmbientVolume> AmbientVolume;
+  bool AmbientVolumeInUse = false;
   Frame Uniforms;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
 
@@ -199,6 +205,31 @@ void vtkVarianceOcclusionVolumeMapper::SetOutputMode(int mode)
 void vtkVarianceOcclusionVolumeMapper::SetCompositeIsosurfaces(bool enabled)
 {
   this->CompositeIsosurfaces = enabled;
+}
+
+//------------------------------------------------------------------------------
+// No Modified(): the shader structure follows it.
+void vtkVarianceOcclusionVolumeMapper::SetPrecomputeCompositeOcclusion(bool precompute)
+{
+  this->PrecomputeCompositeOcclusion = precompute;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::GetCompositeOcclusionPrecomputed()
+{
+  return this->Internals->AmbientVolumeInUse;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkVarianceOcclusionVolumeMapper::GetCompositeOcclusionVolume()
+{
+  return this->Internals->AmbientVolume->GetVolume();
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeMapper::GetNumberOfCompositeOcclusionBuilds()
+{
+  return this->Internals->AmbientVolume->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -378,6 +409,7 @@ void vtkVarianceOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* windo
     this->Internals->ColorTable = nullptr;
   }
   this->Internals->ColorTableTime = 0;
+  this->Internals->AmbientVolume->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -1169,7 +1201,9 @@ void vtkVarianceOcclusionVolumeMapper::UpdateColorTable(
     {
       std::copy_n(&rgb[3 * i], 3, &table[4 * i]);
       table[4 * i + 3] = std::min(1.0f, std::max(0.0f, alpha[i]));
+      alpha[i] = table[4 * i + 3];
     }
+    in.OpacityTable = std::move(alpha);
     if (!in.ColorTable)
     {
       in.ColorTable = vtkSmartPointer<vtkTextureObject>::New();
@@ -1396,6 +1430,58 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
+  vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = in.Uniforms;
+  // The volume is built from the CPU levels, for a sample's normal alone:
+  // view-dependent occlusion bends it toward the eye, and a brick's levels
+  // past the first global one are not its own.
+  const bool occlusion =
+    this->Parameters->GetAmbientOcclusion() || this->OutputMode == OutputOcclusionOnly;
+  const bool wanted = this->PrecomputeCompositeOcclusion &&
+    this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND && occlusion && !u.ViewDependent &&
+    !u.Distributed && !in.MapOnGPU && u.OcclusionLevels > 0;
+  in.AmbientVolumeInUse = false;
+  if (!wanted)
+  {
+    return;
+  }
+  // The normals come from what VTK renders: the superclass's copy of the
+  // input, with its non-finite scalars replaced.
+  vtkImageData* field = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  if (!field)
+  {
+    field = input;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    field, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars || cellFlag)
+  {
+    return;
+  }
+  vtkVarianceOcclusionAmbientVolume::Inputs inputs;
+  inputs.Frame = &u;
+  inputs.Map = in.ActiveMap;
+  inputs.Field = field;
+  inputs.Scalars = scalars;
+  inputs.Component = u.MapComponent;
+  inputs.OpacityTable = &in.OpacityTable;
+  // Only where the crossing component is the map's is the opacity that of
+  // the normals' field.
+  vtkVolumeProperty* property = volume->GetProperty();
+  if (u.CrossingComponent == u.MapComponent &&
+    !(scalars->GetNumberOfComponents() > 1 && property->GetIndependentComponents() == 0))
+  {
+    inputs.ScalarOpacity = property->GetScalarOpacity(u.MapComponent);
+    std::copy_n(in.ScalarRange, 2, inputs.ScalarRange);
+  }
+  in.AmbientVolumeInUse = in.AmbientVolume->Update(inputs, window);
+}
+
+//------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::UsesOpacityMap()
 {
   return this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND &&
@@ -1429,6 +1515,8 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeSampling = this->Parameters->GetOcclusionSampling();
     structure.CompositeShadowMode = this->Parameters->GetShadowMode();
     structure.CompositeIsosurfaces = this->CompositeIsosurfaces && u.NumberOfIsovalues > 0;
+    structure.CompositeOcclusionVolume =
+      structure.CompositeOcclusion && this->Internals->AmbientVolumeInUse;
   }
   this->Internals->Pass->SetShaderStructure(structure);
 }
@@ -1466,12 +1554,23 @@ void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
   }
   in.ColorTable->Activate();
   u.ColorTableUnit = in.ColorTable->GetTextureUnit();
+  vtkTextureObject* ambientVolume =
+    in.AmbientVolumeInUse ? in.AmbientVolume->GetTexture() : nullptr;
+  if (ambientVolume)
+  {
+    ambientVolume->Activate();
+    u.AmbientVolumeUnit = ambientVolume->GetTextureUnit();
+  }
 
   int cellFlag = 0;
   const int components = this->GetRenderedScalars(cellFlag)->GetNumberOfComponents();
   vtkVolume* standIn = in.StandIn.Update(volume, components, in.Pass, renderer);
   this->Superclass::GPURender(renderer, standIn);
 
+  if (ambientVolume)
+  {
+    ambientVolume->Deactivate();
+  }
   in.ColorTable->Deactivate();
   for (auto& texture : in.LevelTextures)
   {
@@ -1600,6 +1699,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   in.Uniforms.CrossingComponent = this->GetCrossingComponent(property, components);
   this->UpdateColorTable(window, property);
   this->FillFrameUniforms(renderer, volume, input);
+  this->UpdateCompositeOcclusionVolume(window, volume, input);
   this->UpdateShaderStructure(property, components);
   this->RenderThroughStandIn(renderer, volume);
 }
@@ -1613,6 +1713,14 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputMode: " << this->GetOutputModeAsString() << "\n";
   os << indent << "MapBuildMode: " << this->GetMapBuildModeAsString() << "\n";
   os << indent << "CompositeIsosurfaces: " << (this->CompositeIsosurfaces ? "On" : "Off") << "\n";
+  os << indent
+     << "PrecomputeCompositeOcclusion: " << (this->PrecomputeCompositeOcclusion ? "On" : "Off")
+     << "\n";
+  os << indent
+     << "CompositeOcclusionPrecomputed: " << (this->Internals->AmbientVolumeInUse ? "yes" : "no")
+     << "\n";
+  os << indent
+     << "NumberOfCompositeOcclusionBuilds: " << this->GetNumberOfCompositeOcclusionBuilds() << "\n";
   os << indent << "MapBuiltOnGPU: " << (this->Internals->MapOnGPU ? "On" : "Off") << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";

@@ -112,6 +112,37 @@ public:
   void CompositeIsosurfacesOff() { this->SetCompositeIsosurfaces(false); }
   ///@}
 
+  ///@{
+  /**
+   * Composite blend mode: read each sample's ambient occlusion from a
+   * volume precomputed at every voxel of the map's level 0 lattice
+   * (vtkVarianceOcclusionAmbientVolume) instead of estimating it per
+   * sample, which costs every cone and level lookup on every sample. The
+   * volume is rebuilt only when the map, the rendered scalars, the
+   * occlusion parameters, the composite threshold (through the scalar
+   * opacity function) or, for an opacity map, the opacity table change;
+   * never for the light, the camera or the colors. It applies where the
+   * map's levels are on the CPU; with view-dependent occlusion, a GPU-built
+   * map or a distributed brick the estimate stays per sample
+   * (GetCompositeOcclusionPrecomputed says which was drawn). A change
+   * rebuilds the shader. Default is on.
+   */
+  void SetPrecomputeCompositeOcclusion(bool precompute);
+  vtkGetMacro(PrecomputeCompositeOcclusion, bool);
+  void PrecomputeCompositeOcclusionOn() { this->SetPrecomputeCompositeOcclusion(true); }
+  void PrecomputeCompositeOcclusionOff() { this->SetPrecomputeCompositeOcclusion(false); }
+  ///@}
+
+  /**
+   * Whether the last frame read its composite occlusion from the
+   * precomputed volume, the volume itself (an image on the map's level 0
+   * lattice, in the input's unrotated frame, with the point array
+   * "Occlusion"; nullptr before a build) and the builds since creation.
+   */
+  bool GetCompositeOcclusionPrecomputed();
+  vtkImageData* GetCompositeOcclusionVolume();
+  int GetNumberOfCompositeOcclusionBuilds();
+
   enum MapBuildModes
   {
     MapBuildAutomatic = 0,
@@ -255,6 +286,7 @@ protected:
   int OutputMode = OutputShaded;
   int MapBuildMode = MapBuildAutomatic;
   bool CompositeIsosurfaces = false;
+  bool PrecomputeCompositeOcclusion = true;
 
   ///@{
   /**
@@ -271,6 +303,8 @@ protected:
   void UpdateLevelGeometry(vtkImageData* input);
   void UpdateColorTable(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
   void FillFrameUniforms(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* input);
+  void UpdateCompositeOcclusionVolume(
+    vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input);
   void UpdateShaderStructure(vtkVolumeProperty* property, int components);
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}

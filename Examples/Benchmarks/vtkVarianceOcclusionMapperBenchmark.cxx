@@ -261,8 +261,11 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     }
     renderer->AddLight(light);
   }
-  vtkNew<vtkVolume> stockVolume, volume, dragVolume;
-  for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume) })
+  // One mapper per occlusion model and per dragged model: a mapper whose
+  // model changes rebuilds its occlusion volume, which no row should time.
+  vtkNew<vtkVolume> stockVolume, volume, opacityVolume, dragVolume, opacityDragVolume;
+  for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume),
+         static_cast<vtkVolume*>(opacityVolume) })
   {
     v->SetProperty(property);
     renderer->AddVolume(v);
@@ -275,16 +278,21 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   auto dragProperty = vtkSmartPointer<vtkVolumeProperty>::New();
   dragProperty->DeepCopy(property);
   dragProperty->SetScalarOpacity(dragOpacity);
-  dragVolume->SetProperty(dragProperty);
-  renderer->AddVolume(dragVolume);
+  for (vtkVolume* v :
+    { static_cast<vtkVolume*>(dragVolume), static_cast<vtkVolume*>(opacityDragVolume) })
+  {
+    v->SetProperty(dragProperty);
+    renderer->AddVolume(v);
+  }
   // VTK's own volumetric shadows (9.2 and later), as the issue compares
   // them: reach 0.25, blending 1, on a stock mapper of their own.
   vtkNew<vtkVolume> shadowVolume;
   shadowVolume->SetProperty(property);
   renderer->AddVolume(shadowVolume);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock, stockShadows;
-  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, dragMapper;
-  vtkGPUVolumeRayCastMapper* all[4] = { stock, stockShadows, mapper, dragMapper };
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, opacityMapper, dragMapper, opacityDragMapper;
+  vtkGPUVolumeRayCastMapper* all[6] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
+    opacityDragMapper };
   for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->SetInputData(image);
@@ -302,9 +310,12 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   shadowVolume->SetMapper(stockShadows);
   stockVolume->SetMapper(stock);
   volume->SetMapper(mapper);
+  opacityVolume->SetMapper(opacityMapper);
   dragVolume->SetMapper(dragMapper);
-  dragMapper->GetOcclusionParameters()->SetAmbientOcclusion(true);
-  dragMapper->GetOcclusionParameters()->SetCompositeOcclusionModel(
+  opacityDragVolume->SetMapper(opacityDragMapper);
+  opacityMapper->GetOcclusionParameters()->SetCompositeOcclusionModel(
+    vtkVarianceOcclusionParameters::CompositeOpacityMap);
+  opacityDragMapper->GetOcclusionParameters()->SetCompositeOcclusionModel(
     vtkVarianceOcclusionParameters::CompositeOpacityMap);
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
@@ -321,6 +332,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool Dragged; // the dragged volume, its opacity point moved before each frame
     std::vector<double> Times;
     bool VolumetricShadows = false; // the stock mapper with VTK's shadows
+    bool PerSample = false;         // occlusion estimated per sample, not precomputed
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
@@ -329,8 +341,10 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   std::vector<Mode> modes = { { "stock composite, shaded", true, false, 0, scalar, false, {} },
     { "Phong only (VTK shader)", false, false, 0, scalar, false, {} },
     { "occlusion", false, true, 0, scalar, false, {} },
+    { "occlusion, per sample", false, true, 0, scalar, false, {}, false, true },
     { "soft shadows", false, false, soft, scalar, false, {} },
     { "occlusion + soft shadows", false, true, soft, scalar, false, {} },
+    { "occlusion, TF dragged", false, true, 0, scalar, true, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
   if (volumetricShadows)
@@ -340,24 +354,30 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   }
   auto select = [&](const Mode& mode)
   {
+    const bool ours = !mode.Stock;
+    const bool opacity = mode.Model == opacityMap;
     stockVolume->SetVisibility(mode.Stock && !mode.VolumetricShadows);
     shadowVolume->SetVisibility(mode.VolumetricShadows);
-    volume->SetVisibility(!mode.Stock && !mode.Dragged);
-    dragVolume->SetVisibility(mode.Dragged);
-    if (!mode.Dragged)
-    {
-      mapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
-      mapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
-      mapper->GetOcclusionParameters()->SetCompositeOcclusionModel(mode.Model);
-    }
+    volume->SetVisibility(ours && !mode.Dragged && !opacity);
+    opacityVolume->SetVisibility(ours && !mode.Dragged && opacity);
+    dragVolume->SetVisibility(mode.Dragged && !opacity);
+    opacityDragVolume->SetVisibility(mode.Dragged && opacity);
+    mapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
+    mapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
+    mapper->SetPrecomputeCompositeOcclusion(!mode.PerSample);
   };
   for (const Mode& mode : modes)
   {
     select(mode);
     window->Render();
   }
-  const int buildsBefore = dragMapper->GetNumberOfOpacityMapBuilds();
+  const int buildsBefore = opacityDragMapper->GetNumberOfOpacityMapBuilds();
+  const int volumeBuildsBefore = dragMapper->GetNumberOfCompositeOcclusionBuilds() +
+    opacityDragMapper->GetNumberOfCompositeOcclusionBuilds();
+  const int steadyBuildsBefore = mapper->GetNumberOfCompositeOcclusionBuilds() +
+    opacityMapper->GetNumberOfCompositeOcclusionBuilds();
   vtkNew<vtkTimerLog> timer;
+  int drags = 0;
   for (int f = 0; f < frames; ++f)
   {
     renderer->GetActiveCamera()->Azimuth(2.0);
@@ -366,7 +386,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
       select(mode);
       if (mode.Dragged)
       {
-        dragOpacity->AddPoint(mid, f % 2 ? 0.15 : 0.17);
+        dragOpacity->AddPoint(mid, ++drags % 2 ? 0.15 : 0.17);
       }
       timer->StartTimer();
       window->Render();
@@ -374,11 +394,23 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
       mode.Times.push_back(1000.0 * timer->GetElapsedTime());
     }
   }
-  if (dragMapper->GetNumberOfOpacityMapBuilds() - buildsBefore != frames)
+  if (opacityDragMapper->GetNumberOfOpacityMapBuilds() - buildsBefore != frames)
   {
     std::printf("warning: %s: the dragged transfer function rebuilt the opacity map %d times "
                 "in %d frames\n",
-      name.c_str(), dragMapper->GetNumberOfOpacityMapBuilds() - buildsBefore, frames);
+      name.c_str(), opacityDragMapper->GetNumberOfOpacityMapBuilds() - buildsBefore, frames);
+  }
+  // Both dragged rows rebuild the occlusion volume: the drag moves the
+  // opacity level's threshold, and the opacity map.
+  const int volumeBuilds = dragMapper->GetNumberOfCompositeOcclusionBuilds() +
+    opacityDragMapper->GetNumberOfCompositeOcclusionBuilds() - volumeBuildsBefore;
+  const int steadyBuilds = mapper->GetNumberOfCompositeOcclusionBuilds() +
+    opacityMapper->GetNumberOfCompositeOcclusionBuilds() - steadyBuildsBefore;
+  if (volumeBuilds != 2 * frames || steadyBuilds != 0)
+  {
+    std::printf("warning: %s: the occlusion volume was rebuilt %d times in %d frames of the two "
+                "dragged rows (expected %d), %d times in the others (expected 0)\n",
+      name.c_str(), volumeBuilds, frames, 2 * frames, steadyBuilds);
   }
   for (Mode& mode : modes)
   {

@@ -8,6 +8,12 @@
 // VTK's own lighting and attenuates the ambient and diffuse terms by the
 // occlusion around the sample and the direct light by its shadows.
 
+#if VO_COMPOSITE_OCCLUSION_VOLUME
+// The occlusion precomputed at each voxel of level 0's lattice
+// (vtkVarianceOcclusionAmbientVolume), which shares level 0's matrix.
+uniform sampler3D vo_ambientVolume;
+#endif
+
 // The threshold a neighbourhood value must exceed to occlude the sample of
 // the given value, in data units: its own value, or the lowest value the
 // opacity function makes more opaque than CompositeOpacityLevel.
@@ -42,7 +48,9 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   // The shader is built for the occlusion, sampling and shadows in use:
   // software GL runs every branch of a sample, taken or not.
   float occlusion = 0.0;
-#if VO_COMPOSITE_OCCLUSION
+#if VO_COMPOSITE_OCCLUSION && VO_COMPOSITE_OCCLUSION_VOLUME
+  occlusion = texture(vo_ambientVolume, (vo_levelMatrix[0] * vec4(p, 1.0)).xyz).r;
+#elif VO_COMPOSITE_OCCLUSION
   // The opacity map's tangent half-space holds the sample's own material.
   vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
 #if VO_COMPOSITE_SAMPLING == VO_SAMPLING_CONES

@@ -8,19 +8,28 @@
 // output (composited greys over black), on the synthetic scene at 64^3
 // with a tissue-and-bone transfer function (tissue at opacity 0.08 from 40
 // to 120, bone ramping to 0.8 at 170), for both occlusion models and both
-// samplings.
+// samplings, with the occlusion estimated per sample and precomputed.
 //
 // Tolerances: the two march the same rays, but VTK's ray caster places its
 // samples from the box entry in texture space and rounds the map's lookups
 // in float, so a silhouette pixel may meet a sample the reference does not
 // (the fidelity report measured a median MAE of 0.003 and maxima of 0.1 to
-// 0.3 at such edge pixels on the scene and the scans). Here: mean
-// |difference| at most 0.01 and at most 2% of the pixels off by more than
-// 0.1. A formula that differs from the reference's (another estimator, no
-// tangent-plane share, the opacity model's path length) is off by more than
-// that on most of the picture. The pictures must hold occlusion (mean grey
-// below 0.97 over the drawn pixels) and the reference must draw at least
-// 15% of them. NaN fails.
+// 0.3 at such edge pixels on the scene and the scans). Per sample
+// (PrecomputeCompositeOcclusionOff): mean |difference| at most 0.01 and at
+// most 2% of the pixels off by more than 0.1. A formula that differs from
+// the reference's (another estimator, no tangent-plane share, the opacity
+// model's path length) is off by more than that on most of the picture.
+// Precomputed (the default): the volume holds the same formula at level
+// 0's voxels, two data voxels apart here, and a sample interpolates it.
+// Level 0's sigma is one lattice spacing, over which the normal sampling's
+// occlusion (Phi at two sigma) changes by up to 0.3, and trilinear
+// interpolation of such a profile is off by up to h^2/8 |O''|, about 0.03
+// per axis, more where the normal turns within a cell (the spheres' rims):
+// mean at most 0.02 and at most 5% of the pixels off by more than 0.1.
+// TestVarianceOcclusionMapperCompositeVolume checks the volume's values
+// themselves against an analytic case. The pictures must hold occlusion
+// (mean grey below 0.97 over the drawn pixels) and the reference must draw
+// at least 15% of them. NaN fails.
 
 #include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionReferenceRenderer.h"
@@ -99,61 +108,68 @@ int TestVarianceOcclusionMapperCompositeReference(int, char*[])
 
   using Parameters = vtkVarianceOcclusionParameters;
   bool ok = true;
-  for (const int model : { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap })
+  for (const bool precomputed : { false, true })
   {
-    for (const int sampling : { Parameters::SamplingCones, Parameters::SamplingNormal })
+    for (const int model : { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap })
     {
-      vtkNew<Parameters> parameters;
-      parameters->SetCompositeOcclusionModel(model);
-      parameters->SetOcclusionSampling(sampling);
-
-      vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
-      reference->SetInputData(volume);
-      reference->SetBlendModeToComposite();
-      reference->SetVolumeProperty(property);
-      reference->SetOcclusionParameters(parameters);
-      reference->SetCamera(renderer->GetActiveCamera());
-      reference->SetImageSize(Size, Size);
-      reference->ComputeRayTracedOcclusionOff();
-      reference->ComputeShadowVisibilityOff();
-      reference->Update();
-      vtkDataArray* formula =
-        reference->GetOutput()->GetPointData()->GetArray("CompositeMapOcclusionOnly");
-      vtkDataArray* alpha = reference->GetOutput()->GetPointData()->GetArray("CompositeAlpha");
-
-      mapper->SetOcclusionParameters(parameters);
-      mapper->SetSampleDistance(reference->GetLastSampleDistance());
-      const std::vector<unsigned char> picture = vtkVarianceOcclusionTest::RenderAndRead(window);
-
-      double sum = 0.0, drawnGrey = 0.0;
-      size_t off = 0, drawn = 0;
-      const size_t pixels = picture.size() / 3;
-      const bool sizesAgree = formula && alpha &&
-        static_cast<size_t>(formula->GetNumberOfTuples()) == pixels && pixels > 0;
-      for (size_t p = 0; sizesAgree && p < pixels; ++p)
+      for (const int sampling : { Parameters::SamplingCones, Parameters::SamplingNormal })
       {
-        const double expected = formula->GetComponent(static_cast<vtkIdType>(p), 0);
-        const double observed = picture[3 * p] / 255.0;
-        const double difference = std::abs(observed - expected);
-        sum += difference;
-        off += !(difference <= 0.1) ? 1 : 0;
-        if (alpha->GetComponent(static_cast<vtkIdType>(p), 0) > 0.01)
+        vtkNew<Parameters> parameters;
+        parameters->SetCompositeOcclusionModel(model);
+        parameters->SetOcclusionSampling(sampling);
+
+        vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
+        reference->SetInputData(volume);
+        reference->SetBlendModeToComposite();
+        reference->SetVolumeProperty(property);
+        reference->SetOcclusionParameters(parameters);
+        reference->SetCamera(renderer->GetActiveCamera());
+        reference->SetImageSize(Size, Size);
+        reference->ComputeRayTracedOcclusionOff();
+        reference->ComputeShadowVisibilityOff();
+        reference->Update();
+        vtkDataArray* formula =
+          reference->GetOutput()->GetPointData()->GetArray("CompositeMapOcclusionOnly");
+        vtkDataArray* alpha = reference->GetOutput()->GetPointData()->GetArray("CompositeAlpha");
+
+        mapper->SetOcclusionParameters(parameters);
+        mapper->SetPrecomputeCompositeOcclusion(precomputed);
+        mapper->SetSampleDistance(reference->GetLastSampleDistance());
+        const std::vector<unsigned char> picture = vtkVarianceOcclusionTest::RenderAndRead(window);
+
+        double sum = 0.0, drawnGrey = 0.0;
+        size_t off = 0, drawn = 0;
+        const size_t pixels = picture.size() / 3;
+        const bool sizesAgree = formula && alpha &&
+          static_cast<size_t>(formula->GetNumberOfTuples()) == pixels && pixels > 0;
+        for (size_t p = 0; sizesAgree && p < pixels; ++p)
         {
-          ++drawn;
-          drawnGrey += expected;
+          const double expected = formula->GetComponent(static_cast<vtkIdType>(p), 0);
+          const double observed = picture[3 * p] / 255.0;
+          const double difference = std::abs(observed - expected);
+          sum += difference;
+          off += !(difference <= 0.1) ? 1 : 0;
+          if (alpha->GetComponent(static_cast<vtkIdType>(p), 0) > 0.01)
+          {
+            ++drawn;
+            drawnGrey += expected;
+          }
         }
+        const double mean = sizesAgree ? sum / pixels : std::nan("");
+        const double offShare = sizesAgree ? double(off) / pixels : std::nan("");
+        const double meanGrey = drawn ? drawnGrey / drawn : std::nan("");
+        const double meanLimit = precomputed ? 0.02 : 0.01;
+        const double offLimit = precomputed ? 0.05 : 0.02;
+        const bool caseOk = mean <= meanLimit && offShare <= offLimit && meanGrey < 0.97 &&
+          drawn >= 0.15 * pixels && mapper->GetCompositeOcclusionPrecomputed() == precomputed;
+        std::printf("%s%s, %s: mean |mapper - reference| %.4f, %.2f%% of pixels off by > 0.1, "
+                    "%zu drawn pixels of mean grey %.3f: %s\n",
+          precomputed ? "precomputed, " : "per sample, ",
+          Parameters::CompositeOcclusionModelToString(model),
+          Parameters::SamplingModeToString(sampling), mean, 100.0 * offShare, drawn, meanGrey,
+          caseOk ? "ok" : "FAILED");
+        ok = ok && caseOk;
       }
-      const double mean = sizesAgree ? sum / pixels : std::nan("");
-      const double offShare = sizesAgree ? double(off) / pixels : std::nan("");
-      const double meanGrey = drawn ? drawnGrey / drawn : std::nan("");
-      const bool caseOk =
-        mean <= 0.01 && offShare <= 0.02 && meanGrey < 0.97 && drawn >= 0.15 * pixels;
-      std::printf("%s, %s: mean |mapper - reference| %.4f, %.2f%% of pixels off by > 0.1, "
-                  "%zu drawn pixels of mean grey %.3f: %s\n",
-        Parameters::CompositeOcclusionModelToString(model),
-        Parameters::SamplingModeToString(sampling), mean, 100.0 * offShare, drawn, meanGrey,
-        caseOk ? "ok" : "FAILED");
-      ok = ok && caseOk;
     }
   }
   return ok ? 0 : 1;

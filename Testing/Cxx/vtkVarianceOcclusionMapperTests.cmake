@@ -23,6 +23,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperLightingTerms.cxx
   TestVarianceOcclusionMapperShaderDialect.cxx
   TestVarianceOcclusionMapperCompositeReference.cxx
+  TestVarianceOcclusionMapperCompositeVolume.cxx
   TestVarianceOcclusionMapperUserObjects.cxx
   TestVarianceOcclusionMapperTranslucentCrossings.cxx
   TestVarianceOcclusionMapperFidelityNoisy.cxx

@@ -1,0 +1,732 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkVarianceOcclusionAmbientVolume.h"
+
+#include "vtkVarianceOcclusionFrameUniforms.h"
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionOpenGL.h"
+#include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionShaderFunctions.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkTextureObject.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <glm/gtc/packing.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+VTK_ABI_NAMESPACE_BEGIN
+vtkStandardNewMacro(vtkVarianceOcclusionAmbientVolume);
+
+namespace
+{
+using Frame = vtkVarianceOcclusionFrameUniforms;
+using Parameters = vtkVarianceOcclusionParameters;
+namespace glsl = vtkVarianceOcclusionGLSL;
+
+/// One level's moments as floats (four per voxel, zero past the stored
+/// ones), placed on the input's index axes as GL's texture reads it:
+/// linear between voxel centres, zero moments beyond the border.
+struct Level
+{
+  std::vector<float> Moments;
+  int Dims[3] = { 0, 0, 0 };
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Spacing[3] = { 1.0, 1.0, 1.0 };
+
+  bool Copy(vtkImageData* image)
+  {
+    vtkDataArray* moments = image ? image->GetPointData()->GetArray("Moments") : nullptr;
+    if (!moments)
+    {
+      return false;
+    }
+    image->GetDimensions(this->Dims);
+    image->GetOrigin(this->Origin);
+    image->GetSpacing(this->Spacing);
+    const vtkIdType n = moments->GetNumberOfTuples();
+    const int stored = moments->GetNumberOfComponents();
+    const int kept = std::min(stored, 4);
+    auto* floats = vtkFloatArray::SafeDownCast(moments);
+    auto* halves = vtkUnsignedShortArray::SafeDownCast(moments);
+    if (!floats && !halves)
+    {
+      return false;
+    }
+    this->Moments.assign(static_cast<size_t>(n) * 4, 0.0f);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType t = begin; t < end; ++t)
+        {
+          for (int c = 0; c < kept; ++c)
+          {
+            this->Moments[4 * t + c] = floats
+              ? floats->GetValue(t * stored + c)
+              : glm::unpackHalf1x16(static_cast<glm::uint16>(halves->GetValue(t * stored + c)));
+          }
+        }
+      });
+    return true;
+  }
+
+  glm::vec4 Sample(const glm::dvec3& x) const
+  {
+    int i0[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = (x[a] - this->Origin[a]) / this->Spacing[a];
+      const double floor = std::floor(c);
+      // Far outside, every tap is border; keep the index in int range.
+      i0[a] = static_cast<int>(std::max(-2.0, std::min(floor, static_cast<double>(this->Dims[a]))));
+      f[a] = c - floor;
+    }
+    glm::vec4 sum(0.0f);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      int index[3];
+      double weight = 1.0;
+      bool inside = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        const int upper = (corner >> a) & 1;
+        index[a] = i0[a] + upper;
+        weight *= upper ? f[a] : 1.0 - f[a];
+        inside = inside && index[a] >= 0 && index[a] < this->Dims[a];
+      }
+      if (inside && weight > 0.0)
+      {
+        const size_t t =
+          (static_cast<size_t>(index[2]) * this->Dims[1] + index[1]) * this->Dims[0] + index[0];
+        sum += static_cast<float>(weight) *
+          glm::vec4(this->Moments[4 * t], this->Moments[4 * t + 1], this->Moments[4 * t + 2],
+            this->Moments[4 * t + 3]);
+      }
+    }
+    return sum;
+  }
+};
+
+/// The rendered scalars' component at continuous index coordinates,
+/// trilinear with the edges clamped, as VTK's volume texture reads it.
+template <typename ArrayT>
+struct Field
+{
+  ArrayT* Array;
+  int Components;
+  int Component;
+  int Dims[3];
+
+  double Voxel(int i, int j, int k) const
+  {
+    i = std::max(0, std::min(i, this->Dims[0] - 1));
+    j = std::max(0, std::min(j, this->Dims[1] - 1));
+    k = std::max(0, std::min(k, this->Dims[2] - 1));
+    const vtkIdType t = (static_cast<vtkIdType>(k) * this->Dims[1] + j) * this->Dims[0] + i;
+    return static_cast<double>(
+      vtk::DataArrayValueRange(this->Array)[t * this->Components + this->Component]);
+  }
+
+  double Sample(const glm::dvec3& c) const
+  {
+    int i0[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double clamped = std::max(0.0, std::min(c[a], static_cast<double>(this->Dims[a] - 1)));
+      i0[a] = std::min(static_cast<int>(std::floor(clamped)), std::max(this->Dims[a] - 2, 0));
+      f[a] = clamped - i0[a];
+    }
+    double sum = 0.0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double weight = 1.0;
+      int index[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        const int upper = (corner >> a) & 1;
+        index[a] = i0[a] + upper;
+        weight *= upper ? f[a] : 1.0 - f[a];
+      }
+      if (weight > 0.0)
+      {
+        sum += weight * this->Voxel(index[0], index[1], index[2]);
+      }
+    }
+    return sum;
+  }
+};
+
+/// The occlusion of one voxel, as vtkVarianceOcclusionAmbient.glsl
+/// estimates it for a composite sample there.
+struct Estimator
+{
+  const Frame& U;
+  const std::vector<Level>& Levels;
+  const std::vector<float>* OpacityTable;
+
+  float Estimate(const glm::vec4& m, float t) const
+  {
+    if (this->U.OpacityMap)
+    {
+      return glsl::vo_opacityMapFraction(
+        m.x, this->U.MapNormalization[0], this->U.MapNormalization[1]);
+    }
+    return this->U.Estimator == Parameters::EstimatorChebyshev
+      ? glsl::vo_chebyshevBound(glm::vec2(m), t, this->U.MinimumVariance, this->U.VarianceNoise)
+      : glsl::vo_fourMomentEstimate(m, t, this->U.MomentBias, this->U.EstimatorBlend);
+  }
+
+  float AlongPath(float fraction, const glm::vec4& m, float length) const
+  {
+    if (!this->U.OpacityMap)
+    {
+      return fraction;
+    }
+    const float meanSquare = glsl::vo_opacityMapMeanSquare(
+      glm::vec2(m), this->U.MapNormalization[0], this->U.MapNormalization[1]);
+    return glsl::vo_opacityPathOcclusion(fraction, meanSquare, length, this->U.OpacityUnitDistance);
+  }
+
+  /// The fraction along one cone from x; with @a plane, less the share of
+  /// the tangent plane across normal n filled by @a fill.
+  float Cone(const glm::dvec3& x, const glm::vec3& axis, const glm::vec3& n, float t, bool plane,
+    float fill) const
+  {
+    float cone = 0.0f;
+    for (int i = 0; i < this->U.OcclusionLevels; ++i)
+    {
+      const float sigma = this->U.LevelSigma[i];
+      const float s = glsl::vo_coneDistance(this->U.NumberOfCones, sigma);
+      const glm::vec4 m = this->Levels[i].Sample(x + glm::dvec3(axis) * static_cast<double>(s));
+      float f = this->Estimate(m, t);
+      if (plane)
+      {
+        f = glsl::vo_beyondFilledTangentPlane(f, s * glm::dot(axis, n), sigma, fill);
+      }
+      f = this->AlongPath(f, m, i == 0 ? s : 0.5f * s);
+      cone = glsl::vo_accumulateCone(cone, f);
+    }
+    return cone;
+  }
+
+  float Cones(const glm::dvec3& x, const glm::vec3& n, float t, bool plane, float fill) const
+  {
+    const int count = this->U.NumberOfCones;
+    float occlusion = 0.0f;
+    for (int k = 0; k < count; ++k)
+    {
+      const glm::vec3 axis = glsl::vo_coneAxis(n, k, count);
+      occlusion += glsl::vo_coneWeight(k, count) * this->Cone(x, axis, n, t, plane, fill);
+    }
+    return occlusion;
+  }
+
+  float AlongNormal(const glm::dvec3& x, const glm::vec3& n, float t) const
+  {
+    const bool maximum = this->U.CombineMode == Parameters::CombineMaximum;
+    float combined = 0.0f;
+    int used = 0;
+    for (int i = 0; i < this->U.OcclusionLevels; ++i)
+    {
+      const float offset = this->U.OffsetScale * this->U.LevelSigma[i];
+      const glm::vec4 m = this->Levels[i].Sample(x + glm::dvec3(n) * static_cast<double>(offset));
+      const float o = this->AlongPath(this->Estimate(m, t), m, offset);
+      combined = glsl::vo_combineLevels(combined, o, maximum);
+      ++used;
+    }
+    return glsl::vo_combinedOcclusion(combined, used, maximum);
+  }
+
+  float Opacity(double value) const
+  {
+    const std::vector<float>& table = *this->OpacityTable;
+    const int n = static_cast<int>(table.size());
+    if (n == 0)
+    {
+      return 1.0f;
+    }
+    const double width =
+      std::max(static_cast<double>(this->U.ColorRange[1]) - this->U.ColorRange[0], 1e-30);
+    const double u = std::max(0.0, std::min(1.0, (value - this->U.ColorRange[0]) / width));
+    const double c = std::max(0.0, std::min(u * n - 0.5, n - 1.0));
+    const int i = std::min(static_cast<int>(c), n - 1);
+    const int j = std::min(i + 1, n - 1);
+    const double f = c - i;
+    return static_cast<float>((1.0 - f) * table[i] + f * table[j]);
+  }
+
+  /// @a gradient is along the unrotated frame's axes, the frame the cones'
+  /// ring is laid out in.
+  float Voxel(const glm::dvec3& x, double value, const glm::dvec3& gradient) const
+  {
+    const double thresholdValue =
+      this->U.CompositeThresholdMode == Parameters::CompositeThresholdSampleValue
+      ? value
+      : static_cast<double>(this->U.CompositeThreshold);
+    const float t = static_cast<float>(
+      (thresholdValue - this->U.MapNormalization[0]) * this->U.MapNormalization[1]);
+    const double length = glm::length(gradient);
+    const bool cones = this->U.Sampling == Parameters::SamplingCones;
+    if (!(length > 1e-12))
+    {
+      // No surface here: the whole sphere, as two hemispheres.
+      const glm::vec3 up(0.0f, 0.0f, 1.0f);
+      return cones
+        ? 0.5f * (this->Cones(x, up, t, false, 1.0f) + this->Cones(x, -up, t, false, 1.0f))
+        : 0.5f * (this->AlongNormal(x, up, t) + this->AlongNormal(x, -up, t));
+    }
+    const glm::vec3 n = glm::vec3(-gradient / length);
+    if (!cones)
+    {
+      return this->AlongNormal(x, n, t);
+    }
+    const float fill = this->U.OpacityMap ? this->Opacity(value) : 1.0f;
+    return this->Cones(x, n, t, true, fill);
+  }
+};
+
+/// Where VTK's ray caster may draw: the lattice voxels whose neighbourhood
+/// (the eight lattice cells around them, which a sample reading them lies
+/// in) holds a value of nonzero scalar opacity. The others are never read by
+/// a sample that is drawn, and are not computed.
+struct Visibility
+{
+  std::vector<double> X, Y; // the opacity function's nodes
+  bool Clamping = true;
+  double Margin = 0.0; // VTK reads the function through a table: a texel's spread
+
+  void Copy(vtkPiecewiseFunction* function, double low, double high)
+  {
+    const int n = function->GetSize();
+    this->X.resize(n);
+    this->Y.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      double node[4];
+      function->GetNodeValue(i, node);
+      this->X[i] = node[0];
+      this->Y[i] = node[1];
+    }
+    this->Clamping = function->GetClamping() != 0;
+    this->Margin = (high - low) / 256.0;
+  }
+
+  /// Whether the function exceeds 0 anywhere in [low, high]: between nodes
+  /// it is monotonic (midpoint and sharpness included), so its maximum
+  /// lies at a node or an end.
+  bool Opaque(double low, double high) const
+  {
+    const size_t n = this->X.size();
+    if (n == 0)
+    {
+      return false;
+    }
+    low -= this->Margin;
+    high += this->Margin;
+    const auto at = [&](double v)
+    {
+      if (v <= this->X.front())
+      {
+        return this->Clamping || v == this->X.front() ? this->Y.front() : 0.0;
+      }
+      if (v >= this->X.back())
+      {
+        return this->Clamping || v == this->X.back() ? this->Y.back() : 0.0;
+      }
+      const size_t i = std::upper_bound(this->X.begin(), this->X.end(), v) - this->X.begin();
+      // Nonzero somewhere between the two nodes when either is.
+      return std::max(this->Y[i - 1], this->Y[i]);
+    };
+    if (at(low) > 0.0 || at(high) > 0.0)
+    {
+      return true;
+    }
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (this->X[i] >= low && this->X[i] <= high && this->Y[i] > 0.0)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+/// Per lattice voxel: the range of the rendered values around it, within
+/// one lattice spacing along each axis, and its occlusion.
+struct BuildWorker
+{
+  template <typename ArrayT>
+  void Ranges(ArrayT* array, vtkImageData* field, int component, const Level& lattice,
+    std::vector<float>& low, std::vector<float>& high)
+  {
+    Field<ArrayT> f{ array, array->GetNumberOfComponents(), component, { 0, 0, 0 } };
+    field->GetDimensions(f.Dims);
+    double origin[3], spacing[3];
+    field->GetOrigin(origin);
+    field->GetSpacing(spacing);
+    const int nx = lattice.Dims[0], ny = lattice.Dims[1], nz = lattice.Dims[2];
+    low.resize(static_cast<size_t>(nx) * ny * nz);
+    high.resize(low.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType row = begin; row < end; ++row)
+        {
+          const int j = static_cast<int>(row % ny);
+          const int k = static_cast<int>(row / ny);
+          for (int i = 0; i < nx; ++i)
+          {
+            const int voxel[3] = { i, j, k };
+            int from[3], to[3];
+            for (int a = 0; a < 3; ++a)
+            {
+              const double x = lattice.Origin[a] + voxel[a] * lattice.Spacing[a];
+              const double c = (x - origin[a]) / spacing[a];
+              const double reach = std::abs(lattice.Spacing[a] / spacing[a]);
+              from[a] = std::max(0, static_cast<int>(std::floor(c - reach)));
+              to[a] = std::min(f.Dims[a] - 1, static_cast<int>(std::ceil(c + reach)));
+            }
+            double lo = std::numeric_limits<double>::infinity();
+            double hi = -lo;
+            for (int z = from[2]; z <= to[2]; ++z)
+            {
+              for (int y = from[1]; y <= to[1]; ++y)
+              {
+                for (int x = from[0]; x <= to[0]; ++x)
+                {
+                  const double v = f.Voxel(x, y, z);
+                  lo = std::min(lo, v);
+                  hi = std::max(hi, v);
+                }
+              }
+            }
+            const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
+            low[t] = static_cast<float>(lo);
+            high[t] = static_cast<float>(hi);
+          }
+        }
+      });
+  }
+
+  template <typename ArrayT>
+  void operator()(ArrayT* array, const Estimator& estimator, vtkImageData* field, int component,
+    const Level& lattice, const unsigned char* wanted, unsigned char* computed, float* out)
+  {
+    Field<ArrayT> f{ array, array->GetNumberOfComponents(), component, { 0, 0, 0 } };
+    field->GetDimensions(f.Dims);
+    double origin[3], spacing[3];
+    field->GetOrigin(origin);
+    field->GetSpacing(spacing);
+    const int nx = lattice.Dims[0], ny = lattice.Dims[1], nz = lattice.Dims[2];
+    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType row = begin; row < end; ++row)
+        {
+          const int j = static_cast<int>(row % ny);
+          const int k = static_cast<int>(row / ny);
+          for (int i = 0; i < nx; ++i)
+          {
+            const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
+            if (computed[t] || !wanted[t])
+            {
+              continue;
+            }
+            const glm::dvec3 x(lattice.Origin[0] + i * lattice.Spacing[0],
+              lattice.Origin[1] + j * lattice.Spacing[1],
+              lattice.Origin[2] + k * lattice.Spacing[2]);
+            glm::dvec3 c;
+            for (int a = 0; a < 3; ++a)
+            {
+              c[a] = (x[a] - origin[a]) / spacing[a];
+            }
+            // The shader's vo_outwardNormal: one data voxel each way.
+            glm::dvec3 gradient;
+            for (int a = 0; a < 3; ++a)
+            {
+              glm::dvec3 step(0.0);
+              step[a] = 1.0;
+              gradient[a] =
+                (f.Sample(c + step) - f.Sample(c - step)) / (2.0 * std::abs(spacing[a]));
+            }
+            out[t] = estimator.Voxel(x, f.Sample(c), gradient);
+            computed[t] = 1;
+          }
+        }
+      });
+  }
+};
+
+struct RangeDispatch
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, vtkImageData* field, int component, const Level& lattice,
+    std::vector<float>& low, std::vector<float>& high)
+  {
+    BuildWorker().Ranges(array, field, component, lattice, low, high);
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+class vtkVarianceOcclusionAmbientVolume::vtkInternals
+{
+public:
+  std::vector<Level> Levels;
+  std::vector<double> Signature; // of what the computed voxels were computed with
+  std::vector<unsigned char> Computed;
+  std::vector<unsigned char> Wanted;
+  // The value range around each lattice voxel, and what it was taken from.
+  std::vector<float> Low, High;
+  std::vector<double> RangeSignature;
+  bool Uploaded = false;
+};
+
+//------------------------------------------------------------------------------
+vtkVarianceOcclusionAmbientVolume::vtkVarianceOcclusionAmbientVolume()
+  : Internals(new vtkInternals)
+{
+}
+vtkVarianceOcclusionAmbientVolume::~vtkVarianceOcclusionAmbientVolume() = default;
+
+//------------------------------------------------------------------------------
+std::vector<double> vtkVarianceOcclusionAmbientVolume::Signature(const Inputs& inputs)
+{
+  const Frame& u = *inputs.Frame;
+  vtkVarianceOcclusionMap* map = inputs.Map;
+  // Pointers and times count as numbers: a new object or a modified one
+  // rebuilds.
+  std::vector<double> s = { static_cast<double>(reinterpret_cast<std::uintptr_t>(map)),
+    static_cast<double>(map->GetNumberOfBuilds()),
+    static_cast<double>(reinterpret_cast<std::uintptr_t>(inputs.Field)),
+    static_cast<double>(reinterpret_cast<std::uintptr_t>(inputs.Scalars)),
+    static_cast<double>(inputs.Scalars->GetMTime()), static_cast<double>(inputs.Component),
+    static_cast<double>(u.OcclusionLevels), static_cast<double>(u.OffsetScale),
+    static_cast<double>(u.CombineMode), static_cast<double>(u.Estimator),
+    static_cast<double>(u.EstimatorBlend), static_cast<double>(u.Sampling),
+    static_cast<double>(u.NumberOfCones), static_cast<double>(u.MomentBias),
+    static_cast<double>(u.MinimumVariance), static_cast<double>(u.VarianceNoise),
+    static_cast<double>(u.MapNormalization[0]), static_cast<double>(u.MapNormalization[1]),
+    static_cast<double>(u.OpacityMap), static_cast<double>(u.CompositeThresholdMode) };
+  // The threshold, the unit distance and the opacity table matter only
+  // where they are read.
+  if (u.OpacityMap)
+  {
+    s.push_back(u.OpacityUnitDistance);
+    if (u.Sampling == Parameters::SamplingCones && inputs.OpacityTable)
+    {
+      s.push_back(u.ColorRange[0]);
+      s.push_back(u.ColorRange[1]);
+      s.insert(s.end(), inputs.OpacityTable->begin(), inputs.OpacityTable->end());
+    }
+  }
+  else if (u.CompositeThresholdMode != Parameters::CompositeThresholdSampleValue)
+  {
+    s.push_back(u.CompositeThreshold);
+  }
+  for (int i = 0; i < u.OcclusionLevels; ++i)
+  {
+    s.push_back(u.LevelSigma[i]);
+  }
+  return s;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = *inputs.Frame;
+  std::vector<double> signature = this->Signature(inputs);
+  if (!this->Volume || signature != in.Signature)
+  {
+    in.Signature.clear();
+    in.Levels.assign(std::max(u.OcclusionLevels, 1), Level());
+    for (int i = 0; i < static_cast<int>(in.Levels.size()); ++i)
+    {
+      if (!in.Levels[i].Copy(inputs.Map->GetLevel(i)))
+      {
+        vtkErrorMacro("The occlusion map has no level " << i << " on the CPU to precompute the "
+                                                        << "composite occlusion from.");
+        in.Levels.clear();
+        this->Volume = nullptr;
+        return false;
+      }
+    }
+    const Level& lattice = in.Levels[0];
+    const vtkIdType count =
+      static_cast<vtkIdType>(lattice.Dims[0]) * lattice.Dims[1] * lattice.Dims[2];
+    vtkNew<vtkFloatArray> values;
+    values->SetName("Occlusion");
+    values->SetNumberOfTuples(count);
+    values->FillValue(0.0f);
+    this->Volume = vtkSmartPointer<vtkImageData>::New();
+    this->Volume->SetDimensions(lattice.Dims);
+    this->Volume->SetOrigin(lattice.Origin);
+    this->Volume->SetSpacing(lattice.Spacing);
+    this->Volume->GetPointData()->SetScalars(values);
+    in.Computed.assign(count, 0);
+    in.Signature = std::move(signature);
+  }
+  const Level& lattice = in.Levels[0];
+  const size_t count = in.Computed.size();
+
+  // The voxels a drawn sample may read; all of them without the function.
+  in.Wanted.assign(count, 1);
+  if (inputs.ScalarOpacity)
+  {
+    const std::vector<double> rangeSignature = { static_cast<double>(
+                                                   reinterpret_cast<std::uintptr_t>(inputs.Field)),
+      static_cast<double>(reinterpret_cast<std::uintptr_t>(inputs.Scalars)),
+      static_cast<double>(inputs.Scalars->GetMTime()), static_cast<double>(inputs.Component),
+      static_cast<double>(lattice.Dims[0]), static_cast<double>(lattice.Dims[1]),
+      static_cast<double>(lattice.Dims[2]), lattice.Origin[0], lattice.Origin[1], lattice.Origin[2],
+      lattice.Spacing[0], lattice.Spacing[1], lattice.Spacing[2] };
+    if (rangeSignature != in.RangeSignature || in.Low.size() != count)
+    {
+      RangeDispatch ranges;
+      if (!vtkArrayDispatch::Dispatch::Execute(
+            inputs.Scalars, ranges, inputs.Field, inputs.Component, lattice, in.Low, in.High))
+      {
+        ranges(inputs.Scalars, inputs.Field, inputs.Component, lattice, in.Low, in.High);
+      }
+      in.RangeSignature = rangeSignature;
+    }
+    Visibility visibility;
+    visibility.Copy(inputs.ScalarOpacity, inputs.ScalarRange[0], inputs.ScalarRange[1]);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType t = begin; t < end; ++t)
+        {
+          in.Wanted[t] = visibility.Opaque(in.Low[t], in.High[t]) ? 1 : 0;
+        }
+      });
+  }
+  vtkIdType missing = 0;
+  for (size_t t = 0; t < count; ++t)
+  {
+    missing += in.Wanted[t] && !in.Computed[t] ? 1 : 0;
+  }
+  this->NumberOfVoxelsComputed = missing;
+  if (missing == 0)
+  {
+    return true;
+  }
+  float* out =
+    vtkFloatArray::SafeDownCast(this->Volume->GetPointData()->GetScalars())->GetPointer(0);
+  static const std::vector<float> noTable;
+  const Estimator estimator{ u, in.Levels, inputs.OpacityTable ? inputs.OpacityTable : &noTable };
+  BuildWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(inputs.Scalars, worker, estimator, inputs.Field,
+        inputs.Component, lattice, in.Wanted.data(), in.Computed.data(), out))
+  {
+    worker(inputs.Scalars, estimator, inputs.Field, inputs.Component, lattice, in.Wanted.data(),
+      in.Computed.data(), out);
+  }
+  this->Volume->Modified();
+  in.Uploaded = false;
+  ++this->NumberOfBuilds;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionAmbientVolume::Upload(vtkOpenGLRenderWindow* window)
+{
+  if (!this->Texture)
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  int dims[3];
+  this->Volume->GetDimensions(dims);
+  const int maximumSize = vtkTextureObject::GetMaximumTextureSize3D(window);
+  if (maximumSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maximumSize)
+  {
+    vtkErrorMacro("The composite occlusion volume is " << dims[0] << " x " << dims[1] << " x "
+                                                       << dims[2]
+                                                       << ", larger than this GL's 3-D texture "
+                                                          "limit of "
+                                                       << maximumSize << ".");
+    return false;
+  }
+  vtkTextureObject* texture = this->Texture;
+  texture->SetContext(window);
+  texture->SetInternalFormat(GL_R32F);
+  texture->SetFormat(GL_RED);
+  texture->SetDataType(GL_FLOAT);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT,
+        this->Volume->GetPointData()->GetScalars()->GetVoidPointer(0)))
+  {
+    vtkErrorMacro("Could not upload the composite occlusion volume to the GPU.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionAmbientVolume::Update(const Inputs& inputs, vtkOpenGLRenderWindow* window)
+{
+  if (!inputs.Frame || !inputs.Map || !inputs.Field || !inputs.Scalars)
+  {
+    vtkErrorMacro("The composite occlusion volume needs a frame, a map and the rendered scalars.");
+    return false;
+  }
+  if (!this->Build(inputs))
+  {
+    return false;
+  }
+  vtkInternals& in = *this->Internals;
+  const bool onWindow =
+    this->Texture && this->Texture->GetContext() == window && this->Texture->GetHandle() != 0;
+  if (!in.Uploaded || !onWindow)
+  {
+    in.Uploaded = this->Upload(window);
+  }
+  return in.Uploaded;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionAmbientVolume::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->Internals->Uploaded = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionAmbientVolume::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  int dims[3] = { 0, 0, 0 };
+  if (this->Volume)
+  {
+    this->Volume->GetDimensions(dims);
+  }
+  os << indent << "Dimensions: " << dims[0] << " x " << dims[1] << " x " << dims[2] << "\n";
+  os << indent << "NumberOfBuilds: " << this->NumberOfBuilds << "\n";
+  os << indent << "NumberOfVoxelsComputed: " << this->NumberOfVoxelsComputed << "\n";
+  os << indent << "Uploaded: " << (this->Internals->Uploaded ? "yes" : "no") << "\n";
+}
+VTK_ABI_NAMESPACE_END

@@ -1,0 +1,140 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkVarianceOcclusionAmbientVolume
+ * @brief   The composite blend mode's ambient occlusion, precomputed per voxel.
+ *
+ * A composite sample that estimates its own occlusion pays for every cone
+ * and level lookup, on every sample of every ray. This volume holds that
+ * estimate once per voxel of the map's level 0 lattice, so that a sample
+ * reads one texture instead and needs no normal for it. Each voxel is
+ * evaluated as a sample there would be: the outward normal from central
+ * differences of the rendered scalars (one data voxel each way), the
+ * composite threshold (the frame's fixed one, or the voxel's own value),
+ * the cones or the paper's levels along the normal, the estimators of
+ * vtkVarianceOcclusionBounds.glsl and the cone geometry of
+ * vtkVarianceOcclusionCones.glsl, both compiled here as C++, and, for an
+ * opacity map, the tangent plane filled with the voxel's own scalar
+ * opacity. A voxel without a gradient (a plateau) has no tangent plane:
+ * it takes the mean of the cones of both hemispheres about its index z
+ * axis, the whole sphere around it.
+ *
+ * It is rebuilt only when what it reads changes: the map's build, the
+ * rendered scalars, the occlusion parameters, the threshold, and, for an
+ * opacity map, the opacity table (GetNumberOfBuilds lets tests check).
+ * The light, the camera and the color transfer function never rebuild it.
+ * The build runs on the CPU with vtkSMPTools from the map's CPU levels; the
+ * values are uploaded as one float channel with linear filtering, edges
+ * clamped.
+ *
+ * Derivation and measurements: docs/performance.md, docs/fidelity.md.
+ *
+ * @sa vtkVarianceOcclusionVolumeMapper vtkVarianceOcclusionMap
+ */
+
+#ifndef vtkVarianceOcclusionAmbientVolume_h
+#define vtkVarianceOcclusionAmbientVolume_h
+
+#include "vtkObject.h"
+#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkSmartPointer.h"                     // For the volume
+#include "vtkVarianceOcclusionABINamespace.h"    // For VTK_ABI_NAMESPACE_BEGIN
+
+#include <memory> // For std::unique_ptr
+#include <vector> // For the opacity table and the signature
+
+VTK_ABI_NAMESPACE_BEGIN
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
+class vtkTextureObject;
+class vtkVarianceOcclusionMap;
+class vtkWindow;
+struct vtkVarianceOcclusionFrameUniforms;
+
+class VTKRENDERINGVARIANCEOCCLUSION_EXPORT vtkVarianceOcclusionAmbientVolume : public vtkObject
+{
+public:
+  static vtkVarianceOcclusionAmbientVolume* New();
+  vtkTypeMacro(vtkVarianceOcclusionAmbientVolume, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * What a build reads: the frame's parameters (its levels, threshold and
+   * estimator as the shader gets them), the map with its CPU levels, the
+   * image whose point scalars VTK renders (the normals' field, on the
+   * map's index axes) and its component, and the scalar opacity table of
+   * the frame's ColorRange (the color table's alpha, read for an opacity
+   * map's tangent plane).
+   */
+  struct Inputs
+  {
+    const vtkVarianceOcclusionFrameUniforms* Frame = nullptr;
+    vtkVarianceOcclusionMap* Map = nullptr;
+    vtkImageData* Field = nullptr;
+    vtkDataArray* Scalars = nullptr;
+    int Component = 0;
+    const std::vector<float>* OpacityTable = nullptr;
+    /// The scalar opacity function of the rendered component and the
+    /// scalars' range: voxels that only samples of zero opacity read are
+    /// not computed. nullptr computes every voxel.
+    vtkPiecewiseFunction* ScalarOpacity = nullptr;
+    double ScalarRange[2] = { 0.0, 1.0 };
+  };
+
+  /**
+   * Builds the volume when what it reads has changed since the last build,
+   * and uploads it to @a window, whose context must be current. False, with
+   * an error, when the map has no CPU levels or the volume cannot be
+   * uploaded.
+   */
+  bool Update(const Inputs& inputs, vtkOpenGLRenderWindow* window);
+
+  /**
+   * The texture of the last build, on the map's level 0 lattice.
+   */
+  vtkTextureObject* GetTexture() { return this->Texture; }
+
+  /**
+   * The values of the last build, as an image on the map's level 0 lattice
+   * (in the input's unrotated frame) with the float point array "Occlusion".
+   */
+  vtkImageData* GetVolume() { return this->Volume; }
+
+  /**
+   * Updates that computed voxels, since creation, and the voxels the last
+   * Update computed (0 when nothing it reads had changed).
+   */
+  int GetNumberOfBuilds() { return this->NumberOfBuilds; }
+  vtkIdType GetNumberOfVoxelsComputed() { return this->NumberOfVoxelsComputed; }
+
+  /**
+   * Releases the texture; the next Update uploads the volume again.
+   */
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkVarianceOcclusionAmbientVolume();
+  ~vtkVarianceOcclusionAmbientVolume() override;
+
+  bool Build(const Inputs& inputs);
+  bool Upload(vtkOpenGLRenderWindow* window);
+  std::vector<double> Signature(const Inputs& inputs);
+
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkSmartPointer<vtkImageData> Volume;
+  int NumberOfBuilds = 0;
+  vtkIdType NumberOfVoxelsComputed = 0;
+
+private:
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+
+  vtkVarianceOcclusionAmbientVolume(const vtkVarianceOcclusionAmbientVolume&) = delete;
+  void operator=(const vtkVarianceOcclusionAmbientVolume&) = delete;
+};
+
+VTK_ABI_NAMESPACE_END
+#endif
+// VTK-HeaderTest-Exclude: vtkVarianceOcclusionAmbientVolume.h

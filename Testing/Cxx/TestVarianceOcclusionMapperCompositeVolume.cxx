@@ -1,0 +1,277 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The composite blend mode's precomputed occlusion volume
+// (vtkVarianceOcclusionAmbientVolume) against an analytic half-space, and
+// its rebuild rules.
+//
+// The oracle. A volume of 0 and 255, filled below the plane z = planeZ, with
+// an opacity function whose threshold (the lowest value above opacity 0.05)
+// lies between the two; the paper's sampling along the normal, the
+// four-moment midpoint estimator, which is exact for two materials at any
+// threshold. A level then holds, at its voxel centres, the filled fraction
+// Phi(-d / sigma) at signed distance d above the plane (within 0.0062, see
+// vtkVarianceOcclusionTestHalfSpace.h), and GL interpolates it linearly
+// between them. The expected occlusion of a lattice voxel is therefore
+// known without the shipped formula: the maximum over the levels of that
+// interpolated fraction at the voxel moved by OffsetScale * sigma along
+// +z, the outward normal, where the data has a gradient (the layer next to
+// the plane); the mean of the two ways along z where it has none (a
+// plateau: no surface, the whole sphere). Tolerance 0.01, the map's own
+// step-response bound; sampling at 1.1 times the offset fails it (checked
+// below). Voxels whose neighbourhood holds only empty space, which no drawn
+// sample reads, are not computed and must hold 0.
+//
+// The rules: the camera, the light and the colors never rebuild the
+// volume; a threshold that moves, an occlusion parameter, or opacity that
+// reveals new material do; view-dependent occlusion and
+// PrecomputeCompositeOcclusionOff go back to the per-sample estimate. NaN
+// fails.
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace
+{
+double Phi(double x)
+{
+  return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
+
+/// The filled fraction level @a level of @a map holds at height z, GL's
+/// linear interpolation between its voxel centres of Phi(-d / sigma); false
+/// where z lies outside its first and last centres.
+bool LevelFraction(vtkVarianceOcclusionMap* map, int level, double z, double planeZ, double& f)
+{
+  vtkImageData* image = map->GetLevel(level);
+  double origin[3], spacing[3];
+  int dims[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  image->GetDimensions(dims);
+  const double c = (z - origin[2]) / spacing[2];
+  if (!(c >= 0.0 && c <= dims[2] - 1))
+  {
+    return false;
+  }
+  const int k = std::min(static_cast<int>(std::floor(c)), dims[2] - 2);
+  const double t = c - k;
+  const double sigma = map->GetLevelSigma(level);
+  const auto at = [&](int i) { return Phi(-(origin[2] + i * spacing[2] - planeZ) / sigma); };
+  f = (1.0 - t) * at(k) + t * at(k + 1);
+  return true;
+}
+
+/// The oracle's occlusion along one way (+1 or -1 along z) from height z.
+bool AlongZ(vtkVarianceOcclusionMap* map, int levels, double scale, double z, double way,
+  double planeZ, double& occlusion)
+{
+  occlusion = 0.0;
+  for (int level = 0; level < levels; ++level)
+  {
+    double f = 0.0;
+    if (!LevelFraction(map, level, z + way * scale * map->GetLevelSigma(level), planeZ, f))
+    {
+      return false;
+    }
+    occlusion = std::max(occlusion, f);
+  }
+  return true;
+}
+}
+
+int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
+{
+  const int n = 48;
+  const double h = 2.0 / (n - 1);
+  const int filledLayers = 21; // z index 0..20 filled: layer 20 lies on the lattice
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-1.0, -1.0, -1.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* values = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int k = 0; k < n; ++k)
+  {
+    std::fill_n(values + static_cast<size_t>(k) * n * n, n * n, k < filledLayers ? 255 : 0);
+  }
+  const double planeZ = -1.0 + (filledLayers - 0.5) * h;
+
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(100.0, 0.0);
+  opacity->AddPoint(160.0, 1.0);
+  opacity->AddPoint(255.0, 1.0);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.9, 0.8, 0.7);
+  color->AddRGBPoint(255.0, 1.0, 1.0, 1.0);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetBlendModeToComposite();
+  mapper->SetMapBuildModeToCPU();
+  vtkVarianceOcclusionParameters* parameters = mapper->GetOcclusionParameters();
+  parameters->SetOcclusionSamplingToNormal();
+  parameters->SetOcclusionEstimator(vtkVarianceOcclusionParameters::EstimatorFourMomentMidpoint);
+  const double offsetScale = 1.0;
+  parameters->SetOcclusionOffsetScale(offsetScale);
+  // Two levels: the coarser ones span the whole volume in a few voxels,
+  // where few lattice voxels would see only interior centres.
+  parameters->SetNumberOfOcclusionLevels(2);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetPosition(-0.5, 0.8, 1.0);
+  renderer->AddLight(light);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(64, 64);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(30.0);
+  window->Render();
+
+  bool ok = true;
+  const auto check = [&](bool condition, const char* what)
+  {
+    std::printf("%s: %s\n", what, condition ? "ok" : "FAILED");
+    ok = ok && condition;
+  };
+  check(mapper->GetCompositeOcclusionPrecomputed(), "the first frame reads the volume");
+
+  // The analytic oracle, at the lattice voxels of one column (the plane is
+  // uniform in x and y), and at 1.1 times the offset, which must fail.
+  vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
+  const int levels =
+    std::min(parameters->GetNumberOfOcclusionLevels(), map->GetNumberOfBuiltLevels());
+  vtkImageData* occlusion = mapper->GetCompositeOcclusionVolume();
+  vtkDataArray* computed = occlusion ? occlusion->GetPointData()->GetArray("Occlusion") : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  if (occlusion)
+  {
+    occlusion->GetDimensions(dims);
+    occlusion->GetOrigin(origin);
+    occlusion->GetSpacing(spacing);
+  }
+  check(computed != nullptr && dims[2] > 4, "the volume is on level 0's lattice");
+  double worst = 0.0, worstWide = 0.0, skipped = 0.0;
+  int checked = 0, empty = 0;
+  for (int k = 0; computed && k < dims[2]; ++k)
+  {
+    const double z = origin[2] + k * spacing[2];
+    const vtkIdType voxel =
+      (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
+    const double value = computed->GetComponent(voxel, 0);
+    // Within a lattice spacing of filled data a drawn sample may read it.
+    const bool read = z - spacing[2] <= -1.0 + (filledLayers - 1) * h;
+    if (!read)
+    {
+      skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
+      ++empty;
+      continue;
+    }
+    const int layer = static_cast<int>(std::lround((z + 1.0) / h));
+    const bool surface = layer == filledLayers - 1 || layer == filledLayers;
+    for (const double scale : { offsetScale, 1.1 * offsetScale })
+    {
+      double up = 0.0, down = 0.0;
+      const bool inside = AlongZ(map, levels, scale, z, 1.0, planeZ, up) &&
+        (surface || AlongZ(map, levels, scale, z, -1.0, planeZ, down));
+      if (!inside)
+      {
+        continue;
+      }
+      const double expected = surface ? up : 0.5 * (up + down);
+      double& w = scale == offsetScale ? worst : worstWide;
+      w = vtkVarianceOcclusionTest::Worse(w, std::abs(value - expected));
+      checked += scale == offsetScale ? 1 : 0;
+      if (scale == offsetScale)
+      {
+        std::printf("  z %+.3f%s: volume %.4f, analytic %.4f\n", z, surface ? " (surface)" : "",
+          value, expected);
+      }
+    }
+  }
+  std::printf("worst |volume - analytic| %.4f over %d voxels; at 1.1 x the offset %.4f\n", worst,
+    checked, worstWide);
+  check(checked >= 4 && worst <= 0.01, "the volume equals the analytic half-space");
+  check(worstWide > 0.01, "a 10% longer offset fails the same bound");
+  std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
+  check(empty >= 2 && skipped == 0.0, "what no drawn sample reads is not computed");
+
+  // The rules.
+  const int first = mapper->GetNumberOfCompositeOcclusionBuilds();
+  check(first == 1, "one build for the first frame");
+  renderer->GetActiveCamera()->Azimuth(20.0);
+  window->Render();
+  light->SetPosition(0.8, 0.2, 1.0);
+  window->Render();
+  color->AddRGBPoint(128.0, 0.2, 0.5, 0.9);
+  window->Render();
+  check(mapper->GetNumberOfCompositeOcclusionBuilds() == first,
+    "the camera, the light and the colors rebuild nothing");
+  opacity->AddPoint(100.0, 0.0);
+  opacity->AddPoint(60.0, 0.0);
+  window->Render();
+  check(mapper->GetNumberOfCompositeOcclusionBuilds() == first,
+    "opacity that keeps the threshold and reveals nothing rebuilds nothing");
+  opacity->RemovePoint(100.0);
+  opacity->AddPoint(130.0, 0.0);
+  window->Render();
+  check(mapper->GetNumberOfCompositeOcclusionBuilds() == first + 1, "a moved threshold rebuilds");
+  parameters->SetOcclusionOffsetScale(2.0);
+  window->Render();
+  check(
+    mapper->GetNumberOfCompositeOcclusionBuilds() == first + 2, "an occlusion parameter rebuilds");
+  parameters->ViewDependentOcclusionOn();
+  window->Render();
+  check(!mapper->GetCompositeOcclusionPrecomputed(), "view-dependent occlusion is per sample");
+  parameters->ViewDependentOcclusionOff();
+  window->Render();
+  check(mapper->GetCompositeOcclusionPrecomputed() &&
+      mapper->GetNumberOfCompositeOcclusionBuilds() == first + 2,
+    "back from view-dependent occlusion without a build");
+  mapper->PrecomputeCompositeOcclusionOff();
+  window->Render();
+  check(!mapper->GetCompositeOcclusionPrecomputed(), "PrecomputeCompositeOcclusionOff");
+
+  // Every value finite and in [0, 1].
+  bool bounded = computed != nullptr;
+  occlusion = mapper->GetCompositeOcclusionVolume();
+  computed = occlusion ? occlusion->GetPointData()->GetArray("Occlusion") : nullptr;
+  for (vtkIdType t = 0; computed && t < computed->GetNumberOfTuples(); ++t)
+  {
+    const double v = computed->GetComponent(t, 0);
+    bounded = bounded && v >= 0.0 && v <= 1.0;
+  }
+  check(bounded && computed, "every value finite and in [0, 1]");
+  return ok ? 0 : 1;
+}
