@@ -35,7 +35,8 @@ set(shaders
   glsl/vtkVarianceOcclusionRayLoop
   glsl/vtkVarianceOcclusionComposite
   glsl/vtkVarianceOcclusionImpl
-  glsl/vtkVarianceOcclusionMapPassFS)
+  glsl/vtkVarianceOcclusionMapPassFS
+  glsl/vtkVarianceOcclusionAmbientVolumeFS)
 foreach (shader IN LISTS shaders)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/${shader}.glsl"

@@ -6,6 +6,7 @@
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionOpenGL.h"
 #include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionPass.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkArrayDispatch.h"
@@ -13,13 +14,28 @@
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedShortArray.h"
+#include "vtkWeakPointer.h"
+
+#include "vtkVarianceOcclusionAmbient.h"
+#include "vtkVarianceOcclusionAmbientVolumeFS.h"
+#include "vtkVarianceOcclusionBounds.h"
+#include "vtkVarianceOcclusionCones.h"
+#include "vtkVarianceOcclusionDistributed.h"
+#include "vtkVarianceOcclusionFields.h"
 
 #include <glm/gtc/packing.hpp>
 
@@ -27,6 +43,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 
 VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionAmbientVolume);
@@ -496,6 +513,15 @@ public:
   std::vector<float> Low, High;
   std::vector<double> RangeSignature;
   bool Uploaded = false;
+  // The GPU build: its program (for a number of levels), framebuffer, and
+  // the window its texture lives in.
+  bool OnGPU = false;
+  double LatticeOrigin[3] = { 0.0, 0.0, 0.0 };
+  double LatticeSpacing[3] = { 1.0, 1.0, 1.0 };
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  int QuadLevels = -1;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
 };
 
 //------------------------------------------------------------------------------
@@ -646,23 +672,20 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
 }
 
 //------------------------------------------------------------------------------
-bool vtkVarianceOcclusionAmbientVolume::Upload(vtkOpenGLRenderWindow* window)
+bool vtkVarianceOcclusionAmbientVolume::CreateTexture(
+  vtkOpenGLRenderWindow* window, const int dims[3], const void* data)
 {
-  if (!this->Texture)
-  {
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  int dims[3];
-  this->Volume->GetDimensions(dims);
   const int maximumSize = vtkTextureObject::GetMaximumTextureSize3D(window);
   if (maximumSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maximumSize)
   {
-    vtkErrorMacro("The composite occlusion volume is " << dims[0] << " x " << dims[1] << " x "
-                                                       << dims[2]
-                                                       << ", larger than this GL's 3-D texture "
-                                                          "limit of "
-                                                       << maximumSize << ".");
+    vtkErrorMacro("The composite occlusion volume is "
+      << dims[0] << " x " << dims[1] << " x " << dims[2]
+      << ", larger than this GL's 3-D texture limit of " << maximumSize << ".");
     return false;
+  }
+  if (!this->Texture)
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
   vtkTextureObject* texture = this->Texture;
   texture->SetContext(window);
@@ -674,13 +697,236 @@ bool vtkVarianceOcclusionAmbientVolume::Upload(vtkOpenGLRenderWindow* window)
   texture->SetWrapR(vtkTextureObject::ClampToEdge);
   texture->SetMinificationFilter(vtkTextureObject::Linear);
   texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT,
-        this->Volume->GetPointData()->GetScalars()->GetVoidPointer(0)))
+  if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, const_cast<void*>(data)))
   {
-    vtkErrorMacro("Could not upload the composite occlusion volume to the GPU.");
+    vtkErrorMacro("Could not create the composite occlusion volume's texture.");
     return false;
   }
+  this->Internals->Window = window;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionAmbientVolume::Upload(vtkOpenGLRenderWindow* window)
+{
+  int dims[3];
+  this->Volume->GetDimensions(dims);
+  return this->CreateTexture(
+    window, dims, this->Volume->GetPointData()->GetScalars()->GetVoidPointer(0));
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionAmbientVolume::BuildOnGPU(
+  const Inputs& inputs, vtkOpenGLRenderWindow* window)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = *inputs.Frame;
+  const int* dims = inputs.LatticeDimensions;
+  std::vector<double> signature = this->Signature(inputs);
+  signature.push_back(-1.0 - inputs.GPUBuild);
+  signature.insert(signature.end(), dims, dims + 3);
+  const bool onWindow =
+    this->Texture && this->Texture->GetContext() == window && this->Texture->GetHandle() != 0;
+  this->NumberOfVoxelsComputed = 0;
+  if (in.OnGPU && onWindow && signature == in.Signature)
+  {
+    return true;
+  }
+  in.Signature.clear();
+  in.OnGPU = false;
+  this->Volume = nullptr;
+  if (!this->CreateTexture(window, dims, nullptr))
+  {
+    return false;
+  }
+  if (!in.Quad || in.QuadLevels != u.NumberOfLevels)
+  {
+    std::ostringstream shared;
+    shared << Frame::GetShaderDefinitions() << "#define VO_NUMBER_OF_LEVELS " << u.NumberOfLevels
+           << "\n#define VO_INDEPENDENT_COMPONENTS 0\n#define VO_GRADIENT_OPACITY 0\n"
+           << "#define VO_CROSSING_COMPONENT 0\n#define VO_MAP_COMPONENT 0\n#define VO_SHARED\n"
+           << vtkVarianceOcclusionBounds << "\n"
+           << vtkVarianceOcclusionCones << "\n"
+           << vtkVarianceOcclusionFields << "\n"
+           << vtkVarianceOcclusionDistributed << "\n"
+           << vtkVarianceOcclusionAmbient << "\n";
+    std::string code = vtkVarianceOcclusionAmbientVolumeFS;
+    vtkShaderProgram::Substitute(code, "//VO::SharedSteps", shared.str(), false);
+    vtkVarianceOcclusionPass::ExpandLevels(code, u.NumberOfLevels);
+    in.Quad.reset(new vtkOpenGLQuadHelper(window, nullptr, code.c_str(), nullptr));
+    in.QuadLevels = u.NumberOfLevels;
+  }
+  vtkShaderProgram* program = in.Quad->Program;
+  if (!program || !window->GetShaderCache()->ReadyShaderProgram(program))
+  {
+    vtkErrorMacro("The composite occlusion volume's shader did not compile.");
+    in.Quad.reset();
+    return false;
+  }
+
+  // The frame as the ray caster gets it, with this build's texture units.
+  Frame frame = u;
+  for (int level = 0; level < u.NumberOfLevels; ++level)
+  {
+    inputs.LevelTextures[level]->Activate();
+    frame.LevelTextureUnit[level] = inputs.LevelTextures[level]->GetTextureUnit();
+  }
+  inputs.ColorTable->Activate();
+  frame.ColorTableUnit = inputs.ColorTable->GetTextureUnit();
+  vtkVarianceOcclusionPass::UploadFrameUniforms(program, frame);
+  inputs.ScalarsTexture->Activate();
+  program->SetUniformi("in_volume[0]", inputs.ScalarsTexture->GetTextureUnit());
+  const float scale = inputs.ScalarsTexelScale;
+  const float texelScale[4] = { scale, scale, scale, scale };
+  const float bias = -inputs.ScalarsTexelShift * scale;
+  const float texelBias[4] = { bias, bias, bias, bias };
+  program->SetUniform4fv("in_volume_scale", 1, &texelScale);
+  program->SetUniform4fv("in_volume_bias", 1, &texelBias);
+  // The texels normalised are the map's values: its range in data units.
+  const float low = u.MapNormalization[0];
+  const float high = low + 1.0f / std::max(u.MapNormalization[1], 1e-30f);
+  const float ranges[4][2] = { { low, high }, { low, high }, { low, high }, { low, high } };
+  program->SetUniform2fv("in_scalarsRange", 4, ranges);
+
+  // The field's texture: dataset point p to (R^T (p - o) / s + 0.5) / n,
+  // and lattice voxel i to p = o + R (o_l + s_l i - o).
+  int fieldDims[3];
+  double fieldOrigin[3], fieldSpacing[3];
+  inputs.Field->GetDimensions(fieldDims);
+  inputs.Field->GetOrigin(fieldOrigin);
+  inputs.Field->GetSpacing(fieldSpacing);
+  float cellStep[3], cellSpacing[3];
+  float toTexture[16] = {}, toDataset[16] = {};
+  for (int row = 0; row < 3; ++row)
+  {
+    cellStep[row] = 1.0f / fieldDims[row];
+    cellSpacing[row] = static_cast<float>(fieldSpacing[row]);
+    const double textureScale = 1.0 / (fieldSpacing[row] * fieldDims[row]);
+    double textureTranslation = 0.5 / fieldDims[row];
+    double datasetTranslation = fieldOrigin[row];
+    for (int column = 0; column < 3; ++column)
+    {
+      const double r = u.IndexToDataset[3 * row + column]; // R^T (row, column)
+      toTexture[4 * column + row] = static_cast<float>(r * textureScale);
+      textureTranslation -= r * fieldOrigin[column] * textureScale;
+      const double rotation = u.IndexToDataset[3 * column + row]; // R (row, column)
+      toDataset[4 * column + row] = static_cast<float>(rotation * inputs.LatticeSpacing[column]);
+      datasetTranslation += rotation * (inputs.LatticeOrigin[column] - fieldOrigin[column]);
+    }
+    toTexture[12 + row] = static_cast<float>(textureTranslation);
+    toDataset[12 + row] = static_cast<float>(datasetTranslation);
+  }
+  toTexture[15] = toDataset[15] = 1.0f;
+  program->SetUniform3fv("in_cellStep", 1, &cellStep);
+  program->SetUniform3fv("in_cellSpacing", 1, &cellSpacing);
+  program->SetUniformMatrix4x4v("ip_inverseTextureDataAdjusted", 1, toTexture);
+  program->SetUniformMatrix4x4v("vo_latticeToDataset", 1, toDataset);
+
+  vtkOpenGLClearErrorMacro();
+  if (!in.Framebuffer)
+  {
+    in.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.Framebuffer->SetContext(window);
+  }
+  vtkOpenGLState* state = window->GetState();
+  bool complete = true;
+  {
+    vtkOpenGLState::ScopedglViewport savedViewport(state);
+    vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+    vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable savedDepth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_CULL_FACE);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglDepthMask(GL_FALSE);
+    state->PushFramebufferBindings();
+    in.Framebuffer->Bind();
+    state->vtkglViewport(0, 0, dims[0], dims[1]);
+    for (int z = 0; z < dims[2] && complete; ++z)
+    {
+      // Attached directly, as vtkVarianceOcclusionGPUMapBuilder does: VTK
+      // 9.1's AddColorAttachment of a 3-D texture's slice writes nothing.
+      glFramebufferTextureLayer(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, this->Texture->GetHandle(), 0, z);
+      in.Framebuffer->ActivateDrawBuffers(1);
+      const char* description = nullptr;
+      if (z == 0 &&
+        !vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, description))
+      {
+        vtkErrorMacro("The composite occlusion volume's framebuffer is incomplete ("
+          << (description ? description : "unknown") << ").");
+        complete = false;
+        break;
+      }
+      program->SetUniformi("vo_slice", z);
+      in.Quad->Render();
+    }
+    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
+    in.Framebuffer->UnBind();
+    state->PopFramebufferBindings();
+  }
+  inputs.ScalarsTexture->Deactivate();
+  inputs.ColorTable->Deactivate();
+  for (int level = 0; level < u.NumberOfLevels; ++level)
+  {
+    inputs.LevelTextures[level]->Deactivate();
+  }
+  const GLenum error = glGetError();
+  if (complete && error != GL_NO_ERROR)
+  {
+    vtkErrorMacro("OpenGL error " << error << " in the composite occlusion volume's build.");
+    complete = false;
+  }
+  vtkOpenGLClearErrorMacro();
+  if (!complete)
+  {
+    return false;
+  }
+  in.Signature = std::move(signature);
+  in.OnGPU = true;
+  in.Uploaded = true;
+  this->NumberOfVoxelsComputed = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  ++this->NumberOfBuilds;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionAmbientVolume::GetBuiltOnGPU()
+{
+  return this->Internals->OnGPU;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkVarianceOcclusionAmbientVolume::GetVolume()
+{
+  vtkInternals& in = *this->Internals;
+  if (!this->Volume && in.OnGPU && this->Texture && this->Texture->GetHandle() != 0 && in.Window)
+  {
+    in.Window->MakeCurrent();
+    const int dims[3] = { static_cast<int>(this->Texture->GetWidth()),
+      static_cast<int>(this->Texture->GetHeight()), static_cast<int>(this->Texture->GetDepth()) };
+    vtkNew<vtkFloatArray> values;
+    values->SetName("Occlusion");
+    values->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+    this->Texture->Bind();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_3D, 0, GL_RED, GL_FLOAT, values->GetVoidPointer(0));
+    this->Texture->Deactivate();
+    this->Volume = vtkSmartPointer<vtkImageData>::New();
+    this->Volume->SetDimensions(dims);
+    this->Volume->GetPointData()->SetScalars(values);
+  }
+  if (this->Volume && in.OnGPU)
+  {
+    this->Volume->SetOrigin(in.LatticeOrigin);
+    this->Volume->SetSpacing(in.LatticeSpacing);
+  }
+  return this->Volume;
 }
 
 //------------------------------------------------------------------------------
@@ -691,11 +937,30 @@ bool vtkVarianceOcclusionAmbientVolume::Update(const Inputs& inputs, vtkOpenGLRe
     vtkErrorMacro("The composite occlusion volume needs a frame, a map and the rendered scalars.");
     return false;
   }
+  vtkInternals& in = *this->Internals;
+  if (inputs.ScalarsTexture)
+  {
+    if (static_cast<int>(inputs.LevelTextures.size()) < inputs.Frame->NumberOfLevels ||
+      !inputs.ColorTable)
+    {
+      vtkErrorMacro("The composite occlusion volume's GPU build needs the level textures and "
+                    "the color table.");
+      return false;
+    }
+    std::copy_n(inputs.LatticeOrigin, 3, in.LatticeOrigin);
+    std::copy_n(inputs.LatticeSpacing, 3, in.LatticeSpacing);
+    return this->BuildOnGPU(inputs, window);
+  }
+  if (in.OnGPU)
+  {
+    in.OnGPU = false;
+    in.Signature.clear();
+    this->Volume = nullptr;
+  }
   if (!this->Build(inputs))
   {
     return false;
   }
-  vtkInternals& in = *this->Internals;
   const bool onWindow =
     this->Texture && this->Texture->GetContext() == window && this->Texture->GetHandle() != 0;
   if (!in.Uploaded || !onWindow)
@@ -712,7 +977,25 @@ void vtkVarianceOcclusionAmbientVolume::ReleaseGraphicsResources(vtkWindow* wind
   {
     this->Texture->ReleaseGraphicsResources(window);
   }
-  this->Internals->Uploaded = false;
+  vtkInternals& in = *this->Internals;
+  in.Uploaded = false;
+  if (in.Quad)
+  {
+    in.Quad->ReleaseGraphicsResources(window);
+    in.Quad.reset();
+  }
+  if (in.Framebuffer)
+  {
+    in.Framebuffer->ReleaseGraphicsResources(window);
+    in.Framebuffer = nullptr;
+  }
+  if (in.OnGPU)
+  {
+    // Its values lived in the texture alone.
+    in.OnGPU = false;
+    in.Signature.clear();
+    this->Volume = nullptr;
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -23,9 +23,13 @@
  * rendered scalars, the occlusion parameters, the threshold, and, for an
  * opacity map, the opacity table (GetNumberOfBuilds lets tests check).
  * The light, the camera and the color transfer function never rebuild it.
- * The build runs on the CPU with vtkSMPTools from the map's CPU levels; the
- * values are uploaded as one float channel with linear filtering, edges
- * clamped.
+ * It is built where the map was: on the CPU with vtkSMPTools from the CPU
+ * levels, only the voxels a sample of nonzero opacity may read (the range
+ * of values around them has opacity), then uploaded; or, for a map of
+ * vtkVarianceOcclusionGPUMapBuilder, every voxel by a fragment-shader pass
+ * per z-slice that runs the ray caster's own GLSL steps on the level
+ * textures and the builder's scalars. Either way one float channel, linear
+ * filtering, edges clamped.
  *
  * Derivation and measurements: docs/performance.md, docs/fidelity.md.
  *
@@ -81,13 +85,30 @@ public:
     /// not computed. nullptr computes every voxel.
     vtkPiecewiseFunction* ScalarOpacity = nullptr;
     double ScalarRange[2] = { 0.0, 1.0 };
+
+    /// A map built on the GPU (vtkVarianceOcclusionGPUMapBuilder) is read
+    /// there: its level textures, the builder's scalars texture with the
+    /// normalisation of its texels, its build count, the mapper's color
+    /// table, and level 0's lattice (in the input's unrotated frame). With
+    /// a scalars texture the volume is built on the GPU, every voxel.
+    std::vector<vtkTextureObject*> LevelTextures;
+    vtkTextureObject* ScalarsTexture = nullptr;
+    float ScalarsTexelShift = 0.0f;
+    float ScalarsTexelScale = 1.0f;
+    int GPUBuild = 0;
+    vtkTextureObject* ColorTable = nullptr;
+    int LatticeDimensions[3] = { 0, 0, 0 };
+    double LatticeOrigin[3] = { 0.0, 0.0, 0.0 };
+    double LatticeSpacing[3] = { 1.0, 1.0, 1.0 };
   };
 
   /**
-   * Builds the volume when what it reads has changed since the last build,
-   * and uploads it to @a window, whose context must be current. False, with
-   * an error, when the map has no CPU levels or the volume cannot be
-   * uploaded.
+   * Builds the volume when what it reads has changed since the last build:
+   * on the CPU from the map's CPU levels and uploads it to @a window, or,
+   * given a scalars texture, by fragment-shader passes into each z-slice of
+   * its texture (the ray caster's own GLSL steps). The context of @a window
+   * must be current. False, with an error, when the map has no CPU levels,
+   * a GL pass fails or the volume cannot be uploaded.
    */
   bool Update(const Inputs& inputs, vtkOpenGLRenderWindow* window);
 
@@ -98,9 +119,15 @@ public:
 
   /**
    * The values of the last build, as an image on the map's level 0 lattice
-   * (in the input's unrotated frame) with the float point array "Occlusion".
+   * (in the input's unrotated frame) with the float point array
+   * "Occlusion"; a GPU build is read back. nullptr before a build.
    */
-  vtkImageData* GetVolume() { return this->Volume; }
+  vtkImageData* GetVolume();
+
+  /**
+   * Whether the last build ran on the GPU.
+   */
+  bool GetBuiltOnGPU();
 
   /**
    * Updates that computed voxels, since creation, and the voxels the last
@@ -119,6 +146,8 @@ protected:
   ~vtkVarianceOcclusionAmbientVolume() override;
 
   bool Build(const Inputs& inputs);
+  bool BuildOnGPU(const Inputs& inputs, vtkOpenGLRenderWindow* window);
+  bool CreateTexture(vtkOpenGLRenderWindow* window, const int dims[3], const void* data);
   bool Upload(vtkOpenGLRenderWindow* window);
   std::vector<double> Signature(const Inputs& inputs);
 

@@ -129,6 +129,8 @@ public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Scalars;
   int ScalarDims[3] = { 0, 0, 0 };
+  float TexelShift = 0.0f; // normalised = (texel - shift) * scale
+  float TexelScale = 1.0f;
   std::vector<float> ScalarValues;
   std::vector<vtkSmartPointer<vtkTextureObject>> Levels;
   std::vector<WorkingTexture> Working;
@@ -484,6 +486,8 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
   }
   const float shaderShift = rawValues ? static_cast<float>(shift) : 0.0f;
   const float shaderScale = rawValues ? RoundedScale(scale) : 1.0f;
+  in.TexelShift = shaderShift;
+  in.TexelScale = shaderScale;
   if (!in.Scalars || !std::equal(dims, dims + 3, in.ScalarDims) || in.Scalars->GetHandle() == 0)
   {
     in.Scalars = vtkSmartPointer<vtkTextureObject>::New();
@@ -491,6 +495,15 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
     in.Scalars->SetInternalFormat(GL_R32F);
     in.Scalars->SetFormat(GL_RED);
     in.Scalars->SetDataType(GL_FLOAT);
+    // The passes fetch texels. The composite occlusion volume's build
+    // samples it at voxel centres (level 0's lattice and one voxel each
+    // way), with the edges clamped as in VTK's volume texture, and nearest:
+    // with linear filtering, llvmpipe gave plateau voxels next to the faces
+    // a gradient (0.30 off the analytic half-space of
+    // TestVarianceOcclusionMapperCompositeVolume).
+    in.Scalars->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.Scalars->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.Scalars->SetWrapR(vtkTextureObject::ClampToEdge);
     if (!in.Scalars->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, nullptr))
     {
       vtkErrorMacro("Could not allocate the scalars' texture.");
@@ -631,6 +644,24 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
   in.BuiltLevels = levels;
   ++this->NumberOfBuilds;
   return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkVarianceOcclusionGPUMapBuilder::GetScalarsTexture()
+{
+  return this->Internals->BuiltLevels > 0 ? this->Internals->Scalars.Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+float vtkVarianceOcclusionGPUMapBuilder::GetScalarsTexelShift()
+{
+  return this->Internals->TexelShift;
+}
+
+//------------------------------------------------------------------------------
+float vtkVarianceOcclusionGPUMapBuilder::GetScalarsTexelScale()
+{
+  return this->Internals->TexelScale;
 }
 
 //------------------------------------------------------------------------------

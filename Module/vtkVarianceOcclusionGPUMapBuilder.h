@@ -126,6 +126,17 @@ public:
   bool GetHalfFloats() { return this->HalfFloats; }
   ///@}
 
+  ///@{
+  /**
+   * The scalars' texture of the last successful build (one float channel,
+   * on the input's voxels; nullptr after a failure) and the factors that
+   * normalise its texels as the map does: (texel - shift) * scale.
+   */
+  vtkTextureObject* GetScalarsTexture();
+  float GetScalarsTexelShift();
+  float GetScalarsTexelScale();
+  ///@}
+
   /**
    * Reads level @a level back, as the CPU map's "Moments" array: a
    * vtkFloatArray, or float16 bits in a vtkUnsignedShortArray, of 2 or 4

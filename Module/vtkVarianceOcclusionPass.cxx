@@ -146,18 +146,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   std::string source = fragmentShader;
   vtkShaderProgram::Substitute(source, Dialect::DeclarationTag,
     Dialect::Injected(declarations.str()) + Dialect::DeclarationTag + "\n", false);
-  std::ostringstream levels;
-  for (int level = 0; level < this->Shader.Levels; ++level)
-  {
-    levels << "VO_LEVEL(" << level << ")\n  ";
-  }
-  std::string blended = levels.str();
-  vtkShaderProgram::Substitute(blended, "VO_LEVEL(", "VO_BLEND_LEVEL(", true);
-  std::string cones = levels.str();
-  vtkShaderProgram::Substitute(cones, "VO_LEVEL(", "VO_CONE_LEVEL(", true);
-  vtkShaderProgram::Substitute(source, "//VO::Levels", levels.str(), false);
-  vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
-  vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
+  ExpandLevels(source, this->Shader.Levels);
   vtkShaderProgram::Substitute(source, Dialect::InitializationTag,
     std::string(Dialect::InitializationTag) + "\n" +
       Dialect::Injected("  vo_initialize();\n  vo_distributedRayStart();\n"),
@@ -189,6 +178,23 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   this->ShaderInjected = true;
   ++this->ShaderBuilds;
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionPass::ExpandLevels(std::string& source, int levels)
+{
+  std::ostringstream lines;
+  for (int level = 0; level < levels; ++level)
+  {
+    lines << "VO_LEVEL(" << level << ")\n  ";
+  }
+  std::string blended = lines.str();
+  vtkShaderProgram::Substitute(blended, "VO_LEVEL(", "VO_BLEND_LEVEL(", true);
+  std::string cones = lines.str();
+  vtkShaderProgram::Substitute(cones, "VO_LEVEL(", "VO_CONE_LEVEL(", true);
+  vtkShaderProgram::Substitute(source, "//VO::Levels", lines.str(), false);
+  vtkShaderProgram::Substitute(source, "//VO::BlendLevels", blended, false);
+  vtkShaderProgram::Substitute(source, "//VO::ConeLevels", cones, false);
 }
 
 //------------------------------------------------------------------------------
@@ -290,7 +296,16 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
                                                  << this->Shader.Levels << ").");
     return false;
   }
+  UploadFrameUniforms(program, *u);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionPass::UploadFrameUniforms(
+  vtkShaderProgram* program, const vtkVarianceOcclusionFrameUniforms& frame)
+{
   using Frame = vtkVarianceOcclusionFrameUniforms;
+  const Frame* u = &frame;
   for (int level = 0; level < u->NumberOfLevels; ++level)
   {
     const std::string index = "[" + std::to_string(level) + "]";
@@ -368,7 +383,6 @@ bool vtkVarianceOcclusionPass::SetShaderParameters(
   program->SetUniformf("vo_compositeThreshold", u->CompositeThreshold);
   program->SetUniformi("vo_opacityWeightedShadows", u->OpacityWeightedShadows);
   program->SetUniformf("vo_opacityUnitDistance", u->OpacityUnitDistance);
-  return true;
 }
 
 //------------------------------------------------------------------------------

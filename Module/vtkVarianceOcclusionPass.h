@@ -30,6 +30,7 @@
 #include <string> // For std::string
 
 VTK_ABI_NAMESPACE_BEGIN
+class vtkShaderProgram;
 struct vtkVarianceOcclusionFrameUniforms;
 
 class vtkVarianceOcclusionPass : public vtkOpenGLRenderPass
@@ -103,6 +104,15 @@ public:
   bool GetLightingTermsScaled() const { return this->LightingTermsScaled; }
   /// What the last build found in VTK's generated shader.
   const vtkVarianceOcclusionShaderDialect& GetShaderDialect() const { return this->Dialect; }
+
+  /// The frame's uniforms, into any program that declares the shared GLSL
+  /// (vtkVarianceOcclusionFields.glsl): the ray caster's, or the composite
+  /// occlusion volume's build.
+  static void UploadFrameUniforms(
+    vtkShaderProgram* program, const vtkVarianceOcclusionFrameUniforms& frame);
+  /// Writes the per-level lines of the shared GLSL (its //VO::Levels tags):
+  /// GLSL cannot index sampler arrays with a loop counter.
+  static void ExpandLevels(std::string& source, int levels);
 
 protected:
   // VTK sizes the reduced-resolution target of ImageSampleDistance > 1 (and

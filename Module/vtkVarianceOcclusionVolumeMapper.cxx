@@ -1435,14 +1435,14 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
 {
   vtkInternals& in = *this->Internals;
   const Frame& u = in.Uniforms;
-  // The volume is built from the CPU levels, for a sample's normal alone:
-  // view-dependent occlusion bends it toward the eye, and a brick's levels
-  // past the first global one are not its own.
+  // The volume is built for a sample's normal alone: view-dependent
+  // occlusion bends it toward the eye, and a brick's levels past the first
+  // global one are not its own. It is built where the map was.
   const bool occlusion =
     this->Parameters->GetAmbientOcclusion() || this->OutputMode == OutputOcclusionOnly;
   const bool wanted = this->PrecomputeCompositeOcclusion &&
     this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND && occlusion && !u.ViewDependent &&
-    !u.Distributed && !in.MapOnGPU && u.OcclusionLevels > 0;
+    !u.Distributed && u.OcclusionLevels > 0;
   in.AmbientVolumeInUse = false;
   if (!wanted)
   {
@@ -1469,6 +1469,26 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
   inputs.Scalars = scalars;
   inputs.Component = u.MapComponent;
   inputs.OpacityTable = &in.OpacityTable;
+  if (in.MapOnGPU)
+  {
+    inputs.ScalarsTexture = in.GPUBuilder->GetScalarsTexture();
+    if (!inputs.ScalarsTexture)
+    {
+      return;
+    }
+    inputs.ScalarsTexelShift = in.GPUBuilder->GetScalarsTexelShift();
+    inputs.ScalarsTexelScale = in.GPUBuilder->GetScalarsTexelScale();
+    inputs.GPUBuild = in.GPUBuilder->GetNumberOfBuilds();
+    inputs.Field = input;
+    for (const auto& texture : in.LevelTextures)
+    {
+      inputs.LevelTextures.push_back(texture);
+    }
+    inputs.ColorTable = in.ColorTable;
+    in.ActiveMap->GetLevelDimensions(0, inputs.LatticeDimensions);
+    in.ActiveMap->GetLevelSpacing(0, inputs.LatticeSpacing);
+    std::copy_n(in.GPULevelOrigin, 3, inputs.LatticeOrigin);
+  }
   // Only where the crossing component is the map's is the opacity that of
   // the normals' field.
   vtkVolumeProperty* property = volume->GetProperty();

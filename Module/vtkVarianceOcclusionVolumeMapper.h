@@ -121,11 +121,12 @@ public:
    * volume is rebuilt only when the map, the rendered scalars, the
    * occlusion parameters, the composite threshold (through the scalar
    * opacity function) or, for an opacity map, the opacity table change;
-   * never for the light, the camera or the colors. It applies where the
-   * map's levels are on the CPU; with view-dependent occlusion, a GPU-built
-   * map or a distributed brick the estimate stays per sample
-   * (GetCompositeOcclusionPrecomputed says which was drawn). A change
-   * rebuilds the shader. Default is on.
+   * never for the light, the camera or the colors. It is built where the
+   * map was (MapBuildMode): on the CPU with vtkSMPTools, only the voxels a
+   * sample of nonzero opacity may read, or on the GPU by the ray caster's
+   * own GLSL steps. With view-dependent occlusion or a distributed brick
+   * the estimate stays per sample (GetCompositeOcclusionPrecomputed says
+   * which was drawn). A change rebuilds the shader. Default is on.
    */
   void SetPrecomputeCompositeOcclusion(bool precompute);
   vtkGetMacro(PrecomputeCompositeOcclusion, bool);

@@ -483,13 +483,14 @@ vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(double tissueStart, double tiss
 }
 
 /// The mapper's composite occlusion-only picture (grey over black): the
-/// grey per pixel.
+/// grey per pixel, its occlusion estimated per sample or precomputed.
 bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera,
-  int size, vtkVarianceOcclusionParameters* parameters, double sampleDistance,
+  int size, vtkVarianceOcclusionParameters* parameters, double sampleDistance, bool precomputed,
   std::vector<float>& grey)
 {
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetBlendModeToComposite();
+  mapper->SetPrecomputeCompositeOcclusion(precomputed);
   mapper->SetInputData(volume);
   mapper->SetSampleDistance(sampleDistance);
   mapper->AutoAdjustSampleDistancesOff();
@@ -530,8 +531,10 @@ bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vt
 
 /// The DVR (composite blend mode) table: per case and model, the
 /// reference's map formula against its ray-traced truth (composited
-/// occlusion-only greys, over the pixels of alpha above 0.01), and the
-/// mapper's picture against the formula. Returns the cases that failed.
+/// occlusion-only greys, over the pixels of alpha above 0.01), the
+/// mapper's per-sample picture against the formula, and its precomputed
+/// picture (the default) against the formula and the rays. Returns the
+/// cases that failed.
 int RunDvrTable(const Options& options, bool gpu)
 {
   struct DvrCase
@@ -544,13 +547,15 @@ int RunDvrTable(const Options& options, bool gpu)
   using Parameters = vtkVarianceOcclusionParameters;
   const int models[2] = { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap };
   std::vector<double> mae[2], bias[2], pearson[2], mapperMae[2], mapperMax[2];
+  std::vector<double> volumeMae[2], volumeRaysMae[2], volumeRaysPearson[2];
   int failures = 0;
   const int size = options.DvrSize;
   std::printf("\nDVR (composite blend mode), %d x %d, %d rays per sample: composited "
               "occlusion-only greys, formula against ray-traced truth%s\n",
     size, size, options.DvrRays, gpu ? ", and the mapper against the formula" : "");
-  std::printf("  %-8s %-14s %7s %9s %9s %8s %11s %11s %8s\n", "case", "model", "pixels", "MAE rays",
-    "bias rays", "r rays", "MAE mapper", "max mapper", "seconds");
+  std::printf("  %-8s %-14s %7s %9s %9s %8s %11s %11s %11s %10s %8s %8s\n", "case", "model",
+    "pixels", "MAE rays", "bias rays", "r rays", "MAE mapper", "max mapper", "MAE precomp",
+    "precomp-ray", "r precomp", "seconds");
   for (const DvrCase& entry : cases)
   {
     vtkSmartPointer<vtkImageData> volume = LoadCase(entry.Name, options);
@@ -610,19 +615,25 @@ int RunDvrTable(const Options& options, bool gpu)
       mae[m].push_back(againstRays.MAE);
       bias[m].push_back(againstRays.MeanSigned);
       pearson[m].push_back(againstRays.Pearson);
-      std::string mapperColumns = "          -           -";
-      std::vector<float> mapper;
+      std::string mapperColumns = "          -           -           -          -        -";
+      std::vector<float> mapper, precomputed;
+      const double step = reference->GetLastSampleDistance();
       if (gpu &&
-        RenderCompositeMapper(
-          volume, property, camera, size, parameters, reference->GetLastSampleDistance(), mapper))
+        RenderCompositeMapper(volume, property, camera, size, parameters, step, false, mapper) &&
+        RenderCompositeMapper(volume, property, camera, size, parameters, step, true, precomputed))
       {
         std::vector<bool> all(mapper.size(), true);
         const Metrics againstFormula = Compare("mapper-formula", mapper, formula, all);
+        const Metrics volumeFormula = Compare("precomputed-formula", precomputed, formula, all);
+        const Metrics volumeRays = Compare("precomputed-rays", precomputed, rays, mask);
         mapperMae[m].push_back(againstFormula.MAE);
         mapperMax[m].push_back(againstFormula.Largest);
-        char text[64];
-        std::snprintf(
-          text, sizeof(text), "%11.4f %11.4f", againstFormula.MAE, againstFormula.Largest);
+        volumeMae[m].push_back(volumeFormula.MAE);
+        volumeRaysMae[m].push_back(volumeRays.MAE);
+        volumeRaysPearson[m].push_back(volumeRays.Pearson);
+        char text[128];
+        std::snprintf(text, sizeof(text), "%11.4f %11.4f %11.4f %10.4f %8.3f", againstFormula.MAE,
+          againstFormula.Largest, volumeFormula.MAE, volumeRays.MAE, volumeRays.Pearson);
         mapperColumns = text;
       }
       std::printf("  %-8s %-14s %7d %9.4f %+9.4f %8.3f %s %8.1f\n", entry.Name.c_str(),
@@ -639,7 +650,8 @@ int RunDvrTable(const Options& options, bool gpu)
       Median(pearson[m]));
     if (!mapperMae[m].empty())
     {
-      std::printf(" %11.4f %11.4f", Median(mapperMae[m]), Median(mapperMax[m]));
+      std::printf(" %11.4f %11.4f %11.4f %10.4f %8.3f", Median(mapperMae[m]), Median(mapperMax[m]),
+        Median(volumeMae[m]), Median(volumeRaysMae[m]), Median(volumeRaysPearson[m]));
     }
     std::printf("\n");
   }

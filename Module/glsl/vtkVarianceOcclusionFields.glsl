@@ -139,6 +139,30 @@ vec3 vo_texturePosition(vec3 datasetPosition)
   return (ip_inverseTextureDataAdjusted * vec4(datasetPosition, 1.0)).xyz;
 }
 
+// The outward normal of the map's field at a texture position, in dataset
+// coordinates (toward lower values, where the unoccluded space is), or
+// fallback where it has no gradient.
+vec3 vo_outwardNormal(vec3 hit, vec3 fallback)
+{
+  vec3 step = in_cellStep[0];
+  vec3 gradient = vec3(
+    vo_scalar(hit + vec3(step.x, 0.0, 0.0)) - vo_scalar(hit - vec3(step.x, 0.0, 0.0)),
+    vo_scalar(hit + vec3(0.0, step.y, 0.0)) - vo_scalar(hit - vec3(0.0, step.y, 0.0)),
+    vo_scalar(hit + vec3(0.0, 0.0, step.z)) - vo_scalar(hit - vec3(0.0, 0.0, step.z))) /
+    (2.0 * abs(in_cellSpacing[0]));
+  gradient = vo_indexToDataset * gradient;
+  return length(gradient) > 1e-12 ? -normalize(gradient) : fallback;
+}
+
+// The color of the transfer function at a value in data units, from the
+// mapper's table; its alpha is the scalar opacity before VTK's correction
+// for the sample distance.
+vec4 vo_transferFunction(float value)
+{
+  float u = (value - vo_colorRange.x) / max(vo_colorRange.y - vo_colorRange.x, 1e-30);
+  return texture(vo_colorTable, vec2(clamp(u, 0.0, 1.0), 0.5));
+}
+
 bool vo_insideTexture(vec3 texturePosition)
 {
   return all(greaterThanEqual(texturePosition, vec3(0.0))) &&

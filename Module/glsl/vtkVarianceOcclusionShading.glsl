@@ -30,19 +30,9 @@ vec3 vo_refineCrossing(vec3 before, vec3 after, bool bracketed, float iso)
   return 0.5 * (low + high);
 }
 
-// Step 2: the outward normal of the map's field, in dataset coordinates
-// (toward lower values, where the unoccluded space is).
-vec3 vo_outwardNormal(vec3 hit, vec3 fallback)
-{
-  vec3 step = in_cellStep[0];
-  vec3 gradient = vec3(
-    vo_scalar(hit + vec3(step.x, 0.0, 0.0)) - vo_scalar(hit - vec3(step.x, 0.0, 0.0)),
-    vo_scalar(hit + vec3(0.0, step.y, 0.0)) - vo_scalar(hit - vec3(0.0, step.y, 0.0)),
-    vo_scalar(hit + vec3(0.0, 0.0, step.z)) - vo_scalar(hit - vec3(0.0, 0.0, step.z))) /
-    (2.0 * abs(in_cellSpacing[0]));
-  gradient = vo_indexToDataset * gradient;
-  return length(gradient) > 1e-12 ? -normalize(gradient) : fallback;
-}
+// Step 2, the outward normal of the map's field: vo_outwardNormal, in
+// vtkVarianceOcclusionFields.glsl (the composite occlusion volume's build
+// takes it too).
 
 // Half a voxel along dataset direction n: the distance along n that moves
 // half a voxel in index space (half the spacing when it is isotropic; on a
@@ -208,15 +198,6 @@ vec4 vo_attenuatedColor(
 #else
   return vec4(vo_splitLighting(lit, color, opacity, component, ambientLight, visibility), lit.a);
 #endif
-}
-
-// The color of the transfer function at a value in data units, from the
-// mapper's table; its alpha is the scalar opacity before VTK's correction
-// for the sample distance.
-vec4 vo_transferFunction(float value)
-{
-  float u = (value - vo_colorRange.x) / max(vo_colorRange.y - vo_colorRange.x, 1e-30);
-  return texture(vo_colorTable, vec2(clamp(u, 0.0, 1.0), 0.5));
 }
 
 vec4 vo_attenuatedLighting(vec4 scalar, float opacity, float ambientLight, float visibility)

@@ -227,6 +227,58 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
   std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
   check(empty >= 2 && skipped == 0.0, "what no drawn sample reads is not computed");
 
+  // The GPU build (MapBuildGPU) runs the ray caster's own GLSL on the
+  // GPU-built map: the same analytic values, every voxel computed.
+  {
+    vtkNew<vtkVarianceOcclusionVolumeMapper> gpuMapper;
+    gpuMapper->SetInputData(image);
+    gpuMapper->SetBlendModeToComposite();
+    gpuMapper->SetMapBuildModeToGPU();
+    gpuMapper->SetOcclusionParameters(parameters);
+    volume->SetMapper(gpuMapper);
+    window->Render();
+    vtkImageData* gpuVolume = gpuMapper->GetCompositeOcclusionVolume();
+    vtkDataArray* gpuValues =
+      gpuVolume ? gpuVolume->GetPointData()->GetArray("Occlusion") : nullptr;
+    double worstGPU = 0.0, worstAgainstCPU = 0.0;
+    int compared = 0;
+    for (int k = 0; gpuValues && computed && k < dims[2]; ++k)
+    {
+      const double z = origin[2] + k * spacing[2];
+      const vtkIdType voxel =
+        (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
+      const double value = gpuValues->GetComponent(voxel, 0);
+      const int layer = static_cast<int>(std::lround((z + 1.0) / h));
+      const bool surface = layer == filledLayers - 1 || layer == filledLayers;
+      double up = 0.0, down = 0.0;
+      if (AlongZ(map, levels, offsetScale, z, 1.0, planeZ, up) &&
+        (surface || AlongZ(map, levels, offsetScale, z, -1.0, planeZ, down)))
+      {
+        worstGPU = vtkVarianceOcclusionTest::Worse(
+          worstGPU, std::abs(value - (surface ? up : 0.5 * (up + down))));
+        ++compared;
+      }
+      if (z - spacing[2] <= -1.0 + (filledLayers - 1) * h)
+      {
+        worstAgainstCPU = vtkVarianceOcclusionTest::Worse(
+          worstAgainstCPU, std::abs(value - computed->GetComponent(voxel, 0)));
+      }
+    }
+    std::printf("GPU build: worst |volume - analytic| %.4f over %d voxels, |GPU - CPU| %.4f\n",
+      worstGPU, compared, worstAgainstCPU);
+    check(gpuMapper->GetMapBuiltOnGPU() && gpuMapper->GetCompositeOcclusionPrecomputed(),
+      "MapBuildGPU builds the volume on the GPU");
+    check(compared >= 4 && worstGPU <= 0.01, "the GPU volume equals the analytic half-space");
+    check(worstAgainstCPU <= 0.01, "the GPU volume equals the CPU one");
+    const int gpuBuilds = gpuMapper->GetNumberOfCompositeOcclusionBuilds();
+    renderer->GetActiveCamera()->Azimuth(10.0);
+    window->Render();
+    check(gpuBuilds == 1 && gpuMapper->GetNumberOfCompositeOcclusionBuilds() == 1,
+      "the GPU volume is built once");
+    volume->SetMapper(mapper);
+    gpuMapper->ReleaseGraphicsResources(window);
+  }
+
   // The rules.
   const int first = mapper->GetNumberOfCompositeOcclusionBuilds();
   check(first == 1, "one build for the first frame");
