@@ -10,6 +10,8 @@ set(classes
 set(sources
   vtkVarianceOcclusionAmbientVolume.cxx
   vtkVarianceOcclusionGPUMapBuilder.cxx
+  vtkVarianceOcclusionLatticePass.cxx
+  vtkVarianceOcclusionLightVolume.cxx
   vtkVarianceOcclusionPass.cxx
   vtkVarianceOcclusionShaderDialect.cxx
   vtkVarianceOcclusionStandIn.cxx)
@@ -17,6 +19,8 @@ set(private_headers
   vtkVarianceOcclusionAmbientVolume.h
   vtkVarianceOcclusionFrameUniforms.h
   vtkVarianceOcclusionGPUMapBuilder.h
+  vtkVarianceOcclusionLatticePass.h
+  vtkVarianceOcclusionLightVolume.h
   vtkVarianceOcclusionOpenGL.h
   vtkVarianceOcclusionPass.h
   vtkVarianceOcclusionShaderDialect.h
@@ -36,7 +40,9 @@ set(shaders
   glsl/vtkVarianceOcclusionComposite
   glsl/vtkVarianceOcclusionImpl
   glsl/vtkVarianceOcclusionMapPassFS
-  glsl/vtkVarianceOcclusionAmbientVolumeFS)
+  glsl/vtkVarianceOcclusionLatticeFields
+  glsl/vtkVarianceOcclusionAmbientVolumeFS
+  glsl/vtkVarianceOcclusionLightVolumeFS)
 foreach (shader IN LISTS shaders)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/${shader}.glsl"

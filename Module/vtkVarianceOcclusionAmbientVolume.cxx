@@ -3,10 +3,10 @@
 #include "vtkVarianceOcclusionAmbientVolume.h"
 
 #include "vtkVarianceOcclusionFrameUniforms.h"
+#include "vtkVarianceOcclusionLatticePass.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionOpenGL.h"
 #include "vtkVarianceOcclusionParameters.h"
-#include "vtkVarianceOcclusionPass.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkArrayDispatch.h"
@@ -16,12 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLError.h"
-#include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLShaderCache.h"
-#include "vtkOpenGLState.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -30,12 +25,7 @@
 #include "vtkUnsignedShortArray.h"
 #include "vtkWeakPointer.h"
 
-#include "vtkVarianceOcclusionAmbient.h"
 #include "vtkVarianceOcclusionAmbientVolumeFS.h"
-#include "vtkVarianceOcclusionBounds.h"
-#include "vtkVarianceOcclusionCones.h"
-#include "vtkVarianceOcclusionDistributed.h"
-#include "vtkVarianceOcclusionFields.h"
 
 #include <glm/gtc/packing.hpp>
 
@@ -518,9 +508,7 @@ public:
   bool OnGPU = false;
   double LatticeOrigin[3] = { 0.0, 0.0, 0.0 };
   double LatticeSpacing[3] = { 1.0, 1.0, 1.0 };
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
-  int QuadLevels = -1;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkVarianceOcclusionLatticePass Pass;
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
 };
 
@@ -739,152 +727,23 @@ bool vtkVarianceOcclusionAmbientVolume::BuildOnGPU(
   {
     return false;
   }
-  if (!in.Quad || in.QuadLevels != u.NumberOfLevels)
+  vtkVarianceOcclusionLatticePass::Sources sources;
+  sources.LevelTextures = inputs.LevelTextures;
+  sources.ColorTable = inputs.ColorTable;
+  sources.Scalars = inputs.ScalarsTexture;
+  sources.ScalarsTexelShift = inputs.ScalarsTexelShift;
+  sources.ScalarsTexelScale = inputs.ScalarsTexelScale;
+  inputs.Field->GetDimensions(sources.FieldDimensions);
+  inputs.Field->GetOrigin(sources.FieldOrigin);
+  inputs.Field->GetSpacing(sources.FieldSpacing);
+  std::copy_n(inputs.LatticeOrigin, 3, sources.LatticeOrigin);
+  std::copy_n(inputs.LatticeSpacing, 3, sources.LatticeSpacing);
+  std::string error;
+  if (!in.Pass.Render(
+        window, vtkVarianceOcclusionAmbientVolumeFS, "", u, sources, this->Texture,
+        [](vtkShaderProgram*) {}, error))
   {
-    std::ostringstream shared;
-    shared << Frame::GetShaderDefinitions() << "#define VO_NUMBER_OF_LEVELS " << u.NumberOfLevels
-           << "\n#define VO_INDEPENDENT_COMPONENTS 0\n#define VO_GRADIENT_OPACITY 0\n"
-           << "#define VO_CROSSING_COMPONENT 0\n#define VO_MAP_COMPONENT 0\n#define VO_SHARED\n"
-           << vtkVarianceOcclusionBounds << "\n"
-           << vtkVarianceOcclusionCones << "\n"
-           << vtkVarianceOcclusionFields << "\n"
-           << vtkVarianceOcclusionDistributed << "\n"
-           << vtkVarianceOcclusionAmbient << "\n";
-    std::string code = vtkVarianceOcclusionAmbientVolumeFS;
-    vtkShaderProgram::Substitute(code, "//VO::SharedSteps", shared.str(), false);
-    vtkVarianceOcclusionPass::ExpandLevels(code, u.NumberOfLevels);
-    in.Quad.reset(new vtkOpenGLQuadHelper(window, nullptr, code.c_str(), nullptr));
-    in.QuadLevels = u.NumberOfLevels;
-  }
-  vtkShaderProgram* program = in.Quad->Program;
-  if (!program || !window->GetShaderCache()->ReadyShaderProgram(program))
-  {
-    vtkErrorMacro("The composite occlusion volume's shader did not compile.");
-    in.Quad.reset();
-    return false;
-  }
-
-  // The frame as the ray caster gets it, with this build's texture units.
-  Frame frame = u;
-  for (int level = 0; level < u.NumberOfLevels; ++level)
-  {
-    inputs.LevelTextures[level]->Activate();
-    frame.LevelTextureUnit[level] = inputs.LevelTextures[level]->GetTextureUnit();
-  }
-  inputs.ColorTable->Activate();
-  frame.ColorTableUnit = inputs.ColorTable->GetTextureUnit();
-  vtkVarianceOcclusionPass::UploadFrameUniforms(program, frame);
-  inputs.ScalarsTexture->Activate();
-  program->SetUniformi("in_volume[0]", inputs.ScalarsTexture->GetTextureUnit());
-  const float scale = inputs.ScalarsTexelScale;
-  const float texelScale[4] = { scale, scale, scale, scale };
-  const float bias = -inputs.ScalarsTexelShift * scale;
-  const float texelBias[4] = { bias, bias, bias, bias };
-  program->SetUniform4fv("in_volume_scale", 1, &texelScale);
-  program->SetUniform4fv("in_volume_bias", 1, &texelBias);
-  // The texels normalised are the map's values: its range in data units.
-  const float low = u.MapNormalization[0];
-  const float high = low + 1.0f / std::max(u.MapNormalization[1], 1e-30f);
-  const float ranges[4][2] = { { low, high }, { low, high }, { low, high }, { low, high } };
-  program->SetUniform2fv("in_scalarsRange", 4, ranges);
-
-  // The field's texture: dataset point p to (R^T (p - o) / s + 0.5) / n,
-  // and lattice voxel i to p = o + R (o_l + s_l i - o).
-  int fieldDims[3];
-  double fieldOrigin[3], fieldSpacing[3];
-  inputs.Field->GetDimensions(fieldDims);
-  inputs.Field->GetOrigin(fieldOrigin);
-  inputs.Field->GetSpacing(fieldSpacing);
-  float cellStep[3], cellSpacing[3];
-  float toTexture[16] = {}, toDataset[16] = {};
-  for (int row = 0; row < 3; ++row)
-  {
-    cellStep[row] = 1.0f / fieldDims[row];
-    cellSpacing[row] = static_cast<float>(fieldSpacing[row]);
-    const double textureScale = 1.0 / (fieldSpacing[row] * fieldDims[row]);
-    double textureTranslation = 0.5 / fieldDims[row];
-    double datasetTranslation = fieldOrigin[row];
-    for (int column = 0; column < 3; ++column)
-    {
-      const double r = u.IndexToDataset[3 * row + column]; // R^T (row, column)
-      toTexture[4 * column + row] = static_cast<float>(r * textureScale);
-      textureTranslation -= r * fieldOrigin[column] * textureScale;
-      const double rotation = u.IndexToDataset[3 * column + row]; // R (row, column)
-      toDataset[4 * column + row] = static_cast<float>(rotation * inputs.LatticeSpacing[column]);
-      datasetTranslation += rotation * (inputs.LatticeOrigin[column] - fieldOrigin[column]);
-    }
-    toTexture[12 + row] = static_cast<float>(textureTranslation);
-    toDataset[12 + row] = static_cast<float>(datasetTranslation);
-  }
-  toTexture[15] = toDataset[15] = 1.0f;
-  program->SetUniform3fv("in_cellStep", 1, &cellStep);
-  program->SetUniform3fv("in_cellSpacing", 1, &cellSpacing);
-  program->SetUniformMatrix4x4v("ip_inverseTextureDataAdjusted", 1, toTexture);
-  program->SetUniformMatrix4x4v("vo_latticeToDataset", 1, toDataset);
-
-  vtkOpenGLClearErrorMacro();
-  if (!in.Framebuffer)
-  {
-    in.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    in.Framebuffer->SetContext(window);
-  }
-  vtkOpenGLState* state = window->GetState();
-  bool complete = true;
-  {
-    vtkOpenGLState::ScopedglViewport savedViewport(state);
-    vtkOpenGLState::ScopedglColorMask savedColorMask(state);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable savedDepth(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->vtkglDisable(GL_CULL_FACE);
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglDepthMask(GL_FALSE);
-    state->PushFramebufferBindings();
-    in.Framebuffer->Bind();
-    state->vtkglViewport(0, 0, dims[0], dims[1]);
-    for (int z = 0; z < dims[2] && complete; ++z)
-    {
-      // Attached directly, as vtkVarianceOcclusionGPUMapBuilder does: VTK
-      // 9.1's AddColorAttachment of a 3-D texture's slice writes nothing.
-      glFramebufferTextureLayer(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, this->Texture->GetHandle(), 0, z);
-      in.Framebuffer->ActivateDrawBuffers(1);
-      const char* description = nullptr;
-      if (z == 0 &&
-        !vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, description))
-      {
-        vtkErrorMacro("The composite occlusion volume's framebuffer is incomplete ("
-          << (description ? description : "unknown") << ").");
-        complete = false;
-        break;
-      }
-      program->SetUniformi("vo_slice", z);
-      in.Quad->Render();
-    }
-    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
-    in.Framebuffer->UnBind();
-    state->PopFramebufferBindings();
-  }
-  inputs.ScalarsTexture->Deactivate();
-  inputs.ColorTable->Deactivate();
-  for (int level = 0; level < u.NumberOfLevels; ++level)
-  {
-    inputs.LevelTextures[level]->Deactivate();
-  }
-  const GLenum error = glGetError();
-  if (complete && error != GL_NO_ERROR)
-  {
-    vtkErrorMacro("OpenGL error " << error << " in the composite occlusion volume's build.");
-    complete = false;
-  }
-  vtkOpenGLClearErrorMacro();
-  if (!complete)
-  {
+    vtkErrorMacro("The composite occlusion volume's GPU build failed: " << error << ".");
     return false;
   }
   in.Signature = std::move(signature);
@@ -979,16 +838,7 @@ void vtkVarianceOcclusionAmbientVolume::ReleaseGraphicsResources(vtkWindow* wind
   }
   vtkInternals& in = *this->Internals;
   in.Uploaded = false;
-  if (in.Quad)
-  {
-    in.Quad->ReleaseGraphicsResources(window);
-    in.Quad.reset();
-  }
-  if (in.Framebuffer)
-  {
-    in.Framebuffer->ReleaseGraphicsResources(window);
-    in.Framebuffer = nullptr;
-  }
+  in.Pass.ReleaseGraphicsResources(window);
   if (in.OnGPU)
   {
     // Its values lived in the texture alone.

@@ -132,6 +132,9 @@ struct vtkVarianceOcclusionFrameUniforms
   int OpacityWeightedShadows = 1;
   float OpacityUnitDistance = 1.0f; // dataset units
   int AmbientVolumeUnit = 0;        // the precomputed occlusion, on level 0's lattice
+  /// The light volumes' textures: four lights' soft shadows each.
+  static constexpr int MaximumLightVolumes = (MaximumLights + 3) / 4;
+  int LightVolumeUnit[MaximumLightVolumes] = {};
 };
 
 VTK_ABI_NAMESPACE_END

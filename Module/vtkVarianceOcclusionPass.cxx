@@ -79,7 +79,8 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CompositeSampling != other.CompositeSampling ||
     this->CompositeShadowMode != other.CompositeShadowMode ||
     this->CompositeIsosurfaces != other.CompositeIsosurfaces ||
-    this->CompositeOcclusionVolume != other.CompositeOcclusionVolume;
+    this->CompositeOcclusionVolume != other.CompositeOcclusionVolume ||
+    this->CompositeShadowVolumes != other.CompositeShadowVolumes;
 }
 
 //------------------------------------------------------------------------------
@@ -129,6 +130,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "\n"
                << "#define VO_COMPOSITE_OCCLUSION_VOLUME "
                << (this->Shader.CompositeOcclusionVolume ? 1 : 0) << "\n"
+               << "#define VO_COMPOSITE_SHADOW_VOLUMES " << this->Shader.CompositeShadowVolumes
+               << "\n"
                << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
                << "#define VO_COMPOSITE_SHADOWS " << this->Shader.CompositeShadowMode << "\n"
                << LightModelTag << "\n"
@@ -147,6 +150,13 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   vtkShaderProgram::Substitute(source, Dialect::DeclarationTag,
     Dialect::Injected(declarations.str()) + Dialect::DeclarationTag + "\n", false);
   ExpandLevels(source, this->Shader.Levels);
+  std::string lightVolumes;
+  for (int i = 0; i < this->Shader.CompositeShadowVolumes; ++i)
+  {
+    lightVolumes += "volumeShadows[" + std::to_string(i) + "] = texture(vo_lightVolumes[" +
+      std::to_string(i) + "], latticePosition);\n  ";
+  }
+  vtkShaderProgram::Substitute(source, "//VO::LightVolumes", lightVolumes, false);
   vtkShaderProgram::Substitute(source, Dialect::InitializationTag,
     std::string(Dialect::InitializationTag) + "\n" +
       Dialect::Injected("  vo_initialize();\n  vo_distributedRayStart();\n"),
@@ -320,6 +330,14 @@ void vtkVarianceOcclusionPass::UploadFrameUniforms(
   {
     program->SetUniformi("vo_ambientVolume", u->AmbientVolumeUnit);
   }
+  for (int i = 0; i < Frame::MaximumLightVolumes; ++i)
+  {
+    const std::string name = "vo_lightVolumes[" + std::to_string(i) + "]";
+    if (program->IsUniformUsed(name.c_str()))
+    {
+      program->SetUniformi(name.c_str(), u->LightVolumeUnit[i]);
+    }
+  }
   program->SetUniform2f("vo_colorRange", u->ColorRange);
   program->SetUniform2f("vo_mapNormalization", u->MapNormalization);
   program->SetUniformi("vo_numberOfIsovalues", u->NumberOfIsovalues);
@@ -403,6 +421,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeShadowMode: " << this->Shader.CompositeShadowMode << "\n";
   os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
   os << indent << "CompositeOcclusionVolume: " << this->Shader.CompositeOcclusionVolume << "\n";
+  os << indent << "CompositeShadowVolumes: " << this->Shader.CompositeShadowVolumes << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";

@@ -89,6 +89,10 @@ public:
     // Composite blend mode: the occlusion read from the precomputed volume
     // (vtkVarianceOcclusionAmbientVolume) instead of estimated per sample.
     bool CompositeOcclusionVolume = false;
+    // Composite blend mode: the soft shadows read from this many textures of
+    // light volumes (vtkVarianceOcclusionLightVolume, four lights each); 0
+    // marches them per sample.
+    int CompositeShadowVolumes = 0;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

@@ -6,6 +6,7 @@
 #include "vtkVarianceOcclusionCutRule.h"
 #include "vtkVarianceOcclusionFrameUniforms.h"
 #include "vtkVarianceOcclusionGPUMapBuilder.h"
+#include "vtkVarianceOcclusionLightVolume.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionMapInputs.h"
 #include "vtkVarianceOcclusionPass.h"
@@ -48,6 +49,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -135,6 +137,11 @@ public:
   // frame reads it.
   vtkNew<vtkVarianceOcclusionAmbientVolume> AmbientVolume;
   bool AmbientVolumeInUse = false;
+  // Its soft shadows, per light, and how many textures of them this frame
+  // reads (0: marched per sample).
+  vtkNew<vtkVarianceOcclusionLightVolume> LightVolume;
+  int LightVolumeTextures = 0;
+  vtkSmartPointer<vtkImageData> LastShadows;
   Frame Uniforms;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
 
@@ -212,6 +219,32 @@ void vtkVarianceOcclusionVolumeMapper::SetCompositeIsosurfaces(bool enabled)
 void vtkVarianceOcclusionVolumeMapper::SetPrecomputeCompositeOcclusion(bool precompute)
 {
   this->PrecomputeCompositeOcclusion = precompute;
+}
+
+//------------------------------------------------------------------------------
+// No Modified(): the shader structure follows it.
+void vtkVarianceOcclusionVolumeMapper::SetPrecomputeCompositeShadows(bool precompute)
+{
+  this->PrecomputeCompositeShadows = precompute;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::GetCompositeShadowsPrecomputed()
+{
+  return this->Internals->LightVolumeTextures > 0;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkVarianceOcclusionVolumeMapper::GetCompositeShadowVolume(int light)
+{
+  this->Internals->LastShadows = this->Internals->LightVolume->GetShadows(light);
+  return this->Internals->LastShadows;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionVolumeMapper::GetNumberOfCompositeShadowBuilds()
+{
+  return this->Internals->LightVolume->GetNumberOfBuilds();
 }
 
 //------------------------------------------------------------------------------
@@ -410,6 +443,8 @@ void vtkVarianceOcclusionVolumeMapper::ReleaseGraphicsResources(vtkWindow* windo
   }
   this->Internals->ColorTableTime = 0;
   this->Internals->AmbientVolume->ReleaseGraphicsResources(window);
+  this->Internals->LightVolume->ReleaseGraphicsResources(window);
+  this->Internals->LightVolumeTextures = 0;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -1502,6 +1537,64 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
+  vtkOpenGLRenderWindow* window, vtkImageData* input)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = in.Uniforms;
+  in.LightVolumeTextures = 0;
+  // Without the scalars on the GPU (a CPU map) the march has no sample
+  // value to take as its threshold; a brick's march leaves the brick.
+  const bool wanted = this->PrecomputeCompositeShadows &&
+    this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft && u.Shade &&
+    u.NumberOfLights > 0 && !u.Distributed && u.NumberOfLevels > 0 &&
+    (in.MapOnGPU ||
+      u.CompositeThresholdMode != vtkVarianceOcclusionParameters::CompositeThresholdSampleValue);
+  if (!wanted || !in.ColorTable)
+  {
+    return;
+  }
+  vtkVarianceOcclusionLatticePass::Sources sources;
+  for (const auto& texture : in.LevelTextures)
+  {
+    sources.LevelTextures.push_back(texture);
+  }
+  sources.ColorTable = in.ColorTable;
+  input->GetDimensions(sources.FieldDimensions);
+  input->GetOrigin(sources.FieldOrigin);
+  input->GetSpacing(sources.FieldSpacing);
+  int lattice[3];
+  int build = 0;
+  if (in.MapOnGPU)
+  {
+    sources.Scalars = in.GPUBuilder->GetScalarsTexture();
+    sources.ScalarsTexelShift = in.GPUBuilder->GetScalarsTexelShift();
+    sources.ScalarsTexelScale = in.GPUBuilder->GetScalarsTexelScale();
+    in.ActiveMap->GetLevelDimensions(0, lattice);
+    in.ActiveMap->GetLevelSpacing(0, sources.LatticeSpacing);
+    std::copy_n(in.GPULevelOrigin, 3, sources.LatticeOrigin);
+    build = -1 - in.GPUBuilder->GetNumberOfBuilds();
+  }
+  else
+  {
+    vtkImageData* level = in.ActiveMap->GetLevel(0);
+    if (!level)
+    {
+      return;
+    }
+    level->GetDimensions(lattice);
+    level->GetOrigin(sources.LatticeOrigin);
+    level->GetSpacing(sources.LatticeSpacing);
+    build = in.ActiveMap->GetNumberOfBuilds();
+  }
+  if (in.LightVolume->Update(u, sources, lattice, in.ActiveMap, build, window))
+  {
+    in.LightVolumeTextures = in.LightVolume->GetNumberOfTextures();
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkVarianceOcclusionVolumeMapper::UsesOpacityMap()
 {
   return this->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND &&
@@ -1537,6 +1630,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeIsosurfaces = this->CompositeIsosurfaces && u.NumberOfIsovalues > 0;
     structure.CompositeOcclusionVolume =
       structure.CompositeOcclusion && this->Internals->AmbientVolumeInUse;
+    structure.CompositeShadowVolumes = this->Internals->LightVolumeTextures;
   }
   this->Internals->Pass->SetShaderStructure(structure);
 }
@@ -1581,6 +1675,11 @@ void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
     ambientVolume->Activate();
     u.AmbientVolumeUnit = ambientVolume->GetTextureUnit();
   }
+  for (int i = 0; i < in.LightVolumeTextures; ++i)
+  {
+    in.LightVolume->GetTexture(i)->Activate();
+    u.LightVolumeUnit[i] = in.LightVolume->GetTexture(i)->GetTextureUnit();
+  }
 
   int cellFlag = 0;
   const int components = this->GetRenderedScalars(cellFlag)->GetNumberOfComponents();
@@ -1590,6 +1689,10 @@ void vtkVarianceOcclusionVolumeMapper::RenderThroughStandIn(
   if (ambientVolume)
   {
     ambientVolume->Deactivate();
+  }
+  for (int i = 0; i < in.LightVolumeTextures; ++i)
+  {
+    in.LightVolume->GetTexture(i)->Deactivate();
   }
   in.ColorTable->Deactivate();
   for (auto& texture : in.LevelTextures)
@@ -1720,6 +1823,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   this->UpdateColorTable(window, property);
   this->FillFrameUniforms(renderer, volume, input);
   this->UpdateCompositeOcclusionVolume(window, volume, input);
+  this->UpdateCompositeShadowVolume(window, input);
   this->UpdateShaderStructure(property, components);
   this->RenderThroughStandIn(renderer, volume);
 }
@@ -1741,6 +1845,13 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent
      << "NumberOfCompositeOcclusionBuilds: " << this->GetNumberOfCompositeOcclusionBuilds() << "\n";
+  os << indent
+     << "PrecomputeCompositeShadows: " << (this->PrecomputeCompositeShadows ? "On" : "Off") << "\n";
+  os << indent
+     << "CompositeShadowsPrecomputed: " << (this->Internals->LightVolumeTextures > 0 ? "yes" : "no")
+     << "\n";
+  os << indent << "NumberOfCompositeShadowBuilds: " << this->GetNumberOfCompositeShadowBuilds()
+     << "\n";
   os << indent << "MapBuiltOnGPU: " << (this->Internals->MapOnGPU ? "On" : "Off") << "\n";
   os << indent << "NumberOfMapBuilds: " << this->GetNumberOfMapBuilds() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";

@@ -134,6 +134,36 @@ public:
   void PrecomputeCompositeOcclusionOff() { this->SetPrecomputeCompositeOcclusion(false); }
   ///@}
 
+  ///@{
+  /**
+   * Composite blend mode with soft shadows: read each sample's soft shadow
+   * toward each light from light volumes precomputed at every voxel of the
+   * map's level 0 lattice (vtkVarianceOcclusionLightVolume, built on the
+   * GPU by the ray caster's own march) instead of marching from every
+   * sample. They are rebuilt when a light moves against the data: for a
+   * camera light or a headlight on every camera move. The march then
+   * starts at the voxel, not one voxel out along the sample's normal.
+   * With CompositeThresholdSampleValue on a map built on the CPU, or a
+   * distributed brick, the shadows stay per sample
+   * (GetCompositeShadowsPrecomputed says which was drawn). A change
+   * rebuilds the shader. Default is on.
+   */
+  void SetPrecomputeCompositeShadows(bool precompute);
+  vtkGetMacro(PrecomputeCompositeShadows, bool);
+  void PrecomputeCompositeShadowsOn() { this->SetPrecomputeCompositeShadows(true); }
+  void PrecomputeCompositeShadowsOff() { this->SetPrecomputeCompositeShadows(false); }
+  ///@}
+
+  /**
+   * Whether the last frame read its soft shadows from light volumes, light
+   * @a light's volume read back (an image on level 0's lattice with the
+   * point array "Shadow", 1 fully shadowed; nullptr without one) and the
+   * light volumes' builds since creation.
+   */
+  bool GetCompositeShadowsPrecomputed();
+  vtkImageData* GetCompositeShadowVolume(int light);
+  int GetNumberOfCompositeShadowBuilds();
+
   /**
    * Whether the last frame read its composite occlusion from the
    * precomputed volume, the volume itself (an image on the map's level 0
@@ -288,6 +318,7 @@ protected:
   int MapBuildMode = MapBuildAutomatic;
   bool CompositeIsosurfaces = false;
   bool PrecomputeCompositeOcclusion = true;
+  bool PrecomputeCompositeShadows = true;
 
   ///@{
   /**
@@ -306,6 +337,7 @@ protected:
   void FillFrameUniforms(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* input);
   void UpdateCompositeOcclusionVolume(
     vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input);
+  void UpdateCompositeShadowVolume(vtkOpenGLRenderWindow* window, vtkImageData* input);
   void UpdateShaderStructure(vtkVolumeProperty* property, int components);
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}

@@ -377,7 +377,6 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   const int steadyBuildsBefore = mapper->GetNumberOfCompositeOcclusionBuilds() +
     opacityMapper->GetNumberOfCompositeOcclusionBuilds();
   vtkNew<vtkTimerLog> timer;
-  int drags = 0;
   for (int f = 0; f < frames; ++f)
   {
     renderer->GetActiveCamera()->Azimuth(2.0);
@@ -386,7 +385,8 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
       select(mode);
       if (mode.Dragged)
       {
-        dragOpacity->AddPoint(mid, ++drags % 2 ? 0.15 : 0.17);
+        // Each dragged row sees the point move since its own last frame.
+        dragOpacity->AddPoint(mid, f % 2 ? 0.15 : 0.17);
       }
       timer->StartTimer();
       window->Render();

@@ -6,7 +6,7 @@
 // build: each fragment is a voxel of the map's level 0 lattice, and gets
 // the occlusion a composite sample there would estimate
 // (vtkVarianceOcclusionComposite.glsl), with the ray caster's own shared
-// steps (fields, cones, estimators), which the build prepends.
+// steps, which vtkVarianceOcclusionLatticePass inserts at the tag.
 
 //VTK::Output::Dec
 
@@ -14,27 +14,7 @@
 // fragment shader lets it be optimised out; the voxel comes from gl_FragCoord.
 in vec2 texCoord;
 
-// The names of VTK's ray caster that the shared steps read
-// (vtkVarianceOcclusionShaderDialect keeps what they are in VTK), bound
-// here to the GPU map builder's scalars texture; the ray's state is unused.
-uniform sampler3D in_volume[1];
-uniform vec4 in_volume_scale[1];
-uniform vec4 in_volume_bias[1];
-uniform vec2 in_scalarsRange[4];
-uniform vec3 in_cellStep[1];
-uniform vec3 in_cellSpacing[1];
-uniform vec3 in_texMin[1];
-uniform vec3 in_texMax[1];
-uniform mat4 ip_inverseTextureDataAdjusted;
-vec3 g_dataPos;
-vec3 g_dirStep;
-bool g_exit;
-float g_terminatePointMax;
-
 //VO::SharedSteps
-
-uniform int vo_slice;
-uniform mat4 vo_latticeToDataset; // lattice voxel index to dataset point
 
 void main()
 {
@@ -42,7 +22,7 @@ void main()
   {
     discard; // never: the quad's coordinates are in [0, 1]
   }
-  vec3 p = (vo_latticeToDataset * vec4(gl_FragCoord.xy - vec2(0.5), float(vo_slice), 1.0)).xyz;
+  vec3 p = vo_latticePoint();
   vec3 texturePosition = vo_texturePosition(p);
   float value = vo_scalar(texturePosition);
   float thresholdValue =

@@ -98,6 +98,10 @@ float vo_lightWeight(int light, vec3 p, vec3 facing, vec3 toLight)
   return weight;
 }
 
+#if VO_COMPOSITE_SHADOW_VOLUMES > 0
+uniform sampler3D vo_lightVolumes[VO_COMPOSITE_SHADOW_VOLUMES];
+#endif
+
 // Step 6: the lights' visibility, 1 where unshadowed, weighted by what each
 // light contributes.
 float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
@@ -106,20 +110,26 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
   float weighted = 0.0;
   float weights = 0.0;
   meanVisibility = 0.0;
+#if VO_COMPOSITE_SHADOW_VOLUMES > 0
+  // Four lights' soft shadows per texture, precomputed on level 0's
+  // lattice (vtkVarianceOcclusionLightVolume), which shares its matrix.
+  vec4 volumeShadows[VO_COMPOSITE_SHADOW_VOLUMES];
+  vec3 latticePosition = (vo_levelMatrix[0] * vec4(p, 1.0)).xyz;
+  //VO::LightVolumes
+#endif
   for (int light = 0; light < vo_numberOfLights; ++light)
   {
     vec3 origin = p + n * (2.0 * vo_halfVoxelAlong(n));
-    vec3 toLight = vo_lightPositional[light] == 1 ? vo_lightVector[light] - origin
-                                                  : vo_lightVector[light];
-    float reach = vo_lightPositional[light] == 1 ? length(toLight) : 1e30;
-    reach = vo_shadowMaximumDistance > 0.0 ? min(reach, vo_shadowMaximumDistance) : reach;
-    toLight = normalize(toLight);
+    float reach;
+    vec3 toLight = vo_towardLight(light, origin, reach);
     float shadow = 0.0;
     // The composite shader carries only its mode's march (software GL runs
-    // both otherwise: a soft-shadow frame took 1.24 times as long); the
-    // isosurface shader chooses by the uniform, so that a mode switch needs
-    // no shader build.
-#if VO_COMPOSITE_SHADOWS == VO_SHADOW_HARD
+    // both otherwise: a soft-shadow frame took 1.24 times as long), or reads
+    // the soft shadow from the light volumes; the isosurface shader chooses
+    // by the uniform, so that a mode switch needs no shader build.
+#if VO_COMPOSITE_SHADOW_VOLUMES > 0
+    shadow = volumeShadows[light / 4][light - 4 * (light / 4)];
+#elif VO_COMPOSITE_SHADOWS == VO_SHADOW_HARD
     shadow = vo_hardShadow(origin, toLight, reach, iso);
 #elif VO_COMPOSITE_SHADOWS == VO_SHADOW_SOFT
     shadow = vo_softShadow(origin, toLight, reach, threshold);

@@ -4,6 +4,17 @@
 // Shadows. Both marches stop after vo_shadowMaximumSteps steps, a bound the
 // mapper computes from the volume's extent and the step.
 
+// The unit direction from origin toward a light, and how far its shadow
+// ray reaches: to a positional light, or ShadowMaximumDistance if shorter.
+vec3 vo_towardLight(int light, vec3 origin, out float reach)
+{
+  vec3 toLight = vo_lightPositional[light] == 1 ? vo_lightVector[light] - origin
+                                                : vo_lightVector[light];
+  reach = vo_lightPositional[light] == 1 ? length(toLight) : 1e30;
+  reach = vo_shadowMaximumDistance > 0.0 ? min(reach, vo_shadowMaximumDistance) : reach;
+  return normalize(toLight);
+}
+
 // Hard shadow: march from the origin (outside the surface) toward the light
 // through the field VTK tests the isovalues on; any visible sample on the
 // other side of the isovalue than the origin occludes.

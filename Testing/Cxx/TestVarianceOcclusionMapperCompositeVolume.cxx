@@ -30,6 +30,7 @@
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionTestHalfSpace.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
 #include "vtkCamera.h"
@@ -51,50 +52,28 @@
 
 namespace
 {
-double Phi(double x)
-{
-  return 0.5 * std::erfc(-x / std::sqrt(2.0));
-}
-
-/// The filled fraction level @a level of @a map holds at height z, GL's
-/// linear interpolation between its voxel centres of Phi(-d / sigma); false
-/// where z lies outside its first and last centres.
-bool LevelFraction(vtkVarianceOcclusionMap* map, int level, double z, double planeZ, double& f)
-{
-  vtkImageData* image = map->GetLevel(level);
-  double origin[3], spacing[3];
-  int dims[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  image->GetDimensions(dims);
-  const double c = (z - origin[2]) / spacing[2];
-  if (!(c >= 0.0 && c <= dims[2] - 1))
-  {
-    return false;
-  }
-  const int k = std::min(static_cast<int>(std::floor(c)), dims[2] - 2);
-  const double t = c - k;
-  const double sigma = map->GetLevelSigma(level);
-  const auto at = [&](int i) { return Phi(-(origin[2] + i * spacing[2] - planeZ) / sigma); };
-  f = (1.0 - t) * at(k) + t * at(k + 1);
-  return true;
-}
+using vtkVarianceOcclusionTest::HalfSpace::InterpolatedFraction;
 
 /// The oracle's occlusion along one way (+1 or -1 along z) from height z.
-bool AlongZ(vtkVarianceOcclusionMap* map, int levels, double scale, double z, double way,
-  double planeZ, double& occlusion)
+double AlongZ(
+  vtkVarianceOcclusionMap* map, int levels, double scale, double z, double way, double planeZ)
 {
-  occlusion = 0.0;
+  double occlusion = 0.0;
   for (int level = 0; level < levels; ++level)
   {
-    double f = 0.0;
-    if (!LevelFraction(map, level, z + way * scale * map->GetLevelSigma(level), planeZ, f))
-    {
-      return false;
-    }
-    occlusion = std::max(occlusion, f);
+    occlusion = std::max(occlusion,
+      InterpolatedFraction(map, level, z + way * scale * map->GetLevelSigma(level), planeZ));
   }
-  return true;
+  return occlusion;
+}
+
+/// The oracle's occlusion of the lattice voxel at height z: along the
+/// outward normal (+z) at the surface, both ways on a plateau.
+double Expected(
+  vtkVarianceOcclusionMap* map, int levels, double scale, double z, bool surface, double planeZ)
+{
+  const double up = AlongZ(map, levels, scale, z, 1.0, planeZ);
+  return surface ? up : 0.5 * (up + AlongZ(map, levels, scale, z, -1.0, planeZ));
 }
 }
 
@@ -202,14 +181,7 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
     const bool surface = layer == filledLayers - 1 || layer == filledLayers;
     for (const double scale : { offsetScale, 1.1 * offsetScale })
     {
-      double up = 0.0, down = 0.0;
-      const bool inside = AlongZ(map, levels, scale, z, 1.0, planeZ, up) &&
-        (surface || AlongZ(map, levels, scale, z, -1.0, planeZ, down));
-      if (!inside)
-      {
-        continue;
-      }
-      const double expected = surface ? up : 0.5 * (up + down);
+      const double expected = Expected(map, levels, scale, z, surface, planeZ);
       double& w = scale == offsetScale ? worst : worstWide;
       w = vtkVarianceOcclusionTest::Worse(w, std::abs(value - expected));
       checked += scale == offsetScale ? 1 : 0;
@@ -250,14 +222,9 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
       const double value = gpuValues->GetComponent(voxel, 0);
       const int layer = static_cast<int>(std::lround((z + 1.0) / h));
       const bool surface = layer == filledLayers - 1 || layer == filledLayers;
-      double up = 0.0, down = 0.0;
-      if (AlongZ(map, levels, offsetScale, z, 1.0, planeZ, up) &&
-        (surface || AlongZ(map, levels, offsetScale, z, -1.0, planeZ, down)))
-      {
-        worstGPU = vtkVarianceOcclusionTest::Worse(
-          worstGPU, std::abs(value - (surface ? up : 0.5 * (up + down))));
-        ++compared;
-      }
+      worstGPU = vtkVarianceOcclusionTest::Worse(
+        worstGPU, std::abs(value - Expected(map, levels, offsetScale, z, surface, planeZ)));
+      ++compared;
       if (z - spacing[2] <= -1.0 + (filledLayers - 1) * h)
       {
         worstAgainstCPU = vtkVarianceOcclusionTest::Worse(

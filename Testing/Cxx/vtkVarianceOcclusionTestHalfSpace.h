@@ -116,6 +116,28 @@ namespace vtkVarianceOcclusionTest
 {
 namespace HalfSpace
 {
+/// The filled fraction that level @a level of @a map, built from a volume
+/// filled below z = planeZ, gives a lookup at height z as GL reads it:
+/// Phi(-d / sigma) at its voxel centres, linear between them, and zero
+/// moments past its first and last centres (the levels' border).
+inline double InterpolatedFraction(vtkVarianceOcclusionMap* map, int level, double z, double planeZ)
+{
+  vtkImageData* image = map->GetLevel(level);
+  double origin[3], spacing[3];
+  int dims[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  image->GetDimensions(dims);
+  const double c = (z - origin[2]) / spacing[2];
+  const double below = std::floor(c);
+  const int k = static_cast<int>(std::max(-2.0, std::min(below, static_cast<double>(dims[2]))));
+  const double t = c - below;
+  const double sigma = map->GetLevelSigma(level);
+  const auto at = [&](int i)
+  { return i < 0 || i >= dims[2] ? 0.0 : Phi(-(origin[2] + i * spacing[2] - planeZ) / sigma); };
+  return (1.0 - t) * at(k) + t * at(k + 1);
+}
+
 /// Every case of the test; true when all pass.
 inline bool RunCases(const LevelBuilder& build)
 {

@@ -1,0 +1,47 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+//VTK::System::Dec
+
+// One z-slice (uniform vo_slice) of a texture of
+// vtkVarianceOcclusionLightVolume: each fragment is a voxel of the map's
+// level 0 lattice, and gets the soft shadow (vo_softShadow, section 4.3)
+// of four lights, from vo_firstLight on, that a composite sample there
+// would march, with the ray caster's own shared steps, which
+// vtkVarianceOcclusionLatticePass inserts at the tag. The march starts at
+// the voxel: a sample's own start, one voxel out along its normal, lies
+// well within the march's first step (twice level 0's sigma).
+
+//VTK::Output::Dec
+
+// vtkOpenGLQuadHelper's vertex shader feeds texCoord and fails when the
+// fragment shader lets it be optimised out; the voxel comes from gl_FragCoord.
+in vec2 texCoord;
+
+//VO::SharedSteps
+
+uniform int vo_firstLight;
+
+void main()
+{
+  if (any(lessThan(texCoord, vec2(0.0))))
+  {
+    discard; // never: the quad's coordinates are in [0, 1]
+  }
+  vec3 p = vo_latticePoint();
+  float thresholdValue = vo_compositeThresholdMode == VO_COMPOSITE_THRESHOLD_SAMPLE_VALUE
+    ? vo_scalar(vo_texturePosition(p))
+    : vo_compositeThreshold;
+  float t = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
+  vec4 shadows = vec4(0.0);
+  for (int k = 0; k < 4; ++k)
+  {
+    int light = vo_firstLight + k;
+    if (light < vo_numberOfLights)
+    {
+      float reach;
+      vec3 toLight = vo_towardLight(light, p, reach);
+      shadows[k] = vo_softShadow(p, toLight, reach, t);
+    }
+  }
+  gl_FragData[0] = shadows;
+}

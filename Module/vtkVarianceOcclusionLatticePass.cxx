@@ -1,0 +1,237 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkVarianceOcclusionLatticePass.h"
+
+#include "vtkVarianceOcclusionFrameUniforms.h"
+#include "vtkVarianceOcclusionOpenGL.h"
+#include "vtkVarianceOcclusionPass.h"
+
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "vtkVarianceOcclusionAmbient.h"
+#include "vtkVarianceOcclusionBounds.h"
+#include "vtkVarianceOcclusionCones.h"
+#include "vtkVarianceOcclusionCuts.h"
+#include "vtkVarianceOcclusionDistributed.h"
+#include "vtkVarianceOcclusionFields.h"
+#include "vtkVarianceOcclusionLatticeFields.h"
+#include "vtkVarianceOcclusionShadows.h"
+
+#include <algorithm>
+#include <sstream>
+
+VTK_ABI_NAMESPACE_BEGIN
+using Frame = vtkVarianceOcclusionFrameUniforms;
+
+//------------------------------------------------------------------------------
+vtkVarianceOcclusionLatticePass::vtkVarianceOcclusionLatticePass() = default;
+vtkVarianceOcclusionLatticePass::~vtkVarianceOcclusionLatticePass() = default;
+
+//------------------------------------------------------------------------------
+bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
+  const std::string& fragmentShader, const std::string& definitions, const Frame& frame,
+  const Sources& sources, vtkTextureObject* target,
+  const std::function<void(vtkShaderProgram*)>& uniforms, std::string& error)
+{
+  const int levels = frame.NumberOfLevels;
+  if (static_cast<int>(sources.LevelTextures.size()) < levels || !sources.ColorTable)
+  {
+    error = "the level textures or the color table are missing";
+    return false;
+  }
+  std::ostringstream shared;
+  shared << Frame::GetShaderDefinitions() << "#define VO_NUMBER_OF_LEVELS " << levels
+         << "\n#define VO_INDEPENDENT_COMPONENTS 0\n#define VO_GRADIENT_OPACITY 0\n"
+         << "#define VO_CROSSING_COMPONENT 0\n#define VO_MAP_COMPONENT 0\n#define VO_SHARED\n"
+         << definitions << "\n"
+         << vtkVarianceOcclusionLatticeFields << "\n"
+         << vtkVarianceOcclusionBounds << "\n"
+         << vtkVarianceOcclusionCones << "\n"
+         << vtkVarianceOcclusionFields << "\n"
+         << vtkVarianceOcclusionDistributed << "\n"
+         << vtkVarianceOcclusionCuts << "\n"
+         << vtkVarianceOcclusionAmbient << "\n"
+         << vtkVarianceOcclusionShadows << "\n";
+  std::string code = fragmentShader;
+  vtkShaderProgram::Substitute(code, "//VO::SharedSteps", shared.str(), false);
+  vtkVarianceOcclusionPass::ExpandLevels(code, levels);
+  if (!this->Quad || code != this->QuadSource)
+  {
+    if (this->Quad)
+    {
+      this->Quad->ReleaseGraphicsResources(window);
+    }
+    this->Quad.reset(new vtkOpenGLQuadHelper(window, nullptr, code.c_str(), nullptr));
+    this->QuadSource = code;
+  }
+  vtkShaderProgram* program = this->Quad->Program;
+  if (!program || !window->GetShaderCache()->ReadyShaderProgram(program))
+  {
+    error = "the shader did not compile";
+    this->Quad.reset();
+    return false;
+  }
+  vtkTextureObject* scalars = sources.Scalars;
+  if (!scalars)
+  {
+    if (!this->NoScalars)
+    {
+      this->NoScalars = vtkSmartPointer<vtkTextureObject>::New();
+      this->NoScalars->SetContext(window);
+      const float zero = 0.0f;
+      this->NoScalars->Create3DFromRaw(1, 1, 1, 1, VTK_FLOAT, const_cast<float*>(&zero));
+    }
+    scalars = this->NoScalars;
+  }
+
+  // The frame as the ray caster gets it, with this pass's texture units.
+  Frame units = frame;
+  for (int level = 0; level < levels; ++level)
+  {
+    sources.LevelTextures[level]->Activate();
+    units.LevelTextureUnit[level] = sources.LevelTextures[level]->GetTextureUnit();
+  }
+  sources.ColorTable->Activate();
+  units.ColorTableUnit = sources.ColorTable->GetTextureUnit();
+  vtkVarianceOcclusionPass::UploadFrameUniforms(program, units);
+  scalars->Activate();
+  program->SetUniformi("in_volume[0]", scalars->GetTextureUnit());
+  const float scale = sources.ScalarsTexelScale;
+  const float texelScale[4] = { scale, scale, scale, scale };
+  const float bias = -sources.ScalarsTexelShift * scale;
+  const float texelBias[4] = { bias, bias, bias, bias };
+  program->SetUniform4fv("in_volume_scale", 1, &texelScale);
+  program->SetUniform4fv("in_volume_bias", 1, &texelBias);
+  // The texels normalised are the map's values: its range in data units.
+  const float low = frame.MapNormalization[0];
+  const float high = low + 1.0f / std::max(frame.MapNormalization[1], 1e-30f);
+  const float ranges[4][2] = { { low, high }, { low, high }, { low, high }, { low, high } };
+  program->SetUniform2fv("in_scalarsRange", 4, ranges);
+
+  // The field's texture: dataset point p to (R^T (p - o) / s + 0.5) / n;
+  // lattice voxel i to p = o + R (o_l + s_l i - o).
+  const int* fieldDims = sources.FieldDimensions;
+  const double* fieldOrigin = sources.FieldOrigin;
+  const double* fieldSpacing = sources.FieldSpacing;
+  float cellStep[3], cellSpacing[3];
+  float toTexture[16] = {}, toDataset[16] = {};
+  for (int row = 0; row < 3; ++row)
+  {
+    cellStep[row] = 1.0f / fieldDims[row];
+    cellSpacing[row] = static_cast<float>(fieldSpacing[row]);
+    const double textureScale = 1.0 / (fieldSpacing[row] * fieldDims[row]);
+    double textureTranslation = 0.5 / fieldDims[row];
+    double datasetTranslation = fieldOrigin[row];
+    for (int column = 0; column < 3; ++column)
+    {
+      const double transposed = frame.IndexToDataset[3 * row + column]; // R^T (row, column)
+      toTexture[4 * column + row] = static_cast<float>(transposed * textureScale);
+      textureTranslation -= transposed * fieldOrigin[column] * textureScale;
+      const double rotation = frame.IndexToDataset[3 * column + row]; // R (row, column)
+      toDataset[4 * column + row] = static_cast<float>(rotation * sources.LatticeSpacing[column]);
+      datasetTranslation += rotation * (sources.LatticeOrigin[column] - fieldOrigin[column]);
+    }
+    toTexture[12 + row] = static_cast<float>(textureTranslation);
+    toDataset[12 + row] = static_cast<float>(datasetTranslation);
+  }
+  toTexture[15] = toDataset[15] = 1.0f;
+  program->SetUniform3fv("in_cellStep", 1, &cellStep);
+  program->SetUniform3fv("in_cellSpacing", 1, &cellSpacing);
+  program->SetUniformMatrix4x4v("ip_inverseTextureDataAdjusted", 1, toTexture);
+  program->SetUniformMatrix4x4v("vo_latticeToDataset", 1, toDataset);
+  uniforms(program);
+
+  vtkOpenGLClearErrorMacro();
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(window);
+  }
+  vtkOpenGLState* state = window->GetState();
+  bool complete = true;
+  {
+    vtkOpenGLState::ScopedglViewport savedViewport(state);
+    vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+    vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable savedDepth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_CULL_FACE);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglDepthMask(GL_FALSE);
+    state->PushFramebufferBindings();
+    this->Framebuffer->Bind();
+    state->vtkglViewport(
+      0, 0, static_cast<int>(target->GetWidth()), static_cast<int>(target->GetHeight()));
+    const int depth = static_cast<int>(target->GetDepth());
+    for (int z = 0; z < depth && complete; ++z)
+    {
+      // Attached directly, as vtkVarianceOcclusionGPUMapBuilder does: VTK
+      // 9.1's AddColorAttachment of a 3-D texture's slice writes nothing.
+      glFramebufferTextureLayer(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, target->GetHandle(), 0, z);
+      this->Framebuffer->ActivateDrawBuffers(1);
+      const char* description = nullptr;
+      if (z == 0 &&
+        !vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, description))
+      {
+        error = std::string("the framebuffer is incomplete (") +
+          (description ? description : "unknown") + ")";
+        complete = false;
+        break;
+      }
+      program->SetUniformi("vo_slice", z);
+      this->Quad->Render();
+    }
+    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
+    this->Framebuffer->UnBind();
+    state->PopFramebufferBindings();
+  }
+  scalars->Deactivate();
+  sources.ColorTable->Deactivate();
+  for (int level = 0; level < levels; ++level)
+  {
+    sources.LevelTextures[level]->Deactivate();
+  }
+  const GLenum glError = glGetError();
+  if (complete && glError != GL_NO_ERROR)
+  {
+    error = "OpenGL error " + std::to_string(glError);
+    complete = false;
+  }
+  vtkOpenGLClearErrorMacro();
+  return complete;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionLatticePass::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(window);
+    this->Quad.reset();
+  }
+  this->QuadSource.clear();
+  if (this->Framebuffer)
+  {
+    this->Framebuffer->ReleaseGraphicsResources(window);
+    this->Framebuffer = nullptr;
+  }
+  if (this->NoScalars)
+  {
+    this->NoScalars->ReleaseGraphicsResources(window);
+    this->NoScalars = nullptr;
+  }
+}
+VTK_ABI_NAMESPACE_END

@@ -1,0 +1,94 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkVarianceOcclusionLatticePass
+ * @brief   Renders a volume on level 0's lattice with the ray caster's GLSL steps.
+ *
+ * The GPU half of the volumes that the composite blend mode precomputes
+ * (vtkVarianceOcclusionAmbientVolume, vtkVarianceOcclusionLightVolume):
+ * one fragment-shader pass per z-slice of a 3-D texture, each fragment a
+ * voxel of the map's level 0 lattice, through a vtkOpenGLFramebufferObject
+ * as vtkVarianceOcclusionGPUMapBuilder renders its levels. The fragment
+ * shader is the caller's; at its //VO::SharedSteps tag the pass inserts the
+ * frame's definitions and the ray caster's own shared steps (estimators,
+ * cones, fields, cuts, distributed bricks, ambient occlusion, shadows), and
+ * the shader declares the few names of VTK's ray caster those steps read,
+ * bound here to a scalars texture of the field (or a one-voxel stand-in).
+ * It uploads the frame's uniforms as vtkVarianceOcclusionPass does, so that
+ * each voxel computes exactly what a sample there would.
+ *
+ * @sa vtkVarianceOcclusionAmbientVolume vtkVarianceOcclusionLightVolume
+ * vtkVarianceOcclusionPass
+ */
+
+#ifndef vtkVarianceOcclusionLatticePass_h
+#define vtkVarianceOcclusionLatticePass_h
+
+#include "vtkSmartPointer.h"                  // For the framebuffer
+#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
+
+#include <functional> // For the caller's uniforms
+#include <memory>     // For std::unique_ptr
+#include <string>     // For the shader and the error
+#include <vector>     // For the level textures
+
+VTK_ABI_NAMESPACE_BEGIN
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+struct vtkVarianceOcclusionFrameUniforms;
+
+class vtkVarianceOcclusionLatticePass
+{
+public:
+  vtkVarianceOcclusionLatticePass();
+  ~vtkVarianceOcclusionLatticePass();
+
+  /// What a pass reads besides the frame.
+  struct Sources
+  {
+    std::vector<vtkTextureObject*> LevelTextures;
+    vtkTextureObject* ColorTable = nullptr;
+    /// The field's scalars (one float channel on its voxels, normalised as
+    /// (texel - shift) * scale), or nullptr where the pass reads none.
+    vtkTextureObject* Scalars = nullptr;
+    float ScalarsTexelShift = 0.0f;
+    float ScalarsTexelScale = 1.0f;
+    int FieldDimensions[3] = { 1, 1, 1 };
+    double FieldOrigin[3] = { 0.0, 0.0, 0.0 };
+    double FieldSpacing[3] = { 1.0, 1.0, 1.0 };
+    /// Level 0's lattice, in the input's unrotated frame.
+    double LatticeOrigin[3] = { 0.0, 0.0, 0.0 };
+    double LatticeSpacing[3] = { 1.0, 1.0, 1.0 };
+  };
+
+  /**
+   * Renders every z-slice of @a target (a float 3-D texture on the lattice)
+   * with @a fragmentShader, after @a definitions (extra #defines), in
+   * @a window, whose context must be current. @a uniforms sets the
+   * shader's own uniforms. False, with @a error, when the shader does not
+   * compile, the framebuffer is incomplete or GL reports an error.
+   */
+  bool Render(vtkOpenGLRenderWindow* window, const std::string& fragmentShader,
+    const std::string& definitions, const vtkVarianceOcclusionFrameUniforms& frame,
+    const Sources& sources, vtkTextureObject* target,
+    const std::function<void(vtkShaderProgram*)>& uniforms, std::string& error);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkVarianceOcclusionLatticePass(const vtkVarianceOcclusionLatticePass&) = delete;
+  void operator=(const vtkVarianceOcclusionLatticePass&) = delete;
+
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::string QuadSource;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> NoScalars;
+};
+
+VTK_ABI_NAMESPACE_END
+#endif
+// VTK-HeaderTest-Exclude: vtkVarianceOcclusionLatticePass.h

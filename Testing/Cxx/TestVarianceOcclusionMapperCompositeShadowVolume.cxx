@@ -1,0 +1,312 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The composite blend mode's light volumes (vtkVarianceOcclusionLightVolume)
+// against an analytic half-space, against the per-sample march, and their
+// rebuild rules.
+//
+// The oracle. A volume of 0 and 255 filled below the plane z = planeZ, the
+// four-moment midpoint estimator (exact for two materials), and a light
+// straight up (+z) or straight down. A level holds the filled fraction
+// Phi(-d / sigma) at its voxel centres (within 0.0062, see
+// vtkVarianceOcclusionTestHalfSpace.h), interpolated linearly between them
+// by GL. The soft shadow of a lattice voxel is then the strongest fraction
+// that the march of section 4.3 meets along z: from twice level 0's sigma
+// on, in steps of ShadowStepLength, at the level whose footprint grows as
+// the light's penumbra (log2 of LightSize d / sigma0, two levels blended),
+// until it leaves the texture or reaches 0.999. Written here on the
+// analytic map values, not on the shipped estimator or pyramid code.
+// Tolerance 0.01: the map's step-response bound (the volume is stored as
+// half floats, 5e-4 at 1). A march with twice the light size (light down,
+// where the levels grow through the material) or from 1.5 times the start
+// (light up, where the first step is the strongest) fails it (checked).
+//
+// The picture. The shadow-only output (OutputShadowOnly) of the synthetic
+// scene with light volumes against the per-sample march: the volume holds
+// the same march at level 0's voxels (two data voxels apart) from the voxel
+// itself, where a sample starts one voxel out along its normal, and a
+// sample interpolates it. Mean |difference| at most 0.02 and at most 5% of
+// the pixels off by more than 0.1, as for the precomputed occlusion
+// (TestVarianceOcclusionMapperCompositeReference).
+//
+// The rules: a light fixed in the scene survives camera moves; a camera
+// light rebuilds on each; the colors never rebuild; a moved threshold and
+// a shadow parameter do. NaN fails.
+
+#include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionSceneSource.h"
+#include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionTestHalfSpace.h"
+#include "vtkVarianceOcclusionTestScene.h"
+#include "vtkVarianceOcclusionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+using vtkVarianceOcclusionTest::HalfSpace::InterpolatedFraction;
+
+/// The analytic soft shadow at height z toward +z (way 1) or -z (way -1).
+void AnalyticShadow(vtkVarianceOcclusionMap* map, double z, double way, double planeZ, double start,
+  double step, double lightSize, double textureLow, double textureHigh, double& shadow)
+{
+  const double sigma0 = map->GetLevelSigma(0);
+  const int levels = map->GetNumberOfBuiltLevels();
+  const auto inside = [&](double height) { return height >= textureLow && height <= textureHigh; };
+  shadow = 0.0;
+  for (double d = start; d < 1e30; d += 4.0 * step)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const double dk = d + k * step;
+      const double q = z + way * dk;
+      if (!inside(q))
+      {
+        continue;
+      }
+      double level = std::log2(std::max(lightSize * dk / sigma0, 1.0));
+      level = std::min(std::max(level, 0.0), levels - 1.0);
+      const int lower = std::min(static_cast<int>(std::floor(level)), levels - 1);
+      const double blend = level - lower;
+      double fraction = 0.0;
+      for (int i = lower; i <= std::min(lower + 1, levels - 1); ++i)
+      {
+        fraction += (i == lower ? 1.0 - blend : blend) * InterpolatedFraction(map, i, q, planeZ);
+      }
+      shadow = std::max(shadow, fraction);
+    }
+    if (shadow >= 0.999 || !inside(z + way * d))
+    {
+      break;
+    }
+  }
+}
+}
+
+int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
+{
+  bool ok = true;
+  const auto check = [&](bool condition, const char* what)
+  {
+    std::printf("%s: %s\n", what, condition ? "ok" : "FAILED");
+    ok = ok && condition;
+  };
+
+  // The analytic half-space.
+  const int n = 48;
+  const double h = 2.0 / (n - 1);
+  const int filledLayers = 21;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(-1.0, -1.0, -1.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* values = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int k = 0; k < n; ++k)
+  {
+    std::fill_n(values + static_cast<size_t>(k) * n * n, n * n, k < filledLayers ? 255 : 0);
+  }
+  const double planeZ = -1.0 + (filledLayers - 0.5) * h;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(100.0, 0.0);
+  opacity->AddPoint(160.0, 1.0);
+  opacity->AddPoint(255.0, 1.0);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.9, 0.8, 0.7);
+  color->AddRGBPoint(255.0, 1.0, 1.0, 1.0);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOn();
+
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetBlendModeToComposite();
+  mapper->SetMapBuildModeToCPU();
+  vtkVarianceOcclusionParameters* parameters = mapper->GetOcclusionParameters();
+  parameters->AmbientOcclusionOff();
+  parameters->SetShadowModeToSoft();
+  parameters->SetOcclusionEstimator(vtkVarianceOcclusionParameters::EstimatorFourMomentMidpoint);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOff();
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetPosition(0.0, 0.0, 10.0);
+  renderer->AddLight(light);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(64, 64);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(30.0);
+  window->Render();
+  check(mapper->GetCompositeShadowsPrecomputed(), "the first frame reads the light volume");
+
+  vtkVarianceOcclusionMap* map = mapper->GetOcclusionMap();
+  const double sigma0 = map->GetLevelSigma(0);
+  const double start = 2.0 * sigma0;
+  const double step = sigma0; // soft shadows' automatic step
+  const double textureLow = -1.0 - 0.5 * h, textureHigh = 1.0 + 0.5 * h;
+  for (const double way : { 1.0, -1.0 })
+  {
+    if (way < 0.0)
+    {
+      light->SetPosition(0.0, 0.0, -10.0);
+      window->Render();
+    }
+    vtkImageData* shadows = mapper->GetCompositeShadowVolume(0);
+    vtkDataArray* shadow = shadows ? shadows->GetPointData()->GetArray("Shadow") : nullptr;
+    int dims[3] = { 0, 0, 0 };
+    double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+    if (shadows)
+    {
+      shadows->GetDimensions(dims);
+      shadows->GetOrigin(origin);
+      shadows->GetSpacing(spacing);
+    }
+    double worst = 0.0, worstWide = 0.0, worstLater = 0.0;
+    int checked = 0;
+    for (int k = 0; shadow && k < dims[2]; ++k)
+    {
+      const double z = origin[2] + k * spacing[2];
+      const vtkIdType voxel =
+        (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
+      const double value = shadow->GetComponent(voxel, 0);
+      double expected = 0.0, wide = 0.0, later = 0.0;
+      AnalyticShadow(map, z, way, planeZ, start, step, parameters->GetShadowLightSize(), textureLow,
+        textureHigh, expected);
+      AnalyticShadow(map, z, way, planeZ, start, step, 2.0 * parameters->GetShadowLightSize(),
+        textureLow, textureHigh, wide);
+      AnalyticShadow(map, z, way, planeZ, 1.5 * start, step, parameters->GetShadowLightSize(),
+        textureLow, textureHigh, later);
+      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
+      worstWide = vtkVarianceOcclusionTest::Worse(worstWide, std::abs(value - wide));
+      worstLater = vtkVarianceOcclusionTest::Worse(worstLater, std::abs(value - later));
+      ++checked;
+      std::printf("  light %s, z %+.3f: volume %.4f, analytic %.4f\n", way > 0 ? "up" : "down", z,
+        value, expected);
+    }
+    std::printf("light %s: worst |volume - analytic| %.4f over %d voxels; twice the light size "
+                "%.4f, 1.5 times the start %.4f\n",
+      way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
+    check(checked >= 20 && worst <= 0.01, "the light volume equals the analytic half-space");
+    check(std::max(worstWide, worstLater) > 0.01,
+      "twice the light size or 1.5 times the start fails the same bound");
+  }
+
+  // The rules.
+  const int first = mapper->GetNumberOfCompositeShadowBuilds();
+  renderer->GetActiveCamera()->Azimuth(20.0);
+  window->Render();
+  color->AddRGBPoint(128.0, 0.2, 0.5, 0.9);
+  window->Render();
+  check(mapper->GetNumberOfCompositeShadowBuilds() == first,
+    "a scene light survives camera moves and color changes");
+  light->SetPosition(3.0, 0.0, -10.0);
+  window->Render();
+  check(mapper->GetNumberOfCompositeShadowBuilds() == first + 1, "a moved light rebuilds");
+  opacity->RemovePoint(100.0);
+  opacity->AddPoint(130.0, 0.0);
+  window->Render();
+  check(mapper->GetNumberOfCompositeShadowBuilds() == first + 2, "a moved threshold rebuilds");
+  parameters->SetShadowLightSize(0.2);
+  window->Render();
+  check(mapper->GetNumberOfCompositeShadowBuilds() == first + 3, "a shadow parameter rebuilds");
+  light->SetLightTypeToCameraLight();
+  light->SetPosition(-0.5, 0.8, 1.0);
+  window->Render();
+  const int camera = mapper->GetNumberOfCompositeShadowBuilds();
+  renderer->GetActiveCamera()->Azimuth(20.0);
+  window->Render();
+  check(mapper->GetNumberOfCompositeShadowBuilds() == camera + 1,
+    "a camera light rebuilds on a camera move");
+  mapper->PrecomputeCompositeShadowsOff();
+  window->Render();
+  check(!mapper->GetCompositeShadowsPrecomputed(), "PrecomputeCompositeShadowsOff");
+
+  // The picture against the per-sample march.
+  vtkNew<vtkVarianceOcclusionSceneSource> scene;
+  scene->SetResolution(64);
+  scene->Update();
+  vtkNew<vtkVarianceOcclusionVolumeMapper> sceneMapper;
+  sceneMapper->SetInputData(scene->GetOutput());
+  sceneMapper->SetBlendModeToComposite();
+  sceneMapper->SetOutputModeToShadowOnly();
+  sceneMapper->GetOcclusionParameters()->AmbientOcclusionOff();
+  sceneMapper->GetOcclusionParameters()->SetShadowModeToSoft();
+  vtkNew<vtkPiecewiseFunction> sceneOpacity;
+  sceneOpacity->AddPoint(0.0, 0.0);
+  sceneOpacity->AddPoint(40.0, 0.0);
+  sceneOpacity->AddPoint(70.0, 0.08);
+  sceneOpacity->AddPoint(120.0, 0.08);
+  sceneOpacity->AddPoint(170.0, 0.8);
+  sceneOpacity->AddPoint(255.0, 0.8);
+  vtkNew<vtkVolumeProperty> sceneProperty;
+  sceneProperty->SetScalarOpacity(sceneOpacity);
+  sceneProperty->SetInterpolationTypeToLinear();
+  sceneProperty->ShadeOn();
+  vtkNew<vtkVolume> sceneVolume;
+  sceneVolume->SetMapper(sceneMapper);
+  sceneVolume->SetProperty(sceneProperty);
+  vtkNew<vtkRenderer> sceneRenderer;
+  sceneRenderer->AddVolume(sceneVolume);
+  vtkNew<vtkLight> keyLight;
+  keyLight->SetLightTypeToCameraLight();
+  keyLight->SetPosition(-0.5, 0.8, 1.0);
+  sceneRenderer->AddLight(keyLight);
+  vtkNew<vtkRenderWindow> sceneWindow;
+  sceneWindow->SetSize(120, 120);
+  sceneWindow->SetMultiSamples(0);
+  sceneWindow->AddRenderer(sceneRenderer);
+  vtkVarianceOcclusionTest::SetSceneCamera(sceneRenderer);
+  std::vector<unsigned char> pictures[2];
+  for (const bool precomputed : { false, true })
+  {
+    sceneMapper->SetPrecomputeCompositeShadows(precomputed);
+    pictures[precomputed] = vtkVarianceOcclusionTest::RenderAndRead(sceneWindow);
+    check(sceneMapper->GetCompositeShadowsPrecomputed() == precomputed,
+      precomputed ? "the scene reads its light volume" : "the scene marches per sample");
+  }
+  double sum = 0.0, drawn = 0.0;
+  size_t off = 0;
+  const size_t pixels = pictures[0].size() / 3;
+  for (size_t p = 0; p < pixels && pictures[1].size() == pictures[0].size(); ++p)
+  {
+    const double perSample = pictures[0][3 * p] / 255.0;
+    const double difference = std::abs(pictures[1][3 * p] / 255.0 - perSample);
+    sum += difference;
+    off += !(difference <= 0.1) ? 1 : 0;
+    drawn += perSample > 0.02 ? 1.0 : 0.0;
+  }
+  const double mean = pixels ? sum / pixels : std::nan("");
+  const double offShare = pixels ? double(off) / pixels : std::nan("");
+  std::printf("scene, shadow only: mean |volumes - per sample| %.4f, %.2f%% of pixels off by "
+              "> 0.1, %.0f pixels drawn\n",
+    mean, 100.0 * offShare, drawn);
+  check(mean <= 0.02 && offShare <= 0.05 && drawn >= 0.15 * pixels,
+    "the light volumes draw the per-sample shadows");
+  return ok ? 0 : 1;
+}
