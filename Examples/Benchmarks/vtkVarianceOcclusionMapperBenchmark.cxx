@@ -7,13 +7,18 @@
 // then composite blending (DVR) with a key light (the engine and the foot
 // also with the headlight and with vtkLightKit): the stock mapper with
 // shading, with VTK 9.2+ its volumetric shadows (reach 0.25, blending 1),
-// then this mapper with Phong only (through VTK's own shader),
-// occlusion, soft shadows, both, occlusion from the opacity map, and the
-// opacity map with an opacity point moved before every frame (the map
-// rebuilt in each: dragging a transfer-function point).
-// The modes take turns frame by frame (the camera turning a little between
-// rounds) and each row is the median of its frames. Not a test: it prints
-// figures.
+// then this mapper with Phong only (through VTK's own shader), occlusion
+// (precomputed, and per sample), soft shadows (from light volumes, and per
+// sample), both, occlusion from the opacity map, and each occlusion model
+// with an opacity point moved before every frame (dragging a
+// transfer-function point: the occlusion volume, and the opacity map,
+// rebuilt in each).
+// The modes take turns frame by frame, the camera orbiting 2 degrees
+// before each: the camera lights (the key light, the headlight, the light
+// kit's) move against the data, so the light volumes are rebuilt in every
+// timed frame, but in the "still" rows, which repeat the row before them
+// with the camera kept (what lights fixed in the scene cost). Each row is
+// the median of its frames. Not a test: it prints figures.
 //
 // Usage: vtkVarianceOcclusionMapperBenchmark [--size N|W,H] [--frames N] [--json]
 //        [--scenes TEXT] [--data DIR]
@@ -332,7 +337,8 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool Dragged; // the dragged volume, its opacity point moved before each frame
     std::vector<double> Times;
     bool VolumetricShadows = false; // the stock mapper with VTK's shadows
-    bool PerSample = false;         // occlusion estimated per sample, not precomputed
+    bool PerSample = false;         // occlusion and shadows per sample, not precomputed
+    bool Still = false;             // the camera kept from the row before
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
@@ -343,7 +349,11 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     { "occlusion", false, true, 0, scalar, false, {} },
     { "occlusion, per sample", false, true, 0, scalar, false, {}, false, true },
     { "soft shadows", false, false, soft, scalar, false, {} },
+    { "soft shadows, camera still", false, false, soft, scalar, false, {}, false, false, true },
+    { "soft shadows, per sample", false, false, soft, scalar, false, {}, false, true },
     { "occlusion + soft shadows", false, true, soft, scalar, false, {} },
+    { "occlusion + soft shadows, still", false, true, soft, scalar, false, {}, false, false,
+      true },
     { "occlusion, TF dragged", false, true, 0, scalar, true, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
@@ -365,6 +375,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     mapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
     mapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
     mapper->SetPrecomputeCompositeOcclusion(!mode.PerSample);
+    mapper->SetPrecomputeCompositeShadows(!mode.PerSample);
   };
   for (const Mode& mode : modes)
   {
@@ -379,9 +390,14 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   vtkNew<vtkTimerLog> timer;
   for (int f = 0; f < frames; ++f)
   {
-    renderer->GetActiveCamera()->Azimuth(2.0);
     for (Mode& mode : modes)
     {
+      // The orbit: every row's frame sees the camera (and the camera
+      // lights) moved, but a still row, which repeats the row before it.
+      if (!mode.Still)
+      {
+        renderer->GetActiveCamera()->Azimuth(2.0);
+      }
       select(mode);
       if (mode.Dragged)
       {
