@@ -14,7 +14,8 @@ set(sources
   vtkVarianceOcclusionLightVolume.cxx
   vtkVarianceOcclusionPass.cxx
   vtkVarianceOcclusionShaderDialect.cxx
-  vtkVarianceOcclusionStandIn.cxx)
+  vtkVarianceOcclusionStandIn.cxx
+  vtkVarianceOcclusionVisibleLattice.cxx)
 set(private_headers
   vtkVarianceOcclusionAmbientVolume.h
   vtkVarianceOcclusionFrameUniforms.h
@@ -24,7 +25,8 @@ set(private_headers
   vtkVarianceOcclusionOpenGL.h
   vtkVarianceOcclusionPass.h
   vtkVarianceOcclusionShaderDialect.h
-  vtkVarianceOcclusionStandIn.h)
+  vtkVarianceOcclusionStandIn.h
+  vtkVarianceOcclusionVisibleLattice.h)
 
 # The estimators and cones are the filters module's, shared with C++.
 set(shaders

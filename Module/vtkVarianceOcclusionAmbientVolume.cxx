@@ -17,7 +17,6 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
@@ -32,7 +31,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <sstream>
 
 VTK_ABI_NAMESPACE_BEGIN
@@ -307,130 +305,9 @@ struct Estimator
   }
 };
 
-/// Where VTK's ray caster may draw: the lattice voxels whose neighbourhood
-/// (the eight lattice cells around them, which a sample reading them lies
-/// in) holds a value of nonzero scalar opacity. The others are never read by
-/// a sample that is drawn, and are not computed.
-struct Visibility
-{
-  std::vector<double> X, Y; // the opacity function's nodes
-  bool Clamping = true;
-  double Margin = 0.0; // VTK reads the function through a table: a texel's spread
-
-  void Copy(vtkPiecewiseFunction* function, double low, double high)
-  {
-    const int n = function->GetSize();
-    this->X.resize(n);
-    this->Y.resize(n);
-    for (int i = 0; i < n; ++i)
-    {
-      double node[4];
-      function->GetNodeValue(i, node);
-      this->X[i] = node[0];
-      this->Y[i] = node[1];
-    }
-    this->Clamping = function->GetClamping() != 0;
-    this->Margin = (high - low) / 256.0;
-  }
-
-  /// Whether the function exceeds 0 anywhere in [low, high]: between nodes
-  /// it is monotonic (midpoint and sharpness included), so its maximum
-  /// lies at a node or an end.
-  bool Opaque(double low, double high) const
-  {
-    const size_t n = this->X.size();
-    if (n == 0)
-    {
-      return false;
-    }
-    low -= this->Margin;
-    high += this->Margin;
-    const auto at = [&](double v)
-    {
-      if (v <= this->X.front())
-      {
-        return this->Clamping || v == this->X.front() ? this->Y.front() : 0.0;
-      }
-      if (v >= this->X.back())
-      {
-        return this->Clamping || v == this->X.back() ? this->Y.back() : 0.0;
-      }
-      const size_t i = std::upper_bound(this->X.begin(), this->X.end(), v) - this->X.begin();
-      // Nonzero somewhere between the two nodes when either is.
-      return std::max(this->Y[i - 1], this->Y[i]);
-    };
-    if (at(low) > 0.0 || at(high) > 0.0)
-    {
-      return true;
-    }
-    for (size_t i = 0; i < n; ++i)
-    {
-      if (this->X[i] >= low && this->X[i] <= high && this->Y[i] > 0.0)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-};
-
-/// Per lattice voxel: the range of the rendered values around it, within
-/// one lattice spacing along each axis, and its occlusion.
+/// The occlusion of the lattice voxels wanted and not computed yet.
 struct BuildWorker
 {
-  template <typename ArrayT>
-  void Ranges(ArrayT* array, vtkImageData* field, int component, const Level& lattice,
-    std::vector<float>& low, std::vector<float>& high)
-  {
-    Field<ArrayT> f{ array, array->GetNumberOfComponents(), component, { 0, 0, 0 } };
-    field->GetDimensions(f.Dims);
-    double origin[3], spacing[3];
-    field->GetOrigin(origin);
-    field->GetSpacing(spacing);
-    const int nx = lattice.Dims[0], ny = lattice.Dims[1], nz = lattice.Dims[2];
-    low.resize(static_cast<size_t>(nx) * ny * nz);
-    high.resize(low.size());
-    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType row = begin; row < end; ++row)
-        {
-          const int j = static_cast<int>(row % ny);
-          const int k = static_cast<int>(row / ny);
-          for (int i = 0; i < nx; ++i)
-          {
-            const int voxel[3] = { i, j, k };
-            int from[3], to[3];
-            for (int a = 0; a < 3; ++a)
-            {
-              const double x = lattice.Origin[a] + voxel[a] * lattice.Spacing[a];
-              const double c = (x - origin[a]) / spacing[a];
-              const double reach = std::abs(lattice.Spacing[a] / spacing[a]);
-              from[a] = std::max(0, static_cast<int>(std::floor(c - reach)));
-              to[a] = std::min(f.Dims[a] - 1, static_cast<int>(std::ceil(c + reach)));
-            }
-            double lo = std::numeric_limits<double>::infinity();
-            double hi = -lo;
-            for (int z = from[2]; z <= to[2]; ++z)
-            {
-              for (int y = from[1]; y <= to[1]; ++y)
-              {
-                for (int x = from[0]; x <= to[0]; ++x)
-                {
-                  const double v = f.Voxel(x, y, z);
-                  lo = std::min(lo, v);
-                  hi = std::max(hi, v);
-                }
-              }
-            }
-            const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
-            low[t] = static_cast<float>(lo);
-            high[t] = static_cast<float>(hi);
-          }
-        }
-      });
-  }
-
   template <typename ArrayT>
   void operator()(ArrayT* array, const Estimator& estimator, vtkImageData* field, int component,
     const Level& lattice, const unsigned char* wanted, unsigned char* computed, float* out)
@@ -480,15 +357,6 @@ struct BuildWorker
   }
 };
 
-struct RangeDispatch
-{
-  template <typename ArrayT>
-  void operator()(ArrayT* array, vtkImageData* field, int component, const Level& lattice,
-    std::vector<float>& low, std::vector<float>& high)
-  {
-    BuildWorker().Ranges(array, field, component, lattice, low, high);
-  }
-};
 }
 
 //------------------------------------------------------------------------------
@@ -499,9 +367,6 @@ public:
   std::vector<double> Signature; // of what the computed voxels were computed with
   std::vector<unsigned char> Computed;
   std::vector<unsigned char> Wanted;
-  // The value range around each lattice voxel, and what it was taken from.
-  std::vector<float> Low, High;
-  std::vector<double> RangeSignature;
   bool Uploaded = false;
   // The GPU build: its program (for a number of levels), framebuffer, and
   // the window its texture lives in.
@@ -600,37 +465,12 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
   const Level& lattice = in.Levels[0];
   const size_t count = in.Computed.size();
 
-  // The voxels a drawn sample may read; all of them without the function.
+  // The voxels a drawn sample may read; all of them without a mask.
+  const bool masked = inputs.Visible && inputs.Visible->size() == count;
   in.Wanted.assign(count, 1);
-  if (inputs.ScalarOpacity)
+  if (masked)
   {
-    const std::vector<double> rangeSignature = { static_cast<double>(
-                                                   reinterpret_cast<std::uintptr_t>(inputs.Field)),
-      static_cast<double>(reinterpret_cast<std::uintptr_t>(inputs.Scalars)),
-      static_cast<double>(inputs.Scalars->GetMTime()), static_cast<double>(inputs.Component),
-      static_cast<double>(lattice.Dims[0]), static_cast<double>(lattice.Dims[1]),
-      static_cast<double>(lattice.Dims[2]), lattice.Origin[0], lattice.Origin[1], lattice.Origin[2],
-      lattice.Spacing[0], lattice.Spacing[1], lattice.Spacing[2] };
-    if (rangeSignature != in.RangeSignature || in.Low.size() != count)
-    {
-      RangeDispatch ranges;
-      if (!vtkArrayDispatch::Dispatch::Execute(
-            inputs.Scalars, ranges, inputs.Field, inputs.Component, lattice, in.Low, in.High))
-      {
-        ranges(inputs.Scalars, inputs.Field, inputs.Component, lattice, in.Low, in.High);
-      }
-      in.RangeSignature = rangeSignature;
-    }
-    Visibility visibility;
-    visibility.Copy(inputs.ScalarOpacity, inputs.ScalarRange[0], inputs.ScalarRange[1]);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType t = begin; t < end; ++t)
-        {
-          in.Wanted[t] = visibility.Opaque(in.Low[t], in.High[t]) ? 1 : 0;
-        }
-      });
+    in.Wanted = *inputs.Visible;
   }
   vtkIdType missing = 0;
   for (size_t t = 0; t < count; ++t)

@@ -51,7 +51,6 @@ VTK_ABI_NAMESPACE_BEGIN
 class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
-class vtkPiecewiseFunction;
 class vtkTextureObject;
 class vtkVarianceOcclusionMap;
 class vtkWindow;
@@ -80,11 +79,10 @@ public:
     vtkDataArray* Scalars = nullptr;
     int Component = 0;
     const std::vector<float>* OpacityTable = nullptr;
-    /// The scalar opacity function of the rendered component and the
-    /// scalars' range: voxels that only samples of zero opacity read are
-    /// not computed. nullptr computes every voxel.
-    vtkPiecewiseFunction* ScalarOpacity = nullptr;
-    double ScalarRange[2] = { 0.0, 1.0 };
+    /// The lattice voxels a drawn sample may read
+    /// (vtkVarianceOcclusionVisibleLattice): the CPU build computes only
+    /// those. nullptr computes every voxel.
+    const std::vector<unsigned char>* Visible = nullptr;
 
     /// A map built on the GPU (vtkVarianceOcclusionGPUMapBuilder) is read
     /// there: its level textures, the builder's scalars texture with the

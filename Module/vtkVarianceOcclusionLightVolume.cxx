@@ -30,8 +30,10 @@ vtkVarianceOcclusionLightVolume::~vtkVarianceOcclusionLightVolume() = default;
 //------------------------------------------------------------------------------
 bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
   const vtkVarianceOcclusionLatticePass::Sources& sources, const int lattice[3], const void* map,
-  int build, vtkOpenGLRenderWindow* window)
+  int build, const std::vector<unsigned char>* visible, int version, vtkOpenGLRenderWindow* window)
 {
+  const size_t voxels = static_cast<size_t>(lattice[0]) * lattice[1] * lattice[2];
+  const bool masked = visible && visible->size() == voxels;
   // What the march reads: the lights in dataset coordinates, the shadow and
   // estimator parameters, the threshold, the map and its placement.
   std::vector<double> s = { static_cast<double>(reinterpret_cast<std::uintptr_t>(map)),
@@ -55,6 +57,7 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
   s.insert(s.end(), u.IndexToDataset, u.IndexToDataset + 9);
   s.insert(s.end(), sources.LatticeOrigin, sources.LatticeOrigin + 3);
   s.insert(s.end(), sources.LatticeSpacing, sources.LatticeSpacing + 3);
+  s.push_back(masked ? version : -1);
   const int textures = (u.NumberOfLights + 3) / 4;
   bool current = s == this->BuiltSignature && this->Window == window &&
     static_cast<int>(this->Textures.size()) == textures;
@@ -67,6 +70,31 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
     return true;
   }
   this->BuiltSignature.clear();
+  const int maskVersion = masked ? version : -1;
+  if (masked &&
+    (!this->Mask || this->MaskVersion != maskVersion || this->Mask->GetHandle() == 0 ||
+      this->Mask->GetContext() != window))
+  {
+    this->Mask = vtkSmartPointer<vtkTextureObject>::New();
+    this->Mask->SetContext(window);
+    this->Mask->SetInternalFormat(GL_R8);
+    this->Mask->SetFormat(GL_RED);
+    this->Mask->SetDataType(GL_UNSIGNED_BYTE);
+    this->Mask->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Mask->SetMagnificationFilter(vtkTextureObject::Nearest);
+    std::vector<unsigned char> bytes(visible->size());
+    std::transform(visible->begin(), visible->end(), bytes.begin(),
+      [](unsigned char v) { return static_cast<unsigned char>(v ? 255 : 0); });
+    if (!this->Mask->Create3DFromRaw(
+          lattice[0], lattice[1], lattice[2], 1, VTK_UNSIGNED_CHAR, bytes.data()))
+    {
+      vtkErrorMacro("Could not upload the light volumes' mask.");
+      this->Mask = nullptr;
+      return false;
+    }
+  }
+  this->MaskVersion = maskVersion;
+  vtkTextureObject* mask = masked ? this->Mask.Get() : nullptr;
   this->Textures.resize(textures);
   for (int i = 0; i < textures; ++i)
   {
@@ -96,10 +124,24 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
     }
     std::string error;
     const int first = 4 * i;
-    if (!this->Pass.Render(
-          window, vtkVarianceOcclusionLightVolumeFS, "", u, sources, texture,
-          [first](vtkShaderProgram* program) { program->SetUniformi("vo_firstLight", first); },
-          error))
+    if (mask)
+    {
+      mask->Activate();
+    }
+    const bool rendered = this->Pass.Render(
+      window, vtkVarianceOcclusionLightVolumeFS, "", u, sources, texture,
+      [first, mask](vtkShaderProgram* program)
+      {
+        program->SetUniformi("vo_firstLight", first);
+        program->SetUniformi("vo_masked", mask ? 1 : 0);
+        program->SetUniformi("vo_latticeMask", mask ? mask->GetTextureUnit() : 0);
+      },
+      error);
+    if (mask)
+    {
+      mask->Deactivate();
+    }
+    if (!rendered)
     {
       vtkErrorMacro("A light volume's build failed: " << error << ".");
       this->Textures.clear();
@@ -156,6 +198,12 @@ void vtkVarianceOcclusionLightVolume::ReleaseGraphicsResources(vtkWindow* window
   }
   this->Textures.clear();
   this->BuiltSignature.clear();
+  if (this->Mask)
+  {
+    this->Mask->ReleaseGraphicsResources(window);
+    this->Mask = nullptr;
+  }
+  this->MaskVersion = -2;
   this->Pass.ReleaseGraphicsResources(window);
   this->Window = nullptr;
 }

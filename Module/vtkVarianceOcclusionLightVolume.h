@@ -54,12 +54,15 @@ public:
    * Builds the textures for the frame's lights when what they read has
    * changed, in @a window, whose context must be current. @a lattice gives
    * level 0's dimensions; @a map and @a build name the map's build (a
-   * negative count for a GPU build). False, with an error, when a pass
-   * fails.
+   * negative count for a GPU build). @a visible, when given, holds the
+   * lattice voxels a drawn sample may read (vtkVarianceOcclusionVisible
+   * Lattice; @a version counts its changes): the others get no march and
+   * hold 0. False, with an error, when a pass fails.
    */
   bool Update(const vtkVarianceOcclusionFrameUniforms& frame,
     const vtkVarianceOcclusionLatticePass::Sources& sources, const int lattice[3], const void* map,
-    int build, vtkOpenGLRenderWindow* window);
+    int build, const std::vector<unsigned char>* visible, int version,
+    vtkOpenGLRenderWindow* window);
 
   ///@{
   /**
@@ -88,6 +91,8 @@ protected:
   ~vtkVarianceOcclusionLightVolume() override;
 
   std::vector<vtkSmartPointer<vtkTextureObject>> Textures;
+  vtkSmartPointer<vtkTextureObject> Mask; // the visible voxels, 8 bits
+  int MaskVersion = -2;
   std::vector<double> BuiltSignature;
   vtkVarianceOcclusionLatticePass Pass;
   vtkOpenGLRenderWindow* Window = nullptr;

@@ -12,6 +12,7 @@
 #include "vtkVarianceOcclusionPass.h"
 #include "vtkVarianceOcclusionShaderFunctions.h"
 #include "vtkVarianceOcclusionStandIn.h"
+#include "vtkVarianceOcclusionVisibleLattice.h"
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -141,6 +142,9 @@ public:
   // reads (0: marched per sample).
   vtkNew<vtkVarianceOcclusionLightVolume> LightVolume;
   int LightVolumeTextures = 0;
+  // The lattice voxels a drawn sample may read: the occlusion volume
+  // computes only those, the light volumes skip the others.
+  vtkVarianceOcclusionVisibleLattice VisibleLattice;
   vtkSmartPointer<vtkImageData> LastShadows;
   Frame Uniforms;
   vtkWeakPointer<vtkOpenGLRenderWindow> LastWindow;
@@ -1524,21 +1528,50 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
     in.ActiveMap->GetLevelSpacing(0, inputs.LatticeSpacing);
     std::copy_n(in.GPULevelOrigin, 3, inputs.LatticeOrigin);
   }
-  // Only where the crossing component is the map's is the opacity that of
-  // the normals' field.
-  vtkVolumeProperty* property = volume->GetProperty();
-  if (u.CrossingComponent == u.MapComponent &&
-    !(scalars->GetNumberOfComponents() > 1 && property->GetIndependentComponents() == 0))
-  {
-    inputs.ScalarOpacity = property->GetScalarOpacity(u.MapComponent);
-    std::copy_n(in.ScalarRange, 2, inputs.ScalarRange);
-  }
+  inputs.Visible = this->UpdateVisibleLattice(volume, field, scalars);
   in.AmbientVolumeInUse = in.AmbientVolume->Update(inputs, window);
 }
 
 //------------------------------------------------------------------------------
+const std::vector<unsigned char>* vtkVarianceOcclusionVolumeMapper::UpdateVisibleLattice(
+  vtkVolume* volume, vtkImageData* field, vtkDataArray* scalars)
+{
+  vtkInternals& in = *this->Internals;
+  const Frame& u = in.Uniforms;
+  vtkVolumeProperty* property = volume->GetProperty();
+  // Only where the crossing component is the map's, of one scalar, is the
+  // opacity function that of the rendered field.
+  vtkVarianceOcclusionMap* map = in.ActiveMap;
+  if (!map || !scalars || u.CrossingComponent != u.MapComponent ||
+    (scalars->GetNumberOfComponents() > 1 && property->GetIndependentComponents() == 0))
+  {
+    return nullptr;
+  }
+  int dims[3];
+  double origin[3], spacing[3];
+  if (in.MapOnGPU)
+  {
+    map->GetLevelDimensions(0, dims);
+    map->GetLevelSpacing(0, spacing);
+    std::copy_n(in.GPULevelOrigin, 3, origin);
+  }
+  else if (vtkImageData* level = map->GetLevel(0))
+  {
+    level->GetDimensions(dims);
+    level->GetOrigin(origin);
+    level->GetSpacing(spacing);
+  }
+  else
+  {
+    return nullptr;
+  }
+  return &in.VisibleLattice.Update(field, scalars, u.MapComponent, dims, origin, spacing,
+    property->GetScalarOpacity(u.MapComponent), in.ScalarRange);
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
-  vtkOpenGLRenderWindow* window, vtkImageData* input)
+  vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input)
 {
   vtkInternals& in = *this->Internals;
   const Frame& u = in.Uniforms;
@@ -1588,7 +1621,15 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
     level->GetSpacing(sources.LatticeSpacing);
     build = in.ActiveMap->GetNumberOfBuilds();
   }
-  if (in.LightVolume->Update(u, sources, lattice, in.ActiveMap, build, window))
+  vtkImageData* field = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  field = field ? field : input;
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    field, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  const std::vector<unsigned char>* visible =
+    cellFlag ? nullptr : this->UpdateVisibleLattice(volume, field, scalars);
+  const int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
+  if (in.LightVolume->Update(u, sources, lattice, in.ActiveMap, build, visible, changes, window))
   {
     in.LightVolumeTextures = in.LightVolume->GetNumberOfTextures();
   }
@@ -1823,7 +1864,7 @@ void vtkVarianceOcclusionVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolum
   this->UpdateColorTable(window, property);
   this->FillFrameUniforms(renderer, volume, input);
   this->UpdateCompositeOcclusionVolume(window, volume, input);
-  this->UpdateCompositeShadowVolume(window, input);
+  this->UpdateCompositeShadowVolume(window, volume, input);
   this->UpdateShaderStructure(property, components);
   this->RenderThroughStandIn(renderer, volume);
 }

@@ -46,6 +46,7 @@
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
+#include <vector> // For the visible lattice
 
 VTK_ABI_NAMESPACE_BEGIN
 class vtkDataArray;
@@ -337,7 +338,12 @@ protected:
   void FillFrameUniforms(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* input);
   void UpdateCompositeOcclusionVolume(
     vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input);
-  void UpdateCompositeShadowVolume(vtkOpenGLRenderWindow* window, vtkImageData* input);
+  void UpdateCompositeShadowVolume(
+    vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input);
+  /// The lattice voxels a drawn composite sample may read, for the
+  /// precomputed volumes; nullptr where the opacity is not the field's.
+  const std::vector<unsigned char>* UpdateVisibleLattice(
+    vtkVolume* volume, vtkImageData* field, vtkDataArray* scalars);
   void UpdateShaderStructure(vtkVolumeProperty* property, int components);
   void RenderThroughStandIn(vtkRenderer* renderer, vtkVolume* volume);
   ///@}

@@ -352,8 +352,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     { "soft shadows, camera still", false, false, soft, scalar, false, {}, false, false, true },
     { "soft shadows, per sample", false, false, soft, scalar, false, {}, false, true },
     { "occlusion + soft shadows", false, true, soft, scalar, false, {} },
-    { "occlusion + soft shadows, still", false, true, soft, scalar, false, {}, false, false,
-      true },
+    { "occlusion + soft shadows, still", false, true, soft, scalar, false, {}, false, false, true },
     { "occlusion, TF dragged", false, true, 0, scalar, true, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };

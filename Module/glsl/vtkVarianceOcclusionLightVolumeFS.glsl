@@ -20,12 +20,22 @@ in vec2 texCoord;
 //VO::SharedSteps
 
 uniform int vo_firstLight;
+// The voxels a drawn sample may read (vtkVarianceOcclusionVisibleLattice);
+// the others, mostly air, whose march would cross the whole volume, hold 0.
+uniform int vo_masked;
+uniform sampler3D vo_latticeMask;
 
 void main()
 {
   if (any(lessThan(texCoord, vec2(0.0))))
   {
     discard; // never: the quad's coordinates are in [0, 1]
+  }
+  if (vo_masked == 1 &&
+    texelFetch(vo_latticeMask, ivec3(ivec2(gl_FragCoord.xy), vo_slice), 0).r == 0.0)
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
   }
   vec3 p = vo_latticePoint();
   float thresholdValue = vo_compositeThresholdMode == VO_COMPOSITE_THRESHOLD_SAMPLE_VALUE

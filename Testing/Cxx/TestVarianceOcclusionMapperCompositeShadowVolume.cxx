@@ -15,6 +15,8 @@
 // the light's penumbra (log2 of LightSize d / sigma0, two levels blended),
 // until it leaves the texture or reaches 0.999. Written here on the
 // analytic map values, not on the shipped estimator or pyramid code.
+// Voxels whose neighbourhood holds only empty space, which no drawn sample
+// reads, get no march and must hold 0.
 // Tolerance 0.01: the map's step-response bound (the volume is stored as
 // half floats, 5e-4 at 1). A march with twice the light size (light down,
 // where the levels grow through the material) or from 1.5 times the start
@@ -187,14 +189,22 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       shadows->GetOrigin(origin);
       shadows->GetSpacing(spacing);
     }
-    double worst = 0.0, worstWide = 0.0, worstLater = 0.0;
-    int checked = 0;
+    double worst = 0.0, worstWide = 0.0, worstLater = 0.0, skipped = 0.0;
+    int checked = 0, empty = 0;
     for (int k = 0; shadow && k < dims[2]; ++k)
     {
       const double z = origin[2] + k * spacing[2];
       const vtkIdType voxel =
         (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
       const double value = shadow->GetComponent(voxel, 0);
+      // Within a lattice spacing of filled data a drawn sample may read it;
+      // past that, only air, no march.
+      if (!(z - spacing[2] <= -1.0 + (filledLayers - 1) * h))
+      {
+        skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
+        ++empty;
+        continue;
+      }
       double expected = 0.0, wide = 0.0, later = 0.0;
       AnalyticShadow(map, z, way, planeZ, start, step, parameters->GetShadowLightSize(), textureLow,
         textureHigh, expected);
@@ -212,7 +222,9 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
     std::printf("light %s: worst |volume - analytic| %.4f over %d voxels; twice the light size "
                 "%.4f, 1.5 times the start %.4f\n",
       way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
-    check(checked >= 20 && worst <= 0.01, "the light volume equals the analytic half-space");
+    check(checked >= 10 && worst <= 0.01, "the light volume equals the analytic half-space");
+    std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
+    check(empty >= 2 && skipped == 0.0, "what no drawn sample reads gets no march");
     check(std::max(worstWide, worstLater) > 0.01,
       "twice the light size or 1.5 times the start fails the same bound");
   }
