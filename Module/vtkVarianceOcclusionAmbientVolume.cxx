@@ -517,14 +517,7 @@ bool vtkVarianceOcclusionAmbientVolume::CreateTexture(
   }
   vtkTextureObject* texture = this->Texture;
   texture->SetContext(window);
-  texture->SetInternalFormat(GL_R32F);
-  texture->SetFormat(GL_RED);
-  texture->SetDataType(GL_FLOAT);
-  texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  texture->SetMinificationFilter(vtkTextureObject::Linear);
-  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  vtkVarianceOcclusionLatticePass::SetVolumeTextureLayout(texture, GL_R32F, GL_RED);
   if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_FLOAT, const_cast<void*>(data)))
   {
     vtkErrorMacro("Could not create the composite occlusion volume's texture.");

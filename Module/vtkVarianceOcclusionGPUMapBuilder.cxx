@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -527,21 +528,8 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
   const int C = map->GetNumberOfMoments();
   const bool half = map->GetStorageType() == vtkVarianceOcclusionMap::Float16;
   const int levels = map->GetNumberOfPlannedLevels();
-  vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedDepth(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_CULL_FACE);
-  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  state->vtkglDepthMask(GL_FALSE);
-  state->PushFramebufferBindings();
+  auto passState =
+    std::make_unique<vtkVarianceOcclusionOpenGL::ScopedSlicePassState>(window->GetState());
   in.Framebuffer->Bind();
 
   std::string error;
@@ -621,7 +609,7 @@ bool vtkVarianceOcclusionGPUMapBuilder::Build(
     }
   }
   in.Framebuffer->UnBind();
-  state->PopFramebufferBindings();
+  passState.reset();
   const GLenum glError = glGetError();
   if (ok && glError != GL_NO_ERROR)
   {

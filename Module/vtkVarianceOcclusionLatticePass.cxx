@@ -154,25 +154,11 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
     this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->Framebuffer->SetContext(window);
   }
-  vtkOpenGLState* state = window->GetState();
   bool complete = true;
   {
-    vtkOpenGLState::ScopedglViewport savedViewport(state);
-    vtkOpenGLState::ScopedglColorMask savedColorMask(state);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable savedDepth(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->vtkglDisable(GL_CULL_FACE);
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglDepthMask(GL_FALSE);
-    state->PushFramebufferBindings();
+    vtkVarianceOcclusionOpenGL::ScopedSlicePassState passState(window->GetState());
     this->Framebuffer->Bind();
-    state->vtkglViewport(
+    window->GetState()->vtkglViewport(
       0, 0, static_cast<int>(target->GetWidth()), static_cast<int>(target->GetHeight()));
     const int depth = static_cast<int>(target->GetDepth());
     for (int z = 0; z < depth && complete; ++z)
@@ -196,7 +182,6 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
     }
     glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
     this->Framebuffer->UnBind();
-    state->PopFramebufferBindings();
   }
   scalars->Deactivate();
   sources.ColorTable->Deactivate();
@@ -212,6 +197,20 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
   }
   vtkOpenGLClearErrorMacro();
   return complete;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionLatticePass::SetVolumeTextureLayout(
+  vtkTextureObject* texture, unsigned int internalFormat, unsigned int format)
+{
+  texture->SetInternalFormat(internalFormat);
+  texture->SetFormat(format);
+  texture->SetDataType(GL_FLOAT);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
 }
 
 //------------------------------------------------------------------------------

@@ -79,6 +79,12 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /// The layout of a volume on the lattice, set before it is created:
+  /// float channels (GL_R32F with GL_RED, GL_RGBA16F with GL_RGBA, ...),
+  /// linear filtering, edges clamped.
+  static void SetVolumeTextureLayout(
+    vtkTextureObject* texture, unsigned int internalFormat, unsigned int format);
+
 private:
   vtkVarianceOcclusionLatticePass(const vtkVarianceOcclusionLatticePass&) = delete;
   void operator=(const vtkVarianceOcclusionLatticePass&) = delete;

@@ -107,14 +107,7 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
     {
       texture = vtkSmartPointer<vtkTextureObject>::New();
       texture->SetContext(window);
-      texture->SetInternalFormat(GL_RGBA16F);
-      texture->SetFormat(GL_RGBA);
-      texture->SetDataType(GL_FLOAT);
-      texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      texture->SetWrapR(vtkTextureObject::ClampToEdge);
-      texture->SetMinificationFilter(vtkTextureObject::Linear);
-      texture->SetMagnificationFilter(vtkTextureObject::Linear);
+      vtkVarianceOcclusionLatticePass::SetVolumeTextureLayout(texture, GL_RGBA16F, GL_RGBA);
       if (!texture->Create3DFromRaw(lattice[0], lattice[1], lattice[2], 4, VTK_FLOAT, nullptr))
       {
         vtkErrorMacro("Could not create a light volume's texture.");

@@ -27,6 +27,8 @@
 #define vtkVarianceOcclusionHasExtension(name) (GLEW_##name != 0)
 #endif
 
+#include "vtkOpenGLState.h" // For ScopedSlicePassState
+
 #include <string>
 
 VTK_ABI_NAMESPACE_BEGIN
@@ -83,6 +85,48 @@ inline double FreeMemoryKiB()
 #endif
   return available > 0.0 ? available : -1.0;
 }
+
+/**
+ * The state of a pass that renders a texture's slices with a full-screen
+ * quad (the GPU map builder's, the lattice passes'): no blending, depth,
+ * scissor or culling, every color channel written, the framebuffer
+ * bindings pushed; all restored when it goes out of scope.
+ */
+class ScopedSlicePassState
+{
+public:
+  explicit ScopedSlicePassState(vtkOpenGLState* state)
+    : State(state)
+    , Viewport(state)
+    , ColorMask(state)
+    , DepthMask(state)
+    , Blend(state, GL_BLEND)
+    , Depth(state, GL_DEPTH_TEST)
+    , Scissor(state, GL_SCISSOR_TEST)
+    , Cull(state, GL_CULL_FACE)
+  {
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_CULL_FACE);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglDepthMask(GL_FALSE);
+    state->PushFramebufferBindings();
+  }
+  ~ScopedSlicePassState() { this->State->PopFramebufferBindings(); }
+  ScopedSlicePassState(const ScopedSlicePassState&) = delete;
+  ScopedSlicePassState& operator=(const ScopedSlicePassState&) = delete;
+
+private:
+  vtkOpenGLState* State;
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglColorMask ColorMask;
+  vtkOpenGLState::ScopedglDepthMask DepthMask;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable Depth;
+  vtkOpenGLState::ScopedglEnableDisable Scissor;
+  vtkOpenGLState::ScopedglEnableDisable Cull;
+};
 }
 
 VTK_ABI_NAMESPACE_END

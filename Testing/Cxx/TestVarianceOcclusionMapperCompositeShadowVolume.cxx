@@ -38,6 +38,7 @@
 #include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionTestCompare.h"
+#include "vtkVarianceOcclusionTestCompositeHalfSpace.h"
 #include "vtkVarianceOcclusionTestHalfSpace.h"
 #include "vtkVarianceOcclusionTestScene.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
@@ -111,33 +112,13 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   };
 
   // The analytic half-space.
-  const int n = 48;
-  const double h = 2.0 / (n - 1);
-  const int filledLayers = 21;
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(h, h, h);
-  image->SetOrigin(-1.0, -1.0, -1.0);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  auto* values = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int k = 0; k < n; ++k)
-  {
-    std::fill_n(values + static_cast<size_t>(k) * n * n, n * n, k < filledLayers ? 255 : 0);
-  }
-  const double planeZ = -1.0 + (filledLayers - 0.5) * h;
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(100.0, 0.0);
-  opacity->AddPoint(160.0, 1.0);
-  opacity->AddPoint(255.0, 1.0);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.9, 0.8, 0.7);
-  color->AddRGBPoint(255.0, 1.0, 1.0, 1.0);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetScalarOpacity(opacity);
-  property->SetColor(color);
-  property->SetInterpolationTypeToLinear();
-  property->ShadeOn();
+  vtkVarianceOcclusionTest::CompositeHalfSpace halfSpace(48, 21); // layer 20 on the lattice
+  vtkImageData* image = halfSpace.Image;
+  vtkPiecewiseFunction* opacity = halfSpace.Opacity;
+  vtkColorTransferFunction* color = halfSpace.Color;
+  vtkVolumeProperty* property = halfSpace.Property;
+  const double h = halfSpace.Spacing;
+  const double planeZ = halfSpace.PlaneZ;
 
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetInputData(image);
@@ -199,7 +180,7 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       const double value = shadow->GetComponent(voxel, 0);
       // Within a lattice spacing of filled data a drawn sample may read it;
       // past that, only air, no march.
-      if (!(z - spacing[2] <= -1.0 + (filledLayers - 1) * h))
+      if (!(z - spacing[2] <= halfSpace.LastFilledZ()))
       {
         skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
         ++empty;
