@@ -69,6 +69,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageThreshold.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -482,19 +484,22 @@ vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(double tissueStart, double tiss
   return property;
 }
 
-/// The mapper's composite occlusion-only picture (grey over black): the
-/// grey per pixel, its occlusion estimated per sample or precomputed.
+/// The mapper's composite occlusion-only picture (grey over black), or with
+/// @a toLight (a directional light, in world coordinates) its shadow-only
+/// one: the grey per pixel, estimated per sample or precomputed.
 bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera,
   int size, vtkVarianceOcclusionParameters* parameters, double sampleDistance, bool precomputed,
-  std::vector<float>& grey)
+  std::vector<float>& grey, const double* toLight = nullptr)
 {
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetBlendModeToComposite();
   mapper->SetPrecomputeCompositeOcclusion(precomputed);
+  mapper->SetPrecomputeCompositeShadows(precomputed);
   mapper->SetInputData(volume);
   mapper->SetSampleDistance(sampleDistance);
   mapper->AutoAdjustSampleDistancesOff();
-  mapper->SetOutputModeToOcclusionOnly();
+  mapper->SetOutputMode(toLight ? vtkVarianceOcclusionVolumeMapper::OutputShadowOnly
+                                : vtkVarianceOcclusionVolumeMapper::OutputOcclusionOnly);
   mapper->SetOcclusionParameters(parameters);
   vtkNew<vtkVolume> actor;
   actor->SetMapper(mapper);
@@ -507,6 +512,15 @@ bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vt
   renderer->SetBackground(0.0, 0.0, 0.0);
   renderer->AddVolume(actor);
   renderer->GetActiveCamera()->DeepCopy(camera);
+  vtkNew<vtkLight> light;
+  if (toLight)
+  {
+    light->SetLightTypeToSceneLight();
+    light->PositionalOff();
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    light->SetPosition(toLight[0], toLight[1], toLight[2]);
+    renderer->AddLight(light);
+  }
   window->AddRenderer(renderer);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grabber;
@@ -529,6 +543,77 @@ bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vt
   return true;
 }
 
+/// One case's soft shadows against the ray-traced transmittance.
+struct DvrShadowRow
+{
+  std::string Name;
+  int Pixels = 0;
+  Metrics Precomputed;
+  Metrics PerSample;
+};
+
+/// The soft shadows of one case, scalar model, under a directional light
+/// from the upper left of the view: the reference's transmittance averaged
+/// over the light's area (the truth), against the mapper's shadow-only
+/// pictures, over the pixels of alpha above 0.01.
+DvrShadowRow MeasureDvrShadows(const Options& options, const std::string& name,
+  vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera, int size, bool gpu)
+{
+  DvrShadowRow row;
+  row.Name = name;
+  using Parameters = vtkVarianceOcclusionParameters;
+  vtkNew<Parameters> parameters;
+  parameters->DeepCopy(options.Defaults);
+  parameters->SetCompositeOcclusionModel(Parameters::CompositeScalarMoments);
+  parameters->AmbientOcclusionOff();
+  parameters->SetShadowModeToSoft();
+  // The light: up and to the left of the view, in world coordinates.
+  double up[3], direction[3], right[3], toLight[3];
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(direction);
+  vtkMath::Cross(direction, up, right);
+  for (int a = 0; a < 3; ++a)
+  {
+    toLight[a] = 0.8 * up[a] - 0.5 * right[a] - 0.4 * direction[a];
+  }
+  vtkMath::Normalize(toLight);
+  auto shaded = vtkSmartPointer<vtkVolumeProperty>::New();
+  shaded->DeepCopy(property);
+  shaded->ShadeOn();
+  vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
+  reference->SetInputData(volume);
+  reference->SetBlendModeToComposite();
+  reference->SetVolumeProperty(shaded);
+  reference->SetOcclusionParameters(parameters);
+  reference->SetCamera(camera);
+  reference->SetImageSize(size, size);
+  reference->SetNumberOfRays(options.DvrRays);
+  reference->SetLightDirection(toLight);
+  reference->ComputeRayTracedOcclusionOff();
+  reference->ComputeShadowVisibilityOn();
+  reference->Update();
+  const std::vector<float> truth = ArrayValues(reference->GetOutput(), "CompositeShadowOnly");
+  const std::vector<float> alpha = ArrayValues(reference->GetOutput(), "CompositeAlpha");
+  std::vector<bool> mask(alpha.size());
+  for (size_t p = 0; p < mask.size(); ++p)
+  {
+    mask[p] = alpha[p] > 0.01f;
+    row.Pixels += mask[p] ? 1 : 0;
+  }
+  std::vector<float> precomputed, perSample;
+  const double step = reference->GetLastSampleDistance();
+  if (gpu &&
+    RenderCompositeMapper(
+      volume, shaded, camera, size, parameters, step, true, precomputed, toLight) &&
+    RenderCompositeMapper(
+      volume, shaded, camera, size, parameters, step, false, perSample, toLight))
+  {
+    row.Precomputed = Compare("shadows-precomputed", precomputed, truth, mask);
+    row.PerSample = Compare("shadows-per-sample", perSample, truth, mask);
+  }
+  return row;
+}
+
 /// The DVR (composite blend mode) table: per case and model, the
 /// reference's map formula against its ray-traced truth (composited
 /// occlusion-only greys, over the pixels of alpha above 0.01), the
@@ -548,6 +633,7 @@ int RunDvrTable(const Options& options, bool gpu)
   const int models[2] = { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap };
   std::vector<double> mae[2], bias[2], pearson[2], mapperMae[2], mapperMax[2];
   std::vector<double> volumeMae[2], volumeRaysMae[2], volumeRaysPearson[2];
+  std::vector<DvrShadowRow> shadowRows;
   int failures = 0;
   const int size = options.DvrSize;
   std::printf("\nDVR (composite blend mode), %d x %d, %d rays per sample: composited "
@@ -641,6 +727,29 @@ int RunDvrTable(const Options& options, bool gpu)
         againstRays.MeanSigned, againstRays.Pearson, mapperColumns.c_str(),
         timer->GetElapsedTime());
     }
+    shadowRows.push_back(
+      MeasureDvrShadows(options, entry.Name, volume, property, camera, size, gpu));
+  }
+  std::printf("\nDVR soft shadows, %d x %d, %d rays over the light per sample: composited "
+              "shadow-only greys, ScalarMoments, one directional light; the mapper with light "
+              "volumes (precomputed) and per sample against the ray-traced transmittance\n",
+    size, size, options.DvrRays);
+  std::printf("  %-8s %7s %13s %11s %13s %11s\n", "case", "pixels", "MAE precomp", "r precomp",
+    "MAE per sample", "r per sample");
+  std::vector<double> shadowColumns[4];
+  for (const DvrShadowRow& row : shadowRows)
+  {
+    std::printf("  %-8s %7d %13.4f %11.3f %13.4f %11.3f\n", row.Name.c_str(), row.Pixels,
+      row.Precomputed.MAE, row.Precomputed.Pearson, row.PerSample.MAE, row.PerSample.Pearson);
+    shadowColumns[0].push_back(row.Precomputed.MAE);
+    shadowColumns[1].push_back(row.Precomputed.Pearson);
+    shadowColumns[2].push_back(row.PerSample.MAE);
+    shadowColumns[3].push_back(row.PerSample.Pearson);
+  }
+  if (!shadowRows.empty())
+  {
+    std::printf("  %-8s %7s %13.4f %11.3f %13.4f %11.3f\n", "median", "", Median(shadowColumns[0]),
+      Median(shadowColumns[1]), Median(shadowColumns[2]), Median(shadowColumns[3]));
   }
   std::printf("  medians:\n");
   for (int m = 0; m < 2; ++m)

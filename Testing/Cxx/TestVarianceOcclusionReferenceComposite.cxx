@@ -15,7 +15,10 @@
 //     int_0^1 2 c (1 - (1 - a)^(L(c) / u)) dc, L(c) the length within reach
 //     R of the slab along a ray of polar cosine c, computed here from the
 //     geometry alone. A second volume without the floor checks the
-//     composited alpha of a vertical ray, 1 - (1 - a)^(d / u).
+//     composited alpha of a vertical ray, 1 - (1 - a)^(d / u). The floor's
+//     shadow under a light straight up is the slab's transmittance: along
+//     the vertical (hard shadows) and averaged over the light's cone (soft
+//     shadows), integrated here.
 // (ii) Bimodal exactness: values 0 and 1 only and a step opacity function
 //     (0 below, 1 at 1) make every voxel's opacity its indicator, so the
 //     opacity map's first moment is the scalar map's fraction p; with the
@@ -201,6 +204,74 @@ bool TestSlab()
               "%.4f)\n",
     expected, worst, alphaTolerance);
   return ok && worst <= alphaTolerance;
+}
+
+/// The transmittance through the slab toward a light straight up, averaged
+/// over a cone of angular diameter lightSize (uniform in its solid angle,
+/// the cosine c from cos(atan(lightSize / 2)) to 1): the mean of
+/// (1 - a)^(d / c), by the midpoint rule in c.
+double SoftSlabOracle(double lightSize)
+{
+  const double d = SlabTop - SlabBottom;
+  const double low = std::cos(std::atan(0.5 * lightSize));
+  const int n = 200000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const double c = low + (1.0 - low) * (i + 0.5) / n;
+    sum += std::pow(1.0 - SlabOpacity, d / c) / n;
+  }
+  return sum;
+}
+
+/// (i c) The floor's shadow under the slab, the light straight up: its
+/// shadow-only grey is the transmittance (opacity 1, strength 1), along
+/// one ray for hard shadows, (1 - a)^d, and over the light's cone for soft
+/// shadows (SoftSlabOracle). Tolerance, from theory: each shadow ray counts
+/// the slab's samples to within one, which moves its transmittance by at
+/// most (1 - a)^(d - Step) (1 - (1 - a)^Step) = 0.0224; the light's rays
+/// (256, stratified) average values within 0.05 of each other. The light
+/// size 2 (a cone of 90 degrees) puts the soft truth 0.05 under the hard
+/// one, more than the tolerance: the cone is sampled, not its axis.
+bool TestSlabShadow()
+{
+  auto property = SlabProperty();
+  auto volume = SlabVolume(true);
+  auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
+  camera->SetClippingRange(40.0 - 5.75, 45.0);
+  const int size = 8;
+  const double d = SlabTop - SlabBottom;
+  const double tolerance =
+    std::pow(1.0 - SlabOpacity, d - Step) * (1.0 - std::pow(1.0 - SlabOpacity, Step));
+  bool ok = true;
+  for (const int mode :
+    { vtkVarianceOcclusionParameters::ShadowHard, vtkVarianceOcclusionParameters::ShadowSoft })
+  {
+    const double lightSize = 2.0;
+    auto renderer = NewComposite(volume, property, camera, size);
+    renderer->SetSampleDistance(Step);
+    renderer->SetNumberOfRays(256);
+    renderer->ComputeRayTracedOcclusionOff();
+    renderer->ComputeShadowVisibilityOn();
+    renderer->SetLightDirection(0.0, 0.0, 1.0);
+    renderer->GetOcclusionParameters()->SetShadowMode(mode);
+    renderer->GetOcclusionParameters()->SetShadowLightSize(lightSize);
+    renderer->Update();
+    const bool soft = mode == vtkVarianceOcclusionParameters::ShadowSoft;
+    const double expected = soft ? SoftSlabOracle(lightSize) : std::pow(1.0 - SlabOpacity, d);
+    double worst = 0.0;
+    for (vtkIdType p = 0; p < size * size; ++p)
+    {
+      worst =
+        Worse(worst, std::abs(Value(renderer->GetOutput(), "CompositeShadowOnly", p) - expected));
+    }
+    std::printf("slab: %s shadow on the floor, worst |grey - %.4f| %.5f (tolerance %.4f)\n",
+      soft ? "soft" : "hard", expected, worst, tolerance);
+    ok = ok && worst <= tolerance;
+  }
+  const double gap = std::pow(1.0 - SlabOpacity, d) - SoftSlabOracle(2.0);
+  std::printf("slab: hard minus soft truth %.4f\n", gap);
+  return ok && gap > tolerance;
 }
 
 bool TestBimodal()
@@ -411,6 +482,7 @@ bool TestBadInput()
 int TestVarianceOcclusionReferenceComposite(int, char*[])
 {
   bool ok = TestSlab();
+  ok = TestSlabShadow() && ok;
   ok = TestBimodal() && ok;
   ok = TestDarkens() && ok;
   ok = TestBadInput() && ok;

@@ -585,6 +585,8 @@ struct Renderer
   double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0;
   double OcclusionStrength = 1.0, ShadowStrength = 1.0;
   bool OpacityWeightedShadows = true;
+  bool SoftShadows = false; // the light's area sampled, of angular size LightSize
+  double LightSize = 0.1;
   float* Alpha = nullptr;
   float* MapOnly = nullptr;
   float* RaysOnly = nullptr;
@@ -990,16 +992,47 @@ struct Renderer
     return occluded / this->Rays;
   }
 
-  /// The transmittance toward the light from origin, stepped by Step.
-  double CompositeTransmittance(const dvec3& origin) const
+  /// The transmittance toward the light from origin, stepped by Step:
+  /// along the one ray to its centre (hard shadows), or, for soft shadows,
+  /// the mean over Rays rays to points spread uniformly over the light's
+  /// disc, seen from origin as a cone of angular diameter LightSize (the
+  /// penumbra of width LightSize times the distance that the map's soft
+  /// shadows model).
+  double CompositeTransmittance(const dvec3& origin, std::uint64_t stream) const
   {
     dvec3 toLight;
-    double t0 = 0.0, t1;
-    if (!this->TowardLight(origin, toLight, t1))
+    double reach;
+    if (!this->TowardLight(origin, toLight, reach))
     {
       return 1.0;
     }
-    t1 = std::min(t1, 1e300);
+    if (!this->SoftShadows || !(this->LightSize > 0.0))
+    {
+      return this->TransmittanceAlong(origin, toLight, reach);
+    }
+    Random random(this->Seed * 0x100000001b3ULL + stream * 0x9e3779b97f4a7c15ULL + 11);
+    random.Next();
+    dvec3 tangent, bitangent;
+    Basis(toLight, tangent, bitangent);
+    const double cosineMax = std::cos(std::atan(0.5 * this->LightSize));
+    double sum = 0.0;
+    for (int r = 0; r < this->Rays; ++r)
+    {
+      // Uniform over the cap's solid angle, stratified in its cosine.
+      const double z = 1.0 - (r + random.Uniform()) / this->Rays * (1.0 - cosineMax);
+      const double radius = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = 2.0 * glm::pi<double>() * random.Uniform();
+      const dvec3 d = glm::normalize(
+        radius * std::cos(phi) * tangent + radius * std::sin(phi) * bitangent + z * toLight);
+      sum += this->TransmittanceAlong(origin, d, reach);
+    }
+    return sum / this->Rays;
+  }
+
+  double TransmittanceAlong(const dvec3& origin, const dvec3& toLight, double reach) const
+  {
+    double t0 = 0.0;
+    double t1 = std::min(reach, 1e300);
     const Field& field = *this->Occluder;
     if (!field.Inside(origin) || !field.Clip(origin, toLight, t0, t1))
     {
@@ -1106,7 +1139,8 @@ struct Renderer
       }
       if (this->DoShadow)
       {
-        const double tau = this->CompositeTransmittance(p + n * (2.0 * this->HalfVoxelAlong(n)));
+        const double tau =
+          this->CompositeTransmittance(p + n * (2.0 * this->HalfVoxelAlong(n)), stream);
         const double w = this->OpacityWeightedShadows ? tableAlpha : 1.0;
         shadowOnly += weight * glm::clamp(1.0 - this->ShadowStrength * w * (1.0 - tau), 0.0, 1.0);
       }
@@ -1847,6 +1881,9 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
       this->Parameters->GetAmbientOcclusion() ? this->Parameters->GetOcclusionStrength() : 0.0;
     renderer.ShadowStrength = this->Parameters->GetShadowStrength();
     renderer.OpacityWeightedShadows = this->Parameters->GetOpacityWeightedShadows();
+    renderer.SoftShadows =
+      this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft;
+    renderer.LightSize = this->Parameters->GetShadowLightSize();
     // The mapper's tables (its ColorTableSize) over the finite range.
     constexpr int tableSize = 1024;
     renderer.TableLow = range[0];

@@ -19,7 +19,10 @@
  *   by brute force over the voxels;
  * - "ShadowVisibility": hard-shadow visibility of the light;
  * - in the composite blend mode, the composited alpha, occlusion-only and
- *   shadow-only greys (map and ray-traced) and colors.
+ *   shadow-only greys (map and ray-traced) and colors; the shadow-only grey
+ *   is the transmittance toward the light through the opacity field, along
+ *   one ray (hard shadows) or averaged over the light's area, a cone of
+ *   angular diameter ShadowLightSize (soft shadows, NumberOfRays rays).
  *
  * Occlusion is in [0, 1], 1 fully occluded; every array is 0 (never NaN)
  * where HitMask is 0. The rays, field, normals, thresholds and each truth
