@@ -1469,6 +1469,47 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
 }
 
 //------------------------------------------------------------------------------
+bool vtkVarianceOcclusionVolumeMapper::GetLatticeGeometry(
+  int dims[3], double origin[3], double spacing[3])
+{
+  vtkInternals& in = *this->Internals;
+  vtkVarianceOcclusionMap* map = in.ActiveMap;
+  if (!map)
+  {
+    return false;
+  }
+  if (in.MapOnGPU)
+  {
+    // The GPU build's levels start where the CPU map's would.
+    std::copy_n(in.GPULevelOrigin, 3, origin);
+    return map->GetLevelDimensions(0, dims) && map->GetLevelSpacing(0, spacing);
+  }
+  vtkImageData* level = map->GetLevel(0);
+  if (!level)
+  {
+    return false;
+  }
+  level->GetDimensions(dims);
+  level->GetOrigin(origin);
+  level->GetSpacing(spacing);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkVarianceOcclusionVolumeMapper::GetRenderedField(
+  vtkImageData* input, vtkImageData*& field)
+{
+  // What VTK renders: the superclass's copy of the input, with its
+  // non-finite scalars replaced.
+  field = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  field = field ? field : input;
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    field, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  return cellFlag ? nullptr : scalars;
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
   vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input)
 {
@@ -1487,17 +1528,10 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
   {
     return;
   }
-  // The normals come from what VTK renders: the superclass's copy of the
-  // input, with its non-finite scalars replaced.
-  vtkImageData* field = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  if (!field)
-  {
-    field = input;
-  }
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    field, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars || cellFlag)
+  // The normals come from what VTK renders.
+  vtkImageData* field = nullptr;
+  vtkDataArray* scalars = this->GetRenderedField(input, field);
+  if (!scalars)
   {
     return;
   }
@@ -1524,9 +1558,11 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeOcclusionVolume(
       inputs.LevelTextures.push_back(texture);
     }
     inputs.ColorTable = in.ColorTable;
-    in.ActiveMap->GetLevelDimensions(0, inputs.LatticeDimensions);
-    in.ActiveMap->GetLevelSpacing(0, inputs.LatticeSpacing);
-    std::copy_n(in.GPULevelOrigin, 3, inputs.LatticeOrigin);
+    if (!this->GetLatticeGeometry(
+          inputs.LatticeDimensions, inputs.LatticeOrigin, inputs.LatticeSpacing))
+    {
+      return;
+    }
   }
   inputs.Visible = this->UpdateVisibleLattice(volume, field, scalars);
   in.AmbientVolumeInUse = in.AmbientVolume->Update(inputs, window);
@@ -1541,27 +1577,11 @@ const std::vector<unsigned char>* vtkVarianceOcclusionVolumeMapper::UpdateVisibl
   vtkVolumeProperty* property = volume->GetProperty();
   // Only where the crossing component is the map's, of one scalar, is the
   // opacity function that of the rendered field.
-  vtkVarianceOcclusionMap* map = in.ActiveMap;
-  if (!map || !scalars || u.CrossingComponent != u.MapComponent ||
-    (scalars->GetNumberOfComponents() > 1 && property->GetIndependentComponents() == 0))
-  {
-    return nullptr;
-  }
   int dims[3];
   double origin[3], spacing[3];
-  if (in.MapOnGPU)
-  {
-    map->GetLevelDimensions(0, dims);
-    map->GetLevelSpacing(0, spacing);
-    std::copy_n(in.GPULevelOrigin, 3, origin);
-  }
-  else if (vtkImageData* level = map->GetLevel(0))
-  {
-    level->GetDimensions(dims);
-    level->GetOrigin(origin);
-    level->GetSpacing(spacing);
-  }
-  else
+  if (!scalars || u.CrossingComponent != u.MapComponent ||
+    (scalars->GetNumberOfComponents() > 1 && property->GetIndependentComponents() == 0) ||
+    !this->GetLatticeGeometry(dims, origin, spacing))
   {
     return nullptr;
   }
@@ -1598,36 +1618,21 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   input->GetOrigin(sources.FieldOrigin);
   input->GetSpacing(sources.FieldSpacing);
   int lattice[3];
-  int build = 0;
+  if (!this->GetLatticeGeometry(lattice, sources.LatticeOrigin, sources.LatticeSpacing))
+  {
+    return;
+  }
+  int build = in.ActiveMap->GetNumberOfBuilds();
   if (in.MapOnGPU)
   {
     sources.Scalars = in.GPUBuilder->GetScalarsTexture();
     sources.ScalarsTexelShift = in.GPUBuilder->GetScalarsTexelShift();
     sources.ScalarsTexelScale = in.GPUBuilder->GetScalarsTexelScale();
-    in.ActiveMap->GetLevelDimensions(0, lattice);
-    in.ActiveMap->GetLevelSpacing(0, sources.LatticeSpacing);
-    std::copy_n(in.GPULevelOrigin, 3, sources.LatticeOrigin);
     build = -1 - in.GPUBuilder->GetNumberOfBuilds();
   }
-  else
-  {
-    vtkImageData* level = in.ActiveMap->GetLevel(0);
-    if (!level)
-    {
-      return;
-    }
-    level->GetDimensions(lattice);
-    level->GetOrigin(sources.LatticeOrigin);
-    level->GetSpacing(sources.LatticeSpacing);
-    build = in.ActiveMap->GetNumberOfBuilds();
-  }
-  vtkImageData* field = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  field = field ? field : input;
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    field, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  const std::vector<unsigned char>* visible =
-    cellFlag ? nullptr : this->UpdateVisibleLattice(volume, field, scalars);
+  vtkImageData* field = nullptr;
+  vtkDataArray* scalars = this->GetRenderedField(input, field);
+  const std::vector<unsigned char>* visible = this->UpdateVisibleLattice(volume, field, scalars);
   const int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
   if (in.LightVolume->Update(u, sources, lattice, in.ActiveMap, build, visible, changes, window))
   {

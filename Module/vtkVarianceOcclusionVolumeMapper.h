@@ -340,6 +340,12 @@ protected:
     vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input);
   void UpdateCompositeShadowVolume(
     vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input);
+  /// Level 0's lattice, where the precomputed volumes lie, in the input's
+  /// unrotated frame; false without a built level.
+  bool GetLatticeGeometry(int dims[3], double origin[3], double spacing[3]);
+  /// The point scalars VTK renders and their image (the superclass's copy
+  /// of the input, or @a input); nullptr for cell scalars.
+  vtkDataArray* GetRenderedField(vtkImageData* input, vtkImageData*& field);
   /// The lattice voxels a drawn composite sample may read, for the
   /// precomputed volumes; nullptr where the opacity is not the field's.
   const std::vector<unsigned char>* UpdateVisibleLattice(
