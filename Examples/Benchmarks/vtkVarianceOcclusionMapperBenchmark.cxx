@@ -99,17 +99,27 @@ vtkSmartPointer<vtkVolumeProperty> TranslucentIsovalues()
   return property;
 }
 
-void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
-  vtkVolumeProperty* property, double sampleDistance, bool headlight, int frames,
-  std::vector<Row>& rows)
+/// The lights of a composite row: a key light from the upper left (a
+/// camera light), VTK's headlight, or vtkLightKit's four lights (ParaView's
+/// default light kit).
+enum class Lighting
 {
+  KeyLight,
+  Headlight,
+  LightKit
+};
 
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  // VTK's stock shader takes a cheaper path for a lone headlight than for
-  // any other light (it then takes the gradient at every sample).
+/// The renderer's lights; the renderer keeps them.
+void AddLights(vtkRenderer* renderer, Lighting lighting)
+{
+  if (lighting == Lighting::LightKit)
+  {
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(renderer);
+    return;
+  }
   vtkNew<vtkLight> light;
-  if (headlight)
+  if (lighting == Lighting::Headlight)
   {
     light->SetLightTypeToHeadlight();
   }
@@ -120,6 +130,18 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
     light->SetFocalPoint(0.0, 0.0, 0.0);
   }
   renderer->AddLight(light);
+}
+
+void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
+  vtkVolumeProperty* property, double sampleDistance, bool headlight, int frames,
+  std::vector<Row>& rows)
+{
+
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  // VTK's stock shader takes a cheaper path for a lone headlight than for
+  // any other light (it then takes the gradient at every sample).
+  AddLights(renderer, headlight ? Lighting::Headlight : Lighting::KeyLight);
   // One volume per mapper, shown in turn: a mapper's state stays its own.
   vtkNew<vtkVolume> stockVolume, volume;
   for (vtkVolume* v : { static_cast<vtkVolume*>(stockVolume), static_cast<vtkVolume*>(volume) })
@@ -211,16 +233,6 @@ void Measure(vtkRenderWindow* window, const std::string& name, vtkImageData* ima
   window->RemoveRenderer(renderer);
 }
 
-/// The lights of a composite row: a key light from the upper left (a
-/// camera light), VTK's headlight, or vtkLightKit's four lights (ParaView's
-/// default light kit).
-enum class Lighting
-{
-  KeyLight,
-  Headlight,
-  LightKit
-};
-
 // Composite blending: translucent material from low, 0.15 at mid, 0.8 from
 // high up. The same rounds as Measure's.
 void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImageData* image,
@@ -246,26 +258,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
 
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
-  vtkNew<vtkLight> light;
-  vtkNew<vtkLightKit> kit;
-  if (lighting == Lighting::LightKit)
-  {
-    kit->AddLightsToRenderer(renderer);
-  }
-  else
-  {
-    if (lighting == Lighting::Headlight)
-    {
-      light->SetLightTypeToHeadlight();
-    }
-    else
-    {
-      light->SetLightTypeToCameraLight();
-      light->SetPosition(-0.5, 0.8, 1.0);
-      light->SetFocalPoint(0.0, 0.0, 0.0);
-    }
-    renderer->AddLight(light);
-  }
+  AddLights(renderer, lighting);
   // One mapper per occlusion model and per dragged model: a mapper whose
   // model changes rebuilds its occlusion volume, which no row should time.
   vtkNew<vtkVolume> stockVolume, volume, opacityVolume, dragVolume, opacityDragVolume;
