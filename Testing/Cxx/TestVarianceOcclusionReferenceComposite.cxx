@@ -274,6 +274,61 @@ bool TestSlabShadow()
   return ok && gap > tolerance;
 }
 
+/// (i d) The visible surface's truth, on the slab without its floor, seen
+/// from the top: the composited alpha reaches 0.5 inside the slab, so the
+/// rays start above its top, in empty space. Its ambient visibility is 1,
+/// and so is its light's from straight up; from straight down the light
+/// crosses the whole slab, (1 - a)^d, within the tolerance of (i c). The
+/// slab's own samples lie inside it: their composited visibility is under
+/// 0.9, which is why the surface is traced apart.
+bool TestSurfaceVisibility()
+{
+  auto property = SlabProperty();
+  auto volume = SlabVolume(false);
+  auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
+  const int size = 8;
+  const double d = SlabTop - SlabBottom;
+  const double tolerance =
+    std::pow(1.0 - SlabOpacity, d - Step) * (1.0 - std::pow(1.0 - SlabOpacity, Step));
+  bool ok = true;
+  for (const double up : { 1.0, -1.0 })
+  {
+    auto renderer = NewComposite(volume, property, camera, size);
+    renderer->SetSampleDistance(Step);
+    renderer->SetMaximumDistance(Reach);
+    renderer->SetNumberOfRays(64);
+    renderer->SetComputeRayTracedOcclusion(up > 0.0);
+    renderer->ComputeShadowVisibilityOff();
+    renderer->SetLightDirection(0.0, 0.0, up);
+    renderer->Update();
+    vtkImageData* image = renderer->GetOutput();
+    const double expected = up > 0.0 ? 1.0 : std::pow(1.0 - SlabOpacity, d);
+    double ambient = 0.0, light = 0.0, composited = 0.0;
+    for (vtkIdType p = 0; p < size * size; ++p)
+    {
+      ambient = Worse(ambient, std::abs(Value(image, "CompositeSurfaceVisibility", p) - 1.0));
+      light =
+        Worse(light, std::abs(Value(image, "CompositeSurfaceShadowVisibility", p) - expected));
+      if (up > 0.0)
+      {
+        composited = Worse(composited,
+          Value(image, "CompositeRayTracedOcclusionOnly", p) / Value(image, "CompositeAlpha", p));
+      }
+    }
+    std::printf("slab: visible surface, worst |ambient - 1| %.5f, light from %s worst "
+                "|visibility - %.4f| %.5f (tolerance %.4f)\n",
+      ambient, up > 0.0 ? "above" : "below", expected, light, tolerance);
+    ok = ok && ambient <= 1e-6 && light <= (up > 0.0 ? 1e-6 : tolerance);
+    if (up > 0.0)
+    {
+      std::printf(
+        "slab: composited ray-traced visibility of its samples at most %.4f\n", composited);
+      ok = ok && composited < 0.9;
+    }
+  }
+  return ok;
+}
+
 bool TestBimodal()
 {
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
@@ -483,6 +538,7 @@ int TestVarianceOcclusionReferenceComposite(int, char*[])
 {
   bool ok = TestSlab();
   ok = TestSlabShadow() && ok;
+  ok = TestSurfaceVisibility() && ok;
   ok = TestBimodal() && ok;
   ok = TestDarkens() && ok;
   ok = TestBadInput() && ok;

@@ -591,6 +591,8 @@ struct Renderer
   float* MapOnly = nullptr;
   float* RaysOnly = nullptr;
   float* ShadowOnly = nullptr;
+  float* SurfaceVisibility = nullptr;
+  float* SurfaceShadowVisibility = nullptr;
   float* Color = nullptr;
   float* ColorUnoccluded = nullptr;
 
@@ -1073,11 +1075,30 @@ struct Renderer
     return true;
   }
 
+  /// The first point from p along n, by steps of Step, where the opacity
+  /// function is at most 0.01 (what the view ray hardly sees), within the
+  /// occlusion rays' reach and the volume.
+  dvec3 OutOfMaterial(const dvec3& p, const dvec3& n) const
+  {
+    dvec3 q = p;
+    for (int k = 1; k * this->Step <= this->MaximumDistance; ++k)
+    {
+      const dvec3 next = p + (k * this->Step) * n;
+      if (!this->Volume->Inside(next) || this->Opacity.Evaluate(this->Volume->Sample(q)) <= 0.01)
+      {
+        break;
+      }
+      q = next;
+    }
+    return q;
+  }
+
   void CompositePixel(int i, int j)
   {
     const vtkIdType pixel = static_cast<vtkIdType>(j) * this->Width + i;
     this->HitMask[pixel] = this->Alpha[pixel] = this->MapOnly[pixel] = this->RaysOnly[pixel] =
-      this->ShadowOnly[pixel] = 0.0f;
+      this->ShadowOnly[pixel] = this->SurfaceVisibility[pixel] =
+        this->SurfaceShadowVisibility[pixel] = 0.0f;
     for (int c = 0; c < 3; ++c)
     {
       this->Color[3 * pixel + c] = this->ColorUnoccluded[3 * pixel + c] = 0.0f;
@@ -1090,6 +1111,9 @@ struct Renderer
     }
     double alpha = 0.0, mapOnly = 0.0, raysOnly = 0.0, shadowOnly = 0.0;
     dvec3 color(0.0), unoccluded(0.0);
+    // The visible surface: where the composited alpha reaches one half.
+    bool surface = false;
+    dvec3 surfaceOrigin(0.0), surfaceNormal(0.0);
     const double threshold = 1.0 - 1.0 / 255.0;
     // As VTK, the first sample lies one step past the entry.
     for (int k = 1; t0 + k * this->Step <= t1 && alpha <= threshold; ++k)
@@ -1167,6 +1191,20 @@ struct Renderer
       color += weight * lit;
       unoccluded += weight * litUnoccluded;
       alpha += weight;
+      if (!surface && alpha >= 0.5)
+      {
+        surface = true;
+        surfaceOrigin = this->OutOfMaterial(p, n) + n * (2.0 * this->HalfVoxelAlong(n));
+        surfaceNormal = n;
+      }
+    }
+    if (surface)
+    {
+      const std::uint64_t stream = static_cast<std::uint64_t>(pixel) * 0x10000ULL + 0xffffULL;
+      this->SurfaceVisibility[pixel] = static_cast<float>(
+        1.0 - glm::clamp(this->CompositeRayTraced(surfaceOrigin, surfaceNormal, stream), 0.0, 1.0));
+      this->SurfaceShadowVisibility[pixel] = static_cast<float>(
+        glm::clamp(this->CompositeTransmittance(surfaceOrigin, stream), 0.0, 1.0));
     }
     auto finite = [](double value)
     { return std::isfinite(value) ? static_cast<float>(value) : 0.0f; };
@@ -1914,6 +1952,8 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
     renderer.MapOnly = add("CompositeMapOcclusionOnly", 1);
     renderer.RaysOnly = add("CompositeRayTracedOcclusionOnly", 1);
     renderer.ShadowOnly = add("CompositeShadowOnly", 1);
+    renderer.SurfaceVisibility = add("CompositeSurfaceVisibility", 1);
+    renderer.SurfaceShadowVisibility = add("CompositeSurfaceShadowVisibility", 1);
     renderer.Color = add("CompositeColor", 3);
     renderer.ColorUnoccluded = add("CompositeColorUnoccluded", 3);
     pointData->SetActiveScalars("CompositeMapOcclusionOnly");

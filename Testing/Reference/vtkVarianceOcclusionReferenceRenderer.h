@@ -22,7 +22,14 @@
  *   shadow-only greys (map and ray-traced) and colors; the shadow-only grey
  *   is the transmittance toward the light through the opacity field, along
  *   one ray (hard shadows) or averaged over the light's area, a cone of
- *   angular diameter ShadowLightSize (soft shadows, NumberOfRays rays).
+ *   angular diameter ShadowLightSize (soft shadows, NumberOfRays rays);
+ * - in the composite blend mode, at the pixel's visible surface (its first
+ *   sample where the composited alpha reaches 0.5, moved out along the
+ *   outward normal past its material and one voxel more), the
+ *   ray-traced ambient visibility ("CompositeSurfaceVisibility") and the
+ *   transmittance toward the light ("CompositeSurfaceShadowVisibility"):
+ *   one bundle of rays per pixel, always computed; 0 where the alpha
+ *   stays under 0.5.
  *
  * Occlusion is in [0, 1], 1 fully occluded; every array is 0 (never NaN)
  * where HitMask is 0. The rays, field, normals, thresholds and each truth
