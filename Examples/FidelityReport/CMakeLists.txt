@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
 # SPDX-License-Identifier: BSD-3-Clause
 # The fidelity report: the mapper and the CPU references on the shared scans.
-add_executable(vtkVarianceOcclusionFidelityReport vtkVarianceOcclusionFidelityReport.cxx)
+add_executable(vtkVarianceOcclusionFidelityReport vtkVarianceOcclusionFidelityReport.cxx
+  vtkVarianceOcclusionFidelityOpenSurfaces.cxx)
 target_link_libraries(vtkVarianceOcclusionFidelityReport PRIVATE
   VTK::RenderingVarianceOcclusion VTK::TestingVarianceOcclusion VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2

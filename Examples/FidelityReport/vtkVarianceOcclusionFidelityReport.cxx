@@ -49,7 +49,13 @@
 // display, the mapper's occlusion-only picture against the formula (MAE,
 // largest difference), then the medians. --dvr-only skips the isosurface
 // table; --dvr-size and --dvr-rays size it (64 and 32 by default: the truth
-// traces rays from every composited sample).
+// traces rays from every composited sample). Then the open-surface table
+// (vtkVarianceOcclusionFidelityOpenSurfaces.cxx, alone with --open-only):
+// the brightness of what the rays call open, with occlusion and soft
+// shadows, against Phong, under the light kit and a headlight, for the
+// defaults and the candidates they were chosen from.
+
+#include "vtkVarianceOcclusionFidelityReport.h"
 
 #include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionMap.h"
@@ -96,35 +102,8 @@
 #include <string>
 #include <vector>
 
-namespace
+namespace vtkVarianceOcclusionFidelity
 {
-struct Options
-{
-  std::string DataDirectory; // --data
-  std::string OutputDirectory = ".";
-  int Size = 128; // pixels of each square panel
-  int Rays = 256;
-  // The default row's parameters, and the mapper's: the library's defaults
-  // with the options.
-  vtkSmartPointer<vtkVarianceOcclusionParameters> Defaults =
-    vtkSmartPointer<vtkVarianceOcclusionParameters>::New();
-  bool CpuOnly = false;
-  bool Json = false;
-  bool NoDvr = false;   // --no-dvr
-  bool DvrOnly = false; // --dvr-only
-  int DvrRays = 32;
-  int DvrSize = 64;
-  std::vector<std::pair<std::string, double>> Cases;
-};
-
-struct Metrics
-{
-  std::string Name;
-  int Pixels = 0;
-  double RMSE = 0.0, MAE = 0.0, Largest = 0.0, FractionOver = 0.0, MeanSigned = 0.0, Pearson = 0.0;
-};
-
-/// The statistics of a - b over the pixels where mask is set.
 Metrics Compare(const std::string& name, const std::vector<float>& a, const std::vector<float>& b,
   const std::vector<bool>& mask)
 {
@@ -177,8 +156,6 @@ std::vector<float> ArrayValues(vtkImageData* image, const char* name)
   return values;
 }
 
-/// A camera looking at the volume's centre from the front, above and to the
-/// right, framing its bounding sphere.
 void FrameVolume(vtkCamera* camera, vtkImageData* volume)
 {
   double bounds[6];
@@ -358,8 +335,10 @@ int ParseOptions(int argc, char* argv[], Options& options)
   args.AddSampling(&sampling, &cones);
   args.AddFlag("--cpu-only", &options.CpuOnly, "Leave the mapper out (no display needed).");
   args.AddFlag("--json", &options.Json, "Print JSON instead of tables (no DVR table).");
-  args.AddFlag("--no-dvr", &options.NoDvr, "Leave the DVR (composite) table out.");
-  args.AddFlag("--dvr-only", &options.DvrOnly, "Only the DVR (composite) table.");
+  args.AddFlag("--no-dvr", &options.NoDvr, "Leave the DVR (composite) tables out.");
+  args.AddFlag("--dvr-only", &options.DvrOnly, "Only the DVR (composite) tables.");
+  args.AddFlag("--open-only", &options.OpenOnly,
+    "Only the DVR table of open surfaces' brightness (the defaults study).");
   args.AddInteger("--dvr-rays", &options.DvrRays, 1, 1 << 20,
     "DVR table: ray-traced occlusion rays per sample. Default 32.");
   args.AddInteger("--dvr-size", &options.DvrSize, 8, 4096,
@@ -402,8 +381,6 @@ int ParseOptions(int argc, char* argv[], Options& options)
   return -1;
 }
 
-/// The volume of a case: the synthetic scene, or a scan read from the data
-/// folder (nullptr when it cannot be read).
 vtkSmartPointer<vtkImageData> LoadCase(const std::string& name, const Options& options)
 {
   if (name == "scene")
@@ -460,11 +437,21 @@ double Median(std::vector<double> values)
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-/// A bone-and-tissue transfer function: tissue, translucent, from
-/// tissueStart to boneStart; bone, nearly opaque, from bonePeak.
-vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(double tissueStart, double tissuePeak,
-  double boneStart, double bonePeak, double high, double unit)
+std::vector<DvrCase> DvrCases()
 {
+  return { { "scene", 40.0, 70.0, 120.0, 170.0 }, { "engine", 50.0, 70.0, 140.0, 170.0 },
+    { "foot", 25.0, 40.0, 80.0, 110.0 } };
+}
+
+vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(const DvrCase& entry, vtkImageData* volume)
+{
+  double range[2], spacing[3];
+  volume->GetPointData()->GetScalars()->GetRange(range);
+  volume->GetSpacing(spacing);
+  const double high = range[1];
+  const double unit = std::max({ spacing[0], spacing[1], spacing[2] });
+  const double tissueStart = entry.Tissue, tissuePeak = entry.TissuePeak;
+  const double boneStart = entry.Bone, bonePeak = entry.BonePeak;
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(std::min(0.0, tissueStart - 1.0), 0.0);
@@ -622,13 +609,6 @@ DvrShadowRow MeasureDvrShadows(const Options& options, const std::string& name,
 /// cases that failed.
 int RunDvrTable(const Options& options, bool gpu)
 {
-  struct DvrCase
-  {
-    std::string Name;
-    double Tissue, TissuePeak, Bone, BonePeak;
-  };
-  const std::vector<DvrCase> cases = { { "scene", 40.0, 70.0, 120.0, 170.0 },
-    { "engine", 50.0, 70.0, 140.0, 170.0 }, { "foot", 25.0, 40.0, 80.0, 110.0 } };
   using Parameters = vtkVarianceOcclusionParameters;
   const int models[2] = { Parameters::CompositeScalarMoments, Parameters::CompositeOpacityMap };
   std::vector<double> mae[2], bias[2], pearson[2], mapperMae[2], mapperMax[2];
@@ -642,7 +622,7 @@ int RunDvrTable(const Options& options, bool gpu)
   std::printf("  %-8s %-14s %7s %9s %9s %8s %11s %11s %11s %10s %8s %8s\n", "case", "model",
     "pixels", "MAE rays", "bias rays", "r rays", "MAE mapper", "max mapper", "MAE precomp",
     "precomp-ray", "r precomp", "seconds");
-  for (const DvrCase& entry : cases)
+  for (const DvrCase& entry : DvrCases())
   {
     vtkSmartPointer<vtkImageData> volume = LoadCase(entry.Name, options);
     if (!volume)
@@ -650,12 +630,7 @@ int RunDvrTable(const Options& options, bool gpu)
       std::printf("  %-8s skipped: no data\n", entry.Name.c_str());
       continue;
     }
-    double range[2], spacing[3];
-    volume->GetPointData()->GetScalars()->GetRange(range);
-    volume->GetSpacing(spacing);
-    const double unit = std::max({ spacing[0], spacing[1], spacing[2] });
-    auto property =
-      BoneAndTissue(entry.Tissue, entry.TissuePeak, entry.Bone, entry.BonePeak, range[1], unit);
+    auto property = BoneAndTissue(entry, volume);
     vtkNew<vtkCamera> camera;
     FrameVolume(camera, volume);
     std::vector<float> rays;
@@ -766,7 +741,11 @@ int RunDvrTable(const Options& options, bool gpu)
   }
   return failures;
 }
-} // namespace
+} // namespace vtkVarianceOcclusionFidelity
+
+namespace
+{
+using namespace vtkVarianceOcclusionFidelity;
 
 int Run(int argc, char* argv[])
 {
@@ -827,7 +806,7 @@ int Run(int argc, char* argv[])
        << ",\n  \"mapper\": " << (gpu ? "true" : "false") << ",\n  \"cases\": [";
   int failures = 0, reported = 0;
   const std::vector<std::pair<std::string, double>> noCases;
-  for (const auto& caseEntry : options.DvrOnly ? noCases : options.Cases)
+  for (const auto& caseEntry : options.DvrOnly || options.OpenOnly ? noCases : options.Cases)
   {
     const std::string& name = caseEntry.first;
     const double isovalue = caseEntry.second;
@@ -1152,7 +1131,8 @@ int Run(int argc, char* argv[])
   }
   if (!options.Json && !options.NoDvr)
   {
-    failures += RunDvrTable(options, gpu);
+    failures += options.OpenOnly ? 0 : RunDvrTable(options, gpu);
+    failures += RunOpenSurfaceTable(options, gpu);
   }
   if (options.Json)
   {
@@ -1161,6 +1141,7 @@ int Run(int argc, char* argv[])
   }
   return failures == 0 ? 0 : 1;
 }
+} // namespace
 
 int main(int argc, char* argv[])
 {
