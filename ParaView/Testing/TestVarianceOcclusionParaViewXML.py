@@ -14,7 +14,7 @@ ParaView/Plugin/Representation/VarianceOcclusionRepresentation.xml
   - every group shows only while the representation is selected (a
     visibility decorator on Representation);
 and every parameter with a setter on vtkVarianceOcclusionParameters (and
-the mapper's OutputMode and MapBuildMode) has a property, so that a new
+the mapper's OutputMode, MapBuildMode and composite precomputation switches) has a property, so that a new
 parameter cannot be forgotten by the plugin.
 """
 import os
@@ -97,7 +97,8 @@ for group in tree.iter("PropertyGroup"):
 parameters = vo.vtkVarianceOcclusionParameters()
 expected = sorted({m[3:] for m in dir(parameters)
                    if m.startswith("Set") and hasattr(parameters, "Get" + m[3:])}
-                  | {"OutputMode", "MapBuildMode"})
+                  | {"OutputMode", "MapBuildMode", "PrecomputeCompositeOcclusion",
+                     "PrecomputeCompositeShadows"})
 # Setters of the form SetXToY are shortcuts of SetX, and the debug/global
 # flags of vtkObject are not parameters.
 expected = [p for p in expected

@@ -57,6 +57,8 @@ NON_DEFAULTS = {
     "VarianceOcclusionOpacityWeightedShadows": 0,
     "VarianceOcclusionOutputMode": 1,
     "VarianceOcclusionMapBuildMode": 1,
+    "VarianceOcclusionPrecomputeCompositeOcclusion": 0,
+    "VarianceOcclusionPrecomputeCompositeShadows": 0,
 }
 
 

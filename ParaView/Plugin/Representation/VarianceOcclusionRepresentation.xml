@@ -276,6 +276,24 @@
           <Documentation>Where the occlusion map is built: Automatic (the GPU where the levels fit, except on software OpenGL such as llvmpipe), the CPU or the GPU. Default: Automatic.</Documentation>
         </IntVectorProperty>
 
+        <IntVectorProperty name="VarianceOcclusionPrecomputeCompositeOcclusion"
+            label="Precompute Composite Occlusion"
+            command="SetVarianceOcclusionPrecomputeCompositeOcclusion"
+            number_of_elements="1"
+            default_values="1" panel_visibility="advanced">
+          <BooleanDomain name="bool" />
+          <Documentation>Composite blend mode: read the occlusion from a volume precomputed on the map's finest lattice (rebuilt when the map, the threshold or the occlusion parameters change) instead of estimating it at every sample. Default: on.</Documentation>
+        </IntVectorProperty>
+
+        <IntVectorProperty name="VarianceOcclusionPrecomputeCompositeShadows"
+            label="Precompute Composite Shadows"
+            command="SetVarianceOcclusionPrecomputeCompositeShadows"
+            number_of_elements="1"
+            default_values="1" panel_visibility="advanced">
+          <BooleanDomain name="bool" />
+          <Documentation>Composite blend mode, soft shadows: read each light's shadow from a light volume (rebuilt when a light moves against the data) instead of marching toward it from every sample. Default: on.</Documentation>
+        </IntVectorProperty>
+
         <IntVectorProperty name="VarianceOcclusionCompositeOcclusionModel"
             label="Composite Occlusion Model"
             command="SetVarianceOcclusionCompositeOcclusionModel"
@@ -407,6 +425,8 @@
             <Property name="VarianceOcclusionCutAwayMaterialOccludes" />
             <Property name="VarianceOcclusionOutputMode" />
             <Property name="VarianceOcclusionMapBuildMode" />
+            <Property name="VarianceOcclusionPrecomputeCompositeOcclusion" />
+            <Property name="VarianceOcclusionPrecomputeCompositeShadows" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />

@@ -102,6 +102,20 @@ void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionMapBuildMode(
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionPrecomputeCompositeOcclusion(
+  bool precompute)
+{
+  this->GetVarianceOcclusionMapper()->SetPrecomputeCompositeOcclusion(precompute);
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionPrecomputeCompositeShadows(
+  bool precompute)
+{
+  this->GetVarianceOcclusionMapper()->SetPrecomputeCompositeShadows(precompute);
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeRepresentation::SetGlobalIlluminationReach(float value)
 {
   this->GetVarianceOcclusionMapper()->SetGlobalIlluminationReach(value);

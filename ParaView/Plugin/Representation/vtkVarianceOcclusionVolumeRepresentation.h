@@ -86,11 +86,13 @@ public:
   ///@{
   /**
    * The mapper's OutputMode (vtkVarianceOcclusionVolumeMapper::OutputModes:
-   * shaded, occlusion only, shadow only) and MapBuildMode (automatic, CPU,
-   * GPU).
+   * shaded, occlusion only, shadow only), MapBuildMode (automatic, CPU,
+   * GPU), PrecomputeCompositeOcclusion and PrecomputeCompositeShadows.
    */
   void SetVarianceOcclusionOutputMode(int mode);
   void SetVarianceOcclusionMapBuildMode(int mode);
+  void SetVarianceOcclusionPrecomputeCompositeOcclusion(bool precompute);
+  void SetVarianceOcclusionPrecomputeCompositeShadows(bool precompute);
   ///@}
 
   ///@{
