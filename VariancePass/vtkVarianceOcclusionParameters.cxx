@@ -224,10 +224,19 @@ double vtkVarianceOcclusionParameters::FindOpacityThreshold(
   }
   if (low == high)
   {
-    return opacity->GetValue(low) > level ? low : none;
+    const double value = opacity->GetValue(low);
+    return value > 0.0 && value > level * value ? low : none;
   }
   std::vector<double> table(size);
   opacity->GetTable(low, high, size, table.data());
+  // A fraction of what the function shows at most, so that the same level
+  // suits a translucent transfer function and an opaque one.
+  const double largest = *std::max_element(table.begin(), table.end());
+  if (!(largest > 0.0))
+  {
+    return none;
+  }
+  level *= largest;
   if (table[0] > level)
   {
     return low;

@@ -374,11 +374,11 @@ public:
   /**
    * Composite blend mode with CompositeScalarMoments: the value above which
    * material occludes. CompositeThresholdOpacityLevel: the lowest scalar
-   * whose scalar opacity exceeds CompositeOpacityLevel (found on the CPU
-   * when the transfer function changes; where none does, nothing
-   * occludes). CompositeThresholdSampleValue: the sample's own value, so
-   * that only denser material occludes it. Default is
-   * CompositeThresholdOpacityLevel.
+   * whose scalar opacity exceeds CompositeOpacityLevel times the largest
+   * opacity over the data's range (found on the CPU when the transfer
+   * function changes; where none does, nothing occludes).
+   * CompositeThresholdSampleValue: the sample's own value, so that only
+   * denser material occludes it. Default is CompositeThresholdOpacityLevel.
    */
   void SetCompositeThresholdMode(int mode);
   vtkGetMacro(CompositeThresholdMode, int);
@@ -395,8 +395,12 @@ public:
 
   ///@{
   /**
-   * The scalar opacity, 0 to 1, that CompositeThresholdOpacityLevel looks
-   * for in the transfer function. Default is 0.05.
+   * The fraction, 0 to 1, of the transfer function's largest scalar
+   * opacity over the data's range that CompositeThresholdOpacityLevel
+   * looks for: at one half, the material that the transfer function shows
+   * at least half as opaque as its densest occludes, and a sample does not
+   * count its own translucent rim; from 1, nothing occludes (the fidelity
+   * report's open-surface table, docs/dvr.md). Default is 0.5.
    */
   void SetCompositeOpacityLevel(double level);
   vtkGetMacro(CompositeOpacityLevel, double);
@@ -438,9 +442,10 @@ public:
 
   /**
    * CompositeThresholdOpacityLevel's threshold: the lowest scalar in [low,
-   * high] at which the opacity function exceeds level, found on a table of
-   * 4096 samples and placed between the two around it linearly; +inf where
-   * none does (nothing occludes). The mapper and the reference renderer
+   * high] at which the opacity function exceeds level times its largest
+   * value over [low, high], found on a table of 4096 samples and placed
+   * between the two around it linearly; +inf where none does (nothing
+   * occludes, as where the function is 0 throughout). The mapper and the reference renderer
    * both use it.
    */
   static double FindOpacityThreshold(
@@ -475,7 +480,7 @@ protected:
   bool CutAwayMaterialOccludes = false;
   int CompositeOcclusionModel = CompositeScalarMoments;
   int CompositeThresholdMode = CompositeThresholdOpacityLevel;
-  double CompositeOpacityLevel = 0.05;
+  double CompositeOpacityLevel = 0.5;
   bool OpacityWeightedShadows = true;
 
 private:

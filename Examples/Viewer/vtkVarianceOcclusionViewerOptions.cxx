@@ -58,8 +58,8 @@ int vtkVarianceOcclusionParseViewerOptions(
     "With --blend composite: what occludes, scalar-moments (default: the scalars' map "
     "above the --opacity-level threshold) or opacity-map (a map of the scalar opacity).");
   args.AddNumber("--opacity-level", &opacityLevel, 0.0, 1.0,
-    "With --blend composite and scalar-moments: the scalar opacity, 0 to 1, above which "
-    "material occludes. Default 0.05.");
+    "With --blend composite and scalar-moments: the fraction, 0 to 1, of the transfer "
+    "function's largest scalar opacity above which material occludes. Default 0.5.");
   bool noOcclusion = false, viewDependent = false;
   double strength = p->GetOcclusionStrength(), offsetScale = p->GetOcclusionOffsetScale();
   double thresholdValue = p->GetOcclusionThresholdValue(), lightSize = p->GetShadowLightSize();

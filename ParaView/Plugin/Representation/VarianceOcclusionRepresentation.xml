@@ -315,7 +315,7 @@
             <Entry text="Opacity Level" value="0" />
             <Entry text="Sample Value" value="1" />
           </EnumerationDomain>
-          <Documentation>Composite blend mode, Scalar Moments: the value above which material occludes: Opacity Level (the lowest scalar whose scalar opacity exceeds Composite Opacity Level; where none does nothing occludes) or Sample Value (the sample's own value: only denser material occludes it). Default: Opacity Level.</Documentation>
+          <Documentation>Composite blend mode, Scalar Moments: the value above which material occludes: Opacity Level (the lowest scalar whose scalar opacity exceeds Composite Opacity Level times the transfer function's largest opacity; where none does nothing occludes) or Sample Value (the sample's own value: only denser material occludes it). Default: Opacity Level.</Documentation>
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionCompositeOcclusionModel" value="0" />
           </Hints>
@@ -325,9 +325,9 @@
             label="Composite Opacity Level"
             command="SetVarianceOcclusionCompositeOpacityLevel"
             number_of_elements="1"
-            default_values="0.05" panel_visibility="advanced">
+            default_values="0.5" panel_visibility="advanced">
           <DoubleRangeDomain name="range" min="0" max="1" />
-          <Documentation>Composite blend mode, Opacity Level threshold: the scalar opacity, 0 to 1, looked for in the transfer function. Default: 0.05.</Documentation>
+          <Documentation>Composite blend mode, Opacity Level threshold: the fraction, 0 to 1, of the transfer function's largest scalar opacity looked for in it (at one half, material at least half as opaque as the densest occludes). Default: 0.5.</Documentation>
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionCompositeThresholdMode" value="0" />
           </Hints>
