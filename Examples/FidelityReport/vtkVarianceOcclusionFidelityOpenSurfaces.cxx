@@ -36,13 +36,8 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
-#include "vtkPointData.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
 #include <array>
@@ -119,45 +114,16 @@ bool RenderLuminance(vtkImageData* volume, vtkVolumeProperty* property, vtkCamer
   std::vector<unsigned char>& rgb)
 {
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
-  mapper->SetBlendModeToComposite();
-  mapper->SetInputData(volume);
-  mapper->SetSampleDistance(sampleDistance);
-  mapper->AutoAdjustSampleDistancesOff();
   mapper->SetOcclusionParameters(parameters);
-  vtkNew<vtkVolume> actor;
-  actor->SetMapper(mapper);
-  actor->SetProperty(property);
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(size, size);
-  window->SetMultiSamples(0);
-  window->SetOffScreenRendering(1);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.0, 0.0, 0.0);
-  renderer->AddVolume(actor);
-  renderer->GetActiveCamera()->DeepCopy(camera);
-  AddLights(renderer, lighting);
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grabber;
-  grabber->SetInput(window);
-  grabber->SetInputBufferTypeToRGB();
-  grabber->ReadFrontBufferOff();
-  grabber->Update();
-  vtkUnsignedCharArray* colors =
-    vtkUnsignedCharArray::SafeDownCast(grabber->GetOutput()->GetPointData()->GetScalars());
-  const vtkIdType pixels = static_cast<vtkIdType>(size) * size;
-  if (!colors || colors->GetNumberOfTuples() != pixels)
+  rgb = RenderComposite(volume, property, camera, size, mapper, sampleDistance,
+    [lighting](vtkRenderer* renderer) { AddLights(renderer, lighting); });
+  luminance.assign(rgb.size() / 3, 0.0f);
+  for (size_t p = 0; p < luminance.size(); ++p)
   {
-    return false;
-  }
-  luminance.assign(pixels, 0.0f);
-  rgb.assign(colors->GetPointer(0), colors->GetPointer(0) + 3 * pixels);
-  for (vtkIdType p = 0; p < pixels; ++p)
-  {
-    const unsigned char* c = colors->GetPointer(3 * p);
+    const unsigned char* c = &rgb[3 * p];
     luminance[p] = static_cast<float>((0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]) / 255.0);
   }
-  return true;
+  return !rgb.empty();
 }
 
 /// The reference's visibilities at each pixel's visible surface: ambient,

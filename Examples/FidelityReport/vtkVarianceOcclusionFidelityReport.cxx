@@ -98,6 +98,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -471,23 +472,14 @@ vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(const DvrCase& entry, vtkImageD
   return property;
 }
 
-/// The mapper's composite occlusion-only picture (grey over black), or with
-/// @a toLight (a directional light, in world coordinates) its shadow-only
-/// one: the grey per pixel, estimated per sample or precomputed.
-bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera,
-  int size, vtkVarianceOcclusionParameters* parameters, double sampleDistance, bool precomputed,
-  std::vector<float>& grey, const double* toLight = nullptr)
+std::vector<unsigned char> RenderComposite(vtkImageData* volume, vtkVolumeProperty* property,
+  vtkCamera* camera, int size, vtkVarianceOcclusionVolumeMapper* mapper, double sampleDistance,
+  const std::function<void(vtkRenderer*)>& addLights)
 {
-  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
   mapper->SetBlendModeToComposite();
-  mapper->SetPrecomputeCompositeOcclusion(precomputed);
-  mapper->SetPrecomputeCompositeShadows(precomputed);
   mapper->SetInputData(volume);
   mapper->SetSampleDistance(sampleDistance);
   mapper->AutoAdjustSampleDistancesOff();
-  mapper->SetOutputMode(toLight ? vtkVarianceOcclusionVolumeMapper::OutputShadowOnly
-                                : vtkVarianceOcclusionVolumeMapper::OutputOcclusionOnly);
-  mapper->SetOcclusionParameters(parameters);
   vtkNew<vtkVolume> actor;
   actor->SetMapper(mapper);
   actor->SetProperty(property);
@@ -499,15 +491,7 @@ bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vt
   renderer->SetBackground(0.0, 0.0, 0.0);
   renderer->AddVolume(actor);
   renderer->GetActiveCamera()->DeepCopy(camera);
-  vtkNew<vtkLight> light;
-  if (toLight)
-  {
-    light->SetLightTypeToSceneLight();
-    light->PositionalOff();
-    light->SetFocalPoint(0.0, 0.0, 0.0);
-    light->SetPosition(toLight[0], toLight[1], toLight[2]);
-    renderer->AddLight(light);
-  }
+  addLights(renderer);
   window->AddRenderer(renderer);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grabber;
@@ -520,12 +504,46 @@ bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vt
   const vtkIdType pixels = static_cast<vtkIdType>(size) * size;
   if (!rgb || rgb->GetNumberOfTuples() != pixels)
   {
+    return {};
+  }
+  return std::vector<unsigned char>(rgb->GetPointer(0), rgb->GetPointer(0) + 3 * pixels);
+}
+
+/// The mapper's composite occlusion-only picture (grey over black), or with
+/// @a toLight (a directional light, in world coordinates) its shadow-only
+/// one: the grey per pixel, estimated per sample or precomputed.
+bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera,
+  int size, vtkVarianceOcclusionParameters* parameters, double sampleDistance, bool precomputed,
+  std::vector<float>& grey, const double* toLight = nullptr)
+{
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetPrecomputeCompositeOcclusion(precomputed);
+  mapper->SetPrecomputeCompositeShadows(precomputed);
+  mapper->SetOutputMode(toLight ? vtkVarianceOcclusionVolumeMapper::OutputShadowOnly
+                                : vtkVarianceOcclusionVolumeMapper::OutputOcclusionOnly);
+  mapper->SetOcclusionParameters(parameters);
+  const std::vector<unsigned char> rgb =
+    RenderComposite(volume, property, camera, size, mapper, sampleDistance,
+      [toLight](vtkRenderer* renderer)
+      {
+        if (toLight)
+        {
+          vtkNew<vtkLight> light;
+          light->SetLightTypeToSceneLight();
+          light->PositionalOff();
+          light->SetFocalPoint(0.0, 0.0, 0.0);
+          light->SetPosition(toLight[0], toLight[1], toLight[2]);
+          renderer->AddLight(light);
+        }
+      });
+  if (rgb.empty())
+  {
     return false;
   }
-  grey.assign(pixels, 0.0f);
-  for (vtkIdType p = 0; p < pixels; ++p)
+  grey.assign(rgb.size() / 3, 0.0f);
+  for (size_t p = 0; p < grey.size(); ++p)
   {
-    grey[p] = rgb->GetValue(3 * p) / 255.0f;
+    grey[p] = rgb[3 * p] / 255.0f;
   }
   return true;
 }

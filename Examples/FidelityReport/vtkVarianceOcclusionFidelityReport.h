@@ -10,12 +10,15 @@
 #include "vtkSmartPointer.h"
 #include "vtkVarianceOcclusionParameters.h"
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 class vtkCamera;
 class vtkImageData;
+class vtkRenderer;
+class vtkVarianceOcclusionVolumeMapper;
 class vtkVolumeProperty;
 
 namespace vtkVarianceOcclusionFidelity
@@ -79,6 +82,14 @@ std::vector<DvrCase> DvrCases();
 /// A bone-and-tissue transfer function for the case: tissue, translucent,
 /// from Tissue to Bone; bone, nearly opaque, from BonePeak. Unshaded.
 vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(const DvrCase& entry, vtkImageData* volume);
+
+/// The mapper's composite picture over black, size x size, seen by the
+/// camera under the lights that addLights adds: the RGB bytes, the bottom
+/// row first; empty where the window could not be read. The mapper comes
+/// with its parameters and output mode set.
+std::vector<unsigned char> RenderComposite(vtkImageData* volume, vtkVolumeProperty* property,
+  vtkCamera* camera, int size, vtkVarianceOcclusionVolumeMapper* mapper, double sampleDistance,
+  const std::function<void(vtkRenderer*)>& addLights);
 
 /// The open-surface table (vtkVarianceOcclusionFidelityOpenSurfaces.cxx):
 /// the brightness of what the rays call open, with occlusion and soft
