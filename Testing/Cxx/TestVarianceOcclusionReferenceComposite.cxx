@@ -329,6 +329,32 @@ bool TestSurfaceVisibility()
   return ok;
 }
 
+/// (i e) The opacity level is a fraction of the opacity function's largest
+/// value: on a ramp from 0 to a peak at 100, level 0.5 finds 50 whatever
+/// the peak (a translucent 0.2 as an opaque 1), to within the 4096-entry
+/// table's step of 100 / 4095; level 1 and a function that is 0 throughout
+/// find nothing (+inf).
+bool TestOpacityThreshold()
+{
+  bool ok = true;
+  for (const double peak : { 0.2, 1.0 })
+  {
+    vtkNew<vtkPiecewiseFunction> ramp;
+    ramp->AddPoint(0.0, 0.0);
+    ramp->AddPoint(100.0, peak);
+    const double half = vtkVarianceOcclusionParameters::FindOpacityThreshold(ramp, 0.0, 100.0, 0.5);
+    const double all = vtkVarianceOcclusionParameters::FindOpacityThreshold(ramp, 0.0, 100.0, 1.0);
+    std::printf("opacity level: ramp to %.1f, level 0.5 at %.4f, level 1 at %g\n", peak, half, all);
+    ok = ok && std::abs(half - 50.0) <= 100.0 / 4095.0 && std::isinf(all);
+  }
+  vtkNew<vtkPiecewiseFunction> empty;
+  empty->AddPoint(0.0, 0.0);
+  empty->AddPoint(100.0, 0.0);
+  const double none = vtkVarianceOcclusionParameters::FindOpacityThreshold(empty, 0.0, 100.0, 0.0);
+  std::printf("opacity level: a function of 0 throughout, level 0 at %g\n", none);
+  return ok && std::isinf(none);
+}
+
 bool TestBimodal()
 {
   vtkNew<vtkVarianceOcclusionSceneSource> scene;
@@ -539,6 +565,7 @@ int TestVarianceOcclusionReferenceComposite(int, char*[])
   bool ok = TestSlab();
   ok = TestSlabShadow() && ok;
   ok = TestSurfaceVisibility() && ok;
+  ok = TestOpacityThreshold() && ok;
   ok = TestBimodal() && ok;
   ok = TestDarkens() && ok;
   ok = TestBadInput() && ok;
