@@ -1459,9 +1459,17 @@ void vtkVarianceOcclusionVolumeMapper::FillFrameUniforms(
   // The composite blend mode.
   u.OpacityMap = this->UsesOpacityMap() ? 1 : 0;
   u.CompositeThresholdMode = p->GetCompositeThresholdMode();
-  const double threshold =
-    vtkVarianceOcclusionParameters::FindOpacityThreshold(property->GetScalarOpacity(u.MapComponent),
-      in.ScalarRange[0], in.ScalarRange[1], p->GetCompositeOpacityLevel());
+  // The level is a fraction of the largest opacity over the range: a
+  // brick's own range would set its threshold apart from its neighbours',
+  // and a distributed map of the scalars is normalised over the whole's.
+  double range[2] = { in.ScalarRange[0], in.ScalarRange[1] };
+  if (u.Distributed && !u.OpacityMap && in.Map->GetScalarScale() > 0.0)
+  {
+    range[0] = in.Map->GetScalarShift();
+    range[1] = range[0] + 1.0 / in.Map->GetScalarScale();
+  }
+  const double threshold = vtkVarianceOcclusionParameters::FindOpacityThreshold(
+    property->GetScalarOpacity(u.MapComponent), range[0], range[1], p->GetCompositeOpacityLevel());
   u.CompositeThreshold = std::isfinite(threshold) ? static_cast<float>(threshold) : 1e30f;
   u.OpacityWeightedShadows = p->GetOpacityWeightedShadows() ? 1 : 0;
   u.OpacityUnitDistance =
