@@ -147,14 +147,8 @@ Truth TraceTruth(const Options& options, vtkImageData* volume, vtkVolumeProperty
   parameters->SetShadowModeToSoft(); // over the light's area
   for (const auto& direction : directions)
   {
-    vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
-    reference->SetInputData(volume);
-    reference->SetBlendModeToComposite();
-    reference->SetVolumeProperty(property);
-    reference->SetOcclusionParameters(parameters);
-    reference->SetCamera(camera);
-    reference->SetImageSize(options.DvrSize, options.DvrSize);
-    reference->SetNumberOfRays(options.Rays);
+    auto reference =
+      NewCompositeReference(volume, property, camera, parameters, options.DvrSize, options.Rays);
     // Only the visible surface's rays, which are always traced.
     reference->ComputeRayTracedOcclusionOff();
     reference->ComputeShadowVisibilityOff();

@@ -548,6 +548,21 @@ bool RenderCompositeMapper(vtkImageData* volume, vtkVolumeProperty* property, vt
   return true;
 }
 
+vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewCompositeReference(vtkImageData* volume,
+  vtkVolumeProperty* property, vtkCamera* camera, vtkVarianceOcclusionParameters* parameters,
+  int size, int rays)
+{
+  auto reference = vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer>::New();
+  reference->SetInputData(volume);
+  reference->SetBlendModeToComposite();
+  reference->SetVolumeProperty(property);
+  reference->SetOcclusionParameters(parameters);
+  reference->SetCamera(camera);
+  reference->SetImageSize(size, size);
+  reference->SetNumberOfRays(rays);
+  return reference;
+}
+
 /// One case's soft shadows against the ray-traced transmittance.
 struct DvrShadowRow
 {
@@ -585,14 +600,7 @@ DvrShadowRow MeasureDvrShadows(const Options& options, const std::string& name,
   auto shaded = vtkSmartPointer<vtkVolumeProperty>::New();
   shaded->DeepCopy(property);
   shaded->ShadeOn();
-  vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
-  reference->SetInputData(volume);
-  reference->SetBlendModeToComposite();
-  reference->SetVolumeProperty(shaded);
-  reference->SetOcclusionParameters(parameters);
-  reference->SetCamera(camera);
-  reference->SetImageSize(size, size);
-  reference->SetNumberOfRays(options.DvrRays);
+  auto reference = NewCompositeReference(volume, shaded, camera, parameters, size, options.DvrRays);
   reference->SetLightDirection(toLight);
   reference->ComputeRayTracedOcclusionOff();
   reference->ComputeShadowVisibilityOn();
@@ -657,14 +665,8 @@ int RunDvrTable(const Options& options, bool gpu)
       vtkNew<Parameters> parameters;
       parameters->DeepCopy(options.Defaults);
       parameters->SetCompositeOcclusionModel(models[m]);
-      vtkNew<vtkVarianceOcclusionReferenceRenderer> reference;
-      reference->SetInputData(volume);
-      reference->SetBlendModeToComposite();
-      reference->SetVolumeProperty(property);
-      reference->SetOcclusionParameters(parameters);
-      reference->SetCamera(camera);
-      reference->SetImageSize(size, size);
-      reference->SetNumberOfRays(options.DvrRays);
+      auto reference =
+        NewCompositeReference(volume, property, camera, parameters, size, options.DvrRays);
       reference->ComputeShadowVisibilityOff();
       reference->SetComputeRayTracedOcclusion(rays.empty()); // the truth once per case
       vtkNew<vtkTimerLog> timer;

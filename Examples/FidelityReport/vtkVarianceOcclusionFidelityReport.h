@@ -18,6 +18,7 @@
 class vtkCamera;
 class vtkImageData;
 class vtkRenderer;
+class vtkVarianceOcclusionReferenceRenderer;
 class vtkVarianceOcclusionVolumeMapper;
 class vtkVolumeProperty;
 
@@ -90,6 +91,13 @@ vtkSmartPointer<vtkVolumeProperty> BoneAndTissue(const DvrCase& entry, vtkImageD
 std::vector<unsigned char> RenderComposite(vtkImageData* volume, vtkVolumeProperty* property,
   vtkCamera* camera, int size, vtkVarianceOcclusionVolumeMapper* mapper, double sampleDistance,
   const std::function<void(vtkRenderer*)>& addLights);
+
+/// The reference renderer in the composite blend mode, on the volume with
+/// the property and parameters, seen by the camera: size x size pixels,
+/// rays per sample (or per visible surface).
+vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewCompositeReference(vtkImageData* volume,
+  vtkVolumeProperty* property, vtkCamera* camera, vtkVarianceOcclusionParameters* parameters,
+  int size, int rays);
 
 /// The open-surface table (vtkVarianceOcclusionFidelityOpenSurfaces.cxx):
 /// the brightness of what the rays call open, with occlusion and soft
