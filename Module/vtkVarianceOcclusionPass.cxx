@@ -80,7 +80,8 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CompositeShadowMode != other.CompositeShadowMode ||
     this->CompositeIsosurfaces != other.CompositeIsosurfaces ||
     this->CompositeOcclusionVolume != other.CompositeOcclusionVolume ||
-    this->CompositeShadowVolumes != other.CompositeShadowVolumes;
+    this->CompositeShadowVolumes != other.CompositeShadowVolumes ||
+    this->CompositeLayerEntry != other.CompositeLayerEntry;
 }
 
 //------------------------------------------------------------------------------
@@ -134,6 +135,8 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << "\n"
                << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
                << "#define VO_COMPOSITE_SHADOWS " << this->Shader.CompositeShadowMode << "\n"
+               << "#define VO_COMPOSITE_LAYER_ENTRY " << (this->Shader.CompositeLayerEntry ? 1 : 0)
+               << "\n"
                << LightModelTag << "\n"
                << "#define VO_SHARED\n"
                << vtkVarianceOcclusionBounds << "\n"
@@ -422,6 +425,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
   os << indent << "CompositeOcclusionVolume: " << this->Shader.CompositeOcclusionVolume << "\n";
   os << indent << "CompositeShadowVolumes: " << this->Shader.CompositeShadowVolumes << "\n";
+  os << indent << "CompositeLayerEntry: " << this->Shader.CompositeLayerEntry << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";
   os << indent << "InjectionFailed: " << this->InjectionFailed << "\n";

@@ -93,6 +93,9 @@ public:
     // light volumes (vtkVarianceOcclusionLightVolume, four lights each); 0
     // marches them per sample.
     int CompositeShadowVolumes = 0;
+    // Composite blend mode: a layer of occluding material takes its first
+    // sample's occlusion and shadows (CompositeLayerEntryOcclusion).
+    bool CompositeLayerEntry = false;
     bool operator!=(const Structure& other) const;
   };
   void SetShaderStructure(const Structure& structure);

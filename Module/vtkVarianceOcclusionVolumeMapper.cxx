@@ -1685,6 +1685,9 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeOcclusionVolume =
       structure.CompositeOcclusion && this->Internals->AmbientVolumeInUse;
     structure.CompositeShadowVolumes = this->Internals->LightVolumeTextures;
+    structure.CompositeLayerEntry = this->Parameters->GetCompositeLayerEntryOcclusion() &&
+      (structure.CompositeOcclusion ||
+        structure.CompositeShadowMode != vtkVarianceOcclusionParameters::ShadowNone);
   }
   this->Internals->Pass->SetShaderStructure(structure);
 }

@@ -92,6 +92,7 @@ vtkVarianceOcclusionClampedSetter(
   CompositeThresholdMode, int, CompositeThresholdOpacityLevel, CompositeThresholdSampleValue);
 vtkVarianceOcclusionClampedSetter(CompositeOpacityLevel, double, 0.0, 1.0);
 vtkVarianceOcclusionClampedSetter(OpacityWeightedShadows, bool, false, true);
+vtkVarianceOcclusionClampedSetter(CompositeLayerEntryOcclusion, bool, false, true);
 #undef vtkVarianceOcclusionClampedSetter
 
 //------------------------------------------------------------------------------
@@ -284,6 +285,7 @@ void vtkVarianceOcclusionParameters::DeepCopy(vtkVarianceOcclusionParameters* ot
   this->SetCompositeThresholdMode(other->CompositeThresholdMode);
   this->SetCompositeOpacityLevel(other->CompositeOpacityLevel);
   this->SetOpacityWeightedShadows(other->OpacityWeightedShadows);
+  this->SetCompositeLayerEntryOcclusion(other->CompositeLayerEntryOcclusion);
 }
 
 //------------------------------------------------------------------------------
@@ -315,5 +317,7 @@ void vtkVarianceOcclusionParameters::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeThresholdMode: " << this->GetCompositeThresholdModeAsString() << "\n";
   os << indent << "CompositeOpacityLevel: " << this->CompositeOpacityLevel << "\n";
   os << indent << "OpacityWeightedShadows: " << onOff(this->OpacityWeightedShadows) << "\n";
+  os << indent << "CompositeLayerEntryOcclusion: " << onOff(this->CompositeLayerEntryOcclusion)
+     << "\n";
 }
 VTK_ABI_NAMESPACE_END

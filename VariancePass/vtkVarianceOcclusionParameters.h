@@ -408,6 +408,22 @@ public:
 
   ///@{
   /**
+   * Composite blend mode: whether a sample inside a layer of occluding
+   * material (values at or above the CompositeThresholdOpacityLevel
+   * threshold, met along its ray without a gap) takes the occlusion and
+   * shadows of the layer's first sample, where the viewer meets the
+   * layer's surface, instead of its own. Its own neighbourhood and shadow
+   * rays start inside the material whose surface is seen, which darkens an
+   * open surface as much as a crease (docs/dvr.md). Off, each sample
+   * estimates its own. Default is on.
+   */
+  void SetCompositeLayerEntryOcclusion(bool enabled);
+  vtkGetMacro(CompositeLayerEntryOcclusion, bool);
+  vtkBooleanMacro(CompositeLayerEntryOcclusion, bool);
+  ///@}
+
+  ///@{
+  /**
    * Composite blend mode: whether a sample's shadow is scaled by its own
    * scalar opacity (the transfer function's value, 0 to 1, before VTK's
    * correction for the sample distance). Default is on.
@@ -482,6 +498,7 @@ protected:
   int CompositeThresholdMode = CompositeThresholdOpacityLevel;
   double CompositeOpacityLevel = 0.5;
   bool OpacityWeightedShadows = true;
+  bool CompositeLayerEntryOcclusion = true;
 
 private:
   vtkVarianceOcclusionParameters(const vtkVarianceOcclusionParameters&) = delete;

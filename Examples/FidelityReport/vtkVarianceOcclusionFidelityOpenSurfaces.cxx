@@ -179,6 +179,7 @@ std::vector<Candidate> Candidates()
     { "defaults", [](Parameters*) {} },
     { "occlusion only", [](Parameters* p) { p->SetShadowModeToNone(); } },
     { "soft shadows only", [](Parameters* p) { p->AmbientOcclusionOff(); } },
+    { "per-sample effects", [](Parameters* p) { p->CompositeLayerEntryOcclusionOff(); } },
     { "opacity level 0.05", [](Parameters* p) { p->SetCompositeOpacityLevel(0.05); } },
     { "opacity level 0.25", [](Parameters* p) { p->SetCompositeOpacityLevel(0.25); } },
     { "opacity level 0.75", [](Parameters* p) { p->SetCompositeOpacityLevel(0.75); } },

@@ -23,6 +23,50 @@ float vo_compositeOcclusionThreshold(float value)
                                                                            : vo_compositeThreshold;
 }
 
+// The occlusion around a sample at p and its lights' visibility: the
+// shader is built for the occlusion, sampling and shadows in use, since
+// software GL runs every branch of a sample, taken or not.
+void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float thresholdValue,
+  vec4 transfer, out float occlusion, out float visibility, out float meanVisibility)
+{
+  float threshold = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
+  occlusion = 0.0;
+#if VO_COMPOSITE_OCCLUSION && VO_COMPOSITE_OCCLUSION_VOLUME
+  occlusion = texture(vo_ambientVolume, (vo_levelMatrix[0] * vec4(p + vo_volumeShift, 1.0)).xyz).r;
+#elif VO_COMPOSITE_OCCLUSION
+  // The opacity map's tangent half-space holds the sample's own material.
+  vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
+#if VO_COMPOSITE_SAMPLING == VO_SAMPLING_CONES
+  occlusion = vo_coneOcclusion(p, n, threshold, 0.0);
+#else
+  occlusion = vo_normalOcclusion(p, vo_viewDependent == 1 ? normalize(n + toEye) : n, threshold);
+#endif
+  vo_planeFill = 1.0;
+#endif
+  meanVisibility = 1.0;
+  visibility = 1.0;
+#if VO_COMPOSITE_SHADOWS
+  if (vo_shade == 1)
+  {
+    vo_shadowWeight = vo_opacityWeightedShadows == 1 ? transfer.a : 1.0;
+    // A hard shadow is cast by whatever lies at or above the threshold.
+    vo_hardShadowSide = -1.0;
+    vec2 range = in_scalarsRange[VO_CROSSING_COMPONENT];
+    float iso = (thresholdValue - range.x) / max(range.y - range.x, 1e-30);
+    visibility = vo_visibility(p, n, facing, iso, threshold, meanVisibility);
+    vo_shadowWeight = 1.0;
+    vo_hardShadowSide = 0.0;
+  }
+#endif
+}
+
+#if VO_COMPOSITE_LAYER_ENTRY
+// The layer of occluding material the ray is in (CompositeLayerEntryOcclusion),
+// and what its first sample got; a fragment is one ray.
+bool vo_inLayer = false;
+vec3 vo_layerEffects = vec3(0.0, 1.0, 1.0); // occlusion, visibility, mean visibility
+#endif
+
 // VTK's lit color of the sample, with occlusion and shadows; the sample is
 // at VTK's g_dataPos. The occlusion and shadows come first, so that VTK's
 // own color function lights the sample with its terms attenuated
@@ -42,38 +86,37 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
   float value = vo_scalar(g_dataPos);
   vec4 transfer = vo_transferFunction(value);
-  float thresholdValue = vo_compositeOcclusionThreshold(value);
-  float threshold = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
-
-  // The shader is built for the occlusion, sampling and shadows in use:
-  // software GL runs every branch of a sample, taken or not.
-  float occlusion = 0.0;
-#if VO_COMPOSITE_OCCLUSION && VO_COMPOSITE_OCCLUSION_VOLUME
-  occlusion = texture(vo_ambientVolume, (vo_levelMatrix[0] * vec4(p, 1.0)).xyz).r;
-#elif VO_COMPOSITE_OCCLUSION
-  // The opacity map's tangent half-space holds the sample's own material.
-  vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
-#if VO_COMPOSITE_SAMPLING == VO_SAMPLING_CONES
-  occlusion = vo_coneOcclusion(p, n, threshold, 0.0);
-#else
-  occlusion = vo_normalOcclusion(p, vo_viewDependent == 1 ? normalize(n + toEye) : n, threshold);
-#endif
-  vo_planeFill = 1.0;
-#endif
-  float meanVisibility = 1.0;
-  float visibility = 1.0;
-#if VO_COMPOSITE_SHADOWS
-  if (vo_shade == 1)
+  float occlusion, visibility, meanVisibility;
+#if VO_COMPOSITE_LAYER_ENTRY
+  // A sample inside a layer takes its first sample's occlusion and shadows:
+  // its own would start inside the material whose surface the viewer sees.
+  // The layer goes on while the sample a step back, composited or not (VTK
+  // skips transparent ones), is in it too and not cut away.
+  bool inLayer = value >= vo_compositeThreshold;
+  vec3 previous = g_dataPos - g_dirStep;
+  bool continued = inLayer && vo_inLayer && vo_scalar(previous) >= vo_compositeThreshold &&
+    !vo_cutAway(vo_datasetPosition(previous));
+  vo_inLayer = inLayer;
+  if (continued)
   {
-    vo_shadowWeight = vo_opacityWeightedShadows == 1 ? transfer.a : 1.0;
-    // A hard shadow is cast by whatever lies at or above the threshold.
-    vo_hardShadowSide = -1.0;
-    vec2 range = in_scalarsRange[VO_CROSSING_COMPONENT];
-    float iso = (thresholdValue - range.x) / max(range.y - range.x, 1e-30);
-    visibility = vo_visibility(p, n, facing, iso, threshold, meanVisibility);
-    vo_shadowWeight = 1.0;
-    vo_hardShadowSide = 0.0;
+    occlusion = vo_layerEffects.x;
+    visibility = vo_layerEffects.y;
+    meanVisibility = vo_layerEffects.z;
   }
+  else
+  {
+    // The volumes hold each voxel's own effects, which grow with its depth
+    // in the layer: an entry reads them half of level 0's spacing out of
+    // it, from the voxels at and above its surface.
+    vo_volumeShift = inLayer ? (0.5 * vo_levelSigma[0]) * n : vec3(0.0);
+    vo_compositeEffects(p, n, facing, toEye, vo_compositeOcclusionThreshold(value), transfer,
+      occlusion, visibility, meanVisibility);
+    vo_volumeShift = vec3(0.0);
+    vo_layerEffects = vec3(occlusion, visibility, meanVisibility);
+  }
+#else
+  vo_compositeEffects(p, n, facing, toEye, vo_compositeOcclusionThreshold(value), transfer,
+    occlusion, visibility, meanVisibility);
 #endif
   float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
 

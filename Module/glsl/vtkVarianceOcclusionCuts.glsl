@@ -10,17 +10,14 @@ int vo_croppingRegion(float p, float low, float high)
   return p < low ? 0 : (p < high ? 1 : 2);
 }
 
-bool vo_visible(vec3 p)
+// Whether the cuts remove p, as VTK's view ray sees them.
+bool vo_cutAway(vec3 p)
 {
-  if (vo_respectCuts == 0)
-  {
-    return true;
-  }
   for (int i = 0; i < vo_numberOfClipPlanes; ++i)
   {
     if (dot(vo_clipPlanes[i].xyz, p) + vo_clipPlanes[i].w < 0.0)
     {
-      return false;
+      return true;
     }
   }
   if (vo_cropping == 1)
@@ -28,11 +25,16 @@ bool vo_visible(vec3 p)
     int region = vo_croppingRegion(p.x, vo_croppingPlanes[0], vo_croppingPlanes[1]) +
       3 * vo_croppingRegion(p.y, vo_croppingPlanes[2], vo_croppingPlanes[3]) +
       9 * vo_croppingRegion(p.z, vo_croppingPlanes[4], vo_croppingPlanes[5]);
-    return ((vo_croppingFlags >> region) & 1) != 0;
+    return ((vo_croppingFlags >> region) & 1) == 0;
   }
-  return true;
+  return false;
 }
 
+// Whether p's material occludes and casts shadows.
+bool vo_visible(vec3 p)
+{
+  return vo_respectCuts == 0 || !vo_cutAway(p);
+}
 
 // How far p lies from the cuts' boundary, at most (every cropping plane
 // counts as one): the widest footprint about p that holds no cut-away

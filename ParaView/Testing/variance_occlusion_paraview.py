@@ -55,6 +55,7 @@ NON_DEFAULTS = {
     "VarianceOcclusionCompositeThresholdMode": 1,
     "VarianceOcclusionCompositeOpacityLevel": 0.2,
     "VarianceOcclusionOpacityWeightedShadows": 0,
+    "VarianceOcclusionCompositeLayerEntryOcclusion": 0,
     "VarianceOcclusionOutputMode": 1,
     "VarianceOcclusionMapBuildMode": 1,
     "VarianceOcclusionPrecomputeCompositeOcclusion": 0,

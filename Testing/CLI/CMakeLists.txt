@@ -187,6 +187,10 @@ vo_cli_test(TestVarianceOcclusionRenderComposite
   --stdout "occlusion map: [0-9]+ levels.*composite: preset skin-and-bone in fractions of the range.*wrote "
   -- "${_viewer}" --blend composite --preset skin-and-bone --shadows soft --scene-resolution 48
      --size 96,96 --frames 0 --output "${_cli_out}/composite.png")
+vo_cli_test(TestVarianceOcclusionRenderCompositePerSample
+  --stdout "occlusion map: [0-9]+ levels.*wrote "
+  -- "${_viewer}" --blend composite --per-sample-effects --scene-resolution 48
+     --size 64,64 --frames 0 --output "${_cli_out}/composite-per-sample.png")
 vo_cli_test(TestVarianceOcclusionRenderCompositeColorMap
   --stdout "composite: color map 'Bone \\(scene\\)' with its opacity.*wrote "
   -- "${_viewer}" --blend composite --colormap "${_cli_colormaps}/bone.json"

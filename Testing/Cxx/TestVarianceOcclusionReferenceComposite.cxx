@@ -19,6 +19,9 @@
 //     shadow under a light straight up is the slab's transmittance: along
 //     the vertical (hard shadows) and averaged over the light's cone (soft
 //     shadows), integrated here.
+//     A layer of dense material alone checks layer entry
+//     (CompositeLayerEntryOcclusion): every sample takes the truth of its
+//     layer's first sample, traced from out of the layer.
 // (ii) Bimodal exactness: values 0 and 1 only and a step opacity function
 //     (0 below, 1 at 1) make every voxel's opacity its indicator, so the
 //     opacity map's first moment is the scalar map's fraction p; with the
@@ -125,6 +128,16 @@ vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewComposite(
   return renderer;
 }
 
+/// (i a) to (i d) check each sample's own truth: the slab's low values
+/// would make the whole ray one layer of "occluding" material.
+vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewSlabComposite(
+  vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera, int size)
+{
+  auto renderer = NewComposite(volume, property, camera, size);
+  renderer->GetOcclusionParameters()->CompositeLayerEntryOcclusionOff();
+  return renderer;
+}
+
 bool TestSlab()
 {
   bool ok = true;
@@ -136,7 +149,7 @@ bool TestSlab()
   auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
   camera->SetClippingRange(40.0 - 5.75, 45.0); // near plane at z = 5.75, in the gap
   const int size = 16, rays = 256;
-  auto renderer = NewComposite(volume, property, camera, size);
+  auto renderer = NewSlabComposite(volume, property, camera, size);
   renderer->SetSampleDistance(Step);
   renderer->SetMaximumDistance(Reach);
   renderer->SetNumberOfRays(rays);
@@ -182,7 +195,7 @@ bool TestSlab()
   // (i b) The slab alone, a vertical ray from above: alpha = 1 - (1 - a)^d.
   auto noFloor = SlabVolume(false);
   auto above = TopCamera(23.5, 23.5, 40.0, 4.0);
-  auto alphaRenderer = NewComposite(noFloor, property, above, 4);
+  auto alphaRenderer = NewSlabComposite(noFloor, property, above, 4);
   alphaRenderer->SetSampleDistance(Step);
   alphaRenderer->ComputeRayTracedOcclusionOff();
   alphaRenderer->ComputeShadowVisibilityOff();
@@ -248,7 +261,7 @@ bool TestSlabShadow()
     { vtkVarianceOcclusionParameters::ShadowHard, vtkVarianceOcclusionParameters::ShadowSoft })
   {
     const double lightSize = 2.0;
-    auto renderer = NewComposite(volume, property, camera, size);
+    auto renderer = NewSlabComposite(volume, property, camera, size);
     renderer->SetSampleDistance(Step);
     renderer->SetNumberOfRays(256);
     renderer->ComputeRayTracedOcclusionOff();
@@ -293,7 +306,7 @@ bool TestSurfaceVisibility()
   bool ok = true;
   for (const double up : { 1.0, -1.0 })
   {
-    auto renderer = NewComposite(volume, property, camera, size);
+    auto renderer = NewSlabComposite(volume, property, camera, size);
     renderer->SetSampleDistance(Step);
     renderer->SetMaximumDistance(Reach);
     renderer->SetNumberOfRays(64);
@@ -334,6 +347,97 @@ bool TestSurfaceVisibility()
 /// the peak (a translucent 0.2 as an opaque 1), to within the 4096-entry
 /// table's step of 100 / 4095; level 1 and a function that is 0 throughout
 /// find nothing (+inf).
+/// (i e) Layer entry (CompositeLayerEntryOcclusion): a layer of dense
+/// material (200, opacity a from 120 up) in empty space (0), z in [7.6,
+/// 15.4] where the trilinear field crosses 120, seen from the top. Every
+/// composited sample lies in the layer and takes its first sample's truth,
+/// traced from out of the layer: its ambient rays all leave upward into
+/// empty space, so the ray-traced occlusion-only grey equals the alpha (to
+/// float storage, 1e-6). Under a light from below the shadow ray crosses the
+/// whole layer, d = 7.8: the grey is alpha (1 - a (1 - (1 - a)^d)), the
+/// first sample's opacity weighting its shadow; within a (1 - a)^(d - Step)
+/// (1 - (1 - a)^Step) times alpha of it (one shadow sample more or less).
+/// Per sample instead, the samples below the top see the layer above them:
+/// the grey falls under 0.9 alpha, and the shadow's grey rises above the
+/// layer's by more than the tolerance.
+bool TestLayerEntry()
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(119.9, 0.0);
+  opacity->AddPoint(120.0, SlabOpacity);
+  opacity->AddPoint(200.0, SlabOpacity);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
+  color->AddRGBPoint(200.0, 1.0, 1.0, 1.0);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetScalarOpacityUnitDistance(1.0);
+  property->ShadeOff();
+  auto volume = MakeVolume(48, 48, 24,
+    [](const dvec3& x)
+    {
+      const int k = static_cast<int>(x.z);
+      return k >= 8 && k <= 15 ? 200.0 : 0.0;
+    });
+  auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
+  const int size = 8;
+  const double d = 15.4 - 7.6;
+  const double tau = std::pow(1.0 - SlabOpacity, d);
+  const double expectedShadow = 1.0 - SlabOpacity * (1.0 - tau);
+  const double tolerance =
+    std::pow(1.0 - SlabOpacity, d - Step) * (1.0 - std::pow(1.0 - SlabOpacity, Step));
+  bool ok = true;
+  for (const bool layerEntry : { true, false })
+  {
+    auto renderer = NewComposite(volume, property, camera, size);
+    renderer->GetOcclusionParameters()->SetCompositeLayerEntryOcclusion(layerEntry);
+    renderer->GetOcclusionParameters()->SetShadowModeToHard();
+    renderer->SetSampleDistance(Step);
+    renderer->SetMaximumDistance(Reach);
+    renderer->SetNumberOfRays(64);
+    renderer->SetLightDirection(0.0, 0.0, -1.0);
+    renderer->Update();
+    vtkImageData* image = renderer->GetOutput();
+    double ambient = 0.0, shadow = 0.0, ratio = 0.0, shadowRatio = 1.0;
+    for (vtkIdType p = 0; p < size * size; ++p)
+    {
+      const double alpha = Value(image, "CompositeAlpha", p);
+      const double grey = Value(image, "CompositeRayTracedOcclusionOnly", p);
+      const double shadowGrey = Value(image, "CompositeShadowOnly", p);
+      if (!(alpha > 0.5))
+      {
+        std::printf("layer entry: pixel %lld has alpha %g, not the layer's\n",
+          static_cast<long long>(p), alpha);
+        ok = false;
+        continue;
+      }
+      ambient = Worse(ambient, std::abs(grey - alpha));
+      shadow = Worse(shadow, std::abs(shadowGrey - alpha * expectedShadow));
+      ratio = Worse(ratio, grey / alpha);
+      // The least shadowed pixel, per sample, lies above the layer's grey.
+      shadowRatio = std::isfinite(shadowGrey / alpha) ? std::min(shadowRatio, shadowGrey / alpha)
+                                                      : -1.0;
+    }
+    if (layerEntry)
+    {
+      std::printf("layer entry: worst |grey - alpha| %.2e (tolerance 1e-6), shadow from below "
+                  "worst |grey - %.4f alpha| %.5f (tolerance %.4f)\n",
+        ambient, expectedShadow, shadow, tolerance);
+      ok = ok && ambient <= 1e-6 && shadow <= tolerance;
+    }
+    else
+    {
+      std::printf("per sample: composited ray-traced visibility at most %.4f (under 0.9), "
+                  "least shadow grey %.4f alpha (over %.4f)\n",
+        ratio, shadowRatio, expectedShadow + tolerance);
+      ok = ok && ratio < 0.9 && shadowRatio > expectedShadow + tolerance;
+    }
+  }
+  return ok;
+}
+
 bool TestOpacityThreshold()
 {
   bool ok = true;
@@ -476,11 +580,14 @@ bool TestDarkens()
   for (int model : { vtkVarianceOcclusionParameters::CompositeScalarMoments,
          vtkVarianceOcclusionParameters::CompositeOpacityMap })
   {
-    for (int sampling : { vtkVarianceOcclusionParameters::SamplingNormal,
-           vtkVarianceOcclusionParameters::SamplingCones })
+    for (int sampling : { static_cast<int>(vtkVarianceOcclusionParameters::SamplingNormal),
+           static_cast<int>(vtkVarianceOcclusionParameters::SamplingCones), -1 })
     {
+      // -1: cones, each sample its own effects.
       auto renderer = NewComposite(volume, property, camera, 32);
-      renderer->GetOcclusionParameters()->SetOcclusionSampling(sampling);
+      renderer->GetOcclusionParameters()->SetOcclusionSampling(
+        sampling < 0 ? vtkVarianceOcclusionParameters::SamplingCones : sampling);
+      renderer->GetOcclusionParameters()->SetCompositeLayerEntryOcclusion(sampling >= 0);
       renderer->GetOcclusionParameters()->SetCompositeOcclusionModel(model);
       renderer->SetNumberOfRays(8);
       renderer->SetLightDirection(0.3, -0.2, 1.0);
@@ -511,7 +618,9 @@ bool TestDarkens()
       std::printf("darkens, %s, %s: worst grey - alpha %.2e, worst occluded - unoccluded %.2e "
                   "(tolerance %.0e), %d pixels darkened, %d invalid values\n",
         vtkVarianceOcclusionParameters::CompositeOcclusionModelToString(model),
-        vtkVarianceOcclusionParameters::SamplingModeToString(sampling), worstGrey, worstColor, eps,
+        sampling < 0 ? "Cones per sample"
+                     : vtkVarianceOcclusionParameters::SamplingModeToString(sampling),
+        worstGrey, worstColor, eps,
         darkened, bad);
       ok = ok && worstGrey <= eps && worstColor <= eps && bad == 0 && darkened > 10;
     }
@@ -565,6 +674,7 @@ int TestVarianceOcclusionReferenceComposite(int, char*[])
   bool ok = TestSlab();
   ok = TestSlabShadow() && ok;
   ok = TestSurfaceVisibility() && ok;
+  ok = TestLayerEntry() && ok;
   ok = TestOpacityThreshold() && ok;
   ok = TestBimodal() && ok;
   ok = TestDarkens() && ok;

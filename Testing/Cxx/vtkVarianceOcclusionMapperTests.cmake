@@ -24,6 +24,7 @@ vtk_add_test_cxx(vtkVarianceOcclusionMapperCxxTests mapper_tests
   TestVarianceOcclusionMapperShaderDialect.cxx
   TestVarianceOcclusionMapperCompositeReference.cxx
   TestVarianceOcclusionMapperCompositeVolume.cxx
+  TestVarianceOcclusionMapperCompositeLayers.cxx
   TestVarianceOcclusionMapperCompositeShadowVolume.cxx
   TestVarianceOcclusionMapperUserObjects.cxx
   TestVarianceOcclusionMapperTranslucentCrossings.cxx

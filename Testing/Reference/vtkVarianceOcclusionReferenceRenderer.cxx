@@ -585,6 +585,7 @@ struct Renderer
   double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0;
   double OcclusionStrength = 1.0, ShadowStrength = 1.0;
   bool OpacityWeightedShadows = true;
+  bool LayerEntry = false; // CompositeLayerEntryOcclusion
   bool SoftShadows = false; // the light's area sampled, of angular size LightSize
   double LightSize = 0.1;
   float* Alpha = nullptr;
@@ -1075,22 +1076,90 @@ struct Renderer
     return true;
   }
 
-  /// The first point from p along n, by steps of Step, where the opacity
-  /// function is at most 0.01 (what the view ray hardly sees), within the
-  /// occlusion rays' reach and the volume.
-  dvec3 OutOfMaterial(const dvec3& p, const dvec3& n) const
+  /// The first point from p along n, by steps of Step, whose value is no
+  /// longer in the material (inMaterial(value) false), within the occlusion
+  /// rays' reach and the volume.
+  template <typename InMaterial>
+  dvec3 OutOf(const dvec3& p, const dvec3& n, InMaterial inMaterial) const
   {
     dvec3 q = p;
     for (int k = 1; k * this->Step <= this->MaximumDistance; ++k)
     {
+      if (!inMaterial(this->Volume->Sample(q)))
+      {
+        break;
+      }
       const dvec3 next = p + (k * this->Step) * n;
-      if (!this->Volume->Inside(next) || this->Opacity.Evaluate(this->Volume->Sample(q)) <= 0.01)
+      if (!this->Volume->Inside(next))
       {
         break;
       }
       q = next;
     }
     return q;
+  }
+
+  /// Out of what the view ray sees: where the opacity function is at most
+  /// 0.01, then one voxel further.
+  dvec3 OutOfMaterial(const dvec3& p, const dvec3& n) const
+  {
+    return this->OutOf(p, n, [this](double s) { return this->Opacity.Evaluate(s) > 0.01; }) +
+      n * (2.0 * this->HalfVoxelAlong(n));
+  }
+
+  /// Out of a layer of occluding material (values at or above
+  /// CompositeThreshold, where the view ray sees anything), then one voxel
+  /// further.
+  dvec3 OutOfLayer(const dvec3& p, const dvec3& n) const
+  {
+    return this->OutOf(p, n,
+             [this](double s)
+             { return s >= this->CompositeThreshold && this->Opacity.Evaluate(s) > 0.01; }) +
+      n * (2.0 * this->HalfVoxelAlong(n));
+  }
+
+  /// What a composite sample's occlusion and shadows are: the map's
+  /// occlusion, the ray-traced one and the transmittance toward the light
+  /// (with the sample's shadow weight).
+  struct SampleEffects
+  {
+    double MapOcclusion = 0.0;
+    double RayTracedOcclusion = 0.0;
+    double Transmittance = 1.0;
+    double ShadowWeight = 1.0;
+  };
+
+  /// The effects of a composite sample at p of value s: the map's as the
+  /// shader's vo_compositeEffects; the rays from p, or, for the first sample
+  /// of a layer (atLayerEntry), from out of the layer.
+  SampleEffects CompositeEffects(const dvec3& p, const dvec3& n, const dvec3& toEye, double s,
+    double tableAlpha, bool atLayerEntry, std::uint64_t stream) const
+  {
+    SampleEffects effects;
+    const double thresholdValue = this->CompositeThresholdMode ==
+        vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
+      ? s
+      : this->CompositeThreshold;
+    if (this->OpacityModel || std::isfinite(thresholdValue))
+    {
+      const double o = this->CompositeMapOcclusion(p, n, toEye,
+        (thresholdValue - this->Shift) * this->Scale, this->OpacityModel ? tableAlpha : 1.0);
+      effects.MapOcclusion = std::isfinite(o) ? glm::clamp(o, 0.0, 1.0) : 0.0;
+    }
+    const dvec3 origin = atLayerEntry ? this->OutOfLayer(p, n) : p;
+    if (this->DoRays)
+    {
+      effects.RayTracedOcclusion = glm::clamp(this->CompositeRayTraced(origin, n, stream), 0.0, 1.0);
+    }
+    if (this->DoShadow)
+    {
+      effects.Transmittance = glm::clamp(
+        this->CompositeTransmittance(
+          atLayerEntry ? origin : p + n * (2.0 * this->HalfVoxelAlong(n)), stream),
+        0.0, 1.0);
+      effects.ShadowWeight = this->OpacityWeightedShadows ? tableAlpha : 1.0;
+    }
+    return effects;
   }
 
   void CompositePixel(int i, int j)
@@ -1115,6 +1184,8 @@ struct Renderer
     bool surface = false;
     dvec3 surfaceOrigin(0.0), surfaceNormal(0.0);
     const double threshold = 1.0 - 1.0 / 255.0;
+    bool wasInLayer = false;
+    SampleEffects layer;
     // As VTK, the first sample lies one step past the entry.
     for (int k = 1; t0 + k * this->Step <= t1 && alpha <= threshold; ++k)
     {
@@ -1138,35 +1209,31 @@ struct Renderer
       const dvec3 n = glm::length(gradient) > 1e-12 ? -glm::normalize(gradient) : toEye;
       const double tableAlpha = this->TableLookup(this->TableAlpha, 1, 0, s);
 
-      // The map's occlusion, as the shader's vo_compositeShade.
-      const double thresholdValue = this->CompositeThresholdMode ==
-          vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
-        ? s
-        : this->CompositeThreshold;
-      double o = 0.0;
-      if (this->OpacityModel || std::isfinite(thresholdValue))
+      // The layer of occluding material the sample is in, as the shader's
+      // vo_compositeShade: it goes on while the point a step back is in it
+      // too and not cut away, and takes its first sample's effects. The
+      // truth of those starts out of the layer; a lone sample's, at it.
+      const bool inLayer = this->LayerEntry && s >= this->CompositeThreshold;
+      const dvec3 previous = p - this->Step * d;
+      const bool continued = inLayer && wasInLayer &&
+        this->Volume->Sample(previous) >= this->CompositeThreshold && this->Visible(previous);
+      wasInLayer = inLayer;
+      if (!continued)
       {
-        o = glm::clamp(
-          this->CompositeMapOcclusion(p, n, toEye, (thresholdValue - this->Shift) * this->Scale,
-            this->OpacityModel ? tableAlpha : 1.0),
-          0.0, 1.0);
+        const std::uint64_t stream = static_cast<std::uint64_t>(pixel) * 0x10000ULL + k;
+        layer = this->CompositeEffects(p, n, toEye, s, tableAlpha, inLayer, stream);
       }
-      if (!std::isfinite(o))
-      {
-        o = 0.0;
-      }
+      const double o = layer.MapOcclusion;
       mapOnly += weight * (1.0 - o);
-      const std::uint64_t stream = static_cast<std::uint64_t>(pixel) * 0x10000ULL + k;
       if (this->DoRays)
       {
-        raysOnly += weight * (1.0 - glm::clamp(this->CompositeRayTraced(p, n, stream), 0.0, 1.0));
+        raysOnly += weight * (1.0 - layer.RayTracedOcclusion);
       }
       if (this->DoShadow)
       {
-        const double tau =
-          this->CompositeTransmittance(p + n * (2.0 * this->HalfVoxelAlong(n)), stream);
-        const double w = this->OpacityWeightedShadows ? tableAlpha : 1.0;
-        shadowOnly += weight * glm::clamp(1.0 - this->ShadowStrength * w * (1.0 - tau), 0.0, 1.0);
+        shadowOnly += weight *
+          glm::clamp(1.0 - this->ShadowStrength * layer.ShadowWeight * (1.0 - layer.Transmittance),
+            0.0, 1.0);
       }
 
       // VTK's lighting, split (a headlight: toward the eye).
@@ -1194,7 +1261,7 @@ struct Renderer
       if (!surface && alpha >= 0.5)
       {
         surface = true;
-        surfaceOrigin = this->OutOfMaterial(p, n) + n * (2.0 * this->HalfVoxelAlong(n));
+        surfaceOrigin = this->OutOfMaterial(p, n);
         surfaceNormal = n;
       }
     }
@@ -1919,6 +1986,7 @@ int vtkVarianceOcclusionReferenceRenderer::RequestData(
       this->Parameters->GetAmbientOcclusion() ? this->Parameters->GetOcclusionStrength() : 0.0;
     renderer.ShadowStrength = this->Parameters->GetShadowStrength();
     renderer.OpacityWeightedShadows = this->Parameters->GetOpacityWeightedShadows();
+    renderer.LayerEntry = this->Parameters->GetCompositeLayerEntryOcclusion();
     renderer.SoftShadows =
       this->Parameters->GetShadowMode() == vtkVarianceOcclusionParameters::ShadowSoft;
     renderer.LightSize = this->Parameters->GetShadowLightSize();

@@ -342,6 +342,15 @@
           <Documentation>Composite blend mode: scale a sample's shadow by its own scalar opacity (before VTK's correction for the sample distance), as the paper found useful: translucent context is darkened less than what it surrounds. Default: 1.</Documentation>
         </IntVectorProperty>
 
+        <IntVectorProperty name="VarianceOcclusionCompositeLayerEntryOcclusion"
+            label="Layer Entry Occlusion"
+            command="SetVarianceOcclusionCompositeLayerEntryOcclusion"
+            number_of_elements="1"
+            default_values="1" panel_visibility="advanced">
+          <BooleanDomain name="bool" />
+          <Documentation>Composite blend mode: a sample inside a layer of occluding material (at or above the opacity level's threshold) takes the occlusion and shadows of the layer's first sample along its ray, where the viewer meets the layer's surface, instead of its own, so that open surfaces are not darkened by the material under them. Default: 1.</Documentation>
+        </IntVectorProperty>
+
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -415,6 +424,7 @@
             <Property name="VarianceOcclusionCompositeThresholdMode" />
             <Property name="VarianceOcclusionCompositeOpacityLevel" />
             <Property name="VarianceOcclusionOpacityWeightedShadows" />
+            <Property name="VarianceOcclusionCompositeLayerEntryOcclusion" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />

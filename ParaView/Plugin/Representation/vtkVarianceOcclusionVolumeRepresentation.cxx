@@ -87,6 +87,7 @@ vtkVarianceOcclusionForward(CompositeOcclusionModel, int);
 vtkVarianceOcclusionForward(CompositeThresholdMode, int);
 vtkVarianceOcclusionForward(CompositeOpacityLevel, double);
 vtkVarianceOcclusionForward(OpacityWeightedShadows, bool);
+vtkVarianceOcclusionForward(CompositeLayerEntryOcclusion, bool);
 #undef vtkVarianceOcclusionForward
 
 //------------------------------------------------------------------------------

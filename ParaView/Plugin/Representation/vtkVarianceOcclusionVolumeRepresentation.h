@@ -81,6 +81,7 @@ public:
   void SetVarianceOcclusionCompositeThresholdMode(int value);
   void SetVarianceOcclusionCompositeOpacityLevel(double value);
   void SetVarianceOcclusionOpacityWeightedShadows(bool value);
+  void SetVarianceOcclusionCompositeLayerEntryOcclusion(bool value);
   ///@}
 
   ///@{
