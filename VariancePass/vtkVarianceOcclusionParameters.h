@@ -408,11 +408,12 @@ public:
 
   ///@{
   /**
-   * Composite blend mode: whether a sample inside a layer of occluding
-   * material (values at or above the CompositeThresholdOpacityLevel
-   * threshold, met along its ray without a gap) takes the occlusion and
-   * shadows of the layer's first sample, where the viewer meets the
-   * layer's surface, instead of its own. Its own neighbourhood and shadow
+   * Composite blend mode: whether a sample inside a layer takes the
+   * occlusion and shadows of the layer's first sample along its ray, where
+   * the viewer meets the layer's surface, instead of its own. A layer is a
+   * run of samples met without a gap that are all occluding material (at
+   * or above the CompositeThresholdOpacityLevel threshold) or all
+   * translucent material under it. A sample's own neighbourhood and shadow
    * rays start inside the material whose surface is seen, which darkens an
    * open surface as much as a crease (docs/dvr.md). Off, each sample
    * estimates its own. Default is on.

@@ -8,7 +8,8 @@
 // also with the headlight and with vtkLightKit): the stock mapper with
 // shading, with VTK 9.2+ its volumetric shadows (reach 0.25, blending 1),
 // then this mapper with Phong only (through VTK's own shader), occlusion
-// (precomputed, and per sample), soft shadows (from light volumes, and per
+// (precomputed, per sample, and with every sample its own effects, no
+// layer entry), soft shadows (from light volumes, and per
 // sample), both, occlusion from the opacity map, and each occlusion model
 // with an opacity point moved before every frame (dragging a
 // transfer-function point: the occlusion volume, and the opacity map,
@@ -288,9 +289,10 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   shadowVolume->SetProperty(property);
   renderer->AddVolume(shadowVolume);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock, stockShadows;
-  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, opacityMapper, dragMapper, opacityDragMapper;
-  vtkGPUVolumeRayCastMapper* all[6] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
-    opacityDragMapper };
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, opacityMapper, dragMapper, opacityDragMapper,
+    ownEffectsMapper;
+  vtkGPUVolumeRayCastMapper* all[7] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
+    opacityDragMapper, ownEffectsMapper };
   for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->SetInputData(image);
@@ -315,6 +317,13 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     vtkVarianceOcclusionParameters::CompositeOpacityMap);
   opacityDragMapper->GetOcclusionParameters()->SetCompositeOcclusionModel(
     vtkVarianceOcclusionParameters::CompositeOpacityMap);
+  // Occlusion with every sample its own (no layer entry), on a mapper of
+  // its own: the switch rebuilds the shader.
+  vtkNew<vtkVolume> ownEffectsVolume;
+  ownEffectsVolume->SetProperty(property);
+  ownEffectsVolume->SetMapper(ownEffectsMapper);
+  renderer->AddVolume(ownEffectsVolume);
+  ownEffectsMapper->GetOcclusionParameters()->CompositeLayerEntryOcclusionOff();
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);
@@ -332,6 +341,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool VolumetricShadows = false; // the stock mapper with VTK's shadows
     bool PerSample = false;         // occlusion and shadows per sample, not precomputed
     bool Still = false;             // the camera kept from the row before
+    bool OwnEffects = false;        // CompositeLayerEntryOcclusion off
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
@@ -341,6 +351,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     { "Phong only (VTK shader)", false, false, 0, scalar, false, {} },
     { "occlusion", false, true, 0, scalar, false, {} },
     { "occlusion, per sample", false, true, 0, scalar, false, {}, false, true },
+    { "occlusion, no layer entry", false, true, 0, scalar, false, {}, false, false, false, true },
     { "soft shadows", false, false, soft, scalar, false, {} },
     { "soft shadows, camera still", false, false, soft, scalar, false, {}, false, false, true },
     { "soft shadows, per sample", false, false, soft, scalar, false, {}, false, true },
@@ -360,7 +371,8 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     const bool opacity = mode.Model == opacityMap;
     stockVolume->SetVisibility(mode.Stock && !mode.VolumetricShadows);
     shadowVolume->SetVisibility(mode.VolumetricShadows);
-    volume->SetVisibility(ours && !mode.Dragged && !opacity);
+    volume->SetVisibility(ours && !mode.Dragged && !opacity && !mode.OwnEffects);
+    ownEffectsVolume->SetVisibility(mode.OwnEffects);
     opacityVolume->SetVisibility(ours && !mode.Dragged && opacity);
     dragVolume->SetVisibility(mode.Dragged && !opacity);
     opacityDragVolume->SetVisibility(mode.Dragged && opacity);

@@ -281,6 +281,15 @@ void vtkVarianceOcclusionCliArguments::AddCombine(int* combine)
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionCliArguments::AddPerSampleEffects(bool* perSample)
+{
+  this->AddFlag("--per-sample-effects", perSample,
+    "Composite blend mode: each sample estimates its own occlusion and shadows, even inside "
+    "a layer of occluding material (default: the layer's first sample's, where its surface is "
+    "seen).");
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionCliArguments::AddThreshold(int* mode, double* value)
 {
   this->AddWordOrNumber("--threshold", vtkVarianceOcclusionCliWords::Threshold(), mode,

@@ -68,12 +68,14 @@ public:
   /// The occlusion options of vtkVarianceOcclusionParameters, spelled, read
   /// and explained alike in every program: --levels 1 to 8, --combine,
   /// --threshold (a word or a value), --estimator (also spelled --bound),
-  /// --sampling and --cones.
+  /// --sampling and --cones, and the composite blend mode's
+  /// --per-sample-effects (CompositeLayerEntryOcclusion off).
   void AddLevels(int* levels);
   void AddCombine(int* combine);
   void AddThreshold(int* mode, double* value);
   void AddEstimator(int* estimator, const char* help = nullptr);
   void AddSampling(int* sampling, int* cones);
+  void AddPerSampleEffects(bool* perSample);
   ///@}
 
   /// --data DIR, also spelled --data-dir: the CT scans' folder. Sets

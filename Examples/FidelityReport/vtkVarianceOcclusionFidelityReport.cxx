@@ -334,6 +334,8 @@ int ParseOptions(int argc, char* argv[], Options& options)
     "The default row's and the mapper's estimator: four-moment-upper (default), "
     "four-moment-midpoint, four-moment-lower, four-moment-blend or chebyshev.");
   args.AddSampling(&sampling, &cones);
+  bool perSampleEffects = !p->GetCompositeLayerEntryOcclusion();
+  args.AddPerSampleEffects(&perSampleEffects);
   args.AddFlag("--cpu-only", &options.CpuOnly, "Leave the mapper out (no display needed).");
   args.AddFlag("--json", &options.Json, "Print JSON instead of tables (no DVR table).");
   args.AddFlag("--no-dvr", &options.NoDvr, "Leave the DVR (composite) tables out.");
@@ -356,6 +358,7 @@ int ParseOptions(int argc, char* argv[], Options& options)
   p->SetOcclusionEstimator(estimator);
   p->SetOcclusionSampling(sampling);
   p->SetNumberOfOcclusionCones(cones);
+  p->SetCompositeLayerEntryOcclusion(!perSampleEffects);
   if (size[0] != size[1])
   {
     return vtkVarianceOcclusionCliProgram::Fail(

@@ -61,10 +61,7 @@ int vtkVarianceOcclusionParseViewerOptions(
     "With --blend composite and scalar-moments: the fraction, 0 to 1, of the transfer "
     "function's largest scalar opacity above which material occludes. Default 0.5.");
   bool perSampleEffects = false;
-  args.AddFlag("--per-sample-effects", &perSampleEffects,
-    "With --blend composite: each sample estimates its own occlusion and shadows, even inside "
-    "a layer of occluding material (default: the layer's first sample's, where its surface is "
-    "seen).");
+  args.AddPerSampleEffects(&perSampleEffects);
   bool noOcclusion = false, viewDependent = false;
   double strength = p->GetOcclusionStrength(), offsetScale = p->GetOcclusionOffsetScale();
   double thresholdValue = p->GetOcclusionThresholdValue(), lightSize = p->GetShadowLightSize();

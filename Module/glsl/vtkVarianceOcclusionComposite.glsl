@@ -32,7 +32,7 @@ void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float threshol
   float threshold = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
   occlusion = 0.0;
 #if VO_COMPOSITE_OCCLUSION && VO_COMPOSITE_OCCLUSION_VOLUME
-  occlusion = texture(vo_ambientVolume, (vo_levelMatrix[0] * vec4(p + vo_volumeShift, 1.0)).xyz).r;
+  occlusion = texture(vo_ambientVolume, (vo_levelMatrix[0] * vec4(p, 1.0)).xyz).r;
 #elif VO_COMPOSITE_OCCLUSION
   // The opacity map's tangent half-space holds the sample's own material.
   vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
@@ -61,10 +61,18 @@ void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float threshol
 }
 
 #if VO_COMPOSITE_LAYER_ENTRY
-// The layer of occluding material the ray is in (CompositeLayerEntryOcclusion),
-// and what its first sample got; a fragment is one ray.
-bool vo_inLayer = false;
+// The layer the ray is in (CompositeLayerEntryOcclusion): its class, 2 for
+// occluding material (at or above the threshold), 1 for translucent
+// material under it, 0 for none yet; and what its first sample got. A
+// fragment is one ray.
+int vo_layerClass = 0;
 vec3 vo_layerEffects = vec3(0.0, 1.0, 1.0); // occlusion, visibility, mean visibility
+
+// The class of a value: 0 where the transfer function is transparent.
+int vo_valueClass(float value)
+{
+  return value >= vo_compositeThreshold ? 2 : (vo_transferFunction(value).a > 0.0 ? 1 : 0);
+}
 #endif
 
 // VTK's lit color of the sample, with occlusion and shadows; the sample is
@@ -90,13 +98,14 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
 #if VO_COMPOSITE_LAYER_ENTRY
   // A sample inside a layer takes its first sample's occlusion and shadows:
   // its own would start inside the material whose surface the viewer sees.
-  // The layer goes on while the sample a step back, composited or not (VTK
-  // skips transparent ones), is in it too and not cut away.
-  bool inLayer = value >= vo_compositeThreshold;
+  // A layer is a run of samples of one class; it goes on while the sample a
+  // step back, composited or not (VTK skips transparent ones), is of the
+  // same class and not cut away.
+  int sampleClass = value >= vo_compositeThreshold ? 2 : 1;
   vec3 previous = g_dataPos - g_dirStep;
-  bool continued = inLayer && vo_inLayer && vo_scalar(previous) >= vo_compositeThreshold &&
-    !vo_cutAway(vo_datasetPosition(previous));
-  vo_inLayer = inLayer;
+  bool continued = sampleClass == vo_layerClass &&
+    vo_valueClass(vo_scalar(previous)) == sampleClass && !vo_cutAway(vo_datasetPosition(previous));
+  vo_layerClass = sampleClass;
   if (continued)
   {
     occlusion = vo_layerEffects.x;
@@ -105,13 +114,12 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   }
   else
   {
-    // The volumes hold each voxel's own effects, which grow with its depth
-    // in the layer: an entry reads them half of level 0's spacing out of
-    // it, from the voxels at and above its surface.
-    vo_volumeShift = inLayer ? (0.5 * vo_levelSigma[0]) * n : vec3(0.0);
-    vo_compositeEffects(p, n, facing, toEye, vo_compositeOcclusionThreshold(value), transfer,
-      occlusion, visibility, meanVisibility);
-    vo_volumeShift = vec3(0.0);
+    // The entry's effects are taken half of level 0's sigma out of the
+    // layer, at its surface rather than up to a step inside: they grow
+    // with the depth, and the precomputed volumes' voxels under the surface
+    // would mix into a read at the sample.
+    vo_compositeEffects(p + (0.5 * vo_levelSigma[0]) * n, n, facing, toEye,
+      vo_compositeOcclusionThreshold(value), transfer, occlusion, visibility, meanVisibility);
     vo_layerEffects = vec3(occlusion, visibility, meanVisibility);
   }
 #else

@@ -95,8 +95,6 @@ bool vo_seenFromInside = false;
 float vo_planeFill = 1.0;
 float vo_shadowWeight = 1.0;
 float vo_hardShadowSide = 0.0;
-// Where a composite sample reads the precomputed volumes, from the sample.
-vec3 vo_volumeShift = vec3(0.0);
 
 // VTK's opacity and color functions take a component for independent
 // components and none otherwise.

@@ -13,18 +13,17 @@
 // GL does) at z + OffsetScale sigma along +z. o grows with the depth. The
 // threshold of CompositeOpacityLevel 0.5 (130) lies 0.01 voxel under the
 // plane, so the layer's first sample lies within one step (a quarter voxel
-// here) under it. With layer entry every composited sample takes that
-// sample's occlusion: the occlusion-only grey over the composited alpha
-// (the unshaded white render) lies in [1 - o(zHigh), 1 - o(zLow)] for the
-// entry's extreme heights, to within 0.01 (the map's step-response bound)
-// and 2/255 (two 8-bit reads). Per sample, the samples under the surface
-// see the layer above them: the same ratio falls below 1 - o(zLow) - 0.05.
-// Precomputed (the default), an entry reads the volume half of level 0's
-// sigma out of the layer, where its lattice voxels (which
-// TestVarianceOcclusionMapperCompositeVolume checks against the same
-// oracle) hold the surface's occlusion or less: the ratio is at least
-// 1 - o(zLow) - 0.03 (the volume's own interpolation,
-// TestVarianceOcclusionMapperCompositeReference), and at most 1. NaN fails.
+// here) under it, and its effects are taken half of level 0's sigma out
+// along the normal. With layer entry every composited sample takes them:
+// the occlusion-only grey over the composited alpha (the unshaded white
+// render) lies in [1 - o(zHigh), 1 - o(zLow)] for the entry's extreme
+// heights moved out so, to within 0.01 (the map's step-response bound) and
+// 2/255 (two 8-bit reads). Per sample, the samples under the surface see
+// the layer above them: the same ratio falls below 1 - o(zLow) - 0.05.
+// Precomputed (the default), the entry reads the volume there, whose
+// lattice voxels TestVarianceOcclusionMapperCompositeVolume checks against
+// the same oracle: within 0.03 more (the volume's own interpolation,
+// TestVarianceOcclusionMapperCompositeReference). NaN fails.
 // The pictures are flat grey squares; no baseline.
 
 #include "vtkVarianceOcclusionMap.h"
@@ -135,8 +134,10 @@ int TestVarianceOcclusionMapperCompositeLayers(int, char*[])
   const int levels = std::min(2, map ? map->GetNumberOfBuiltLevels() : 0);
   const double scale = parameters->GetOcclusionOffsetScale();
   const double threshold = planeZ + (0.5 - 130.0 / 255.0) * h;
-  const double high = map ? Occlusion(map, levels, scale, threshold, planeZ) : 0.0;
-  const double low = map ? Occlusion(map, levels, scale, threshold - step, planeZ) : 1.0;
+  // The entry's effects are taken half of level 0's sigma out of the layer.
+  const double out = map ? 0.5 * map->GetLevelSigma(0) : 0.0;
+  const double high = map ? Occlusion(map, levels, scale, threshold + out, planeZ) : 0.0;
+  const double low = map ? Occlusion(map, levels, scale, threshold - step + out, planeZ) : 1.0;
   const double tolerance = 0.01 + 2.0 / 255.0;
   std::printf("composited alpha %.4f; entry occlusion from %.4f to %.4f; offset %g, level 0's "
               "sigma %g, voxel %g\n",
@@ -158,7 +159,7 @@ int TestVarianceOcclusionMapperCompositeLayers(int, char*[])
       }
       else if (layerEntry)
       {
-        pass = pass && ratio >= 1.0 - low - 0.03 && ratio <= 1.0 + tolerance;
+        pass = pass && ratio >= 1.0 - low - tolerance - 0.03 && ratio <= 1.0 - high + tolerance + 0.03;
       }
       else
       {

@@ -1107,14 +1107,21 @@ struct Renderer
       n * (2.0 * this->HalfVoxelAlong(n));
   }
 
-  /// Out of a layer of occluding material (values at or above
-  /// CompositeThreshold, where the view ray sees anything), then one voxel
-  /// further.
-  dvec3 OutOfLayer(const dvec3& p, const dvec3& n) const
+  /// The class of a value for layer entry: 2 at or above CompositeThreshold,
+  /// 1 under it where the shader's opacity table is above 0, else 0.
+  int ValueClass(double s) const
+  {
+    return s >= this->CompositeThreshold ? 2
+                                         : (this->TableLookup(this->TableAlpha, 1, 0, s) > 0.0 ? 1 : 0);
+  }
+
+  /// Out of a layer of the given class (where the view ray sees anything),
+  /// then one voxel further.
+  dvec3 OutOfLayer(const dvec3& p, const dvec3& n, int layerClass) const
   {
     return this->OutOf(p, n,
-             [this](double s)
-             { return s >= this->CompositeThreshold && this->Opacity.Evaluate(s) > 0.01; }) +
+             [this, layerClass](double s)
+             { return this->ValueClass(s) == layerClass && this->Opacity.Evaluate(s) > 0.01; }) +
       n * (2.0 * this->HalfVoxelAlong(n));
   }
 
@@ -1131,22 +1138,28 @@ struct Renderer
 
   /// The effects of a composite sample at p of value s: the map's as the
   /// shader's vo_compositeEffects; the rays from p, or, for the first sample
-  /// of a layer (atLayerEntry), from out of the layer.
+  /// of a layer of class layerClass (0: none), from out of the layer.
   SampleEffects CompositeEffects(const dvec3& p, const dvec3& n, const dvec3& toEye, double s,
-    double tableAlpha, bool atLayerEntry, std::uint64_t stream) const
+    double tableAlpha, int layerClass, std::uint64_t stream) const
   {
     SampleEffects effects;
+    const bool atLayerEntry = layerClass > 0;
     const double thresholdValue = this->CompositeThresholdMode ==
         vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
       ? s
       : this->CompositeThreshold;
+    // A layer's entry is estimated half of level 0's sigma out of it.
+    const dvec3 estimated = atLayerEntry && !this->Levels.empty()
+      ? p + (0.5 * this->Levels[0].Sigma) * n
+      : p;
     if (this->OpacityModel || std::isfinite(thresholdValue))
     {
-      const double o = this->CompositeMapOcclusion(p, n, toEye,
+      const double o = this->CompositeMapOcclusion(estimated, n, toEye,
         (thresholdValue - this->Shift) * this->Scale, this->OpacityModel ? tableAlpha : 1.0);
       effects.MapOcclusion = std::isfinite(o) ? glm::clamp(o, 0.0, 1.0) : 0.0;
     }
-    const dvec3 origin = atLayerEntry ? this->OutOfLayer(p, n) : p;
+
+    const dvec3 origin = atLayerEntry ? this->OutOfLayer(p, n, layerClass) : p;
     if (this->DoRays)
     {
       effects.RayTracedOcclusion = glm::clamp(this->CompositeRayTraced(origin, n, stream), 0.0, 1.0);
@@ -1184,7 +1197,7 @@ struct Renderer
     bool surface = false;
     dvec3 surfaceOrigin(0.0), surfaceNormal(0.0);
     const double threshold = 1.0 - 1.0 / 255.0;
-    bool wasInLayer = false;
+    int layerClass = 0;
     SampleEffects layer;
     // As VTK, the first sample lies one step past the entry.
     for (int k = 1; t0 + k * this->Step <= t1 && alpha <= threshold; ++k)
@@ -1209,19 +1222,21 @@ struct Renderer
       const dvec3 n = glm::length(gradient) > 1e-12 ? -glm::normalize(gradient) : toEye;
       const double tableAlpha = this->TableLookup(this->TableAlpha, 1, 0, s);
 
-      // The layer of occluding material the sample is in, as the shader's
-      // vo_compositeShade: it goes on while the point a step back is in it
-      // too and not cut away, and takes its first sample's effects. The
-      // truth of those starts out of the layer; a lone sample's, at it.
-      const bool inLayer = this->LayerEntry && s >= this->CompositeThreshold;
+      // The layer the sample is in, as the shader's vo_compositeShade: a run
+      // of samples of one class, which goes on while the point a step back
+      // is of the same class and not cut away, and takes its first sample's
+      // effects. The truth of those starts out of the layer.
+      const int sampleClass = s >= this->CompositeThreshold ? 2 : 1;
       const dvec3 previous = p - this->Step * d;
-      const bool continued = inLayer && wasInLayer &&
-        this->Volume->Sample(previous) >= this->CompositeThreshold && this->Visible(previous);
-      wasInLayer = inLayer;
+      const bool continued = this->LayerEntry && sampleClass == layerClass &&
+        this->ValueClass(this->Volume->Sample(previous)) == sampleClass &&
+        this->Visible(previous);
+      layerClass = sampleClass;
       if (!continued)
       {
         const std::uint64_t stream = static_cast<std::uint64_t>(pixel) * 0x10000ULL + k;
-        layer = this->CompositeEffects(p, n, toEye, s, tableAlpha, inLayer, stream);
+        layer = this->CompositeEffects(
+          p, n, toEye, s, tableAlpha, this->LayerEntry ? sampleClass : 0, stream);
       }
       const double o = layer.MapOcclusion;
       mapOnly += weight * (1.0 - o);
