@@ -51,6 +51,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace vtkVarianceOcclusionReferenceTest;
@@ -65,16 +66,17 @@ const double SlabOpacity = 0.3;
 const double Step = 0.25;  // SampleDistance, world units (spacing 1)
 const double Reach = 12.0; // MaximumDistance
 
-vtkSmartPointer<vtkVolumeProperty> SlabProperty()
+/// An unshaded white property of the given opacity points (value, opacity),
+/// opacity per unit distance 1.
+vtkSmartPointer<vtkVolumeProperty> WhiteProperty(
+  const std::vector<std::pair<double, double>>& points)
 {
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, SlabOpacity);
-  opacity->AddPoint(50.0, SlabOpacity);
-  opacity->AddPoint(50.001, 0.0);
-  opacity->AddPoint(148.9, 0.0);
-  opacity->AddPoint(149.0, 1.0);
-  opacity->AddPoint(200.0, 1.0);
+  for (const auto& point : points)
+  {
+    opacity->AddPoint(point.first, point.second);
+  }
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
   color->AddRGBPoint(200.0, 1.0, 1.0, 1.0);
@@ -83,6 +85,12 @@ vtkSmartPointer<vtkVolumeProperty> SlabProperty()
   property->SetScalarOpacityUnitDistance(1.0);
   property->ShadeOff();
   return property;
+}
+
+vtkSmartPointer<vtkVolumeProperty> SlabProperty()
+{
+  return WhiteProperty({ { 0.0, SlabOpacity }, { 50.0, SlabOpacity }, { 50.001, 0.0 },
+    { 148.9, 0.0 }, { 149.0, 1.0 }, { 200.0, 1.0 } });
 }
 
 vtkSmartPointer<vtkImageData> SlabVolume(bool withFloor)
@@ -362,19 +370,8 @@ bool TestSurfaceVisibility()
 /// layer's by more than the tolerance.
 bool TestLayerEntry()
 {
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(119.9, 0.0);
-  opacity->AddPoint(120.0, SlabOpacity);
-  opacity->AddPoint(200.0, SlabOpacity);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
-  color->AddRGBPoint(200.0, 1.0, 1.0, 1.0);
-  property->SetScalarOpacity(opacity);
-  property->SetColor(color);
-  property->SetScalarOpacityUnitDistance(1.0);
-  property->ShadeOff();
+  auto property = WhiteProperty(
+    { { 0.0, 0.0 }, { 119.9, 0.0 }, { 120.0, SlabOpacity }, { 200.0, SlabOpacity } });
   auto volume = MakeVolume(48, 48, 24,
     [](const dvec3& x)
     {
