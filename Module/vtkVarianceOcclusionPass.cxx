@@ -81,6 +81,7 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CompositeIsosurfaces != other.CompositeIsosurfaces ||
     this->CompositeOcclusionVolume != other.CompositeOcclusionVolume ||
     this->CompositeShadowVolumes != other.CompositeShadowVolumes ||
+    this->CompositeLightVolumeLevel != other.CompositeLightVolumeLevel ||
     this->CompositeLayerEntry != other.CompositeLayerEntry;
 }
 
@@ -133,6 +134,7 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << (this->Shader.CompositeOcclusionVolume ? 1 : 0) << "\n"
                << "#define VO_COMPOSITE_SHADOW_VOLUMES " << this->Shader.CompositeShadowVolumes
                << "\n"
+               << "#define VO_LIGHT_VOLUME_LEVEL " << this->Shader.CompositeLightVolumeLevel << "\n"
                << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
                << "#define VO_COMPOSITE_SHADOWS " << this->Shader.CompositeShadowMode << "\n"
                << "#define VO_COMPOSITE_LAYER_ENTRY " << (this->Shader.CompositeLayerEntry ? 1 : 0)
@@ -425,6 +427,7 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
   os << indent << "CompositeOcclusionVolume: " << this->Shader.CompositeOcclusionVolume << "\n";
   os << indent << "CompositeShadowVolumes: " << this->Shader.CompositeShadowVolumes << "\n";
+  os << indent << "CompositeLightVolumeLevel: " << this->Shader.CompositeLightVolumeLevel << "\n";
   os << indent << "CompositeLayerEntry: " << this->Shader.CompositeLayerEntry << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";

@@ -93,8 +93,11 @@ public:
     // light volumes (vtkVarianceOcclusionLightVolume, four lights each); 0
     // marches them per sample.
     int CompositeShadowVolumes = 0;
-    // Composite blend mode: a layer of occluding material takes its first
-    // sample's occlusion and shadows (CompositeLayerEntryOcclusion).
+    // The map level whose lattice (and matrix) the light volumes are on.
+    int CompositeLightVolumeLevel = 0;
+    // Composite blend mode: a layer (a run of samples of occluding, or of
+    // translucent, material) takes its first sample's occlusion and shadows
+    // (CompositeLayerEntryOcclusion).
     bool CompositeLayerEntry = false;
     bool operator!=(const Structure& other) const;
   };

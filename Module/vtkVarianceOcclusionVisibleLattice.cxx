@@ -197,4 +197,50 @@ const std::vector<unsigned char>& vtkVarianceOcclusionVisibleLattice::Update(vtk
   }
   return this->Mask;
 }
+//------------------------------------------------------------------------------
+std::vector<unsigned char> vtkVarianceOcclusionVisibleLattice::Coarsen(
+  const std::vector<unsigned char>& mask, const int dimensions[3], const int coarseDimensions[3],
+  int factor)
+{
+  const size_t coarseVoxels =
+    static_cast<size_t>(coarseDimensions[0]) * coarseDimensions[1] * coarseDimensions[2];
+  std::vector<unsigned char> coarse(coarseVoxels, 0);
+  // A sample within one fine spacing of fine voxel f lies in the coarse
+  // cells over [f - 1, f + 1] / factor, and reads their corners.
+  const auto range = [factor](int f, int n, int& low, int& high)
+  {
+    low = std::max(0, static_cast<int>(std::floor((f - 1.0) / factor)));
+    high = std::min(n - 1, static_cast<int>(std::ceil((f + 1.0) / factor)));
+  };
+  for (int k = 0; k < dimensions[2]; ++k)
+  {
+    for (int j = 0; j < dimensions[1]; ++j)
+    {
+      for (int i = 0; i < dimensions[0]; ++i)
+      {
+        const size_t fine = (static_cast<size_t>(k) * dimensions[1] + j) * dimensions[0] + i;
+        if (fine >= mask.size() || !mask[fine])
+        {
+          continue;
+        }
+        int low[3], high[3];
+        range(i, coarseDimensions[0], low[0], high[0]);
+        range(j, coarseDimensions[1], low[1], high[1]);
+        range(k, coarseDimensions[2], low[2], high[2]);
+        for (int c = low[2]; c <= high[2]; ++c)
+        {
+          for (int b = low[1]; b <= high[1]; ++b)
+          {
+            for (int a = low[0]; a <= high[0]; ++a)
+            {
+              coarse[(static_cast<size_t>(c) * coarseDimensions[1] + b) * coarseDimensions[0] + a] =
+                1;
+            }
+          }
+        }
+      }
+    }
+  }
+  return coarse;
+}
 VTK_ABI_NAMESPACE_END

@@ -46,6 +46,15 @@ public:
   const std::vector<unsigned char>& GetMask() const { return this->Mask; }
   int GetNumberOfChanges() const { return this->Changes; }
 
+  /**
+   * The mask, for a lattice with the same origin and @a factor times the
+   * spacing (@a coarseDimensions voxels), of the voxels that a sample
+   * near a voxel of @a mask (within one of its spacings) may read: those
+   * of the coarse cells around it.
+   */
+  static std::vector<unsigned char> Coarsen(const std::vector<unsigned char>& mask,
+    const int dimensions[3], const int coarseDimensions[3], int factor);
+
 private:
   std::vector<float> Low, High;
   std::vector<double> RangeSignature;

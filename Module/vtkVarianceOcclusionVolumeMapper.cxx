@@ -142,6 +142,10 @@ public:
   // reads (0: marched per sample).
   vtkNew<vtkVarianceOcclusionLightVolume> LightVolume;
   int LightVolumeTextures = 0;
+  // The level whose lattice they are on, and its mask of the voxels a drawn
+  // sample may read when that is not level 0.
+  int LightVolumeLevel = 0;
+  std::vector<unsigned char> CoarseVisible;
   // The lattice voxels a drawn sample may read: the occlusion volume
   // computes only those, the light volumes skip the others.
   vtkVarianceOcclusionVisibleLattice VisibleLattice;
@@ -1604,6 +1608,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   vtkInternals& in = *this->Internals;
   const Frame& u = in.Uniforms;
   in.LightVolumeTextures = 0;
+  in.LightVolumeLevel = 0;
   // Without the scalars on the GPU (a CPU map) the march has no sample
   // value to take as its threshold; a brick's march leaves the brick.
   const bool wanted = this->PrecomputeCompositeShadows &&
@@ -1630,6 +1635,16 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   {
     return;
   }
+  // The light volumes' own level: its lattice shares level 0's origin, with
+  // the level's spacing and dimensions.
+  const int level = std::min(this->CompositeLightVolumeLevel, u.NumberOfLevels - 1);
+  int levelLattice[3] = { lattice[0], lattice[1], lattice[2] };
+  if (level > 0 &&
+    !(in.ActiveMap->GetLevelDimensions(level, levelLattice) &&
+      in.ActiveMap->GetLevelSpacing(level, sources.LatticeSpacing)))
+  {
+    return;
+  }
   int build = in.ActiveMap->GetNumberOfBuilds();
   if (in.MapOnGPU)
   {
@@ -1641,10 +1656,19 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   vtkImageData* field = nullptr;
   vtkDataArray* scalars = this->GetRenderedField(input, field);
   const std::vector<unsigned char>* visible = this->UpdateVisibleLattice(volume, field, scalars);
-  const int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
-  if (in.LightVolume->Update(u, sources, lattice, in.ActiveMap, build, visible, changes, window))
+  int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
+  if (visible && level > 0)
+  {
+    in.CoarseVisible =
+      vtkVarianceOcclusionVisibleLattice::Coarsen(*visible, lattice, levelLattice, 1 << level);
+    visible = &in.CoarseVisible;
+    changes = 2 * changes + 1; // another mask than level 0's of the same version
+  }
+  if (in.LightVolume->Update(
+        u, sources, levelLattice, in.ActiveMap, build, visible, changes, window))
   {
     in.LightVolumeTextures = in.LightVolume->GetNumberOfTextures();
+    in.LightVolumeLevel = level;
   }
 }
 
@@ -1685,6 +1709,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeOcclusionVolume =
       structure.CompositeOcclusion && this->Internals->AmbientVolumeInUse;
     structure.CompositeShadowVolumes = this->Internals->LightVolumeTextures;
+    structure.CompositeLightVolumeLevel = this->Internals->LightVolumeLevel;
     structure.CompositeLayerEntry = this->Parameters->GetCompositeLayerEntryOcclusion() &&
       (structure.CompositeOcclusion ||
         structure.CompositeShadowMode != vtkVarianceOcclusionParameters::ShadowNone);
@@ -1904,6 +1929,7 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "NumberOfCompositeOcclusionBuilds: " << this->GetNumberOfCompositeOcclusionBuilds() << "\n";
   os << indent
      << "PrecomputeCompositeShadows: " << (this->PrecomputeCompositeShadows ? "On" : "Off") << "\n";
+  os << indent << "CompositeLightVolumeLevel: " << this->CompositeLightVolumeLevel << "\n";
   os << indent
      << "CompositeShadowsPrecomputed: " << (this->Internals->LightVolumeTextures > 0 ? "yes" : "no")
      << "\n";

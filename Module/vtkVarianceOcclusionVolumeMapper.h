@@ -138,8 +138,9 @@ public:
   ///@{
   /**
    * Composite blend mode with soft shadows: read each sample's soft shadow
-   * toward each light from light volumes precomputed at every voxel of the
-   * map's level 0 lattice (vtkVarianceOcclusionLightVolume, built on the
+   * toward each light from light volumes precomputed at every voxel of a
+   * map level's lattice (CompositeLightVolumeLevel;
+   * vtkVarianceOcclusionLightVolume, built on the
    * GPU by the ray caster's own march) instead of marching from every
    * sample. They are rebuilt when a light moves against the data: for a
    * camera light or a headlight on every camera move. The march then
@@ -155,9 +156,22 @@ public:
   void PrecomputeCompositeShadowsOff() { this->SetPrecomputeCompositeShadows(false); }
   ///@}
 
+  ///@{
+  /**
+   * The map level whose lattice the light volumes are built on: 0, level
+   * 0's, or 1, twice as coarse along each axis, so a rebuild (on every
+   * camera move for camera lights) marches an eighth as many voxels. Soft
+   * shadows are smooth at the scale of level 0's sigma, which a level 1
+   * lattice spacing still resolves (docs/dvr.md). A map with fewer levels
+   * uses its coarsest. Default is 1.
+   */
+  vtkSetClampMacro(CompositeLightVolumeLevel, int, 0, 1);
+  vtkGetMacro(CompositeLightVolumeLevel, int);
+  ///@}
+
   /**
    * Whether the last frame read its soft shadows from light volumes, light
-   * @a light's volume read back (an image on level 0's lattice with the
+   * @a light's volume read back (an image on its level's lattice with the
    * point array "Shadow", 1 fully shadowed; nullptr without one) and the
    * light volumes' builds since creation.
    */
@@ -320,6 +334,7 @@ protected:
   bool CompositeIsosurfaces = false;
   bool PrecomputeCompositeOcclusion = true;
   bool PrecomputeCompositeShadows = true;
+  int CompositeLightVolumeLevel = 1;
 
   ///@{
   /**

@@ -324,6 +324,8 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   ownEffectsVolume->SetMapper(ownEffectsMapper);
   renderer->AddVolume(ownEffectsVolume);
   ownEffectsMapper->GetOcclusionParameters()->CompositeLayerEntryOcclusionOff();
+  ownEffectsMapper->GetOcclusionParameters()->AmbientOcclusionOn();
+  ownEffectsMapper->GetOcclusionParameters()->SetShadowModeToNone();
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);

@@ -285,8 +285,7 @@ void vtkVarianceOcclusionCliArguments::AddPerSampleEffects(bool* perSample)
 {
   this->AddFlag("--per-sample-effects", perSample,
     "Composite blend mode: each sample estimates its own occlusion and shadows, even inside "
-    "a layer of occluding material (default: the layer's first sample's, where its surface is "
-    "seen).");
+    "a layer of material (default: the layer's first sample's, where its surface is seen).");
 }
 
 //------------------------------------------------------------------------------

@@ -68,10 +68,11 @@ void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float threshol
 int vo_layerClass = 0;
 vec3 vo_layerEffects = vec3(0.0, 1.0, 1.0); // occlusion, visibility, mean visibility
 
-// The class of a value: 0 where the transfer function is transparent.
-int vo_valueClass(float value)
+// The class of a value: 0 where the transfer function is transparent,
+// whatever the value.
+int vo_valueClass(float value, float opacity)
 {
-  return value >= vo_compositeThreshold ? 2 : (vo_transferFunction(value).a > 0.0 ? 1 : 0);
+  return opacity > 0.0 ? (value >= vo_compositeThreshold ? 2 : 1) : 0;
 }
 #endif
 
@@ -101,10 +102,12 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   // A layer is a run of samples of one class; it goes on while the sample a
   // step back, composited or not (VTK skips transparent ones), is of the
   // same class and not cut away.
-  int sampleClass = value >= vo_compositeThreshold ? 2 : 1;
+  int sampleClass = vo_valueClass(value, transfer.a);
   vec3 previous = g_dataPos - g_dirStep;
-  bool continued = sampleClass == vo_layerClass &&
-    vo_valueClass(vo_scalar(previous)) == sampleClass && !vo_cutAway(vo_datasetPosition(previous));
+  float previousValue = vo_scalar(previous);
+  bool continued = sampleClass != 0 && sampleClass == vo_layerClass &&
+    vo_valueClass(previousValue, vo_transferFunction(previousValue).a) == sampleClass &&
+    !vo_cutAway(vo_datasetPosition(previous));
   vo_layerClass = sampleClass;
   if (continued)
   {

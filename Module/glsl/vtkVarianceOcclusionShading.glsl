@@ -111,10 +111,10 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
   float weights = 0.0;
   meanVisibility = 0.0;
 #if VO_COMPOSITE_SHADOW_VOLUMES > 0
-  // Four lights' soft shadows per texture, precomputed on level 0's
-  // lattice (vtkVarianceOcclusionLightVolume), which shares its matrix.
+  // Four lights' soft shadows per texture, precomputed on the lattice of
+  // a level (vtkVarianceOcclusionLightVolume), which shares its matrix.
   vec4 volumeShadows[VO_COMPOSITE_SHADOW_VOLUMES];
-  vec3 latticePosition = (vo_levelMatrix[0] * vec4(p, 1.0)).xyz;
+  vec3 latticePosition = (vo_levelMatrix[VO_LIGHT_VOLUME_LEVEL] * vec4(p, 1.0)).xyz;
   //VO::LightVolumes
 #endif
   for (int light = 0; light < vo_numberOfLights; ++light)

@@ -60,6 +60,7 @@ NON_DEFAULTS = {
     "VarianceOcclusionMapBuildMode": 1,
     "VarianceOcclusionPrecomputeCompositeOcclusion": 0,
     "VarianceOcclusionPrecomputeCompositeShadows": 0,
+    "VarianceOcclusionCompositeLightVolumeLevel": 0,
 }
 
 

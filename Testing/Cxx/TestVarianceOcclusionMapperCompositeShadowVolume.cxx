@@ -22,9 +22,12 @@
 // where the levels grow through the material) or from 1.5 times the start
 // (light up, where the first step is the strongest) fails it (checked).
 //
+// Both light-volume lattices are checked (CompositeLightVolumeLevel 0 and
+// 1, the default).
+//
 // The picture. The shadow-only output (OutputShadowOnly) of the synthetic
 // scene with light volumes against the per-sample march: the volume holds
-// the same march at level 0's voxels (two data voxels apart) from the voxel
+// the same march at level 1's voxels (four data voxels apart) from the voxel
 // itself, where a sample starts one voxel out along its normal, and a
 // sample interpolates it. Mean |difference| at most 0.02 and at most 5% of
 // the pixels off by more than 0.1, as for the precomputed occlusion
@@ -153,13 +156,16 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   const double start = 2.0 * sigma0;
   const double step = sigma0; // soft shadows' automatic step
   const double textureLow = -1.0 - 0.5 * h, textureHigh = 1.0 + 0.5 * h;
+  // Both lattices (CompositeLightVolumeLevel): level 0's, and level 1's,
+  // with half as many voxels along z.
+  double levelSpacing[2] = { 0.0, 0.0 };
+  for (const int level : { 0, 1 })
+  {
+  mapper->SetCompositeLightVolumeLevel(level);
   for (const double way : { 1.0, -1.0 })
   {
-    if (way < 0.0)
-    {
-      light->SetPosition(0.0, 0.0, -10.0);
-      window->Render();
-    }
+    light->SetPosition(0.0, 0.0, 10.0 * way);
+    window->Render();
     vtkImageData* shadows = mapper->GetCompositeShadowVolume(0);
     vtkDataArray* shadow = shadows ? shadows->GetPointData()->GetArray("Shadow") : nullptr;
     int dims[3] = { 0, 0, 0 };
@@ -169,6 +175,7 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       shadows->GetDimensions(dims);
       shadows->GetOrigin(origin);
       shadows->GetSpacing(spacing);
+      levelSpacing[level] = spacing[2];
     }
     double worst = 0.0, worstWide = 0.0, worstLater = 0.0, skipped = 0.0;
     int checked = 0, empty = 0;
@@ -200,15 +207,21 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       std::printf("  light %s, z %+.3f: volume %.4f, analytic %.4f\n", way > 0 ? "up" : "down", z,
         value, expected);
     }
-    std::printf("light %s: worst |volume - analytic| %.4f over %d voxels; twice the light size "
-                "%.4f, 1.5 times the start %.4f\n",
-      way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
-    check(checked >= 10 && worst <= 0.01, "the light volume equals the analytic half-space");
+    std::printf("level %d, light %s: worst |volume - analytic| %.4f over %d voxels; twice the "
+                "light size %.4f, 1.5 times the start %.4f\n",
+      level, way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
+    check(checked >= (level == 0 ? 10 : 5) && worst <= 0.01,
+      "the light volume equals the analytic half-space");
     std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
     check(empty >= 2 && skipped == 0.0, "what no drawn sample reads gets no march");
     check(std::max(worstWide, worstLater) > 0.01,
       "twice the light size or 1.5 times the start fails the same bound");
   }
+  }
+  check(std::abs(levelSpacing[1] - 2.0 * levelSpacing[0]) <= 1e-9 * levelSpacing[1],
+    "level 1's lattice is twice as coarse");
+  light->SetPosition(0.0, 0.0, -10.0);
+  window->Render();
 
   // The rules.
   const int first = mapper->GetNumberOfCompositeShadowBuilds();

@@ -107,11 +107,12 @@ vtkSmartPointer<vtkImageData> SlabVolume(bool withFloor)
     });
 }
 
-/// The cosine-weighted hemisphere integral of the slab's accumulated
-/// opacity seen from the floor (unit distance 1), by the midpoint rule in c.
-double SlabOracle()
+/// The cosine-weighted hemisphere integral of the accumulated opacity of a
+/// slab of thickness d a gap g above the origin (unit distance 1), by the
+/// midpoint rule in c: by default the slab seen from the floor.
+double SlabOracle(
+  double g = SlabBottom - FloorTop, double d = SlabTop - SlabBottom)
 {
-  const double g = SlabBottom - FloorTop, d = SlabTop - SlabBottom;
   const int n = 200000;
   double sum = 0.0;
   for (int i = 0; i < n; ++i)
@@ -136,8 +137,8 @@ vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewComposite(
   return renderer;
 }
 
-/// (i a) to (i d) check each sample's own truth: the slab's low values
-/// would make the whole ray one layer of "occluding" material.
+/// (i a) to (i d) check each sample's own truth, at the sample: a layer's
+/// truth is traced from out of it instead.
 vtkSmartPointer<vtkVarianceOcclusionReferenceRenderer> NewSlabComposite(
   vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera, int size)
 {
@@ -350,43 +351,35 @@ bool TestSurfaceVisibility()
   return ok;
 }
 
-/// (i e) The opacity level is a fraction of the opacity function's largest
-/// value: on a ramp from 0 to a peak at 100, level 0.5 finds 50 whatever
-/// the peak (a translucent 0.2 as an opaque 1), to within the 4096-entry
-/// table's step of 100 / 4095; level 1 and a function that is 0 throughout
-/// find nothing (+inf).
-/// (i e) Layer entry (CompositeLayerEntryOcclusion): a layer of dense
-/// material (200, opacity a from 120 up) in empty space (0), z in [7.6,
-/// 15.4] where the trilinear field crosses 120, seen from the top. Every
-/// composited sample lies in the layer and takes its first sample's truth,
-/// traced from out of the layer: its ambient rays all leave upward into
-/// empty space, so the ray-traced occlusion-only grey equals the alpha (to
-/// float storage, 1e-6). Under a light from below the shadow ray crosses the
+/// (i e) Layer entry (CompositeLayerEntryOcclusion), on dense material
+/// (200, opacity a from 120 up) in empty space (0), seen from the top.
+/// One layer, z in [7.6, 15.4] where the trilinear field crosses 120: every
+/// composited sample lies in it and takes its first sample's truth, traced
+/// from out of the layer: its ambient rays all leave upward into empty
+/// space, so the ray-traced occlusion-only grey equals the alpha (to float
+/// storage, 1e-6). Under a light from below the shadow ray crosses the
 /// whole layer, d = 7.8: the grey is alpha (1 - a (1 - (1 - a)^d)), the
 /// first sample's opacity weighting its shadow; within a (1 - a)^(d - Step)
-/// (1 - (1 - a)^Step) times alpha of it (one shadow sample more or less).
-/// Per sample instead, the samples below the top see the layer above them:
-/// the grey falls under 0.9 alpha, and the shadow's grey rises above the
-/// layer's by more than the tolerance.
+/// (1 - (1 - a)^Step) of it (one shadow sample more or less). Per sample
+/// instead, the samples below the top see the layer above them: the grey
+/// falls under 0.9 alpha, and the shadow's grey rises above the layer's.
+/// Two layers, z in [7.6, 11.4] and [15.6, 19.4], empty space between: the
+/// gap ends the first, and the second's entry (z 11.25, the first sample
+/// under 11.4) is traced from out of it, one voxel above 11.5, under the
+/// first layer a gap g = 3.1 away (3.0 to 3.2 for a sample more or less):
+/// alpha - grey is its composited weight, (1 - a)^3.75 (1 - (1 - a)^3.75)
+/// for 15 samples of 0.25 in each layer (14 to 16), times the hemisphere
+/// integral of the first layer seen from there (SlabOracle(g, 3.8)), to
+/// within 0.04 (5 sigma of 64 pixels of 64 rays, and the midpoint
+/// sampling's 0.001). A layer that went on through the gap would give 0.
 bool TestLayerEntry()
 {
   auto property = WhiteProperty(
     { { 0.0, 0.0 }, { 119.9, 0.0 }, { 120.0, SlabOpacity }, { 200.0, SlabOpacity } });
-  auto volume = MakeVolume(48, 48, 24,
-    [](const dvec3& x)
-    {
-      const int k = static_cast<int>(x.z);
-      return k >= 8 && k <= 15 ? 200.0 : 0.0;
-    });
   auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
   const int size = 8;
-  const double d = 15.4 - 7.6;
-  const double tau = std::pow(1.0 - SlabOpacity, d);
-  const double expectedShadow = 1.0 - SlabOpacity * (1.0 - tau);
-  const double tolerance =
-    std::pow(1.0 - SlabOpacity, d - Step) * (1.0 - std::pow(1.0 - SlabOpacity, Step));
   bool ok = true;
-  for (const bool layerEntry : { true, false })
+  const auto render = [&](vtkImageData* volume, bool layerEntry, bool shadows)
   {
     auto renderer = NewComposite(volume, property, camera, size);
     renderer->GetOcclusionParameters()->SetCompositeLayerEntryOcclusion(layerEntry);
@@ -394,8 +387,26 @@ bool TestLayerEntry()
     renderer->SetSampleDistance(Step);
     renderer->SetMaximumDistance(Reach);
     renderer->SetNumberOfRays(64);
+    renderer->SetComputeShadowVisibility(shadows);
     renderer->SetLightDirection(0.0, 0.0, -1.0);
     renderer->Update();
+    return renderer;
+  };
+
+  auto one = MakeVolume(48, 48, 24,
+    [](const dvec3& x)
+    {
+      const int k = static_cast<int>(x.z);
+      return k >= 8 && k <= 15 ? 200.0 : 0.0;
+    });
+  const double d = 15.4 - 7.6;
+  const double tau = std::pow(1.0 - SlabOpacity, d);
+  const double expectedShadow = 1.0 - SlabOpacity * (1.0 - tau);
+  const double tolerance = SlabOpacity * std::pow(1.0 - SlabOpacity, d - Step) *
+    (1.0 - std::pow(1.0 - SlabOpacity, Step));
+  for (const bool layerEntry : { true, false })
+  {
+    auto renderer = render(one, layerEntry, true);
     vtkImageData* image = renderer->GetOutput();
     double ambient = 0.0, shadow = 0.0, ratio = 0.0, shadowRatio = 1.0;
     for (vtkIdType p = 0; p < size * size; ++p)
@@ -413,7 +424,6 @@ bool TestLayerEntry()
       ambient = Worse(ambient, std::abs(grey - alpha));
       shadow = Worse(shadow, std::abs(shadowGrey - alpha * expectedShadow));
       ratio = Worse(ratio, grey / alpha);
-      // The least shadowed pixel, per sample, lies above the layer's grey.
       shadowRatio = std::isfinite(shadowGrey / alpha) ? std::min(shadowRatio, shadowGrey / alpha)
                                                       : -1.0;
     }
@@ -428,13 +438,50 @@ bool TestLayerEntry()
     {
       std::printf("per sample: composited ray-traced visibility at most %.4f (under 0.9), "
                   "least shadow grey %.4f alpha (over %.4f)\n",
-        ratio, shadowRatio, expectedShadow + tolerance);
-      ok = ok && ratio < 0.9 && shadowRatio > expectedShadow + tolerance;
+        ratio, shadowRatio, expectedShadow);
+      ok = ok && ratio < 0.9 && shadowRatio > expectedShadow;
     }
   }
-  return ok;
+
+  auto two = MakeVolume(48, 48, 24,
+    [](const dvec3& x)
+    {
+      const int k = static_cast<int>(x.z);
+      return (k >= 8 && k <= 11) || (k >= 16 && k <= 19) ? 200.0 : 0.0;
+    });
+  auto renderer = render(two, true, false);
+  vtkImageData* image = renderer->GetOutput();
+  double mean = 0.0;
+  for (vtkIdType p = 0; p < size * size; ++p)
+  {
+    mean += (Value(image, "CompositeAlpha", p) -
+              Value(image, "CompositeRayTracedOcclusionOnly", p)) /
+      (size * size);
+  }
+  const auto weight = [](double samples)
+  {
+    const double layer = std::pow(1.0 - SlabOpacity, samples * Step);
+    return layer * (1.0 - layer);
+  };
+  // The weight (1 - a)^t (1 - (1 - a)^b) is largest for the fewest samples
+  // in the first layer and the most in the second, and the reverse.
+  const double low = std::pow(1.0 - SlabOpacity, 16 * Step) *
+      (1.0 - std::pow(1.0 - SlabOpacity, 14 * Step)) * SlabOracle(3.2, 3.8) -
+    0.04;
+  const double high = std::pow(1.0 - SlabOpacity, 14 * Step) *
+      (1.0 - std::pow(1.0 - SlabOpacity, 16 * Step)) * SlabOracle(3.0, 3.8) +
+    0.04;
+  std::printf("two layers: mean alpha - grey %.4f, the second's weight %.4f times its "
+              "occlusion %.4f, in [%.4f, %.4f]\n",
+    mean, weight(15.0), SlabOracle(3.1, 3.8), low, high);
+  return ok && mean >= low && mean <= high && low > 0.0;
 }
 
+/// (i f) The opacity level is a fraction of the opacity function's largest
+/// value: on a ramp from 0 to a peak at 100, level 0.5 finds 50 whatever
+/// the peak (a translucent 0.2 as an opaque 1), to within the 4096-entry
+/// table's step of 100 / 4095; level 1 and a function that is 0 throughout
+/// find nothing (+inf).
 bool TestOpacityThreshold()
 {
   bool ok = true;

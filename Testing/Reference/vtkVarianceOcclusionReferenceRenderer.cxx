@@ -1078,7 +1078,7 @@ struct Renderer
 
   /// The first point from p along n, by steps of Step, whose value is no
   /// longer in the material (inMaterial(value) false), within the occlusion
-  /// rays' reach and the volume.
+  /// rays' reach, the volume and what the cuts keep.
   template <typename InMaterial>
   dvec3 OutOf(const dvec3& p, const dvec3& n, InMaterial inMaterial) const
   {
@@ -1090,7 +1090,7 @@ struct Renderer
         break;
       }
       const dvec3 next = p + (k * this->Step) * n;
-      if (!this->Volume->Inside(next))
+      if (!this->Volume->Inside(next) || !this->Visible(next))
       {
         break;
       }
@@ -1107,12 +1107,14 @@ struct Renderer
       n * (2.0 * this->HalfVoxelAlong(n));
   }
 
-  /// The class of a value for layer entry: 2 at or above CompositeThreshold,
-  /// 1 under it where the shader's opacity table is above 0, else 0.
+  /// The class of a value for layer entry: 0 where the shader's opacity
+  /// table is 0, whatever the value; else 2 at or above CompositeThreshold,
+  /// 1 under it.
   int ValueClass(double s) const
   {
-    return s >= this->CompositeThreshold ? 2
-                                         : (this->TableLookup(this->TableAlpha, 1, 0, s) > 0.0 ? 1 : 0);
+    return this->TableLookup(this->TableAlpha, 1, 0, s) > 0.0
+      ? (s >= this->CompositeThreshold ? 2 : 1)
+      : 0;
   }
 
   /// Out of a layer of the given class (where the view ray sees anything),
@@ -1159,7 +1161,9 @@ struct Renderer
       effects.MapOcclusion = std::isfinite(o) ? glm::clamp(o, 0.0, 1.0) : 0.0;
     }
 
-    const dvec3 origin = atLayerEntry ? this->OutOfLayer(p, n, layerClass) : p;
+    const dvec3 origin = atLayerEntry && (this->DoRays || this->DoShadow)
+      ? this->OutOfLayer(p, n, layerClass)
+      : p;
     if (this->DoRays)
     {
       effects.RayTracedOcclusion = glm::clamp(this->CompositeRayTraced(origin, n, stream), 0.0, 1.0);
@@ -1226,9 +1230,9 @@ struct Renderer
       // of samples of one class, which goes on while the point a step back
       // is of the same class and not cut away, and takes its first sample's
       // effects. The truth of those starts out of the layer.
-      const int sampleClass = s >= this->CompositeThreshold ? 2 : 1;
+      const int sampleClass = this->ValueClass(s);
       const dvec3 previous = p - this->Step * d;
-      const bool continued = this->LayerEntry && sampleClass == layerClass &&
+      const bool continued = this->LayerEntry && sampleClass != 0 && sampleClass == layerClass &&
         this->ValueClass(this->Volume->Sample(previous)) == sampleClass &&
         this->Visible(previous);
       layerClass = sampleClass;

@@ -294,6 +294,15 @@
           <Documentation>Composite blend mode, soft shadows: read each light's shadow from a light volume (rebuilt when a light moves against the data) instead of marching toward it from every sample. Default: on.</Documentation>
         </IntVectorProperty>
 
+        <IntVectorProperty name="VarianceOcclusionCompositeLightVolumeLevel"
+            label="Composite Light Volume Level"
+            command="SetVarianceOcclusionCompositeLightVolumeLevel"
+            number_of_elements="1"
+            default_values="1" panel_visibility="advanced">
+          <IntRangeDomain name="range" min="0" max="1" />
+          <Documentation>Composite blend mode, precomputed soft shadows: the map level whose lattice the light volumes are built on, 0 (the finest) or 1 (twice as coarse along each axis: a rebuild, on every camera move for camera lights, marches an eighth as many voxels). Default: 1.</Documentation>
+        </IntVectorProperty>
+
         <IntVectorProperty name="VarianceOcclusionCompositeOcclusionModel"
             label="Composite Occlusion Model"
             command="SetVarianceOcclusionCompositeOcclusionModel"
@@ -437,6 +446,7 @@
             <Property name="VarianceOcclusionMapBuildMode" />
             <Property name="VarianceOcclusionPrecomputeCompositeOcclusion" />
             <Property name="VarianceOcclusionPrecomputeCompositeShadows" />
+            <Property name="VarianceOcclusionCompositeLightVolumeLevel" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />

@@ -117,6 +117,13 @@ void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionPrecomputeCom
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionCompositeLightVolumeLevel(
+  int level)
+{
+  this->GetVarianceOcclusionMapper()->SetCompositeLightVolumeLevel(level);
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeRepresentation::SetGlobalIlluminationReach(float value)
 {
   this->GetVarianceOcclusionMapper()->SetGlobalIlluminationReach(value);

@@ -88,12 +88,14 @@ public:
   /**
    * The mapper's OutputMode (vtkVarianceOcclusionVolumeMapper::OutputModes:
    * shaded, occlusion only, shadow only), MapBuildMode (automatic, CPU,
-   * GPU), PrecomputeCompositeOcclusion and PrecomputeCompositeShadows.
+   * GPU), PrecomputeCompositeOcclusion, PrecomputeCompositeShadows and
+   * CompositeLightVolumeLevel.
    */
   void SetVarianceOcclusionOutputMode(int mode);
   void SetVarianceOcclusionMapBuildMode(int mode);
   void SetVarianceOcclusionPrecomputeCompositeOcclusion(bool precompute);
   void SetVarianceOcclusionPrecomputeCompositeShadows(bool precompute);
+  void SetVarianceOcclusionCompositeLightVolumeLevel(int level);
   ///@}
 
   ///@{
