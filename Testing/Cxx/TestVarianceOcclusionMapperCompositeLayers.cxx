@@ -3,8 +3,8 @@
 // CompositeLayerEntryOcclusion in the mapper, against the analytic
 // half-space (vtkVarianceOcclusionTestCompositeHalfSpace.h) made
 // translucent: opacity 0 up to 100 and 0.15 from 160, per voxel, so that a
-// vertical ray composites some twenty layers of filled voxels before it
-// saturates, seen from straight above.
+// vertical ray through its thirty filled voxels composites an alpha of
+// 0.99, seen from straight above.
 //
 // The oracle. With the paper's sampling along the normal and the
 // four-moment midpoint estimator (exact for two materials), a composite
