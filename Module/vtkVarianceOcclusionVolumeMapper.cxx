@@ -143,9 +143,12 @@ public:
   vtkNew<vtkVarianceOcclusionLightVolume> LightVolume;
   int LightVolumeTextures = 0;
   // The level whose lattice they are on, and its mask of the voxels a drawn
-  // sample may read when that is not level 0.
+  // sample may read when that is not level 0, made from the level 0 mask's
+  // change count CoarseVisibleVersion on a lattice of CoarseVisibleDimensions.
   int LightVolumeLevel = 0;
   std::vector<unsigned char> CoarseVisible;
+  int CoarseVisibleVersion = -1;
+  int CoarseVisibleDimensions[3] = { 0, 0, 0 };
   // The lattice voxels a drawn sample may read: the occlusion volume
   // computes only those, the light volumes skip the others.
   vtkVarianceOcclusionVisibleLattice VisibleLattice;
@@ -234,6 +237,13 @@ void vtkVarianceOcclusionVolumeMapper::SetPrecomputeCompositeOcclusion(bool prec
 void vtkVarianceOcclusionVolumeMapper::SetPrecomputeCompositeShadows(bool precompute)
 {
   this->PrecomputeCompositeShadows = precompute;
+}
+
+//------------------------------------------------------------------------------
+// No Modified(): the light volumes and the shader structure follow it.
+void vtkVarianceOcclusionVolumeMapper::SetCompositeLightVolumeLevel(int level)
+{
+  this->CompositeLightVolumeLevel = std::max(0, std::min(level, 1));
 }
 
 //------------------------------------------------------------------------------
@@ -1659,8 +1669,14 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
   if (visible && level > 0)
   {
-    in.CoarseVisible =
-      vtkVarianceOcclusionVisibleLattice::Coarsen(*visible, lattice, levelLattice, 1 << level);
+    if (in.CoarseVisibleVersion != changes ||
+      !std::equal(levelLattice, levelLattice + 3, in.CoarseVisibleDimensions))
+    {
+      in.CoarseVisible =
+        vtkVarianceOcclusionVisibleLattice::Coarsen(*visible, lattice, levelLattice, 1 << level);
+      in.CoarseVisibleVersion = changes;
+      std::copy_n(levelLattice, 3, in.CoarseVisibleDimensions);
+    }
     visible = &in.CoarseVisible;
     changes = 2 * changes + 1; // another mask than level 0's of the same version
   }

@@ -165,7 +165,7 @@ public:
    * lattice spacing still resolves (docs/dvr.md). A map with fewer levels
    * uses its coarsest. Default is 1.
    */
-  vtkSetClampMacro(CompositeLightVolumeLevel, int, 0, 1);
+  void SetCompositeLightVolumeLevel(int level);
   vtkGetMacro(CompositeLightVolumeLevel, int);
   ///@}
 
