@@ -159,7 +159,8 @@ int TestVarianceOcclusionMapperCompositeLayers(int, char*[])
       }
       else if (layerEntry)
       {
-        pass = pass && ratio >= 1.0 - low - tolerance - 0.03 && ratio <= 1.0 - high + tolerance + 0.03;
+        pass =
+          pass && ratio >= 1.0 - low - tolerance - 0.03 && ratio <= 1.0 - high + tolerance + 0.03;
       }
       else
       {

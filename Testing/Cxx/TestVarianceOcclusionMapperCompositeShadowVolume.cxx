@@ -161,62 +161,62 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   double levelSpacing[2] = { 0.0, 0.0 };
   for (const int level : { 0, 1 })
   {
-  mapper->SetCompositeLightVolumeLevel(level);
-  for (const double way : { 1.0, -1.0 })
-  {
-    light->SetPosition(0.0, 0.0, 10.0 * way);
-    window->Render();
-    vtkImageData* shadows = mapper->GetCompositeShadowVolume(0);
-    vtkDataArray* shadow = shadows ? shadows->GetPointData()->GetArray("Shadow") : nullptr;
-    int dims[3] = { 0, 0, 0 };
-    double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
-    if (shadows)
+    mapper->SetCompositeLightVolumeLevel(level);
+    for (const double way : { 1.0, -1.0 })
     {
-      shadows->GetDimensions(dims);
-      shadows->GetOrigin(origin);
-      shadows->GetSpacing(spacing);
-      levelSpacing[level] = spacing[2];
-    }
-    double worst = 0.0, worstWide = 0.0, worstLater = 0.0, skipped = 0.0;
-    int checked = 0, empty = 0;
-    for (int k = 0; shadow && k < dims[2]; ++k)
-    {
-      const double z = origin[2] + k * spacing[2];
-      const vtkIdType voxel =
-        (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
-      const double value = shadow->GetComponent(voxel, 0);
-      // Within a lattice spacing of filled data a drawn sample may read it;
-      // past that, only air, no march.
-      if (!(z - spacing[2] <= halfSpace.LastFilledZ()))
+      light->SetPosition(0.0, 0.0, 10.0 * way);
+      window->Render();
+      vtkImageData* shadows = mapper->GetCompositeShadowVolume(0);
+      vtkDataArray* shadow = shadows ? shadows->GetPointData()->GetArray("Shadow") : nullptr;
+      int dims[3] = { 0, 0, 0 };
+      double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+      if (shadows)
       {
-        skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
-        ++empty;
-        continue;
+        shadows->GetDimensions(dims);
+        shadows->GetOrigin(origin);
+        shadows->GetSpacing(spacing);
+        levelSpacing[level] = spacing[2];
       }
-      double expected = 0.0, wide = 0.0, later = 0.0;
-      AnalyticShadow(map, z, way, planeZ, start, step, parameters->GetShadowLightSize(), textureLow,
-        textureHigh, expected);
-      AnalyticShadow(map, z, way, planeZ, start, step, 2.0 * parameters->GetShadowLightSize(),
-        textureLow, textureHigh, wide);
-      AnalyticShadow(map, z, way, planeZ, 1.5 * start, step, parameters->GetShadowLightSize(),
-        textureLow, textureHigh, later);
-      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
-      worstWide = vtkVarianceOcclusionTest::Worse(worstWide, std::abs(value - wide));
-      worstLater = vtkVarianceOcclusionTest::Worse(worstLater, std::abs(value - later));
-      ++checked;
-      std::printf("  light %s, z %+.3f: volume %.4f, analytic %.4f\n", way > 0 ? "up" : "down", z,
-        value, expected);
+      double worst = 0.0, worstWide = 0.0, worstLater = 0.0, skipped = 0.0;
+      int checked = 0, empty = 0;
+      for (int k = 0; shadow && k < dims[2]; ++k)
+      {
+        const double z = origin[2] + k * spacing[2];
+        const vtkIdType voxel =
+          (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
+        const double value = shadow->GetComponent(voxel, 0);
+        // Within a lattice spacing of filled data a drawn sample may read it;
+        // past that, only air, no march.
+        if (!(z - spacing[2] <= halfSpace.LastFilledZ()))
+        {
+          skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
+          ++empty;
+          continue;
+        }
+        double expected = 0.0, wide = 0.0, later = 0.0;
+        AnalyticShadow(map, z, way, planeZ, start, step, parameters->GetShadowLightSize(),
+          textureLow, textureHigh, expected);
+        AnalyticShadow(map, z, way, planeZ, start, step, 2.0 * parameters->GetShadowLightSize(),
+          textureLow, textureHigh, wide);
+        AnalyticShadow(map, z, way, planeZ, 1.5 * start, step, parameters->GetShadowLightSize(),
+          textureLow, textureHigh, later);
+        worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
+        worstWide = vtkVarianceOcclusionTest::Worse(worstWide, std::abs(value - wide));
+        worstLater = vtkVarianceOcclusionTest::Worse(worstLater, std::abs(value - later));
+        ++checked;
+        std::printf("  light %s, z %+.3f: volume %.4f, analytic %.4f\n", way > 0 ? "up" : "down", z,
+          value, expected);
+      }
+      std::printf("level %d, light %s: worst |volume - analytic| %.4f over %d voxels; twice the "
+                  "light size %.4f, 1.5 times the start %.4f\n",
+        level, way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
+      check(checked >= (level == 0 ? 10 : 5) && worst <= 0.01,
+        "the light volume equals the analytic half-space");
+      std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
+      check(empty >= 2 && skipped == 0.0, "what no drawn sample reads gets no march");
+      check(std::max(worstWide, worstLater) > 0.01,
+        "twice the light size or 1.5 times the start fails the same bound");
     }
-    std::printf("level %d, light %s: worst |volume - analytic| %.4f over %d voxels; twice the "
-                "light size %.4f, 1.5 times the start %.4f\n",
-      level, way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
-    check(checked >= (level == 0 ? 10 : 5) && worst <= 0.01,
-      "the light volume equals the analytic half-space");
-    std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
-    check(empty >= 2 && skipped == 0.0, "what no drawn sample reads gets no march");
-    check(std::max(worstWide, worstLater) > 0.01,
-      "twice the light size or 1.5 times the start fails the same bound");
-  }
   }
   check(std::abs(levelSpacing[1] - 2.0 * levelSpacing[0]) <= 1e-9 * levelSpacing[1],
     "level 1's lattice is twice as coarse");

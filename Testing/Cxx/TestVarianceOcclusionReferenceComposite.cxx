@@ -110,8 +110,7 @@ vtkSmartPointer<vtkImageData> SlabVolume(bool withFloor)
 /// The cosine-weighted hemisphere integral of the accumulated opacity of a
 /// slab of thickness d a gap g above the origin (unit distance 1), by the
 /// midpoint rule in c: by default the slab seen from the floor.
-double SlabOracle(
-  double g = SlabBottom - FloorTop, double d = SlabTop - SlabBottom)
+double SlabOracle(double g = SlabBottom - FloorTop, double d = SlabTop - SlabBottom)
 {
   const int n = 200000;
   double sum = 0.0;
@@ -374,8 +373,8 @@ bool TestSurfaceVisibility()
 /// sampling's 0.001). A layer that went on through the gap would give 0.
 bool TestLayerEntry()
 {
-  auto property = WhiteProperty(
-    { { 0.0, 0.0 }, { 119.9, 0.0 }, { 120.0, SlabOpacity }, { 200.0, SlabOpacity } });
+  auto property =
+    WhiteProperty({ { 0.0, 0.0 }, { 119.9, 0.0 }, { 120.0, SlabOpacity }, { 200.0, SlabOpacity } });
   auto camera = TopCamera(23.5, 23.5, 40.0, 4.0);
   const int size = 8;
   bool ok = true;
@@ -402,8 +401,8 @@ bool TestLayerEntry()
   const double d = 15.4 - 7.6;
   const double tau = std::pow(1.0 - SlabOpacity, d);
   const double expectedShadow = 1.0 - SlabOpacity * (1.0 - tau);
-  const double tolerance = SlabOpacity * std::pow(1.0 - SlabOpacity, d - Step) *
-    (1.0 - std::pow(1.0 - SlabOpacity, Step));
+  const double tolerance =
+    SlabOpacity * std::pow(1.0 - SlabOpacity, d - Step) * (1.0 - std::pow(1.0 - SlabOpacity, Step));
   for (const bool layerEntry : { true, false })
   {
     auto renderer = render(one, layerEntry, true);
@@ -424,8 +423,8 @@ bool TestLayerEntry()
       ambient = Worse(ambient, std::abs(grey - alpha));
       shadow = Worse(shadow, std::abs(shadowGrey - alpha * expectedShadow));
       ratio = Worse(ratio, grey / alpha);
-      shadowRatio = std::isfinite(shadowGrey / alpha) ? std::min(shadowRatio, shadowGrey / alpha)
-                                                      : -1.0;
+      shadowRatio =
+        std::isfinite(shadowGrey / alpha) ? std::min(shadowRatio, shadowGrey / alpha) : -1.0;
     }
     if (layerEntry)
     {
@@ -454,8 +453,8 @@ bool TestLayerEntry()
   double mean = 0.0;
   for (vtkIdType p = 0; p < size * size; ++p)
   {
-    mean += (Value(image, "CompositeAlpha", p) -
-              Value(image, "CompositeRayTracedOcclusionOnly", p)) /
+    mean +=
+      (Value(image, "CompositeAlpha", p) - Value(image, "CompositeRayTracedOcclusionOnly", p)) /
       (size * size);
   }
   const auto weight = [](double samples)
@@ -664,8 +663,7 @@ bool TestDarkens()
         vtkVarianceOcclusionParameters::CompositeOcclusionModelToString(model),
         sampling < 0 ? "Cones per sample"
                      : vtkVarianceOcclusionParameters::SamplingModeToString(sampling),
-        worstGrey, worstColor, eps,
-        darkened, bad);
+        worstGrey, worstColor, eps, darkened, bad);
       ok = ok && worstGrey <= eps && worstColor <= eps && bad == 0 && darkened > 10;
     }
   }

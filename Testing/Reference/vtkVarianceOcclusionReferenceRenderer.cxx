@@ -585,7 +585,7 @@ struct Renderer
   double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10.0;
   double OcclusionStrength = 1.0, ShadowStrength = 1.0;
   bool OpacityWeightedShadows = true;
-  bool LayerEntry = false; // CompositeLayerEntryOcclusion
+  bool LayerEntry = false;  // CompositeLayerEntryOcclusion
   bool SoftShadows = false; // the light's area sampled, of angular size LightSize
   double LightSize = 0.1;
   float* Alpha = nullptr;
@@ -1146,14 +1146,13 @@ struct Renderer
   {
     SampleEffects effects;
     const bool atLayerEntry = layerClass > 0;
-    const double thresholdValue = this->CompositeThresholdMode ==
-        vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
+    const double thresholdValue =
+      this->CompositeThresholdMode == vtkVarianceOcclusionParameters::CompositeThresholdSampleValue
       ? s
       : this->CompositeThreshold;
     // A layer's entry is estimated half of level 0's sigma out of it.
-    const dvec3 estimated = atLayerEntry && !this->Levels.empty()
-      ? p + (0.5 * this->Levels[0].Sigma) * n
-      : p;
+    const dvec3 estimated =
+      atLayerEntry && !this->Levels.empty() ? p + (0.5 * this->Levels[0].Sigma) * n : p;
     if (this->OpacityModel || std::isfinite(thresholdValue))
     {
       const double o = this->CompositeMapOcclusion(estimated, n, toEye,
@@ -1161,19 +1160,19 @@ struct Renderer
       effects.MapOcclusion = std::isfinite(o) ? glm::clamp(o, 0.0, 1.0) : 0.0;
     }
 
-    const dvec3 origin = atLayerEntry && (this->DoRays || this->DoShadow)
-      ? this->OutOfLayer(p, n, layerClass)
-      : p;
+    const dvec3 origin =
+      atLayerEntry && (this->DoRays || this->DoShadow) ? this->OutOfLayer(p, n, layerClass) : p;
     if (this->DoRays)
     {
-      effects.RayTracedOcclusion = glm::clamp(this->CompositeRayTraced(origin, n, stream), 0.0, 1.0);
+      effects.RayTracedOcclusion =
+        glm::clamp(this->CompositeRayTraced(origin, n, stream), 0.0, 1.0);
     }
     if (this->DoShadow)
     {
-      effects.Transmittance = glm::clamp(
-        this->CompositeTransmittance(
-          atLayerEntry ? origin : p + n * (2.0 * this->HalfVoxelAlong(n)), stream),
-        0.0, 1.0);
+      effects.Transmittance =
+        glm::clamp(this->CompositeTransmittance(
+                     atLayerEntry ? origin : p + n * (2.0 * this->HalfVoxelAlong(n)), stream),
+          0.0, 1.0);
       effects.ShadowWeight = this->OpacityWeightedShadows ? tableAlpha : 1.0;
     }
     return effects;
@@ -1233,8 +1232,7 @@ struct Renderer
       const int sampleClass = this->ValueClass(s);
       const dvec3 previous = p - this->Step * d;
       const bool continued = this->LayerEntry && sampleClass != 0 && sampleClass == layerClass &&
-        this->ValueClass(this->Volume->Sample(previous)) == sampleClass &&
-        this->Visible(previous);
+        this->ValueClass(this->Volume->Sample(previous)) == sampleClass && this->Visible(previous);
       layerClass = sampleClass;
       if (!continued)
       {
