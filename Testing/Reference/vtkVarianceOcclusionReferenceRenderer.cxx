@@ -700,6 +700,12 @@ struct Renderer
     return 0.5 / glm::max(glm::length(n / this->Volume->Spacing), 1e-300);
   }
 
+  /// q moved one voxel along n: where the shader's shadow rays start.
+  dvec3 OneVoxelOut(const dvec3& q, const dvec3& n) const
+  {
+    return q + n * (2.0 * this->HalfVoxelAlong(n));
+  }
+
   /// Sum over the voxels of the level's filter weights at q of [value >= t].
   double NeighbourhoodLevel(int level, const dvec3& q, double t) const
   {
@@ -1103,8 +1109,8 @@ struct Renderer
   /// 0.01, then one voxel further.
   dvec3 OutOfMaterial(const dvec3& p, const dvec3& n) const
   {
-    return this->OutOf(p, n, [this](double s) { return this->Opacity.Evaluate(s) > 0.01; }) +
-      n * (2.0 * this->HalfVoxelAlong(n));
+    return this->OneVoxelOut(
+      this->OutOf(p, n, [this](double s) { return this->Opacity.Evaluate(s) > 0.01; }), n);
   }
 
   /// The class of a value for layer entry: 0 where the shader's opacity
@@ -1121,10 +1127,11 @@ struct Renderer
   /// then one voxel further.
   dvec3 OutOfLayer(const dvec3& p, const dvec3& n, int layerClass) const
   {
-    return this->OutOf(p, n,
-             [this, layerClass](double s)
-             { return this->ValueClass(s) == layerClass && this->Opacity.Evaluate(s) > 0.01; }) +
-      n * (2.0 * this->HalfVoxelAlong(n));
+    return this->OneVoxelOut(
+      this->OutOf(p, n,
+        [this, layerClass](double s)
+        { return this->ValueClass(s) == layerClass && this->Opacity.Evaluate(s) > 0.01; }),
+      n);
   }
 
   /// What a composite sample's occlusion and shadows are: the map's
@@ -1169,10 +1176,9 @@ struct Renderer
     }
     if (this->DoShadow)
     {
-      effects.Transmittance =
-        glm::clamp(this->CompositeTransmittance(
-                     atLayerEntry ? origin : p + n * (2.0 * this->HalfVoxelAlong(n)), stream),
-          0.0, 1.0);
+      effects.Transmittance = glm::clamp(
+        this->CompositeTransmittance(atLayerEntry ? origin : this->OneVoxelOut(p, n), stream), 0.0,
+        1.0);
       effects.ShadowWeight = this->OpacityWeightedShadows ? tableAlpha : 1.0;
     }
     return effects;
