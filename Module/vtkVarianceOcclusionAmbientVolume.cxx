@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <utility>
 
 VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionAmbientVolume);
@@ -47,10 +48,11 @@ namespace glsl = vtkVarianceOcclusionGLSL;
 /// linear between voxel centres, zero moments beyond the border.
 struct Level
 {
-  std::vector<float> Moments;
+  std::vector<glm::vec4> Moments;
   int Dims[3] = { 0, 0, 0 };
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Spacing[3] = { 1.0, 1.0, 1.0 };
+  double InverseSpacing[3] = { 1.0, 1.0, 1.0 };
 
   bool Copy(vtkImageData* image)
   {
@@ -62,6 +64,10 @@ struct Level
     image->GetDimensions(this->Dims);
     image->GetOrigin(this->Origin);
     image->GetSpacing(this->Spacing);
+    for (int a = 0; a < 3; ++a)
+    {
+      this->InverseSpacing[a] = 1.0 / this->Spacing[a];
+    }
     const vtkIdType n = moments->GetNumberOfTuples();
     const int stored = moments->GetNumberOfComponents();
     const int kept = std::min(stored, 4);
@@ -71,7 +77,7 @@ struct Level
     {
       return false;
     }
-    this->Moments.assign(static_cast<size_t>(n) * 4, 0.0f);
+    this->Moments.assign(static_cast<size_t>(n), glm::vec4(0.0f));
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -79,7 +85,7 @@ struct Level
         {
           for (int c = 0; c < kept; ++c)
           {
-            this->Moments[4 * t + c] = floats
+            this->Moments[t][c] = floats
               ? floats->GetValue(t * stored + c)
               : glm::unpackHalf1x16(static_cast<glm::uint16>(halves->GetValue(t * stored + c)));
           }
@@ -88,38 +94,61 @@ struct Level
     return true;
   }
 
+  /// Trilinear, as GL's linear filter; the moments at x (on the index axes
+  /// of the level's origin and spacing).
   glm::vec4 Sample(const glm::dvec3& x) const
   {
     int i0[3];
-    double f[3];
+    float f[3];
+    bool interior = true;
     for (int a = 0; a < 3; ++a)
     {
-      const double c = (x[a] - this->Origin[a]) / this->Spacing[a];
+      const double c = (x[a] - this->Origin[a]) * this->InverseSpacing[a];
       const double floor = std::floor(c);
       // Far outside, every tap is border; keep the index in int range.
       i0[a] = static_cast<int>(std::max(-2.0, std::min(floor, static_cast<double>(this->Dims[a]))));
-      f[a] = c - floor;
+      f[a] = static_cast<float>(c - floor);
+      interior = interior && i0[a] >= 0 && i0[a] + 1 < this->Dims[a];
     }
+    if (!interior)
+    {
+      return this->SampleAtBorder(i0, f);
+    }
+    // The eight taps from one base, as four pairs along x.
+    const size_t rowStride = static_cast<size_t>(this->Dims[0]);
+    const size_t sliceStride = rowStride * this->Dims[1];
+    const glm::vec4* base = this->Moments.data() +
+      (static_cast<size_t>(i0[2]) * this->Dims[1] + i0[1]) * rowStride + i0[0];
+    auto along = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + f * (b - a); };
+    const glm::vec4 x00 = along(base[0], base[1], f[0]);
+    const glm::vec4 x10 = along(base[rowStride], base[rowStride + 1], f[0]);
+    const glm::vec4 x01 = along(base[sliceStride], base[sliceStride + 1], f[0]);
+    const glm::vec4 x11 =
+      along(base[sliceStride + rowStride], base[sliceStride + rowStride + 1], f[0]);
+    return along(along(x00, x10, f[1]), along(x01, x11, f[1]), f[2]);
+  }
+
+  /// Sample's taps one by one, those beyond the border zero.
+  glm::vec4 SampleAtBorder(const int i0[3], const float f[3]) const
+  {
     glm::vec4 sum(0.0f);
     for (int corner = 0; corner < 8; ++corner)
     {
       int index[3];
-      double weight = 1.0;
+      float weight = 1.0f;
       bool inside = true;
       for (int a = 0; a < 3; ++a)
       {
         const int upper = (corner >> a) & 1;
         index[a] = i0[a] + upper;
-        weight *= upper ? f[a] : 1.0 - f[a];
+        weight *= upper ? f[a] : 1.0f - f[a];
         inside = inside && index[a] >= 0 && index[a] < this->Dims[a];
       }
-      if (inside && weight > 0.0)
+      if (inside && weight > 0.0f)
       {
         const size_t t =
           (static_cast<size_t>(index[2]) * this->Dims[1] + index[1]) * this->Dims[0] + index[0];
-        sum += static_cast<float>(weight) *
-          glm::vec4(this->Moments[4 * t], this->Moments[4 * t + 1], this->Moments[4 * t + 2],
-            this->Moments[4 * t + 3]);
+        sum += weight * this->Moments[t];
       }
     }
     return sum;
@@ -128,51 +157,43 @@ struct Level
 
 /// The rendered scalars' component at continuous index coordinates,
 /// trilinear with the edges clamped, as VTK's volume texture reads it.
+/// (The mapper has replaced non-finite scalars before a build.)
 template <typename ArrayT>
 struct Field
 {
-  ArrayT* Array;
+  decltype(vtk::DataArrayValueRange(std::declval<ArrayT*>())) Values;
   int Components;
   int Component;
   int Dims[3];
 
-  double Voxel(int i, int j, int k) const
-  {
-    i = std::max(0, std::min(i, this->Dims[0] - 1));
-    j = std::max(0, std::min(j, this->Dims[1] - 1));
-    k = std::max(0, std::min(k, this->Dims[2] - 1));
-    const vtkIdType t = (static_cast<vtkIdType>(k) * this->Dims[1] + j) * this->Dims[0] + i;
-    return static_cast<double>(
-      vtk::DataArrayValueRange(this->Array)[t * this->Components + this->Component]);
-  }
-
   double Sample(const glm::dvec3& c) const
   {
-    int i0[3];
+    size_t index[3];
     double f[3];
     for (int a = 0; a < 3; ++a)
     {
       const double clamped = std::max(0.0, std::min(c[a], static_cast<double>(this->Dims[a] - 1)));
-      i0[a] = std::min(static_cast<int>(std::floor(clamped)), std::max(this->Dims[a] - 2, 0));
-      f[a] = clamped - i0[a];
+      const int lower =
+        std::min(static_cast<int>(std::floor(clamped)), std::max(this->Dims[a] - 2, 0));
+      index[a] = static_cast<size_t>(lower);
+      f[a] = clamped - lower;
     }
-    double sum = 0.0;
-    for (int corner = 0; corner < 8; ++corner)
+    // The upper taps, one voxel on (none along an axis one voxel thick).
+    const size_t step[3] = { this->Dims[0] > 1 ? 1u : 0u,
+      this->Dims[1] > 1 ? static_cast<size_t>(this->Dims[0]) : 0u,
+      this->Dims[2] > 1 ? static_cast<size_t>(this->Dims[0]) * this->Dims[1] : 0u };
+    const size_t base =
+      (index[2] * this->Dims[1] + index[1]) * static_cast<size_t>(this->Dims[0]) + index[0];
+    auto value = [&](size_t t)
+    { return static_cast<double>(this->Values[t * this->Components + this->Component]); };
+    auto row = [&](size_t t) { return value(t) + f[0] * (value(t + step[0]) - value(t)); };
+    auto slice = [&](size_t t)
     {
-      double weight = 1.0;
-      int index[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        const int upper = (corner >> a) & 1;
-        index[a] = i0[a] + upper;
-        weight *= upper ? f[a] : 1.0 - f[a];
-      }
-      if (weight > 0.0)
-      {
-        sum += weight * this->Voxel(index[0], index[1], index[2]);
-      }
-    }
-    return sum;
+      const double lower = row(t);
+      return lower + f[1] * (row(t + step[1]) - lower);
+    };
+    const double lower = slice(base);
+    return lower + f[2] * (slice(base + step[2]) - lower);
   }
 };
 
@@ -183,6 +204,29 @@ struct Estimator
   const Frame& U;
   const std::vector<Level>& Levels;
   const std::vector<float>* OpacityTable;
+  // Per level, what does not depend on the voxel: the distance along a
+  // cone, and the share of the tangent plane at a cone's sample, for the
+  // central cone (on the normal) and for the ring (every ring axis makes
+  // the same angle with the normal).
+  float ConeDistance[Frame::MaximumLevels];
+  float CentralPlaneShare[Frame::MaximumLevels];
+  float RingPlaneShare[Frame::MaximumLevels];
+
+  Estimator(const Frame& u, const std::vector<Level>& levels, const std::vector<float>* table)
+    : U(u)
+    , Levels(levels)
+    , OpacityTable(table)
+  {
+    const float ringCosine = 0.5f * glsl::vo_coneCosine(u.NumberOfCones);
+    for (int i = 0; i < u.OcclusionLevels; ++i)
+    {
+      const float sigma = u.LevelSigma[i];
+      this->ConeDistance[i] = glsl::vo_coneDistance(u.NumberOfCones, sigma);
+      this->CentralPlaneShare[i] = glsl::vo_tangentPlaneShare(this->ConeDistance[i], sigma);
+      this->RingPlaneShare[i] =
+        glsl::vo_tangentPlaneShare(this->ConeDistance[i] * ringCosine, sigma);
+    }
+  }
 
   float Estimate(const glm::vec4& m, float t) const
   {
@@ -207,21 +251,21 @@ struct Estimator
     return glsl::vo_opacityPathOcclusion(fraction, meanSquare, length, this->U.OpacityUnitDistance);
   }
 
-  /// The fraction along one cone from x; with @a plane, less the share of
-  /// the tangent plane across normal n filled by @a fill.
-  float Cone(const glm::dvec3& x, const glm::vec3& axis, const glm::vec3& n, float t, bool plane,
-    float fill) const
+  /// The fraction along cone k from x; with @a plane, less the share of
+  /// the tangent plane filled by @a fill.
+  float Cone(
+    const glm::dvec3& x, const glm::vec3& axis, int k, float t, bool plane, float fill) const
   {
+    const float* planeShare = k == 0 ? this->CentralPlaneShare : this->RingPlaneShare;
     float cone = 0.0f;
     for (int i = 0; i < this->U.OcclusionLevels; ++i)
     {
-      const float sigma = this->U.LevelSigma[i];
-      const float s = glsl::vo_coneDistance(this->U.NumberOfCones, sigma);
+      const float s = this->ConeDistance[i];
       const glm::vec4 m = this->Levels[i].Sample(x + glm::dvec3(axis) * static_cast<double>(s));
       float f = this->Estimate(m, t);
       if (plane)
       {
-        f = glsl::vo_beyondFilledTangentPlane(f, s * glm::dot(axis, n), sigma, fill);
+        f = glsl::vo_beyondPlaneShare(f, planeShare[i], fill);
       }
       f = this->AlongPath(f, m, i == 0 ? s : 0.5f * s);
       cone = glsl::vo_accumulateCone(cone, f);
@@ -236,7 +280,7 @@ struct Estimator
     for (int k = 0; k < count; ++k)
     {
       const glm::vec3 axis = glsl::vo_coneAxis(n, k, count);
-      occlusion += glsl::vo_coneWeight(k, count) * this->Cone(x, axis, n, t, plane, fill);
+      occlusion += glsl::vo_coneWeight(k, count) * this->Cone(x, axis, k, t, plane, fill);
     }
     return occlusion;
   }
@@ -312,7 +356,8 @@ struct BuildWorker
   void operator()(ArrayT* array, const Estimator& estimator, vtkImageData* field, int component,
     const Level& lattice, const unsigned char* wanted, unsigned char* computed, float* out)
   {
-    Field<ArrayT> f{ array, array->GetNumberOfComponents(), component, { 0, 0, 0 } };
+    Field<ArrayT> f{ vtk::DataArrayValueRange(array), array->GetNumberOfComponents(), component,
+      { 0, 0, 0 } };
     field->GetDimensions(f.Dims);
     double origin[3], spacing[3];
     field->GetOrigin(origin);
@@ -485,7 +530,7 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
   float* out =
     vtkFloatArray::SafeDownCast(this->Volume->GetPointData()->GetScalars())->GetPointer(0);
   static const std::vector<float> noTable;
-  const Estimator estimator{ u, in.Levels, inputs.OpacityTable ? inputs.OpacityTable : &noTable };
+  const Estimator estimator(u, in.Levels, inputs.OpacityTable ? inputs.OpacityTable : &noTable);
   BuildWorker worker;
   if (!vtkArrayDispatch::Dispatch::Execute(inputs.Scalars, worker, estimator, inputs.Field,
         inputs.Component, lattice, in.Wanted.data(), in.Computed.data(), out))

@@ -67,6 +67,21 @@ VO_SHARED float vo_coneWeight(int k, int count)
   return k == 0 ? 1.0f - c * c : c * c / float(count - 1);
 }
 
+// The share Phi(-h / s) of a neighbourhood that the tangent plane below a
+// sample fills (vo_beyondFilledTangentPlane). It depends on the level and
+// on the angle between cone and normal, not on the data: a CPU build finds
+// it once per level.
+VO_SHARED float vo_tangentPlaneShare(float height, float sigma)
+{
+  return vo_normalDistribution(-height / max(1.0801234f * sigma, 1e-30f));
+}
+
+// The fraction beyond a plane whose share is already found.
+VO_SHARED float vo_beyondPlaneShare(float fraction, float plane, float fill)
+{
+  return clamp((fraction - fill * plane) / max(1.0f - plane, 1e-3f), 0.0f, 1.0f);
+}
+
 // A sample's fraction, less what the surface's own tangent plane would put
 // there: the half-space under a plane height h below the sample fills
 // Phi(-h / s) of a Gaussian neighbourhood of deviation s, with material of
@@ -78,8 +93,7 @@ VO_SHARED float vo_coneWeight(int k, int count)
 // unoccluded and a full neighbourhood still occludes fully.
 VO_SHARED float vo_beyondFilledTangentPlane(float fraction, float height, float sigma, float fill)
 {
-  float plane = vo_normalDistribution(-height / max(1.0801234f * sigma, 1e-30f));
-  return clamp((fraction - fill * plane) / max(1.0f - plane, 1e-3f), 0.0f, 1.0f);
+  return vo_beyondPlaneShare(fraction, vo_tangentPlaneShare(height, sigma), fill);
 }
 
 VO_SHARED float vo_beyondTangentPlane(float fraction, float height, float sigma)
