@@ -40,6 +40,16 @@ float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
   return 0.0;
 }
 
+// The soft march's step at distance d: the shadow step, or, once the
+// penumbra's footprint (LightSize d, the sigma of the level read there)
+// is wider, that footprint, as a cone tracer steps. A march across the
+// volume then takes tens of steps, not hundreds; the fidelity report's
+// soft shadows against rays do not change (docs/performance.md).
+float vo_softShadowStep(float d)
+{
+  return max(vo_shadowStep, vo_lightSize * d);
+}
+
 // Soft shadow (section 4.3): one ray toward the light, four steps at a time;
 // at each step the bound on the map, at a level whose footprint grows with
 // the distance travelled as an area light's penumbra does. The strongest
@@ -50,12 +60,12 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
   float strongest = 0.0;
   float sigma0 = vo_levelSigma[0];
   float d = vo_shadowStart;
-  for (int s = 0; s < vo_shadowMaximumSteps && d < distance; s += 4, d += 4.0 * vo_shadowStep)
+  for (int s = 0; s < vo_shadowMaximumSteps && d < distance; s += 4)
   {
     vec4 o = vec4(0.0);
+    float dk = d;
     for (int k = 0; k < 4; ++k)
     {
-      float dk = d + float(k) * vo_shadowStep;
       vec3 q = p + toLight * dk;
       // The penumbra of a light of size s at distance d is ~ s d wide.
       float level = log2(max(vo_lightSize * dk / sigma0, 1.0));
@@ -63,6 +73,7 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
       {
         o[k] = vo_pyramidOcclusion(q, level, t);
       }
+      dk += vo_softShadowStep(dk);
     }
     strongest = max(strongest, max(max(o.x, o.y), max(o.z, o.w)));
     vec3 next = p + toLight * d;
@@ -70,7 +81,7 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
     {
       break;
     }
+    d = dk;
   }
   return strongest;
 }
-

@@ -11,8 +11,9 @@
 // vtkVarianceOcclusionTestHalfSpace.h), interpolated linearly between them
 // by GL. The soft shadow of a lattice voxel is then the strongest fraction
 // that the march of section 4.3 meets along z: from twice level 0's sigma
-// on, in steps of ShadowStepLength, at the level whose footprint grows as
-// the light's penumbra (log2 of LightSize d / sigma0, two levels blended),
+// on, in steps of ShadowStepLength or, once wider, of the penumbra's
+// footprint LightSize d, at the level whose footprint grows as the light's
+// penumbra (log2 of LightSize d / sigma0, two levels blended),
 // until it leaves the texture or reaches 0.999. Written here on the
 // analytic map values, not on the shipped estimator or pyramid code.
 // Voxels whose neighbourhood holds only empty space, which no drawn sample
@@ -76,11 +77,12 @@ void AnalyticShadow(vtkVarianceOcclusionMap* map, double z, double way, double p
   const int levels = map->GetNumberOfBuiltLevels();
   const auto inside = [&](double height) { return height >= textureLow && height <= textureHigh; };
   shadow = 0.0;
-  for (double d = start; d < 1e30; d += 4.0 * step)
+  double d = start;
+  while (true)
   {
-    for (int k = 0; k < 4; ++k)
+    double dk = d;
+    for (int k = 0; k < 4; ++k, dk += std::max(step, lightSize * dk))
     {
-      const double dk = d + k * step;
       const double q = z + way * dk;
       if (!inside(q))
       {
@@ -101,6 +103,7 @@ void AnalyticShadow(vtkVarianceOcclusionMap* map, double z, double way, double p
     {
       break;
     }
+    d = dk;
   }
 }
 }

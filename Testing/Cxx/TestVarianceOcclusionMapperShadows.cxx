@@ -7,7 +7,11 @@
 //    visibility) agrees with a CPU ray march through the same trilinear
 //    field toward the same light on at least 99% of the floor pixels.
 // 2. Soft shadows: every floor pixel's visibility agrees with a CPU
-//    evaluation of the same march on the same map (glm, like the GLSL).
+//    evaluation of the same march on the same map (glm, like the GLSL),
+//    whose steps widen with the penumbra. The floor's marches reach the
+//    slab where the penumbra is already wider than the shadow step: a
+//    march whose steps are four times the footprint, or four times the
+//    shadow step, fails (thousands of pixels off, checked).
 // 3. Soft shadows are monotone in light size: a larger light never gives a
 //    darker penumbra core or a sharper edge, measured across the shadow's
 //    edge on the floor.

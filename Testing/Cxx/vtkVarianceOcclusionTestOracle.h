@@ -156,28 +156,32 @@ inline float PyramidOcclusion(
   return result;
 }
 
-/// vo_softShadow, four steps at a time like the GLSL.
+/// vo_softShadow, four steps at a time like the GLSL, each step the larger
+/// of the shadow step and the penumbra's footprint, lightSize d.
 inline float SoftShadow(vtkImageData* volume, vtkVarianceOcclusionMap* map,
   const glm::dvec3& origin, const glm::dvec3& toLight, float step, float lightSize, float t)
 {
   const float sigma0 = static_cast<float>(map->GetLevelSigma(0));
   float strongest = 0.0f;
-  for (float d = 2.0f * sigma0; d < 1e30f; d += 4.0f * step)
+  float d = 2.0f * sigma0;
+  while (true)
   {
+    float dk = d;
     for (int k = 0; k < 4; ++k)
     {
-      const float dk = d + float(k) * step;
       const glm::dvec3 q = origin + toLight * double(dk);
       if (InsideBounds(volume, q))
       {
         const float level = std::log2(glm::max(lightSize * dk / sigma0, 1.0f));
         strongest = glm::max(strongest, PyramidOcclusion(map, q, level, t));
       }
+      dk += glm::max(step, lightSize * dk);
     }
     if (strongest >= 0.999f || !InsideBounds(volume, origin + toLight * double(d)))
     {
       break;
     }
+    d = dk;
   }
   return strongest;
 }
