@@ -9,8 +9,9 @@
 // shading, with VTK 9.2+ its volumetric shadows (reach 0.25, blending 1),
 // then this mapper with Phong only (through VTK's own shader), occlusion
 // (precomputed, per sample, and with every sample its own effects, no
-// layer entry), soft shadows (from light volumes, and per
-// sample), both, occlusion from the opacity map, and each occlusion model
+// layer entry), soft shadows (from light volumes on the default level's
+// lattice and on the next finer one, and per sample), both, occlusion from
+// the opacity map, and each occlusion model
 // with an opacity point moved before every frame (dragging a
 // transfer-function point: the occlusion volume, and the opacity map,
 // rebuilt in each).
@@ -290,9 +291,9 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   renderer->AddVolume(shadowVolume);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock, stockShadows;
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, opacityMapper, dragMapper, opacityDragMapper,
-    ownEffectsMapper;
-  vtkGPUVolumeRayCastMapper* all[7] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
-    opacityDragMapper, ownEffectsMapper };
+    ownEffectsMapper, finerLightsMapper;
+  vtkGPUVolumeRayCastMapper* all[8] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
+    opacityDragMapper, ownEffectsMapper, finerLightsMapper };
   for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->SetInputData(image);
@@ -326,6 +327,17 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   ownEffectsMapper->GetOcclusionParameters()->CompositeLayerEntryOcclusionOff();
   ownEffectsMapper->GetOcclusionParameters()->AmbientOcclusionOn();
   ownEffectsMapper->GetOcclusionParameters()->SetShadowModeToNone();
+  // The light volumes one level finer than the default's, on a mapper of
+  // their own: the level is part of the shader and of the textures' size.
+  vtkNew<vtkVolume> finerLightsVolume;
+  finerLightsVolume->SetProperty(property);
+  finerLightsVolume->SetMapper(finerLightsMapper);
+  renderer->AddVolume(finerLightsVolume);
+  const int finerLevel = std::max(0, mapper->GetCompositeLightVolumeLevel() - 1);
+  finerLightsMapper->SetCompositeLightVolumeLevel(finerLevel);
+  const std::string finerName = "soft shadows, lights level " + std::to_string(finerLevel);
+  const std::string finerBothName =
+    "occlusion + soft shadows, lights level " + std::to_string(finerLevel);
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);
@@ -344,6 +356,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool PerSample = false;         // occlusion and shadows per sample, not precomputed
     bool Still = false;             // the camera kept from the row before
     bool OwnEffects = false;        // CompositeLayerEntryOcclusion off
+    bool FinerLights = false;       // the light volumes a level finer than the default
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
@@ -357,8 +370,11 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     { "soft shadows", false, false, soft, scalar, false, {} },
     { "soft shadows, camera still", false, false, soft, scalar, false, {}, false, false, true },
     { "soft shadows, per sample", false, false, soft, scalar, false, {}, false, true },
+    { finerName.c_str(), false, false, soft, scalar, false, {}, false, false, false, false, true },
     { "occlusion + soft shadows", false, true, soft, scalar, false, {} },
     { "occlusion + soft shadows, still", false, true, soft, scalar, false, {}, false, false, true },
+    { finerBothName.c_str(), false, true, soft, scalar, false, {}, false, false, false, false,
+      true },
     { "occlusion, TF dragged", false, true, 0, scalar, true, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
@@ -373,8 +389,12 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     const bool opacity = mode.Model == opacityMap;
     stockVolume->SetVisibility(mode.Stock && !mode.VolumetricShadows);
     shadowVolume->SetVisibility(mode.VolumetricShadows);
-    volume->SetVisibility(ours && !mode.Dragged && !opacity && !mode.OwnEffects);
+    volume->SetVisibility(
+      ours && !mode.Dragged && !opacity && !mode.OwnEffects && !mode.FinerLights);
     ownEffectsVolume->SetVisibility(mode.OwnEffects);
+    finerLightsVolume->SetVisibility(mode.FinerLights);
+    finerLightsMapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
+    finerLightsMapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
     opacityVolume->SetVisibility(ours && !mode.Dragged && opacity);
     dragVolume->SetVisibility(mode.Dragged && !opacity);
     opacityDragVolume->SetVisibility(mode.Dragged && opacity);
