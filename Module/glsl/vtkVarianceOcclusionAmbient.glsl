@@ -94,19 +94,21 @@ float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)
 }
 
 // The estimate on the level pyramid at a continuous level: the two nearest
-// levels, blended, so that the footprint grows smoothly.
+// levels' moments, blended, so that the footprint grows smoothly. The
+// blend is the moments of the mixture of both neighbourhoods, estimated
+// once: as exact for two materials as either level alone, and one
+// estimator per step of a soft-shadow march instead of two.
 #define VO_BLEND_LEVEL(i)                                                                          \
   if (i == lower || i == lower + 1)                                                                \
   {                                                                                                \
-    float o = vo_estimate(vo_levelMoments(vo_levels[i], i, q), t);                                 \
-    result += (i == lower ? 1.0 - blend : blend) * o;                                              \
+    moments += (i == lower ? 1.0 - blend : blend) * vo_levelMoments(vo_levels[i], i, q);           \
   }
 float vo_pyramidOcclusion(vec3 q, float level, float t)
 {
   level = clamp(vo_validLevel(q, level), 0.0, float(VO_NUMBER_OF_LEVELS - 1));
   int lower = min(int(floor(level)), VO_NUMBER_OF_LEVELS - 1);
   float blend = level - float(lower);
-  float result = 0.0;
+  vec4 moments = vec4(0.0);
   //VO::BlendLevels
-  return result;
+  return vo_estimate(moments, t);
 }

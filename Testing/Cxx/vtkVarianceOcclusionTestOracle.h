@@ -140,7 +140,8 @@ inline double HardShadow(vtkImageData* volume, const glm::dvec3& origin, const g
   return 0.0;
 }
 
-/// vo_pyramidOcclusion: the bound at a continuous level.
+/// vo_pyramidOcclusion: the bound on the two nearest levels' blended
+/// moments at a continuous level.
 inline float PyramidOcclusion(
   vtkVarianceOcclusionMap* map, const glm::dvec3& q, float level, float t)
 {
@@ -148,12 +149,12 @@ inline float PyramidOcclusion(
   level = glm::clamp(level, 0.0f, float(levels - 1));
   const int lower = glm::min(int(std::floor(level)), levels - 1);
   const float blend = level - float(lower);
-  float result = (1.0f - blend) * Chebyshev(SampleLevel(map->GetLevel(lower), q), t);
+  glm::vec2 moments = (1.0f - blend) * SampleLevel(map->GetLevel(lower), q);
   if (lower + 1 < levels)
   {
-    result += blend * Chebyshev(SampleLevel(map->GetLevel(lower + 1), q), t);
+    moments += blend * SampleLevel(map->GetLevel(lower + 1), q);
   }
-  return result;
+  return Chebyshev(moments, t);
 }
 
 /// vo_softShadow, four steps at a time like the GLSL, each step the larger
