@@ -323,7 +323,9 @@ public:
   /**
    * Step of the shadow rays, in world units; 0 picks half the smallest
    * spacing for hard shadows and the finest level's sigma for soft ones.
-   * Default is 0.
+   * A soft ray's step widens to the penumbra's footprint (ShadowLightSize
+   * times the distance travelled) where that is wider, as a cone tracer's
+   * does. Default is 0.
    */
   void SetShadowStepLength(double length);
   vtkGetMacro(ShadowStepLength, double);
