@@ -95,7 +95,8 @@ struct Level
   }
 
   /// Trilinear, as GL's linear filter; the moments at x (on the index axes
-  /// of the level's origin and spacing).
+  /// of the level's origin and spacing). Both taps of a pair are read even
+  /// at weight 0: the moments are finite.
   glm::vec4 Sample(const glm::dvec3& x) const
   {
     int i0[3];
@@ -157,7 +158,8 @@ struct Level
 
 /// The rendered scalars' component at continuous index coordinates,
 /// trilinear with the edges clamped, as VTK's volume texture reads it.
-/// (The mapper has replaced non-finite scalars before a build.)
+/// Both taps of a pair are read even at weight 0, which relies on the
+/// mapper's finite copy of the scalars (ReplaceNonFiniteScalars).
 template <typename ArrayT>
 struct Field
 {
@@ -204,10 +206,10 @@ struct Estimator
   const Frame& U;
   const std::vector<Level>& Levels;
   const std::vector<float>* OpacityTable;
-  // Per level, what does not depend on the voxel: the distance along a
-  // cone, and the share of the tangent plane at a cone's sample, for the
-  // central cone (on the normal) and for the ring (every ring axis makes
-  // the same angle with the normal).
+  /// Per level, what does not depend on the voxel: the distance along a
+  /// cone, and the share of the tangent plane at a cone's sample, for the
+  /// central cone (on the normal) and for the ring (every ring axis of a
+  /// unit normal makes the angle of vo_ringPolarCosine with it).
   float ConeDistance[Frame::MaximumLevels];
   float CentralPlaneShare[Frame::MaximumLevels];
   float RingPlaneShare[Frame::MaximumLevels];
@@ -217,7 +219,7 @@ struct Estimator
     , Levels(levels)
     , OpacityTable(table)
   {
-    const float ringCosine = 0.5f * glsl::vo_coneCosine(u.NumberOfCones);
+    const float ringCosine = glsl::vo_ringPolarCosine(u.NumberOfCones);
     for (int i = 0; i < u.OcclusionLevels; ++i)
     {
       const float sigma = u.LevelSigma[i];
@@ -251,8 +253,10 @@ struct Estimator
     return glsl::vo_opacityPathOcclusion(fraction, meanSquare, length, this->U.OpacityUnitDistance);
   }
 
-  /// The fraction along cone k from x; with @a plane, less the share of
-  /// the tangent plane filled by @a fill.
+  /// The fraction along cone k from x, whose @a axis is vo_coneAxis(n, k)
+  /// for a unit normal n (k picks the central cone's plane share or the
+  /// ring's); with @a plane, less the share of the tangent plane filled by
+  /// @a fill.
   float Cone(
     const glm::dvec3& x, const glm::vec3& axis, int k, float t, bool plane, float fill) const
   {

@@ -2,13 +2,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkVarianceOcclusionLatticePass
- * @brief   Renders a volume on level 0's lattice with the ray caster's GLSL steps.
+ * @brief   Renders a volume on a map level's lattice with the ray caster's GLSL steps.
  *
  * The GPU half of the volumes that the composite blend mode precomputes
  * (vtkVarianceOcclusionAmbientVolume, vtkVarianceOcclusionLightVolume):
  * one fragment-shader pass per z-slice of a 3-D texture, each fragment a
- * voxel of the map's level 0 lattice, through a vtkOpenGLFramebufferObject
- * as vtkVarianceOcclusionGPUMapBuilder renders its levels. The fragment
+ * voxel of a map level's lattice (level 0's for the occlusion volume, the
+ * mapper's CompositeLightVolumeLevel for the light volumes), through a
+ * vtkOpenGLFramebufferObject as vtkVarianceOcclusionGPUMapBuilder renders
+ * its levels. The fragment
  * shader is the caller's; at its //VO::SharedSteps tag the pass inserts the
  * frame's definitions and the ray caster's own shared steps (estimators,
  * cones, fields, cuts, distributed bricks, ambient occlusion, shadows), and

@@ -6,7 +6,8 @@
  *
  * A composite sample with soft shadows marches toward every light through
  * the map's pyramid, on every sample of every ray. This volume holds that
- * march once per voxel of the map's level 0 lattice and per light: four
+ * march once per voxel of a map level's lattice (the mapper's
+ * CompositeLightVolumeLevel) and per light: four
  * lights to an RGBA half-float texture, built on the GPU by
  * vtkVarianceOcclusionLatticePass with the ray caster's own vo_softShadow,
  * from the voxel toward the light. A sample then reads one texture per
@@ -66,7 +67,7 @@ public:
 
   ///@{
   /**
-   * The textures of the last build, four lights each, on level 0's lattice.
+   * The textures of the last build, four lights each, on the build's lattice.
    */
   int GetNumberOfTextures() { return static_cast<int>(this->Textures.size()); }
   vtkTextureObject* GetTexture(int i) { return this->Textures[i]; }

@@ -11,10 +11,9 @@
 // (precomputed, per sample, and with every sample its own effects, no
 // layer entry), soft shadows (from light volumes on the default level's
 // lattice and on the next finer one, and per sample), both, occlusion from
-// the opacity map, and each occlusion model
-// with an opacity point moved before every frame (dragging a
-// transfer-function point: the occlusion volume, and the opacity map,
-// rebuilt in each).
+// the opacity map, and each occlusion model with an opacity point moved
+// before every frame (dragging a transfer-function point: the occlusion
+// volume, and the opacity map, rebuilt in each).
 // The modes take turns frame by frame, the camera orbiting 2 degrees
 // before each: the camera lights (the key light, the headlight, the light
 // kit's) move against the data, so the light volumes are rebuilt in every
@@ -102,7 +101,7 @@ vtkSmartPointer<vtkVolumeProperty> TranslucentIsovalues()
 }
 
 /// The lights of a composite row: a key light from the upper left (a
-/// camera light), VTK's headlight, or vtkLightKit's four lights (ParaView's
+/// camera light), VTK's headlight, or vtkLightKit's five lights (ParaView's
 /// default light kit).
 enum class Lighting
 {
@@ -378,6 +377,13 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     { "occlusion, TF dragged", false, true, 0, scalar, true, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
+  if (finerLevel == mapper->GetCompositeLightVolumeLevel())
+  {
+    // No finer lattice than the default's: the rows would repeat theirs.
+    modes.erase(
+      std::remove_if(modes.begin(), modes.end(), [](const Mode& mode) { return mode.FinerLights; }),
+      modes.end());
+  }
   if (volumetricShadows)
   {
     modes.insert(

@@ -96,8 +96,9 @@ float vo_coneOcclusion(vec3 p, vec3 n, float t, float planeOffset)
 // The estimate on the level pyramid at a continuous level: the two nearest
 // levels' moments, blended, so that the footprint grows smoothly. The
 // blend is the moments of the mixture of both neighbourhoods, estimated
-// once: as exact for two materials as either level alone, and one
-// estimator per step of a soft-shadow march instead of two.
+// once: with the four-moment estimators, as exact for two materials as
+// either level alone, and one estimator per step of a soft-shadow march
+// instead of two.
 #define VO_BLEND_LEVEL(i)                                                                          \
   if (i == lower || i == lower + 1)                                                                \
   {                                                                                                \

@@ -3,8 +3,8 @@
 //VTK::System::Dec
 
 // One z-slice (uniform vo_slice) of a texture of
-// vtkVarianceOcclusionLightVolume: each fragment is a voxel of the map's
-// level 0 lattice, and gets the soft shadow (vo_softShadow, section 4.3)
+// vtkVarianceOcclusionLightVolume: each fragment is a voxel of a map
+// level's lattice (CompositeLightVolumeLevel), and gets the soft shadow (vo_softShadow, section 4.3)
 // of four lights, from vo_firstLight on, that a composite sample there
 // would march, with the ray caster's own shared steps, which
 // vtkVarianceOcclusionLatticePass inserts at the tag. The march starts at

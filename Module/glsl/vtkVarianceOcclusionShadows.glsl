@@ -42,16 +42,17 @@ float vo_hardShadow(vec3 origin, vec3 toLight, float distance, float iso)
 
 // The soft march's step at distance d: the shadow step, or, once the
 // penumbra's footprint (LightSize d, the sigma of the level read there)
-// is wider, that footprint, as a cone tracer steps. A march across the
-// volume then takes tens of steps, not hundreds; the fidelity report's
-// soft shadows against rays do not change (docs/performance.md).
+// is wider, that footprint, as a cone tracer steps, up to the coarsest
+// level's sigma, the widest footprint there is. A march across the volume
+// then takes tens of steps, not hundreds; the fidelity report's soft
+// shadows against rays do not change (docs/dvr.md).
 float vo_softShadowStep(float d)
 {
-  return max(vo_shadowStep, vo_lightSize * d);
+  return max(vo_shadowStep, min(vo_lightSize * d, vo_levelSigma[VO_NUMBER_OF_LEVELS - 1]));
 }
 
-// Soft shadow (section 4.3): one ray toward the light, four steps at a time;
-// at each step the bound on the map, at a level whose footprint grows with
+// Soft shadow (section 4.3): one ray toward the light, four steps
+// (vo_softShadowStep) at a time; at each step the bound on the map, at a level whose footprint grows with
 // the distance travelled as an area light's penumbra does. The strongest
 // occlusion wins; the ray stops where it leaves the volume or is fully
 // occluded. Seen from inside, it also stops where it enters cut-away space.
@@ -76,8 +77,9 @@ float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
       dk += vo_softShadowStep(dk);
     }
     strongest = max(strongest, max(max(o.x, o.y), max(o.z, o.w)));
-    vec3 next = p + toLight * d;
-    if (strongest >= 0.999 || !vo_insideVolume(next) || (vo_seenFromInside && !vo_visible(next)))
+    vec3 batchStart = p + toLight * d;
+    if (strongest >= 0.999 || !vo_insideVolume(batchStart) ||
+      (vo_seenFromInside && !vo_visible(batchStart)))
     {
       break;
     }

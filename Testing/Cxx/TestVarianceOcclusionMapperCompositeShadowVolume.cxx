@@ -19,9 +19,12 @@
 // Voxels whose neighbourhood holds only empty space, which no drawn sample
 // reads, get no march and must hold 0.
 // Tolerance 0.01: the map's step-response bound (the volume is stored as
-// half floats, 5e-4 at 1). A march with twice the light size (light down,
-// where the levels grow through the material) or from 1.5 times the start
-// (light up, where the first step is the strongest) fails it (checked).
+// half floats, 5e-4 at 1). A march from 1.5 times the start fails it
+// (checked). The light size and the march's steps do not show here (light
+// up, the first step is the strongest; light down, every march saturates):
+// TestVarianceOcclusionMapperShadows checks them. Blending the levels'
+// fractions, as here, is blending their moments for two materials and the
+// midpoint estimator (vo_pyramidOcclusion blends the moments).
 //
 // Both light-volume lattices are checked (CompositeLightVolumeLevel 0 and
 // 1, the default).
@@ -75,13 +78,14 @@ void AnalyticShadow(vtkVarianceOcclusionMap* map, double z, double way, double p
 {
   const double sigma0 = map->GetLevelSigma(0);
   const int levels = map->GetNumberOfBuiltLevels();
+  const double widest = map->GetLevelSigma(levels - 1);
   const auto inside = [&](double height) { return height >= textureLow && height <= textureHigh; };
   shadow = 0.0;
   double d = start;
   while (true)
   {
     double dk = d;
-    for (int k = 0; k < 4; ++k, dk += std::max(step, lightSize * dk))
+    for (int k = 0; k < 4; ++k, dk += std::max(step, std::min(lightSize * dk, widest)))
     {
       const double q = z + way * dk;
       if (!inside(q))
@@ -180,7 +184,7 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
         shadows->GetSpacing(spacing);
         levelSpacing[level] = spacing[2];
       }
-      double worst = 0.0, worstWide = 0.0, worstLater = 0.0, skipped = 0.0;
+      double worst = 0.0, worstLater = 0.0, skipped = 0.0;
       int checked = 0, empty = 0;
       for (int k = 0; shadow && k < dims[2]; ++k)
       {
@@ -196,29 +200,25 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
           ++empty;
           continue;
         }
-        double expected = 0.0, wide = 0.0, later = 0.0;
+        double expected = 0.0, later = 0.0;
         AnalyticShadow(map, z, way, planeZ, start, step, parameters->GetShadowLightSize(),
           textureLow, textureHigh, expected);
-        AnalyticShadow(map, z, way, planeZ, start, step, 2.0 * parameters->GetShadowLightSize(),
-          textureLow, textureHigh, wide);
         AnalyticShadow(map, z, way, planeZ, 1.5 * start, step, parameters->GetShadowLightSize(),
           textureLow, textureHigh, later);
         worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
-        worstWide = vtkVarianceOcclusionTest::Worse(worstWide, std::abs(value - wide));
         worstLater = vtkVarianceOcclusionTest::Worse(worstLater, std::abs(value - later));
         ++checked;
         std::printf("  light %s, z %+.3f: volume %.4f, analytic %.4f\n", way > 0 ? "up" : "down", z,
           value, expected);
       }
-      std::printf("level %d, light %s: worst |volume - analytic| %.4f over %d voxels; twice the "
-                  "light size %.4f, 1.5 times the start %.4f\n",
-        level, way > 0 ? "up" : "down", worst, checked, worstWide, worstLater);
+      std::printf("level %d, light %s: worst |volume - analytic| %.4f over %d voxels; 1.5 times "
+                  "the start %.4f\n",
+        level, way > 0 ? "up" : "down", worst, checked, worstLater);
       check(checked >= (level == 0 ? 10 : 5) && worst <= 0.01,
         "the light volume equals the analytic half-space");
       std::printf("worst value of the %d voxels no drawn sample reads: %g\n", empty, skipped);
       check(empty >= 2 && skipped == 0.0, "what no drawn sample reads gets no march");
-      check(std::max(worstWide, worstLater) > 0.01,
-        "twice the light size or 1.5 times the start fails the same bound");
+      check(worstLater > 0.01, "a march from 1.5 times the start fails the same bound");
     }
   }
   check(std::abs(levelSpacing[1] - 2.0 * levelSpacing[0]) <= 1e-9 * levelSpacing[1],

@@ -11,7 +11,9 @@
 //    whose steps widen with the penumbra. The floor's marches reach the
 //    slab where the penumbra is already wider than the shadow step: a
 //    march whose steps are four times the footprint, or four times the
-//    shadow step, fails (thousands of pixels off, checked).
+//    shadow step, fails (thousands of pixels off, checked). The cap of
+//    the step at the coarsest level's sigma does not show: these marches
+//    end before the footprint reaches it.
 // 3. Soft shadows are monotone in light size: a larger light never gives a
 //    darker penumbra core or a sharper edge, measured across the shadow's
 //    edge on the floor.

@@ -158,11 +158,13 @@ inline float PyramidOcclusion(
 }
 
 /// vo_softShadow, four steps at a time like the GLSL, each step the larger
-/// of the shadow step and the penumbra's footprint, lightSize d.
+/// of the shadow step and the penumbra's footprint, lightSize d, the
+/// footprint at most the coarsest level's sigma.
 inline float SoftShadow(vtkImageData* volume, vtkVarianceOcclusionMap* map,
   const glm::dvec3& origin, const glm::dvec3& toLight, float step, float lightSize, float t)
 {
   const float sigma0 = static_cast<float>(map->GetLevelSigma(0));
+  const float widest = static_cast<float>(map->GetLevelSigma(map->GetNumberOfBuiltLevels() - 1));
   float strongest = 0.0f;
   float d = 2.0f * sigma0;
   while (true)
@@ -176,7 +178,7 @@ inline float SoftShadow(vtkImageData* volume, vtkVarianceOcclusionMap* map,
         const float level = std::log2(glm::max(lightSize * dk / sigma0, 1.0f));
         strongest = glm::max(strongest, PyramidOcclusion(map, q, level, t));
       }
-      dk += glm::max(step, lightSize * dk);
+      dk += glm::max(step, glm::min(lightSize * dk, widest));
     }
     if (strongest >= 0.999f || !InsideBounds(volume, origin + toLight * double(d)))
     {

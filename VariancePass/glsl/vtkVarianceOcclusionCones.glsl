@@ -38,8 +38,15 @@ VO_SHARED float vo_coneDistance(int count, float sigma)
   return 3.0f * sigma / tangent;
 }
 
-// The axis of cone k: n for k = 0; the others at the polar angle that
-// halves the area of the band outside the first cone, evenly around n.
+// The cosine of the ring cones' polar angle, from the normal: the angle
+// that halves the area of the band outside the first cone.
+VO_SHARED float vo_ringPolarCosine(int count)
+{
+  return 0.5f * vo_coneCosine(count);
+}
+
+// The axis of cone k: n for k = 0; the others at vo_ringPolarCosine's
+// polar angle, evenly around n.
 // The tangent frame is Duff et al.'s (2017), continuous except where n.z
 // changes sign.
 VO_SHARED vec3 vo_coneAxis(vec3 n, int k, int count)
@@ -53,7 +60,7 @@ VO_SHARED vec3 vo_coneAxis(vec3 n, int k, int count)
   float b = n.x * n.y * a;
   vec3 t1 = vec3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
   vec3 t2 = vec3(b, s + n.y * n.y * a, -n.y);
-  float polarCosine = 0.5f * vo_coneCosine(count);
+  float polarCosine = vo_ringPolarCosine(count);
   float polarSine = sqrt(1.0f - polarCosine * polarCosine);
   float azimuth = 6.2831853f * float(k - 1) / float(count - 1);
   return normalize(polarCosine * n + polarSine * (cos(azimuth) * t1 + sin(azimuth) * t2));

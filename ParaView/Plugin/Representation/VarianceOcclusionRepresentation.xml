@@ -223,7 +223,7 @@
             number_of_elements="1"
             default_values="0" panel_visibility="advanced">
           <DoubleRangeDomain name="range" min="0" />
-          <Documentation>Step of the shadow rays in world units; 0 picks half the smallest spacing for hard shadows and the finest level's sigma for soft ones. Default: 0.</Documentation>
+          <Documentation>Step of the shadow rays in world units; 0 picks half the smallest spacing for hard shadows and the finest level's sigma for soft ones. A soft ray's step widens to the penumbra's footprint (the light size times the distance travelled) where that is wider. Default: 0.</Documentation>
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="VarianceOcclusionShadowMode" value="0" inverse="1" />
           </Hints>
