@@ -4,10 +4,10 @@
 
 // One z-slice (uniform vo_slice) of a texture of
 // vtkVarianceOcclusionLightVolume: each fragment is a voxel of a map
-// level's lattice (CompositeLightVolumeLevel), and gets the soft shadow (vo_softShadow, section 4.3)
-// of four lights, from vo_firstLight on, that a composite sample there
-// would march, with the ray caster's own shared steps, which
-// vtkVarianceOcclusionLatticePass inserts at the tag. The march starts at
+// level's lattice (CompositeLightVolumeLevel), and gets the soft shadow
+// (vo_softShadow, section 4.3) of four lights, from vo_firstLight on, that
+// a composite sample there would march, with the ray caster's own shared
+// steps, which vtkVarianceOcclusionLatticePass inserts at the tag. The march starts at
 // the voxel: a sample's own start, one voxel out along its normal, lies
 // well within the march's first step (twice level 0's sigma).
 

@@ -52,8 +52,9 @@ float vo_softShadowStep(float d)
 }
 
 // Soft shadow (section 4.3): one ray toward the light, four steps
-// (vo_softShadowStep) at a time; at each step the bound on the map, at a level whose footprint grows with
-// the distance travelled as an area light's penumbra does. The strongest
+// (vo_softShadowStep) at a time; at each step the bound on the map, at a
+// level whose footprint grows with the distance travelled as an area
+// light's penumbra does. The strongest
 // occlusion wins; the ray stops where it leaves the volume or is fully
 // occluded. Seen from inside, it also stops where it enters cut-away space.
 float vo_softShadow(vec3 p, vec3 toLight, float distance, float t)
