@@ -175,26 +175,19 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       window->Render();
       vtkImageData* shadows = mapper->GetCompositeShadowVolume(0);
       vtkDataArray* shadow = shadows ? shadows->GetPointData()->GetArray("Shadow") : nullptr;
-      int dims[3] = { 0, 0, 0 };
-      double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+      const vtkVarianceOcclusionTest::LatticeColumn column(shadows);
       if (shadows)
       {
-        shadows->GetDimensions(dims);
-        shadows->GetOrigin(origin);
-        shadows->GetSpacing(spacing);
-        levelSpacing[level] = spacing[2];
+        levelSpacing[level] = column.Spacing[2];
       }
       double worst = 0.0, worstLater = 0.0, skipped = 0.0;
       int checked = 0, empty = 0;
-      for (int k = 0; shadow && k < dims[2]; ++k)
+      for (int k = 0; shadow && k < column.Size(); ++k)
       {
-        const double z = origin[2] + k * spacing[2];
-        const vtkIdType voxel =
-          (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
-        const double value = shadow->GetComponent(voxel, 0);
-        // Within a lattice spacing of filled data a drawn sample may read it;
-        // past that, only air, no march.
-        if (!(z - spacing[2] <= halfSpace.LastFilledZ()))
+        const double z = column.Z(k);
+        const double value = shadow->GetComponent(column.Voxel(k), 0);
+        // What no drawn sample reads gets no march.
+        if (!column.Read(k, halfSpace))
         {
           skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
           ++empty;

@@ -133,25 +133,16 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
     std::min(parameters->GetNumberOfOcclusionLevels(), map->GetNumberOfBuiltLevels());
   vtkImageData* occlusion = mapper->GetCompositeOcclusionVolume();
   vtkDataArray* computed = occlusion ? occlusion->GetPointData()->GetArray("Occlusion") : nullptr;
-  int dims[3] = { 0, 0, 0 };
-  double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
-  if (occlusion)
-  {
-    occlusion->GetDimensions(dims);
-    occlusion->GetOrigin(origin);
-    occlusion->GetSpacing(spacing);
-  }
-  check(computed != nullptr && dims[2] > 4, "the volume is on level 0's lattice");
+  const vtkVarianceOcclusionTest::LatticeColumn column(occlusion);
+  check(computed != nullptr && column.Size() > 4, "the volume is on level 0's lattice");
   double worst = 0.0, worstWide = 0.0, skipped = 0.0;
   int checked = 0, empty = 0;
-  for (int k = 0; computed && k < dims[2]; ++k)
+  for (int k = 0; computed && k < column.Size(); ++k)
   {
-    const double z = origin[2] + k * spacing[2];
-    const vtkIdType voxel =
-      (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
+    const double z = column.Z(k);
+    const vtkIdType voxel = column.Voxel(k);
     const double value = computed->GetComponent(voxel, 0);
-    // Within a lattice spacing of filled data a drawn sample may read it.
-    const bool read = z - spacing[2] <= halfSpace.LastFilledZ();
+    const bool read = column.Read(k, halfSpace);
     if (!read)
     {
       skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
@@ -195,18 +186,17 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
       gpuVolume ? gpuVolume->GetPointData()->GetArray("Occlusion") : nullptr;
     double worstGPU = 0.0, worstAgainstCPU = 0.0;
     int compared = 0;
-    for (int k = 0; gpuValues && computed && k < dims[2]; ++k)
+    for (int k = 0; gpuValues && computed && k < column.Size(); ++k)
     {
-      const double z = origin[2] + k * spacing[2];
-      const vtkIdType voxel =
-        (static_cast<vtkIdType>(k) * dims[1] + dims[1] / 2) * dims[0] + dims[0] / 2;
+      const double z = column.Z(k);
+      const vtkIdType voxel = column.Voxel(k);
       const double value = gpuValues->GetComponent(voxel, 0);
       const int layer = static_cast<int>(std::lround((z + 1.0) / h));
       const bool surface = layer == filledLayers - 1 || layer == filledLayers;
       worstGPU = vtkVarianceOcclusionTest::Worse(
         worstGPU, std::abs(value - Expected(map, levels, offsetScale, z, surface, planeZ)));
       ++compared;
-      if (z - spacing[2] <= halfSpace.LastFilledZ())
+      if (column.Read(k, halfSpace))
       {
         worstAgainstCPU = vtkVarianceOcclusionTest::Worse(
           worstAgainstCPU, std::abs(value - computed->GetComponent(voxel, 0)));

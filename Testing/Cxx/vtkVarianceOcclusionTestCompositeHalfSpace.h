@@ -66,6 +66,40 @@ struct CompositeHalfSpace
   /// spacing of it are read by drawn samples, the ones above are air.
   double LastFilledZ() const { return -1.0 + (this->FilledLayers - 1) * this->Spacing; }
 };
+
+/// The central column of a precomputed volume (the occlusion volume, a
+/// light volume) over the half-space, whose plane is uniform in x and y:
+/// its voxels' heights and indices. Empty without a volume.
+struct LatticeColumn
+{
+  int Dims[3] = { 0, 0, 0 };
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Spacing[3] = { 1.0, 1.0, 1.0 };
+
+  explicit LatticeColumn(vtkImageData* volume)
+  {
+    if (volume)
+    {
+      volume->GetDimensions(this->Dims);
+      volume->GetOrigin(this->Origin);
+      volume->GetSpacing(this->Spacing);
+    }
+  }
+
+  int Size() const { return this->Dims[2]; }
+  double Z(int k) const { return this->Origin[2] + k * this->Spacing[2]; }
+  vtkIdType Voxel(int k) const
+  {
+    return (static_cast<vtkIdType>(k) * this->Dims[1] + this->Dims[1] / 2) * this->Dims[0] +
+      this->Dims[0] / 2;
+  }
+  /// Whether a drawn sample may read voxel k: within a lattice spacing of
+  /// the filled data (past that, only air).
+  bool Read(int k, const CompositeHalfSpace& halfSpace) const
+  {
+    return this->Z(k) - this->Spacing[2] <= halfSpace.LastFilledZ();
+  }
+};
 }
 
 #endif
