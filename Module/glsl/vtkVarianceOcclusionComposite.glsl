@@ -74,6 +74,34 @@ int vo_valueClass(float value, float opacity)
 {
   return opacity > 0.0 ? (value >= vo_compositeThreshold ? 2 : 1) : 0;
 }
+
+// The first sample of the layer that a brick's ray is in where it enters
+// through an interior face: the layer may have begun in the brick before.
+// The serial ray's samples before it (vo_samplesBeforeBrick, on the whole
+// volume's lattice of steps) are walked back while the layer would go on,
+// as far as the ghost layers hold them; a layer that began beyond the
+// ghost layers is taken to begin where they end. Elsewhere, the sample
+// itself.
+vec3 vo_layerEntryInGhostLayers(vec3 start, int sampleClass)
+{
+  vec3 entry = start;
+  for (int s = 0; s < vo_samplesBeforeBrick; ++s)
+  {
+    vec3 previous = entry - g_dirStep;
+    if (!vo_insideTexture(previous))
+    {
+      break;
+    }
+    float previousValue = vo_scalar(previous);
+    if (vo_valueClass(previousValue, vo_transferFunction(previousValue).a) != sampleClass ||
+      vo_cutAway(vo_datasetPosition(previous)))
+    {
+      break;
+    }
+    entry = previous;
+  }
+  return entry;
+}
 #endif
 
 // VTK's lit color of the sample, with occlusion and shadows; the sample is
@@ -87,12 +115,21 @@ int vo_valueClass(float value, float opacity)
 #else
 #define VO_COMPOSITE_COMPUTE_COLOR(s, a, c) computeColor(s, a)
 #endif
+// The effects of the sample at samplePosition (a texture position) of the
+// given value and transfer function, estimated outward along its normal.
+void vo_sampleEffects(vec3 samplePosition, float value, vec4 transfer, float outward,
+  out float occlusion, out float visibility, out float meanVisibility)
+{
+  vec3 p = vo_datasetPosition(samplePosition);
+  vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
+  vec3 n = vo_outwardNormal(samplePosition, toEye);
+  vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
+  vo_compositeEffects(p + outward * n, n, facing, toEye, vo_compositeOcclusionThreshold(value),
+    transfer, occlusion, visibility, meanVisibility);
+}
+
 vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
 {
-  vec3 p = vo_datasetPosition(g_dataPos);
-  vec3 toEye = vo_parallelProjection == 1 ? -vo_viewDirection : normalize(vo_cameraPosition - p);
-  vec3 n = vo_outwardNormal(g_dataPos, toEye);
-  vec3 facing = dot(n, toEye) < 0.0 ? -n : n;
   float value = vo_scalar(g_dataPos);
   vec4 transfer = vo_transferFunction(value);
   float occlusion, visibility, meanVisibility;
@@ -103,6 +140,7 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   // step back, composited or not (VTK skips transparent ones), is of the
   // same class and not cut away.
   int sampleClass = vo_valueClass(value, transfer.a);
+  bool firstOfRay = vo_layerClass == 0;
   vec3 previous = g_dataPos - g_dirStep;
   float previousValue = vo_scalar(previous);
   bool continued = sampleClass != 0 && sampleClass == vo_layerClass &&
@@ -117,17 +155,24 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   }
   else
   {
+    vec3 entry = firstOfRay ? vo_layerEntryInGhostLayers(g_dataPos, sampleClass) : g_dataPos;
+    float entryValue = value;
+    vec4 entryTransfer = transfer;
+    if (entry != g_dataPos)
+    {
+      entryValue = vo_scalar(entry);
+      entryTransfer = vo_transferFunction(entryValue);
+    }
     // The entry's effects are taken half of level 0's sigma out of the
     // layer, at its surface rather than up to a step inside: they grow
     // with the depth, and the precomputed volumes' voxels under the surface
     // would mix into a read at the sample.
-    vo_compositeEffects(p + (0.5 * vo_levelSigma[0]) * n, n, facing, toEye,
-      vo_compositeOcclusionThreshold(value), transfer, occlusion, visibility, meanVisibility);
+    vo_sampleEffects(entry, entryValue, entryTransfer, 0.5 * vo_levelSigma[0], occlusion,
+      visibility, meanVisibility);
     vo_layerEffects = vec3(occlusion, visibility, meanVisibility);
   }
 #else
-  vo_compositeEffects(p, n, facing, toEye, vo_compositeOcclusionThreshold(value), transfer,
-    occlusion, visibility, meanVisibility);
+  vo_sampleEffects(g_dataPos, value, transfer, 0.0, occlusion, visibility, meanVisibility);
 #endif
   float ambientLight = 1.0 - vo_occlusionStrength * occlusion;
 

@@ -26,6 +26,10 @@ uniform vec3 vo_levelValidCorners[2 * VO_NUMBER_OF_LEVELS];
 vec3 vo_wholeBox[2];
 vec3 vo_wholeTextureBox[2];
 vec3 vo_levelValidBox[2 * VO_NUMBER_OF_LEVELS];
+// How many of the serial ray's samples come before the brick's first one:
+// where the ray enters the owned box through an interior face, they lie in
+// the ghost layers and beyond (the bricks before own them).
+int vo_samplesBeforeBrick = 0;
 
 float vo_pyramidOcclusion(vec3 q, float level, float t);
 
@@ -131,6 +135,7 @@ float vo_hardShadowBeyondBrick(vec3 q, vec3 toLight, float distance, float iso)
 // box, and ends it at the owned box's far side.
 void vo_distributedRayStart()
 {
+  vo_samplesBeforeBrick = 0;
   if (vo_distributed == 0)
   {
     return;
@@ -173,5 +178,6 @@ void vo_distributedRayStart()
     vo_interval = vo_findInterval(vo_crossingValue(previous));
     vo_previousPosition = previous;
     vo_previousSampled = true;
+    vo_samplesBeforeBrick = int(k);
   }
 }

@@ -55,3 +55,14 @@ add_test(NAME VarianceOcclusion-MapperDistributed-wavelet
 set_tests_properties(VarianceOcclusion-MapperDistributed-wavelet PROPERTIES
   PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
   TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)
+# The composite blend mode on the same layout (occlusion and soft shadows,
+# per sample): a ray's layers go on across the slabs' shared face.
+add_test(NAME VarianceOcclusion-MapperDistributed-composite
+  COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
+    $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> both --composite
+    --wavelet 96 --iso 130 --sample-distance 1 --ghost 23 --split-at -1
+    --camera 1.26,1.05,1.302
+    --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-composite")
+set_tests_properties(VarianceOcclusion-MapperDistributed-composite PROPERTIES
+  PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
+  TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)

@@ -16,19 +16,28 @@
 // vtkRTAnalyticSource, N^3 points, instead of the scene), --sample-distance
 // S (in voxels, 0.5), --camera X,Y,Z (the eye from the center, in volume
 // widths; 1.1,-1.6,0.9), --split-at Z (np 2: the z index where the slabs
-// meet), --occlusion-only (the mapper's OutputOcclusionOnly).
+// meet), --occlusion-only (the mapper's OutputOcclusionOnly), --composite
+// (the composite blend mode: translucent material from --iso minus --band
+// (30), opacity 0.15 at --iso and 0.8 at --iso plus twice --band, opacities
+// per voxel; both pictures estimate per sample, as a brick does).
 // What a correct picture shows: the scene's shapes (ball in a bowl, torus,
 // boxes, a slab over a floor) shaded, darker in the concavities and, with
 // shadows, under the slab; the composite is the serial picture: no seam or
 // crack across the middle of the volume (the slab boundary) and no shadow
-// that stops there.
+// that stops there. With --composite on the wavelet: its translucent
+// shells and denser cores, the same across the slabs' shared face.
 // The goals (issue 11) are the test's tolerances: mean difference at most
 // 0.5/255 and at most 0.1% of pixels off by more than 10/255 in any channel,
 // for occlusion, soft and both. Hard shadows follow the stated rule (exact
 // for occluders in the brick and its ghost layers, past them the first
 // global level at 1/2): its test checks the same goals on a light whose
 // shadow rays stay within the ghost width of their receivers' brick, so
-// that the rule predicts equality; NaN pixels fail.
+// that the rule predicts equality; NaN pixels fail. The composite blend
+// mode's layers (CompositeLayerEntryOcclusion) go on across the shared
+// face: a layer that began in the brick in front takes the effects of its
+// first sample there, found in the ghost layers. Its test holds the same
+// goals; a brick that started its layers again at the face measured 0.84%
+// of pixels off, along the face (issue 21).
 
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
@@ -85,6 +94,8 @@ struct Options
   int SplitAt = VTK_INT_MIN;             // the z index where two bricks meet
   bool OcclusionOnly = false;
   int Wavelet = 0;
+  bool Composite = false;
+  double Band = 30.0; // the composite transfer function's translucent band, below Iso
 };
 
 struct View
@@ -99,11 +110,25 @@ struct View
 void Configure(View& v, const Options& o, vtkImageData* data, const double bounds[6])
 {
   vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.95, 0.85, 0.65);
-  color->AddRGBPoint(65535.0, 0.95, 0.85, 0.65);
   vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 1.0);
-  opacity->AddPoint(65535.0, 1.0);
+  if (o.Composite)
+  {
+    // Translucent material around the isovalue, nearly opaque above it: the
+    // layers that a ray carries across the bricks' shared face.
+    color->AddRGBPoint(o.Iso - o.Band, 0.75, 0.45, 0.35);
+    color->AddRGBPoint(o.Iso, 0.9, 0.7, 0.55);
+    color->AddRGBPoint(o.Iso + 2.0 * o.Band, 1.0, 0.97, 0.9);
+    opacity->AddPoint(o.Iso - o.Band, 0.0);
+    opacity->AddPoint(o.Iso, 0.15);
+    opacity->AddPoint(o.Iso + 2.0 * o.Band, 0.8);
+  }
+  else
+  {
+    color->AddRGBPoint(0.0, 0.95, 0.85, 0.65);
+    color->AddRGBPoint(65535.0, 0.95, 0.85, 0.65);
+    opacity->AddPoint(0.0, 1.0);
+    opacity->AddPoint(65535.0, 1.0);
+  }
   v.Property->SetColor(color);
   v.Property->SetScalarOpacity(opacity);
   v.Property->ShadeOn();
@@ -114,7 +139,19 @@ void Configure(View& v, const Options& o, vtkImageData* data, const double bound
   v.Property->SetSpecularPower(20.0);
   v.Property->GetIsoSurfaceValues()->SetValue(0, o.Iso);
   v.Mapper->SetInputData(data);
-  v.Mapper->SetBlendModeToIsoSurface();
+  if (o.Composite)
+  {
+    v.Mapper->SetBlendModeToComposite();
+    // A brick estimates per sample; so does the serial picture it is held to.
+    v.Mapper->PrecomputeCompositeOcclusionOff();
+    v.Mapper->PrecomputeCompositeShadowsOff();
+    // The opacities per voxel, not per world unit (the scene is two units wide).
+    v.Property->SetScalarOpacityUnitDistance(data->GetSpacing()[0]);
+  }
+  else
+  {
+    v.Mapper->SetBlendModeToIsoSurface();
+  }
   v.Mapper->SetAutoAdjustSampleDistances(0);
   // Half a voxel, in world units: the scene spans [-1, 1] with 127 voxels
   // per axis, so 0.5 would be 32 voxels a step, which misses thin parts of
@@ -244,6 +281,10 @@ int main(int argc, char* argv[])
       o.SplitAt = std::atoi(next().c_str());
     else if (a == "--sample-distance")
       o.SampleDistance = std::atof(next().c_str());
+    else if (a == "--composite")
+      o.Composite = true;
+    else if (a == "--band")
+      o.Band = std::atof(next().c_str());
     else if (a == "--headlight")
       o.Headlight = true;
     else if (a == "--no-check")
