@@ -26,43 +26,36 @@ target_link_libraries(TestVarianceOcclusionMapperDistributed PRIVATE
   VTK::RenderingOpenGL2 VTK::CommonSystem VTK::vtksys)
 vtk_module_autoinit(TARGETS TestVarianceOcclusionMapperDistributed
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-# The issue's goals, np=2 against np=1 on the same camera, one test per mode,
-# with the mapper's defaults: soft shadows march past the brick and its ghost
-# layers, so the mapper makes every level of its map global for them (about
-# 8 MB all-reduced per map build at 128^3); occlusion and hard shadows keep
-# levels 0 and 1 local (the reach rule). --first-global 8 keeps the reach
-# rule for soft shadows, measured by hand (see Examples/Benchmarks/README.md).
-foreach (_mode IN ITEMS occlusion soft both hard)
-  add_test(NAME VarianceOcclusion-MapperDistributed-${_mode}
+# One np=2 run of TestVarianceOcclusionMapperDistributed against np=1 on the
+# same camera, its pictures in Testing/Temporary.
+function (variance_occlusion_add_distributed_render_test name)
+  add_test(NAME VarianceOcclusion-MapperDistributed-${name}
     COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
-      $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> ${_mode}
-      --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-${_mode}")
-  set_tests_properties(VarianceOcclusion-MapperDistributed-${_mode} PROPERTIES
+      $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> ${ARGN}
+      --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-${name}")
+  set_tests_properties(VarianceOcclusion-MapperDistributed-${name} PROPERTIES
     PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
     TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)
+endfunction ()
+# The issue's goals, one test per mode, with the mapper's defaults: soft
+# shadows march past the brick and its ghost layers, so the mapper makes
+# every level of its map global for them (about 8 MB all-reduced per map
+# build at 128^3); occlusion and hard shadows keep levels 0 and 1 local (the
+# reach rule). --first-global 8 keeps the reach rule for soft shadows,
+# measured by hand (see Examples/Benchmarks/README.md).
+foreach (_mode IN ITEMS occlusion soft both hard)
+  variance_occlusion_add_distributed_render_test(${_mode} ${_mode})
 endforeach ()
 # ParaView's layout of its 96^3 Wavelet at np 2 (slabs meeting at z = -1,
 # the 23 ghost layers its representation asks for), seen from above and
 # aside, where the slabs' shared face meets the volume's outer faces: the
 # case that showed ParaView's seam (ghost arrays, see the mapper's
 # SetPieceExtent) and that the scene's camera above does not reach.
-add_test(NAME VarianceOcclusion-MapperDistributed-wavelet
-  COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
-    $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> occlusion --occlusion-only
-    --wavelet 96 --iso 130 --sample-distance 1 --ghost 23 --split-at -1
-    --camera 1.26,1.05,1.302
-    --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-wavelet")
-set_tests_properties(VarianceOcclusion-MapperDistributed-wavelet PROPERTIES
-  PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
-  TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)
+set(_variance_occlusion_wavelet_layout --wavelet 96 --iso 130 --sample-distance 1 --ghost 23
+  --split-at -1 --camera 1.26,1.05,1.302)
+variance_occlusion_add_distributed_render_test(wavelet occlusion --occlusion-only
+  ${_variance_occlusion_wavelet_layout})
 # The composite blend mode on the same layout (occlusion and soft shadows,
 # per sample): a ray's layers go on across the slabs' shared face.
-add_test(NAME VarianceOcclusion-MapperDistributed-composite
-  COMMAND "${VARIANCE_OCCLUSION_MPIEXEC}" ${_variance_occlusion_mpi_flags} -np 2
-    $<TARGET_FILE:TestVarianceOcclusionMapperDistributed> both --composite
-    --wavelet 96 --iso 130 --sample-distance 1 --ghost 23 --split-at -1
-    --camera 1.26,1.05,1.302
-    --png "${CMAKE_BINARY_DIR}/Testing/Temporary/MapperDistributed-composite")
-set_tests_properties(VarianceOcclusion-MapperDistributed-composite PROPERTIES
-  PASS_REGULAR_EXPRESSION "distributed render ok" FAIL_REGULAR_EXPRESSION "FAILED"
-  TIMEOUT 600 PROCESSORS 2 SKIP_RETURN_CODE 125)
+variance_occlusion_add_distributed_render_test(composite both --composite
+  ${_variance_occlusion_wavelet_layout})
