@@ -29,7 +29,7 @@ constexpr const char* RequiredIdentifiers[] = { "g_opacityThreshold", "in_scalar
   "in_cellStep", "in_cellSpacing", "ip_inverseTextureDataAdjusted", "computeLighting",
   "computeColor", "computeOpacity", "g_dataPos", "g_dirStep", "g_fragColor", "g_skip", "g_exit",
   "g_currentT", "g_terminatePointMax", "in_volume", "in_volume_scale", "in_volume_bias",
-  "in_texMin", "in_texMax" };
+  "in_texMin", "in_texMax", "g_rayOrigin" };
 
 // The index of the material coefficients in computeLighting: 9.1 to 9.3
 // index them by the function's component, 9.4 and later by a local that

@@ -63,9 +63,10 @@ void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float threshol
 #if VO_COMPOSITE_LAYER_ENTRY
 // The layer the ray is in (CompositeLayerEntryOcclusion): its class, 2 for
 // occluding material (at or above the threshold), 1 for translucent
-// material under it, 0 for none yet; and what its first sample got. A
-// fragment is one ray.
+// material under it, 0 for none yet; where its last sample composited in
+// this draw lies; and what its first sample got. A fragment is one ray.
 int vo_layerClass = 0;
+vec3 vo_layerLastSample = vec3(-1.0e6);
 vec3 vo_layerEffects = vec3(0.0, 1.0, 1.0); // occlusion, visibility, mean visibility
 
 // The class of a value: 0 where the transfer function is transparent,
@@ -75,17 +76,21 @@ int vo_valueClass(float value, float opacity)
   return opacity > 0.0 ? (value >= vo_compositeThreshold ? 2 : 1) : 0;
 }
 
-// The first sample of the layer that a brick's ray is in where it enters
-// through an interior face: the layer may have begun in the brick before.
-// The serial ray's samples before it (vo_samplesBeforeBrick, on the whole
-// volume's lattice of steps) are walked back while the layer would go on,
-// as far as the ghost layers hold them; a layer that began beyond the
-// ghost layers is taken to begin where they end. Elsewhere, the sample
-// itself.
-vec3 vo_layerEntryInGhostLayers(vec3 start, int sampleClass)
+// The first sample of the layer that the sample at start (of the given
+// class) is in, where the sample a step back was not composited in this
+// draw: the serial ray's samples before it are walked back while the
+// layer would go on. Most often the walk stops at once (the sample a step
+// back is of another class, or the ray starts there). It goes on where a
+// ray is marched in several draws on one lattice of steps: a brick of a
+// distributed volume (its samples before lie in the ghost layers, and a
+// layer that began beyond them is taken to begin where they end), or the
+// stretches between VTK's depth peels.
+vec3 vo_layerEntry(vec3 start, int sampleClass)
 {
+  vec3 serialStart = vo_distributed != 0 ? vo_serialRayStart : g_rayOrigin;
+  int before = int(floor(dot(start - serialStart, g_dirStep) / dot(g_dirStep, g_dirStep) + 0.5));
   vec3 entry = start;
-  for (int s = 0; s < vo_samplesBeforeBrick; ++s)
+  for (int s = 0; s < before; ++s)
   {
     vec3 previous = entry - g_dirStep;
     if (!vo_insideTexture(previous))
@@ -137,16 +142,17 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   // A sample inside a layer takes its first sample's occlusion and shadows:
   // its own would start inside the material whose surface the viewer sees.
   // A layer is a run of samples of one class; it goes on while the sample a
-  // step back, composited or not (VTK skips transparent ones), is of the
-  // same class and not cut away.
+  // step back is of the same class and not cut away. VTK composites every
+  // sample that is not transparent, so that one composited a step back in
+  // this draw is the layer's; otherwise vo_layerEntry looks for the layer's
+  // first sample.
   int sampleClass = vo_valueClass(value, transfer.a);
-  bool firstOfRay = vo_layerClass == 0;
   vec3 previous = g_dataPos - g_dirStep;
-  float previousValue = vo_scalar(previous);
   bool continued = sampleClass != 0 && sampleClass == vo_layerClass &&
-    vo_valueClass(previousValue, vo_transferFunction(previousValue).a) == sampleClass &&
+    length(previous - vo_layerLastSample) < 0.5 * length(g_dirStep) &&
     !vo_cutAway(vo_datasetPosition(previous));
   vo_layerClass = sampleClass;
+  vo_layerLastSample = g_dataPos;
   if (continued)
   {
     occlusion = vo_layerEffects.x;
@@ -155,7 +161,7 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   }
   else
   {
-    vec3 entry = firstOfRay ? vo_layerEntryInGhostLayers(g_dataPos, sampleClass) : g_dataPos;
+    vec3 entry = vo_layerEntry(g_dataPos, sampleClass);
     float entryValue = value;
     vec4 entryTransfer = transfer;
     if (entry != g_dataPos)

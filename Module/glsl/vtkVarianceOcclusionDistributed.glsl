@@ -26,10 +26,10 @@ uniform vec3 vo_levelValidCorners[2 * VO_NUMBER_OF_LEVELS];
 vec3 vo_wholeBox[2];
 vec3 vo_wholeTextureBox[2];
 vec3 vo_levelValidBox[2 * VO_NUMBER_OF_LEVELS];
-// How many of the serial ray's samples come before the brick's first one:
-// where the ray enters the owned box through an interior face, they lie in
-// the ghost layers and beyond (the bricks before own them).
-int vo_samplesBeforeBrick = 0;
+// The serial ray's first sample, where a brick's ray starts on the whole
+// volume's lattice of steps (before the brick's first sample where the ray
+// enters the owned box through an interior face).
+vec3 vo_serialRayStart;
 
 float vo_pyramidOcclusion(vec3 q, float level, float t);
 
@@ -135,7 +135,6 @@ float vo_hardShadowBeyondBrick(vec3 q, vec3 toLight, float distance, float iso)
 // box, and ends it at the owned box's far side.
 void vo_distributedRayStart()
 {
-  vo_samplesBeforeBrick = 0;
   if (vo_distributed == 0)
   {
     return;
@@ -169,6 +168,7 @@ void vo_distributedRayStart()
     g_exit = true;
     return;
   }
+  vo_serialRayStart = o + first * g_dirStep;
   g_dataPos = o + start * g_dirStep;
   g_terminatePointMax = min(g_terminatePointMax - start, span - 1.0);
   if (k > 0.0)
@@ -178,6 +178,5 @@ void vo_distributedRayStart()
     vo_interval = vo_findInterval(vo_crossingValue(previous));
     vo_previousPosition = previous;
     vo_previousSampled = true;
-    vo_samplesBeforeBrick = int(k);
   }
 }

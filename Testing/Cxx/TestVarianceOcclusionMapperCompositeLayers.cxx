@@ -24,6 +24,12 @@
 // lattice voxels TestVarianceOcclusionMapperCompositeVolume checks against
 // the same oracle: within 0.03 more (the volume's own interpolation,
 // TestVarianceOcclusionMapperCompositeReference). NaN fails.
+// Dual depth peeling: two black squares of opacity 0.01 lie inside the
+// layer, three and six voxels under its surface, so that VTK marches the
+// stretch between them in a draw of its own. The layer goes on across
+// them: the same bounds hold, the lower one lowered by the squares' 2 %;
+// a layer started again at each draw measured 0.917 (per sample) and
+// 0.834 (precomputed), against 0.968.
 // The pictures are flat grey squares; no baseline.
 
 #include "vtkVarianceOcclusionMap.h"
@@ -32,8 +38,12 @@
 #include "vtkVarianceOcclusionTestHalfSpace.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
@@ -171,6 +181,43 @@ int TestVarianceOcclusionMapperCompositeLayers(int, char*[])
         ratio, 1.0 - low, 1.0 - high, pass ? "ok" : "FAILED");
       ok = ok && pass;
     }
+  }
+
+  // The layer marched in three draws by dual depth peeling.
+  parameters->CompositeLayerEntryOcclusionOn();
+  const double squareOpacity = 0.01;
+  for (const double depth : { 3.0, 6.0 })
+  {
+    vtkNew<vtkPlaneSource> square;
+    square->SetOrigin(-0.8, -0.8, planeZ - depth * h);
+    square->SetPoint1(0.8, -0.8, planeZ - depth * h);
+    square->SetPoint2(-0.8, 0.8, planeZ - depth * h);
+    vtkNew<vtkPolyDataMapper> squareMapper;
+    squareMapper->SetInputConnection(square->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(squareMapper);
+    actor->GetProperty()->SetColor(0.0, 0.0, 0.0);
+    actor->GetProperty()->SetSpecular(0.0);
+    actor->GetProperty()->SetOpacity(squareOpacity);
+    renderer->AddActor(actor);
+  }
+  window->SetAlphaBitPlanes(1);
+  renderer->UseDepthPeelingOn();
+  renderer->UseDepthPeelingForVolumesOn();
+  renderer->SetMaximumNumberOfPeels(8);
+  renderer->SetOcclusionRatio(0.0);
+  for (const bool precompute : { false, true })
+  {
+    mapper->SetPrecomputeCompositeOcclusion(precompute);
+    window->Render();
+    const double ratio = MiddleMean(window) / alpha;
+    const double margin = tolerance + (precompute ? 0.03 : 0.0);
+    const bool pass = std::isfinite(ratio) &&
+      ratio >= (1.0 - low - margin) * (1.0 - 2.0 * squareOpacity) && ratio <= 1.0 - high + margin;
+    std::printf("depth peeling, %s: grey / alpha %.4f, layer entry's [%.4f, %.4f]: %s\n",
+      precompute ? "precomputed" : "per sample", ratio, 1.0 - low, 1.0 - high,
+      pass ? "ok" : "FAILED");
+    ok = ok && pass;
   }
   return ok ? 0 : 1;
 }
