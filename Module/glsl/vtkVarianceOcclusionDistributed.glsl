@@ -29,7 +29,7 @@ vec3 vo_levelValidBox[2 * VO_NUMBER_OF_LEVELS];
 // The serial ray's first sample, where a brick's ray starts on the whole
 // volume's lattice of steps (before the brick's first sample where the ray
 // enters the owned box through an interior face).
-vec3 vo_serialRayStart;
+vec3 vo_serialRayStart = vec3(0.0);
 
 float vo_pyramidOcclusion(vec3 q, float level, float t);
 
