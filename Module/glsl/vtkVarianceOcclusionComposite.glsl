@@ -145,12 +145,16 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   // step back is of the same class and not cut away. VTK composites every
   // sample that is not transparent, so that one composited a step back in
   // this draw is the layer's; otherwise vo_layerEntry looks for the layer's
-  // first sample.
+  // first sample. With independent components VTK colors a sample once per
+  // component: the calls after the first are at the layer's last sample.
   int sampleClass = vo_valueClass(value, transfer.a);
   vec3 previous = g_dataPos - g_dirStep;
-  bool continued = sampleClass != 0 && sampleClass == vo_layerClass &&
-    length(previous - vo_layerLastSample) < 0.5 * length(g_dirStep) &&
+  float halfStep = 0.5 * length(g_dirStep);
+  bool sameSample = length(g_dataPos - vo_layerLastSample) < halfStep;
+  bool stepBack = length(previous - vo_layerLastSample) < halfStep &&
     !vo_cutAway(vo_datasetPosition(previous));
+  bool continued =
+    sampleClass != 0 && sampleClass == vo_layerClass && (sameSample || stepBack);
   vo_layerClass = sampleClass;
   vo_layerLastSample = g_dataPos;
   if (continued)
