@@ -418,11 +418,11 @@ public:
    * translucent material under it. A sample's own neighbourhood and shadow
    * rays start inside the material whose surface is seen, which darkens an
    * open surface as much as a crease (docs/dvr.md). A layer goes on
-   * across the draws a ray is marched in (depth peels, the bricks of a
-   * distributed volume). Off, each sample estimates its own. A transparent
-   * sample ends a layer; the classes take the opacity level's threshold in
-   * either CompositeThresholdMode. It matters only with occlusion or
-   * shadows on. Default is on.
+   * across the draws a ray is marched in (depth peels or the bricks of a
+   * distributed volume, not both). Off, each sample estimates its own. A
+   * transparent sample ends a layer; the classes take the opacity level's
+   * threshold in either CompositeThresholdMode. It matters only with
+   * occlusion or shadows on. Default is on.
    */
   void SetCompositeLayerEntryOcclusion(bool enabled);
   vtkGetMacro(CompositeLayerEntryOcclusion, bool);

@@ -63,7 +63,7 @@ void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float threshol
 #if VO_COMPOSITE_LAYER_ENTRY
 // The layer the ray is in (CompositeLayerEntryOcclusion): its class, 2 for
 // occluding material (at or above the threshold), 1 for translucent
-// material under it, 0 for none yet; where its last sample composited in
+// material under it, 0 for none yet; where its last sample colored in
 // this draw lies; and what its first sample got. A fragment is one ray.
 int vo_layerClass = 0;
 vec3 vo_layerLastSample = vec3(-1.0e6);
@@ -77,10 +77,11 @@ int vo_valueClass(float value, float opacity)
 }
 
 // The first sample of the layer that the sample at start (of the given
-// class) is in, where the sample a step back was not composited in this
+// class) is in, where the sample a step back was not colored in this
 // draw: the serial ray's samples before it are walked back while the
-// layer would go on. Most often the walk stops at once (the sample a step
-// back is of another class, or the ray starts there). It goes on where a
+// layer would go on. A transparent sample is in no layer, and most often
+// the walk stops at once (the sample a step back is of another class, or
+// the ray starts there). It goes on where a
 // ray is marched in several draws on one lattice of steps: a brick of a
 // distributed volume (its samples before lie in the ghost layers, and a
 // layer that began beyond them is taken to begin where they end), or the
@@ -88,7 +89,9 @@ int vo_valueClass(float value, float opacity)
 vec3 vo_layerEntry(vec3 start, int sampleClass)
 {
   vec3 serialStart = vo_distributed != 0 ? vo_serialRayStart : g_rayOrigin;
-  int before = int(floor(dot(start - serialStart, g_dirStep) / dot(g_dirStep, g_dirStep) + 0.5));
+  int before = sampleClass == 0
+    ? 0
+    : int(floor(dot(start - serialStart, g_dirStep) / dot(g_dirStep, g_dirStep) + 0.5));
   vec3 entry = start;
   for (int s = 0; s < before; ++s)
   {
@@ -142,11 +145,11 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   // A sample inside a layer takes its first sample's occlusion and shadows:
   // its own would start inside the material whose surface the viewer sees.
   // A layer is a run of samples of one class; it goes on while the sample a
-  // step back is of the same class and not cut away. VTK composites every
-  // sample that is not transparent, so that one composited a step back in
-  // this draw is the layer's; otherwise vo_layerEntry looks for the layer's
-  // first sample. With independent components VTK colors a sample once per
-  // component: the calls after the first are at the layer's last sample.
+  // step back is of the same class and not cut away. VTK colors every
+  // sample that is not transparent (with independent components, every
+  // sample, once per component), so that the one colored a step back in
+  // this draw tells; otherwise vo_layerEntry looks for the layer's first
+  // sample. A component's call after the first is at the last sample.
   int sampleClass = vo_valueClass(value, transfer.a);
   vec3 previous = g_dataPos - g_dirStep;
   float halfStep = 0.5 * length(g_dirStep);

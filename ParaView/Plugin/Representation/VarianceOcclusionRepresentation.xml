@@ -357,7 +357,7 @@
             number_of_elements="1"
             default_values="1" panel_visibility="advanced">
           <BooleanDomain name="bool" />
-          <Documentation>Composite blend mode: a sample inside a layer (a run of occluding material, at or above the opacity level's threshold, or of translucent material under it) takes the occlusion and shadows of the layer's first sample along its ray, where the viewer meets the layer's surface, instead of its own, so that open surfaces are not darkened by the material under them. A layer goes on across the data's pieces (MPI ranks) and depth peels. Default: 1.</Documentation>
+          <Documentation>Composite blend mode: a sample inside a layer (a run of occluding material, at or above the opacity level's threshold, or of translucent material under it) takes the occlusion and shadows of the layer's first sample along its ray, where the viewer meets the layer's surface, instead of its own, so that open surfaces are not darkened by the material under them. A layer goes on across the data's pieces (MPI ranks), and across depth peels in a serial render. Default: 1.</Documentation>
         </IntVectorProperty>
 
     </RepresentationProxy>
