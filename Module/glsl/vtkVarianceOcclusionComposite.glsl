@@ -85,8 +85,9 @@ int vo_valueClass(float value, float opacity)
 // ray is marched in several draws on one lattice of steps: a brick of a
 // distributed volume (its samples before lie in the ghost layers, and a
 // layer that began beyond them is taken to begin where they end), or the
-// stretches between VTK's depth peels.
-vec3 vo_layerEntry(vec3 start, int sampleClass)
+// stretches between VTK's depth peels. value and transfer come in as the
+// sample's and go out as the entry's.
+vec3 vo_layerEntry(vec3 start, int sampleClass, inout float value, inout vec4 transfer)
 {
   vec3 serialStart = vo_distributed != 0 ? vo_serialRayStart : g_rayOrigin;
   int before = sampleClass == 0
@@ -101,12 +102,15 @@ vec3 vo_layerEntry(vec3 start, int sampleClass)
       break;
     }
     float previousValue = vo_scalar(previous);
-    if (vo_valueClass(previousValue, vo_transferFunction(previousValue).a) != sampleClass ||
+    vec4 previousTransfer = vo_transferFunction(previousValue);
+    if (vo_valueClass(previousValue, previousTransfer.a) != sampleClass ||
       vo_cutAway(vo_datasetPosition(previous)))
     {
       break;
     }
     entry = previous;
+    value = previousValue;
+    transfer = previousTransfer;
   }
   return entry;
 }
@@ -168,14 +172,9 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   }
   else
   {
-    vec3 entry = vo_layerEntry(g_dataPos, sampleClass);
     float entryValue = value;
     vec4 entryTransfer = transfer;
-    if (entry != g_dataPos)
-    {
-      entryValue = vo_scalar(entry);
-      entryTransfer = vo_transferFunction(entryValue);
-    }
+    vec3 entry = vo_layerEntry(g_dataPos, sampleClass, entryValue, entryTransfer);
     // The entry's effects are taken half of level 0's sigma out of the
     // layer, at its surface rather than up to a step inside: they grow
     // with the depth, and the precomputed volumes' voxels under the surface
