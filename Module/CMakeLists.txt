@@ -60,3 +60,10 @@ vtk_module_add_module(VTK::RenderingVarianceOcclusion
   PRIVATE_HEADERS ${private_headers})
 vtk_module_find_package(PRIVATE CONFIG_MODE PACKAGE glm)
 vtk_module_link(VTK::RenderingVarianceOcclusion PRIVATE "$<BUILD_INTERFACE:glm::glm>")
+# The occlusion volume's CPU build estimates many moments at once in loops
+# without branches; without errno and trapping math (which change no result)
+# GCC and Clang vectorize them.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkVarianceOcclusionAmbientVolume.cxx
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+endif ()

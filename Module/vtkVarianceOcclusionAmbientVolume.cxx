@@ -7,6 +7,9 @@
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionOpenGL.h"
 #include "vtkVarianceOcclusionParameters.h"
+#if defined(__GNUC__)
+#define VO_SHARED_ALWAYS_INLINE
+#endif
 #include "vtkVarianceOcclusionShaderFunctions.h"
 
 #include "vtkArrayDispatch.h"
@@ -37,6 +40,12 @@
 VTK_ABI_NAMESPACE_BEGIN
 vtkStandardNewMacro(vtkVarianceOcclusionAmbientVolume);
 
+#if defined(__GNUC__)
+#define VO_NOINLINE __attribute__((noinline))
+#else
+#define VO_NOINLINE
+#endif
+
 namespace
 {
 using Frame = vtkVarianceOcclusionFrameUniforms;
@@ -45,14 +54,19 @@ namespace glsl = vtkVarianceOcclusionGLSL;
 
 /// One level's moments as floats (four per voxel, zero past the stored
 /// ones), placed on the input's index axes as GL's texture reads it:
-/// linear between voxel centres, zero moments beyond the border.
+/// linear between voxel centres, zero moments beyond the border. The
+/// voxels are stored with Padding zero voxels around them, so that a read
+/// anywhere needs no test of the border.
 struct Level
 {
+  static constexpr int Padding = 2;
   std::vector<glm::vec4> Moments;
   int Dims[3] = { 0, 0, 0 };
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Spacing[3] = { 1.0, 1.0, 1.0 };
   double InverseSpacing[3] = { 1.0, 1.0, 1.0 };
+  glm::vec3 Upper = glm::vec3(0.0f); // the dimensions, as floats
+  size_t RowStride = 0, SliceStride = 0;
 
   bool Copy(vtkImageData* image)
   {
@@ -67,8 +81,8 @@ struct Level
     for (int a = 0; a < 3; ++a)
     {
       this->InverseSpacing[a] = 1.0 / this->Spacing[a];
+      this->Upper[a] = static_cast<float>(this->Dims[a]);
     }
-    const vtkIdType n = moments->GetNumberOfTuples();
     const int stored = moments->GetNumberOfComponents();
     const int kept = std::min(stored, 4);
     auto* floats = vtkFloatArray::SafeDownCast(moments);
@@ -77,82 +91,83 @@ struct Level
     {
       return false;
     }
-    this->Moments.assign(static_cast<size_t>(n), glm::vec4(0.0f));
-    vtkSMPTools::For(0, n,
+    this->RowStride = static_cast<size_t>(this->Dims[0]) + 2 * Padding;
+    this->SliceStride = this->RowStride * (static_cast<size_t>(this->Dims[1]) + 2 * Padding);
+    this->Moments.assign(
+      this->SliceStride * (static_cast<size_t>(this->Dims[2]) + 2 * Padding), glm::vec4(0.0f));
+    const int nx = this->Dims[0], ny = this->Dims[1];
+    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * this->Dims[2],
       [&](vtkIdType begin, vtkIdType end)
       {
-        for (vtkIdType t = begin; t < end; ++t)
+        for (vtkIdType row = begin; row < end; ++row)
         {
-          for (int c = 0; c < kept; ++c)
+          glm::vec4* out = this->Moments.data() +
+            this->Index(0, static_cast<int>(row % ny), static_cast<int>(row / ny));
+          for (int i = 0; i < nx; ++i)
           {
-            this->Moments[t][c] = floats
-              ? floats->GetValue(t * stored + c)
-              : glm::unpackHalf1x16(static_cast<glm::uint16>(halves->GetValue(t * stored + c)));
+            const vtkIdType t = row * nx + i;
+            for (int c = 0; c < kept; ++c)
+            {
+              out[i][c] = floats
+                ? floats->GetValue(t * stored + c)
+                : glm::unpackHalf1x16(static_cast<glm::uint16>(halves->GetValue(t * stored + c)));
+            }
           }
         }
       });
     return true;
   }
 
-  /// Trilinear, as GL's linear filter; the moments at x (on the index axes
-  /// of the level's origin and spacing). Both taps of a pair are read even
-  /// at weight 0: the moments are finite.
-  glm::vec4 Sample(const glm::dvec3& x) const
+  /// The storage index of voxel (i, j, k), each from -Padding.
+  size_t Index(int i, int j, int k) const
   {
-    int i0[3];
-    float f[3];
-    bool interior = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double c = (x[a] - this->Origin[a]) * this->InverseSpacing[a];
-      const double floor = std::floor(c);
-      // Far outside, every tap is border; keep the index in int range.
-      i0[a] = static_cast<int>(std::max(-2.0, std::min(floor, static_cast<double>(this->Dims[a]))));
-      f[a] = static_cast<float>(c - floor);
-      interior = interior && i0[a] >= 0 && i0[a] + 1 < this->Dims[a];
-    }
-    if (!interior)
-    {
-      return this->SampleAtBorder(i0, f);
-    }
-    // The eight taps from one base, as four pairs along x.
-    const size_t rowStride = static_cast<size_t>(this->Dims[0]);
-    const size_t sliceStride = rowStride * this->Dims[1];
-    const glm::vec4* base = this->Moments.data() +
-      (static_cast<size_t>(i0[2]) * this->Dims[1] + i0[1]) * rowStride + i0[0];
-    auto along = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + f * (b - a); };
-    const glm::vec4 x00 = along(base[0], base[1], f[0]);
-    const glm::vec4 x10 = along(base[rowStride], base[rowStride + 1], f[0]);
-    const glm::vec4 x01 = along(base[sliceStride], base[sliceStride + 1], f[0]);
-    const glm::vec4 x11 =
-      along(base[sliceStride + rowStride], base[sliceStride + rowStride + 1], f[0]);
-    return along(along(x00, x10, f[1]), along(x01, x11, f[1]), f[2]);
+    return (static_cast<size_t>(k + Padding)) * this->SliceStride +
+      static_cast<size_t>(j + Padding) * this->RowStride + static_cast<size_t>(i + Padding);
   }
 
-  /// Sample's taps one by one, those beyond the border zero.
-  glm::vec4 SampleAtBorder(const int i0[3], const float f[3]) const
+  /// x (a point on the input's index axes) in this level's voxel
+  /// coordinates.
+  glm::vec3 VoxelCoordinates(const glm::dvec3& x) const
   {
-    glm::vec4 sum(0.0f);
-    for (int corner = 0; corner < 8; ++corner)
+    return glm::vec3((x[0] - this->Origin[0]) * this->InverseSpacing[0],
+      (x[1] - this->Origin[1]) * this->InverseSpacing[1],
+      (x[2] - this->Origin[2]) * this->InverseSpacing[2]);
+  }
+
+  /// Trilinear, as GL's linear filter; the moments at x (on the index axes
+  /// of the level's origin and spacing).
+  glm::vec4 Sample(const glm::dvec3& x) const
+  {
+    glm::vec4 moments;
+    this->SampleAt(this->VoxelCoordinates(x), moments);
+    return moments;
+  }
+
+  /// The moments at voxel coordinates c, in float as GL reads them. Both
+  /// taps of a pair are read even at weight 0: the moments are finite.
+  /// Not inlined: its caller then keeps the taps' arithmetic in vectors.
+  VO_NOINLINE void SampleAt(const glm::vec3& c, glm::vec4& moments) const
+  {
+    // Beyond [-2, Dims] every tap is border, as at its ends: the padding.
+    // There truncation is the floor. In this order NaN goes to -2.
+    glm::vec3 clamped;
+    for (int a = 0; a < 3; ++a)
     {
-      int index[3];
-      float weight = 1.0f;
-      bool inside = true;
-      for (int a = 0; a < 3; ++a)
-      {
-        const int upper = (corner >> a) & 1;
-        index[a] = i0[a] + upper;
-        weight *= upper ? f[a] : 1.0f - f[a];
-        inside = inside && index[a] >= 0 && index[a] < this->Dims[a];
-      }
-      if (inside && weight > 0.0f)
-      {
-        const size_t t =
-          (static_cast<size_t>(index[2]) * this->Dims[1] + index[1]) * this->Dims[0] + index[0];
-        sum += weight * this->Moments[t];
-      }
+      clamped[a] = std::max(-2.0f, std::min(c[a], this->Upper[a]));
     }
-    return sum;
+    const glm::ivec3 lower = glm::ivec3(clamped + 2.0f) - 2;
+    const glm::vec3 f = clamped - glm::vec3(lower);
+    // The eight taps from one base, as four pairs along x.
+    const size_t rowStride = this->RowStride;
+    const size_t sliceStride = this->SliceStride;
+    const glm::vec4* base = this->Moments.data() + this->Index(lower.x, lower.y, lower.z);
+    auto along = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + f * (b - a); };
+    const glm::vec4 x00 = along(base[0], base[1], f.x);
+    const glm::vec4 x10 = along(base[rowStride], base[rowStride + 1], f.x);
+    const glm::vec4 x01 = along(base[sliceStride], base[sliceStride + 1], f.x);
+    const glm::vec4 x11 =
+      along(base[sliceStride + rowStride], base[sliceStride + rowStride + 1], f.x);
+    moments = along(along(x00, x10, f.y), along(x01, x11, f.y), f.z);
   }
 };
 
@@ -207,12 +222,17 @@ struct Estimator
   const std::vector<Level>& Levels;
   const std::vector<float>* OpacityTable;
   /// Per level, what does not depend on the voxel: the distance along a
-  /// cone, and the share of the tangent plane at a cone's sample, for the
-  /// central cone (on the normal) and for the ring (every ring axis of a
-  /// unit normal makes the angle of vo_ringPolarCosine with it).
+  /// cone.
   float ConeDistance[Frame::MaximumLevels];
-  float CentralPlaneShare[Frame::MaximumLevels];
-  float RingPlaneShare[Frame::MaximumLevels];
+  /// The share of the tangent plane at each cone's level sample, in the
+  /// order of Samples (cone by cone, level by level).
+  float PlaneShare[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones *
+    Frame::MaximumLevels] = {};
+  /// Per level, a cone's distance in that level's voxels along each axis.
+  glm::vec3 ConeStep[Frame::MaximumLevels];
+  /// Per ring cone, the cosine and sine of its azimuth.
+  float AzimuthCosine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
+  float AzimuthSine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
 
   Estimator(const Frame& u, const std::vector<Level>& levels, const std::vector<float>* table)
     : U(u)
@@ -224,10 +244,73 @@ struct Estimator
     {
       const float sigma = u.LevelSigma[i];
       this->ConeDistance[i] = glsl::vo_coneDistance(u.NumberOfCones, sigma);
-      this->CentralPlaneShare[i] = glsl::vo_tangentPlaneShare(this->ConeDistance[i], sigma);
-      this->RingPlaneShare[i] =
-        glsl::vo_tangentPlaneShare(this->ConeDistance[i] * ringCosine, sigma);
+      // Every ring axis of a unit normal makes vo_ringPolarCosine's angle with it.
+      const float central = glsl::vo_tangentPlaneShare(this->ConeDistance[i], sigma);
+      const float ring = glsl::vo_tangentPlaneShare(this->ConeDistance[i] * ringCosine, sigma);
+      for (int k = 0; k < u.NumberOfCones; ++k)
+      {
+        this->PlaneShare[k * u.OcclusionLevels + i] = k == 0 ? central : ring;
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        this->ConeStep[i][a] =
+          static_cast<float>(this->ConeDistance[i] * levels[i].InverseSpacing[a]);
+      }
     }
+    for (int k = 1; k < u.NumberOfCones; ++k)
+    {
+      const float azimuth = glsl::vo_ringConeAzimuth(k, u.NumberOfCones);
+      this->AzimuthCosine[k] = glm::cos(azimuth);
+      this->AzimuthSine[k] = glm::sin(azimuth);
+    }
+  }
+
+  /// The moments read along every cone, cone by cone, level by level.
+  struct Samples
+  {
+    static constexpr int Size =
+      vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones * Frame::MaximumLevels;
+    glm::vec4 Moments[Size];
+  };
+
+  /// Estimate for each of the first @a n samples, in loops without branches
+  /// (compiled without errno and trapping math, so that they vectorize).
+  void Estimates(const Samples& m, int n, float t, float* fraction) const
+  {
+    if (this->U.OpacityMap)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        fraction[j] = glsl::vo_opacityMapFraction(
+          m.Moments[j].x, this->U.MapNormalization[0], this->U.MapNormalization[1]);
+      }
+    }
+    else if (this->U.Estimator == Parameters::EstimatorChebyshev)
+    {
+      const float minimumVariance = this->U.MinimumVariance;
+      const float noise = this->U.VarianceNoise;
+      for (int j = 0; j < n; ++j)
+      {
+        fraction[j] = glsl::vo_chebyshevBound(glm::vec2(m.Moments[j]), t, minimumVariance, noise);
+      }
+    }
+    else
+    {
+      const float bias = this->U.MomentBias;
+      const float blend = this->U.EstimatorBlend;
+      for (int j = 0; j < n; ++j)
+      {
+        fraction[j] = glsl::vo_fourMomentEstimate(m.Moments[j], t, bias, blend);
+      }
+    }
+  }
+
+  /// vo_coneAxis(n, k), with the ring's azimuths found once.
+  glm::vec3 ConeAxis(const glm::vec3& n, int k) const
+  {
+    return k == 0 ? n
+                  : glsl::vo_ringConeAxis(
+                      n, this->AzimuthCosine[k], this->AzimuthSine[k], this->U.NumberOfCones);
   }
 
   float Estimate(const glm::vec4& m, float t) const
@@ -253,38 +336,51 @@ struct Estimator
     return glsl::vo_opacityPathOcclusion(fraction, meanSquare, length, this->U.OpacityUnitDistance);
   }
 
-  /// The fraction along cone k from x, whose @a axis is vo_coneAxis(n, k)
-  /// for a unit normal n (k picks the central cone's plane share or the
-  /// ring's); with @a plane, less the share of the tangent plane filled by
-  /// @a fill.
-  float Cone(
-    const glm::dvec3& x, const glm::vec3& axis, int k, float t, bool plane, float fill) const
-  {
-    const float* planeShare = k == 0 ? this->CentralPlaneShare : this->RingPlaneShare;
-    float cone = 0.0f;
-    for (int i = 0; i < this->U.OcclusionLevels; ++i)
-    {
-      const float s = this->ConeDistance[i];
-      const glm::vec4 m = this->Levels[i].Sample(x + glm::dvec3(axis) * static_cast<double>(s));
-      float f = this->Estimate(m, t);
-      if (plane)
-      {
-        f = glsl::vo_beyondPlaneShare(f, planeShare[i], fill);
-      }
-      f = this->AlongPath(f, m, i == 0 ? s : 0.5f * s);
-      cone = glsl::vo_accumulateCone(cone, f);
-    }
-    return cone;
-  }
-
+  /// The occlusion of the cones about the unit normal n from x; with @a
+  /// plane, less the share of the tangent plane filled by @a fill. Every
+  /// cone's levels are read first and estimated together: the estimates,
+  /// most of a voxel's cost, then vectorize.
   float Cones(const glm::dvec3& x, const glm::vec3& n, float t, bool plane, float fill) const
   {
     const int count = this->U.NumberOfCones;
+    const int levels = this->U.OcclusionLevels;
+    const int samples = count * levels;
+    glm::vec3 axes[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones];
+    for (int k = 0; k < count; ++k)
+    {
+      axes[k] = this->ConeAxis(n, k);
+    }
+    Samples m;
+    for (int i = 0; i < levels; ++i)
+    {
+      const glm::vec3 centre = this->Levels[i].VoxelCoordinates(x);
+      for (int k = 0; k < count; ++k)
+      {
+        this->Levels[i].SampleAt(centre + axes[k] * this->ConeStep[i], m.Moments[k * levels + i]);
+      }
+    }
+    float fraction[Samples::Size];
+    this->Estimates(m, samples, t, fraction);
+    if (plane)
+    {
+      for (int j = 0; j < samples; ++j)
+      {
+        fraction[j] = glsl::vo_beyondPlaneShare(fraction[j], this->PlaneShare[j], fill);
+      }
+    }
     float occlusion = 0.0f;
     for (int k = 0; k < count; ++k)
     {
-      const glm::vec3 axis = glsl::vo_coneAxis(n, k, count);
-      occlusion += glsl::vo_coneWeight(k, count) * this->Cone(x, axis, k, t, plane, fill);
+      float cone = 0.0f;
+      for (int i = 0; i < levels; ++i)
+      {
+        const int j = k * levels + i;
+        float f = fraction[j];
+        const float s = this->ConeDistance[i];
+        f = this->AlongPath(f, m.Moments[j], i == 0 ? s : 0.5f * s);
+        cone = glsl::vo_accumulateCone(cone, f);
+      }
+      occlusion += glsl::vo_coneWeight(k, count) * cone;
     }
     return occlusion;
   }
@@ -413,7 +509,8 @@ class vtkVarianceOcclusionAmbientVolume::vtkInternals
 {
 public:
   std::vector<Level> Levels;
-  std::vector<double> Signature; // of what the computed voxels were computed with
+  std::vector<double> LevelsSignature; // the map and build they were copied from
+  std::vector<double> Signature;       // of what the computed voxels were computed with
   std::vector<unsigned char> Computed;
   std::vector<unsigned char> Wanted;
   bool Uploaded = false;
@@ -484,17 +581,26 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
   if (!this->Volume || signature != in.Signature)
   {
     in.Signature.clear();
-    in.Levels.assign(std::max(u.OcclusionLevels, 1), Level());
-    for (int i = 0; i < static_cast<int>(in.Levels.size()); ++i)
+    // The levels' float copies are kept while the map's build is: a drag
+    // that moves the threshold copies nothing.
+    const std::vector<double> levelsSignature = { signature[0], signature[1],
+      static_cast<double>(std::max(u.OcclusionLevels, 1)) };
+    if (levelsSignature != in.LevelsSignature)
     {
-      if (!in.Levels[i].Copy(inputs.Map->GetLevel(i)))
+      in.LevelsSignature.clear();
+      in.Levels.assign(std::max(u.OcclusionLevels, 1), Level());
+      for (int i = 0; i < static_cast<int>(in.Levels.size()); ++i)
       {
-        vtkErrorMacro("The occlusion map has no level " << i << " on the CPU to precompute the "
-                                                        << "composite occlusion from.");
-        in.Levels.clear();
-        this->Volume = nullptr;
-        return false;
+        if (!in.Levels[i].Copy(inputs.Map->GetLevel(i)))
+        {
+          vtkErrorMacro("The occlusion map has no level " << i << " on the CPU to precompute the "
+                                                          << "composite occlusion from.");
+          in.Levels.clear();
+          this->Volume = nullptr;
+          return false;
+        }
       }
+      in.LevelsSignature = levelsSignature;
     }
     const Level& lattice = in.Levels[0];
     const vtkIdType count =

@@ -34,7 +34,13 @@ using glm::sqrt;
 using glm::vec2;
 using glm::vec3;
 using glm::vec4;
+// A user may inline them always (vtkVarianceOcclusionAmbientVolume.cxx,
+// whose loops of estimates vectorize only so).
+#ifdef VO_SHARED_ALWAYS_INLINE
+#define VO_SHARED inline __attribute__((always_inline))
+#else
 #define VO_SHARED inline
+#endif
 #include "glsl/vtkVarianceOcclusionBounds.glsl"
 #include "glsl/vtkVarianceOcclusionCones.glsl"
 #undef VO_SHARED

@@ -45,16 +45,18 @@ VO_SHARED float vo_ringPolarCosine(int count)
   return 0.5f * vo_coneCosine(count);
 }
 
-// The axis of cone k: n for k = 0; the others at vo_ringPolarCosine's
-// polar angle, evenly around n.
-// The tangent frame is Duff et al.'s (2017), continuous except where n.z
-// changes sign.
-VO_SHARED vec3 vo_coneAxis(vec3 n, int k, int count)
+// The azimuth of ring cone k (k from 1), evenly around the normal.
+VO_SHARED float vo_ringConeAzimuth(int k, int count)
 {
-  if (k == 0)
-  {
-    return n;
-  }
+  return 6.2831853f * float(k - 1) / float(count - 1);
+}
+
+// The axis of the ring cone whose azimuth has the given cosine and sine, at
+// vo_ringPolarCosine's polar angle from n (a CPU build finds the cosines
+// once). The tangent frame is Duff et al.'s (2017), continuous except where
+// n.z changes sign.
+VO_SHARED vec3 vo_ringConeAxis(vec3 n, float azimuthCosine, float azimuthSine, int count)
+{
   float s = n.z >= 0.0f ? 1.0f : -1.0f;
   float a = -1.0f / (s + n.z);
   float b = n.x * n.y * a;
@@ -62,8 +64,18 @@ VO_SHARED vec3 vo_coneAxis(vec3 n, int k, int count)
   vec3 t2 = vec3(b, s + n.y * n.y * a, -n.y);
   float polarCosine = vo_ringPolarCosine(count);
   float polarSine = sqrt(1.0f - polarCosine * polarCosine);
-  float azimuth = 6.2831853f * float(k - 1) / float(count - 1);
-  return normalize(polarCosine * n + polarSine * (cos(azimuth) * t1 + sin(azimuth) * t2));
+  return normalize(polarCosine * n + polarSine * (azimuthCosine * t1 + azimuthSine * t2));
+}
+
+// The axis of cone k: n for k = 0; the ring's for the others.
+VO_SHARED vec3 vo_coneAxis(vec3 n, int k, int count)
+{
+  if (k == 0)
+  {
+    return n;
+  }
+  float azimuth = vo_ringConeAzimuth(k, count);
+  return vo_ringConeAxis(n, cos(azimuth), sin(azimuth), count);
 }
 
 // The share of cosine-weighted solid angle cone k stands for: sin^2 of the
