@@ -135,6 +135,7 @@ struct vtkVarianceOcclusionFrameUniforms
   /// The light volumes' textures: four lights' soft shadows each.
   static constexpr int MaximumLightVolumes = (MaximumLights + 3) / 4;
   int LightVolumeUnit[MaximumLightVolumes] = {};
+  int LightVolumeSlot[MaximumLights] = {}; // 4 times a light's texture plus its channel
 };
 
 VTK_ABI_NAMESPACE_END

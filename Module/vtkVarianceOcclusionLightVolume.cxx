@@ -29,17 +29,15 @@ vtkVarianceOcclusionLightVolume::~vtkVarianceOcclusionLightVolume() = default;
 
 //------------------------------------------------------------------------------
 bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
-  const vtkVarianceOcclusionLatticePass::Sources& sources, const int lattice[3], const void* map,
-  int build, const std::vector<unsigned char>* visible, int version, vtkOpenGLRenderWindow* window)
+  const vtkVarianceOcclusionLatticePass::Sources& sources, const std::vector<Lattice>& lattices,
+  const void* map, int build, vtkOpenGLRenderWindow* window)
 {
-  const size_t voxels = static_cast<size_t>(lattice[0]) * lattice[1] * lattice[2];
-  const bool masked = visible && visible->size() == voxels;
   // What the march reads: the lights in dataset coordinates, the shadow and
-  // estimator parameters, the threshold, the map and its placement.
+  // estimator parameters, the threshold, the map and its placement, and
+  // each lattice with its lights and mask.
   std::vector<double> s = { static_cast<double>(reinterpret_cast<std::uintptr_t>(map)),
-    static_cast<double>(build), static_cast<double>(lattice[0]), static_cast<double>(lattice[1]),
-    static_cast<double>(lattice[2]), static_cast<double>(u.NumberOfLights), u.LightSize,
-    u.ShadowStep, u.ShadowMaximumDistance, u.ShadowStart, static_cast<double>(u.ShadowMaximumSteps),
+    static_cast<double>(build), static_cast<double>(u.NumberOfLights), u.LightSize, u.ShadowStep,
+    u.ShadowMaximumDistance, u.ShadowStart, static_cast<double>(u.ShadowMaximumSteps),
     static_cast<double>(u.CompositeThresholdMode), u.CompositeThreshold,
     static_cast<double>(u.Estimator), u.EstimatorBlend, u.MomentBias, u.MinimumVariance,
     u.VarianceNoise, u.MapNormalization[0], u.MapNormalization[1],
@@ -56,108 +54,189 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
   }
   s.insert(s.end(), u.IndexToDataset, u.IndexToDataset + 9);
   s.insert(s.end(), sources.LatticeOrigin, sources.LatticeOrigin + 3);
-  s.insert(s.end(), sources.LatticeSpacing, sources.LatticeSpacing + 3);
-  s.push_back(masked ? version : -1);
-  const int textures = (u.NumberOfLights + 3) / 4;
-  bool current = s == this->BuiltSignature && this->Window == window &&
-    static_cast<int>(this->Textures.size()) == textures;
+  // The textures: each lattice's lights, four at a time.
+  std::vector<LightTexture> textures;
+  int placed = 0;
+  for (const Lattice& lattice : lattices)
+  {
+    const size_t voxels =
+      static_cast<size_t>(lattice.Dimensions[0]) * lattice.Dimensions[1] * lattice.Dimensions[2];
+    const bool masked = lattice.Visible && lattice.Visible->size() == voxels;
+    s.push_back(lattice.Level);
+    s.insert(s.end(), lattice.Dimensions, lattice.Dimensions + 3);
+    s.insert(s.end(), lattice.Spacing, lattice.Spacing + 3);
+    s.push_back(masked ? lattice.Version : -1);
+    s.insert(s.end(), lattice.Lights.begin(), lattice.Lights.end());
+    for (size_t first = 0; first < lattice.Lights.size(); first += 4)
+    {
+      LightTexture texture;
+      texture.Level = lattice.Level;
+      std::copy_n(lattice.Spacing, 3, texture.Spacing);
+      for (size_t k = 0; k < 4 && first + k < lattice.Lights.size(); ++k)
+      {
+        texture.Lights[k] = lattice.Lights[first + k];
+        ++placed;
+      }
+      textures.push_back(texture);
+    }
+  }
+  if (placed != u.NumberOfLights ||
+    static_cast<int>(textures.size()) > vtkVarianceOcclusionFrameUniforms::MaximumLightVolumes)
+  {
+    vtkErrorMacro("The light volumes' lattices hold " << placed << " lights in " << textures.size()
+                                                      << " textures for the frame's "
+                                                      << u.NumberOfLights << ".");
+    return false;
+  }
+  bool current =
+    s == this->BuiltSignature && this->Window == window && this->Textures.size() == textures.size();
   for (const auto& texture : this->Textures)
   {
-    current = current && texture->GetHandle() != 0;
+    current = current && texture.Texture && texture.Texture->GetHandle() != 0;
   }
   if (current)
   {
     return true;
   }
   this->BuiltSignature.clear();
-  const int maskVersion = masked ? version : -1;
-  if (masked &&
-    (!this->Mask || this->MaskVersion != maskVersion || this->Mask->GetHandle() == 0 ||
-      this->Mask->GetContext() != window))
+
+  // Each lattice's mask, kept while its version is.
+  std::vector<LatticeMask> masks(lattices.size());
+  for (size_t g = 0; g < lattices.size(); ++g)
   {
-    this->Mask = vtkSmartPointer<vtkTextureObject>::New();
-    this->Mask->SetContext(window);
-    this->Mask->SetInternalFormat(GL_R8);
-    this->Mask->SetFormat(GL_RED);
-    this->Mask->SetDataType(GL_UNSIGNED_BYTE);
-    this->Mask->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Mask->SetMagnificationFilter(vtkTextureObject::Nearest);
-    std::vector<unsigned char> bytes(visible->size());
-    std::transform(visible->begin(), visible->end(), bytes.begin(),
+    const Lattice& lattice = lattices[g];
+    const int* dims = lattice.Dimensions;
+    const size_t voxels = static_cast<size_t>(dims[0]) * dims[1] * dims[2];
+    if (!lattice.Visible || lattice.Visible->size() != voxels)
+    {
+      continue;
+    }
+    for (const LatticeMask& kept : this->Masks)
+    {
+      if (kept.Level == lattice.Level && kept.Version == lattice.Version && kept.Texture &&
+        kept.Texture->GetHandle() != 0 && kept.Texture->GetContext() == window)
+      {
+        masks[g] = kept;
+      }
+    }
+    if (masks[g].Texture)
+    {
+      continue;
+    }
+    auto mask = vtkSmartPointer<vtkTextureObject>::New();
+    mask->SetContext(window);
+    mask->SetInternalFormat(GL_R8);
+    mask->SetFormat(GL_RED);
+    mask->SetDataType(GL_UNSIGNED_BYTE);
+    mask->SetMinificationFilter(vtkTextureObject::Nearest);
+    mask->SetMagnificationFilter(vtkTextureObject::Nearest);
+    std::vector<unsigned char> bytes(voxels);
+    std::transform(lattice.Visible->begin(), lattice.Visible->end(), bytes.begin(),
       [](unsigned char v) { return static_cast<unsigned char>(v ? 255 : 0); });
-    if (!this->Mask->Create3DFromRaw(
-          lattice[0], lattice[1], lattice[2], 1, VTK_UNSIGNED_CHAR, bytes.data()))
+    if (!mask->Create3DFromRaw(dims[0], dims[1], dims[2], 1, VTK_UNSIGNED_CHAR, bytes.data()))
     {
       vtkErrorMacro("Could not upload the light volumes' mask.");
-      this->Mask = nullptr;
       return false;
     }
+    masks[g] = LatticeMask{ mask, lattice.Level, lattice.Version };
   }
-  this->MaskVersion = maskVersion;
-  vtkTextureObject* mask = masked ? this->Mask.Get() : nullptr;
-  this->Textures.resize(textures);
-  for (int i = 0; i < textures; ++i)
+  this->Masks = masks;
+
+  // The textures, reused where they fit.
+  std::vector<LightTexture> previous = std::move(this->Textures);
+  this->Textures.clear();
+  size_t t = 0;
+  for (size_t g = 0; g < lattices.size(); ++g)
   {
-    auto& texture = this->Textures[i];
-    const bool fits = texture && texture->GetContext() == window && texture->GetHandle() != 0 &&
-      static_cast<int>(texture->GetWidth()) == lattice[0] &&
-      static_cast<int>(texture->GetHeight()) == lattice[1] &&
-      static_cast<int>(texture->GetDepth()) == lattice[2];
-    if (!fits)
+    const Lattice& lattice = lattices[g];
+    const int* dims = lattice.Dimensions;
+    vtkVarianceOcclusionLatticePass::Sources latticeSources = sources;
+    std::copy_n(lattice.Spacing, 3, latticeSources.LatticeSpacing);
+    vtkTextureObject* mask = masks[g].Texture;
+    for (size_t first = 0; first < lattice.Lights.size(); first += 4, ++t)
     {
-      texture = vtkSmartPointer<vtkTextureObject>::New();
-      texture->SetContext(window);
-      vtkVarianceOcclusionLatticePass::SetVolumeTextureLayout(texture, GL_RGBA16F, GL_RGBA);
-      if (!texture->Create3DFromRaw(lattice[0], lattice[1], lattice[2], 4, VTK_FLOAT, nullptr))
+      LightTexture& texture = textures[t];
+      if (t < previous.size())
       {
-        vtkErrorMacro("Could not create a light volume's texture.");
-        this->Textures.clear();
+        texture.Texture = previous[t].Texture;
+      }
+      vtkTextureObject* object = texture.Texture;
+      const bool fits = object && object->GetContext() == window && object->GetHandle() != 0 &&
+        static_cast<int>(object->GetWidth()) == dims[0] &&
+        static_cast<int>(object->GetHeight()) == dims[1] &&
+        static_cast<int>(object->GetDepth()) == dims[2];
+      if (!fits)
+      {
+        texture.Texture = vtkSmartPointer<vtkTextureObject>::New();
+        object = texture.Texture;
+        object->SetContext(window);
+        vtkVarianceOcclusionLatticePass::SetVolumeTextureLayout(object, GL_RGBA16F, GL_RGBA);
+        if (!object->Create3DFromRaw(dims[0], dims[1], dims[2], 4, VTK_FLOAT, nullptr))
+        {
+          vtkErrorMacro("Could not create a light volume's texture.");
+          return false;
+        }
+      }
+      std::string error;
+      if (mask)
+      {
+        mask->Activate();
+      }
+      const int* lights = texture.Lights;
+      const bool rendered = this->Pass.Render(
+        window, vtkVarianceOcclusionLightVolumeFS, "", u, latticeSources, object,
+        [lights, mask](vtkShaderProgram* program)
+        {
+          program->SetUniform1iv("vo_volumeLights", 4, lights);
+          program->SetUniformi("vo_masked", mask ? 1 : 0);
+          program->SetUniformi("vo_latticeMask", mask ? mask->GetTextureUnit() : 0);
+        },
+        error);
+      if (mask)
+      {
+        mask->Deactivate();
+      }
+      if (!rendered)
+      {
+        vtkErrorMacro("A light volume's build failed: " << error << ".");
         return false;
       }
     }
-    std::string error;
-    const int first = 4 * i;
-    if (mask)
-    {
-      mask->Activate();
-    }
-    const bool rendered = this->Pass.Render(
-      window, vtkVarianceOcclusionLightVolumeFS, "", u, sources, texture,
-      [first, mask](vtkShaderProgram* program)
-      {
-        program->SetUniformi("vo_firstLight", first);
-        program->SetUniformi("vo_masked", mask ? 1 : 0);
-        program->SetUniformi("vo_latticeMask", mask ? mask->GetTextureUnit() : 0);
-      },
-      error);
-    if (mask)
-    {
-      mask->Deactivate();
-    }
-    if (!rendered)
-    {
-      vtkErrorMacro("A light volume's build failed: " << error << ".");
-      this->Textures.clear();
-      return false;
-    }
   }
+  this->Textures = std::move(textures);
   this->Window = window;
   std::copy_n(sources.LatticeOrigin, 3, this->LatticeOrigin);
-  std::copy_n(sources.LatticeSpacing, 3, this->LatticeSpacing);
   this->BuiltSignature = std::move(s);
   ++this->NumberOfBuilds;
   return true;
 }
 
 //------------------------------------------------------------------------------
+int vtkVarianceOcclusionLightVolume::GetLightSlot(int light)
+{
+  for (size_t t = 0; t < this->Textures.size(); ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      if (this->Textures[t].Lights[k] == light && light >= 0)
+      {
+        return static_cast<int>(4 * t) + k;
+      }
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
 vtkSmartPointer<vtkImageData> vtkVarianceOcclusionLightVolume::GetShadows(int light)
 {
-  const int index = light / 4;
-  if (light < 0 || index >= static_cast<int>(this->Textures.size()) || !this->Window)
+  const int slot = this->GetLightSlot(light);
+  if (slot < 0 || !this->Window)
   {
     return nullptr;
   }
-  vtkTextureObject* texture = this->Textures[index];
+  const LightTexture& built = this->Textures[slot / 4];
+  vtkTextureObject* texture = built.Texture;
   this->Window->MakeCurrent();
   const int dims[3] = { static_cast<int>(texture->GetWidth()),
     static_cast<int>(texture->GetHeight()), static_cast<int>(texture->GetDepth()) };
@@ -170,14 +249,14 @@ vtkSmartPointer<vtkImageData> vtkVarianceOcclusionLightVolume::GetShadows(int li
   vtkNew<vtkFloatArray> values;
   values->SetName("Shadow");
   values->SetNumberOfTuples(count);
-  for (vtkIdType t = 0; t < count; ++t)
+  for (vtkIdType v = 0; v < count; ++v)
   {
-    values->SetValue(t, rgba[4 * t + light % 4]);
+    values->SetValue(v, rgba[4 * v + slot % 4]);
   }
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(dims);
   image->SetOrigin(this->LatticeOrigin);
-  image->SetSpacing(this->LatticeSpacing);
+  image->SetSpacing(built.Spacing);
   image->GetPointData()->SetScalars(values);
   return image;
 }
@@ -187,16 +266,18 @@ void vtkVarianceOcclusionLightVolume::ReleaseGraphicsResources(vtkWindow* window
 {
   for (auto& texture : this->Textures)
   {
-    texture->ReleaseGraphicsResources(window);
+    texture.Texture->ReleaseGraphicsResources(window);
   }
   this->Textures.clear();
   this->BuiltSignature.clear();
-  if (this->Mask)
+  for (auto& mask : this->Masks)
   {
-    this->Mask->ReleaseGraphicsResources(window);
-    this->Mask = nullptr;
+    if (mask.Texture)
+    {
+      mask.Texture->ReleaseGraphicsResources(window);
+    }
   }
-  this->MaskVersion = -2;
+  this->Masks.clear();
   this->Pass.ReleaseGraphicsResources(window);
   this->Window = nullptr;
 }

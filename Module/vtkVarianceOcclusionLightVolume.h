@@ -6,13 +6,13 @@
  *
  * A composite sample with soft shadows marches toward every light through
  * the map's pyramid, on every sample of every ray. This volume holds that
- * march once per voxel of a map level's lattice (the mapper's
- * CompositeLightVolumeLevel) and per light: four
+ * march once per voxel of a map level's lattice and per light: four
  * lights to an RGBA half-float texture, built on the GPU by
  * vtkVarianceOcclusionLatticePass with the ray caster's own vo_softShadow,
- * from the voxel toward the light. A sample then reads one texture per
- * four lights, and weights each light's visibility by its own opacity and
- * the light's contribution as before.
+ * from the voxel toward the light. Each group of lights has a lattice of
+ * its own (the mapper puts dim lights on a coarser one). A sample then
+ * reads one texture per four lights, and weights each light's visibility
+ * by its own opacity and the light's contribution as before.
  *
  * It is rebuilt when a light moves against the data (for a camera light or
  * a headlight, on each camera move; the rebuild counts in that frame), and
@@ -52,31 +52,52 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Builds the textures for the frame's lights when what they read has
-   * changed, in @a window, whose context must be current. @a lattice gives
-   * level 0's dimensions; @a map and @a build name the map's build (a
-   * negative count for a GPU build). @a visible, when given, holds the
-   * lattice voxels a drawn sample may read (vtkVarianceOcclusionVisible
-   * Lattice; @a version counts its changes): the others get no march and
-   * hold 0. False, with an error, when a pass fails.
+   * Lights marched on one lattice: a map level's, with level 0's origin
+   * and the level's dimensions and spacing, and the voxels a drawn sample
+   * may read there (vtkVarianceOcclusionVisibleLattice; nullptr: all, and
+   * Version counts the mask's changes): the others get no march and hold 0.
+   */
+  struct Lattice
+  {
+    int Level = 0;
+    int Dimensions[3] = { 0, 0, 0 };
+    double Spacing[3] = { 1.0, 1.0, 1.0 };
+    const std::vector<unsigned char>* Visible = nullptr;
+    int Version = -1;
+    std::vector<int> Lights; // indices into the frame's lights
+  };
+
+  /**
+   * Builds the textures for the frame's lights, a lattice's four at a
+   * time, when what they read has changed, in @a window, whose context
+   * must be current. @a sources gives level 0's origin; @a map and
+   * @a build name the map's build (a negative count for a GPU build).
+   * False, with an error, when a pass fails or a light is in no lattice.
    */
   bool Update(const vtkVarianceOcclusionFrameUniforms& frame,
-    const vtkVarianceOcclusionLatticePass::Sources& sources, const int lattice[3], const void* map,
-    int build, const std::vector<unsigned char>* visible, int version,
-    vtkOpenGLRenderWindow* window);
+    const vtkVarianceOcclusionLatticePass::Sources& sources, const std::vector<Lattice>& lattices,
+    const void* map, int build, vtkOpenGLRenderWindow* window);
 
   ///@{
   /**
-   * The textures of the last build, four lights each, on the build's lattice.
+   * The textures of the last build, four lights each, and the level whose
+   * lattice (and matrix) each is on.
    */
   int GetNumberOfTextures() { return static_cast<int>(this->Textures.size()); }
-  vtkTextureObject* GetTexture(int i) { return this->Textures[i]; }
+  vtkTextureObject* GetTexture(int i) { return this->Textures[i].Texture; }
+  int GetTextureLevel(int i) { return this->Textures[i].Level; }
   ///@}
 
   /**
+   * Where light @a light lies in the last build: 4 times its texture plus
+   * its channel; -1 for no such light.
+   */
+  int GetLightSlot(int light);
+
+  /**
    * The soft shadow (0 lit, 1 fully shadowed) of light @a light at each
-   * voxel of the last build, read back: an image on level 0's lattice with
-   * the float point array "Shadow". nullptr without such a light.
+   * voxel of the last build, read back: an image on its lattice with the
+   * float point array "Shadow". nullptr without such a light.
    */
   vtkSmartPointer<vtkImageData> GetShadows(int light);
 
@@ -91,14 +112,27 @@ protected:
   vtkVarianceOcclusionLightVolume();
   ~vtkVarianceOcclusionLightVolume() override;
 
-  std::vector<vtkSmartPointer<vtkTextureObject>> Textures;
-  vtkSmartPointer<vtkTextureObject> Mask; // the visible voxels, 8 bits
-  int MaskVersion = -2;
+  /// A texture of up to four lights, on the lattice of a level.
+  struct LightTexture
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    int Level = 0;
+    double Spacing[3] = { 1.0, 1.0, 1.0 };
+    int Lights[4] = { -1, -1, -1, -1 };
+  };
+  /// A lattice's mask of the visible voxels, 8 bits.
+  struct LatticeMask
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    int Level = -1;
+    int Version = -2;
+  };
+  std::vector<LightTexture> Textures;
+  std::vector<LatticeMask> Masks;
   std::vector<double> BuiltSignature;
   vtkVarianceOcclusionLatticePass Pass;
   vtkOpenGLRenderWindow* Window = nullptr;
   double LatticeOrigin[3] = { 0.0, 0.0, 0.0 };
-  double LatticeSpacing[3] = { 1.0, 1.0, 1.0 };
   int NumberOfBuilds = 0;
 
 private:

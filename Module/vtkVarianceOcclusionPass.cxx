@@ -81,7 +81,7 @@ bool vtkVarianceOcclusionPass::Structure::operator!=(const Structure& other) con
     this->CompositeIsosurfaces != other.CompositeIsosurfaces ||
     this->CompositeOcclusionVolume != other.CompositeOcclusionVolume ||
     this->CompositeShadowVolumes != other.CompositeShadowVolumes ||
-    this->CompositeLightVolumeLevel != other.CompositeLightVolumeLevel ||
+    this->CompositeLightVolumeLevels != other.CompositeLightVolumeLevels ||
     this->CompositeLayerEntry != other.CompositeLayerEntry;
 }
 
@@ -134,7 +134,6 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
                << (this->Shader.CompositeOcclusionVolume ? 1 : 0) << "\n"
                << "#define VO_COMPOSITE_SHADOW_VOLUMES " << this->Shader.CompositeShadowVolumes
                << "\n"
-               << "#define VO_LIGHT_VOLUME_LEVEL " << this->Shader.CompositeLightVolumeLevel << "\n"
                << "#define VO_COMPOSITE_SAMPLING " << this->Shader.CompositeSampling << "\n"
                << "#define VO_COMPOSITE_SHADOWS " << this->Shader.CompositeShadowMode << "\n"
                << "#define VO_COMPOSITE_LAYER_ENTRY " << (this->Shader.CompositeLayerEntry ? 1 : 0)
@@ -158,8 +157,11 @@ bool vtkVarianceOcclusionPass::PreReplaceShaderValues(
   std::string lightVolumes;
   for (int i = 0; i < this->Shader.CompositeShadowVolumes; ++i)
   {
+    const int level = i < static_cast<int>(this->Shader.CompositeLightVolumeLevels.size())
+      ? this->Shader.CompositeLightVolumeLevels[i]
+      : 0;
     lightVolumes += "volumeShadows[" + std::to_string(i) + "] = texture(vo_lightVolumes[" +
-      std::to_string(i) + "], latticePosition);\n  ";
+      std::to_string(i) + "], vo_lightVolumePosition(p, n, " + std::to_string(level) + "));\n  ";
   }
   vtkShaderProgram::Substitute(source, "//VO::LightVolumes", lightVolumes, false);
   vtkShaderProgram::Substitute(source, Dialect::InitializationTag,
@@ -335,6 +337,10 @@ void vtkVarianceOcclusionPass::UploadFrameUniforms(
   {
     program->SetUniformi("vo_ambientVolume", u->AmbientVolumeUnit);
   }
+  if (program->IsUniformUsed("vo_lightVolumeSlot"))
+  {
+    program->SetUniform1iv("vo_lightVolumeSlot", Frame::MaximumLights, u->LightVolumeSlot);
+  }
   for (int i = 0; i < Frame::MaximumLightVolumes; ++i)
   {
     const std::string name = "vo_lightVolumes[" + std::to_string(i) + "]";
@@ -427,7 +433,12 @@ void vtkVarianceOcclusionPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeIsosurfaces: " << this->Shader.CompositeIsosurfaces << "\n";
   os << indent << "CompositeOcclusionVolume: " << this->Shader.CompositeOcclusionVolume << "\n";
   os << indent << "CompositeShadowVolumes: " << this->Shader.CompositeShadowVolumes << "\n";
-  os << indent << "CompositeLightVolumeLevel: " << this->Shader.CompositeLightVolumeLevel << "\n";
+  os << indent << "CompositeLightVolumeLevels:";
+  for (const int level : this->Shader.CompositeLightVolumeLevels)
+  {
+    os << " " << level;
+  }
+  os << "\n";
   os << indent << "CompositeLayerEntry: " << this->Shader.CompositeLayerEntry << "\n";
   os << indent << "ShaderBuilds: " << this->ShaderBuilds << "\n";
   os << indent << "ShaderInjected: " << this->ShaderInjected << "\n";

@@ -28,6 +28,7 @@
 #include "vtkVarianceOcclusionShaderDialect.h" // For vtkVarianceOcclusionShaderDialect
 
 #include <string> // For std::string
+#include <vector> // For the light volumes' levels
 
 VTK_ABI_NAMESPACE_BEGIN
 class vtkShaderProgram;
@@ -93,8 +94,9 @@ public:
     // light volumes (vtkVarianceOcclusionLightVolume, four lights each); 0
     // marches them per sample.
     int CompositeShadowVolumes = 0;
-    // The map level whose lattice (and matrix) the light volumes are on.
-    int CompositeLightVolumeLevel = 0;
+    // The map level whose lattice (and matrix) each texture of light
+    // volumes is on.
+    std::vector<int> CompositeLightVolumeLevels;
     // Composite blend mode: a layer (a run of samples of occluding, or of
     // translucent, material) takes its first sample's occlusion and shadows
     // (CompositeLayerEntryOcclusion).

@@ -142,13 +142,17 @@ public:
   // reads (0: marched per sample).
   vtkNew<vtkVarianceOcclusionLightVolume> LightVolume;
   int LightVolumeTextures = 0;
-  // The level whose lattice they are on, and its mask of the voxels a drawn
-  // sample may read when that is not level 0, made from the level 0 mask's
-  // change count CoarseVisibleVersion on a lattice of CoarseVisibleDimensions.
-  int LightVolumeLevel = 0;
-  std::vector<unsigned char> CoarseVisible;
-  int CoarseVisibleVersion = -1;
-  int CoarseVisibleDimensions[3] = { 0, 0, 0 };
+  // The level whose lattice each texture is on, and per level above 0 its
+  // mask of the voxels a drawn sample may read, made from the level 0
+  // mask's change count Version on a lattice of Dimensions.
+  std::vector<int> LightVolumeLevels;
+  struct CoarseMask
+  {
+    std::vector<unsigned char> Visible;
+    int Version = -1;
+    int Dimensions[3] = { 0, 0, 0 };
+  };
+  CoarseMask CoarseVisible[vtkVarianceOcclusionVolumeMapper::MaximumLightVolumeLevel + 1];
   // The lattice voxels a drawn sample may read: the occlusion volume
   // computes only those, the light volumes skip the others.
   vtkVarianceOcclusionVisibleLattice VisibleLattice;
@@ -244,6 +248,11 @@ void vtkVarianceOcclusionVolumeMapper::SetPrecomputeCompositeShadows(bool precom
 void vtkVarianceOcclusionVolumeMapper::SetCompositeLightVolumeLevel(int level)
 {
   this->CompositeLightVolumeLevel = std::max(0, std::min(level, 1));
+}
+
+void vtkVarianceOcclusionVolumeMapper::SetCompositeDimLightVolumeLevel(int level)
+{
+  this->CompositeDimLightVolumeLevel = std::max(0, std::min(level, MaximumLightVolumeLevel));
 }
 
 //------------------------------------------------------------------------------
@@ -1616,9 +1625,9 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   vtkOpenGLRenderWindow* window, vtkVolume* volume, vtkImageData* input)
 {
   vtkInternals& in = *this->Internals;
-  const Frame& u = in.Uniforms;
+  Frame& u = in.Uniforms;
   in.LightVolumeTextures = 0;
-  in.LightVolumeLevel = 0;
+  in.LightVolumeLevels.clear();
   // Without the scalars on the GPU (a CPU map) the march has no sample
   // value to take as its threshold; a brick's march leaves the brick.
   const bool wanted = this->PrecomputeCompositeShadows &&
@@ -1640,18 +1649,8 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   input->GetDimensions(sources.FieldDimensions);
   input->GetOrigin(sources.FieldOrigin);
   input->GetSpacing(sources.FieldSpacing);
-  int lattice[3];
-  if (!this->GetLatticeGeometry(lattice, sources.LatticeOrigin, sources.LatticeSpacing))
-  {
-    return;
-  }
-  // The light volumes' own level: its lattice shares level 0's origin, with
-  // the level's spacing and dimensions.
-  const int level = std::min(this->CompositeLightVolumeLevel, u.NumberOfLevels - 1);
-  int levelLattice[3] = { lattice[0], lattice[1], lattice[2] };
-  if (level > 0 &&
-    !(in.ActiveMap->GetLevelDimensions(level, levelLattice) &&
-      in.ActiveMap->GetLevelSpacing(level, sources.LatticeSpacing)))
+  int lattice0[3];
+  if (!this->GetLatticeGeometry(lattice0, sources.LatticeOrigin, sources.LatticeSpacing))
   {
     return;
   }
@@ -1666,25 +1665,79 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   vtkImageData* field = nullptr;
   vtkDataArray* scalars = this->GetRenderedField(input, field);
   const std::vector<unsigned char>* visible = this->UpdateVisibleLattice(volume, field, scalars);
-  int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
-  if (visible && level > 0)
+  const int changes = visible ? in.VisibleLattice.GetNumberOfChanges() : -1;
+
+  // Each light's lattice: a dim light's shadow weighs little in the lit
+  // color, so it may take a coarser lattice, whose rebuild marches fewer
+  // voxels (docs/dvr.md).
+  float brightest = 0.0f;
+  for (int l = 0; l < u.NumberOfLights; ++l)
   {
-    if (in.CoarseVisibleVersion != changes ||
-      !std::equal(levelLattice, levelLattice + 3, in.CoarseVisibleDimensions))
-    {
-      in.CoarseVisible =
-        vtkVarianceOcclusionVisibleLattice::Coarsen(*visible, lattice, levelLattice, 1 << level);
-      in.CoarseVisibleVersion = changes;
-      std::copy_n(levelLattice, 3, in.CoarseVisibleDimensions);
-    }
-    visible = &in.CoarseVisible;
-    changes = 2 * changes + 1; // another mask than level 0's of the same version
+    brightest = std::max(brightest, u.LightLuminance[l]);
   }
-  if (in.LightVolume->Update(
-        u, sources, levelLattice, in.ActiveMap, build, visible, changes, window))
+  const int brightLevel = std::min(this->CompositeLightVolumeLevel, u.NumberOfLevels - 1);
+  int dimLevel = std::min(this->CompositeDimLightVolumeLevel, u.NumberOfLevels - 1);
+  int dim = 0;
+  for (int l = 0; l < u.NumberOfLights; ++l)
+  {
+    dim += u.LightLuminance[l] < 0.5f * brightest ? 1 : 0;
+  }
+  if ((dim + 3) / 4 + (u.NumberOfLights - dim + 3) / 4 > Frame::MaximumLightVolumes)
+  {
+    dimLevel = brightLevel; // two lattices would take more textures than the shader has
+  }
+  std::vector<vtkVarianceOcclusionLightVolume::Lattice> lattices;
+  for (int l = 0; l < u.NumberOfLights; ++l)
+  {
+    const int level = u.LightLuminance[l] < 0.5f * brightest ? dimLevel : brightLevel;
+    auto found = std::find_if(lattices.begin(), lattices.end(),
+      [level](const vtkVarianceOcclusionLightVolume::Lattice& lattice)
+      { return lattice.Level == level; });
+    if (found == lattices.end())
+    {
+      // The level's lattice shares level 0's origin, with the level's
+      // spacing and dimensions.
+      vtkVarianceOcclusionLightVolume::Lattice lattice;
+      lattice.Level = level;
+      std::copy_n(lattice0, 3, lattice.Dimensions);
+      std::copy_n(sources.LatticeSpacing, 3, lattice.Spacing);
+      if (level > 0 &&
+        !(in.ActiveMap->GetLevelDimensions(level, lattice.Dimensions) &&
+          in.ActiveMap->GetLevelSpacing(level, lattice.Spacing)))
+      {
+        return;
+      }
+      lattice.Visible = visible;
+      lattice.Version = changes;
+      if (visible && level > 0)
+      {
+        vtkInternals::CoarseMask& coarse = in.CoarseVisible[level];
+        if (coarse.Version != changes ||
+          !std::equal(lattice.Dimensions, lattice.Dimensions + 3, coarse.Dimensions))
+        {
+          coarse.Visible = vtkVarianceOcclusionVisibleLattice::Coarsen(
+            *visible, lattice0, lattice.Dimensions, 1 << level);
+          coarse.Version = changes;
+          std::copy_n(lattice.Dimensions, 3, coarse.Dimensions);
+        }
+        lattice.Visible = &coarse.Visible;
+      }
+      lattices.push_back(lattice);
+      found = lattices.end() - 1;
+    }
+    found->Lights.push_back(l);
+  }
+  if (in.LightVolume->Update(u, sources, lattices, in.ActiveMap, build, window))
   {
     in.LightVolumeTextures = in.LightVolume->GetNumberOfTextures();
-    in.LightVolumeLevel = level;
+    for (int i = 0; i < in.LightVolumeTextures; ++i)
+    {
+      in.LightVolumeLevels.push_back(in.LightVolume->GetTextureLevel(i));
+    }
+    for (int l = 0; l < u.NumberOfLights; ++l)
+    {
+      u.LightVolumeSlot[l] = in.LightVolume->GetLightSlot(l);
+    }
   }
 }
 
@@ -1725,7 +1778,7 @@ void vtkVarianceOcclusionVolumeMapper::UpdateShaderStructure(
     structure.CompositeOcclusionVolume =
       structure.CompositeOcclusion && this->Internals->AmbientVolumeInUse;
     structure.CompositeShadowVolumes = this->Internals->LightVolumeTextures;
-    structure.CompositeLightVolumeLevel = this->Internals->LightVolumeLevel;
+    structure.CompositeLightVolumeLevels = this->Internals->LightVolumeLevels;
     structure.CompositeLayerEntry = this->Parameters->GetCompositeLayerEntryOcclusion() &&
       (structure.CompositeOcclusion ||
         structure.CompositeShadowMode != vtkVarianceOcclusionParameters::ShadowNone);
@@ -1946,6 +1999,7 @@ void vtkVarianceOcclusionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "PrecomputeCompositeShadows: " << (this->PrecomputeCompositeShadows ? "On" : "Off") << "\n";
   os << indent << "CompositeLightVolumeLevel: " << this->CompositeLightVolumeLevel << "\n";
+  os << indent << "CompositeDimLightVolumeLevel: " << this->CompositeDimLightVolumeLevel << "\n";
   os << indent
      << "CompositeShadowsPrecomputed: " << (this->Internals->LightVolumeTextures > 0 ? "yes" : "no")
      << "\n";

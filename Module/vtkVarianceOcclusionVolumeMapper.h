@@ -169,6 +169,22 @@ public:
   vtkGetMacro(CompositeLightVolumeLevel, int);
   ///@}
 
+  ///@{
+  /**
+   * The map level whose lattice the light volumes of dim lights are built
+   * on, 0 to 2: those of less than half the brightest light's luminance
+   * (intensity times the diffuse color's luminance), such as
+   * vtkLightKit's fill, back and head lights. A light's shadow darkens the
+   * lit color in proportion to its share of the light, so a dim light's
+   * coarser lattice costs little fidelity, and its rebuild on a camera
+   * move marches an eighth as many voxels per level (docs/dvr.md). A map
+   * with fewer levels uses its coarsest. Default is 2.
+   */
+  void SetCompositeDimLightVolumeLevel(int level);
+  vtkGetMacro(CompositeDimLightVolumeLevel, int);
+  ///@}
+  static constexpr int MaximumLightVolumeLevel = 2;
+
   /**
    * Whether the last frame read its soft shadows from light volumes, light
    * @a light's volume read back (an image on its level's lattice with the
@@ -335,6 +351,7 @@ protected:
   bool PrecomputeCompositeOcclusion = true;
   bool PrecomputeCompositeShadows = true;
   int CompositeLightVolumeLevel = 1;
+  int CompositeDimLightVolumeLevel = 2;
 
   ///@{
   /**

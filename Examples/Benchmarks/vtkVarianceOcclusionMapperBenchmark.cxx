@@ -290,9 +290,9 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   renderer->AddVolume(shadowVolume);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock, stockShadows;
   vtkNew<vtkVarianceOcclusionVolumeMapper> mapper, opacityMapper, dragMapper, opacityDragMapper,
-    ownEffectsMapper, finerLightsMapper;
-  vtkGPUVolumeRayCastMapper* all[8] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
-    opacityDragMapper, ownEffectsMapper, finerLightsMapper };
+    ownEffectsMapper, finerLightsMapper, oneLatticeMapper;
+  vtkGPUVolumeRayCastMapper* all[9] = { stock, stockShadows, mapper, opacityMapper, dragMapper,
+    opacityDragMapper, ownEffectsMapper, finerLightsMapper, oneLatticeMapper };
   for (vtkGPUVolumeRayCastMapper* m : all)
   {
     m->SetInputData(image);
@@ -334,9 +334,22 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
   renderer->AddVolume(finerLightsVolume);
   const int finerLevel = std::max(0, mapper->GetCompositeLightVolumeLevel() - 1);
   finerLightsMapper->SetCompositeLightVolumeLevel(finerLevel);
+  finerLightsMapper->SetCompositeDimLightVolumeLevel(finerLevel);
   const std::string finerName = "soft shadows, lights level " + std::to_string(finerLevel);
   const std::string finerBothName =
     "occlusion + soft shadows, lights level " + std::to_string(finerLevel);
+  // Every light on the bright lights' lattice, dim ones too (the light
+  // kit's layout before CompositeDimLightVolumeLevel), on a mapper of its
+  // own; only where some light is dim.
+  vtkNew<vtkVolume> oneLatticeVolume;
+  oneLatticeVolume->SetProperty(property);
+  oneLatticeVolume->SetMapper(oneLatticeMapper);
+  renderer->AddVolume(oneLatticeVolume);
+  const int brightLevel = mapper->GetCompositeLightVolumeLevel();
+  oneLatticeMapper->SetCompositeDimLightVolumeLevel(brightLevel);
+  const std::string oneName = "soft shadows, every light level " + std::to_string(brightLevel);
+  const std::string oneBothName =
+    "occlusion + soft shadows, every light level " + std::to_string(brightLevel);
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Elevation(30.0);
   renderer->GetActiveCamera()->Zoom(1.3);
@@ -356,6 +369,7 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     bool Still = false;             // the camera kept from the row before
     bool OwnEffects = false;        // CompositeLayerEntryOcclusion off
     bool FinerLights = false;       // the light volumes a level finer than the default
+    bool OneLattice = false;        // dim lights' volumes on the bright ones' lattice
   };
   const int soft = vtkVarianceOcclusionParameters::ShadowSoft;
   const int scalar = vtkVarianceOcclusionParameters::CompositeScalarMoments;
@@ -374,6 +388,10 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     { "occlusion + soft shadows, still", false, true, soft, scalar, false, {}, false, false, true },
     { finerBothName.c_str(), false, true, soft, scalar, false, {}, false, false, false, false,
       true },
+    { oneName.c_str(), false, false, soft, scalar, false, {}, false, false, false, false, false,
+      true },
+    { oneBothName.c_str(), false, true, soft, scalar, false, {}, false, false, false, false, false,
+      true },
     { "occlusion, TF dragged", false, true, 0, scalar, true, {} },
     { "occlusion, opacity map", false, true, 0, opacityMap, false, {} },
     { "opacity map, TF dragged", false, true, 0, opacityMap, true, {} } };
@@ -382,6 +400,13 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     // No finer lattice than the default's: the rows would repeat theirs.
     modes.erase(
       std::remove_if(modes.begin(), modes.end(), [](const Mode& mode) { return mode.FinerLights; }),
+      modes.end());
+  }
+  if (lighting != Lighting::LightKit)
+  {
+    // One light, or lights of one luminance: the rows would repeat theirs.
+    modes.erase(
+      std::remove_if(modes.begin(), modes.end(), [](const Mode& mode) { return mode.OneLattice; }),
       modes.end());
   }
   if (volumetricShadows)
@@ -395,8 +420,11 @@ void MeasureComposite(vtkRenderWindow* window, const std::string& name, vtkImage
     const bool opacity = mode.Model == opacityMap;
     stockVolume->SetVisibility(mode.Stock && !mode.VolumetricShadows);
     shadowVolume->SetVisibility(mode.VolumetricShadows);
-    volume->SetVisibility(
-      ours && !mode.Dragged && !opacity && !mode.OwnEffects && !mode.FinerLights);
+    volume->SetVisibility(ours && !mode.Dragged && !opacity && !mode.OwnEffects &&
+      !mode.FinerLights && !mode.OneLattice);
+    oneLatticeVolume->SetVisibility(mode.OneLattice);
+    oneLatticeMapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);
+    oneLatticeMapper->GetOcclusionParameters()->SetShadowMode(mode.Shadow);
     ownEffectsVolume->SetVisibility(mode.OwnEffects);
     finerLightsVolume->SetVisibility(mode.FinerLights);
     finerLightsMapper->GetOcclusionParameters()->SetAmbientOcclusion(mode.Occlusion);

@@ -4,8 +4,8 @@
 
 // One z-slice (uniform vo_slice) of a texture of
 // vtkVarianceOcclusionLightVolume: each fragment is a voxel of a map
-// level's lattice (CompositeLightVolumeLevel), and gets the soft shadow
-// (vo_softShadow, section 4.3) of four lights, from vo_firstLight on, that
+// level's lattice, and gets the soft shadow (vo_softShadow, section 4.3)
+// of up to four lights (vo_volumeLights, -1 for none) that
 // a composite sample there would march, with the ray caster's own shared
 // steps, which vtkVarianceOcclusionLatticePass inserts at the tag. The march starts at
 // the voxel: a sample's own start, one voxel out along its normal, lies
@@ -19,7 +19,7 @@ in vec2 texCoord;
 
 //VO::SharedSteps
 
-uniform int vo_firstLight;
+uniform int vo_volumeLights[4];
 // The voxels a drawn sample may read (vtkVarianceOcclusionVisibleLattice);
 // the others, mostly air, whose march would cross the whole volume, hold 0.
 uniform int vo_masked;
@@ -45,8 +45,8 @@ void main()
   vec4 shadows = vec4(0.0);
   for (int k = 0; k < 4; ++k)
   {
-    int light = vo_firstLight + k;
-    if (light < vo_numberOfLights)
+    int light = vo_volumeLights[k];
+    if (light >= 0 && light < vo_numberOfLights)
     {
       float reach;
       vec3 toLight = vo_towardLight(light, p, reach);

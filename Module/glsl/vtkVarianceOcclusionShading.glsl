@@ -100,6 +100,20 @@ float vo_lightWeight(int light, vec3 p, vec3 facing, vec3 toLight)
 
 #if VO_COMPOSITE_SHADOW_VOLUMES > 0
 uniform sampler3D vo_lightVolumes[VO_COMPOSITE_SHADOW_VOLUMES];
+// Where each light's shadow lies: 4 times its texture plus its channel.
+uniform int vo_lightVolumeSlot[VO_MAXIMUM_LIGHTS];
+
+// Where a sample at p, of outward normal n, reads a light volume on the
+// lattice of the given level. The voxels within a lattice spacing under
+// the surface lie inside the material and are shadowed by it, and a
+// coarser lattice's trilinear read reaches further under: the read moves
+// out by the spacing beyond level 0's (sigma_l - sigma_0), so that it
+// takes no more of them than level 0's lattice would (docs/dvr.md).
+vec3 vo_lightVolumePosition(vec3 p, vec3 n, int level)
+{
+  float outward = max(vo_levelSigma[level] - vo_levelSigma[0], 0.0);
+  return (vo_levelMatrix[level] * vec4(p + outward * n, 1.0)).xyz;
+}
 #endif
 
 // Step 6: the lights' visibility, 1 where unshadowed, weighted by what each
@@ -114,7 +128,6 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
   // Four lights' soft shadows per texture, precomputed on the lattice of
   // a level (vtkVarianceOcclusionLightVolume), which shares its matrix.
   vec4 volumeShadows[VO_COMPOSITE_SHADOW_VOLUMES];
-  vec3 latticePosition = (vo_levelMatrix[VO_LIGHT_VOLUME_LEVEL] * vec4(p, 1.0)).xyz;
   //VO::LightVolumes
 #endif
   for (int light = 0; light < vo_numberOfLights; ++light)
@@ -128,7 +141,8 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
     // the soft shadow from the light volumes; the isosurface shader chooses
     // by the uniform, so that a mode switch needs no shader build.
 #if VO_COMPOSITE_SHADOW_VOLUMES > 0
-    shadow = volumeShadows[light / 4][light - 4 * (light / 4)];
+    int slot = vo_lightVolumeSlot[light];
+    shadow = volumeShadows[slot / 4][slot - 4 * (slot / 4)];
 #elif VO_COMPOSITE_SHADOWS == VO_SHADOW_HARD
     shadow = vo_hardShadow(origin, toLight, reach, iso);
 #elif VO_COMPOSITE_SHADOWS == VO_SHADOW_SOFT

@@ -98,7 +98,8 @@ parameters = vo.vtkVarianceOcclusionParameters()
 expected = sorted({m[3:] for m in dir(parameters)
                    if m.startswith("Set") and hasattr(parameters, "Get" + m[3:])}
                   | {"OutputMode", "MapBuildMode", "PrecomputeCompositeOcclusion",
-                     "PrecomputeCompositeShadows", "CompositeLightVolumeLevel"})
+                     "PrecomputeCompositeShadows", "CompositeLightVolumeLevel",
+                     "CompositeDimLightVolumeLevel"})
 # Setters of the form SetXToY are shortcuts of SetX, and the debug/global
 # flags of vtkObject are not parameters.
 expected = [p for p in expected

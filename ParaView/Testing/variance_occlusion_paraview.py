@@ -61,6 +61,7 @@ NON_DEFAULTS = {
     "VarianceOcclusionPrecomputeCompositeOcclusion": 0,
     "VarianceOcclusionPrecomputeCompositeShadows": 0,
     "VarianceOcclusionCompositeLightVolumeLevel": 0,
+    "VarianceOcclusionCompositeDimLightVolumeLevel": 1,
 }
 
 

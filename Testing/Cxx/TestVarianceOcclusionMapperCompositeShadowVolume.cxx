@@ -27,15 +27,22 @@
 // midpoint estimator (vo_pyramidOcclusion blends the moments).
 //
 // Both light-volume lattices are checked (CompositeLightVolumeLevel 0 and
-// 1, the default).
+// 1, the default), and a dim light's (under half the bright light's
+// luminance) on level 2's (CompositeDimLightVolumeLevel), beside a bright
+// one.
 //
 // The picture. The shadow-only output (OutputShadowOnly) of the synthetic
-// scene with light volumes against the per-sample march: the volume holds
-// the same march at level 1's voxels (four data voxels apart) from the voxel
-// itself, where a sample starts one voxel out along its normal, and a
-// sample interpolates it. Mean |difference| at most 0.02 and at most 5% of
-// the pixels off by more than 0.1, as for the precomputed occlusion
-// (TestVarianceOcclusionMapperCompositeReference).
+// scene with light volumes against the per-sample march, under a key light
+// and under vtkLightKit (four of whose five lights are dim, on level 2's
+// lattice): the volume holds the same march at level 1's voxels (four
+// data voxels apart) from the voxel itself, where a sample starts one
+// voxel out along its normal, and a sample interpolates it. Mean
+// |difference| at most 0.02 and at most 5% of the pixels off by more than
+// 0.1, as for the precomputed occlusion
+// (TestVarianceOcclusionMapperCompositeReference). Shadow only, every
+// light's visibility counts alike, the dim ones' too. A correct picture
+// shows the scene's shells grey on black, darker where they lie in each
+// other's shadow.
 //
 // The rules: a light fixed in the scene survives camera moves; a camera
 // light rebuilds on each; the colors never rebuild; a moved threshold and
@@ -55,6 +62,7 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkLightKit.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -216,6 +224,59 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   }
   check(std::abs(levelSpacing[1] - 2.0 * levelSpacing[0]) <= 1e-9 * levelSpacing[1],
     "level 1's lattice is twice as coarse");
+
+  // A dim light (under half the bright one's luminance) straight up,
+  // beside the bright one straight down: its volume is on level 2's lattice
+  // (CompositeDimLightVolumeLevel) and follows the same analytic march;
+  // with the dim level set to 1 it shares the bright light's lattice.
+  light->SetPosition(0.0, 0.0, -10.0);
+  vtkNew<vtkLight> dimLight;
+  dimLight->SetLightTypeToSceneLight();
+  dimLight->PositionalOff();
+  dimLight->SetFocalPoint(0.0, 0.0, 0.0);
+  dimLight->SetPosition(0.0, 0.0, 10.0);
+  dimLight->SetIntensity(0.3);
+  renderer->AddLight(dimLight);
+  window->Render();
+  {
+    vtkImageData* bright = mapper->GetCompositeShadowVolume(0);
+    const double brightSpacing = bright ? bright->GetSpacing()[2] : 0.0;
+    vtkImageData* dim = mapper->GetCompositeShadowVolume(1);
+    vtkDataArray* shadow = dim ? dim->GetPointData()->GetArray("Shadow") : nullptr;
+    const vtkVarianceOcclusionTest::LatticeColumn column(dim);
+    double worst = 0.0;
+    int checked = 0;
+    for (int k = 0; shadow && k < column.Size(); ++k)
+    {
+      if (!column.Read(k, halfSpace))
+      {
+        continue;
+      }
+      double expected = 0.0;
+      AnalyticShadow(map, column.Z(k), 1.0, planeZ, start, step, parameters->GetShadowLightSize(),
+        textureLow, textureHigh, expected);
+      const double value = shadow->GetComponent(column.Voxel(k), 0);
+      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
+      ++checked;
+      std::printf(
+        "  dim light up, z %+.3f: volume %.4f, analytic %.4f\n", column.Z(k), value, expected);
+    }
+    const double dimSpacing = dim ? column.Spacing[2] : 0.0;
+    std::printf("dim light on level 2: spacing %.4f (bright light's %.4f), worst |volume - "
+                "analytic| %.4f over %d voxels\n",
+      dimSpacing, brightSpacing, worst, checked);
+    check(std::abs(brightSpacing - levelSpacing[1]) <= 1e-9 * levelSpacing[1] &&
+        std::abs(dimSpacing - 2.0 * levelSpacing[1]) <= 1e-9 * levelSpacing[1],
+      "the dim light's volume is on level 2's lattice, the bright one's on level 1's");
+    check(checked >= 2 && worst <= 0.01, "the dim light's volume equals the analytic half-space");
+    mapper->SetCompositeDimLightVolumeLevel(1);
+    window->Render();
+    dim = mapper->GetCompositeShadowVolume(1);
+    check(dim && std::abs(dim->GetSpacing()[2] - levelSpacing[1]) <= 1e-9 * levelSpacing[1],
+      "CompositeDimLightVolumeLevel 1 puts it on level 1's lattice");
+    mapper->SetCompositeDimLightVolumeLevel(2);
+  }
+  renderer->RemoveLight(dimLight);
   light->SetPosition(0.0, 0.0, -10.0);
   window->Render();
 
@@ -284,31 +345,42 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   sceneWindow->SetMultiSamples(0);
   sceneWindow->AddRenderer(sceneRenderer);
   vtkVarianceOcclusionTest::SetSceneCamera(sceneRenderer);
-  std::vector<unsigned char> pictures[2];
-  for (const bool precomputed : { false, true })
+  // The key light alone, then ParaView's light kit, whose fill, back and
+  // head lights are dim: their volumes are on level 2's lattice.
+  for (const bool kit : { false, true })
   {
-    sceneMapper->SetPrecomputeCompositeShadows(precomputed);
-    pictures[precomputed] = vtkVarianceOcclusionTest::RenderAndRead(sceneWindow);
-    check(sceneMapper->GetCompositeShadowsPrecomputed() == precomputed,
-      precomputed ? "the scene reads its light volume" : "the scene marches per sample");
+    if (kit)
+    {
+      sceneRenderer->RemoveAllLights();
+      vtkNew<vtkLightKit> lightKit;
+      lightKit->AddLightsToRenderer(sceneRenderer);
+    }
+    std::vector<unsigned char> pictures[2];
+    for (const bool precomputed : { false, true })
+    {
+      sceneMapper->SetPrecomputeCompositeShadows(precomputed);
+      pictures[precomputed] = vtkVarianceOcclusionTest::RenderAndRead(sceneWindow);
+      check(sceneMapper->GetCompositeShadowsPrecomputed() == precomputed,
+        precomputed ? "the scene reads its light volumes" : "the scene marches per sample");
+    }
+    double sum = 0.0, drawn = 0.0;
+    size_t off = 0;
+    const size_t pixels = pictures[0].size() / 3;
+    for (size_t p = 0; p < pixels && pictures[1].size() == pictures[0].size(); ++p)
+    {
+      const double perSample = pictures[0][3 * p] / 255.0;
+      const double difference = std::abs(pictures[1][3 * p] / 255.0 - perSample);
+      sum += difference;
+      off += !(difference <= 0.1) ? 1 : 0;
+      drawn += perSample > 0.02 ? 1.0 : 0.0;
+    }
+    const double mean = pixels ? sum / pixels : std::nan("");
+    const double offShare = pixels ? double(off) / pixels : std::nan("");
+    std::printf("scene, %s, shadow only: mean |volumes - per sample| %.4f, %.2f%% of pixels off "
+                "by > 0.1, %.0f pixels drawn\n",
+      kit ? "light kit" : "key light", mean, 100.0 * offShare, drawn);
+    check(mean <= 0.02 && offShare <= 0.05 && drawn >= 0.15 * pixels,
+      "the light volumes draw the per-sample shadows");
   }
-  double sum = 0.0, drawn = 0.0;
-  size_t off = 0;
-  const size_t pixels = pictures[0].size() / 3;
-  for (size_t p = 0; p < pixels && pictures[1].size() == pictures[0].size(); ++p)
-  {
-    const double perSample = pictures[0][3 * p] / 255.0;
-    const double difference = std::abs(pictures[1][3 * p] / 255.0 - perSample);
-    sum += difference;
-    off += !(difference <= 0.1) ? 1 : 0;
-    drawn += perSample > 0.02 ? 1.0 : 0.0;
-  }
-  const double mean = pixels ? sum / pixels : std::nan("");
-  const double offShare = pixels ? double(off) / pixels : std::nan("");
-  std::printf("scene, shadow only: mean |volumes - per sample| %.4f, %.2f%% of pixels off by "
-              "> 0.1, %.0f pixels drawn\n",
-    mean, 100.0 * offShare, drawn);
-  check(mean <= 0.02 && offShare <= 0.05 && drawn >= 0.15 * pixels,
-    "the light volumes draw the per-sample shadows");
   return ok ? 0 : 1;
 }

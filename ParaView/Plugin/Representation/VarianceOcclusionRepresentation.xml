@@ -303,6 +303,15 @@
           <Documentation>Composite blend mode, precomputed soft shadows: the map level whose lattice the light volumes are built on, 0 (the finest) or 1 (twice as coarse along each axis: a rebuild, on every camera move for camera lights, marches an eighth as many voxels). Default: 1.</Documentation>
         </IntVectorProperty>
 
+        <IntVectorProperty name="VarianceOcclusionCompositeDimLightVolumeLevel"
+            label="Composite Dim Light Volume Level"
+            command="SetVarianceOcclusionCompositeDimLightVolumeLevel"
+            number_of_elements="1"
+            default_values="2" panel_visibility="advanced">
+          <IntRangeDomain name="range" min="0" max="2" />
+          <Documentation>Composite blend mode, precomputed soft shadows: the map level whose lattice the light volumes of dim lights are built on, 0 to 2. A light is dim under half the brightest light's luminance, as the light kit's fill, back and head lights are; its shadow weighs as little in the lit color, and its rebuild on a camera move marches an eighth as many voxels per level. Default: 2.</Documentation>
+        </IntVectorProperty>
+
         <IntVectorProperty name="VarianceOcclusionCompositeOcclusionModel"
             label="Composite Occlusion Model"
             command="SetVarianceOcclusionCompositeOcclusionModel"
@@ -447,6 +456,7 @@
             <Property name="VarianceOcclusionPrecomputeCompositeOcclusion" />
             <Property name="VarianceOcclusionPrecomputeCompositeShadows" />
             <Property name="VarianceOcclusionCompositeLightVolumeLevel" />
+            <Property name="VarianceOcclusionCompositeDimLightVolumeLevel" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                   property="Representation" value="Variance Occlusion Volume" />

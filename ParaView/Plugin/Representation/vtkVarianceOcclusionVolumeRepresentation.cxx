@@ -124,6 +124,13 @@ void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionCompositeLigh
 }
 
 //------------------------------------------------------------------------------
+void vtkVarianceOcclusionVolumeRepresentation::SetVarianceOcclusionCompositeDimLightVolumeLevel(
+  int level)
+{
+  this->GetVarianceOcclusionMapper()->SetCompositeDimLightVolumeLevel(level);
+}
+
+//------------------------------------------------------------------------------
 void vtkVarianceOcclusionVolumeRepresentation::SetGlobalIlluminationReach(float value)
 {
   this->GetVarianceOcclusionMapper()->SetGlobalIlluminationReach(value);

@@ -88,14 +88,15 @@ public:
   /**
    * The mapper's OutputMode (vtkVarianceOcclusionVolumeMapper::OutputModes:
    * shaded, occlusion only, shadow only), MapBuildMode (automatic, CPU,
-   * GPU), PrecomputeCompositeOcclusion, PrecomputeCompositeShadows and
-   * CompositeLightVolumeLevel.
+   * GPU), PrecomputeCompositeOcclusion, PrecomputeCompositeShadows,
+   * CompositeLightVolumeLevel and CompositeDimLightVolumeLevel.
    */
   void SetVarianceOcclusionOutputMode(int mode);
   void SetVarianceOcclusionMapBuildMode(int mode);
   void SetVarianceOcclusionPrecomputeCompositeOcclusion(bool precompute);
   void SetVarianceOcclusionPrecomputeCompositeShadows(bool precompute);
   void SetVarianceOcclusionCompositeLightVolumeLevel(int level);
+  void SetVarianceOcclusionCompositeDimLightVolumeLevel(int level);
   ///@}
 
   ///@{
