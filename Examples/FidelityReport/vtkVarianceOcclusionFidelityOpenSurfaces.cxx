@@ -188,6 +188,18 @@ std::vector<Candidate> Candidates()
       { p->SetCompositeThresholdMode(Parameters::CompositeThresholdSampleValue); } },
     { "model OpacityMap",
       [](Parameters* p) { p->SetCompositeOcclusionModel(Parameters::CompositeOpacityMap); } },
+    // Less occlusion everywhere: brighter open surfaces, and occluded ones.
+    { "occlusion strength 0.7", [](Parameters* p) { p->SetOcclusionStrength(0.7); } },
+    { "estimator midpoint",
+      [](Parameters* p) { p->SetOcclusionEstimator(Parameters::EstimatorFourMomentMidpoint); } },
+    { "estimator Chebyshev",
+      [](Parameters* p) { p->SetOcclusionEstimator(Parameters::EstimatorChebyshev); } },
+    { "midpoint, level 0.75",
+      [](Parameters* p)
+      {
+        p->SetOcclusionEstimator(Parameters::EstimatorFourMomentMidpoint);
+        p->SetCompositeOpacityLevel(0.75);
+      } },
   };
 }
 
