@@ -56,7 +56,8 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
   s.insert(s.end(), sources.LatticeOrigin, sources.LatticeOrigin + 3);
   // The textures: each lattice's lights, four at a time.
   std::vector<LightTexture> textures;
-  int placed = 0;
+  std::vector<int> placed(static_cast<size_t>(std::max(u.NumberOfLights, 0)), 0);
+  bool valid = true;
   for (const Lattice& lattice : lattices)
   {
     const size_t voxels =
@@ -74,18 +75,21 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
       std::copy_n(lattice.Spacing, 3, texture.Spacing);
       for (size_t k = 0; k < 4 && first + k < lattice.Lights.size(); ++k)
       {
-        texture.Lights[k] = lattice.Lights[first + k];
-        ++placed;
+        const int light = lattice.Lights[first + k];
+        texture.Lights[k] = light;
+        valid = valid && light >= 0 && light < u.NumberOfLights && ++placed[light] == 1;
       }
       textures.push_back(texture);
     }
   }
-  if (placed != u.NumberOfLights ||
+  valid = valid && std::count(placed.begin(), placed.end(), 1) == u.NumberOfLights;
+  if (!valid ||
     static_cast<int>(textures.size()) > vtkVarianceOcclusionFrameUniforms::MaximumLightVolumes)
   {
-    vtkErrorMacro("The light volumes' lattices hold " << placed << " lights in " << textures.size()
-                                                      << " textures for the frame's "
-                                                      << u.NumberOfLights << ".");
+    vtkErrorMacro("The light volumes' lattices must hold each of the frame's "
+      << u.NumberOfLights << " lights once, in at most "
+      << vtkVarianceOcclusionFrameUniforms::MaximumLightVolumes << " textures (" << textures.size()
+      << ").");
     return false;
   }
   bool current =
@@ -114,7 +118,10 @@ bool vtkVarianceOcclusionLightVolume::Update(const Frame& u,
     for (const LatticeMask& kept : this->Masks)
     {
       if (kept.Level == lattice.Level && kept.Version == lattice.Version && kept.Texture &&
-        kept.Texture->GetHandle() != 0 && kept.Texture->GetContext() == window)
+        kept.Texture->GetHandle() != 0 && kept.Texture->GetContext() == window &&
+        static_cast<int>(kept.Texture->GetWidth()) == dims[0] &&
+        static_cast<int>(kept.Texture->GetHeight()) == dims[1] &&
+        static_cast<int>(kept.Texture->GetDepth()) == dims[2])
       {
         masks[g] = kept;
       }

@@ -200,17 +200,17 @@ const std::vector<unsigned char>& vtkVarianceOcclusionVisibleLattice::Update(vtk
 //------------------------------------------------------------------------------
 std::vector<unsigned char> vtkVarianceOcclusionVisibleLattice::Coarsen(
   const std::vector<unsigned char>& mask, const int dimensions[3], const int coarseDimensions[3],
-  int factor)
+  int factor, double margin)
 {
   const size_t coarseVoxels =
     static_cast<size_t>(coarseDimensions[0]) * coarseDimensions[1] * coarseDimensions[2];
   std::vector<unsigned char> coarse(coarseVoxels, 0);
-  // A sample within one fine spacing of fine voxel f lies in the coarse
-  // cells over [f - 1, f + 1] / factor, and reads their corners.
-  const auto range = [factor](int f, int n, int& low, int& high)
+  // A read within margin fine spacings of fine voxel f lies in the coarse
+  // cells over [f - margin, f + margin] / factor, and takes their corners.
+  const auto range = [factor, margin](int f, int n, int& low, int& high)
   {
-    low = std::max(0, static_cast<int>(std::floor((f - 1.0) / factor)));
-    high = std::min(n - 1, static_cast<int>(std::ceil((f + 1.0) / factor)));
+    low = std::max(0, static_cast<int>(std::floor((f - margin) / factor)));
+    high = std::min(n - 1, static_cast<int>(std::ceil((f + margin) / factor)));
   };
   for (int k = 0; k < dimensions[2]; ++k)
   {

@@ -48,12 +48,13 @@ public:
 
   /**
    * The mask, for a lattice with the same origin and @a factor times the
-   * spacing (@a coarseDimensions voxels), of the voxels that a sample
-   * near a voxel of @a mask (within one of its spacings) may read: those
-   * of the coarse cells around it.
+   * spacing (@a coarseDimensions voxels), of the voxels that a read near
+   * a voxel of @a mask (within @a margin of its spacings: 1 for a sample
+   * there, more for a read moved out from it) may take: those of the
+   * coarse cells around it.
    */
   static std::vector<unsigned char> Coarsen(const std::vector<unsigned char>& mask,
-    const int dimensions[3], const int coarseDimensions[3], int factor);
+    const int dimensions[3], const int coarseDimensions[3], int factor, double margin = 1.0);
 
 private:
   std::vector<float> Low, High;

@@ -143,14 +143,16 @@ public:
   vtkNew<vtkVarianceOcclusionLightVolume> LightVolume;
   int LightVolumeTextures = 0;
   // The level whose lattice each texture is on, and per level above 0 its
-  // mask of the voxels a drawn sample may read, made from the level 0
-  // mask's change count Version on a lattice of Dimensions.
+  // mask of the voxels a drawn sample's read may take, made from the level
+  // 0 mask's change count Version on a lattice of Dimensions.
   std::vector<int> LightVolumeLevels;
   struct CoarseMask
   {
     std::vector<unsigned char> Visible;
     int Version = -1;
+    double Margin = 0.0; // in level 0 spacings
     int Dimensions[3] = { 0, 0, 0 };
+    int Revision = 0; // counts the masks made, the light volumes' version of it
   };
   CoarseMask CoarseVisible[vtkVarianceOcclusionVolumeMapper::MaximumLightVolumeLevel + 1];
   // The lattice voxels a drawn sample may read: the occlusion volume
@@ -1711,22 +1713,37 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
       lattice.Version = changes;
       if (visible && level > 0)
       {
+        // A sample reads the level's lattice moved out by sigma_l - sigma_0
+        // (vo_lightVolumePosition): that many level 0 spacings more.
+        const double finest = std::min(
+          { sources.LatticeSpacing[0], sources.LatticeSpacing[1], sources.LatticeSpacing[2] });
+        const double margin = 1.0 +
+          std::ceil(std::max(0.0, static_cast<double>(u.LevelSigma[level] - u.LevelSigma[0])) /
+            std::max(finest, 1e-30));
         vtkInternals::CoarseMask& coarse = in.CoarseVisible[level];
-        if (coarse.Version != changes ||
+        if (coarse.Version != changes || coarse.Margin != margin ||
           !std::equal(lattice.Dimensions, lattice.Dimensions + 3, coarse.Dimensions))
         {
           coarse.Visible = vtkVarianceOcclusionVisibleLattice::Coarsen(
-            *visible, lattice0, lattice.Dimensions, 1 << level);
+            *visible, lattice0, lattice.Dimensions, 1 << level, margin);
           coarse.Version = changes;
+          coarse.Margin = margin;
           std::copy_n(lattice.Dimensions, 3, coarse.Dimensions);
+          ++coarse.Revision;
         }
         lattice.Visible = &coarse.Visible;
+        lattice.Version = coarse.Revision;
       }
       lattices.push_back(lattice);
       found = lattices.end() - 1;
     }
     found->Lights.push_back(l);
   }
+  // In the order of their levels, so that which light comes first does not
+  // change the shader.
+  std::sort(lattices.begin(), lattices.end(),
+    [](const vtkVarianceOcclusionLightVolume::Lattice& a,
+      const vtkVarianceOcclusionLightVolume::Lattice& b) { return a.Level < b.Level; });
   if (in.LightVolume->Update(u, sources, lattices, in.ActiveMap, build, window))
   {
     in.LightVolumeTextures = in.LightVolume->GetNumberOfTextures();

@@ -125,8 +125,9 @@ float vo_visibility(vec3 p, vec3 n, vec3 facing, float iso, float threshold,
   float weights = 0.0;
   meanVisibility = 0.0;
 #if VO_COMPOSITE_SHADOW_VOLUMES > 0
-  // Four lights' soft shadows per texture, precomputed on the lattice of
-  // a level (vtkVarianceOcclusionLightVolume), which shares its matrix.
+  // Four lights' soft shadows per texture, each texture precomputed on the
+  // lattice of a level (vtkVarianceOcclusionLightVolume) and read through
+  // that level's matrix.
   vec4 volumeShadows[VO_COMPOSITE_SHADOW_VOLUMES];
   //VO::LightVolumes
 #endif

@@ -17,7 +17,10 @@
 // until it leaves the texture or reaches 0.999. Written here on the
 // analytic map values, not on the shipped estimator or pyramid code.
 // Voxels whose neighbourhood holds only empty space, which no drawn sample
-// reads, get no march and must hold 0.
+// reads, get no march and must hold 0; on a coarse lattice a sample's read
+// moves out by sigma_l - sigma_0 (vo_lightVolumePosition), and the voxels
+// it takes there must be marched (they are checked against the march),
+// those a lattice spacing beyond must not.
 // Tolerance 0.01: the map's step-response bound (the volume is stored as
 // half floats, 5e-4 at 1). A march from 1.5 times the start fails it
 // (checked). The light size and the march's steps do not show here (light
@@ -174,6 +177,15 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   // Both lattices (CompositeLightVolumeLevel): level 0's, and level 1's,
   // with half as many voxels along z.
   double levelSpacing[2] = { 0.0, 0.0 };
+  // A sample reads level l's light volume moved out by sigma_l - sigma_0
+  // (vo_lightVolumePosition), in whole level 0 spacings for the mask.
+  const auto reach = [&](int level)
+  {
+    const double h0 = levelSpacing[0];
+    return level == 0 || !(h0 > 0.0)
+      ? 0.0
+      : h0 * std::ceil((map->GetLevelSigma(level) - sigma0) / h0 - 1e-9);
+  };
   for (const int level : { 0, 1 })
   {
     mapper->SetCompositeLightVolumeLevel(level);
@@ -194,11 +206,16 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       {
         const double z = column.Z(k);
         const double value = shadow->GetComponent(column.Voxel(k), 0);
-        // What no drawn sample reads gets no march.
-        if (!column.Read(k, halfSpace))
+        // What a read takes is marched (checked against the march below);
+        // what none takes, a coarse lattice's rounding of the mask aside
+        // (one of its spacings), gets no march.
+        if (!column.Read(k, halfSpace, reach(level)))
         {
-          skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
-          ++empty;
+          if (!column.Read(k, halfSpace, reach(level) + (level > 0 ? column.Spacing[2] : 0.0)))
+          {
+            skipped = vtkVarianceOcclusionTest::Worse(skipped, std::abs(value));
+            ++empty;
+          }
           continue;
         }
         double expected = 0.0, later = 0.0;
@@ -248,7 +265,7 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
     int checked = 0;
     for (int k = 0; shadow && k < column.Size(); ++k)
     {
-      if (!column.Read(k, halfSpace))
+      if (!column.Read(k, halfSpace, reach(2)))
       {
         continue;
       }
@@ -277,7 +294,6 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
     mapper->SetCompositeDimLightVolumeLevel(2);
   }
   renderer->RemoveLight(dimLight);
-  light->SetPosition(0.0, 0.0, -10.0);
   window->Render();
 
   // The rules.

@@ -94,10 +94,11 @@ struct LatticeColumn
       this->Dims[0] / 2;
   }
   /// Whether a drawn sample may read voxel k: within a lattice spacing of
-  /// the filled data (past that, only air).
-  bool Read(int k, const CompositeHalfSpace& halfSpace) const
+  /// the filled data (past that, only air), or, for a read moved out by
+  /// @a reach, that much further.
+  bool Read(int k, const CompositeHalfSpace& halfSpace, double reach = 0.0) const
   {
-    return this->Z(k) - this->Spacing[2] <= halfSpace.LastFilledZ();
+    return this->Z(k) - this->Spacing[2] - reach <= halfSpace.LastFilledZ();
   }
 };
 }
