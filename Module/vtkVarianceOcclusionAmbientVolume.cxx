@@ -313,16 +313,14 @@ struct Estimator
                       n, this->AzimuthCosine[k], this->AzimuthSine[k], this->U.NumberOfCones);
   }
 
+  /// Estimates for one sample.
   float Estimate(const glm::vec4& m, float t) const
   {
-    if (this->U.OpacityMap)
-    {
-      return glsl::vo_opacityMapFraction(
-        m.x, this->U.MapNormalization[0], this->U.MapNormalization[1]);
-    }
-    return this->U.Estimator == Parameters::EstimatorChebyshev
-      ? glsl::vo_chebyshevBound(glm::vec2(m), t, this->U.MinimumVariance, this->U.VarianceNoise)
-      : glsl::vo_fourMomentEstimate(m, t, this->U.MomentBias, this->U.EstimatorBlend);
+    Samples one;
+    one.Moments[0] = m;
+    float fraction = 0.0f;
+    this->Estimates(one, 1, t, &fraction);
+    return fraction;
   }
 
   float AlongPath(float fraction, const glm::vec4& m, float length) const

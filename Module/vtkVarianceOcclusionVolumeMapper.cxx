@@ -1679,19 +1679,20 @@ void vtkVarianceOcclusionVolumeMapper::UpdateCompositeShadowVolume(
   }
   const int brightLevel = std::min(this->CompositeLightVolumeLevel, u.NumberOfLevels - 1);
   int dimLevel = std::min(this->CompositeDimLightVolumeLevel, u.NumberOfLevels - 1);
-  int dim = 0;
+  std::vector<bool> dim(static_cast<size_t>(u.NumberOfLights));
   for (int l = 0; l < u.NumberOfLights; ++l)
   {
-    dim += u.LightLuminance[l] < 0.5f * brightest ? 1 : 0;
+    dim[l] = u.LightLuminance[l] < 0.5f * brightest;
   }
-  if ((dim + 3) / 4 + (u.NumberOfLights - dim + 3) / 4 > Frame::MaximumLightVolumes)
+  const int dimLights = static_cast<int>(std::count(dim.begin(), dim.end(), true));
+  if ((dimLights + 3) / 4 + (u.NumberOfLights - dimLights + 3) / 4 > Frame::MaximumLightVolumes)
   {
     dimLevel = brightLevel; // two lattices would take more textures than the shader has
   }
   std::vector<vtkVarianceOcclusionLightVolume::Lattice> lattices;
   for (int l = 0; l < u.NumberOfLights; ++l)
   {
-    const int level = u.LightLuminance[l] < 0.5f * brightest ? dimLevel : brightLevel;
+    const int level = dim[l] ? dimLevel : brightLevel;
     auto found = std::find_if(lattices.begin(), lattices.end(),
       [level](const vtkVarianceOcclusionLightVolume::Lattice& lattice)
       { return lattice.Level == level; });
