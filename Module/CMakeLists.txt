@@ -18,6 +18,7 @@ set(sources
   vtkVarianceOcclusionVisibleLattice.cxx)
 set(private_headers
   vtkVarianceOcclusionAmbientVolume.h
+  vtkVarianceOcclusionAmbientVolumeKernel.inl
   vtkVarianceOcclusionFrameUniforms.h
   vtkVarianceOcclusionGPUMapBuilder.h
   vtkVarianceOcclusionLatticePass.h
@@ -62,8 +63,9 @@ vtk_module_find_package(PRIVATE CONFIG_MODE PACKAGE glm)
 vtk_module_link(VTK::RenderingVarianceOcclusion PRIVATE "$<BUILD_INTERFACE:glm::glm>")
 # The occlusion volume's CPU build estimates many moments at once in loops
 # without branches; without errno and trapping math (which change no result)
-# GCC and Clang vectorize them.
+# GCC and Clang vectorize them. Its baseline and AVX2 kernels give the same
+# floats only without fused multiply-adds, even under -march=native.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(vtkVarianceOcclusionAmbientVolume.cxx
-    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 endif ()

@@ -32,6 +32,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -44,6 +45,12 @@ vtkStandardNewMacro(vtkVarianceOcclusionAmbientVolume);
 #define VO_NOINLINE __attribute__((noinline))
 #else
 #define VO_NOINLINE
+#endif
+// GCC on x86 also builds the kernel for AVX2, chosen at run time.
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
+#define VO_AVX2_KERNEL 1
+#else
+#define VO_AVX2_KERNEL 0
 #endif
 
 namespace
@@ -133,373 +140,43 @@ struct Level
       (x[1] - this->Origin[1]) * this->InverseSpacing[1],
       (x[2] - this->Origin[2]) * this->InverseSpacing[2]);
   }
-
-  /// Trilinear, as GL's linear filter; the moments at x (on the index axes
-  /// of the level's origin and spacing).
-  glm::vec4 Sample(const glm::dvec3& x) const
-  {
-    glm::vec4 moments;
-    this->SampleAt(this->VoxelCoordinates(x), moments);
-    return moments;
-  }
-
-  /// The moments at voxel coordinates c, in float as GL reads them. Both
-  /// taps of a pair are read even at weight 0: the moments are finite.
-  /// Not inlined: its caller then keeps the taps' arithmetic in vectors.
-  VO_NOINLINE void SampleAt(const glm::vec3& c, glm::vec4& moments) const
-  {
-    // Beyond [-2, Dims] every tap is border, as at its ends: the padding.
-    // There truncation is the floor. In this order NaN goes to -2.
-    glm::vec3 clamped;
-    for (int a = 0; a < 3; ++a)
-    {
-      clamped[a] = std::max(-2.0f, std::min(c[a], this->Upper[a]));
-    }
-    const glm::ivec3 lower = glm::ivec3(clamped + 2.0f) - 2;
-    const glm::vec3 f = clamped - glm::vec3(lower);
-    // The eight taps from one base, as four pairs along x.
-    const size_t rowStride = this->RowStride;
-    const size_t sliceStride = this->SliceStride;
-    const glm::vec4* base = this->Moments.data() + this->Index(lower.x, lower.y, lower.z);
-    auto along = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + f * (b - a); };
-    const glm::vec4 x00 = along(base[0], base[1], f.x);
-    const glm::vec4 x10 = along(base[rowStride], base[rowStride + 1], f.x);
-    const glm::vec4 x01 = along(base[sliceStride], base[sliceStride + 1], f.x);
-    const glm::vec4 x11 =
-      along(base[sliceStride + rowStride], base[sliceStride + rowStride + 1], f.x);
-    moments = along(along(x00, x10, f.y), along(x01, x11, f.y), f.z);
-  }
 };
 
-/// The rendered scalars' component at continuous index coordinates,
-/// trilinear with the edges clamped, as VTK's volume texture reads it.
-/// Both taps of a pair are read even at weight 0, which relies on the
-/// mapper's finite copy of the scalars (ReplaceNonFiniteScalars).
-template <typename ArrayT>
-struct Field
+// The kernel once per instruction set. The pragma comes after every
+// header: what they define keeps the baseline's instructions wherever it is
+// not inlined, so that no shared inline function is left in AVX2 for
+// callers elsewhere.
+namespace baseline
 {
-  decltype(vtk::DataArrayValueRange(std::declval<ArrayT*>())) Values;
-  int Components;
-  int Component;
-  int Dims[3];
-
-  double Sample(const glm::dvec3& c) const
-  {
-    size_t index[3];
-    double f[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const double clamped = std::max(0.0, std::min(c[a], static_cast<double>(this->Dims[a] - 1)));
-      const int lower =
-        std::min(static_cast<int>(std::floor(clamped)), std::max(this->Dims[a] - 2, 0));
-      index[a] = static_cast<size_t>(lower);
-      f[a] = clamped - lower;
-    }
-    // The upper taps, one voxel on (none along an axis one voxel thick).
-    const size_t step[3] = { this->Dims[0] > 1 ? 1u : 0u,
-      this->Dims[1] > 1 ? static_cast<size_t>(this->Dims[0]) : 0u,
-      this->Dims[2] > 1 ? static_cast<size_t>(this->Dims[0]) * this->Dims[1] : 0u };
-    const size_t base =
-      (index[2] * this->Dims[1] + index[1]) * static_cast<size_t>(this->Dims[0]) + index[0];
-    auto value = [&](size_t t)
-    { return static_cast<double>(this->Values[t * this->Components + this->Component]); };
-    auto row = [&](size_t t) { return value(t) + f[0] * (value(t + step[0]) - value(t)); };
-    auto slice = [&](size_t t)
-    {
-      const double lower = row(t);
-      return lower + f[1] * (row(t + step[1]) - lower);
-    };
-    const double lower = slice(base);
-    return lower + f[2] * (slice(base + step[2]) - lower);
-  }
-};
-
-/// The occlusion of one voxel, as vtkVarianceOcclusionAmbient.glsl
-/// estimates it for a composite sample there.
-struct Estimator
+#include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
+}
+#if VO_AVX2_KERNEL
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2
 {
-  const Frame& U;
-  const std::vector<Level>& Levels;
-  const std::vector<float>* OpacityTable;
-  /// Per level, what does not depend on the voxel: the distance along a
-  /// cone.
-  float ConeDistance[Frame::MaximumLevels];
-  /// The share of the tangent plane at each cone's level sample, in the
-  /// order of Samples (cone by cone, level by level).
-  float PlaneShare[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones *
-    Frame::MaximumLevels] = {};
-  /// Per level, a cone's distance in that level's voxels along each axis.
-  glm::vec3 ConeStep[Frame::MaximumLevels];
-  /// Per ring cone, the cosine and sine of its azimuth.
-  float AzimuthCosine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
-  float AzimuthSine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
+#include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
+}
+#pragma GCC pop_options
+#endif
 
-  Estimator(const Frame& u, const std::vector<Level>& levels, const std::vector<float>* table)
-    : U(u)
-    , Levels(levels)
-    , OpacityTable(table)
-  {
-    const float ringCosine = glsl::vo_ringPolarCosine(u.NumberOfCones);
-    for (int i = 0; i < u.OcclusionLevels; ++i)
-    {
-      const float sigma = u.LevelSigma[i];
-      this->ConeDistance[i] = glsl::vo_coneDistance(u.NumberOfCones, sigma);
-      // Every ring axis of a unit normal makes vo_ringPolarCosine's angle with it.
-      const float central = glsl::vo_tangentPlaneShare(this->ConeDistance[i], sigma);
-      const float ring = glsl::vo_tangentPlaneShare(this->ConeDistance[i] * ringCosine, sigma);
-      for (int k = 0; k < u.NumberOfCones; ++k)
-      {
-        this->PlaneShare[k * u.OcclusionLevels + i] = k == 0 ? central : ring;
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        this->ConeStep[i][a] =
-          static_cast<float>(this->ConeDistance[i] * levels[i].InverseSpacing[a]);
-      }
-    }
-    for (int k = 1; k < u.NumberOfCones; ++k)
-    {
-      const float azimuth = glsl::vo_ringConeAzimuth(k, u.NumberOfCones);
-      this->AzimuthCosine[k] = glm::cos(azimuth);
-      this->AzimuthSine[k] = glm::sin(azimuth);
-    }
-  }
-
-  /// The moments read along every cone, cone by cone, level by level.
-  struct Samples
-  {
-    static constexpr int Size =
-      vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones * Frame::MaximumLevels;
-    glm::vec4 Moments[Size];
-  };
-
-  /// Estimate for each of the first @a n samples, in loops without branches
-  /// (compiled without errno and trapping math, so that they vectorize).
-  void Estimates(const Samples& m, int n, float t, float* fraction) const
-  {
-    if (this->U.OpacityMap)
-    {
-      for (int j = 0; j < n; ++j)
-      {
-        fraction[j] = glsl::vo_opacityMapFraction(
-          m.Moments[j].x, this->U.MapNormalization[0], this->U.MapNormalization[1]);
-      }
-    }
-    else if (this->U.Estimator == Parameters::EstimatorChebyshev)
-    {
-      const float minimumVariance = this->U.MinimumVariance;
-      const float noise = this->U.VarianceNoise;
-      for (int j = 0; j < n; ++j)
-      {
-        fraction[j] = glsl::vo_chebyshevBound(glm::vec2(m.Moments[j]), t, minimumVariance, noise);
-      }
-    }
-    else
-    {
-      const float bias = this->U.MomentBias;
-      const float blend = this->U.EstimatorBlend;
-      for (int j = 0; j < n; ++j)
-      {
-        fraction[j] = glsl::vo_fourMomentEstimate(m.Moments[j], t, bias, blend);
-      }
-    }
-  }
-
-  /// vo_coneAxis(n, k), with the ring's azimuths found once.
-  glm::vec3 ConeAxis(const glm::vec3& n, int k) const
-  {
-    return k == 0 ? n
-                  : glsl::vo_ringConeAxis(
-                      n, this->AzimuthCosine[k], this->AzimuthSine[k], this->U.NumberOfCones);
-  }
-
-  /// Estimates for one sample.
-  float Estimate(const glm::vec4& m, float t) const
-  {
-    Samples one;
-    one.Moments[0] = m;
-    float fraction = 0.0f;
-    this->Estimates(one, 1, t, &fraction);
-    return fraction;
-  }
-
-  float AlongPath(float fraction, const glm::vec4& m, float length) const
-  {
-    if (!this->U.OpacityMap)
-    {
-      return fraction;
-    }
-    const float meanSquare = glsl::vo_opacityMapMeanSquare(
-      glm::vec2(m), this->U.MapNormalization[0], this->U.MapNormalization[1]);
-    return glsl::vo_opacityPathOcclusion(fraction, meanSquare, length, this->U.OpacityUnitDistance);
-  }
-
-  /// The occlusion of the cones about the unit normal n from x; with @a
-  /// plane, less the share of the tangent plane filled by @a fill. Every
-  /// cone's levels are read first and estimated together: the estimates,
-  /// most of a voxel's cost, then vectorize.
-  float Cones(const glm::dvec3& x, const glm::vec3& n, float t, bool plane, float fill) const
-  {
-    const int count = this->U.NumberOfCones;
-    const int levels = this->U.OcclusionLevels;
-    const int samples = count * levels;
-    glm::vec3 axes[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones];
-    for (int k = 0; k < count; ++k)
-    {
-      axes[k] = this->ConeAxis(n, k);
-    }
-    Samples m;
-    for (int i = 0; i < levels; ++i)
-    {
-      const glm::vec3 centre = this->Levels[i].VoxelCoordinates(x);
-      for (int k = 0; k < count; ++k)
-      {
-        this->Levels[i].SampleAt(centre + axes[k] * this->ConeStep[i], m.Moments[k * levels + i]);
-      }
-    }
-    float fraction[Samples::Size];
-    this->Estimates(m, samples, t, fraction);
-    if (plane)
-    {
-      for (int j = 0; j < samples; ++j)
-      {
-        fraction[j] = glsl::vo_beyondPlaneShare(fraction[j], this->PlaneShare[j], fill);
-      }
-    }
-    float occlusion = 0.0f;
-    for (int k = 0; k < count; ++k)
-    {
-      float cone = 0.0f;
-      for (int i = 0; i < levels; ++i)
-      {
-        const int j = k * levels + i;
-        float f = fraction[j];
-        const float s = this->ConeDistance[i];
-        f = this->AlongPath(f, m.Moments[j], i == 0 ? s : 0.5f * s);
-        cone = glsl::vo_accumulateCone(cone, f);
-      }
-      occlusion += glsl::vo_coneWeight(k, count) * cone;
-    }
-    return occlusion;
-  }
-
-  float AlongNormal(const glm::dvec3& x, const glm::vec3& n, float t) const
-  {
-    const bool maximum = this->U.CombineMode == Parameters::CombineMaximum;
-    float combined = 0.0f;
-    int used = 0;
-    for (int i = 0; i < this->U.OcclusionLevels; ++i)
-    {
-      const float offset = this->U.OffsetScale * this->U.LevelSigma[i];
-      const glm::vec4 m = this->Levels[i].Sample(x + glm::dvec3(n) * static_cast<double>(offset));
-      const float o = this->AlongPath(this->Estimate(m, t), m, offset);
-      combined = glsl::vo_combineLevels(combined, o, maximum);
-      ++used;
-    }
-    return glsl::vo_combinedOcclusion(combined, used, maximum);
-  }
-
-  float Opacity(double value) const
-  {
-    const std::vector<float>& table = *this->OpacityTable;
-    const int n = static_cast<int>(table.size());
-    if (n == 0)
-    {
-      return 1.0f;
-    }
-    const double width =
-      std::max(static_cast<double>(this->U.ColorRange[1]) - this->U.ColorRange[0], 1e-30);
-    const double u = std::max(0.0, std::min(1.0, (value - this->U.ColorRange[0]) / width));
-    const double c = std::max(0.0, std::min(u * n - 0.5, n - 1.0));
-    const int i = std::min(static_cast<int>(c), n - 1);
-    const int j = std::min(i + 1, n - 1);
-    const double f = c - i;
-    return static_cast<float>((1.0 - f) * table[i] + f * table[j]);
-  }
-
-  /// @a gradient is along the unrotated frame's axes, the frame the cones'
-  /// ring is laid out in.
-  float Voxel(const glm::dvec3& x, double value, const glm::dvec3& gradient) const
-  {
-    const double thresholdValue =
-      this->U.CompositeThresholdMode == Parameters::CompositeThresholdSampleValue
-      ? value
-      : static_cast<double>(this->U.CompositeThreshold);
-    const float t = static_cast<float>(
-      (thresholdValue - this->U.MapNormalization[0]) * this->U.MapNormalization[1]);
-    const double length = glm::length(gradient);
-    const bool cones = this->U.Sampling == Parameters::SamplingCones;
-    if (!(length > 1e-12))
-    {
-      // No surface here: the whole sphere, as two hemispheres.
-      const glm::vec3 up(0.0f, 0.0f, 1.0f);
-      return cones
-        ? 0.5f * (this->Cones(x, up, t, false, 1.0f) + this->Cones(x, -up, t, false, 1.0f))
-        : 0.5f * (this->AlongNormal(x, up, t) + this->AlongNormal(x, -up, t));
-    }
-    const glm::vec3 n = glm::vec3(-gradient / length);
-    if (!cones)
-    {
-      return this->AlongNormal(x, n, t);
-    }
-    const float fill = this->U.OpacityMap ? this->Opacity(value) : 1.0f;
-    return this->Cones(x, n, t, true, fill);
-  }
-};
-
-/// The occlusion of the lattice voxels wanted and not computed yet.
-struct BuildWorker
+/// Computes the wanted voxels not computed yet, with one instruction set's
+/// estimator and worker.
+template <typename EstimatorT, typename WorkerT>
+void BuildVoxels(const Frame& u, const std::vector<Level>& levels,
+  const std::vector<float>* opacityTable, vtkDataArray* scalars, vtkImageData* field, int component,
+  const unsigned char* wanted, unsigned char* computed, float* out)
 {
-  template <typename ArrayT>
-  void operator()(ArrayT* array, const Estimator& estimator, vtkImageData* field, int component,
-    const Level& lattice, const unsigned char* wanted, unsigned char* computed, float* out)
+  const EstimatorT estimator(u, levels, opacityTable);
+  WorkerT worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(
+        scalars, worker, estimator, field, component, levels[0], wanted, computed, out))
   {
-    Field<ArrayT> f{ vtk::DataArrayValueRange(array), array->GetNumberOfComponents(), component,
-      { 0, 0, 0 } };
-    field->GetDimensions(f.Dims);
-    double origin[3], spacing[3];
-    field->GetOrigin(origin);
-    field->GetSpacing(spacing);
-    const int nx = lattice.Dims[0], ny = lattice.Dims[1], nz = lattice.Dims[2];
-    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType row = begin; row < end; ++row)
-        {
-          const int j = static_cast<int>(row % ny);
-          const int k = static_cast<int>(row / ny);
-          for (int i = 0; i < nx; ++i)
-          {
-            const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
-            if (computed[t] || !wanted[t])
-            {
-              continue;
-            }
-            const glm::dvec3 x(lattice.Origin[0] + i * lattice.Spacing[0],
-              lattice.Origin[1] + j * lattice.Spacing[1],
-              lattice.Origin[2] + k * lattice.Spacing[2]);
-            glm::dvec3 c;
-            for (int a = 0; a < 3; ++a)
-            {
-              c[a] = (x[a] - origin[a]) / spacing[a];
-            }
-            // The shader's vo_outwardNormal: one data voxel each way.
-            glm::dvec3 gradient;
-            for (int a = 0; a < 3; ++a)
-            {
-              glm::dvec3 step(0.0);
-              step[a] = 1.0;
-              gradient[a] =
-                (f.Sample(c + step) - f.Sample(c - step)) / (2.0 * std::abs(spacing[a]));
-            }
-            out[t] = estimator.Voxel(x, f.Sample(c), gradient);
-            computed[t] = 1;
-          }
-        }
-      });
+    worker(scalars, estimator, field, component, levels[0], wanted, computed, out);
   }
-};
+}
 
+std::atomic<int> InstructionSet(vtkVarianceOcclusionAmbientVolume::InstructionSetAutomatic);
 }
 
 //------------------------------------------------------------------------------
@@ -603,15 +280,24 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
     const Level& lattice = in.Levels[0];
     const vtkIdType count =
       static_cast<vtkIdType>(lattice.Dims[0]) * lattice.Dims[1] * lattice.Dims[2];
-    vtkNew<vtkFloatArray> values;
-    values->SetName("Occlusion");
-    values->SetNumberOfTuples(count);
+    // A rebuild of the same lattice refills the volume it has: a drag step
+    // then touches no fresh pages.
+    vtkFloatArray* values = this->Volume
+      ? vtkFloatArray::SafeDownCast(this->Volume->GetPointData()->GetScalars())
+      : nullptr;
+    if (!values || values->GetNumberOfTuples() != count || values->GetNumberOfComponents() != 1)
+    {
+      vtkNew<vtkFloatArray> created;
+      created->SetName("Occlusion");
+      created->SetNumberOfTuples(count);
+      this->Volume = vtkSmartPointer<vtkImageData>::New();
+      this->Volume->GetPointData()->SetScalars(created);
+      values = created;
+    }
     values->FillValue(0.0f);
-    this->Volume = vtkSmartPointer<vtkImageData>::New();
     this->Volume->SetDimensions(lattice.Dims);
     this->Volume->SetOrigin(lattice.Origin);
     this->Volume->SetSpacing(lattice.Spacing);
-    this->Volume->GetPointData()->SetScalars(values);
     in.Computed.assign(count, 0);
     in.Signature = std::move(signature);
   }
@@ -638,18 +324,49 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
   float* out =
     vtkFloatArray::SafeDownCast(this->Volume->GetPointData()->GetScalars())->GetPointer(0);
   static const std::vector<float> noTable;
-  const Estimator estimator(u, in.Levels, inputs.OpacityTable ? inputs.OpacityTable : &noTable);
-  BuildWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(inputs.Scalars, worker, estimator, inputs.Field,
-        inputs.Component, lattice, in.Wanted.data(), in.Computed.data(), out))
+  const std::vector<float>* table = inputs.OpacityTable ? inputs.OpacityTable : &noTable;
+#if VO_AVX2_KERNEL
+  if (GetInstructionSetInUse() == InstructionSetAVX2)
   {
-    worker(inputs.Scalars, estimator, inputs.Field, inputs.Component, lattice, in.Wanted.data(),
-      in.Computed.data(), out);
+    BuildVoxels<avx2::Estimator, avx2::BuildWorker>(u, in.Levels, table, inputs.Scalars,
+      inputs.Field, inputs.Component, in.Wanted.data(), in.Computed.data(), out);
+  }
+  else
+#endif
+  {
+    BuildVoxels<baseline::Estimator, baseline::BuildWorker>(u, in.Levels, table, inputs.Scalars,
+      inputs.Field, inputs.Component, in.Wanted.data(), in.Computed.data(), out);
   }
   this->Volume->Modified();
   in.Uploaded = false;
   ++this->NumberOfBuilds;
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionAmbientVolume::SetInstructionSet(int set)
+{
+  InstructionSet = std::max(
+    static_cast<int>(InstructionSetAutomatic), std::min(set, static_cast<int>(InstructionSetAVX2)));
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionAmbientVolume::GetInstructionSet()
+{
+  return InstructionSet;
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionAmbientVolume::GetInstructionSetInUse()
+{
+#if VO_AVX2_KERNEL
+  static const bool hasAVX2 = __builtin_cpu_supports("avx2");
+  if (InstructionSet != InstructionSetBaseline && hasAVX2)
+  {
+    return InstructionSetAVX2;
+  }
+#endif
+  return InstructionSetBaseline;
 }
 
 //------------------------------------------------------------------------------

@@ -25,7 +25,8 @@
  * The light, the camera and the color transfer function never rebuild it.
  * It is built where the map was: on the CPU with vtkSMPTools from the CPU
  * levels, only the voxels a sample of nonzero opacity may read (the range
- * of values around them has opacity), then uploaded; or, for a map of
+ * of values around them has opacity), in AVX2 where the CPU has it, then
+ * uploaded; or, for a map of
  * vtkVarianceOcclusionGPUMapBuilder, every voxel by a fragment-shader pass
  * per z-slice that runs the ray caster's own GLSL steps on the level
  * textures and the builder's scalars. Either way one float channel, linear
@@ -133,6 +134,30 @@ public:
    */
   int GetNumberOfBuilds() { return this->NumberOfBuilds; }
   vtkIdType GetNumberOfVoxelsComputed() { return this->NumberOfVoxelsComputed; }
+
+  ///@{
+  /**
+   * The instructions of the CPU build, for every volume in the process:
+   * InstructionSetAutomatic takes AVX2 where GCC built for x86 and the CPU
+   * has it, and the baseline otherwise. Both give the same floats (tests
+   * compare them); InstructionSetAVX2 falls back to the baseline where it
+   * is missing. Default is InstructionSetAutomatic.
+   */
+  enum InstructionSets
+  {
+    InstructionSetAutomatic = 0,
+    InstructionSetBaseline = 1,
+    InstructionSetAVX2 = 2
+  };
+  static void SetInstructionSet(int set);
+  static int GetInstructionSet();
+  ///@}
+
+  /**
+   * What the next CPU build runs: InstructionSetBaseline or
+   * InstructionSetAVX2.
+   */
+  static int GetInstructionSetInUse();
 
   /**
    * Releases the texture; the next Update uploads the volume again.

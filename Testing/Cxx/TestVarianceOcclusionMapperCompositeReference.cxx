@@ -30,7 +30,14 @@
 // themselves against an analytic case. The pictures must hold occlusion
 // (mean grey below 0.97 over the drawn pixels) and the reference must draw
 // at least 15% of them. NaN fails.
+//
+// The volume's CPU build has a baseline kernel and an AVX2 one
+// (vtkVarianceOcclusionAmbientVolume::SetInstructionSet); with neither
+// fused multiply-adds nor reordered sums they must give the same floats,
+// bit for bit, in every precomputed case. A CPU without AVX2 must report
+// the baseline in use when AVX2 is asked for.
 
+#include "vtkVarianceOcclusionAmbientVolume.h"
 #include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionReferenceRenderer.h"
 #include "vtkVarianceOcclusionSceneSource.h"
@@ -46,11 +53,13 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTextureObject.h" // the ambient volume's inline GetTexture
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -76,6 +85,64 @@ vtkSmartPointer<vtkVolumeProperty> TissueAndBone(double unit)
   property->SetInterpolationTypeToLinear();
   property->ShadeOff();
   return property;
+}
+
+/// The precomputed volume of a new mapper with @a parameters, built with
+/// the kernel of @a instructionSet; empty where none was built.
+std::vector<float> VolumeWith(int instructionSet, vtkRenderWindow* window, vtkVolume* actor,
+  vtkImageData* volume, vtkVarianceOcclusionParameters* parameters)
+{
+  using AmbientVolume = vtkVarianceOcclusionAmbientVolume;
+  AmbientVolume::SetInstructionSet(instructionSet);
+  vtkNew<vtkVarianceOcclusionVolumeMapper> mapper;
+  mapper->SetInputData(volume);
+  mapper->SetBlendModeToComposite();
+  mapper->SetMapBuildModeToCPU();
+  mapper->SetOutputModeToOcclusionOnly();
+  mapper->SetOcclusionParameters(parameters);
+  actor->SetMapper(mapper);
+  window->Render();
+  AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAutomatic);
+  vtkImageData* built = mapper->GetCompositeOcclusionVolume();
+  vtkDataArray* values = built ? built->GetPointData()->GetArray("Occlusion") : nullptr;
+  std::vector<float> copy;
+  for (vtkIdType t = 0; values && t < values->GetNumberOfTuples(); ++t)
+  {
+    copy.push_back(static_cast<float>(values->GetComponent(t, 0)));
+  }
+  return copy;
+}
+
+/// Whether the baseline and AVX2 kernels build the same floats.
+bool SameWithEitherKernel(vtkRenderWindow* window, vtkVolume* actor, vtkImageData* volume,
+  vtkVarianceOcclusionParameters* parameters)
+{
+  using AmbientVolume = vtkVarianceOcclusionAmbientVolume;
+  AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAVX2);
+  const bool hasAVX2 = AmbientVolume::GetInstructionSetInUse() == AmbientVolume::InstructionSetAVX2;
+  AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAutomatic);
+  if (!hasAVX2)
+  {
+    const bool fellBack =
+      AmbientVolume::GetInstructionSetInUse() == AmbientVolume::InstructionSetBaseline;
+    std::printf("  no AVX2 kernel on this CPU or build, the baseline in use: %s\n",
+      fellBack ? "ok" : "FAILED");
+    return fellBack;
+  }
+  const std::vector<float> baseline =
+    VolumeWith(AmbientVolume::InstructionSetBaseline, window, actor, volume, parameters);
+  const std::vector<float> avx2 =
+    VolumeWith(AmbientVolume::InstructionSetAVX2, window, actor, volume, parameters);
+  size_t differing = 0;
+  for (size_t t = 0; t < baseline.size() && t < avx2.size(); ++t)
+  {
+    // Bit for bit: NaN in both still differs from nothing but itself.
+    differing += std::memcmp(&baseline[t], &avx2[t], sizeof(float)) != 0 ? 1 : 0;
+  }
+  const bool same = !baseline.empty() && baseline.size() == avx2.size() && differing == 0;
+  std::printf("  the baseline and AVX2 kernels: %zu of %zu voxels differ: %s\n", differing,
+    baseline.size(), same ? "ok" : "FAILED");
+  return same;
 }
 }
 
@@ -169,6 +236,11 @@ int TestVarianceOcclusionMapperCompositeReference(int, char*[])
           Parameters::SamplingModeToString(sampling), mean, 100.0 * offShare, drawn, meanGrey,
           caseOk ? "ok" : "FAILED");
         ok = ok && caseOk;
+        if (precomputed)
+        {
+          ok = SameWithEitherKernel(window, actor, volume, parameters) && ok;
+          actor->SetMapper(mapper);
+        }
       }
     }
   }

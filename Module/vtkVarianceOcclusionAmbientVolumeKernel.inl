@@ -1,0 +1,418 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VarianceOcclusion authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The occlusion volume's CPU build: the reads of the map's levels, the
+// estimates along the cones, and the loop over the lattice's voxels.
+//
+// vtkVarianceOcclusionAmbientVolume.cxx includes this file once per
+// instruction set, each time in a namespace of its own within its
+// anonymous one (the baseline, and AVX2 where GCC builds for x86), and
+// picks one at run time. It therefore includes nothing, and finds Level,
+// Frame, Parameters and glsl in that file. Both builds give the same
+// floats: neither contracts to fused multiply-adds, and vectors of any
+// width round as scalars do.
+
+/// The moments of @a level at voxel coordinates c, in float as GL reads
+/// them. Both taps of a pair are read even at weight 0: the moments are
+/// finite. Not inlined: its caller then keeps the taps' arithmetic in
+/// vectors.
+VO_NOINLINE void SampleAt(const Level& level, const glm::vec3& c, glm::vec4& moments)
+{
+  // Beyond [-2, Dims] every tap is border, as at its ends: the padding.
+  // There truncation is the floor. In this order NaN goes to -2.
+  glm::vec3 clamped;
+  for (int a = 0; a < 3; ++a)
+  {
+    clamped[a] = std::max(-2.0f, std::min(c[a], level.Upper[a]));
+  }
+  const glm::ivec3 lower = glm::ivec3(clamped + 2.0f) - 2;
+  const glm::vec3 f = clamped - glm::vec3(lower);
+  // The eight taps from one base, as four pairs along x.
+  const size_t rowStride = level.RowStride;
+  const size_t sliceStride = level.SliceStride;
+  const glm::vec4* base = level.Moments.data() + level.Index(lower.x, lower.y, lower.z);
+  auto along = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + f * (b - a); };
+  const glm::vec4 x00 = along(base[0], base[1], f.x);
+  const glm::vec4 x10 = along(base[rowStride], base[rowStride + 1], f.x);
+  const glm::vec4 x01 = along(base[sliceStride], base[sliceStride + 1], f.x);
+  const glm::vec4 x11 =
+    along(base[sliceStride + rowStride], base[sliceStride + rowStride + 1], f.x);
+  moments = along(along(x00, x10, f.y), along(x01, x11, f.y), f.z);
+}
+
+/// Trilinear, as GL's linear filter; the moments of @a level at x (on the
+/// index axes of the level's origin and spacing).
+glm::vec4 Sample(const Level& level, const glm::dvec3& x)
+{
+  glm::vec4 moments;
+  SampleAt(level, level.VoxelCoordinates(x), moments);
+  return moments;
+}
+
+/// The rendered scalars' component at continuous index coordinates,
+/// trilinear with the edges clamped, as VTK's volume texture reads it.
+/// Both taps of a pair are read even at weight 0, which relies on the
+/// mapper's finite copy of the scalars (ReplaceNonFiniteScalars).
+template <typename ArrayT>
+struct Field
+{
+  decltype(vtk::DataArrayValueRange(std::declval<ArrayT*>())) Values;
+  int Components;
+  int Component;
+  int Dims[3];
+
+  double Sample(const glm::dvec3& c) const
+  {
+    size_t index[3];
+    double f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double clamped = std::max(0.0, std::min(c[a], static_cast<double>(this->Dims[a] - 1)));
+      const int lower =
+        std::min(static_cast<int>(std::floor(clamped)), std::max(this->Dims[a] - 2, 0));
+      index[a] = static_cast<size_t>(lower);
+      f[a] = clamped - lower;
+    }
+    // The upper taps, one voxel on (none along an axis one voxel thick).
+    const size_t step[3] = { this->Dims[0] > 1 ? 1u : 0u,
+      this->Dims[1] > 1 ? static_cast<size_t>(this->Dims[0]) : 0u,
+      this->Dims[2] > 1 ? static_cast<size_t>(this->Dims[0]) * this->Dims[1] : 0u };
+    const size_t base =
+      (index[2] * this->Dims[1] + index[1]) * static_cast<size_t>(this->Dims[0]) + index[0];
+    auto value = [&](size_t t)
+    { return static_cast<double>(this->Values[t * this->Components + this->Component]); };
+    auto row = [&](size_t t) { return value(t) + f[0] * (value(t + step[0]) - value(t)); };
+    auto slice = [&](size_t t)
+    {
+      const double lower = row(t);
+      return lower + f[1] * (row(t + step[1]) - lower);
+    };
+    const double lower = slice(base);
+    return lower + f[2] * (slice(base + step[2]) - lower);
+  }
+
+  /// The value at c and the central differences one voxel each way along
+  /// each axis (in voxels), as Sample gives them. Where c is a voxel one or
+  /// more voxels inside the border (the level-0 lattice lies on every
+  /// second voxel) each read is one voxel's value, and Sample's weights of
+  /// 0 would change nothing: the seven values are read directly.
+  double Differences(const glm::dvec3& c, glm::dvec3& differences) const
+  {
+    size_t index[3];
+    bool onVoxel = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lower = std::floor(c[a]);
+      onVoxel = onVoxel && lower == c[a] && lower >= 1.0 && lower <= this->Dims[a] - 2.0;
+      index[a] = onVoxel ? static_cast<size_t>(lower) : 0;
+    }
+    if (!onVoxel)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        glm::dvec3 step(0.0);
+        step[a] = 1.0;
+        differences[a] = this->Sample(c + step) - this->Sample(c - step);
+      }
+      return this->Sample(c);
+    }
+    const size_t step[3] = { 1u, static_cast<size_t>(this->Dims[0]),
+      static_cast<size_t>(this->Dims[0]) * this->Dims[1] };
+    const size_t t = (index[2] * this->Dims[1] + index[1]) * step[1] + index[0];
+    auto value = [&](size_t u)
+    { return static_cast<double>(this->Values[u * this->Components + this->Component]); };
+    for (int a = 0; a < 3; ++a)
+    {
+      differences[a] = value(t + step[a]) - value(t - step[a]);
+    }
+    return value(t);
+  }
+};
+
+/// The occlusion of one voxel, as vtkVarianceOcclusionAmbient.glsl
+/// estimates it for a composite sample there.
+struct Estimator
+{
+  const Frame& U;
+  const std::vector<Level>& Levels;
+  const std::vector<float>* OpacityTable;
+  /// Per level, what does not depend on the voxel: the distance along a
+  /// cone.
+  float ConeDistance[Frame::MaximumLevels];
+  /// The share of the tangent plane at each cone's level sample, in the
+  /// order of Samples (cone by cone, level by level).
+  float PlaneShare[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones *
+    Frame::MaximumLevels] = {};
+  /// Per level, a cone's distance in that level's voxels along each axis.
+  glm::vec3 ConeStep[Frame::MaximumLevels];
+  /// Per ring cone, the cosine and sine of its azimuth.
+  float AzimuthCosine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
+  float AzimuthSine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
+
+  Estimator(const Frame& u, const std::vector<Level>& levels, const std::vector<float>* table)
+    : U(u)
+    , Levels(levels)
+    , OpacityTable(table)
+  {
+    const float ringCosine = glsl::vo_ringPolarCosine(u.NumberOfCones);
+    for (int i = 0; i < u.OcclusionLevels; ++i)
+    {
+      const float sigma = u.LevelSigma[i];
+      this->ConeDistance[i] = glsl::vo_coneDistance(u.NumberOfCones, sigma);
+      // Every ring axis of a unit normal makes vo_ringPolarCosine's angle with it.
+      const float central = glsl::vo_tangentPlaneShare(this->ConeDistance[i], sigma);
+      const float ring = glsl::vo_tangentPlaneShare(this->ConeDistance[i] * ringCosine, sigma);
+      for (int k = 0; k < u.NumberOfCones; ++k)
+      {
+        this->PlaneShare[k * u.OcclusionLevels + i] = k == 0 ? central : ring;
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        this->ConeStep[i][a] =
+          static_cast<float>(this->ConeDistance[i] * levels[i].InverseSpacing[a]);
+      }
+    }
+    for (int k = 1; k < u.NumberOfCones; ++k)
+    {
+      const float azimuth = glsl::vo_ringConeAzimuth(k, u.NumberOfCones);
+      this->AzimuthCosine[k] = glm::cos(azimuth);
+      this->AzimuthSine[k] = glm::sin(azimuth);
+    }
+  }
+
+  /// The moments read along every cone, cone by cone, level by level.
+  struct Samples
+  {
+    static constexpr int Size =
+      vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones * Frame::MaximumLevels;
+    glm::vec4 Moments[Size];
+  };
+
+  /// Estimate for each of the first @a n samples, in loops without branches
+  /// (compiled without errno and trapping math, so that they vectorize).
+  void Estimates(const Samples& m, int n, float t, float* fraction) const
+  {
+    if (this->U.OpacityMap)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        fraction[j] = glsl::vo_opacityMapFraction(
+          m.Moments[j].x, this->U.MapNormalization[0], this->U.MapNormalization[1]);
+      }
+    }
+    else if (this->U.Estimator == Parameters::EstimatorChebyshev)
+    {
+      const float minimumVariance = this->U.MinimumVariance;
+      const float noise = this->U.VarianceNoise;
+      for (int j = 0; j < n; ++j)
+      {
+        fraction[j] = glsl::vo_chebyshevBound(glm::vec2(m.Moments[j]), t, minimumVariance, noise);
+      }
+    }
+    else
+    {
+      const float bias = this->U.MomentBias;
+      const float blend = this->U.EstimatorBlend;
+      for (int j = 0; j < n; ++j)
+      {
+        fraction[j] = glsl::vo_fourMomentEstimate(m.Moments[j], t, bias, blend);
+      }
+    }
+  }
+
+  /// vo_coneAxis(n, k), with the ring's azimuths found once.
+  glm::vec3 ConeAxis(const glm::vec3& n, int k) const
+  {
+    return k == 0 ? n
+                  : glsl::vo_ringConeAxis(
+                      n, this->AzimuthCosine[k], this->AzimuthSine[k], this->U.NumberOfCones);
+  }
+
+  /// Estimates for one sample.
+  float Estimate(const glm::vec4& m, float t) const
+  {
+    Samples one;
+    one.Moments[0] = m;
+    float fraction = 0.0f;
+    this->Estimates(one, 1, t, &fraction);
+    return fraction;
+  }
+
+  float AlongPath(float fraction, const glm::vec4& m, float length) const
+  {
+    if (!this->U.OpacityMap)
+    {
+      return fraction;
+    }
+    const float meanSquare = glsl::vo_opacityMapMeanSquare(
+      glm::vec2(m), this->U.MapNormalization[0], this->U.MapNormalization[1]);
+    return glsl::vo_opacityPathOcclusion(fraction, meanSquare, length, this->U.OpacityUnitDistance);
+  }
+
+  /// The occlusion of the cones about the unit normal n from x; with @a
+  /// plane, less the share of the tangent plane filled by @a fill. Every
+  /// cone's levels are read first and estimated together: the estimates,
+  /// most of a voxel's cost, then vectorize.
+  float Cones(const glm::dvec3& x, const glm::vec3& n, float t, bool plane, float fill) const
+  {
+    const int count = this->U.NumberOfCones;
+    const int levels = this->U.OcclusionLevels;
+    const int samples = count * levels;
+    glm::vec3 axes[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones];
+    for (int k = 0; k < count; ++k)
+    {
+      axes[k] = this->ConeAxis(n, k);
+    }
+    Samples m;
+    for (int i = 0; i < levels; ++i)
+    {
+      const glm::vec3 centre = this->Levels[i].VoxelCoordinates(x);
+      for (int k = 0; k < count; ++k)
+      {
+        SampleAt(this->Levels[i], centre + axes[k] * this->ConeStep[i], m.Moments[k * levels + i]);
+      }
+    }
+    float fraction[Samples::Size];
+    this->Estimates(m, samples, t, fraction);
+    if (plane)
+    {
+      for (int j = 0; j < samples; ++j)
+      {
+        fraction[j] = glsl::vo_beyondPlaneShare(fraction[j], this->PlaneShare[j], fill);
+      }
+    }
+    float occlusion = 0.0f;
+    for (int k = 0; k < count; ++k)
+    {
+      float cone = 0.0f;
+      for (int i = 0; i < levels; ++i)
+      {
+        const int j = k * levels + i;
+        float f = fraction[j];
+        const float s = this->ConeDistance[i];
+        f = this->AlongPath(f, m.Moments[j], i == 0 ? s : 0.5f * s);
+        cone = glsl::vo_accumulateCone(cone, f);
+      }
+      occlusion += glsl::vo_coneWeight(k, count) * cone;
+    }
+    return occlusion;
+  }
+
+  float AlongNormal(const glm::dvec3& x, const glm::vec3& n, float t) const
+  {
+    const bool maximum = this->U.CombineMode == Parameters::CombineMaximum;
+    float combined = 0.0f;
+    int used = 0;
+    for (int i = 0; i < this->U.OcclusionLevels; ++i)
+    {
+      const float offset = this->U.OffsetScale * this->U.LevelSigma[i];
+      const glm::vec4 m = Sample(this->Levels[i], x + glm::dvec3(n) * static_cast<double>(offset));
+      const float o = this->AlongPath(this->Estimate(m, t), m, offset);
+      combined = glsl::vo_combineLevels(combined, o, maximum);
+      ++used;
+    }
+    return glsl::vo_combinedOcclusion(combined, used, maximum);
+  }
+
+  float Opacity(double value) const
+  {
+    const std::vector<float>& table = *this->OpacityTable;
+    const int n = static_cast<int>(table.size());
+    if (n == 0)
+    {
+      return 1.0f;
+    }
+    const double width =
+      std::max(static_cast<double>(this->U.ColorRange[1]) - this->U.ColorRange[0], 1e-30);
+    const double u = std::max(0.0, std::min(1.0, (value - this->U.ColorRange[0]) / width));
+    const double c = std::max(0.0, std::min(u * n - 0.5, n - 1.0));
+    const int i = std::min(static_cast<int>(c), n - 1);
+    const int j = std::min(i + 1, n - 1);
+    const double f = c - i;
+    return static_cast<float>((1.0 - f) * table[i] + f * table[j]);
+  }
+
+  /// @a gradient is along the unrotated frame's axes, the frame the cones'
+  /// ring is laid out in.
+  float Voxel(const glm::dvec3& x, double value, const glm::dvec3& gradient) const
+  {
+    const double thresholdValue =
+      this->U.CompositeThresholdMode == Parameters::CompositeThresholdSampleValue
+      ? value
+      : static_cast<double>(this->U.CompositeThreshold);
+    const float t = static_cast<float>(
+      (thresholdValue - this->U.MapNormalization[0]) * this->U.MapNormalization[1]);
+    const double length = glm::length(gradient);
+    const bool cones = this->U.Sampling == Parameters::SamplingCones;
+    if (!(length > 1e-12))
+    {
+      // No surface here: the whole sphere, as two hemispheres.
+      const glm::vec3 up(0.0f, 0.0f, 1.0f);
+      return cones
+        ? 0.5f * (this->Cones(x, up, t, false, 1.0f) + this->Cones(x, -up, t, false, 1.0f))
+        : 0.5f * (this->AlongNormal(x, up, t) + this->AlongNormal(x, -up, t));
+    }
+    const glm::vec3 n = glm::vec3(-gradient / length);
+    if (!cones)
+    {
+      return this->AlongNormal(x, n, t);
+    }
+    const float fill = this->U.OpacityMap ? this->Opacity(value) : 1.0f;
+    return this->Cones(x, n, t, true, fill);
+  }
+};
+
+/// The occlusion of the lattice voxels wanted and not computed yet.
+struct BuildWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, const Estimator& estimator, vtkImageData* field, int component,
+    const Level& lattice, const unsigned char* wanted, unsigned char* computed, float* out)
+  {
+    Field<ArrayT> f{ vtk::DataArrayValueRange(array), array->GetNumberOfComponents(), component,
+      { 0, 0, 0 } };
+    field->GetDimensions(f.Dims);
+    double origin[3], spacing[3];
+    field->GetOrigin(origin);
+    field->GetSpacing(spacing);
+    // A lattice voxel's index coordinates, from the lattice's first voxel
+    // and its step in input voxels: both exact where the lattice lies on
+    // every second input voxel, as the map's levels do.
+    glm::dvec3 first, stride;
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = (lattice.Origin[a] - origin[a]) / spacing[a];
+      stride[a] = lattice.Spacing[a] / spacing[a];
+    }
+    const int nx = lattice.Dims[0], ny = lattice.Dims[1], nz = lattice.Dims[2];
+    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType row = begin; row < end; ++row)
+        {
+          const int j = static_cast<int>(row % ny);
+          const int k = static_cast<int>(row / ny);
+          for (int i = 0; i < nx; ++i)
+          {
+            const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
+            if (computed[t] || !wanted[t])
+            {
+              continue;
+            }
+            const glm::dvec3 x(lattice.Origin[0] + i * lattice.Spacing[0],
+              lattice.Origin[1] + j * lattice.Spacing[1],
+              lattice.Origin[2] + k * lattice.Spacing[2]);
+            const glm::dvec3 c = first + glm::dvec3(i, j, k) * stride;
+            // The shader's vo_outwardNormal: one data voxel each way.
+            glm::dvec3 gradient;
+            const double value = f.Differences(c, gradient);
+            for (int a = 0; a < 3; ++a)
+            {
+              gradient[a] /= 2.0 * std::abs(spacing[a]);
+            }
+            out[t] = estimator.Voxel(x, value, gradient);
+            computed[t] = 1;
+          }
+        }
+      });
+  }
+};
