@@ -35,6 +35,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -46,11 +47,12 @@ vtkStandardNewMacro(vtkVarianceOcclusionAmbientVolume);
 #else
 #define VO_NOINLINE
 #endif
-// GCC on x86 also builds the kernel for AVX2, chosen at run time.
+// GCC on x86 also builds the kernel for AVX2 and AVX-512, chosen at run
+// time.
 #if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
-#define VO_AVX2_KERNEL 1
+#define VO_X86_KERNELS 1
 #else
-#define VO_AVX2_KERNEL 0
+#define VO_X86_KERNELS 0
 #endif
 
 namespace
@@ -144,16 +146,24 @@ struct Level
 
 // The kernel once per instruction set. The pragma comes after every
 // header: what they define keeps the baseline's instructions wherever it is
-// not inlined, so that no shared inline function is left in AVX2 for
+// not inlined, so that no shared inline function is left in AVX for
 // callers elsewhere.
 namespace baseline
 {
 #include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
 }
-#if VO_AVX2_KERNEL
+#if VO_X86_KERNELS
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace avx2
+{
+#include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
+}
+#pragma GCC pop_options
+// x86-64-v4's AVX-512 subsets, at GCC's own vector width.
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx512bw,avx512dq,avx512cd")
+namespace avx512
 {
 #include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
 }
@@ -274,6 +284,17 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
           this->Volume = nullptr;
           return false;
         }
+        // The kernels index a level's padded voxels in int.
+        if (in.Levels[i].Moments.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+        {
+          vtkErrorMacro("The occlusion map's level "
+            << i << " has " << in.Levels[i].Moments.size()
+            << " voxels with its padding, more than the CPU build of the composite occlusion "
+               "indexes.");
+          in.Levels.clear();
+          this->Volume = nullptr;
+          return false;
+        }
       }
       in.LevelsSignature = levelsSignature;
     }
@@ -325,8 +346,14 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
     vtkFloatArray::SafeDownCast(this->Volume->GetPointData()->GetScalars())->GetPointer(0);
   static const std::vector<float> noTable;
   const std::vector<float>* table = inputs.OpacityTable ? inputs.OpacityTable : &noTable;
-#if VO_AVX2_KERNEL
-  if (GetInstructionSetInUse() == InstructionSetAVX2)
+  const int instructionSet = GetInstructionSetInUse();
+#if VO_X86_KERNELS
+  if (instructionSet == InstructionSetAVX512)
+  {
+    BuildVoxels<avx512::Estimator, avx512::BuildWorker>(u, in.Levels, table, inputs.Scalars,
+      inputs.Field, inputs.Component, in.Wanted.data(), in.Computed.data(), out);
+  }
+  else if (instructionSet == InstructionSetAVX2)
   {
     BuildVoxels<avx2::Estimator, avx2::BuildWorker>(u, in.Levels, table, inputs.Scalars,
       inputs.Field, inputs.Component, in.Wanted.data(), in.Computed.data(), out);
@@ -346,8 +373,8 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
 //------------------------------------------------------------------------------
 void vtkVarianceOcclusionAmbientVolume::SetInstructionSet(int set)
 {
-  InstructionSet = std::max(
-    static_cast<int>(InstructionSetAutomatic), std::min(set, static_cast<int>(InstructionSetAVX2)));
+  InstructionSet = std::max(static_cast<int>(InstructionSetAutomatic),
+    std::min(set, static_cast<int>(InstructionSetAVX512)));
 }
 
 //------------------------------------------------------------------------------
@@ -359,12 +386,24 @@ int vtkVarianceOcclusionAmbientVolume::GetInstructionSet()
 //------------------------------------------------------------------------------
 int vtkVarianceOcclusionAmbientVolume::GetInstructionSetInUse()
 {
-#if VO_AVX2_KERNEL
+  const int asked = InstructionSet == InstructionSetAutomatic
+    ? static_cast<int>(InstructionSetAVX512)
+    : InstructionSet.load();
+#if VO_X86_KERNELS
+  static const bool hasAVX512 = __builtin_cpu_supports("avx512f") &&
+    __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+    __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512cd");
   static const bool hasAVX2 = __builtin_cpu_supports("avx2");
-  if (InstructionSet != InstructionSetBaseline && hasAVX2)
+  if (asked >= InstructionSetAVX512 && hasAVX512)
+  {
+    return InstructionSetAVX512;
+  }
+  if (asked >= InstructionSetAVX2 && hasAVX2)
   {
     return InstructionSetAVX2;
   }
+#else
+  (void)asked;
 #endif
   return InstructionSetBaseline;
 }

@@ -25,7 +25,8 @@
  * The light, the camera and the color transfer function never rebuild it.
  * It is built where the map was: on the CPU with vtkSMPTools from the CPU
  * levels, only the voxels a sample of nonzero opacity may read (the range
- * of values around them has opacity), in AVX2 where the CPU has it, then
+ * of values around them has opacity), in AVX-512 or AVX2 where the CPU
+ * has them, then
  * uploaded; or, for a map of
  * vtkVarianceOcclusionGPUMapBuilder, every voxel by a fragment-shader pass
  * per z-slice that runs the ray caster's own GLSL steps on the level
@@ -138,24 +139,26 @@ public:
   ///@{
   /**
    * The instructions of the CPU build, for every volume in the process:
-   * InstructionSetAutomatic takes AVX2 where GCC built for x86 and the CPU
-   * has it, and the baseline otherwise. Both give the same floats (tests
-   * compare them); InstructionSetAVX2 falls back to the baseline where it
-   * is missing. Default is InstructionSetAutomatic.
+   * InstructionSetAutomatic takes the widest that GCC built for x86 and
+   * the CPU has (AVX-512: x86-64-v4's F, VL, BW, DQ and CD; then AVX2), and
+   * the baseline otherwise. Each gives the same floats (tests compare
+   * them). One that is missing falls back to the next narrower one.
+   * Default is InstructionSetAutomatic.
    */
   enum InstructionSets
   {
     InstructionSetAutomatic = 0,
     InstructionSetBaseline = 1,
-    InstructionSetAVX2 = 2
+    InstructionSetAVX2 = 2,
+    InstructionSetAVX512 = 3
   };
   static void SetInstructionSet(int set);
   static int GetInstructionSet();
   ///@}
 
   /**
-   * What the next CPU build runs: InstructionSetBaseline or
-   * InstructionSetAVX2.
+   * What the next CPU build runs: InstructionSetBaseline,
+   * InstructionSetAVX2 or InstructionSetAVX512.
    */
   static int GetInstructionSetInUse();
 

@@ -5,38 +5,51 @@
 //
 // vtkVarianceOcclusionAmbientVolume.cxx includes this file once per
 // instruction set, each time in a namespace of its own within its
-// anonymous one (the baseline, and AVX2 where GCC builds for x86), and
-// picks one at run time. It therefore includes nothing, and finds Level,
-// Frame, Parameters and glsl in that file. Both builds give the same
-// floats: neither contracts to fused multiply-adds, and vectors of any
+// anonymous one (the baseline; AVX2 and AVX-512 where GCC builds for x86),
+// and picks one at run time. It therefore includes nothing, and finds
+// Level, Frame, Parameters and glsl in that file. Every build gives the
+// same floats: none contracts to fused multiply-adds, and vectors of any
 // width round as scalars do.
 
-/// The moments of @a level at voxel coordinates c, in float as GL reads
-/// them. Both taps of a pair are read even at weight 0: the moments are
-/// finite. Not inlined: its caller then keeps the taps' arithmetic in
-/// vectors.
-VO_NOINLINE void SampleAt(const Level& level, const glm::vec3& c, glm::vec4& moments)
+/// The eight taps from @a base, as four pairs along x, weighted by @a f.
+/// Both taps of a pair are read even at weight 0: the moments are finite.
+/// Not inlined: its caller then keeps the taps' arithmetic in vectors.
+VO_NOINLINE void Taps(const glm::vec4* base, size_t rowStride, size_t sliceStride,
+  const glm::vec3& f, glm::vec4& moments)
 {
-  // Beyond [-2, Dims] every tap is border, as at its ends: the padding.
-  // There truncation is the floor. In this order NaN goes to -2.
-  glm::vec3 clamped;
-  for (int a = 0; a < 3; ++a)
-  {
-    clamped[a] = std::max(-2.0f, std::min(c[a], level.Upper[a]));
-  }
-  const glm::ivec3 lower = glm::ivec3(clamped + 2.0f) - 2;
-  const glm::vec3 f = clamped - glm::vec3(lower);
-  // The eight taps from one base, as four pairs along x.
-  const size_t rowStride = level.RowStride;
-  const size_t sliceStride = level.SliceStride;
-  const glm::vec4* base = level.Moments.data() + level.Index(lower.x, lower.y, lower.z);
-  auto along = [](const glm::vec4& a, const glm::vec4& b, float f) { return a + f * (b - a); };
+  auto along = [](const glm::vec4& a, const glm::vec4& b, float w) { return a + w * (b - a); };
   const glm::vec4 x00 = along(base[0], base[1], f.x);
   const glm::vec4 x10 = along(base[rowStride], base[rowStride + 1], f.x);
   const glm::vec4 x01 = along(base[sliceStride], base[sliceStride + 1], f.x);
   const glm::vec4 x11 =
     along(base[sliceStride + rowStride], base[sliceStride + rowStride + 1], f.x);
   moments = along(along(x00, x10, f.y), along(x01, x11, f.y), f.z);
+}
+
+/// The base tap and weights of voxel coordinates c in a level of
+/// dimensions @a upper. Beyond [-2, Dims] every tap is border, as at its
+/// ends: the padding. There truncation is the floor. In this order NaN
+/// goes to -2.
+inline int LowerTap(float c, float upper, float& weight)
+{
+  const float clamped = std::max(-2.0f, std::min(c, upper));
+  const int lower = static_cast<int>(clamped + 2.0f) - 2;
+  weight = clamped - static_cast<float>(lower);
+  return lower;
+}
+
+/// The moments of @a level at voxel coordinates c, in float as GL reads
+/// them.
+void SampleAt(const Level& level, const glm::vec3& c, glm::vec4& moments)
+{
+  int lower[3];
+  glm::vec3 f;
+  for (int a = 0; a < 3; ++a)
+  {
+    lower[a] = LowerTap(c[a], level.Upper[a], f[a]);
+  }
+  Taps(level.Moments.data() + level.Index(lower[0], lower[1], lower[2]), level.RowStride,
+    level.SliceStride, f, moments);
 }
 
 /// Trilinear, as GL's linear filter; the moments of @a level at x (on the
@@ -147,6 +160,14 @@ struct Estimator
   /// Per ring cone, the cosine and sine of its azimuth.
   float AzimuthCosine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
   float AzimuthSine[vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones] = {};
+  /// Per sample, in the order of Samples, its level's storage: the read of
+  /// every sample of a voxel then runs as one loop over arrays.
+  static constexpr int MaximumSamples =
+    vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones * Frame::MaximumLevels;
+  const glm::vec4* SampleMoments[MaximumSamples] = {};
+  float SampleUpper[3][MaximumSamples] = {};
+  int SampleRowStride[MaximumSamples] = {};
+  int SampleSliceStride[MaximumSamples] = {};
 
   Estimator(const Frame& u, const std::vector<Level>& levels, const std::vector<float>* table)
     : U(u)
@@ -163,7 +184,15 @@ struct Estimator
       const float ring = glsl::vo_tangentPlaneShare(this->ConeDistance[i] * ringCosine, sigma);
       for (int k = 0; k < u.NumberOfCones; ++k)
       {
-        this->PlaneShare[k * u.OcclusionLevels + i] = k == 0 ? central : ring;
+        const int j = k * u.OcclusionLevels + i;
+        this->PlaneShare[j] = k == 0 ? central : ring;
+        this->SampleMoments[j] = levels[i].Moments.data();
+        for (int a = 0; a < 3; ++a)
+        {
+          this->SampleUpper[a][j] = levels[i].Upper[a];
+        }
+        this->SampleRowStride[j] = static_cast<int>(levels[i].RowStride);
+        this->SampleSliceStride[j] = static_cast<int>(levels[i].SliceStride);
       }
       for (int a = 0; a < 3; ++a)
       {
@@ -184,7 +213,17 @@ struct Estimator
   {
     static constexpr int Size =
       vtkVarianceOcclusionParameters::MaximumNumberOfOcclusionCones * Frame::MaximumLevels;
-    glm::vec4 Moments[Size];
+    // One array per moment: the estimates' loops then read whole vectors.
+    float X[Size], Y[Size], Z[Size], W[Size];
+
+    glm::vec4 Moments(int j) const { return glm::vec4(X[j], Y[j], Z[j], W[j]); }
+    void Set(int j, const glm::vec4& m)
+    {
+      this->X[j] = m.x;
+      this->Y[j] = m.y;
+      this->Z[j] = m.z;
+      this->W[j] = m.w;
+    }
   };
 
   /// Estimate for each of the first @a n samples, in loops without branches
@@ -196,7 +235,7 @@ struct Estimator
       for (int j = 0; j < n; ++j)
       {
         fraction[j] = glsl::vo_opacityMapFraction(
-          m.Moments[j].x, this->U.MapNormalization[0], this->U.MapNormalization[1]);
+          m.X[j], this->U.MapNormalization[0], this->U.MapNormalization[1]);
       }
     }
     else if (this->U.Estimator == Parameters::EstimatorChebyshev)
@@ -205,7 +244,7 @@ struct Estimator
       const float noise = this->U.VarianceNoise;
       for (int j = 0; j < n; ++j)
       {
-        fraction[j] = glsl::vo_chebyshevBound(glm::vec2(m.Moments[j]), t, minimumVariance, noise);
+        fraction[j] = glsl::vo_chebyshevBound(glm::vec2(m.X[j], m.Y[j]), t, minimumVariance, noise);
       }
     }
     else
@@ -214,8 +253,38 @@ struct Estimator
       const float blend = this->U.EstimatorBlend;
       for (int j = 0; j < n; ++j)
       {
-        fraction[j] = glsl::vo_fourMomentEstimate(m.Moments[j], t, bias, blend);
+        fraction[j] = glsl::vo_fourMomentEstimate(m.Moments(j), t, bias, blend);
       }
+    }
+  }
+
+  /// The moments of the first @a n samples at their voxel coordinates, as
+  /// SampleAt reads them: first every sample's base and weights, in a loop
+  /// that vectorizes, then each one's eight taps.
+  void Read(const float (&position)[3][Samples::Size], int n, Samples& m) const
+  {
+    constexpr int padding = Level::Padding;
+    int offset[Samples::Size];
+    float weight[3][Samples::Size];
+    for (int j = 0; j < n; ++j)
+    {
+      int lower[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        lower[a] = LowerTap(position[a][j], this->SampleUpper[a][j], weight[a][j]);
+      }
+      offset[j] = (lower[2] + padding) * this->SampleSliceStride[j] +
+        (lower[1] + padding) * this->SampleRowStride[j] + lower[0] + padding;
+    }
+    for (int j = 0; j < n; ++j)
+    {
+      const glm::vec4* base = this->SampleMoments[j] + offset[j];
+      const size_t rowStride = static_cast<size_t>(this->SampleRowStride[j]);
+      const size_t sliceStride = static_cast<size_t>(this->SampleSliceStride[j]);
+      glm::vec4 moments;
+      Taps(
+        base, rowStride, sliceStride, glm::vec3(weight[0][j], weight[1][j], weight[2][j]), moments);
+      m.Set(j, moments);
     }
   }
 
@@ -231,7 +300,7 @@ struct Estimator
   float Estimate(const glm::vec4& m, float t) const
   {
     Samples one;
-    one.Moments[0] = m;
+    one.Set(0, m);
     float fraction = 0.0f;
     this->Estimates(one, 1, t, &fraction);
     return fraction;
@@ -262,15 +331,21 @@ struct Estimator
     {
       axes[k] = this->ConeAxis(n, k);
     }
-    Samples m;
+    float position[3][Samples::Size];
     for (int i = 0; i < levels; ++i)
     {
       const glm::vec3 centre = this->Levels[i].VoxelCoordinates(x);
       for (int k = 0; k < count; ++k)
       {
-        SampleAt(this->Levels[i], centre + axes[k] * this->ConeStep[i], m.Moments[k * levels + i]);
+        const glm::vec3 c = centre + axes[k] * this->ConeStep[i];
+        for (int a = 0; a < 3; ++a)
+        {
+          position[a][k * levels + i] = c[a];
+        }
       }
     }
+    Samples m;
+    this->Read(position, samples, m);
     float fraction[Samples::Size];
     this->Estimates(m, samples, t, fraction);
     if (plane)
@@ -289,7 +364,7 @@ struct Estimator
         const int j = k * levels + i;
         float f = fraction[j];
         const float s = this->ConeDistance[i];
-        f = this->AlongPath(f, m.Moments[j], i == 0 ? s : 0.5f * s);
+        f = this->AlongPath(f, m.Moments(j), i == 0 ? s : 0.5f * s);
         cone = glsl::vo_accumulateCone(cone, f);
       }
       occlusion += glsl::vo_coneWeight(k, count) * cone;
@@ -384,33 +459,47 @@ struct BuildWorker
       stride[a] = lattice.Spacing[a] / spacing[a];
     }
     const int nx = lattice.Dims[0], ny = lattice.Dims[1], nz = lattice.Dims[2];
-    vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+    // Blocks of voxels, so that the cones' reads of nearby voxels share the
+    // cache: a block's reach into level 0 is a few hundred kilobytes.
+    const int block[3] = { 32, 8, 8 };
+    const int blocks[3] = { (nx + block[0] - 1) / block[0], (ny + block[1] - 1) / block[1],
+      (nz + block[2] - 1) / block[2] };
+    vtkSMPTools::For(0, static_cast<vtkIdType>(blocks[0]) * blocks[1] * blocks[2],
       [&](vtkIdType begin, vtkIdType end)
       {
-        for (vtkIdType row = begin; row < end; ++row)
+        for (vtkIdType b = begin; b < end; ++b)
         {
-          const int j = static_cast<int>(row % ny);
-          const int k = static_cast<int>(row / ny);
-          for (int i = 0; i < nx; ++i)
+          const int from[3] = { static_cast<int>(b % blocks[0]) * block[0],
+            static_cast<int>((b / blocks[0]) % blocks[1]) * block[1],
+            static_cast<int>(b / (static_cast<vtkIdType>(blocks[0]) * blocks[1])) * block[2] };
+          const int to[3] = { std::min(from[0] + block[0], nx), std::min(from[1] + block[1], ny),
+            std::min(from[2] + block[2], nz) };
+          for (int k = from[2]; k < to[2]; ++k)
           {
-            const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
-            if (computed[t] || !wanted[t])
+            for (int j = from[1]; j < to[1]; ++j)
             {
-              continue;
+              for (int i = from[0]; i < to[0]; ++i)
+              {
+                const size_t t = (static_cast<size_t>(k) * ny + j) * nx + i;
+                if (computed[t] || !wanted[t])
+                {
+                  continue;
+                }
+                const glm::dvec3 x(lattice.Origin[0] + i * lattice.Spacing[0],
+                  lattice.Origin[1] + j * lattice.Spacing[1],
+                  lattice.Origin[2] + k * lattice.Spacing[2]);
+                const glm::dvec3 c = first + glm::dvec3(i, j, k) * stride;
+                // The shader's vo_outwardNormal: one data voxel each way.
+                glm::dvec3 gradient;
+                const double value = f.Differences(c, gradient);
+                for (int a = 0; a < 3; ++a)
+                {
+                  gradient[a] /= 2.0 * std::abs(spacing[a]);
+                }
+                out[t] = estimator.Voxel(x, value, gradient);
+                computed[t] = 1;
+              }
             }
-            const glm::dvec3 x(lattice.Origin[0] + i * lattice.Spacing[0],
-              lattice.Origin[1] + j * lattice.Spacing[1],
-              lattice.Origin[2] + k * lattice.Spacing[2]);
-            const glm::dvec3 c = first + glm::dvec3(i, j, k) * stride;
-            // The shader's vo_outwardNormal: one data voxel each way.
-            glm::dvec3 gradient;
-            const double value = f.Differences(c, gradient);
-            for (int a = 0; a < 3; ++a)
-            {
-              gradient[a] /= 2.0 * std::abs(spacing[a]);
-            }
-            out[t] = estimator.Voxel(x, value, gradient);
-            computed[t] = 1;
           }
         }
       });

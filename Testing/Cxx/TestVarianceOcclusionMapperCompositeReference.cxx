@@ -31,11 +31,11 @@
 // (mean grey below 0.97 over the drawn pixels) and the reference must draw
 // at least 15% of them. NaN fails.
 //
-// The volume's CPU build has a baseline kernel and an AVX2 one
-// (vtkVarianceOcclusionAmbientVolume::SetInstructionSet); with neither
-// fused multiply-adds nor reordered sums they must give the same floats,
-// bit for bit, in every precomputed case. A CPU without AVX2 must report
-// the baseline in use when AVX2 is asked for.
+// The volume's CPU build has a baseline kernel, an AVX2 one and an
+// AVX-512 one (vtkVarianceOcclusionAmbientVolume::SetInstructionSet); with
+// neither fused multiply-adds nor reordered sums each must give the
+// baseline's floats, bit for bit, in every precomputed case. A CPU without
+// one must report a narrower one in use when it is asked for.
 
 #include "vtkVarianceOcclusionAmbientVolume.h"
 #include "vtkVarianceOcclusionParameters.h"
@@ -113,36 +113,47 @@ std::vector<float> VolumeWith(int instructionSet, vtkRenderWindow* window, vtkVo
   return copy;
 }
 
-/// Whether the baseline and AVX2 kernels build the same floats.
-bool SameWithEitherKernel(vtkRenderWindow* window, vtkVolume* actor, vtkImageData* volume,
+/// Whether each kernel this CPU has (AVX2, AVX-512) builds the baseline's
+/// floats, and a kernel it lacks falls back to a narrower one.
+bool SameWithEveryKernel(vtkRenderWindow* window, vtkVolume* actor, vtkImageData* volume,
   vtkVarianceOcclusionParameters* parameters)
 {
   using AmbientVolume = vtkVarianceOcclusionAmbientVolume;
-  AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAVX2);
-  const bool hasAVX2 = AmbientVolume::GetInstructionSetInUse() == AmbientVolume::InstructionSetAVX2;
-  AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAutomatic);
-  if (!hasAVX2)
-  {
-    const bool fellBack =
-      AmbientVolume::GetInstructionSetInUse() == AmbientVolume::InstructionSetBaseline;
-    std::printf("  no AVX2 kernel on this CPU or build, the baseline in use: %s\n",
-      fellBack ? "ok" : "FAILED");
-    return fellBack;
-  }
   const std::vector<float> baseline =
     VolumeWith(AmbientVolume::InstructionSetBaseline, window, actor, volume, parameters);
-  const std::vector<float> avx2 =
-    VolumeWith(AmbientVolume::InstructionSetAVX2, window, actor, volume, parameters);
-  size_t differing = 0;
-  for (size_t t = 0; t < baseline.size() && t < avx2.size(); ++t)
+  bool ok = !baseline.empty();
+  const struct
   {
-    // Bit for bit: NaN in both still differs from nothing but itself.
-    differing += std::memcmp(&baseline[t], &avx2[t], sizeof(float)) != 0 ? 1 : 0;
+    int Set;
+    const char* Name;
+  } kernels[] = { { AmbientVolume::InstructionSetAVX2, "AVX2" },
+    { AmbientVolume::InstructionSetAVX512, "AVX-512" } };
+  for (const auto& kernel : kernels)
+  {
+    AmbientVolume::SetInstructionSet(kernel.Set);
+    const int inUse = AmbientVolume::GetInstructionSetInUse();
+    AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAutomatic);
+    if (inUse != kernel.Set)
+    {
+      const bool narrower = inUse < kernel.Set && inUse >= AmbientVolume::InstructionSetBaseline;
+      std::printf("  no %s kernel on this CPU or build, a narrower one in use: %s\n", kernel.Name,
+        narrower ? "ok" : "FAILED");
+      ok = ok && narrower;
+      continue;
+    }
+    const std::vector<float> built = VolumeWith(kernel.Set, window, actor, volume, parameters);
+    size_t differing = 0;
+    for (size_t t = 0; t < baseline.size() && t < built.size(); ++t)
+    {
+      // Bit for bit: NaN in both still differs from nothing but itself.
+      differing += std::memcmp(&baseline[t], &built[t], sizeof(float)) != 0 ? 1 : 0;
+    }
+    const bool same = !baseline.empty() && baseline.size() == built.size() && differing == 0;
+    std::printf("  the baseline and %s kernels: %zu of %zu voxels differ: %s\n", kernel.Name,
+      differing, baseline.size(), same ? "ok" : "FAILED");
+    ok = ok && same;
   }
-  const bool same = !baseline.empty() && baseline.size() == avx2.size() && differing == 0;
-  std::printf("  the baseline and AVX2 kernels: %zu of %zu voxels differ: %s\n", differing,
-    baseline.size(), same ? "ok" : "FAILED");
-  return same;
+  return ok;
 }
 }
 
@@ -238,7 +249,7 @@ int TestVarianceOcclusionMapperCompositeReference(int, char*[])
         ok = ok && caseOk;
         if (precomputed)
         {
-          ok = SameWithEitherKernel(window, actor, volume, parameters) && ok;
+          ok = SameWithEveryKernel(window, actor, volume, parameters) && ok;
           actor->SetMapper(mapper);
         }
       }
