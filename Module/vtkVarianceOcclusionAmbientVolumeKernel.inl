@@ -26,6 +26,52 @@ VO_NOINLINE void Taps(const glm::vec4* base, size_t rowStride, size_t sliceStrid
   moments = along(along(x00, x10, f.y), along(x01, x11, f.y), f.z);
 }
 
+#if defined(__GNUC__)
+/// Two samples' eight taps at once, one sample in each half of a vector of
+/// eight floats: the same arithmetic as Taps, lane by lane.
+typedef float TapPair __attribute__((vector_size(32)));
+typedef float TapHalf __attribute__((vector_size(16)));
+// Vectors pass by reference only: by value, a vector wider than the
+// baseline's registers would change its calling convention.
+VO_NOINLINE void TapsOfTwo(const glm::vec4* const base[2], const size_t rowStride[2],
+  const size_t sliceStride[2], const float weights[2][3], glm::vec4 moments[2])
+{
+  const auto pair = [&](size_t offset0, size_t offset1, TapPair& taps)
+  {
+    TapHalf first, second;
+    std::memcpy(&first, base[0] + offset0, sizeof(first));
+    std::memcpy(&second, base[1] + offset1, sizeof(second));
+    taps = __builtin_shufflevector(first, second, 0, 1, 2, 3, 4, 5, 6, 7);
+  };
+  const auto weight = [&](int a, TapPair& w)
+  {
+    const float w0 = weights[0][a], w1 = weights[1][a];
+    w = TapPair{ w0, w0, w0, w0, w1, w1, w1, w1 };
+  };
+  // a + w (b - a), into a.
+  const auto along = [](TapPair& a, const TapPair& b, const TapPair& w) { a += w * (b - a); };
+  TapPair fx, fy, fz;
+  weight(0, fx);
+  weight(1, fy);
+  weight(2, fz);
+  const size_t r0 = rowStride[0], r1 = rowStride[1], s0 = sliceStride[0], s1 = sliceStride[1];
+  const size_t first[4][2] = { { 0, 0 }, { r0, r1 }, { s0, s1 }, { s0 + r0, s1 + r1 } };
+  TapPair row[4];
+  for (int p = 0; p < 4; ++p)
+  {
+    TapPair next;
+    pair(first[p][0], first[p][1], row[p]);
+    pair(first[p][0] + 1, first[p][1] + 1, next);
+    along(row[p], next, fx);
+  }
+  along(row[0], row[1], fy);
+  along(row[2], row[3], fy);
+  along(row[0], row[2], fz);
+  std::memcpy(&moments[0], &row[0], sizeof(moments[0]));
+  std::memcpy(&moments[1], reinterpret_cast<const char*>(&row[0]) + 16, sizeof(moments[1]));
+}
+#endif
+
 /// The base tap and weights of voxel coordinates c in a level of
 /// dimensions @a upper. Beyond [-2, Dims] every tap is border, as at its
 /// ends: the padding. There truncation is the floor. In this order NaN
@@ -276,7 +322,25 @@ struct Estimator
       offset[j] = (lower[2] + padding) * this->SampleSliceStride[j] +
         (lower[1] + padding) * this->SampleRowStride[j] + lower[0] + padding;
     }
-    for (int j = 0; j < n; ++j)
+    int j = 0;
+#if defined(__GNUC__)
+    for (; j + 1 < n; j += 2)
+    {
+      const glm::vec4* const base[2] = { this->SampleMoments[j] + offset[j],
+        this->SampleMoments[j + 1] + offset[j + 1] };
+      const size_t rowStride[2] = { static_cast<size_t>(this->SampleRowStride[j]),
+        static_cast<size_t>(this->SampleRowStride[j + 1]) };
+      const size_t sliceStride[2] = { static_cast<size_t>(this->SampleSliceStride[j]),
+        static_cast<size_t>(this->SampleSliceStride[j + 1]) };
+      const float weights[2][3] = { { weight[0][j], weight[1][j], weight[2][j] },
+        { weight[0][j + 1], weight[1][j + 1], weight[2][j + 1] } };
+      glm::vec4 moments[2];
+      TapsOfTwo(base, rowStride, sliceStride, weights, moments);
+      m.Set(j, moments[0]);
+      m.Set(j + 1, moments[1]);
+    }
+#endif
+    for (; j < n; ++j)
     {
       const glm::vec4* base = this->SampleMoments[j] + offset[j];
       const size_t rowStride = static_cast<size_t>(this->SampleRowStride[j]);
