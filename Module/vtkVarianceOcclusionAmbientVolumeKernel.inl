@@ -383,8 +383,8 @@ struct Estimator
 
   /// The occlusion of the cones about the unit normal n from x; with @a
   /// plane, less the share of the tangent plane filled by @a fill. Every
-  /// cone's levels are read first and estimated together: the estimates,
-  /// most of a voxel's cost, then vectorize.
+  /// cone's levels are read first (half of a voxel's cost) and estimated
+  /// together, so that the estimates vectorize.
   float Cones(const glm::dvec3& x, const glm::vec3& n, float t, bool plane, float fill) const
   {
     const int count = this->U.NumberOfCones;
