@@ -327,11 +327,13 @@ bool vtkVarianceOcclusionAmbientVolume::Build(const Inputs& inputs)
   const size_t count = in.Computed.size();
 
   // The voxels a drawn sample may read; all of them without a mask.
-  const bool masked = inputs.Visible && inputs.Visible->size() == count;
-  in.Wanted.assign(count, 1);
-  if (masked)
+  if (inputs.Visible && inputs.Visible->size() == count)
   {
     in.Wanted = *inputs.Visible;
+  }
+  else
+  {
+    in.Wanted.assign(count, 1);
   }
   vtkIdType missing = 0;
   for (size_t t = 0; t < count; ++t)
