@@ -24,6 +24,7 @@
 // Usage: vtkVarianceOcclusionMapperBenchmark [--size N|W,H] [--frames N] [--json]
 //        [--scenes TEXT] [--data DIR]
 
+#include "vtkVarianceOcclusionAmbientVolume.h" // the kernel of the drag's rebuild
 #include "vtkVarianceOcclusionExampleProperty.h"
 #include "vtkVarianceOcclusionSceneSource.h"
 #include "vtkVarianceOcclusionVolumeMapper.h"
@@ -45,6 +46,7 @@
 #include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTextureObject.h" // the ambient volume's inline GetTexture
 #include "vtkTimerLog.h"
 #include "vtkVersionMacros.h"
 #include "vtkVolume.h"
@@ -638,8 +640,13 @@ int Run(int argc, char* argv[])
     std::printf("]}\n");
     return 0;
   }
-  std::printf(
-    "%dx%d window, median of %d frames, sample distance half a voxel\n", size[0], size[1], frames);
+  const int kernel = vtkVarianceOcclusionAmbientVolume::GetInstructionSetInUse();
+  std::printf("%dx%d window, median of %d frames, sample distance half a voxel; the occlusion "
+              "volume's CPU rebuild (a drag) in %s\n",
+    size[0], size[1], frames,
+    kernel == vtkVarianceOcclusionAmbientVolume::InstructionSetAVX512   ? "AVX-512"
+      : kernel == vtkVarianceOcclusionAmbientVolume::InstructionSetAVX2 ? "AVX2"
+                                                                        : "the baseline kernel");
   std::printf(
     "%-24s %-9s %-26s %10s %9s %9s\n", "data", "blend", "mode", "ms/frame", "x stock", "x Phong");
   for (const Row& row : rows)
