@@ -148,12 +148,16 @@ struct Level
 // The kernel once per instruction set. The pragma comes after every
 // header: what they define keeps the baseline's instructions wherever it is
 // not inlined, so that no shared inline function is left in AVX for
-// callers elsewhere.
+// callers elsewhere. Only the AVX kernels read two samples' taps per
+// vector: SSE2 splits such a vector and runs twice as slow.
+#define VO_KERNEL_TAP_PAIRS 0
 namespace baseline
 {
 #include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
 }
+#undef VO_KERNEL_TAP_PAIRS
 #if VO_X86_KERNELS
+#define VO_KERNEL_TAP_PAIRS 1
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace avx2
@@ -169,6 +173,7 @@ namespace avx512
 #include "vtkVarianceOcclusionAmbientVolumeKernel.inl"
 }
 #pragma GCC pop_options
+#undef VO_KERNEL_TAP_PAIRS
 #endif
 
 /// Computes the wanted voxels not computed yet, with one instruction set's

@@ -10,6 +10,9 @@
 // Level, Frame, Parameters and glsl in that file. Every build gives the
 // same floats: none contracts to fused multiply-adds, and vectors of any
 // width round as scalars do.
+//
+// VO_KERNEL_TAP_PAIRS, 1 or 0, says whether the reads go two samples to a
+// vector of eight floats (GCC's vector extension; for the AVX kernels).
 
 /// The eight taps from @a base, as four pairs along x, weighted by @a f.
 /// Both taps of a pair are read even at weight 0: the moments are finite.
@@ -26,7 +29,7 @@ VO_NOINLINE void Taps(const glm::vec4* base, size_t rowStride, size_t sliceStrid
   moments = along(along(x00, x10, f.y), along(x01, x11, f.y), f.z);
 }
 
-#if defined(__GNUC__)
+#if VO_KERNEL_TAP_PAIRS
 /// Two samples' eight taps at once, one sample in each half of a vector of
 /// eight floats: the same arithmetic as Taps, lane by lane.
 typedef float TapPair __attribute__((vector_size(32)));
@@ -323,7 +326,7 @@ struct Estimator
         (lower[1] + padding) * this->SampleRowStride[j] + lower[0] + padding;
     }
     int j = 0;
-#if defined(__GNUC__)
+#if VO_KERNEL_TAP_PAIRS
     for (; j + 1 < n; j += 2)
     {
       const glm::vec4* const base[2] = { this->SampleMoments[j] + offset[j],
