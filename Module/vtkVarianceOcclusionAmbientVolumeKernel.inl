@@ -34,8 +34,8 @@ VO_NOINLINE void Taps(const glm::vec4* base, size_t rowStride, size_t sliceStrid
 /// eight floats: the same arithmetic as Taps, lane by lane.
 typedef float TapPair __attribute__((vector_size(32)));
 typedef float TapHalf __attribute__((vector_size(16)));
-// Vectors pass by reference only: by value, a vector wider than the
-// baseline's registers would change its calling convention.
+// Vectors pass by reference only, so that none wider than SSE's crosses a
+// call whose convention depends on the target (GCC's -Wpsabi).
 VO_NOINLINE void TapsOfTwo(const glm::vec4* const base[2], const size_t rowStride[2],
   const size_t sliceStride[2], const float weights[2][3], glm::vec4 moments[2])
 {
