@@ -417,6 +417,24 @@ int vtkVarianceOcclusionAmbientVolume::GetInstructionSetInUse()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkVarianceOcclusionAmbientVolume::InstructionSetToString(int set)
+{
+  switch (set)
+  {
+    case InstructionSetAutomatic:
+      return "automatic";
+    case InstructionSetBaseline:
+      return "baseline";
+    case InstructionSetAVX2:
+      return "AVX2";
+    case InstructionSetAVX512:
+      return "AVX-512";
+    default:
+      return "unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkVarianceOcclusionAmbientVolume::CreateTexture(
   vtkOpenGLRenderWindow* window, const int dims[3], const void* data)
 {

@@ -163,6 +163,11 @@ public:
   static int GetInstructionSetInUse();
 
   /**
+   * "automatic", "baseline", "AVX2" or "AVX-512"; "unknown" otherwise.
+   */
+  static const char* InstructionSetToString(int set);
+
+  /**
    * Releases the texture; the next Update uploads the volume again.
    */
   void ReleaseGraphicsResources(vtkWindow* window);

@@ -640,13 +640,11 @@ int Run(int argc, char* argv[])
     std::printf("]}\n");
     return 0;
   }
-  const int kernel = vtkVarianceOcclusionAmbientVolume::GetInstructionSetInUse();
   std::printf("%dx%d window, median of %d frames, sample distance half a voxel; the occlusion "
-              "volume's CPU rebuild (a drag) in %s\n",
+              "volume's CPU rebuild (a drag) in the %s kernel\n",
     size[0], size[1], frames,
-    kernel == vtkVarianceOcclusionAmbientVolume::InstructionSetAVX512   ? "AVX-512"
-      : kernel == vtkVarianceOcclusionAmbientVolume::InstructionSetAVX2 ? "AVX2"
-                                                                        : "the baseline kernel");
+    vtkVarianceOcclusionAmbientVolume::InstructionSetToString(
+      vtkVarianceOcclusionAmbientVolume::GetInstructionSetInUse()));
   std::printf(
     "%-24s %-9s %-26s %10s %9s %9s\n", "data", "blend", "mode", "ms/frame", "x stock", "x Phong");
   for (const Row& row : rows)

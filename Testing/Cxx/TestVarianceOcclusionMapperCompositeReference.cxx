@@ -122,26 +122,21 @@ bool SameWithEveryKernel(vtkRenderWindow* window, vtkVolume* actor, vtkImageData
   const std::vector<float> baseline =
     VolumeWith(AmbientVolume::InstructionSetBaseline, window, actor, volume, parameters);
   bool ok = !baseline.empty();
-  const struct
+  const int kernels[] = { AmbientVolume::InstructionSetAVX2, AmbientVolume::InstructionSetAVX512 };
+  for (const int kernel : kernels)
   {
-    int Set;
-    const char* Name;
-  } kernels[] = { { AmbientVolume::InstructionSetAVX2, "AVX2" },
-    { AmbientVolume::InstructionSetAVX512, "AVX-512" } };
-  for (const auto& kernel : kernels)
-  {
-    AmbientVolume::SetInstructionSet(kernel.Set);
+    AmbientVolume::SetInstructionSet(kernel);
     const int inUse = AmbientVolume::GetInstructionSetInUse();
     AmbientVolume::SetInstructionSet(AmbientVolume::InstructionSetAutomatic);
-    if (inUse != kernel.Set)
+    if (inUse != kernel)
     {
-      const bool narrower = inUse < kernel.Set && inUse >= AmbientVolume::InstructionSetBaseline;
-      std::printf("  no %s kernel on this CPU or build, a narrower one in use: %s\n", kernel.Name,
-        narrower ? "ok" : "FAILED");
+      const bool narrower = inUse < kernel && inUse >= AmbientVolume::InstructionSetBaseline;
+      std::printf("  no %s kernel on this CPU or build, a narrower one in use: %s\n",
+        AmbientVolume::InstructionSetToString(kernel), narrower ? "ok" : "FAILED");
       ok = ok && narrower;
       continue;
     }
-    const std::vector<float> built = VolumeWith(kernel.Set, window, actor, volume, parameters);
+    const std::vector<float> built = VolumeWith(kernel, window, actor, volume, parameters);
     size_t differing = 0;
     for (size_t t = 0; t < baseline.size() && t < built.size(); ++t)
     {
@@ -149,8 +144,9 @@ bool SameWithEveryKernel(vtkRenderWindow* window, vtkVolume* actor, vtkImageData
       differing += std::memcmp(&baseline[t], &built[t], sizeof(float)) != 0 ? 1 : 0;
     }
     const bool same = !baseline.empty() && baseline.size() == built.size() && differing == 0;
-    std::printf("  the baseline and %s kernels: %zu of %zu voxels differ: %s\n", kernel.Name,
-      differing, baseline.size(), same ? "ok" : "FAILED");
+    std::printf("  the baseline and %s kernels: %zu of %zu voxels differ: %s\n",
+      AmbientVolume::InstructionSetToString(kernel), differing, baseline.size(),
+      same ? "ok" : "FAILED");
     ok = ok && same;
   }
   return ok;
