@@ -8,14 +8,15 @@
  * and level lookup, on every sample of every ray. This volume holds that
  * estimate once per voxel of the map's level 0 lattice, so that a sample
  * reads one texture instead and needs no normal for it. Each voxel is
- * evaluated as a sample there would be: the outward normal from central
- * differences of the rendered scalars (one data voxel each way), the
+ * evaluated as a sample there would be: the neighbourhood's outward
+ * normal, away from the gradient of level 0's mean (central differences
+ * one lattice voxel each way, as the shader's vo_neighbourhoodNormal), the
  * composite threshold (the frame's fixed one, or the voxel's own value),
  * the cones or the paper's levels along the normal, the estimators of
  * vtkVarianceOcclusionBounds.glsl and the cone geometry of
  * vtkVarianceOcclusionCones.glsl, both compiled here as C++, and, for an
  * opacity map, the tangent plane filled with the voxel's own scalar
- * opacity. A voxel without a gradient (a plateau) has no tangent plane:
+ * opacity. A voxel where level 0 is flat (a plateau) has no tangent plane:
  * it takes the mean of the cones of both hemispheres about its index z
  * axis, the whole sphere around it.
  *

@@ -152,43 +152,51 @@ struct Field
     return lower + f[2] * (slice(base + step[2]) - lower);
   }
 
-  /// The value at c and the central differences one voxel each way along
-  /// each axis (in voxels), as Sample gives them. Where c is a voxel one or
-  /// more voxels inside the border (the level-0 lattice lies on every
-  /// second voxel) each read is one voxel's value, and Sample's weights of
-  /// 0 would change nothing: the seven values are read directly.
-  double Differences(const glm::dvec3& c, glm::dvec3& differences) const
+  /// The value at c, as Sample gives it. Where c is a voxel inside the
+  /// field (the level-0 lattice lies on every second voxel), Sample's
+  /// weights of 0 would change nothing: the voxel is read directly.
+  double Value(const glm::dvec3& c) const
   {
     size_t index[3];
-    bool onVoxel = true;
     for (int a = 0; a < 3; ++a)
     {
       const double lower = std::floor(c[a]);
-      onVoxel = onVoxel && lower == c[a] && lower >= 1.0 && lower <= this->Dims[a] - 2.0;
-      index[a] = onVoxel ? static_cast<size_t>(lower) : 0;
-    }
-    if (!onVoxel)
-    {
-      for (int a = 0; a < 3; ++a)
+      if (lower != c[a] || lower < 0.0 || lower > this->Dims[a] - 1.0)
       {
-        glm::dvec3 step(0.0);
-        step[a] = 1.0;
-        differences[a] = this->Sample(c + step) - this->Sample(c - step);
+        return this->Sample(c);
       }
-      return this->Sample(c);
+      index[a] = static_cast<size_t>(lower);
     }
-    const size_t step[3] = { 1u, static_cast<size_t>(this->Dims[0]),
-      static_cast<size_t>(this->Dims[0]) * this->Dims[1] };
-    const size_t t = (index[2] * this->Dims[1] + index[1]) * step[1] + index[0];
-    auto value = [&](size_t u)
-    { return static_cast<double>(this->Values[u * this->Components + this->Component]); };
-    for (int a = 0; a < 3; ++a)
-    {
-      differences[a] = value(t + step[a]) - value(t - step[a]);
-    }
-    return value(t);
+    const size_t t =
+      (index[2] * this->Dims[1] + index[1]) * static_cast<size_t>(this->Dims[0]) + index[0];
+    return static_cast<double>(this->Values[t * this->Components + this->Component]);
   }
 };
+
+/// The gradient of level 0's mean at its voxel (i, j, k), along the
+/// unrotated frame's axes, as vo_neighbourhoodNormal finds it: central
+/// differences one voxel each way, zero past the border (the padding), and
+/// zero where the neighbourhood is flat.
+inline glm::dvec3 NeighbourhoodGradient(const Level& level, int i, int j, int k)
+{
+  const glm::vec4* m = level.Moments.data() + level.Index(i, j, k);
+  const size_t step[3] = { 1u, level.RowStride, level.SliceStride };
+  glm::vec3 difference;
+  for (int a = 0; a < 3; ++a)
+  {
+    difference[a] = m[step[a]].x - (m - step[a])->x;
+  }
+  if (!(glm::length(difference) > glsl::vo_flatNeighbourhood()))
+  {
+    return glm::dvec3(0.0);
+  }
+  glm::dvec3 gradient;
+  for (int a = 0; a < 3; ++a)
+  {
+    gradient[a] = difference[a] / (2.0 * level.Spacing[a]);
+  }
+  return gradient;
+}
 
 /// The occlusion of one voxel, as vtkVarianceOcclusionAmbient.glsl
 /// estimates it for a composite sample there.
@@ -556,14 +564,7 @@ struct BuildWorker
                   lattice.Origin[1] + j * lattice.Spacing[1],
                   lattice.Origin[2] + k * lattice.Spacing[2]);
                 const glm::dvec3 c = first + glm::dvec3(i, j, k) * stride;
-                // The shader's vo_outwardNormal: one data voxel each way.
-                glm::dvec3 gradient;
-                const double value = f.Differences(c, gradient);
-                for (int a = 0; a < 3; ++a)
-                {
-                  gradient[a] /= 2.0 * std::abs(spacing[a]);
-                }
-                out[t] = estimator.Voxel(x, value, gradient);
+                out[t] = estimator.Voxel(x, f.Value(c), NeighbourhoodGradient(lattice, i, j, k));
                 computed[t] = 1;
               }
             }

@@ -29,6 +29,25 @@ vec4 vo_levelMoments(sampler3D levelTexture, int level, vec3 p)
   return texture(levelTexture, (vo_levelMatrix[level] * vec4(p, 1.0)).xyz);
 }
 
+// The outward normal of the neighbourhood at p (dataset coordinates), or
+// fallback where it has none: away from the gradient of level 0's mean,
+// the field blurred at the finest neighbourhood's scale, from central
+// differences one level-0 voxel each way. A composite sample's occlusion
+// is oriented by it: the scalars' own gradient, one data voxel each way,
+// follows a scan's noise, and tilts the hemisphere into the material.
+// Where the mean hardly changes (vo_flatNeighbourhood) it has none.
+vec3 vo_neighbourhoodNormal(vec3 p, vec3 fallback)
+{
+  vec3 t = (vo_levelMatrix[0] * vec4(p, 1.0)).xyz;
+  vec3 d = vec3(1.0) / vec3(textureSize(vo_levels[0], 0));
+  vec3 dx = vec3(d.x, 0.0, 0.0), dy = vec3(0.0, d.y, 0.0), dz = vec3(0.0, 0.0, d.z);
+  vec3 difference = vec3(texture(vo_levels[0], t + dx).x - texture(vo_levels[0], t - dx).x,
+    texture(vo_levels[0], t + dy).x - texture(vo_levels[0], t - dy).x,
+    texture(vo_levels[0], t + dz).x - texture(vo_levels[0], t - dz).x);
+  vec3 gradient = transpose(mat3(vo_levelMatrix[0])) * (difference / (2.0 * d));
+  return length(difference) > vo_flatNeighbourhood() ? -normalize(gradient) : fallback;
+}
+
 // The paper's sampling: the estimate on each level at p moved along n by the
 // level's offset. GLSL forbids indexing sampler arrays with a loop counter:
 // the mapper writes one VO_LEVEL(i) line per level.

@@ -28,7 +28,7 @@ void main()
   float thresholdValue =
     vo_compositeThresholdMode == VO_COMPOSITE_THRESHOLD_SAMPLE_VALUE ? value : vo_compositeThreshold;
   float t = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
-  vec3 n = vo_outwardNormal(texturePosition, vec3(0.0));
+  vec3 n = vo_neighbourhoodNormal(p, vec3(0.0));
   float occlusion = 0.0;
   if (n == vec3(0.0))
   {

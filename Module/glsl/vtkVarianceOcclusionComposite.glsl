@@ -36,10 +36,13 @@ void vo_compositeEffects(vec3 p, vec3 n, vec3 facing, vec3 toEye, float threshol
 #elif VO_COMPOSITE_OCCLUSION
   // The opacity map's tangent half-space holds the sample's own material.
   vo_planeFill = vo_opacityMap == 1 ? transfer.a : 1.0;
+  vec3 neighbourhoodNormal = vo_neighbourhoodNormal(p, n);
 #if VO_COMPOSITE_SAMPLING == VO_SAMPLING_CONES
-  occlusion = vo_coneOcclusion(p, n, threshold, 0.0);
+  occlusion = vo_coneOcclusion(p, neighbourhoodNormal, threshold, 0.0);
 #else
-  occlusion = vo_normalOcclusion(p, vo_viewDependent == 1 ? normalize(n + toEye) : n, threshold);
+  occlusion = vo_normalOcclusion(p,
+    vo_viewDependent == 1 ? normalize(neighbourhoodNormal + toEye) : neighbourhoodNormal,
+    threshold);
 #endif
   vo_planeFill = 1.0;
 #endif

@@ -14,9 +14,11 @@
 // between them. The expected occlusion of a lattice voxel is therefore
 // known without the shipped formula: the maximum over the levels of that
 // interpolated fraction at the voxel moved by OffsetScale * sigma along
-// +z, the outward normal, where the data has a gradient (the layer next to
-// the plane); the mean of the two ways along z where it has none (a
-// plateau: no surface, the whole sphere). Tolerance 0.01, the map's own
+// the neighbourhood's outward normal, away from the gradient of level 0's
+// fraction one level-0 voxel each way (+z near the plane, -z at the bottom
+// face, past which the level's border is empty); the mean of the two ways
+// along z where level 0 is flat (a plateau: no surface, the whole
+// sphere). Tolerance 0.01, the map's own
 // step-response bound; sampling at 1.1 times the offset fails it (checked
 // below). Voxels whose neighbourhood holds only empty space, which no drawn
 // sample reads, are not computed and must hold 0.
@@ -29,6 +31,7 @@
 
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
+#include "vtkVarianceOcclusionShaderFunctions.h"
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestCompositeHalfSpace.h"
 #include "vtkVarianceOcclusionTestHalfSpace.h"
@@ -50,6 +53,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <vector>
 
 namespace
 {
@@ -68,13 +73,48 @@ double AlongZ(
   return occlusion;
 }
 
-/// The oracle's occlusion of the lattice voxel at height z: along the
-/// outward normal (+z) at the surface, both ways on a plateau.
-double Expected(
-  vtkVarianceOcclusionMap* map, int levels, double scale, double z, bool surface, double planeZ)
+/// The oracle's outward normals along z at height z: away from the
+/// gradient of level 0's fraction (+1 or -1), or 0 where the level is flat
+/// (it changes by no more than the library's floor over the two voxels).
+/// Where the change is within the fractions' own error (0.0062 each) of
+/// the floor, the map may find either: both are returned.
+std::vector<double> OutwardWays(vtkVarianceOcclusionMap* map, double z, double planeZ)
 {
-  const double up = AlongZ(map, levels, scale, z, 1.0, planeZ);
-  return surface ? up : 0.5 * (up + AlongZ(map, levels, scale, z, -1.0, planeZ));
+  double spacing[3];
+  map->GetLevel(0)->GetSpacing(spacing);
+  const double rise = InterpolatedFraction(map, 0, z + spacing[2], planeZ) -
+    InterpolatedFraction(map, 0, z - spacing[2], planeZ);
+  const double floor = vtkVarianceOcclusionGLSL::vo_flatNeighbourhood(), error = 2.0 * 0.0062;
+  const double way = rise < 0.0 ? 1.0 : -1.0;
+  if (std::abs(rise) > floor + error)
+  {
+    return { way };
+  }
+  return std::abs(rise) < floor - error ? std::vector<double>{ 0.0 }
+                                        : std::vector<double>{ way, 0.0 };
+}
+
+/// The oracle's occlusion of the lattice voxel at height z along a way: the
+/// outward normal, or both ways on a plateau (0).
+double Expected(
+  vtkVarianceOcclusionMap* map, int levels, double scale, double z, double way, double planeZ)
+{
+  return way != 0.0 ? AlongZ(map, levels, scale, z, way, planeZ)
+                    : 0.5 *
+      (AlongZ(map, levels, scale, z, 1.0, planeZ) + AlongZ(map, levels, scale, z, -1.0, planeZ));
+}
+
+/// |value - the oracle| at height z, against the nearest of its readings.
+double Error(
+  vtkVarianceOcclusionMap* map, int levels, double scale, double z, double planeZ, double value)
+{
+  double error = std::numeric_limits<double>::infinity();
+  for (const double way : OutwardWays(map, z, planeZ))
+  {
+    const double e = std::abs(value - Expected(map, levels, scale, z, way, planeZ));
+    error = e < error || std::isnan(e) ? e : error;
+  }
+  return error;
 }
 }
 
@@ -149,18 +189,21 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
       ++empty;
       continue;
     }
-    const int layer = static_cast<int>(std::lround((z + 1.0) / h));
-    const bool surface = layer == filledLayers - 1 || layer == filledLayers;
     for (const double scale : { offsetScale, 1.1 * offsetScale })
     {
-      const double expected = Expected(map, levels, scale, z, surface, planeZ);
+      const double error = Error(map, levels, scale, z, planeZ, value);
       double& w = scale == offsetScale ? worst : worstWide;
-      w = vtkVarianceOcclusionTest::Worse(w, std::abs(value - expected));
+      w = vtkVarianceOcclusionTest::Worse(w, error);
       checked += scale == offsetScale ? 1 : 0;
       if (scale == offsetScale)
       {
-        std::printf("  z %+.3f%s: volume %.4f, analytic %.4f\n", z, surface ? " (surface)" : "",
-          value, expected);
+        const std::vector<double> ways = OutwardWays(map, z, planeZ);
+        std::printf("  z %+.3f, normal %s: volume %.4f, |volume - analytic| %.4f\n", z,
+          ways.size() > 1   ? "either"
+            : ways[0] > 0.0 ? "+z"
+            : ways[0] < 0.0 ? "-z"
+                            : "none",
+          value, error);
       }
     }
   }
@@ -191,10 +234,8 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
       const double z = column.Z(k);
       const vtkIdType voxel = column.Voxel(k);
       const double value = gpuValues->GetComponent(voxel, 0);
-      const int layer = static_cast<int>(std::lround((z + 1.0) / h));
-      const bool surface = layer == filledLayers - 1 || layer == filledLayers;
       worstGPU = vtkVarianceOcclusionTest::Worse(
-        worstGPU, std::abs(value - Expected(map, levels, offsetScale, z, surface, planeZ)));
+        worstGPU, Error(map, levels, offsetScale, z, planeZ, value));
       ++compared;
       if (column.Read(k, halfSpace))
       {

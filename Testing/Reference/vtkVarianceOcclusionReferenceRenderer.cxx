@@ -1145,9 +1145,32 @@ struct Renderer
     double ShadowWeight = 1.0;
   };
 
+  /// The outward normal of the neighbourhood at q, as the shader's
+  /// vo_neighbourhoodNormal: away from the gradient of level 0's mean,
+  /// central differences one level-0 voxel each way; fallback where it has
+  /// none.
+  dvec3 NeighbourhoodNormal(const dvec3& q, const dvec3& fallback) const
+  {
+    if (this->Levels.empty())
+    {
+      return fallback;
+    }
+    const MapLevel& level = this->Levels[0];
+    dvec3 difference;
+    for (int a = 0; a < 3; ++a)
+    {
+      dvec3 step(0.0);
+      step[a] = level.Spacing[a];
+      difference[a] = level.Sample(q + step).x - level.Sample(q - step).x;
+    }
+    return glm::length(difference) > vtkVarianceOcclusionGLSL::vo_flatNeighbourhood()
+      ? -glm::normalize(difference / (2.0 * level.Spacing))
+      : fallback;
+  }
+
   /// The effects of a composite sample at p of value s: the map's as the
-  /// shader's vo_compositeEffects; the rays from p, or, for the first sample
-  /// of a layer of class layerClass (0: none), from out of the layer.
+  /// shader's vo_compositeEffects, oriented by the neighbourhood's normal; the rays from p, or, for
+  /// the first sample of a layer of class layerClass (0: none), from out of the layer.
   SampleEffects CompositeEffects(const dvec3& p, const dvec3& n, const dvec3& toEye, double s,
     double tableAlpha, int layerClass, std::uint64_t stream) const
   {
@@ -1162,8 +1185,9 @@ struct Renderer
       atLayerEntry && !this->Levels.empty() ? p + (0.5 * this->Levels[0].Sigma) * n : p;
     if (this->OpacityModel || std::isfinite(thresholdValue))
     {
-      const double o = this->CompositeMapOcclusion(estimated, n, toEye,
-        (thresholdValue - this->Shift) * this->Scale, this->OpacityModel ? tableAlpha : 1.0);
+      const double o =
+        this->CompositeMapOcclusion(estimated, this->NeighbourhoodNormal(estimated, n), toEye,
+          (thresholdValue - this->Shift) * this->Scale, this->OpacityModel ? tableAlpha : 1.0);
       effects.MapOcclusion = std::isfinite(o) ? glm::clamp(o, 0.0, 1.0) : 0.0;
     }
 

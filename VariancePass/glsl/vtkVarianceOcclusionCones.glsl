@@ -20,6 +20,15 @@ VO_SHARED float vo_normalDistribution(float x)
   return 1.0f / (1.0f + exp(-1.5976f * x - 0.070566f * x * x * x));
 }
 
+// The least change of level 0's mean (in the map's normalised range) over
+// the two voxels of a central difference that gives a neighbourhood a
+// normal (vo_neighbourhoodNormal). Under it the direction is the rounding
+// of the stored levels, half floats among them: the neighbourhood is flat.
+VO_SHARED float vo_flatNeighbourhood()
+{
+  return 1.0f / 1024.0f;
+}
+
 // Cosine of the cones' half angle: each covers 2 pi / count steradians.
 VO_SHARED float vo_coneCosine(int count)
 {
