@@ -154,6 +154,14 @@ vec3 vo_outwardNormal(vec3 hit, vec3 fallback)
   return length(gradient) > 1e-12 ? -normalize(gradient) : fallback;
 }
 
+// Half a voxel along dataset direction n: the distance along n that moves
+// half a voxel in index space (half the spacing when it is isotropic; on a
+// thin anisotropic volume, half its thin spacing along a normal across it).
+float vo_halfVoxelAlong(vec3 n)
+{
+  return 0.5 / max(length((transpose(vo_indexToDataset) * n) * vo_inverseSpacing), 1e-30);
+}
+
 // The color of the transfer function at a value in data units, from the
 // mapper's table; its alpha is the scalar opacity before VTK's correction
 // for the sample distance.

@@ -7,9 +7,12 @@
 // level's lattice, and gets the soft shadow (vo_softShadow, section 4.3)
 // of up to four lights (vo_volumeLights, -1 for none) that
 // a composite sample there would march, with the ray caster's own shared
-// steps, which vtkVarianceOcclusionLatticePass inserts at the tag. The march starts at
-// the voxel: a sample's own start, one voxel out along its normal, lies
-// well within the march's first step (twice level 0's sigma).
+// steps, which vtkVarianceOcclusionLatticePass inserts at the tag. The
+// march starts where a sample's does, one data voxel out along the outward
+// normal, here the neighbourhood's (vo_neighbourhoodNormal): a voxel at a
+// surface marched from itself is shadowed by the surface's own material
+// at a grazing light, and the scalars' own normal would make the
+// trilinearly read volume as noisy as the scan.
 
 //VTK::Output::Dec
 
@@ -42,6 +45,8 @@ void main()
     ? vo_scalar(vo_texturePosition(p))
     : vo_compositeThreshold;
   float t = (thresholdValue - vo_mapNormalization.x) * vo_mapNormalization.y;
+  vec3 n = vo_neighbourhoodNormal(p, vec3(0.0));
+  vec3 origin = p + n * (2.0 * vo_halfVoxelAlong(n));
   vec4 shadows = vec4(0.0);
   for (int k = 0; k < 4; ++k)
   {
@@ -49,8 +54,8 @@ void main()
     if (light >= 0 && light < vo_numberOfLights)
     {
       float reach;
-      vec3 toLight = vo_towardLight(light, p, reach);
-      shadows[k] = vo_softShadow(p, toLight, reach, t);
+      vec3 toLight = vo_towardLight(light, origin, reach);
+      shadows[k] = vo_softShadow(origin, toLight, reach, t);
     }
   }
   gl_FragData[0] = shadows;

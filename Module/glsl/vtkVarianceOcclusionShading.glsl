@@ -34,14 +34,6 @@ vec3 vo_refineCrossing(vec3 before, vec3 after, bool bracketed, float iso)
 // vtkVarianceOcclusionFields.glsl (the composite occlusion volume's build
 // takes it too).
 
-// Half a voxel along dataset direction n: the distance along n that moves
-// half a voxel in index space (half the spacing when it is isotropic; on a
-// thin anisotropic volume, half its thin spacing along a normal across it).
-float vo_halfVoxelAlong(vec3 n)
-{
-  return 0.5 / max(length((transpose(vo_indexToDataset) * n) * vo_inverseSpacing), 1e-30);
-}
-
 // Step 3: the threshold a neighbourhood value must exceed to occlude, in
 // map units (or stay under, seen from inside).
 float vo_occlusionThreshold(vec3 p, vec3 n, float iso)

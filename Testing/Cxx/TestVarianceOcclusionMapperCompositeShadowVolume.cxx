@@ -10,7 +10,10 @@
 // Phi(-d / sigma) at its voxel centres (within 0.0062, see
 // vtkVarianceOcclusionTestHalfSpace.h), interpolated linearly between them
 // by GL. The soft shadow of a lattice voxel is then the strongest fraction
-// that the march of section 4.3 meets along z: from twice level 0's sigma
+// that the march of section 4.3 meets along z, from one data voxel out
+// along the neighbourhood's normal (away from the gradient of level 0's
+// fraction; from the voxel where level 0 is flat, either where the
+// fractions' own error spans the floor): from twice level 0's sigma
 // on, in steps of ShadowStepLength or, once wider, of the penumbra's
 // footprint LightSize d, at the level whose footprint grows as the light's
 // penumbra (log2 of LightSize d / sigma0, two levels blended),
@@ -77,11 +80,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace
 {
 using vtkVarianceOcclusionTest::HalfSpace::InterpolatedFraction;
+using vtkVarianceOcclusionTest::HalfSpace::NeighbourhoodWays;
 
 /// The analytic soft shadow at height z toward +z (way 1) or -z (way -1).
 void AnalyticShadow(vtkVarianceOcclusionMap* map, double z, double way, double planeZ, double start,
@@ -174,6 +179,23 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   const double start = 2.0 * sigma0;
   const double step = sigma0; // soft shadows' automatic step
   const double textureLow = -1.0 - 0.5 * h, textureHigh = 1.0 + 0.5 * h;
+  // |value - the analytic march| of the lattice voxel at height z toward
+  // the light along way, marched from one data voxel out along the
+  // neighbourhood's normal (from the voxel where it has none), against the
+  // nearest of the normal's readings.
+  const auto marchError = [&](double z, double way, double from, double value)
+  {
+    double error = std::numeric_limits<double>::infinity();
+    for (const double normal : NeighbourhoodWays(map, z, planeZ))
+    {
+      double expected = 0.0;
+      AnalyticShadow(map, z + normal * h, way, planeZ, from, step, parameters->GetShadowLightSize(),
+        textureLow, textureHigh, expected);
+      const double e = std::abs(value - expected);
+      error = e < error || std::isnan(e) ? e : error;
+    }
+    return error;
+  };
   // Both lattices (CompositeLightVolumeLevel): level 0's, and level 1's,
   // with half as many voxels along z.
   double levelSpacing[2] = { 0.0, 0.0 };
@@ -218,16 +240,13 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
           }
           continue;
         }
-        double expected = 0.0, later = 0.0;
-        AnalyticShadow(map, z, way, planeZ, start, step, parameters->GetShadowLightSize(),
-          textureLow, textureHigh, expected);
-        AnalyticShadow(map, z, way, planeZ, 1.5 * start, step, parameters->GetShadowLightSize(),
-          textureLow, textureHigh, later);
-        worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
-        worstLater = vtkVarianceOcclusionTest::Worse(worstLater, std::abs(value - later));
+        const double error = marchError(z, way, start, value);
+        worst = vtkVarianceOcclusionTest::Worse(worst, error);
+        worstLater =
+          vtkVarianceOcclusionTest::Worse(worstLater, marchError(z, way, 1.5 * start, value));
         ++checked;
-        std::printf("  light %s, z %+.3f: volume %.4f, analytic %.4f\n", way > 0 ? "up" : "down", z,
-          value, expected);
+        std::printf("  light %s, z %+.3f: volume %.4f, |volume - analytic| %.4f\n",
+          way > 0 ? "up" : "down", z, value, error);
       }
       std::printf("level %d, light %s: worst |volume - analytic| %.4f over %d voxels; 1.5 times "
                   "the start %.4f\n",
@@ -269,14 +288,12 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
       {
         continue;
       }
-      double expected = 0.0;
-      AnalyticShadow(map, column.Z(k), 1.0, planeZ, start, step, parameters->GetShadowLightSize(),
-        textureLow, textureHigh, expected);
       const double value = shadow->GetComponent(column.Voxel(k), 0);
-      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(value - expected));
+      const double error = marchError(column.Z(k), 1.0, start, value);
+      worst = vtkVarianceOcclusionTest::Worse(worst, error);
       ++checked;
-      std::printf(
-        "  dim light up, z %+.3f: volume %.4f, analytic %.4f\n", column.Z(k), value, expected);
+      std::printf("  dim light up, z %+.3f: volume %.4f, |volume - analytic| %.4f\n", column.Z(k),
+        value, error);
     }
     const double dimSpacing = dim ? column.Spacing[2] : 0.0;
     std::printf("dim light on level 2: spacing %.4f (bright light's %.4f), worst |volume - "

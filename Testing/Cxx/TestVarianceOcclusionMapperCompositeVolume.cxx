@@ -31,7 +31,6 @@
 
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
-#include "vtkVarianceOcclusionShaderFunctions.h"
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestCompositeHalfSpace.h"
 #include "vtkVarianceOcclusionTestHalfSpace.h"
@@ -59,6 +58,7 @@
 namespace
 {
 using vtkVarianceOcclusionTest::HalfSpace::InterpolatedFraction;
+using vtkVarianceOcclusionTest::HalfSpace::NeighbourhoodWays;
 
 /// The oracle's occlusion along one way (+1 or -1 along z) from height z.
 double AlongZ(
@@ -71,27 +71,6 @@ double AlongZ(
       InterpolatedFraction(map, level, z + way * scale * map->GetLevelSigma(level), planeZ));
   }
   return occlusion;
-}
-
-/// The oracle's outward normals along z at height z: away from the
-/// gradient of level 0's fraction (+1 or -1), or 0 where the level is flat
-/// (it changes by no more than the library's floor over the two voxels).
-/// Where the change is within the fractions' own error (0.0062 each) of
-/// the floor, the map may find either: both are returned.
-std::vector<double> OutwardWays(vtkVarianceOcclusionMap* map, double z, double planeZ)
-{
-  double spacing[3];
-  map->GetLevel(0)->GetSpacing(spacing);
-  const double rise = InterpolatedFraction(map, 0, z + spacing[2], planeZ) -
-    InterpolatedFraction(map, 0, z - spacing[2], planeZ);
-  const double floor = vtkVarianceOcclusionGLSL::vo_flatNeighbourhood(), error = 2.0 * 0.0062;
-  const double way = rise < 0.0 ? 1.0 : -1.0;
-  if (std::abs(rise) > floor + error)
-  {
-    return { way };
-  }
-  return std::abs(rise) < floor - error ? std::vector<double>{ 0.0 }
-                                        : std::vector<double>{ way, 0.0 };
 }
 
 /// The oracle's occlusion of the lattice voxel at height z along a way: the
@@ -109,7 +88,7 @@ double Error(
   vtkVarianceOcclusionMap* map, int levels, double scale, double z, double planeZ, double value)
 {
   double error = std::numeric_limits<double>::infinity();
-  for (const double way : OutwardWays(map, z, planeZ))
+  for (const double way : NeighbourhoodWays(map, z, planeZ))
   {
     const double e = std::abs(value - Expected(map, levels, scale, z, way, planeZ));
     error = e < error || std::isnan(e) ? e : error;
@@ -197,7 +176,7 @@ int TestVarianceOcclusionMapperCompositeVolume(int, char*[])
       checked += scale == offsetScale ? 1 : 0;
       if (scale == offsetScale)
       {
-        const std::vector<double> ways = OutwardWays(map, z, planeZ);
+        const std::vector<double> ways = NeighbourhoodWays(map, z, planeZ);
         std::printf("  z %+.3f, normal %s: volume %.4f, |volume - analytic| %.4f\n", z,
           ways.size() > 1   ? "either"
             : ways[0] > 0.0 ? "+z"

@@ -25,6 +25,7 @@
 #define vtkVarianceOcclusionTestHalfSpace_h
 
 #include "vtkVarianceOcclusionMap.h"
+#include "vtkVarianceOcclusionShaderFunctions.h"
 #include "vtkVarianceOcclusionTestCompare.h"
 #include "vtkVarianceOcclusionTestLevels.h"
 #include "vtkVarianceOcclusionTestMapReference.h"
@@ -37,6 +38,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace vtkVarianceOcclusionTest
 {
@@ -136,6 +138,29 @@ inline double InterpolatedFraction(vtkVarianceOcclusionMap* map, int level, doub
   const auto at = [&](int i)
   { return i < 0 || i >= dims[2] ? 0.0 : Phi(-(origin[2] + i * spacing[2] - planeZ) / sigma); };
   return (1.0 - t) * at(k) + t * at(k + 1);
+}
+
+/// The ways along z (+1, -1, or 0 for none) that the neighbourhood's
+/// normal of a map built from a volume filled below z = planeZ may take at
+/// height z, as vo_neighbourhoodNormal finds it: away from the gradient of
+/// level 0's fraction, one level-0 voxel each way, none where that changes
+/// by no more than vo_flatNeighbourhood(). Where the change is within the
+/// fractions' own error (0.0062 each) of the floor, the map may find
+/// either, and both are returned.
+inline std::vector<double> NeighbourhoodWays(vtkVarianceOcclusionMap* map, double z, double planeZ)
+{
+  double spacing[3];
+  map->GetLevel(0)->GetSpacing(spacing);
+  const double rise = InterpolatedFraction(map, 0, z + spacing[2], planeZ) -
+    InterpolatedFraction(map, 0, z - spacing[2], planeZ);
+  const double floor = vtkVarianceOcclusionGLSL::vo_flatNeighbourhood(), error = 2.0 * 0.0062;
+  const double way = rise < 0.0 ? 1.0 : -1.0;
+  if (std::abs(rise) > floor + error)
+  {
+    return { way };
+  }
+  return std::abs(rise) < floor - error ? std::vector<double>{ 0.0 }
+                                        : std::vector<double>{ way, 0.0 };
 }
 
 /// Every case of the test; true when all pass.
