@@ -31,8 +31,9 @@ vec3 vo_refineCrossing(vec3 before, vec3 after, bool bracketed, float iso)
 }
 
 // Step 2, the outward normal of the map's field: vo_outwardNormal, in
-// vtkVarianceOcclusionFields.glsl (the composite occlusion volume's build
-// takes it too).
+// vtkVarianceOcclusionFields.glsl, beside vo_halfVoxelAlong (the light
+// volumes' build takes that too). Composite occlusion is oriented by the
+// neighbourhood's normal instead (vo_neighbourhoodNormal).
 
 // Step 3: the threshold a neighbourhood value must exceed to occlude, in
 // map units (or stay under, seen from inside).

@@ -1169,8 +1169,9 @@ struct Renderer
   }
 
   /// The effects of a composite sample at p of value s: the map's as the
-  /// shader's vo_compositeEffects, oriented by the neighbourhood's normal; the rays from p, or, for
-  /// the first sample of a layer of class layerClass (0: none), from out of the layer.
+  /// shader's vo_compositeEffects, oriented by the neighbourhood's normal;
+  /// the rays from p, or, for the first sample of a layer of class
+  /// layerClass (0: none), from out of the layer.
   SampleEffects CompositeEffects(const dvec3& p, const dvec3& n, const dvec3& toEye, double s,
     double tableAlpha, int layerClass, std::uint64_t stream) const
   {
