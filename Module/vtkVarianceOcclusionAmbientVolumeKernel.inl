@@ -483,7 +483,7 @@ struct Estimator
 
   /// @a gradient is along the unrotated frame's axes, the frame the cones'
   /// ring is laid out in.
-  float Voxel(const glm::dvec3& x, double value, const glm::dvec3& gradient) const
+  VO_NOINLINE float Voxel(const glm::dvec3& x, double value, const glm::dvec3& gradient) const
   {
     const double thresholdValue =
       this->U.CompositeThresholdMode == Parameters::CompositeThresholdSampleValue

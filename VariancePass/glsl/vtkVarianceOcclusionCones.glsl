@@ -23,10 +23,14 @@ VO_SHARED float vo_normalDistribution(float x)
 // The least change of level 0's mean (in the map's normalised range) over
 // the two voxels of a central difference that gives a neighbourhood a
 // normal (vo_neighbourhoodNormal). Under it the direction is the rounding
-// of the stored levels, half floats among them: the neighbourhood is flat.
+// of the arithmetic (float32, a texel centre read an ulp off): the
+// neighbourhood is flat, and a voxel there pays for both hemispheres'
+// cones. Not the stored levels' quantization (half floats: 5e-4 at 1):
+// that is data, and a floor at it made the soft tissue of a scan flat and
+// doubled the foot's rebuild.
 VO_SHARED float vo_flatNeighbourhood()
 {
-  return 1.0f / 1024.0f;
+  return 1e-6f;
 }
 
 // Cosine of the cones' half angle: each covers 2 pi / count steradians.
