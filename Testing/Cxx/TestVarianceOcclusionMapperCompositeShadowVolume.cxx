@@ -80,13 +80,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <vector>
 
 namespace
 {
 using vtkVarianceOcclusionTest::HalfSpace::InterpolatedFraction;
-using vtkVarianceOcclusionTest::HalfSpace::NeighbourhoodWays;
 
 /// The analytic soft shadow at height z toward +z (way 1) or -z (way -1).
 void AnalyticShadow(vtkVarianceOcclusionMap* map, double z, double way, double planeZ, double start,
@@ -185,16 +183,14 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   // nearest of the normal's readings.
   const auto marchError = [&](double z, double way, double from, double value)
   {
-    double error = std::numeric_limits<double>::infinity();
-    for (const double normal : NeighbourhoodWays(map, z, planeZ))
-    {
-      double expected = 0.0;
-      AnalyticShadow(map, z + normal * h, way, planeZ, from, step, parameters->GetShadowLightSize(),
-        textureLow, textureHigh, expected);
-      const double e = std::abs(value - expected);
-      error = e < error || std::isnan(e) ? e : error;
-    }
-    return error;
+    return vtkVarianceOcclusionTest::HalfSpace::NearestWayError(map, z, planeZ, value,
+      [&](double normal)
+      {
+        double expected = 0.0;
+        AnalyticShadow(map, z + normal * h, way, planeZ, from, step,
+          parameters->GetShadowLightSize(), textureLow, textureHigh, expected);
+        return expected;
+      });
   };
   // Both lattices (CompositeLightVolumeLevel): level 0's, and level 1's,
   // with half as many voxels along z.

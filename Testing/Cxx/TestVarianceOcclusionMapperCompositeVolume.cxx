@@ -52,7 +52,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <vector>
 
 namespace
@@ -87,13 +86,8 @@ double Expected(
 double Error(
   vtkVarianceOcclusionMap* map, int levels, double scale, double z, double planeZ, double value)
 {
-  double error = std::numeric_limits<double>::infinity();
-  for (const double way : NeighbourhoodWays(map, z, planeZ))
-  {
-    const double e = std::abs(value - Expected(map, levels, scale, z, way, planeZ));
-    error = e < error || std::isnan(e) ? e : error;
-  }
-  return error;
+  return vtkVarianceOcclusionTest::HalfSpace::NearestWayError(map, z, planeZ, value,
+    [&](double way) { return Expected(map, levels, scale, z, way, planeZ); });
 }
 }
 

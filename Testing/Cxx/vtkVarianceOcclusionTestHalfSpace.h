@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace vtkVarianceOcclusionTest
@@ -161,6 +162,21 @@ inline std::vector<double> NeighbourhoodWays(vtkVarianceOcclusionMap* map, doubl
   }
   return std::abs(rise) < floor - error ? std::vector<double>{ 0.0 }
                                         : std::vector<double>{ way, 0.0 };
+}
+
+/// |value - expected(way)| at height z against the nearest of the ways
+/// NeighbourhoodWays allows there; NaN, once met, is kept.
+template <typename ExpectedAlong>
+double NearestWayError(vtkVarianceOcclusionMap* map, double z, double planeZ, double value,
+  const ExpectedAlong& expected)
+{
+  double error = std::numeric_limits<double>::infinity();
+  for (const double way : NeighbourhoodWays(map, z, planeZ))
+  {
+    const double e = std::abs(value - expected(way));
+    error = e < error || std::isnan(e) ? e : error;
+  }
+  return error;
 }
 
 /// Every case of the test; true when all pass.
