@@ -154,33 +154,76 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
     this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->Framebuffer->SetContext(window);
   }
+  // A software rasteriser such as llvmpipe shares a draw's tiles of 64 x 64
+  // pixels among its threads: one slice of a light volume's lattice is a
+  // single tile, so slice by slice the pass ran on one core. It therefore
+  // draws many slices at once, stacked along y in a 2-D atlas, and copies
+  // each into its layer of the target.
+  const int width = static_cast<int>(target->GetWidth());
+  const int height = static_cast<int>(target->GetHeight());
+  const int depth = static_cast<int>(target->GetDepth());
+  const int components = target->GetComponents();
+  const unsigned int internalFormat = target->GetInternalFormat(VTK_FLOAT, components, false);
+  const unsigned int format = target->GetFormat(VTK_FLOAT, components, false);
+  const int maximumSize = std::max(vtkTextureObject::GetMaximumTextureSize(window), 1);
+  constexpr int atlasPixels = 1 << 22; // 4 Mi: 64 MiB of RGBA floats at most
+  const int slicesPerDraw = std::max(1,
+    std::min(
+      { depth, maximumSize / std::max(height, 1), atlasPixels / std::max(width * height, 1) }));
+  const int atlasHeight = height * slicesPerDraw;
+  vtkTextureObject* atlas = this->Atlas;
+  if (!atlas || atlas->GetContext() != window || atlas->GetHandle() == 0 ||
+    static_cast<int>(atlas->GetWidth()) != width ||
+    static_cast<int>(atlas->GetHeight()) != atlasHeight || atlas->GetComponents() != components ||
+    atlas->GetInternalFormat(VTK_FLOAT, components, false) != internalFormat)
+  {
+    this->Atlas = vtkSmartPointer<vtkTextureObject>::New();
+    atlas = this->Atlas;
+    atlas->SetContext(window);
+    atlas->SetInternalFormat(internalFormat);
+    atlas->SetFormat(format);
+    atlas->SetDataType(GL_FLOAT);
+    atlas->SetMinificationFilter(vtkTextureObject::Nearest);
+    atlas->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (!atlas->Allocate2D(width, atlasHeight, components, VTK_FLOAT))
+    {
+      error = "the slices' atlas could not be allocated";
+      this->Atlas = nullptr;
+      return false;
+    }
+  }
+  program->SetUniformi("vo_sliceHeight", height);
   bool complete = true;
   {
     vtkVarianceOcclusionOpenGL::ScopedSlicePassState passState(window->GetState());
     this->Framebuffer->Bind();
-    window->GetState()->vtkglViewport(
-      0, 0, static_cast<int>(target->GetWidth()), static_cast<int>(target->GetHeight()));
-    const int depth = static_cast<int>(target->GetDepth());
-    for (int z = 0; z < depth && complete; ++z)
+    // Attached directly, as vtkVarianceOcclusionGPUMapBuilder does: VTK
+    // 9.1's attachments cover neither a 3-D texture's slice nor reading.
+    glFramebufferTexture2D(
+      GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, atlas->GetHandle(), 0);
+    this->Framebuffer->ActivateDrawBuffers(1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    const char* description = nullptr;
+    if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, description))
     {
-      // Attached directly, as vtkVarianceOcclusionGPUMapBuilder does: VTK
-      // 9.1's AddColorAttachment of a 3-D texture's slice writes nothing.
-      glFramebufferTextureLayer(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, target->GetHandle(), 0, z);
-      this->Framebuffer->ActivateDrawBuffers(1);
-      const char* description = nullptr;
-      if (z == 0 &&
-        !vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, description))
-      {
-        error = std::string("the framebuffer is incomplete (") +
-          (description ? description : "unknown") + ")";
-        complete = false;
-        break;
-      }
-      program->SetUniformi("vo_slice", z);
-      this->Quad->Render();
+      error = std::string("the framebuffer is incomplete (") +
+        (description ? description : "unknown") + ")";
+      complete = false;
     }
-    glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
+    for (int first = 0; first < depth && complete; first += slicesPerDraw)
+    {
+      const int slices = std::min(slicesPerDraw, depth - first);
+      window->GetState()->vtkglViewport(0, 0, width, height * slices);
+      program->SetUniformi("vo_slice", first);
+      this->Quad->Render();
+      target->Activate();
+      for (int k = 0; k < slices; ++k)
+      {
+        glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, first + k, 0, k * height, width, height);
+      }
+      target->Deactivate();
+    }
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
     this->Framebuffer->UnBind();
   }
   scalars->Deactivate();
@@ -231,6 +274,11 @@ void vtkVarianceOcclusionLatticePass::ReleaseGraphicsResources(vtkWindow* window
   {
     this->NoScalars->ReleaseGraphicsResources(window);
     this->NoScalars = nullptr;
+  }
+  if (this->Atlas)
+  {
+    this->Atlas->ReleaseGraphicsResources(window);
+    this->Atlas = nullptr;
   }
 }
 VTK_ABI_NAMESPACE_END

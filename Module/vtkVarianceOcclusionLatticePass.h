@@ -6,11 +6,12 @@
  *
  * The GPU half of the volumes that the composite blend mode precomputes
  * (vtkVarianceOcclusionAmbientVolume, vtkVarianceOcclusionLightVolume):
- * one fragment-shader pass per z-slice of a 3-D texture, each fragment a
- * voxel of a map level's lattice (level 0's for the occlusion volume, the
- * mapper's CompositeLightVolumeLevel for the light volumes), through a
- * vtkOpenGLFramebufferObject as vtkVarianceOcclusionGPUMapBuilder renders
- * its levels. The fragment
+ * a fragment-shader pass over a 3-D texture, each fragment a voxel of a
+ * map level's lattice (level 0's for the occlusion volume, the mapper's
+ * CompositeLightVolumeLevel for the light volumes). A draw covers many
+ * z-slices at once, stacked along y in a 2-D atlas that is then copied
+ * into the texture's layers, so that a software rasteriser shares even a
+ * small lattice's slices among its threads. The fragment
  * shader is the caller's; at its //VO::SharedSteps tag the pass inserts the
  * frame's definitions and the ray caster's own shared steps (estimators,
  * cones, fields, cuts, distributed bricks, ambient occlusion, shadows), and
@@ -68,8 +69,9 @@ public:
   };
 
   /**
-   * Renders every z-slice of @a target (a float 3-D texture on the lattice)
-   * with @a fragmentShader, after @a definitions (extra #defines), in
+   * Renders every z-slice of @a target (a float 3-D texture on the lattice),
+   * through the atlas, with @a fragmentShader, after @a definitions (extra
+   * #defines), in
    * @a window, whose context must be current. @a uniforms sets the
    * shader's own uniforms. False, with @a error, when the shader does not
    * compile, the framebuffer is incomplete or GL reports an error.
@@ -95,6 +97,7 @@ private:
   std::string QuadSource;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> NoScalars;
+  vtkSmartPointer<vtkTextureObject> Atlas; // slices stacked along y
 };
 
 VTK_ABI_NAMESPACE_END

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 
-// One z-slice (uniform vo_slice) of vtkVarianceOcclusionAmbientVolume's GPU
-// build: each fragment is a voxel of the map's level 0 lattice, and gets
+// vtkVarianceOcclusionAmbientVolume's GPU build: each fragment is a voxel
+// of the map's level 0 lattice (vo_latticeVoxel), and gets
 // the occlusion a composite sample there would estimate
 // (vtkVarianceOcclusionComposite.glsl), with the ray caster's own shared
 // steps, which vtkVarianceOcclusionLatticePass inserts at the tag.

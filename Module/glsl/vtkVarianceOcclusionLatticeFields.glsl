@@ -20,11 +20,21 @@ vec3 g_dirStep;
 bool g_exit;
 float g_terminatePointMax;
 
+// A draw renders slices vo_slice, vo_slice + 1, ... stacked along y, each
+// vo_sliceHeight rows high.
 uniform int vo_slice;
+uniform int vo_sliceHeight;
 uniform mat4 vo_latticeToDataset; // lattice voxel index to dataset point
+
+// This fragment's voxel of the lattice.
+ivec3 vo_latticeVoxel()
+{
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  return ivec3(pixel.x, pixel.y % vo_sliceHeight, vo_slice + pixel.y / vo_sliceHeight);
+}
 
 // The dataset point of this fragment's voxel.
 vec3 vo_latticePoint()
 {
-  return (vo_latticeToDataset * vec4(gl_FragCoord.xy - vec2(0.5), float(vo_slice), 1.0)).xyz;
+  return (vo_latticeToDataset * vec4(vec3(vo_latticeVoxel()), 1.0)).xyz;
 }

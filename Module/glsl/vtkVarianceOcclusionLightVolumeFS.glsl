@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 
-// One z-slice (uniform vo_slice) of a texture of
-// vtkVarianceOcclusionLightVolume: each fragment is a voxel of a map
-// level's lattice, and gets the soft shadow (vo_softShadow, section 4.3)
-// of up to four lights (vo_volumeLights, -1 for none) that
-// a composite sample there would march, with the ray caster's own shared
-// steps, which vtkVarianceOcclusionLatticePass inserts at the tag. The
-// march starts where a sample's does, one data voxel out along the outward
-// normal, here the neighbourhood's (vo_neighbourhoodNormal): a voxel at a
+// A texture of vtkVarianceOcclusionLightVolume: each fragment is a voxel
+// of a map level's lattice (vo_latticeVoxel), and gets the soft shadow
+// (vo_softShadow, section 4.3) of up to four lights (vo_volumeLights, -1
+// for none) that a composite sample there would march, with the ray
+// caster's own shared steps, which vtkVarianceOcclusionLatticePass inserts
+// at the tag. The march starts where a sample's does, one data voxel out
+// along the outward normal, here the neighbourhood's
+// (vo_neighbourhoodNormal): a voxel at a
 // surface marched from itself is shadowed by the surface's own material
 // at a grazing light, and the scalars' own normal would make the
 // trilinearly read volume as noisy as the scan.
@@ -35,7 +35,7 @@ void main()
     discard; // never: the quad's coordinates are in [0, 1]
   }
   if (vo_masked == 1 &&
-    texelFetch(vo_latticeMask, ivec3(ivec2(gl_FragCoord.xy), vo_slice), 0).r == 0.0)
+    texelFetch(vo_latticeMask, vo_latticeVoxel(), 0).r == 0.0)
   {
     gl_FragData[0] = vec4(0.0);
     return;
