@@ -25,10 +25,16 @@
 #include "vtkVarianceOcclusionShadows.h"
 
 #include <algorithm>
+#include <atomic>
 #include <sstream>
 
 VTK_ABI_NAMESPACE_BEGIN
 using Frame = vtkVarianceOcclusionFrameUniforms;
+
+namespace
+{
+std::atomic<int> MaximumVoxelsPerDraw(1 << 22); // 64 MiB of RGBA floats
+}
 
 //------------------------------------------------------------------------------
 vtkVarianceOcclusionLatticePass::vtkVarianceOcclusionLatticePass() = default;
@@ -166,10 +172,9 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
   const unsigned int internalFormat = target->GetInternalFormat(VTK_FLOAT, components, false);
   const unsigned int format = target->GetFormat(VTK_FLOAT, components, false);
   const int maximumSize = std::max(vtkTextureObject::GetMaximumTextureSize(window), 1);
-  constexpr int atlasPixels = 1 << 22; // 4 Mi: 64 MiB of RGBA floats at most
   const int slicesPerDraw = std::max(1,
-    std::min(
-      { depth, maximumSize / std::max(height, 1), atlasPixels / std::max(width * height, 1) }));
+    std::min({ depth, maximumSize / std::max(height, 1),
+      MaximumVoxelsPerDraw / std::max(width * height, 1) }));
   const int atlasHeight = height * slicesPerDraw;
   vtkTextureObject* atlas = this->Atlas;
   if (!atlas || atlas->GetContext() != window || atlas->GetHandle() == 0 ||
@@ -254,6 +259,18 @@ void vtkVarianceOcclusionLatticePass::SetVolumeTextureLayout(
   texture->SetWrapR(vtkTextureObject::ClampToEdge);
   texture->SetMinificationFilter(vtkTextureObject::Linear);
   texture->SetMagnificationFilter(vtkTextureObject::Linear);
+}
+
+//------------------------------------------------------------------------------
+void vtkVarianceOcclusionLatticePass::SetMaximumVoxelsPerDraw(int voxels)
+{
+  MaximumVoxelsPerDraw = std::max(voxels, 1);
+}
+
+//------------------------------------------------------------------------------
+int vtkVarianceOcclusionLatticePass::GetMaximumVoxelsPerDraw()
+{
+  return MaximumVoxelsPerDraw;
 }
 
 //------------------------------------------------------------------------------

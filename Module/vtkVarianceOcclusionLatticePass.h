@@ -27,8 +27,9 @@
 #ifndef vtkVarianceOcclusionLatticePass_h
 #define vtkVarianceOcclusionLatticePass_h
 
-#include "vtkSmartPointer.h"                  // For the framebuffer
-#include "vtkVarianceOcclusionABINamespace.h" // For VTK_ABI_NAMESPACE_BEGIN
+#include "vtkRenderingVarianceOcclusionModule.h" // For export macro
+#include "vtkSmartPointer.h"                     // For the framebuffer
+#include "vtkVarianceOcclusionABINamespace.h"    // For VTK_ABI_NAMESPACE_BEGIN
 
 #include <functional> // For the caller's uniforms
 #include <memory>     // For std::unique_ptr
@@ -82,6 +83,16 @@ public:
     const std::function<void(vtkShaderProgram*)>& uniforms, std::string& error);
 
   void ReleaseGraphicsResources(vtkWindow* window);
+
+  ///@{
+  /**
+   * The most voxels a draw renders, in whole z-slices (at least one): the
+   * atlas's size. Tests lower it to draw a volume in several pieces.
+   * Default is 4 Mi.
+   */
+  VTKRENDERINGVARIANCEOCCLUSION_EXPORT static void SetMaximumVoxelsPerDraw(int voxels);
+  VTKRENDERINGVARIANCEOCCLUSION_EXPORT static int GetMaximumVoxelsPerDraw();
+  ///@}
 
   /// The layout of a volume on the lattice, set before it is created:
   /// float channels (GL_R32F with GL_RED, GL_RGBA16F with GL_RGBA, ...),

@@ -50,10 +50,14 @@
 // shows the scene's shells grey on black, darker where they lie in each
 // other's shadow.
 //
+// The lattice pass: drawn three slices at a time through its atlas, the
+// level 0 volume is the same, voxel for voxel, as drawn in one piece.
+//
 // The rules: a light fixed in the scene survives camera moves; a camera
 // light rebuilds on each; the colors never rebuild; a moved threshold and
 // a shadow parameter do. NaN fails.
 
+#include "vtkVarianceOcclusionLatticePass.h"
 #include "vtkVarianceOcclusionMap.h"
 #include "vtkVarianceOcclusionParameters.h"
 #include "vtkVarianceOcclusionSceneSource.h"
@@ -256,6 +260,52 @@ int TestVarianceOcclusionMapperCompositeShadowVolume(int, char*[])
   }
   check(std::abs(levelSpacing[1] - 2.0 * levelSpacing[0]) <= 1e-9 * levelSpacing[1],
     "level 1's lattice is twice as coarse");
+
+  // The lattice pass draws its slices through an atlas, as many as fit in
+  // one draw (here all of them). Drawn three slices at a time, in several
+  // draws, the light volume just checked against the half-space must come
+  // back voxel for voxel the same.
+  {
+    mapper->SetCompositeLightVolumeLevel(0);
+    light->SetPosition(0.0, 0.0, 10.0);
+    window->Render();
+    // The volume's values, and its dimensions in dims.
+    int dims[3] = { 0, 0, 0 };
+    const auto values = [&]()
+    {
+      std::vector<double> out;
+      vtkImageData* shadows = mapper->GetCompositeShadowVolume(0);
+      vtkDataArray* shadow = shadows ? shadows->GetPointData()->GetArray("Shadow") : nullptr;
+      for (vtkIdType v = 0; shadow && v < shadow->GetNumberOfTuples(); ++v)
+      {
+        out.push_back(shadow->GetComponent(v, 0));
+      }
+      if (shadows)
+      {
+        shadows->GetDimensions(dims);
+      }
+      return out;
+    };
+    const std::vector<double> whole = values();
+    const int previous = vtkVarianceOcclusionLatticePass::GetMaximumVoxelsPerDraw();
+    vtkVarianceOcclusionLatticePass::SetMaximumVoxelsPerDraw(3 * dims[0] * dims[1]);
+    light->SetPosition(0.0, 0.0, -10.0);
+    window->Render(); // a rebuild with the light moved, and another with it back
+    light->SetPosition(0.0, 0.0, 10.0);
+    window->Render();
+    const std::vector<double> pieces = values();
+    vtkVarianceOcclusionLatticePass::SetMaximumVoxelsPerDraw(previous);
+    mapper->SetCompositeLightVolumeLevel(1);
+    double worst = whole.empty() || whole.size() != pieces.size() ? 1.0 : 0.0;
+    for (size_t v = 0; v < whole.size() && v < pieces.size(); ++v)
+    {
+      worst = vtkVarianceOcclusionTest::Worse(worst, std::abs(whole[v] - pieces[v]));
+    }
+    std::printf("light volume of %d slices, three slices a draw: worst |difference| %g over %zu "
+                "voxels\n",
+      dims[2], worst, whole.size());
+    check(dims[2] > 6 && worst == 0.0, "three slices a draw give the same light volume");
+  }
 
   // A dim light (under half the bright one's luminance) straight up,
   // beside the bright one straight down: its volume is on level 2's lattice
