@@ -333,6 +333,7 @@ struct Estimator
       offset[j] = (lower[2] + padding) * this->SampleSliceStride[j] +
         (lower[1] + padding) * this->SampleRowStride[j] + lower[0] + padding;
     }
+    glm::vec4 read[Samples::Size];
     int j = 0;
 #if VO_KERNEL_TAP_PAIRS
     for (; j + 1 < n; j += 2)
@@ -345,10 +346,7 @@ struct Estimator
         static_cast<size_t>(this->SampleSliceStride[j + 1]) };
       const float weights[2][3] = { { weight[0][j], weight[1][j], weight[2][j] },
         { weight[0][j + 1], weight[1][j + 1], weight[2][j + 1] } };
-      glm::vec4 moments[2];
-      TapsOfTwo(base, rowStride, sliceStride, weights, moments);
-      m.Set(j, moments[0]);
-      m.Set(j + 1, moments[1]);
+      TapsOfTwo(base, rowStride, sliceStride, weights, read + j);
     }
 #endif
     for (; j < n; ++j)
@@ -356,10 +354,14 @@ struct Estimator
       const glm::vec4* base = this->SampleMoments[j] + offset[j];
       const size_t rowStride = static_cast<size_t>(this->SampleRowStride[j]);
       const size_t sliceStride = static_cast<size_t>(this->SampleSliceStride[j]);
-      glm::vec4 moments;
       Taps(
-        base, rowStride, sliceStride, glm::vec3(weight[0][j], weight[1][j], weight[2][j]), moments);
-      m.Set(j, moments);
+        base, rowStride, sliceStride, glm::vec3(weight[0][j], weight[1][j], weight[2][j]), read[j]);
+    }
+    // Into one array per moment only now: read back at once, a sample's
+    // moments would wait on the stores that wrote them.
+    for (j = 0; j < n; ++j)
+    {
+      m.Set(j, read[j]);
     }
   }
 
