@@ -177,7 +177,12 @@ vec4 vo_compositeShade(vec4 scalar, float opacity, int component)
   {
     float entryValue = value;
     vec4 entryTransfer = transfer;
-    vec3 entry = vo_layerEntry(g_dataPos, sampleClass, entryValue, entryTransfer);
+    // Where the sample a step back was colored in this draw, it is of
+    // another class or this one is transparent: the layer begins here, and
+    // the walk would only read that sample again.
+    vec3 entry = stepBack
+      ? g_dataPos
+      : vo_layerEntry(g_dataPos, sampleClass, entryValue, entryTransfer);
     // The entry's effects are taken half of level 0's sigma out of the
     // layer, at its surface rather than up to a step inside: they grow
     // with the depth, and the precomputed volumes' voxels under the surface
