@@ -202,12 +202,9 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
   {
     vtkVarianceOcclusionOpenGL::ScopedSlicePassState passState(window->GetState());
     this->Framebuffer->Bind();
-    // Attached directly, as vtkVarianceOcclusionGPUMapBuilder does: VTK
-    // 9.1's attachments cover neither a 3-D texture's slice nor reading.
-    glFramebufferTexture2D(
-      GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, atlas->GetHandle(), 0);
+    this->Framebuffer->AddColorAttachment(0, atlas);
     this->Framebuffer->ActivateDrawBuffers(1);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    this->Framebuffer->ActivateReadBuffer(0);
     const char* description = nullptr;
     if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, description))
     {
@@ -228,7 +225,7 @@ bool vtkVarianceOcclusionLatticePass::Render(vtkOpenGLRenderWindow* window,
       }
       target->Deactivate();
     }
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
+    this->Framebuffer->RemoveColorAttachment(0);
     this->Framebuffer->UnBind();
   }
   scalars->Deactivate();
