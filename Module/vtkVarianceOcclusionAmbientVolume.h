@@ -27,12 +27,11 @@
  * It is built where the map was: on the CPU with vtkSMPTools from the CPU
  * levels, only the voxels a sample of nonzero opacity may read (the range
  * of values around them has opacity), in AVX-512 or AVX2 where the CPU
- * has them, then
- * uploaded; or, for a map of
+ * has them, then uploaded; or, for a map of
  * vtkVarianceOcclusionGPUMapBuilder, every voxel by a fragment-shader pass
- * per z-slice that runs the ray caster's own GLSL steps on the level
- * textures and the builder's scalars. Either way one float channel, linear
- * filtering, edges clamped.
+ * (vtkVarianceOcclusionLatticePass) that runs the ray caster's own GLSL
+ * steps on the level textures and the builder's scalars. Either way one
+ * float channel, linear filtering, edges clamped.
  *
  * Derivation and measurements: docs/performance.md, docs/fidelity.md.
  *
@@ -106,9 +105,9 @@ public:
   /**
    * Builds the volume when what it reads has changed since the last build:
    * on the CPU from the map's CPU levels and uploads it to @a window, or,
-   * given a scalars texture, by fragment-shader passes into each z-slice of
-   * its texture (the ray caster's own GLSL steps). The context of @a window
-   * must be current. False, with an error, when the map has no CPU levels,
+   * given a scalars texture, by a fragment-shader pass over its texture
+   * (the ray caster's own GLSL steps). The context of @a window must be
+   * current. False, with an error, when the map has no CPU levels,
    * a GL pass fails or the volume cannot be uploaded.
    */
   bool Update(const Inputs& inputs, vtkOpenGLRenderWindow* window);
